@@ -1,0 +1,65 @@
+# Header-only libraries, Dear ImGui and SDL2.
+#
+# Natively the headers come from Debian's packages in /usr/include. em++ must
+# never see -I/usr/include (it would pull in host headers), so for wasm the
+# few header-only libraries we use are staged into the build tree.
+set(SPLINELAB_IMGUI_DIR "${SPLINELAB_CACHE}/src/imgui-1.86" CACHE PATH "Dear ImGui 1.86 sources (Debian source package)")
+set(SPLINELAB_SDL_WASM_DIR "${SPLINELAB_CACHE}/sdl2-wasm-2.26.5" CACHE PATH "SDL2 built for wasm by scripts/setup.sh")
+
+add_library(splinelab_headers INTERFACE)  # glm, nlohmann-json, doctest, stb
+if(EMSCRIPTEN)
+  set(staged "${CMAKE_BINARY_DIR}/staged-include")
+  foreach(dir glm nlohmann doctest stb)
+    if(NOT EXISTS "/usr/include/${dir}")
+      message(FATAL_ERROR "/usr/include/${dir} is missing: run scripts/setup.sh")
+    endif()
+    file(COPY "/usr/include/${dir}" DESTINATION "${staged}")
+  endforeach()
+  target_include_directories(splinelab_headers SYSTEM INTERFACE "${staged}")
+endif()
+# Exact double-precision GLM: no SIMD paths that differ between the two builds.
+target_compile_definitions(splinelab_headers INTERFACE GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
+
+if(NOT EXISTS "${SPLINELAB_IMGUI_DIR}/imgui.cpp")
+  message(FATAL_ERROR "Dear ImGui sources not found in ${SPLINELAB_IMGUI_DIR}: run scripts/setup.sh")
+endif()
+add_library(splinelab_imgui STATIC
+  "${SPLINELAB_IMGUI_DIR}/imgui.cpp"
+  "${SPLINELAB_IMGUI_DIR}/imgui_draw.cpp"
+  "${SPLINELAB_IMGUI_DIR}/imgui_tables.cpp"
+  "${SPLINELAB_IMGUI_DIR}/imgui_widgets.cpp"
+  "${SPLINELAB_IMGUI_DIR}/misc/cpp/imgui_stdlib.cpp")
+target_include_directories(splinelab_imgui SYSTEM PUBLIC
+  "${SPLINELAB_IMGUI_DIR}" "${SPLINELAB_IMGUI_DIR}/misc/cpp" "${CMAKE_SOURCE_DIR}/core/ui/config")
+# 32-bit indices: a 10,000-point scene easily passes 65,536 vertices in one
+# draw list, and neither WebGL nor GLES has glDrawElementsBaseVertex.
+target_compile_definitions(splinelab_imgui PUBLIC IMGUI_USER_CONFIG="splinelab_imconfig.h")
+
+if(SPLINELAB_APPS)
+  if(EMSCRIPTEN)
+    if(NOT EXISTS "${SPLINELAB_SDL_WASM_DIR}/lib/libSDL2.a")
+      message(FATAL_ERROR "SDL2 for wasm not found in ${SPLINELAB_SDL_WASM_DIR}: run scripts/setup.sh")
+    endif()
+    add_library(splinelab_sdl2 STATIC IMPORTED)
+    set_target_properties(splinelab_sdl2 PROPERTIES
+      IMPORTED_LOCATION "${SPLINELAB_SDL_WASM_DIR}/lib/libSDL2.a"
+      INTERFACE_INCLUDE_DIRECTORIES "${SPLINELAB_SDL_WASM_DIR}/include/SDL2")
+    set(gl_libs "")
+  else()
+    find_package(SDL2 REQUIRED)
+    find_package(OpenGL REQUIRED)
+    add_library(splinelab_sdl2 INTERFACE)
+    target_link_libraries(splinelab_sdl2 INTERFACE SDL2::SDL2)
+    set(gl_libs OpenGL::GL ${CMAKE_DL_LIBS})
+  endif()
+  # The SDL2 + OpenGL3 backends, shared by web/ and native/.
+  add_library(splinelab_imgui_backends STATIC
+    "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_sdl.cpp"
+    "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp")
+  target_include_directories(splinelab_imgui_backends SYSTEM PUBLIC "${SPLINELAB_IMGUI_DIR}/backends")
+  target_link_libraries(splinelab_imgui_backends PUBLIC splinelab_imgui splinelab_sdl2 ${gl_libs})
+  if(EMSCRIPTEN)
+    # WebGL 2 = GLES 3, which has 32-bit indices without an extension.
+    target_compile_definitions(splinelab_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_ES3)
+  endif()
+endif()

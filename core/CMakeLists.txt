@@ -1,0 +1,41 @@
+# core/ is portable: no platform calls. Dependencies point inward:
+#   splinelab_ui -> splinelab_state -> splinelab_math -> GLM
+
+# ---- the spline math library: GLM only
+file(GLOB math_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/math/*.cpp")
+add_library(splinelab_math STATIC ${math_sources})
+add_library(splinelab::math ALIAS splinelab_math)
+target_include_directories(splinelab_math PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(splinelab_math PUBLIC splinelab_headers PRIVATE splinelab_warnings)
+
+# ---- the versioned JSON state format (nlohmann-json, header-only)
+file(GLOB state_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp")
+add_library(splinelab_state STATIC ${state_sources})
+add_library(splinelab::state ALIAS splinelab_state)
+target_link_libraries(splinelab_state PUBLIC splinelab_math PRIVATE splinelab_warnings)
+
+# ---- the embedded UI font: DejaVu Sans from fonts-dejavu-core, subset to the
+# glyphs the UI draws (Latin, Greek, math symbols) to keep the download small.
+set(font_source "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+set(font_subset "${CMAKE_CURRENT_BINARY_DIR}/DejaVuSans-subset.ttf")
+set(font_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp")
+find_program(PYFTSUBSET pyftsubset REQUIRED)
+add_custom_command(OUTPUT "${font_subset}"
+  COMMAND "${PYFTSUBSET}" "${font_source}" --output-file=${font_subset}
+          "--unicodes-file=${CMAKE_CURRENT_SOURCE_DIR}/ui/font_glyphs.txt"
+          --layout-features= --no-hinting --desubroutinize
+  DEPENDS "${font_source}" "${CMAKE_CURRENT_SOURCE_DIR}/ui/font_glyphs.txt"
+  COMMENT "Subsetting DejaVu Sans")
+add_custom_command(OUTPUT "${font_cpp}"
+  COMMAND "${CMAKE_COMMAND}" -DINPUT=${font_subset} -DOUTPUT=${font_cpp} -DSYMBOL=embedded_font
+          -P "${PROJECT_SOURCE_DIR}/cmake/EmbedFile.cmake"
+  DEPENDS "${font_subset}" "${PROJECT_SOURCE_DIR}/cmake/EmbedFile.cmake"
+  COMMENT "Embedding the UI font")
+
+# ---- the shared ImGui layer. An OBJECT library, so that every demo's
+# self-registering static object is linked even though nothing names it.
+file(GLOB ui_sources CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/ui/demos/*.cpp")
+add_library(splinelab_ui OBJECT ${ui_sources} "${font_cpp}")
+add_library(splinelab::ui ALIAS splinelab_ui)
+target_link_libraries(splinelab_ui PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)

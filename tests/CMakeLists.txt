@@ -1,0 +1,34 @@
+# ---- doctest unit tests: the same sources, natively and as wasm under node
+file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
+add_executable(splinelab_unit_tests ${unit_sources})
+target_link_libraries(splinelab_unit_tests PRIVATE splinelab_state splinelab_warnings)
+if(EMSCRIPTEN)
+  target_compile_options(splinelab_unit_tests PRIVATE -fexceptions)
+  target_link_options(splinelab_unit_tests PRIVATE -fexceptions
+    -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1 -sNODERAWFS=1)
+  add_test(NAME unit-wasm COMMAND node --no-experimental-fetch $<TARGET_FILE:splinelab_unit_tests>)
+else()
+  add_test(NAME unit-native COMMAND splinelab_unit_tests)
+endif()
+
+if(NOT EMSCRIPTEN)
+  # ---- tests that drive the wasm build (built first by scripts/test.sh) from
+  # this ctest run, so one summary covers every layer.
+  set(SPLINELAB_WASM_BUILD_DIR "" CACHE PATH "A wasm build tree whose tests this native ctest also runs")
+  find_program(NODE node REQUIRED)
+  if(SPLINELAB_WASM_BUILD_DIR)
+    add_test(NAME unit-wasm
+      COMMAND "${NODE}" --no-experimental-fetch "${SPLINELAB_WASM_BUILD_DIR}/tests/splinelab_unit_tests.js")
+    add_test(NAME browser
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/run.mjs"
+              --site "${SPLINELAB_WASM_BUILD_DIR}/site"
+              --out "${CMAKE_BINARY_DIR}/screenshots/browser")
+    set_tests_properties(browser PROPERTIES TIMEOUT 600)
+  endif()
+  if(SPLINELAB_APPS)
+    add_test(NAME native-screenshot
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/native/screenshot_test.sh"
+              $<TARGET_FILE:splinelab-app> "${CMAKE_BINARY_DIR}/screenshots/native")
+    set_tests_properties(native-screenshot PROPERTIES TIMEOUT 300)
+  endif()
+endif()
