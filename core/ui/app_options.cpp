@@ -1,0 +1,35 @@
+#include "app_options.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace splinelab::ui {
+
+AppOptions parse_app_options(const KeyValues& pairs, std::vector<std::string>& warnings) {
+    AppOptions o;
+    for (const auto& [key, value] : pairs) {
+        if (key == "demo") {
+            o.demo = value;
+        } else if (key == "scale") {
+            char* end = nullptr;
+            const double s = std::strtod(value.c_str(), &end);
+            if (end == value.c_str() || *end != '\0' || !std::isfinite(s) || s < 1.0 || s > 3.0)
+                warnings.push_back("scale must be a number from 1 to 3, got \"" + value + "\"");
+            else
+                o.ui_scale = static_cast<float>(s);
+        } else if (key == "theme") {
+            if (value == "dark" || value == "light") o.dark = value == "dark";
+            else warnings.push_back("theme must be light or dark, got \"" + value + "\"");
+        } else if (key == "embed") {
+            o.embed = value.empty() || value == "1" || value == "true";
+        } else if (key == "state") {
+            o.state_json = value;
+        } else {
+            warnings.push_back("unknown option \"" + key + "\"");
+        }
+    }
+    return o;
+}
+
+}  // namespace splinelab::ui

@@ -1,0 +1,55 @@
+// The canvas a demo draws on in one frame: the view transform, the theme, the
+// UI scale, the mouse in world coordinates, and drawing helpers that take
+// world coordinates. Demos never touch screen pixels directly.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <imgui.h>
+
+#include "theme.hpp"
+#include "view.hpp"
+
+namespace splinelab::ui {
+
+class Canvas {
+public:
+    Canvas(View2D& view, const Theme& theme, float ui_scale, ImDrawList* draw_list, bool hovered)
+        : view_(view), theme_(theme), scale_(ui_scale), dl_(draw_list), hovered_(hovered) {}
+
+    View2D& view() { return view_; }
+    const View2D& view() const { return view_; }
+    const Theme& theme() const { return theme_; }
+    float ui_scale() const { return scale_; }
+    ImDrawList* draw_list() { return dl_; }
+    // The mouse is over the canvas and not over a widget.
+    bool hovered() const { return hovered_; }
+    glm::dvec2 mouse_world() const;
+
+    // Sizes in pixels that follow the UI scale, so a projector gets big handles.
+    float handle_radius() const { return 6.5f * scale_; }
+    float pick_radius() const { return 16.0f * scale_; }  // generous: fingers are fat
+    float line_width() const { return 2.0f * scale_; }
+
+    ImVec2 screen(glm::dvec2 world) const;
+    void polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, bool closed = false);
+    void dashed_polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, float dash_px);
+    void filled_convex(const std::vector<glm::dvec2>& world, ImU32 fill);
+    void point(glm::dvec2 world, float radius, ImU32 fill, ImU32 outline);
+    void arrow(glm::dvec2 from, glm::dvec2 to, ImU32 color, float thickness);
+    void label(glm::dvec2 world, const std::string& text, ImU32 color, glm::dvec2 offset_px = {8, -8});
+    void grid();
+    // A friendly message in the canvas, for degenerate input.
+    void notice(const std::string& text);
+
+private:
+    View2D& view_;
+    const Theme& theme_;
+    float scale_;
+    ImDrawList* dl_;
+    bool hovered_;
+};
+
+}  // namespace splinelab::ui

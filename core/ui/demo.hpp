@@ -1,0 +1,73 @@
+// What a demo is: one file in core/ui/demos/ that implements Demo and
+// registers itself with SPLINELAB_REGISTER_DEMO. The platform code never names
+// a demo; the pages, the gallery and the native --demo flag all come from the
+// registry.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "canvas.hpp"
+#include "state/json_points.hpp"
+
+namespace splinelab::ui {
+
+class Demo {
+public:
+    virtual ~Demo() = default;
+
+    // Side-panel widgets (ImGui calls inside the panel window).
+    virtual void controls(Canvas& canvas) = 0;
+    // Interaction and drawing on the canvas, once per frame.
+    virtual void draw(Canvas& canvas) = 0;
+    // Time-based updates (play buttons); dt in seconds.
+    virtual void advance(double /*dt*/) {}
+
+    // The demo's scene in the versioned state format (docs/state-format.md),
+    // without the "version"/"demo" envelope, which the App adds.
+    virtual state::Json save_state() const = 0;
+    // Returns "" on success. On error the demo keeps its previous state.
+    virtual std::string load_state(const state::Json& doc) = 0;
+
+    // Draggable points in world coordinates: for fit-to-view and for tests
+    // that need to know where to press.
+    virtual std::vector<glm::dvec2> handles() const = 0;
+};
+
+struct DemoInfo {
+    std::string id;       // also the page name: <id>.html
+    std::string title;
+    std::string summary;  // one line for the gallery
+    std::function<std::unique_ptr<Demo>()> make;
+};
+
+// Demos in registration order sorted by `order`, so the gallery follows the lectures.
+class DemoRegistry {
+public:
+    static DemoRegistry& instance();
+    void add(DemoInfo info, int order);
+    const DemoInfo* find(const std::string& id) const;
+    std::vector<const DemoInfo*> list() const;
+
+private:
+    struct Entry { DemoInfo info; int order; };
+    std::vector<Entry> entries_;
+};
+
+struct DemoRegistration {
+    DemoRegistration(DemoInfo info, int order) { DemoRegistry::instance().add(std::move(info), order); }
+};
+
+}  // namespace splinelab::ui
+
+#define SPLINELAB_CONCAT_INNER(a, b) a##b
+#define SPLINELAB_CONCAT(a, b) SPLINELAB_CONCAT_INNER(a, b)
+// SPLINELAB_REGISTER_DEMO(order, "id", "Title", "summary", DemoClass)
+#define SPLINELAB_REGISTER_DEMO(order, id, title, summary, Type)                          \
+    static const ::splinelab::ui::DemoRegistration SPLINELAB_CONCAT(demo_registration_, \
+                                                                    __LINE__)(           \
+        ::splinelab::ui::DemoInfo{id, title, summary, [] { return std::make_unique<Type>(); }}, order)

@@ -1,0 +1,27 @@
+#include "fonts.hpp"
+
+#include <imgui.h>
+
+extern const unsigned char embedded_font[];
+extern const unsigned embedded_font_size;
+
+namespace splinelab::ui {
+
+void load_ui_font(float ui_scale, float pixel_ratio) {
+    // The same blocks as core/ui/font_glyphs.txt, which drives the subset.
+    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0391, 0x03C9, 0x2010, 0x2027, 0x2070, 0x209F,
+                                     0x2190, 0x21FF, 0x2200, 0x22FF, 0x2300, 0x23FF, 0x25A0, 0x25FF, 0};
+    ImGuiIO& io = ImGui::GetIO();
+    io.Fonts->Clear();
+    ImFontConfig config;
+    config.FontDataOwnedByAtlas = false;  // the bytes are static
+    config.OversampleH = 2;
+    config.OversampleV = 1;
+    const float pixels = 16.0f * ui_scale * pixel_ratio;
+    io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(embedded_font), static_cast<int>(embedded_font_size),
+                                   pixels, &config, ranges);
+    io.Fonts->Build();
+    io.FontGlobalScale = 1.0f / pixel_ratio;
+}
+
+}  // namespace splinelab::ui

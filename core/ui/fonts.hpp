@@ -1,0 +1,12 @@
+// The embedded UI font (DejaVu Sans from fonts-dejavu-core, subset at build
+// time; see core/CMakeLists.txt), rasterised for the UI scale and the
+// screen's pixel density so text stays sharp on projectors and HiDPI screens.
+#pragma once
+
+namespace splinelab::ui {
+
+// Rebuilds ImGui's font atlas: `ui_scale` 1..3 and `pixel_ratio` device
+// pixels per ImGui pixel. The caller re-uploads the atlas texture.
+void load_ui_font(float ui_scale, float pixel_ratio);
+
+}  // namespace splinelab::ui

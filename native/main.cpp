@@ -1,0 +1,124 @@
+// Spline Lab desktop app: an SDL2 window with an OpenGL 3 context, running the
+// shared UI layer. `--screenshot out.png` renders a few frames without user
+// interaction, writes the PNG and exits (works under Xvfb with Mesa).
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include <SDL.h>
+#include <SDL_opengl.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+
+#include "command_line.hpp"
+#include "png_writer.hpp"
+#include "ui/app.hpp"
+
+namespace {
+
+bool read_file(const std::string& path, std::string& out) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return false;
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    out = ss.str();
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace splinelab;
+    native::CommandLine cl = native::parse_command_line(argc, argv);
+    if (cl.help || !cl.error.empty()) {
+        if (!cl.error.empty()) std::fprintf(stderr, "splinelab-app: %s\n", cl.error.c_str());
+        std::fputs(native::usage(), cl.help ? stdout : stderr);
+        return cl.help ? 0 : 2;
+    }
+    if (!cl.state_file.empty()) {
+        std::string text;
+        if (!read_file(cl.state_file, text)) {
+            std::fprintf(stderr, "splinelab-app: cannot read %s\n", cl.state_file.c_str());
+            return 2;
+        }
+        cl.options.emplace_back("state", text);
+    }
+    std::vector<std::string> warnings;
+    const ui::AppOptions options = ui::parse_app_options(cl.options, warnings);
+    for (const auto& w : warnings) std::fprintf(stderr, "splinelab-app: warning: %s\n", w.c_str());
+
+    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) {
+        std::fprintf(stderr, "splinelab-app: SDL_Init failed: %s\n", SDL_GetError());
+        return 1;
+    }
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_CORE);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 2);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_FLAGS, SDL_GL_CONTEXT_FORWARD_COMPATIBLE_FLAG);
+    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    SDL_Window* window = SDL_CreateWindow("Spline Lab", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, cl.width,
+                                          cl.height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+    SDL_GLContext gl = window ? SDL_GL_CreateContext(window) : nullptr;
+    if (!gl) {
+        std::fprintf(stderr, "splinelab-app: cannot create an OpenGL 3.2 window: %s\n", SDL_GetError());
+        return 1;
+    }
+    SDL_GL_MakeCurrent(window, gl);
+    SDL_GL_SetSwapInterval(cl.screenshot.empty() ? 1 : 0);
+
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui_ImplSDL2_InitForOpenGL(window, gl);
+    ImGui_ImplOpenGL3_Init("#version 150");
+    {
+        ui::App app(options);
+        bool running = true;
+        int frame = 0;
+        Uint64 last = SDL_GetPerformanceCounter();
+        while (running) {
+            SDL_Event ev;
+            while (SDL_PollEvent(&ev)) {
+                ImGui_ImplSDL2_ProcessEvent(&ev);
+                if (ev.type == SDL_QUIT) running = false;
+            }
+            int ww = 0, wh = 0, fw = 0, fh = 0;
+            SDL_GetWindowSize(window, &ww, &wh);
+            SDL_GL_GetDrawableSize(window, &fw, &fh);
+            if (app.prepare_frame(ww > 0 ? float(fw) / float(ww) : 1.0f)) {
+                ImGui_ImplOpenGL3_DestroyFontsTexture();
+                ImGui_ImplOpenGL3_CreateFontsTexture();
+            }
+            const Uint64 now = SDL_GetPerformanceCounter();
+            const double dt = double(now - last) / double(SDL_GetPerformanceFrequency());
+            last = now;
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplSDL2_NewFrame();
+            ImGui::NewFrame();
+            app.frame(cl.screenshot.empty() ? dt : 1.0 / 60.0);
+            ImGui::Render();
+            glViewport(0, 0, fw, fh);
+            glClearColor(0, 0, 0, 1);
+            glClear(GL_COLOR_BUFFER_BIT);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+            if (!cl.screenshot.empty() && ++frame >= cl.frames) {
+                const bool ok = native::write_framebuffer_png(cl.screenshot, fw, fh);
+                if (!ok) std::fprintf(stderr, "splinelab-app: cannot write %s\n", cl.screenshot.c_str());
+                else std::printf("wrote %s (%dx%d, demo %s)\n", cl.screenshot.c_str(), fw, fh, app.demo_id().c_str());
+                running = false;
+                frame = ok ? 0 : -1;
+            }
+            SDL_GL_SwapWindow(window);
+        }
+        if (frame < 0) return 1;
+    }
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplSDL2_Shutdown();
+    ImGui::DestroyContext();
+    SDL_GL_DeleteContext(gl);
+    SDL_DestroyWindow(window);
+    SDL_Quit();
+    return 0;
+}

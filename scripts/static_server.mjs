@@ -1,0 +1,74 @@
+// A small static file server for the generated site: correct MIME types (wasm
+// must be application/wasm for streaming compilation), gzip when the client
+// asks for it, no directory listings, nothing outside the root.
+//   node scripts/static_server.mjs --root build/wasm/site [--host 127.0.0.1] [--port 8000]
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { fileURLToPath } from 'node:url';
+
+const types = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8', '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8', '.wasm': 'application/wasm', '.json': 'application/json; charset=utf-8',
+  '.png': 'image/png', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.txt': 'text/plain; charset=utf-8',
+};
+
+export function createStaticServer(root) {
+  const base = path.resolve(root);
+  return http.createServer((req, res) => {
+    let rel;
+    try {
+      rel = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    } catch {
+      res.writeHead(400).end('bad request');
+      return;
+    }
+    if (rel.endsWith('/')) rel += 'index.html';
+    const file = path.resolve(base, '.' + rel);
+    if (file !== base && !file.startsWith(base + path.sep)) {
+      res.writeHead(403).end('forbidden');
+      return;
+    }
+    fs.readFile(file, (err, data) => {
+      if (err) {
+        res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
+        return;
+      }
+      const headers = { 'content-type': types[path.extname(file)] || 'application/octet-stream', 'cache-control': 'no-cache' };
+      if (/\bgzip\b/.test(req.headers['accept-encoding'] || '')) {
+        headers['content-encoding'] = 'gzip';
+        data = zlib.gzipSync(data, { level: 9 });
+      }
+      headers['content-length'] = data.length;
+      res.writeHead(200, headers).end(req.method === 'HEAD' ? undefined : data);
+    });
+  });
+}
+
+// Resolves with the bound address, e.g. { host, port, url }.
+export function listen(server, host, port) {
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(port, host, () => {
+      const a = server.address();
+      resolve({ host: a.address, port: a.port, url: `http://${a.address.includes(':') ? `[${a.address}]` : a.address}:${a.port}/` });
+    });
+  });
+}
+
+if (process.argv[1] === fileURLToPath(import.meta.url)) {
+  const opt = (name, fallback) => {
+    const i = process.argv.indexOf(name);
+    return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
+  };
+  const root = opt('--root', 'build/wasm/site');
+  const host = opt('--host', '127.0.0.1');
+  const port = Number(opt('--port', '8000'));
+  if (!fs.existsSync(path.join(root, 'index.html'))) {
+    console.error(`static_server: ${root}/index.html not found (build the wasm preset first)`);
+    process.exit(2);
+  }
+  const where = await listen(createStaticServer(root), host, port);
+  console.log(`Spline Lab is served at ${where.url}  (Ctrl+C to stop)`);
+}

@@ -1,0 +1,141 @@
+// Spline Lab in the browser: SDL2 + WebGL 2 through Emscripten, running the
+// shared UI layer. The page's JS (web/splinelab-page.js) creates the module and
+// calls main with key=value options taken from the URL.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <SDL.h>
+#include <GLES3/gl3.h>
+#include <emscripten.h>
+#include <emscripten/html5.h>
+#include <imgui.h>
+#include <imgui_impl_opengl3.h>
+#include <imgui_impl_sdl.h>
+
+#include "ui/app.hpp"
+
+namespace {
+
+struct WebApp {
+    SDL_Window* window = nullptr;
+    std::unique_ptr<splinelab::ui::App> app;
+    double last_time = 0.0;
+    int css_width = 0, css_height = 0;
+    unsigned frames = 0;
+};
+WebApp g;  // the one instance behind emscripten's C main loop and the JS exports
+
+// Shows a readable message in the page instead of a blank canvas.
+EM_JS(void, show_page_error, (const char* message), {
+    if (globalThis.splinelabPage) globalThis.splinelabPage.fail(UTF8ToString(message));
+});
+
+void follow_container_size() {
+    // The canvas fills #stage; SDL sizes the backing store by devicePixelRatio
+    // (SDL_WINDOW_ALLOW_HIGHDPI), so lines stay sharp on HiDPI screens.
+    double w = 0, h = 0;
+    emscripten_get_element_css_size("#stage", &w, &h);
+    const int iw = w > 1 ? int(w) : 1, ih = h > 1 ? int(h) : 1;
+    if (iw != g.css_width || ih != g.css_height) {
+        g.css_width = iw;
+        g.css_height = ih;
+        SDL_SetWindowSize(g.window, iw, ih);
+    }
+}
+
+void frame() {
+    SDL_Event ev;
+    while (SDL_PollEvent(&ev)) ImGui_ImplSDL2_ProcessEvent(&ev);
+    follow_container_size();
+    int ww = 0, wh = 0, fw = 0, fh = 0;
+    SDL_GetWindowSize(g.window, &ww, &wh);
+    SDL_GL_GetDrawableSize(g.window, &fw, &fh);
+    if (g.app->prepare_frame(ww > 0 ? float(fw) / float(ww) : 1.0f)) {
+        ImGui_ImplOpenGL3_DestroyFontsTexture();
+        ImGui_ImplOpenGL3_CreateFontsTexture();
+    }
+    const double now = emscripten_get_now() / 1000.0;
+    const double dt = g.last_time > 0 ? now - g.last_time : 1.0 / 60.0;
+    g.last_time = now;
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplSDL2_NewFrame();
+    ImGui::NewFrame();
+    g.app->frame(dt > 0.25 ? 0.25 : dt);
+    ImGui::Render();
+    glViewport(0, 0, fw, fh);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++g.frames;
+}
+
+std::string& reply_buffer() {
+    static std::string buffer;  // valid until the next exported call
+    return buffer;
+}
+
+}  // namespace
+
+// ---- functions the page, the embed API and the browser tests call
+extern "C" {
+EMSCRIPTEN_KEEPALIVE const char* splinelab_get_state() {
+    reply_buffer() = g.app ? g.app->state_json() : "{}";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_set_state(const char* json) {
+    reply_buffer() = g.app ? g.app->set_state_json(json ? json : "") : "not started";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_handles() {
+    reply_buffer() = g.app ? g.app->handles_json() : "[]";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE unsigned splinelab_frame_count() { return g.frames; }
+EMSCRIPTEN_KEEPALIVE const char* splinelab_demos() {
+    splinelab::state::Json list = splinelab::state::Json::array();
+    for (const auto* d : splinelab::ui::DemoRegistry::instance().list())
+        list.push_back({{"id", d->id}, {"title", d->title}, {"summary", d->summary}});
+    reply_buffer() = list.dump();
+    return reply_buffer().c_str();
+}
+}
+
+int main(int argc, char** argv) {
+    using namespace splinelab;
+    ui::KeyValues pairs;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        const auto eq = arg.find('=');
+        pairs.emplace_back(arg.substr(0, eq), eq == std::string::npos ? "" : arg.substr(eq + 1));
+    }
+    std::vector<std::string> warnings;
+    const ui::AppOptions options = ui::parse_app_options(pairs, warnings);
+
+    SDL_SetHint(SDL_HINT_EMSCRIPTEN_KEYBOARD_ELEMENT, "#canvas");
+    if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) {
+        show_page_error(SDL_GetError());
+        return 1;
+    }
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_PROFILE_MASK, SDL_GL_CONTEXT_PROFILE_ES);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MAJOR_VERSION, 3);
+    SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 0);
+    SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    g.window = SDL_CreateWindow("Spline Lab", SDL_WINDOWPOS_UNDEFINED, SDL_WINDOWPOS_UNDEFINED, 800, 600,
+                                SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
+    SDL_GLContext gl = g.window ? SDL_GL_CreateContext(g.window) : nullptr;
+    if (!gl) {
+        show_page_error("This browser could not create a WebGL 2 context, which Spline Lab needs to draw.");
+        return 1;
+    }
+    SDL_GL_MakeCurrent(g.window, gl);
+
+    ImGui::CreateContext();
+    ImGui_ImplSDL2_InitForOpenGL(g.window, gl);
+    ImGui_ImplOpenGL3_Init("#version 300 es");
+    g.app = std::make_unique<ui::App>(options);
+    for (const auto& w : warnings) g.app->show_notice("Link option ignored: " + w);
+    emscripten_set_main_loop(frame, 0, false);
+    return 0;
+}
