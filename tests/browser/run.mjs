@@ -2,7 +2,8 @@
 //   node tests/browser/run.mjs --site build/wasm/site --out build/native/screenshots/browser
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { launchBrowser, serveSite, watchPage, waitFrames, canvasShot, colourStats, changedPixels, pixel, runTests } from './harness.mjs';
+import { chromium } from 'playwright-core';
+import { chromiumArgs, launchBrowser, serveSite, watchPage, waitFrames, canvasShot, colourStats, changedPixels, pixel, runTests } from './harness.mjs';
 
 const opt = (name, fallback) => {
   const i = process.argv.indexOf(name);
@@ -14,8 +15,8 @@ const out = path.resolve(opt('--out', 'build/screenshots/browser'));
 const server = await serveSite(site);
 const browser = await launchBrowser();
 
-async function openDemo(id, viewport = { width: 1200, height: 800 }) {
-  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+async function openDemo(id, viewport = { width: 1200, height: 800 }, extra = {}) {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1, ...extra });
   const page = await context.newPage();
   const problems = watchPage(page, server.url);
   await page.goto(`${server.url}${id}.html`);
@@ -40,6 +41,29 @@ async function dragHandle(page, index, dx, dy) {
   await waitFrames(page, 3);
   return { from: [hx, hy], to: [hx + dx, hy + dy] };
 }
+
+// The same drag with a finger, through the DevTools protocol's touch events.
+async function touchDragHandle(page, index, dx, dy) {
+  const cdp = await page.context().newCDPSession(page);
+  const box = await page.locator('#canvas').boundingBox();
+  const [hx, hy] = (await page.evaluate(() => globalThis.splinelabPage.handles()))[index];
+  const x = box.x + hx, y = box.y + hy;
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+  await waitFrames(page, 2);
+  for (let k = 1; k <= 8; ++k) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + (dx * k) / 8, y: y + (dy * k) / 8 }] });
+    await waitFrames(page, 1);
+  }
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await waitFrames(page, 3);
+  return { from: [hx, hy], to: [hx + dx, hy + dy] };
+}
+
+const canvasBackingSize = (page) => page.evaluate(() => {
+  const c = document.getElementById('canvas');
+  const r = c.getBoundingClientRect();
+  return { width: c.width, height: c.height, cssWidth: r.width, cssHeight: r.height };
+});
 
 const ok = await runTests([
   ['index lists the demos with links to their pages', async () => {
@@ -104,6 +128,46 @@ const ok = await runTests([
     assert.equal(state.points.length, 4);
     assert.deepEqual(problems, []);
     await context.close();
+  }],
+  ['a touch drag moves a control point', async () => {
+    const { page, context, problems } = await openDemo('bezier', { width: 800, height: 1000 }, { hasTouch: true, isMobile: true });
+    const before = await page.evaluate(() => globalThis.splinelabPage.getState());
+    const { to } = await touchDragHandle(page, 2, -60, 50);
+    const after = await page.evaluate(() => globalThis.splinelabPage.getState());
+    assert.ok(after.points[2][0] < before.points[2][0] - 0.05, `x ${before.points[2][0]} -> ${after.points[2][0]}`);
+    assert.ok(after.points[2][1] < before.points[2][1] - 0.05, `y ${before.points[2][1]} -> ${after.points[2][1]}`);
+    const [hx, hy] = (await page.evaluate(() => globalThis.splinelabPage.handles()))[2];
+    assert.ok(Math.hypot(hx - to[0], hy - to[1]) < 2, `handle at ${hx},${hy}, expected ${to}`);
+    await canvasShot(page, path.join(out, 'bezier-touch.png'));
+    assert.deepEqual(problems, []);
+    await context.close();
+  }],
+  ['the canvas is sharp on high-DPI screens and follows resizes', async () => {
+    const { page, context, problems } = await openDemo('bezier', { width: 1000, height: 700 }, { deviceScaleFactor: 2 });
+    let s = await canvasBackingSize(page);
+    assert.equal(s.width, Math.floor(s.cssWidth) * 2, JSON.stringify(s));
+    assert.equal(s.height, Math.floor(s.cssHeight) * 2, JSON.stringify(s));
+    await page.setViewportSize({ width: 700, height: 500 });
+    await waitFrames(page, 4);
+    const s2 = await canvasBackingSize(page);
+    assert.ok(s2.cssWidth < s.cssWidth - 100, `css width ${s.cssWidth} -> ${s2.cssWidth}`);
+    assert.equal(s2.width, Math.floor(s2.cssWidth) * 2, JSON.stringify(s2));
+    assert.equal(s2.height, Math.floor(s2.cssHeight) * 2, JSON.stringify(s2));
+    const png = await canvasShot(page, path.join(out, 'bezier-hidpi-resized.png'));
+    assert.ok(colourStats(png).distinct > 50);
+    assert.deepEqual(problems, []);
+    await context.close();
+  }],
+  ['without WebGL the page says so instead of showing a blank canvas', async () => {
+    const noGl = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, '--disable-webgl', '--disable-webgl2'] });
+    const page = await noGl.newPage();
+    await page.goto(`${server.url}bezier.html`);
+    const status = page.locator('#status');
+    await status.waitFor({ state: 'visible' });
+    assert.match(await status.textContent(), /WebGL 2/);
+    assert.equal(await status.getAttribute('class'), 'error');
+    await page.screenshot({ path: path.join(out, 'bezier-no-webgl.png') });
+    await noGl.close();
   }],
 ]);
 
