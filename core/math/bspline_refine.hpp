@@ -1,0 +1,38 @@
+// Refining a B-spline without changing its shape: knot insertion and the
+// decomposition into Bezier segments.
+//
+// Boehm knot insertion of u (t_k <= u < t_(k+1), u already s times a knot):
+// one new control point per affected span,
+//   Q_i = (1 - a_i) P_(i-1) + a_i P_i,   a_i = (u - t_i) / (t_(i+p) - t_i),
+// for k-p+1 <= i <= k-s; earlier points are kept, later ones shift by one.
+//
+// Bezier decomposition inserts every breakpoint of the domain (its ends
+// included) until it has multiplicity p; then the p+1 control points of each
+// span are that span's Bezier control points.
+#pragma once
+
+#include <vector>
+
+#include "bezier.hpp"
+#include "bspline.hpp"
+#include "result.hpp"
+
+namespace splinelab {
+
+// Errors: u not finite, u outside the domain, times < 1, or a resulting
+// multiplicity above the degree.
+template <class P>
+Result<BSpline<P>> insert_knot(const BSpline<P>& curve, double u, int times = 1);
+
+template <class P>
+struct BezierPiece {
+    double begin;  // the parameter interval of the piece in the B-spline's domain
+    double end;
+    BezierCurve<P> curve;  // C(begin + s (end - begin)) = curve.evaluate(s)
+};
+
+// One piece per non-empty span of the domain, in order.
+template <class P>
+std::vector<BezierPiece<P>> to_bezier_segments(const BSpline<P>& curve);
+
+}  // namespace splinelab

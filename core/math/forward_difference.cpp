@@ -1,0 +1,83 @@
+#include "forward_difference.hpp"
+
+#include <string>
+
+#include "validate.hpp"
+
+namespace splinelab {
+
+template <class P>
+CubicPowerBasis<P> CubicPowerBasis<P>::from_bezier(const std::array<P, 4>& control) {
+    // Rows of the cubic Bezier basis matrix (coefficients of t^3, t^2, t, 1).
+    const P& b0 = control[0];
+    const P& b1 = control[1];
+    const P& b2 = control[2];
+    const P& b3 = control[3];
+    return {-b0 + 3.0 * b1 - 3.0 * b2 + b3, 3.0 * b0 - 6.0 * b1 + 3.0 * b2, -3.0 * b0 + 3.0 * b1, b0};
+}
+
+template <class P>
+Result<ForwardDifferencer<P>> ForwardDifferencer<P>::create(const CubicPowerBasis<P>& cubic, std::size_t steps) {
+    if (steps < 1) return make_error("need at least 1 forward-difference step, got 0");
+    if (auto e = check_finite(std::vector<P>{cubic.a, cubic.b, cubic.c, cubic.d}, "cubic coefficient")) return *e;
+    const double h = 1.0 / double(steps);
+    const double h2 = h * h, h3 = h2 * h;
+    const P d1 = cubic.a * h3 + cubic.b * h2 + cubic.c * h;
+    const P d2 = 6.0 * h3 * cubic.a + 2.0 * h2 * cubic.b;
+    const P d3 = 6.0 * h3 * cubic.a;
+    return ForwardDifferencer(steps, h, cubic.d, d1, d2, d3);
+}
+
+template <class P>
+void ForwardDifferencer<P>::step() {
+    if (done()) return;
+    point_ += d1_;
+    d1_ += d2_;
+    d2_ += d3_;
+    ++k_;
+}
+
+template <class P>
+Result<std::vector<P>> forward_difference_points(const CubicPowerBasis<P>& cubic, std::size_t steps) {
+    auto walker = ForwardDifferencer<P>::create(cubic, steps);
+    if (!walker) return make_error(walker.error());
+    ForwardDifferencer<P> w = std::move(walker).value();
+    std::vector<P> points;
+    points.reserve(steps + 1);
+    points.push_back(w.point());
+    while (!w.done()) {
+        w.step();
+        points.push_back(w.point());
+    }
+    return points;
+}
+
+template <class P>
+Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<P>& cubic, std::size_t steps) {
+    auto walker = ForwardDifferencer<P>::create(cubic, steps);
+    if (!walker) return make_error(walker.error());
+    ForwardDifferencer<P> w = std::move(walker).value();
+    ForwardDifferenceDrift drift{0.0, 0, 0.0};
+    for (;;) {
+        const double error = glm::length(w.point() - cubic.evaluate(w.t()));
+        if (error > drift.max_error) {
+            drift.max_error = error;
+            drift.worst_step = w.step_index();
+        }
+        drift.final_error = error;
+        if (w.done()) break;
+        w.step();
+    }
+    return drift;
+}
+
+template struct CubicPowerBasis<glm::dvec2>;
+template struct CubicPowerBasis<glm::dvec3>;
+template class ForwardDifferencer<glm::dvec2>;
+template class ForwardDifferencer<glm::dvec3>;
+template Result<std::vector<glm::dvec2>> forward_difference_points(const CubicPowerBasis<glm::dvec2>&, std::size_t);
+template Result<std::vector<glm::dvec3>> forward_difference_points(const CubicPowerBasis<glm::dvec3>&, std::size_t);
+template Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<glm::dvec2>&, std::size_t);
+template Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<glm::dvec3>&, std::size_t);
+
+}  // namespace splinelab

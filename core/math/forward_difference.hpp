@@ -1,0 +1,84 @@
+// Forward differencing: drawing a cubic segment with additions only.
+//
+// For p(t) = a t^3 + b t^2 + c t + d stepped with t_k = k h, the forward
+// differences of p are a polynomial of one degree less each time, and the
+// third is constant:
+//   D1_0 = a h^3 + b h^2 + c h,   D2_0 = 6 a h^3 + 2 b h^2,   D3 = 6 a h^3
+//   p_(k+1) = p_k + D1_k,   D1_(k+1) = D1_k + D2_k,   D2_(k+1) = D2_k + D3
+// Three vector additions per point instead of a polynomial evaluation, at the
+// price of rounding errors that accumulate along the segment (the error of
+// D3 enters D2 k times, D1 k^2/2 times, and p about k^3/6 times).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "result.hpp"
+
+namespace splinelab {
+
+// p(t) = a t^3 + b t^2 + c t + d.
+template <class P>
+struct CubicPowerBasis {
+    P a;
+    P b;
+    P c;
+    P d;
+
+    P evaluate(double t) const { return ((a * t + b) * t + c) * t + d; }  // Horner
+    // The same cubic from its Bezier control points b0..b3: [t^3 t^2 t 1] M_B G.
+    static CubicPowerBasis from_bezier(const std::array<P, 4>& control);
+};
+
+template <class P>
+class ForwardDifferencer {
+public:
+    // Walks t = 0, 1/steps, ..., 1. Needs steps >= 1 and finite coefficients.
+    static Result<ForwardDifferencer> create(const CubicPowerBasis<P>& cubic, std::size_t steps);
+
+    std::size_t step_index() const { return k_; }
+    std::size_t steps() const { return steps_; }
+    double t() const { return double(k_) * h_; }
+    bool done() const { return k_ >= steps_; }
+
+    const P& point() const { return point_; }
+    // The differences that the next step adds (for the demo's table).
+    const P& first_difference() const { return d1_; }
+    const P& second_difference() const { return d2_; }
+    const P& third_difference() const { return d3_; }
+
+    // One step of three additions. Does nothing once done().
+    void step();
+
+private:
+    ForwardDifferencer(std::size_t steps, double h, const P& p, const P& d1, const P& d2, const P& d3)
+        : steps_(steps), h_(h), point_(p), d1_(d1), d2_(d2), d3_(d3) {}
+    std::size_t steps_;
+    double h_;
+    std::size_t k_ = 0;
+    P point_, d1_, d2_, d3_;
+};
+
+// All steps + 1 points of the walk.
+template <class P>
+Result<std::vector<P>> forward_difference_points(const CubicPowerBasis<P>& cubic, std::size_t steps);
+
+// How far the walk drifts from direct (Horner) evaluation at the same t.
+struct ForwardDifferenceDrift {
+    double max_error;      // max over steps of |p_k - p(t_k)|
+    std::size_t worst_step;
+    double final_error;    // at t = 1
+};
+
+template <class P>
+Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<P>& cubic, std::size_t steps);
+
+extern template struct CubicPowerBasis<glm::dvec2>;
+extern template struct CubicPowerBasis<glm::dvec3>;
+extern template class ForwardDifferencer<glm::dvec2>;
+extern template class ForwardDifferencer<glm::dvec3>;
+
+}  // namespace splinelab

@@ -1,0 +1,188 @@
+#include "lagrange.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "validate.hpp"
+
+namespace splinelab {
+
+std::vector<double> equispaced_nodes(std::size_t count, double a, double b) {
+    if (count == 0) return {};
+    if (count == 1) return {a};
+    std::vector<double> t(count);
+    const double n = double(count - 1);
+    for (std::size_t i = 0; i < count; ++i) t[i] = a + (b - a) * (double(i) / n);
+    t.back() = b;
+    return t;
+}
+
+std::vector<double> chebyshev_nodes(std::size_t count, double a, double b) {
+    if (count == 0) return {};
+    if (count == 1) return {0.5 * (a + b)};
+    const double pi = std::acos(-1.0);
+    std::vector<double> t(count);
+    const double n = double(count - 1);
+    for (std::size_t k = 0; k < count; ++k) {
+        t[k] = 0.5 * (a + b) - 0.5 * (b - a) * std::cos(double(k) * pi / n);
+    }
+    // cos is not exactly +-1 / 0 at the ends and middle; pin the ends.
+    t.front() = a;
+    t.back() = b;
+    return t;
+}
+
+template <class P>
+Result<std::vector<double>> chord_length_nodes(const std::vector<P>& points) {
+    if (auto e = check_count(points, 2, "points")) return *e;
+    if (auto e = check_finite(points, "point")) return *e;
+    std::vector<double> t(points.size(), 0.0);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+        const double chord = glm::length(points[i] - points[i - 1]);
+        if (!(chord > 0.0)) {
+            return make_error("chord-length parameters need distinct consecutive points: point[" +
+                              std::to_string(i) + "] equals point[" + std::to_string(i - 1) + "]");
+        }
+        t[i] = t[i - 1] + chord;
+    }
+    const double total = t.back();
+    for (double& ti : t) ti /= total;
+    t.back() = 1.0;
+    return t;
+}
+
+std::array<double, 3> three_point_quadratic_basis(double t) {
+    return {2.0 * (0.5 - t) * (1.0 - t), 4.0 * t * (1.0 - t), 2.0 * t * (t - 0.5)};
+}
+
+template <class P>
+P evaluate_three_point_quadratic(const P& p0, const P& p1, const P& p2, double t) {
+    const auto b = three_point_quadratic_basis(t);
+    return b[0] * p0 + b[1] * p1 + b[2] * p2;
+}
+
+template <class P>
+LagrangeCurve<P>::LagrangeCurve(std::vector<P> points, std::vector<double> params, std::vector<double> weights)
+    : points_(std::move(points)),
+      params_(std::move(params)),
+      weights_(std::move(weights)),
+      domain_start_(*std::min_element(params_.begin(), params_.end())),
+      domain_end_(*std::max_element(params_.begin(), params_.end())) {}
+
+template <class P>
+Result<LagrangeCurve<P>> LagrangeCurve<P>::from_points(std::vector<P> points, std::vector<double> params) {
+    if (auto e = check_count(points, 2, "points", "a polynomial curve needs two or more")) return *e;
+    if (params.size() != points.size()) {
+        return make_error("need one parameter per point: " + std::to_string(points.size()) + " points, " +
+                          std::to_string(params.size()) + " parameters");
+    }
+    if (auto e = check_finite(points, "point")) return *e;
+    if (auto e = check_finite(params, "parameter")) return *e;
+
+    std::vector<std::size_t> order(params.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return params[i] < params[j]; });
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        if (params[order[k]] == params[order[k - 1]]) {
+            const std::size_t i = std::min(order[k], order[k - 1]), j = std::max(order[k], order[k - 1]);
+            return make_error("parameter[" + std::to_string(j) + "] equals parameter[" + std::to_string(i) +
+                              "] (duplicate parameters make the interpolation singular)");
+        }
+    }
+
+    // Scaling every difference by 4 / (domain length) multiplies all weights
+    // by one common factor, which cancels, and keeps the products near 1.
+    const double scale = 4.0 / (params[order.back()] - params[order.front()]);
+    std::vector<double> w(params.size());
+    for (std::size_t i = 0; i < params.size(); ++i) {
+        double prod = 1.0;
+        for (std::size_t k = 0; k < params.size(); ++k) {
+            if (k != i) prod *= scale * (params[i] - params[k]);
+        }
+        w[i] = 1.0 / prod;
+        if (!std::isfinite(w[i]) || w[i] == 0.0) {
+            return make_error("barycentric weight " + std::to_string(i) +
+                              " is out of double range (too many or too clustered parameters)");
+        }
+    }
+    return LagrangeCurve(std::move(points), std::move(params), std::move(w));
+}
+
+template <class P>
+Result<LagrangeCurve<P>> LagrangeCurve<P>::from_points(std::vector<P> points, NodeSpacing spacing) {
+    switch (spacing) {
+        case NodeSpacing::Equispaced: {
+            auto t = equispaced_nodes(points.size());
+            return from_points(std::move(points), std::move(t));
+        }
+        case NodeSpacing::Chebyshev: {
+            auto t = chebyshev_nodes(points.size());
+            return from_points(std::move(points), std::move(t));
+        }
+        case NodeSpacing::ChordLength: {
+            // Counted first so too few points reads the same for every spacing.
+            if (auto e = check_count(points, 2, "points", "a polynomial curve needs two or more")) return *e;
+            auto t = chord_length_nodes(points);
+            if (!t.ok()) return make_error(t.error());
+            return from_points(std::move(points), std::move(t).value());
+        }
+    }
+    return make_error("unknown node spacing");
+}
+
+template <class P>
+double LagrangeCurve<P>::clamp_to_domain(double t) const {
+    if (!(t > domain_start_)) return domain_start_;
+    return t < domain_end_ ? t : domain_end_;
+}
+
+template <class P>
+P LagrangeCurve<P>::evaluate(double t) const {
+    t = clamp_to_domain(t);
+    P numerator(0.0);
+    double denominator = 0.0;
+    for (std::size_t j = 0; j < points_.size(); ++j) {
+        const double c = weights_[j] / (t - params_[j]);
+        // A node hit exactly (or so closely that c overflows) is the data point.
+        if (!std::isfinite(c)) return points_[j];
+        numerator += c * points_[j];
+        denominator += c;
+    }
+    return numerator / denominator;
+}
+
+template <class P>
+std::vector<double> LagrangeCurve<P>::cardinal_functions(double t) const {
+    std::vector<double> out;
+    cardinal_functions(t, out);
+    return out;
+}
+
+template <class P>
+void LagrangeCurve<P>::cardinal_functions(double t, std::vector<double>& out) const {
+    t = clamp_to_domain(t);
+    out.assign(points_.size(), 0.0);
+    double denominator = 0.0;
+    for (std::size_t j = 0; j < points_.size(); ++j) {
+        const double c = weights_[j] / (t - params_[j]);
+        if (!std::isfinite(c)) {
+            std::fill(out.begin(), out.end(), 0.0);
+            out[j] = 1.0;
+            return;
+        }
+        out[j] = c;
+        denominator += c;
+    }
+    for (double& l : out) l /= denominator;
+}
+
+template class LagrangeCurve<glm::dvec2>;
+template class LagrangeCurve<glm::dvec3>;
+template Result<std::vector<double>> chord_length_nodes(const std::vector<glm::dvec2>&);
+template Result<std::vector<double>> chord_length_nodes(const std::vector<glm::dvec3>&);
+template glm::dvec2 evaluate_three_point_quadratic(const glm::dvec2&, const glm::dvec2&, const glm::dvec2&, double);
+template glm::dvec3 evaluate_three_point_quadratic(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, double);
+
+}  // namespace splinelab

@@ -1,0 +1,161 @@
+#include "subdivision.hpp"
+
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "subdivision_rules.hpp"
+#include "validate.hpp"
+
+namespace splinelab {
+
+namespace {
+
+std::string number_text(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+}  // namespace
+
+const char* scheme_name(SubdivisionScheme scheme) {
+    switch (scheme) {
+        case SubdivisionScheme::chaikin: return "Chaikin";
+        case SubdivisionScheme::cubic_bspline: return "cubic B-spline";
+        case SubdivisionScheme::four_point: return "four-point";
+        case SubdivisionScheme::lane_riesenfeld: return "Lane-Riesenfeld";
+    }
+    return "unknown";
+}
+
+std::size_t minimum_points(const SubdivisionRule& rule, bool closed) {
+    if (closed) return 3;
+    if (rule.scheme == SubdivisionScheme::lane_riesenfeld && rule.degree >= 1) {
+        return static_cast<std::size_t>(rule.degree) + 1;
+    }
+    return 2;
+}
+
+bool is_primal(const SubdivisionRule& rule) {
+    switch (rule.scheme) {
+        case SubdivisionScheme::chaikin: return false;
+        case SubdivisionScheme::cubic_bspline:
+        case SubdivisionScheme::four_point: return true;
+        case SubdivisionScheme::lane_riesenfeld: return rule.degree % 2 == 1;
+    }
+    return false;
+}
+
+bool is_interpolating(const SubdivisionRule& rule) {
+    return rule.scheme == SubdivisionScheme::four_point ||
+           (rule.scheme == SubdivisionScheme::lane_riesenfeld && rule.degree == 1);
+}
+
+std::size_t refined_count(const SubdivisionRule& rule, bool closed, std::size_t count) {
+    if (closed) return 2 * count;
+    switch (rule.scheme) {
+        case SubdivisionScheme::chaikin: return 2 * count;
+        case SubdivisionScheme::cubic_bspline:
+        case SubdivisionScheme::four_point: return 2 * count - 1;
+        case SubdivisionScheme::lane_riesenfeld: {
+            // Degree 1 keeps its own end points; the others add p0 and pn.
+            const auto d = static_cast<std::size_t>(rule.degree);
+            return d == 1 ? 2 * count - 1 : 2 * count + 2 - d;
+        }
+    }
+    return 2 * count;
+}
+
+template <class P>
+Result<SubdivisionCurve<P>> SubdivisionCurve<P>::create(std::vector<P> polygon, bool closed, SubdivisionRule rule) {
+    if (rule.scheme == SubdivisionScheme::lane_riesenfeld &&
+        (rule.degree < min_lane_riesenfeld_degree || rule.degree > max_lane_riesenfeld_degree)) {
+        return make_error("Lane-Riesenfeld degree must lie in " + std::to_string(min_lane_riesenfeld_degree) + ".." +
+                          std::to_string(max_lane_riesenfeld_degree) + ", got " + std::to_string(rule.degree));
+    }
+    if (rule.scheme == SubdivisionScheme::four_point &&
+        !(rule.tension >= 0.0 && rule.tension < max_four_point_tension)) {
+        return make_error("four-point tension must lie in [0, (sqrt(5)-1)/8 = " +
+                          number_text(max_four_point_tension) + "), got " + number_text(rule.tension));
+    }
+    std::string reason = std::string(closed ? "closed " : "open ") + scheme_name(rule.scheme) + " subdivision";
+    if (rule.scheme == SubdivisionScheme::lane_riesenfeld) reason += " of degree " + std::to_string(rule.degree);
+    if (auto e = check_count(polygon, minimum_points(rule, closed), "points", reason)) return *e;
+    if (auto e = check_finite(polygon, "point")) return *e;
+    return SubdivisionCurve(std::move(polygon), closed, rule);
+}
+
+template <class P>
+std::optional<Error> SubdivisionCurve<P>::check_levels(int levels, bool count_all_levels) const {
+    if (levels < 0 || levels > max_subdivision_levels) {
+        return make_error("subdivision levels must lie in 0.." + std::to_string(max_subdivision_levels) + ", got " +
+                          std::to_string(levels));
+    }
+    std::size_t count = polygon_.size();
+    std::size_t total = count;
+    for (int k = 0; k < levels; ++k) {
+        count = refined_count(rule_, closed_, count);
+        total += count;
+        // count <= 2^24 before doubling, so neither sum can overflow.
+        const std::size_t needed = count_all_levels ? total : count;
+        if (needed > max_subdivision_points) {
+            return make_error(std::to_string(levels) + " levels would create " + std::to_string(needed) +
+                              " points" + (count_all_levels ? " in all" : "") + ", more than the limit of " +
+                              std::to_string(max_subdivision_points) + " (2^24)");
+        }
+    }
+    return std::nullopt;
+}
+
+template <class P>
+Result<std::size_t> SubdivisionCurve<P>::refine_into(int levels, std::vector<P>& out, std::vector<P>& scratch) const {
+    if (auto e = check_levels(levels, false)) return *e;
+    if (levels == 0) {
+        out = polygon_;
+        return out.size();
+    }
+    std::size_t before_last = polygon_.size();
+    for (int k = 1; k < levels; ++k) before_last = refined_count(rule_, closed_, before_last);
+    out.reserve(refined_count(rule_, closed_, before_last));
+    scratch.reserve(before_last);
+    // Level k is written to `out` when levels - k is even, so the last lands there.
+    std::vector<P>* write = levels % 2 == 1 ? &out : &scratch;
+    std::vector<P>* other = levels % 2 == 1 ? &scratch : &out;
+    detail::refine_once(polygon_, closed_, rule_, *write);
+    for (int k = 2; k <= levels; ++k) {
+        std::swap(write, other);
+        detail::refine_once(*other, closed_, rule_, *write);
+    }
+    return out.size();
+}
+
+template <class P>
+Result<std::vector<P>> SubdivisionCurve<P>::refined(int levels) const {
+    std::vector<P> out, scratch;
+    auto written = refine_into(levels, out, scratch);
+    if (!written) return make_error(written.error());
+    return out;
+}
+
+template <class P>
+Result<std::vector<SubdivisionLevel<P>>> SubdivisionCurve<P>::levels(int levels) const {
+    if (auto e = check_levels(levels, true)) return *e;
+    std::vector<SubdivisionLevel<P>> result;
+    result.reserve(static_cast<std::size_t>(levels) + 1);
+    result.push_back({polygon_, std::vector<bool>(polygon_.size(), false)});
+    for (int k = 1; k <= levels; ++k) {
+        const std::vector<P>& prev = result.back().points;
+        SubdivisionLevel<P> next;
+        next.points.reserve(refined_count(rule_, closed_, prev.size()));
+        detail::refine_once(prev, closed_, rule_, next.points);
+        next.is_edge_point = detail::edge_point_flags(rule_, closed_, prev.size());
+        result.push_back(std::move(next));
+    }
+    return result;
+}
+
+template class SubdivisionCurve<glm::dvec2>;
+template class SubdivisionCurve<glm::dvec3>;
+
+}  // namespace splinelab
