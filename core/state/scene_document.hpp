@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "json_points.hpp"
+#include "json_fields.hpp"
 
 namespace splinelab::state {
 

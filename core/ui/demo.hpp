@@ -12,7 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "canvas.hpp"
-#include "state/json_points.hpp"
+#include "state/json_fields.hpp"
 
 namespace splinelab::ui {
 

@@ -7,7 +7,9 @@
 
 #include "math/bezier.hpp"
 #include "ui/demo.hpp"
+#include "state/curve_scene.hpp"
 #include "ui/function_plot.hpp"
+#include "ui/overlays.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
 
@@ -57,10 +59,7 @@ public:
         ImGui::SameLine();
         if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
 
-        ImGui::Checkbox("Control polygon", &show_polygon_);
-        ImGui::Checkbox("Convex hull", &show_hull_);
-        ImGui::Checkbox("de Casteljau construction", &show_construction_);
-        ImGui::Checkbox("Point and tangent at t", &show_tangent_);
+        overlay_checkboxes(overlays());
 
         const auto curve = Curve::from_points(points_);
         if (!curve) return;
@@ -78,6 +77,7 @@ public:
         EditorOptions opts;
         opts.min_points = 1;
         editor_.update(canvas, points_, opts);
+        overlay_shortcuts(overlays());
         const Theme& th = canvas.theme();
         const auto curve = Curve::from_points(points_);
         if (!curve) {
@@ -127,17 +127,27 @@ public:
     }
 
     state::Json save_state() const override {
-        return {{"points", state::write_points_2d(points_)}, {"t", t_}};
+        state::BezierScene<glm::dvec2> scene;
+        scene.points = points_;
+        state::Json j = state::curve_scene_fields<glm::dvec2>(scene);
+        j["t"] = t_;
+        j["overlays"] = write_overlays(overlays());
+        return j;
     }
 
     std::string load_state(const state::Json& doc) override {
-        auto pts = state::read_points_2d(doc, "points");
-        if (!pts) return pts.error();
-        if (auto c = Curve::from_points(pts.value()); !c) return c.error();
-        auto t = state::read_number(doc, "t", 0.5);
+        auto scene = state::parse_curve_scene<glm::dvec2>({"bezier", doc});
+        if (!scene) return scene.error();
+        const auto& bez = std::get<state::BezierScene<glm::dvec2>>(scene.value());
+        if (bez.spline) return "Bezier spline mode is not available in this version";
+        if (auto c = Curve::from_points(bez.points); !c) return c.error();
+        auto t = state::read_number(doc, "t", 0.5, 0.0, 1.0);
         if (!t) return t.error();
-        if (t.value() < 0.0 || t.value() > 1.0) return "\"t\" must be in [0, 1]";
-        points_ = std::move(pts).value();
+        // Overlays are checked on copies first, so a bad document changes nothing.
+        BezierDemo trial = *this;
+        if (std::string err = read_overlays(doc, trial.overlays()); !err.empty()) return err;
+        *this = trial;
+        points_ = bez.points;
         t_ = t.value();
         return "";
     }
@@ -145,6 +155,13 @@ public:
     std::vector<glm::dvec2> handles() const override { return points_; }
 
 private:
+    OverlayList overlays() {
+        return {{"polygon", "Control polygon", 'p', &show_polygon_},
+                {"hull", "Convex hull", 'h', &show_hull_},
+                {"construction", "de Casteljau construction", 'c', &show_construction_},
+                {"tangent", "Point and tangent at t", 't', &show_tangent_}};
+    }
+    OverlayList overlays() const { return const_cast<BezierDemo*>(this)->overlays(); }
     int degree() const { return static_cast<int>(points_.size()) - 1; }
 
     std::vector<glm::dvec2> points_;

@@ -1,0 +1,61 @@
+// Typed, validated reads of state-document fields. Every error names the
+// field (and the index, for arrays), and nothing here throws: the checks
+// come before every nlohmann access that could.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "math/result.hpp"
+
+namespace splinelab::state {
+
+using Json = nlohmann::json;
+
+// A document (or sub-object) may only contain these keys: a typo such as
+// "tensoin" is reported rather than silently ignored.
+Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>& allowed);
+
+// [[x, y], ...] for P = dvec2, [[x, y, z], ...] for P = dvec3; finite numbers only.
+template <class P>
+Result<std::vector<P>> read_points(const Json& doc, const char* field);
+template <class P>
+Json write_points(const std::vector<P>& points);
+
+// The number of coordinates of the first entry of "points" (2 or 3), or 0.
+int point_dimension(const Json& doc, const char* field = "points");
+
+// Optional fields: absent gives the fallback.
+Result<double> read_number(const Json& doc, const char* field, double fallback, double lo, double hi);
+Result<int> read_int(const Json& doc, const char* field, int fallback, int lo, int hi);
+Result<bool> read_bool(const Json& doc, const char* field, bool fallback);
+Result<std::vector<double>> read_numbers(const Json& doc, const char* field);  // required, finite
+
+// A string chosen from names; the error lists the choices.
+template <class E>
+Result<E> read_choice(const Json& doc, const char* field, E fallback,
+                      const std::vector<std::pair<const char*, E>>& names) {
+    if (!doc.contains(field)) return fallback;
+    const Json& v = doc[field];
+    std::string choices;
+    for (const auto& n : names) choices += (choices.empty() ? "" : ", ") + std::string("\"") + n.first + "\"";
+    if (v.is_string()) {
+        const auto s = v.get<std::string>();
+        for (const auto& n : names)
+            if (s == n.first) return n.second;
+    }
+    return make_error("\"" + std::string(field) + "\" must be one of " + choices + ", got " + v.dump());
+}
+
+template <class E>
+const char* choice_name(E value, const std::vector<std::pair<const char*, E>>& names) {
+    for (const auto& n : names)
+        if (n.second == value) return n.first;
+    return "";
+}
+
+}  // namespace splinelab::state
