@@ -14,6 +14,12 @@ option(SPLINELAB_APPS "Build the entry points (desktop app + CLI, or the web mod
 option(SPLINELAB_BENCH "Build the benchmarks" ON)
 set(SPLINELAB_CACHE "$ENV{HOME}/.cache/splinelab" CACHE PATH "Where scripts/setup.sh put third-party sources and builds")
 
+# ccache, when present, makes rebuilds in fresh trees (CI, worktrees) cheap.
+find_program(SPLINELAB_CCACHE ccache)
+if(SPLINELAB_CCACHE AND NOT EMSCRIPTEN AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${SPLINELAB_CCACHE}")
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
 include(Dependencies)

@@ -17,6 +17,32 @@
 
 namespace {
 
+bool write_file(const std::string& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary);
+    out << bytes;
+    return bool(out);
+}
+
+// What the shared shell asks of the platform, served the desktop way: files go
+// to the working folder, PNGs are read back from the framebuffer.
+void serve_requests(splinelab::ui::App& app, SDL_Window* window, float pixel_ratio, int framebuffer_height) {
+    using namespace splinelab;
+    ui::PlatformRequests r = app.take_requests();
+    for (const auto& f : r.files)
+        app.show_notice(write_file(f.filename, f.bytes) ? "Saved " + f.filename : "Could not write " + f.filename);
+    if (r.toggle_fullscreen) {
+        const bool full = (SDL_GetWindowFlags(window) & SDL_WINDOW_FULLSCREEN_DESKTOP) != 0;
+        SDL_SetWindowFullscreen(window, full ? 0 : SDL_WINDOW_FULLSCREEN_DESKTOP);
+    }
+    if (r.import_state) app.show_notice("Drop a state .json file onto the window to import it.");
+    if (r.capture_png) {
+        const bool ok = native::write_framebuffer_region_png(
+            r.png_filename, int(r.canvas_x * pixel_ratio), int(r.canvas_y * pixel_ratio), int(r.canvas_w * pixel_ratio),
+            int(r.canvas_h * pixel_ratio), framebuffer_height);
+        app.show_notice(ok ? "Saved " + r.png_filename : "Could not write " + r.png_filename);
+    }
+}
+
 bool read_file(const std::string& path, std::string& out) {
     std::ifstream in(path, std::ios::binary);
     if (!in) return false;
@@ -81,6 +107,11 @@ int main(int argc, char** argv) {
             while (SDL_PollEvent(&ev)) {
                 ImGui_ImplSDL2_ProcessEvent(&ev);
                 if (ev.type == SDL_QUIT) running = false;
+                if (ev.type == SDL_DROPFILE) {
+                    std::string text;
+                    if (read_file(ev.drop.file, text)) app.set_state_json(text);
+                    SDL_free(ev.drop.file);
+                }
             }
             int ww = 0, wh = 0, fw = 0, fh = 0;
             SDL_GetWindowSize(window, &ww, &wh);
@@ -102,6 +133,7 @@ int main(int argc, char** argv) {
             glClearColor(0, 0, 0, 1);
             glClear(GL_COLOR_BUFFER_BIT);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            serve_requests(app, window, ww > 0 ? float(fw) / float(ww) : 1.0f, fh);
 
             if (!cl.screenshot.empty() && ++frame >= cl.frames) {
                 const bool ok = native::write_framebuffer_png(cl.screenshot, fw, fh);

@@ -32,3 +32,12 @@ if(NOT EMSCRIPTEN)
     set_tests_properties(native-screenshot PROPERTIES TIMEOUT 300)
   endif()
 endif()
+
+# ---- headless UI tests: the real ImGui layer and App with synthetic input
+if(NOT EMSCRIPTEN)
+  file(GLOB ui_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp")
+  add_executable(splinelab_ui_tests ${ui_test_sources})
+  target_include_directories(splinelab_ui_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/ui")
+  target_link_libraries(splinelab_ui_tests PRIVATE splinelab_ui splinelab_warnings)
+  add_test(NAME ui-headless COMMAND splinelab_ui_tests)
+endif()

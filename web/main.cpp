@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <SDL.h>
 #include <GLES3/gl3.h>
@@ -30,6 +31,38 @@ WebApp g;  // the one instance behind emscripten's C main loop and the JS export
 EM_JS(void, show_page_error, (const char* message), {
     if (globalThis.splinelabPage) globalThis.splinelabPage.fail(UTF8ToString(message));
 });
+
+// Browser side of the shell's requests: downloads, full screen, file import
+// and PNG capture are done by the page script (web/site/splinelab-page.js).
+EM_JS(void, page_download, (const char* name, const char* mime, const char* bytes, int length), {
+    if (globalThis.splinelabPage) globalThis.splinelabPage.download(UTF8ToString(name), UTF8ToString(mime),
+                                                                   HEAPU8.slice(bytes, bytes + length));
+});
+EM_JS(void, page_toggle_fullscreen, (), {
+    if (globalThis.splinelabPage) globalThis.splinelabPage.toggleFullscreen();
+});
+EM_JS(void, page_import_state, (), {
+    if (globalThis.splinelabPage) globalThis.splinelabPage.importState();
+});
+EM_JS(void, page_save_png, (const char* name, const unsigned char* rgba, int w, int h), {
+    if (globalThis.splinelabPage) globalThis.splinelabPage.savePng(UTF8ToString(name), HEAPU8.slice(rgba, rgba + w * h * 4), w, h);
+});
+
+void serve_requests(float pixel_ratio, int framebuffer_height) {
+    splinelab::ui::PlatformRequests r = g.app->take_requests();
+    for (const auto& f : r.files)
+        page_download(f.filename.c_str(), f.mime.c_str(), f.bytes.data(), static_cast<int>(f.bytes.size()));
+    if (r.toggle_fullscreen) page_toggle_fullscreen();
+    if (r.import_state) page_import_state();
+    if (r.capture_png) {
+        const int x = int(r.canvas_x * pixel_ratio), y = int(r.canvas_y * pixel_ratio);
+        const int w = int(r.canvas_w * pixel_ratio), h = int(r.canvas_h * pixel_ratio);
+        if (w <= 0 || h <= 0) return;
+        std::vector<unsigned char> pixels(std::size_t(w) * std::size_t(h) * 4);
+        glReadPixels(x, framebuffer_height - y - h, w, h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+        page_save_png(r.png_filename.c_str(), pixels.data(), w, h);  // rows bottom-up; the page flips them
+    }
+}
 
 void follow_container_size() {
     // The canvas fills #stage; SDL sizes the backing store by devicePixelRatio
@@ -68,6 +101,7 @@ void frame() {
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    serve_requests(ww > 0 ? float(fw) / float(ww) : 1.0f, fh);
     ++g.frames;
 }
 
@@ -93,6 +127,7 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_handles() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_frame_count() { return g.frames; }
+EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_demos() {
     splinelab::state::Json list = splinelab::state::Json::array();
     for (const auto* d : splinelab::ui::DemoRegistry::instance().list())

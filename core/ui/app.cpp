@@ -5,10 +5,13 @@
 
 #include <imgui.h>
 
+#include "continuity_panel.hpp"
 #include "fonts.hpp"
 #include "state/scene_document.hpp"
 
 namespace splinelab::ui {
+
+// [SECTION] construction, demo switching, state
 
 App::App(const AppOptions& options)
     : theme_(make_theme(options.dark)), ui_scale_(std::clamp(options.ui_scale, 1.0f, 3.0f)), embed_(options.embed) {
@@ -20,7 +23,7 @@ App::App(const AppOptions& options)
     }
     if (!options.state_json.empty()) {
         const std::string err = set_state_json(options.state_json);
-        if (!err.empty()) show_notice("The shared state could not be used: " + err + ". Showing the default scene.");
+        if (!err.empty()) show_notice("The shared state could not be used (" + err + "). Showing the default scene.");
     }
 }
 
@@ -31,58 +34,56 @@ bool App::select_demo(const std::string& id) {
     demo_id_ = info->id;
     demo_title_ = info->title;
     fit_pending_ = true;
+    reveal_ = -1;
+    history_.reset(state_json());
+    ++revision_;
     return true;
 }
 
-bool App::prepare_frame(float pixel_ratio) {
-    if (style_dirty_) {
-        apply_imgui_style(theme_, ui_scale_);
-        style_dirty_ = false;
-    }
-    const float key = ui_scale_ * std::max(pixel_ratio, 0.5f);
-    if (key == font_key_) return false;
-    load_ui_font(ui_scale_, std::max(pixel_ratio, 0.5f));
-    font_key_ = key;
-    return true;
+void App::reset_demo() {
+    select_demo(demo_id_);
 }
-
-void App::set_ui_scale(float scale) {
-    ui_scale_ = std::clamp(scale, 1.0f, 3.0f);
-    style_dirty_ = true;
-}
-
-void App::set_dark(bool dark) {
-    theme_ = make_theme(dark);
-    style_dirty_ = true;
-}
-
-void App::show_notice(const std::string& text, double seconds) {
-    notice_ = text;
-    notice_time_left_ = seconds;
-}
-
-void App::fit_view() { fit_pending_ = true; }
 
 std::string App::state_json() const {
     if (!demo_) return "{}";
-    return state::make_scene_document(demo_id_, demo_->save_state()).dump();
+    state::Json fields = demo_->save_state();
+    const OverlayList overlays = demo_->overlays();
+    if (!overlays.empty()) fields["overlays"] = write_overlays(overlays);
+    return state::make_scene_document(demo_id_, std::move(fields)).dump();
 }
 
 std::string App::set_state_json(const std::string& text) {
-    auto doc = state::parse_scene_document(text);
-    if (!doc) {
-        show_notice("Could not load the state: " + doc.error());
-        return doc.error();
-    }
-    if (doc->demo != demo_id_ && !select_demo(doc->demo)) {
-        const std::string err = "unknown demo \"" + doc->demo + "\"";
-        show_notice("Could not load the state: " + err);
+    const auto fail = [this](const std::string& err) {
+        show_notice("Could not load the state: " + err + ".");
         return err;
+    };
+    auto doc = state::parse_scene_document(text);
+    if (!doc) return fail(doc.error());
+    const DemoInfo* info = DemoRegistry::instance().find(doc->demo);
+    if (!info) return fail("unknown demo \"" + doc->demo + "\"");
+    // Load into a fresh instance and swap it in only on success, so a bad
+    // document never leaves a half-loaded scene behind.
+    std::unique_ptr<Demo> candidate = info->make();
+    OverlayList overlays = candidate->overlays();
+    std::vector<char> values(overlays.size());
+    OverlayList trial = overlays;
+    for (std::size_t i = 0; i < trial.size(); ++i) {
+        values[i] = *overlays[i].on;
+        trial[i].on = reinterpret_cast<bool*>(&values[i]);
     }
-    const std::string err = demo_->load_state(doc->body);
-    if (!err.empty()) show_notice("Could not load the state: " + err);
-    else fit_pending_ = true;
-    return err;
+    if (std::string err = read_overlays(doc->body, trial); !err.empty()) return fail(err);
+    if (std::string err = candidate->load_state(doc->body); !err.empty()) return fail(err);
+    for (std::size_t i = 0; i < overlays.size(); ++i) *overlays[i].on = values[i] != 0;
+    const bool same_demo = info->id == demo_id_;
+    demo_ = std::move(candidate);
+    demo_id_ = info->id;
+    demo_title_ = info->title;
+    fit_pending_ = true;
+    reveal_ = -1;
+    if (same_demo) history_.record(state_json());
+    else history_.reset(state_json());
+    ++revision_;
+    return "";
 }
 
 std::string App::handles_json() const {
@@ -95,7 +96,124 @@ std::string App::handles_json() const {
     return arr.dump();
 }
 
+bool App::undo() {
+    if (!history_.can_undo()) return false;
+    const std::string target = history_.undo();
+    auto doc = state::parse_scene_document(target);
+    if (doc && demo_) {
+        // Overlays and fields both come back; the history keeps its position.
+        OverlayList overlays = demo_->overlays();
+        read_overlays(doc->body, overlays);
+        demo_->load_state(doc->body);
+    }
+    ++revision_;
+    return true;
+}
+
+bool App::redo() {
+    if (!history_.can_redo()) return false;
+    const std::string target = history_.redo();
+    auto doc = state::parse_scene_document(target);
+    if (doc && demo_) {
+        OverlayList overlays = demo_->overlays();
+        read_overlays(doc->body, overlays);
+        demo_->load_state(doc->body);
+    }
+    ++revision_;
+    return true;
+}
+
+void App::record_history_if_edit_ended() {
+    // An edit gesture ends when the last mouse button is released or a key is
+    // typed with no button held: one undo step per drag, not per frame.
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool any_down = io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2];
+    const bool released = io.MouseReleased[0] || io.MouseReleased[1] || io.MouseReleased[2];
+    bool typed = io.InputQueueCharacters.Size > 0;
+    for (int k = 0; k < IM_ARRAYSIZE(io.KeysDownDuration); ++k) typed = typed || io.KeysDownDuration[k] == 0.0f;
+    if (!any_down && (released || typed) && history_.record(state_json())) ++revision_;
+}
+
+// [SECTION] settings
+
+bool App::prepare_frame(float pixel_ratio) {
+    if (style_dirty_) {
+        apply_imgui_style(theme_, ui_scale_);
+        style_dirty_ = false;
+    }
+    const float ratio = std::clamp(pixel_ratio, 0.5f, 4.0f);
+    const float key = ui_scale_ * ratio;
+    if (key == font_key_) return false;
+    load_ui_font(ui_scale_, ratio);
+    font_key_ = key;
+    return true;
+}
+
+void App::set_ui_scale(float scale) {
+    ui_scale_ = std::clamp(scale, 1.0f, 3.0f);
+    style_dirty_ = true;
+    fit_pending_ = true;
+}
+
+void App::set_dark(bool dark) {
+    theme_ = make_theme(dark);
+    style_dirty_ = true;
+}
+
+void App::show_notice(const std::string& text, double seconds) {
+    notice_ = text;
+    notice_time_left_ = seconds;
+}
+
+PlatformRequests App::take_requests() {
+    PlatformRequests out = std::move(requests_);
+    requests_ = PlatformRequests{};
+    return out;
+}
+
+void App::request_file(const std::string& ext, const std::string& mime, std::string bytes) {
+    requests_.files.push_back({"splinelab-" + demo_id_ + "." + ext, mime, std::move(bytes)});
+}
+
+void App::reveal_step(int direction) {
+    if (!demo_) return;
+    OverlayList overlays = demo_->overlays();
+    if (overlays.empty()) return;
+    const int n = static_cast<int>(overlays.size());
+    reveal_ = reveal_ < 0 ? 0 : std::clamp(reveal_ + direction, 0, n);
+    for (int i = 0; i < n; ++i) *overlays[std::size_t(i)].on = i < reveal_;
+    if (reveal_ == n && direction > 0) show_notice("All overlays shown. Press B to step back.", 3.0);
+}
+
+// [SECTION] per frame
+
+void App::handle_shortcuts() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (io.WantTextInput) return;
+    const bool z = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Z));
+    const bool y = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y));
+    if ((io.KeyCtrl || io.KeySuper) && z) io.KeyShift ? redo() : undo();
+    if ((io.KeyCtrl || io.KeySuper) && y) redo();
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) show_help_ = false;
+    if (io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
+    for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
+        switch (io.InputQueueCharacters[i]) {
+            case '?': show_help_ = !show_help_; break;
+            case 'f': fit_view(); break;
+            case 'g': snap_ = !snap_; break;
+            case 'd': set_dark(!theme_.dark); break;
+            case '+': case '=': set_ui_scale(ui_scale_ + 0.25f); break;
+            case '-': set_ui_scale(ui_scale_ - 0.25f); break;
+            case ' ': reveal_step(+1); break;
+            case 'b': reveal_step(-1); break;
+            default: break;
+        }
+    }
+    if (demo_) overlay_shortcuts(demo_->overlays());
+}
+
 void App::frame(double dt) {
+    handle_shortcuts();
     const ImGuiViewport* vp = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(vp->WorkPos);
     ImGui::SetNextWindowSize(vp->WorkSize);
@@ -105,37 +223,138 @@ void App::frame(double dt) {
                      ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
     ImGui::PopStyleVar();
     if (demo_) demo_->advance(dt);
-    if (panel_open_ && !embed_) side_panel();
-    canvas_area();
+
+    const float w = vp->WorkSize.x, h = vp->WorkSize.y;
+    // Phones in portrait get the panel below the canvas; wide screens beside it.
+    const bool narrow = w < 560.0f * std::min(ui_scale_, 1.5f) || (w < 900.0f && h > w * 1.2f);
+    if (embed_ || !panel_open_) {
+        canvas_area(w, h);
+    } else if (narrow) {
+        canvas_area(w, std::floor(h * 0.55f));
+        side_panel(w, 0);
+    } else {
+        const float panel = std::min(340.0f * ui_scale_, std::floor(w * 0.45f));
+        side_panel(panel, 0);
+        ImGui::SameLine(0, 0);
+        canvas_area(0, h);
+    }
     ImGui::End();
+    if (show_help_) help_window();
+    record_history_if_edit_ended();
     notice_time_left_ -= dt;
 }
 
-void App::side_panel() {
-    const float width = std::min(330.0f * ui_scale_, ImGui::GetContentRegionAvail().x * 0.5f);
-    ImGui::BeginChild("##panel", {width, 0}, true);
+// [SECTION] panel
+
+void App::side_panel(float width, float height) {
+    ImGui::BeginChild("##panel", {width, height}, true);
     ImGui::TextUnformatted(demo_title_.c_str());
-    ImGui::Separator();
-    if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) {
-        float scale = ui_scale_;
-        if (ImGui::SliderFloat("UI scale", &scale, 1.0f, 3.0f, "%.2fx")) set_ui_scale(scale);
-        bool dark = theme_.dark;
-        if (ImGui::Checkbox("Dark theme", &dark)) set_dark(dark);
+    if (demo_) {
+        const auto presets = demo_->presets();
+        if (!presets.empty()) {
+            ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+            if (ImGui::BeginCombo("##presets", "Presets…")) {
+                for (const auto& p : presets)
+                    if (ImGui::Selectable(p.name.c_str()))
+                        set_state_json(state::make_scene_document(demo_id_, p.fields).dump());
+                ImGui::EndCombo();
+            }
+            ImGui::SameLine();
+        }
+        if (ImGui::Button("Reset")) reset_demo();
         ImGui::SameLine();
-        if (ImGui::Button("Fit view")) fit_view();
+        ImGui::BeginDisabled(!history_.can_undo());
+        if (ImGui::Button("Undo")) undo();
+        ImGui::EndDisabled();
+        ImGui::SameLine();
+        ImGui::BeginDisabled(!history_.can_redo());
+        if (ImGui::Button("Redo")) redo();
+        ImGui::EndDisabled();
     }
-    if (demo_ && ImGui::CollapsingHeader("Demo", ImGuiTreeNodeFlags_DefaultOpen)) {
-        View2D& v = view_;
-        Canvas canvas(v, theme_, ui_scale_, ImGui::GetWindowDrawList(), false);
-        demo_->controls(canvas);
+    ImGui::Separator();
+    if (demo_) {
+        Canvas panel_canvas(view_, theme_, ui_scale_, ImGui::GetWindowDrawList(), false);
+        demo_sections(panel_canvas);
     }
+    lecture_section();
+    view_section();
+    export_section();
     ImGui::EndChild();
-    ImGui::SameLine(0, 0);
 }
 
-void App::canvas_area() {
+void App::demo_sections(Canvas& panel_canvas) {
+    if (ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::PushID("demo");
+        demo_->controls(panel_canvas);
+        const OverlayList overlays = demo_->overlays();
+        if (!overlays.empty()) {
+            ImGui::Spacing();
+            ImGui::TextDisabled("Overlays");
+            overlay_checkboxes(overlays);
+        }
+        ImGui::PopID();
+    }
+    if (ImGui::CollapsingHeader("Explanation", ImGuiTreeNodeFlags_DefaultOpen)) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(demo_->explanation().c_str());
+        ImGui::PopTextWrapPos();
+    }
+    if (auto curve = demo_->inspected_curve(); curve && ImGui::CollapsingHeader("Continuity at the joints")) {
+        ImGui::Checkbox("Label joints on the canvas", &show_joint_marks_);
+        continuity_table(*curve, theme_);
+    }
+}
+
+void App::lecture_section() {
+    if (!ImGui::CollapsingHeader("Lecture mode")) return;
+    const int n = demo_ ? static_cast<int>(demo_->overlays().size()) : 0;
+    if (n > 0) {
+        if (reveal_ < 0) {
+            if (ImGui::Button("Start step-by-step reveal  [space]")) reveal_step(+1);
+        } else {
+            ImGui::Text("Reveal: %d of %d overlays", reveal_, n);
+            if (ImGui::Button("Next [space]")) reveal_step(+1);
+            ImGui::SameLine();
+            if (ImGui::Button("Back [b]")) reveal_step(-1);
+            ImGui::SameLine();
+            if (ImGui::Button("End")) reveal_ = -1;
+        }
+    }
+    if (ImGui::Button("Full screen")) requests_.toggle_fullscreen = true;
+    ImGui::SameLine();
+    if (ImGui::Button("Shortcuts  [?]")) show_help_ = true;
+}
+
+void App::view_section() {
+    if (!ImGui::CollapsingHeader("View")) return;
+    float scale = ui_scale_;
+    if (ImGui::SliderFloat("UI scale", &scale, 1.0f, 3.0f, "%.2fx")) set_ui_scale(scale);
+    bool dark = theme_.dark;
+    if (ImGui::Checkbox("Dark theme [d]", &dark)) set_dark(dark);
+    ImGui::Checkbox("Snap to grid [g]", &snap_);
+    if (ImGui::Button("Fit view [f]")) fit_view();
+}
+
+void App::export_section() {
+    if (!ImGui::CollapsingHeader("Export / import")) return;
+    if (ImGui::Button("State (JSON)")) request_file("json", "application/json", state_json() + "\n");
+    ImGui::SameLine();
+    if (ImGui::Button("Figure (SVG)")) export_svg();
+    ImGui::SameLine();
+    if (ImGui::Button("Image (PNG)")) {
+        requests_.capture_png = true;
+        requests_.png_filename = "splinelab-" + demo_id_ + ".png";
+    }
+    if (ImGui::Button("Import state…")) requests_.import_state = true;
+}
+
+// [SECTION] canvas
+
+void App::canvas_area(float width, float height) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImVec2 size = ImGui::GetContentRegionAvail();
+    if (width > 0) size.x = width;
+    if (height > 0) size.y = std::min(size.y, height);
     size.x = std::max(size.x, 1.0f);
     size.y = std::max(size.y, 1.0f);
     // One invisible button over the canvas takes the mouse, so ImGui does not
@@ -144,10 +363,19 @@ void App::canvas_area() {
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
                                ImGuiButtonFlags_MouseButtonMiddle);
     const bool hovered = ImGui::IsItemHovered() || ImGui::IsItemActive();
+    const ImVec2 after = ImGui::GetCursorScreenPos();
     view_.set_viewport({origin.x, origin.y}, {size.x, size.y});
+    canvas_rect_[0] = origin.x;
+    canvas_rect_[1] = origin.y;
+    canvas_rect_[2] = size.x;
+    canvas_rect_[3] = size.y;
+    requests_.canvas_x = origin.x;
+    requests_.canvas_y = origin.y;
+    requests_.canvas_w = size.x;
+    requests_.canvas_h = size.y;
     if (fit_pending_ && demo_) {
         const auto h = demo_->handles();
-        if (!h.empty()) view_.fit(bounds_of(h), 60.0 * ui_scale_);
+        if (!h.empty()) view_.fit(bounds_of(h), 48.0 * ui_scale_);
         fit_pending_ = false;
     }
 
@@ -157,16 +385,105 @@ void App::canvas_area() {
     dl->AddRectFilled(origin, end, theme_.background);
     Canvas canvas(view_, theme_, ui_scale_, dl, hovered);
     canvas.grid();
-    if (demo_) demo_->draw(canvas);
+    canvas.set_snap(snap_ ? canvas.grid_step() / 4.0 : 0.0);
+    SvgRecorder recorder(origin, size);
+    if (record_svg_) canvas.set_recorder(&recorder);
+    if (demo_) {
+        demo_->draw(canvas);
+        if (show_joint_marks_)
+            if (auto curve = demo_->inspected_curve()) continuity_marks(canvas, *curve);
+    }
+    if (record_svg_) {
+        request_file("svg", "image/svg+xml", recorder.finish());
+        record_svg_ = false;
+        canvas.set_recorder(nullptr);
+    }
+    if (reveal_ >= 0 && demo_) {
+        const OverlayList overlays = demo_->overlays();
+        const std::string step = reveal_ == 0 ? "Reveal: press space to show the first overlay"
+                                 : reveal_ <= static_cast<int>(overlays.size())
+                                     ? std::string("Showing: ") + overlays[std::size_t(reveal_ - 1)].label
+                                     : "";
+        dl->AddText({origin.x + 40 * ui_scale_, end.y - ImGui::GetFontSize() - 10 * ui_scale_}, theme_.muted_text,
+                    step.c_str());
+    }
     if (notice_time_left_ > 0 && !notice_.empty()) canvas.notice(notice_);
     dl->PopClipRect();
 
-    // Toolbar corner: panel toggle. In embed mode the panel never shows.
-    if (!embed_) {
+    if (embed_) {
+        embed_toolbar(origin.x + 6 * ui_scale_, origin.y + 6 * ui_scale_);
+    } else {
         ImGui::SetCursorScreenPos({origin.x + 6 * ui_scale_, origin.y + 6 * ui_scale_});
         if (ImGui::SmallButton(panel_open_ ? "<" : ">")) panel_open_ = !panel_open_;
         if (ImGui::IsItemHovered()) ImGui::SetTooltip(panel_open_ ? "Hide the panel" : "Show the panel");
     }
+    ImGui::SetCursorScreenPos(after);
+}
+
+void App::embed_toolbar(float x, float y) {
+    // Embedded in a course page: the canvas and one row of essentials; the
+    // demo's controls open in a floating window on demand.
+    ImGui::SetCursorScreenPos({x, y});
+    if (ImGui::SmallButton("Controls")) embed_controls_open_ = !embed_controls_open_;
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Reset")) reset_demo();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Undo")) undo();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Fit")) fit_view();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("?")) show_help_ = !show_help_;
+    if (embed_controls_open_ && demo_) {
+        ImGui::SetNextWindowPos({x, y + ImGui::GetFrameHeightWithSpacing()}, ImGuiCond_Appearing);
+        ImGui::SetNextWindowSizeConstraints({160, 80}, {std::max(160.0f, canvas_rect_[2] - 12), std::max(80.0f, canvas_rect_[3] - 40)});
+        if (ImGui::Begin(demo_title_.c_str(), &embed_controls_open_, ImGuiWindowFlags_AlwaysAutoResize)) {
+            Canvas panel_canvas(view_, theme_, ui_scale_, ImGui::GetWindowDrawList(), false);
+            demo_->controls(panel_canvas);
+            overlay_checkboxes(demo_->overlays());
+        }
+        ImGui::End();
+    }
+}
+
+void App::help_window() {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos({vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f},
+                            ImGuiCond_Always, {0.5f, 0.5f});
+    ImGui::SetNextWindowBgAlpha(0.96f);
+    if (!ImGui::Begin("Keyboard shortcuts", &show_help_,
+                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
+        ImGui::End();
+        return;
+    }
+    const auto row = [](const char* key, const char* what) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(key);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(what);
+    };
+    if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_SizingFixedFit)) {
+        row("drag", "move a point (drag empty space: pan)");
+        row("double-click", "add a point");
+        row("right-click", "delete a point");
+        row("click again", "pick the next of overlapping points");
+        row("wheel", "zoom about the mouse");
+        row("Ctrl+Z / Ctrl+Shift+Z", "undo / redo");
+        row("f", "fit the view");
+        row("g", "snap to grid");
+        row("d", "dark / light theme");
+        row("+ / -", "UI scale");
+        row("space / b", "step-by-step reveal: next / back");
+        row("?", "this help (Esc closes)");
+        if (demo_)
+            for (const auto& o : demo_->overlays())
+                if (o.shortcut) {
+                    const char key[2] = {o.shortcut, 0};
+                    row(key, o.label);
+                }
+        ImGui::EndTable();
+    }
+    ImGui::End();
 }
 
 }  // namespace splinelab::ui

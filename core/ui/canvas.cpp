@@ -21,9 +21,15 @@ void Canvas::polyline(const std::vector<glm::dvec2>& world, ImU32 color, float t
     for (const auto& p : world) pts.push_back(screen(p));
     dl_->AddPolyline(pts.data(), static_cast<int>(pts.size()), color, closed ? ImDrawFlags_Closed : ImDrawFlags_None,
                      thickness);
+    if (svg_) svg_->polyline(pts, color, thickness, closed);
 }
 
 void Canvas::dashed_polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, float dash_px) {
+    if (svg_) {
+        std::vector<ImVec2> pts;
+        for (const auto& p : world) pts.push_back(screen(p));
+        svg_->polyline(pts, color, thickness, false, dash_px);
+    }
     for (std::size_t i = 0; i + 1 < world.size(); ++i) {
         const ImVec2 a = screen(world[i]), b = screen(world[i + 1]);
         const float len = std::hypot(b.x - a.x, b.y - a.y);
@@ -41,12 +47,14 @@ void Canvas::filled_convex(const std::vector<glm::dvec2>& world, ImU32 fill) {
     std::vector<ImVec2> pts;
     for (const auto& p : world) pts.push_back(screen(p));
     dl_->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), fill);
+    if (svg_) svg_->polygon_fill(pts, fill);
 }
 
 void Canvas::point(glm::dvec2 world, float radius, ImU32 fill, ImU32 outline) {
     const ImVec2 c = screen(world);
     dl_->AddCircleFilled(c, radius + 1.5f * scale_, outline, 20);
     dl_->AddCircleFilled(c, radius, fill, 20);
+    if (svg_) svg_->circle(c, radius + 0.75f * scale_, fill, outline, 1.5f * scale_);
 }
 
 void Canvas::arrow(glm::dvec2 from, glm::dvec2 to, ImU32 color, float thickness) {
@@ -55,25 +63,34 @@ void Canvas::arrow(glm::dvec2 from, glm::dvec2 to, ImU32 color, float thickness)
     if (len < 1e-3f) return;
     const float ux = dx / len, uy = dy / len, head = std::min(len, 10.0f * scale_);
     const ImVec2 base{b.x - ux * head, b.y - uy * head};
+    const ImVec2 left{base.x - uy * head * 0.45f, base.y + ux * head * 0.45f};
+    const ImVec2 right{base.x + uy * head * 0.45f, base.y - ux * head * 0.45f};
     dl_->AddLine(a, base, color, thickness);
-    dl_->AddTriangleFilled(b, {base.x - uy * head * 0.45f, base.y + ux * head * 0.45f},
-                           {base.x + uy * head * 0.45f, base.y - ux * head * 0.45f}, color);
+    dl_->AddTriangleFilled(b, left, right, color);
+    if (svg_) {
+        svg_->line(a, base, color, thickness);
+        svg_->triangle(b, left, right, color);
+    }
 }
 
 void Canvas::label(glm::dvec2 world, const std::string& text, ImU32 color, glm::dvec2 offset_px) {
     const ImVec2 p = screen(world);
-    dl_->AddText({p.x + float(offset_px.x) * scale_, p.y + float(offset_px.y) * scale_ - ImGui::GetFontSize()},
-                 color, text.c_str());
+    const ImVec2 at{p.x + float(offset_px.x) * scale_, p.y + float(offset_px.y) * scale_ - ImGui::GetFontSize()};
+    dl_->AddText(at, color, text.c_str());
+    if (svg_) svg_->text(at, ImGui::GetFontSize(), color, text);
+}
+
+double Canvas::grid_step() const {
+    const double target = 60.0 * scale_ / view_.pixels_per_unit();
+    const double p10 = std::pow(10.0, std::floor(std::log10(target)));
+    for (double m : {1.0, 2.0, 5.0})
+        if (m * p10 >= target) return m * p10;
+    return 10.0 * p10;
 }
 
 void Canvas::grid() {
     const glm::dvec2 o = view_.viewport_origin(), s = view_.viewport_size();
-    // A spacing of 1, 2 or 5 times a power of ten, about 60 pixels apart.
-    const double target = 60.0 * scale_ / view_.pixels_per_unit();
-    const double p10 = std::pow(10.0, std::floor(std::log10(target)));
-    double step = p10;
-    for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * p10 >= target) { step = m * p10; break; }
+    const double step = grid_step();
     const glm::dvec2 w0 = view_.to_world(o + glm::dvec2(0, s.y)), w1 = view_.to_world(o + glm::dvec2(s.x, 0));
     const auto f = [](double v) { return static_cast<float>(v); };
     for (double x = std::ceil(w0.x / step) * step; x <= w1.x; x += step) {

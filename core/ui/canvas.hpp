@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 #include <imgui.h>
 
+#include "svg_recorder.hpp"
 #include "theme.hpp"
 #include "view.hpp"
 
@@ -18,6 +19,12 @@ class Canvas {
 public:
     Canvas(View2D& view, const Theme& theme, float ui_scale, ImDrawList* draw_list, bool hovered)
         : view_(view), theme_(theme), scale_(ui_scale), dl_(draw_list), hovered_(hovered) {}
+
+    // Grid snapping for edits (0 = off), set by the App's "Snap to grid".
+    void set_snap(double step) { snap_ = step; }
+    double snap() const { return snap_; }
+    // While set, every drawing helper is also recorded as SVG.
+    void set_recorder(SvgRecorder* recorder) { svg_ = recorder; }
 
     View2D& view() { return view_; }
     const View2D& view() const { return view_; }
@@ -41,6 +48,8 @@ public:
     void arrow(glm::dvec2 from, glm::dvec2 to, ImU32 color, float thickness);
     void label(glm::dvec2 world, const std::string& text, ImU32 color, glm::dvec2 offset_px = {8, -8});
     void grid();
+    // The grid spacing grid() draws: 1, 2 or 5 times a power of ten, about 60 px apart.
+    double grid_step() const;
     // A friendly message in the canvas, for degenerate input.
     void notice(const std::string& text);
 
@@ -50,6 +59,8 @@ private:
     float scale_;
     ImDrawList* dl_;
     bool hovered_;
+    double snap_ = 0.0;
+    SvgRecorder* svg_ = nullptr;
 };
 
 }  // namespace splinelab::ui

@@ -11,7 +11,11 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
+
 #include "canvas.hpp"
+#include "math/piecewise_curve.hpp"
+#include "overlays.hpp"
 #include "state/json_fields.hpp"
 
 namespace splinelab::ui {
@@ -36,6 +40,29 @@ public:
     // Draggable points in world coordinates: for fit-to-view and for tests
     // that need to know where to press.
     virtual std::vector<glm::dvec2> handles() const = 0;
+
+    // The toggleable overlays, in the order a presenter reveals them. The App
+    // owns their checkboxes' shortcuts, the step-by-step reveal, the help
+    // overlay and the "overlays" object of the state (the demo must not read
+    // or write "overlays" itself).
+    virtual OverlayList overlays() { return {}; }
+
+    // A few sentences in our own words and the key formula, for the
+    // explanation panel (plain UTF-8: the font has Greek, sub/superscripts
+    // and math symbols).
+    virtual std::string explanation() const = 0;
+
+    // Named scenes, as the demo's state fields (without the envelope). The
+    // App offers them in a menu and loads them through load_state.
+    struct Preset {
+        std::string name;
+        state::Json fields;
+    };
+    virtual std::vector<Preset> presets() const { return {}; }
+
+    // The curve whose joints the continuity inspector measures, or nothing
+    // (no joints, or a degenerate configuration).
+    virtual std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const { return std::nullopt; }
 };
 
 struct DemoInfo {

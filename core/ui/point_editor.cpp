@@ -54,13 +54,14 @@ std::size_t PointEditor::insertion_index(const Canvas& canvas, const std::vector
 EditEvents PointEditor::update(Canvas& canvas, std::vector<glm::dvec2>& points, const EditorOptions& options) {
     EditEvents ev;
     const ImGuiIO& io = ImGui::GetIO();
+    const double snap = options.snap > 0 ? options.snap : canvas.snap();
     const glm::dvec2 mouse = mouse_screen();
     if (selected_ >= static_cast<int>(points.size())) selected_ = -1;
 
     // ---- continue a drag or pan
     if (active_ >= 0 && active_ < static_cast<int>(points.size())) {
         if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-            const glm::dvec2 target = snapped(canvas.view().to_world(mouse) + grab_offset_, options.snap);
+            const glm::dvec2 target = snapped(canvas.view().to_world(mouse) + grab_offset_, snap);
             if (target != points[std::size_t(active_)]) {
                 points[std::size_t(active_)] = target;
                 ev.moved = true;
@@ -107,7 +108,7 @@ EditEvents PointEditor::update(Canvas& canvas, std::vector<glm::dvec2>& points, 
     if (options.allow_add && canvas.hovered() && under.empty() && active_ < 0 &&
         ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
         panning_ = false;
-        const glm::dvec2 world = snapped(canvas.view().to_world(mouse), options.snap);
+        const glm::dvec2 world = snapped(canvas.view().to_world(mouse), snap);
         const std::size_t at = insertion_index(canvas, points, world, options.closed);
         points.insert(points.begin() + static_cast<std::ptrdiff_t>(at), world);
         ev.added = static_cast<int>(at);

@@ -21,7 +21,7 @@ struct EditorOptions {
     bool allow_delete = true;
     std::size_t min_points = 1;  // deleting stops here
     bool closed = false;         // the polygon wraps, for inserting on the closing edge
-    double snap = 0.0;           // grid step in world units; 0 = off
+    double snap = 0.0;           // grid step in world units; 0 = the canvas's (App setting)
 };
 
 struct EditEvents {

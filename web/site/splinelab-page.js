@@ -14,6 +14,48 @@
     status.hidden = false;
   }
   const page = { ready: false, fail };
+
+  // ---- services the module asks for (web/main.cpp: serve_requests)
+  page.download = (name, mime, bytes) => {
+    const url = URL.createObjectURL(new Blob([bytes], { type: mime }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = name;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+  };
+  page.toggleFullscreen = () => {
+    const stage = document.getElementById('stage');
+    if (document.fullscreenElement) document.exitFullscreen();
+    else if (stage.requestFullscreen) stage.requestFullscreen().catch(() => {});
+  };
+  page.importState = () => {
+    const input = document.createElement('input');
+    input.type = 'file';
+    input.accept = '.json,application/json';
+    input.addEventListener('change', () => {
+      const file = input.files && input.files[0];
+      if (!file) return;
+      // Read at most one byte past the module's limit: it then refuses the file
+      // with a "too large" notice without the page holding a huge string.
+      file.slice(0, (1 << 20) + 1).text().then((text) => page.setState(text));
+    });
+    input.click();
+  };
+  page.savePng = (name, rgba, w, h) => {
+    // glReadPixels rows run bottom-up; flip them into a 2D canvas.
+    const c = document.createElement('canvas');
+    c.width = w;
+    c.height = h;
+    const ctx = c.getContext('2d');
+    const img = ctx.createImageData(w, h);
+    const row = w * 4;
+    for (let y = 0; y < h; ++y) img.data.set(rgba.subarray((h - 1 - y) * row, (h - y) * row), y * row);
+    ctx.putImageData(img, 0, 0);
+    c.toBlob((blob) => blob && page.download(name, 'image/png', blob), 'image/png');
+  };
   globalThis.splinelabPage = page;
 
   const probe = document.createElement('canvas');
@@ -47,6 +89,7 @@
     page.setState = (state) => call('splinelab_set_state', typeof state === 'string' ? state : JSON.stringify(state));
     page.handles = () => JSON.parse(call('splinelab_handles'));
     page.frameCount = () => mod.ccall('splinelab_frame_count', 'number', [], []);
+    page.stateRevision = () => mod.ccall('splinelab_state_revision', 'number', [], []);
     mod.callMain(args);
     if (!status.classList.contains('error')) status.hidden = true;
     page.ready = true;

@@ -9,7 +9,6 @@
 #include "ui/demo.hpp"
 #include "state/curve_scene.hpp"
 #include "ui/function_plot.hpp"
-#include "ui/overlays.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
 
@@ -50,8 +49,6 @@ public:
             editor_.select(-1);
         }
         if (!can_delete) ImGui::EndDisabled();
-        ImGui::SameLine();
-        if (ImGui::Button("Reset")) reset();
         ImGui::TextDisabled("Double-click: add, right-click: delete");
 
         float t = static_cast<float>(t_);
@@ -59,12 +56,11 @@ public:
         ImGui::SameLine();
         if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
 
-        overlay_checkboxes(overlays());
 
         const auto curve = Curve::from_points(points_);
         if (!curve) return;
         PlotSpec spec;
-        spec.title = "Bernstein basis B_i^" + std::to_string(degree()) + "(t)";
+        spec.title = "Bernstein basis Bᵢⁿ(t), n = " + std::to_string(degree());
         spec.function_count = degree() + 1;
         spec.marker = t_;
         spec.highlight = editor_.hovered();
@@ -77,7 +73,7 @@ public:
         EditorOptions opts;
         opts.min_points = 1;
         editor_.update(canvas, points_, opts);
-        overlay_shortcuts(overlays());
+
         const Theme& th = canvas.theme();
         const auto curve = Curve::from_points(points_);
         if (!curve) {
@@ -131,7 +127,6 @@ public:
         scene.points = points_;
         state::Json j = state::curve_scene_fields<glm::dvec2>(scene);
         j["t"] = t_;
-        j["overlays"] = write_overlays(overlays());
         return j;
     }
 
@@ -143,25 +138,47 @@ public:
         if (auto c = Curve::from_points(bez.points); !c) return c.error();
         auto t = state::read_number(doc, "t", 0.5, 0.0, 1.0);
         if (!t) return t.error();
-        // Overlays are checked on copies first, so a bad document changes nothing.
-        BezierDemo trial = *this;
-        if (std::string err = read_overlays(doc, trial.overlays()); !err.empty()) return err;
-        *this = trial;
         points_ = bez.points;
         t_ = t.value();
         return "";
     }
 
-    std::vector<glm::dvec2> handles() const override { return points_; }
-
-private:
-    OverlayList overlays() {
+    OverlayList overlays() override {
         return {{"polygon", "Control polygon", 'p', &show_polygon_},
                 {"hull", "Convex hull", 'h', &show_hull_},
                 {"construction", "de Casteljau construction", 'c', &show_construction_},
                 {"tangent", "Point and tangent at t", 't', &show_tangent_}};
     }
-    OverlayList overlays() const { return const_cast<BezierDemo*>(this)->overlays(); }
+
+    std::string explanation() const override {
+        return "A Bezier curve of degree n blends its n+1 control points with the Bernstein "
+               "polynomials: p(t) = Σ Bᵢⁿ(t) Pᵢ, with Bᵢⁿ(t) = C(n,i) tⁱ (1−t)ⁿ⁻ⁱ. The weights are "
+               "never negative and always sum to 1, so the curve stays inside the convex hull of its "
+               "points. It starts at P₀ and ends at Pₙ, leaving along P₀P₁ and arriving along Pₙ₋₁Pₙ.\n\n"
+               "de Casteljau's construction finds p(t) by repeated linear interpolation: split every "
+               "edge of the polygon at ratio t, join the new points, and repeat until one point is "
+               "left. The last segment it draws is tangent to the curve, and the derivative is itself a "
+               "Bezier curve of degree n−1: p'(t) = n Σ Bᵢⁿ⁻¹(t) (Pᵢ₊₁ − Pᵢ).";
+    }
+
+    std::vector<Preset> presets() const override {
+        return {{"Cubic arch", {{"points", {{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}}}, {"t", 0.4}}},
+                {"S-curve", {{"points", {{-3, -1}, {-1, 3}, {1, -3}, {3, 1}}}, {"t", 0.5}}},
+                {"Quadratic", {{"points", {{-2, -1}, {0, 2}, {2, -1}}}, {"t", 0.5}}},
+                {"Loop", {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"t", 0.5}}},
+                {"Degree 6", {{"points", {{-3, 0}, {-2.5, 2}, {-1, -1}, {0, 2.5}, {1, -1}, {2.5, 2}, {3, 0}}},
+                              {"t", 0.5}}}};
+    }
+
+    std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const override {
+        auto c = Curve::from_points(points_);
+        if (!c) return std::nullopt;
+        return piecewise_from(c.value());
+    }
+
+    std::vector<glm::dvec2> handles() const override { return points_; }
+
+private:
     int degree() const { return static_cast<int>(points_.size()) - 1; }
 
     std::vector<glm::dvec2> points_;

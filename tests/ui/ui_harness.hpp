@@ -1,0 +1,51 @@
+// Drives the shared ImGui layer headlessly: a real ImGui context and the real
+// App, synthetic mouse and keyboard input, no window and no GL. Each frame is
+// NewFrame -> App::frame -> Render, exactly as on web and native, minus the
+// draw calls.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <imgui.h>
+
+#include "state/json_fields.hpp"
+#include "ui/app.hpp"
+
+namespace splinelab::test {
+
+class UiHarness {
+public:
+    explicit UiHarness(const std::string& demo, glm::dvec2 size = {1280, 800}, const std::string& state = "");
+    ~UiHarness();
+    UiHarness(const UiHarness&) = delete;
+    UiHarness& operator=(const UiHarness&) = delete;
+
+    ui::App& app() { return *app_; }
+    void frames(int n = 1);
+
+    void move_to(glm::dvec2 p);
+    void press(int button = 0);
+    void release(int button = 0);
+    void click(glm::dvec2 p, int button = 0);
+    void double_click(glm::dvec2 p);
+    void drag(glm::dvec2 from, glm::dvec2 to, int steps = 6);
+    void type(const std::string& text);      // characters, as SDL_TEXTINPUT delivers them
+    void ctrl_key(ImGuiKey key, bool shift = false);  // e.g. Ctrl+Z
+    void wheel(glm::dvec2 at, float clicks);
+
+    std::vector<glm::dvec2> handles();       // screen positions
+    state::Json state();                     // the full state document
+    std::string set_state(const state::Json& doc) { return app_->set_state_json(doc.dump()); }
+    // A canvas point at least `clearance` pixels from every handle (for
+    // double-clicks that must land on empty canvas).
+    glm::dvec2 empty_canvas_point(double clearance = 60.0);
+
+private:
+    ImGuiContext* context_;
+    ui::App* app_;
+    glm::dvec2 size_;
+};
+
+}  // namespace splinelab::test
