@@ -96,30 +96,26 @@ std::string App::handles_json() const {
     return arr.dump();
 }
 
-bool App::undo() {
-    if (!history_.can_undo()) return false;
-    const std::string target = history_.undo();
-    auto doc = state::parse_scene_document(target);
+void App::restore(const std::string& state) {
+    // Overlays and fields both come back; the history keeps its position.
+    auto doc = state::parse_scene_document(state);
     if (doc && demo_) {
-        // Overlays and fields both come back; the history keeps its position.
         OverlayList overlays = demo_->overlays();
         read_overlays(doc->body, overlays);
         demo_->load_state(doc->body);
     }
     ++revision_;
+}
+
+bool App::undo() {
+    if (!history_.can_undo()) return false;
+    restore(history_.undo());
     return true;
 }
 
 bool App::redo() {
     if (!history_.can_redo()) return false;
-    const std::string target = history_.redo();
-    auto doc = state::parse_scene_document(target);
-    if (doc && demo_) {
-        OverlayList overlays = demo_->overlays();
-        read_overlays(doc->body, overlays);
-        demo_->load_state(doc->body);
-    }
-    ++revision_;
+    restore(history_.redo());
     return true;
 }
 

@@ -83,6 +83,7 @@ private:
     void help_window();
     void handle_shortcuts();
     void record_history_if_edit_ended();
+    void restore(const std::string& state);
     void reveal_step(int direction);
     void request_file(const std::string& ext, const std::string& mime, std::string bytes);
 
