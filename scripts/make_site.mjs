@@ -30,15 +30,24 @@ if (!demos.length) throw new Error('the registry has no demos');
 
 fs.mkdirSync(out, { recursive: true });
 const pageTemplate = fs.readFileSync(path.join(templates, 'demo.html'), 'utf8');
+// The explanation is the demo's own text (the same as its in-app panel);
+// formulas are LaTeX rendered to MathML now, so pages need no math library.
+const katex = require('katex');
+const paragraphs = (text) => String(text || '').split(/\n\s*\n/).filter((p) => p.trim())
+  .map((p) => `    <p>${escapeHtml(p.trim())}</p>`).join('\n');
+const formulas = (list) => (list || []).length === 0 ? '' : '    <div class="formulas">\n' + list.map((tex) =>
+  '      <div class="formula">' + katex.renderToString(tex, { output: 'mathml', displayMode: true, throwOnError: true }) + '</div>').join('\n') + '\n    </div>';
 for (const d of demos) {
-  fs.writeFileSync(path.join(out, `${d.id}.html`),
-    fill(pageTemplate, { id: escapeHtml(d.id), title: escapeHtml(d.title), summary: escapeHtml(d.summary) }));
+  fs.writeFileSync(path.join(out, `${d.id}.html`), fill(pageTemplate, {
+    id: escapeHtml(d.id), title: escapeHtml(d.title),
+    explanation: paragraphs(d.explanation), formulas: formulas(d.formulas),
+  }));
 }
 const cards = demos.map((d) =>
   `    <li><a href="${escapeHtml(d.id)}.html"><h2>${escapeHtml(d.title)}</h2><p>${escapeHtml(d.summary)}</p></a></li>`).join('\n');
 fs.writeFileSync(path.join(out, 'index.html'), fill(fs.readFileSync(path.join(templates, 'index.html'), 'utf8'), { cards }));
 
-for (const f of ['style.css', 'splinelab-page.js']) fs.copyFileSync(path.join(templates, f), path.join(out, f));
+for (const f of ['style.css', 'splinelab-page.js', 'url-state.js', 'embed-bridge.js', 'share-panel.js']) fs.copyFileSync(path.join(templates, f), path.join(out, f));
 const moduleDir = path.dirname(modulePath);
 for (const f of ['splinelab.js', 'splinelab.wasm']) fs.copyFileSync(path.join(moduleDir, f), path.join(out, f));
 fs.writeFileSync(path.join(out, 'demos.json'), JSON.stringify(demos, null, 2) + '\n');

@@ -24,6 +24,9 @@ struct WebApp {
     double last_time = 0.0;
     int css_width = 0, css_height = 0;
     unsigned frames = 0;
+    // CPU time of the frame's own work (update, tessellation, ImGui), over the
+    // last 120 frames: the budget the browser tests and BENCHMARKS.md report.
+    double frame_ms[120] = {};
 };
 WebApp g;  // the one instance behind emscripten's C main loop and the JS exports
 
@@ -94,9 +97,11 @@ void frame() {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplSDL2_NewFrame();
+    const double work_start = emscripten_get_now();
     ImGui::NewFrame();
     g.app->frame(dt > 0.25 ? 0.25 : dt);
     ImGui::Render();
+    g.frame_ms[g.frames % 120] = emscripten_get_now() - work_start;
     glViewport(0, 0, fw, fh);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -127,11 +132,25 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_handles() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_frame_count() { return g.frames; }
+EMSCRIPTEN_KEEPALIVE double splinelab_frame_ms() {
+    const unsigned n = g.frames < 120 ? g.frames : 120;
+    double sum = 0;
+    for (unsigned i = 0; i < n; ++i) sum += g.frame_ms[i];
+    return n ? sum / n : 0.0;
+}
+EMSCRIPTEN_KEEPALIVE double splinelab_heap_bytes() { return double(__builtin_wasm_memory_size(0)) * 65536.0; }
+EMSCRIPTEN_KEEPALIVE const char* splinelab_notice() {
+    reply_buffer() = g.app ? g.app->visible_notice() : "";
+    return reply_buffer().c_str();
+}
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_demos() {
     splinelab::state::Json list = splinelab::state::Json::array();
-    for (const auto* d : splinelab::ui::DemoRegistry::instance().list())
-        list.push_back({{"id", d->id}, {"title", d->title}, {"summary", d->summary}});
+    for (const auto* d : splinelab::ui::DemoRegistry::instance().list()) {
+        const auto demo = d->make();  // for its page text; build time only (scripts/make_site.mjs)
+        list.push_back({{"id", d->id}, {"title", d->title}, {"summary", d->summary},
+                        {"explanation", demo->explanation()}, {"formulas", demo->formulas()}});
+    }
     reply_buffer() = list.dump();
     return reply_buffer().c_str();
 }

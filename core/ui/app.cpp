@@ -21,6 +21,7 @@ App::App(const AppOptions& options)
         if (!all.empty()) select_demo(all.front()->id);
         show_notice("Unknown demo \"" + options.demo + "\"; showing " + demo_title_ + " instead.");
     }
+    if (!options.notice.empty()) show_notice(options.notice);
     if (!options.state_json.empty()) {
         const std::string err = set_state_json(options.state_json);
         if (!err.empty()) show_notice("The shared state could not be used (" + err + "). Showing the default scene.");

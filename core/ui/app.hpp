@@ -65,6 +65,8 @@ public:
     float ui_scale() const { return ui_scale_; }
     void set_dark(bool dark);
     void show_notice(const std::string& text, double seconds = 6.0);
+    // The notice on screen now, or "".
+    std::string visible_notice() const { return notice_time_left_ > 0 ? notice_ : std::string(); }
     void fit_view() { fit_pending_ = true; }
     bool undo();
     bool redo();

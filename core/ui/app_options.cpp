@@ -23,6 +23,8 @@ AppOptions parse_app_options(const KeyValues& pairs, std::vector<std::string>& w
             else warnings.push_back("theme must be light or dark, got \"" + value + "\"");
         } else if (key == "embed") {
             o.embed = value.empty() || value == "1" || value == "true";
+        } else if (key == "notice") {
+            o.notice = value.substr(0, 300);
         } else if (key == "state") {
             o.state_json = value;
         } else {

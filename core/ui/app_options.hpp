@@ -15,6 +15,7 @@ struct AppOptions {
     bool dark = false;
     bool embed = false;      // canvas and a compact toolbar only
     std::string state_json;  // a full state document, validated on load
+    std::string notice;      // shown once at start (e.g. the page could not decode a link)
 };
 
 using KeyValues = std::vector<std::pair<std::string, std::string>>;

@@ -51,6 +51,9 @@ public:
     // explanation panel (plain UTF-8: the font has Greek, sub/superscripts
     // and math symbols).
     virtual std::string explanation() const = 0;
+    // The key formulas in LaTeX, for the demo's web page (rendered to MathML
+    // at build time). The in-app panel shows explanation() only.
+    virtual std::vector<std::string> formulas() const { return {}; }
 
     // Named scenes, as the demo's state fields (without the envelope). The
     // App offers them in a menu and loads them through load_state.

@@ -79,6 +79,69 @@ export function changedPixels(a, b, box = { x: 0, y: 0, w: a.width, h: a.height 
   return n;
 }
 
+export function option(name, fallback) {
+  const i = process.argv.indexOf(name);
+  return i >= 0 && i + 1 < process.argv.length ? process.argv[i + 1] : fallback;
+}
+
+export function readDemos(site) {
+  return JSON.parse(fs.readFileSync(path.join(site, 'demos.json'), 'utf8'));
+}
+
+// Opens a page in a fresh context and waits for the demo's first frames.
+export async function openPage(browser, url, contextOptions = {}) {
+  const context = await browser.newContext({ viewport: { width: 1000, height: 700 }, deviceScaleFactor: 1, ...contextOptions });
+  const page = await context.newPage();
+  const problems = watchPage(page, new URL(url).origin + '/');
+  await page.goto(url);
+  await waitFrames(page, 3);
+  return { page, context, problems };
+}
+
+export const getState = (page) => page.evaluate(() => globalThis.splinelabPage.getState());
+export const getHandles = (page) => page.evaluate(() => globalThis.splinelabPage.handles());
+
+// The handle nearest the canvas centre that is well inside the canvas.
+export async function pickHandle(page) {
+  const box = await page.locator('#canvas').boundingBox();
+  const handles = await getHandles(page);
+  let best = -1, bestD = Infinity;
+  handles.forEach(([x, y], i) => {
+    const inside = x > 30 && y > 40 && x < box.width - 30 && y < box.height - 30;
+    const d = Math.hypot(x - box.width * 0.6, y - box.height * 0.5);
+    if (inside && d < bestD) { best = i; bestD = d; }
+  });
+  if (best < 0) throw new Error(`no handle inside the canvas: ${JSON.stringify(handles)}`);
+  return best;
+}
+
+// Presses on handle `index` and drags it by (dx, dy) CSS pixels, with the
+// mouse or (touch = true) a finger through the DevTools protocol.
+export async function dragHandle(page, index, dx, dy, { touch = false, steps = 6 } = {}) {
+  const box = await page.locator('#canvas').boundingBox();
+  const [hx, hy] = (await getHandles(page))[index];
+  const x = box.x + hx, y = box.y + hy;
+  const cdp = touch ? await page.context().newCDPSession(page) : null;
+  const at = (k) => ({ x: x + (dx * k) / steps, y: y + (dy * k) / steps });
+  if (touch) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [at(0)] });
+  } else {
+    await page.mouse.move(x, y);
+    await waitFrames(page, 1);
+    await page.mouse.down();
+  }
+  await waitFrames(page, 2);
+  for (let k = 1; k <= steps; ++k) {
+    if (touch) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [at(k)] });
+    else await page.mouse.move(at(k).x, at(k).y);
+    await waitFrames(page, 1);
+  }
+  if (touch) await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  else await page.mouse.up();
+  await waitFrames(page, 3);
+  return { from: [hx, hy], to: [hx + dx, hy + dy] };
+}
+
 // A tiny runner: sequential named tests, a closing "N passed, N failed" line.
 export async function runTests(tests) {
   let passed = 0, failed = 0;

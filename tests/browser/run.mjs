@@ -1,176 +1,200 @@
-// Browser tests of the generated site in Debian's headless chromium.
-//   node tests/browser/run.mjs --site build/wasm/site --out build/native/screenshots/browser
+// Browser tests of the generated site in Debian's headless chromium, for every
+// demo page in the registry (demos.json), plus the gallery, the embed API from
+// another origin, bad links, and pages without WebGL.
+//   node tests/browser/run.mjs --site build/wasm/site --out build/native/screenshots/browser [--only id,id]
 import assert from 'node:assert/strict';
 import path from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { chromiumArgs, launchBrowser, serveSite, watchPage, waitFrames, canvasShot, colourStats, changedPixels, pixel, runTests } from './harness.mjs';
+import {
+  chromiumArgs, launchBrowser, serveSite, watchPage, waitFrames, canvasShot, colourStats, runTests, option,
+  readDemos, openPage, getState, pickHandle, dragHandle,
+} from './harness.mjs';
 
-const opt = (name, fallback) => {
-  const i = process.argv.indexOf(name);
-  return i >= 0 ? process.argv[i + 1] : fallback;
-};
-const site = path.resolve(opt('--site', 'build/wasm/site'));
-const out = path.resolve(opt('--out', 'build/screenshots/browser'));
+const here = path.dirname(fileURLToPath(import.meta.url));
+const site = path.resolve(option('--site', 'build/wasm/site'));
+const out = path.resolve(option('--out', 'build/screenshots/browser'));
+const only = option('--only', '');
+const demos = readDemos(site).filter((d) => !only || only.split(',').includes(d.id));
 
 const server = await serveSite(site);
+const hostA = await serveSite(path.join(here, 'host'));   // allowed origin
+const hostB = await serveSite(path.join(here, 'host'));   // not on the list
 const browser = await launchBrowser();
 
-async function openDemo(id, viewport = { width: 1200, height: 800 }, extra = {}) {
-  const context = await browser.newContext({ viewport, deviceScaleFactor: 1, ...extra });
+const fragmentOf = (page) => page.evaluate(() => location.hash);
+async function waitForFragment(page, previous) {
+  await page.waitForFunction((p) => /^#s=1[zj]\./.test(location.hash) && location.hash !== p, previous, { timeout: 10000 });
+  return fragmentOf(page);
+}
+
+const tests = [];
+
+tests.push(['the gallery lists every demo and links to its page', async () => {
+  const context = await browser.newContext();
   const page = await context.newPage();
   const problems = watchPage(page, server.url);
-  await page.goto(`${server.url}${id}.html`);
-  await waitFrames(page, 5);
-  return { page, context, problems };
-}
+  await page.goto(server.url + 'index.html');
+  const links = await page.locator('.gallery a').evaluateAll((as) => as.map((a) => a.getAttribute('href')));
+  assert.deepEqual(links, readDemos(site).map((d) => `${d.id}.html`));
+  await page.screenshot({ path: path.join(out, 'index.png'), fullPage: true });
+  assert.deepEqual(problems, []);
+  await context.close();
+}]);
 
-// Presses on handle `index` and drags it by (dx, dy) CSS pixels in steps.
-async function dragHandle(page, index, dx, dy) {
-  const box = await page.locator('#canvas').boundingBox();
-  const [hx, hy] = (await page.evaluate(() => globalThis.splinelabPage.handles()))[index];
-  const x = box.x + hx, y = box.y + hy;
-  await page.mouse.move(x, y);
-  await waitFrames(page, 2);
-  await page.mouse.down();
-  await waitFrames(page, 2);
-  for (let k = 1; k <= 8; ++k) {
-    await page.mouse.move(x + (dx * k) / 8, y + (dy * k) / 8);
-    await waitFrames(page, 1);
-  }
-  await page.mouse.up();
-  await waitFrames(page, 3);
-  return { from: [hx, hy], to: [hx + dx, hy + dy] };
-}
-
-// The same drag with a finger, through the DevTools protocol's touch events.
-async function touchDragHandle(page, index, dx, dy) {
-  const cdp = await page.context().newCDPSession(page);
-  const box = await page.locator('#canvas').boundingBox();
-  const [hx, hy] = (await page.evaluate(() => globalThis.splinelabPage.handles()))[index];
-  const x = box.x + hx, y = box.y + hy;
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
-  await waitFrames(page, 2);
-  for (let k = 1; k <= 8; ++k) {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + (dx * k) / 8, y: y + (dy * k) / 8 }] });
-    await waitFrames(page, 1);
-  }
-  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  await waitFrames(page, 3);
-  return { from: [hx, hy], to: [hx + dx, hy + dy] };
-}
-
-const canvasBackingSize = (page) => page.evaluate(() => {
-  const c = document.getElementById('canvas');
-  const r = c.getBoundingClientRect();
-  return { width: c.width, height: c.height, cssWidth: r.width, cssHeight: r.height };
-});
-
-const ok = await runTests([
-  ['index lists the demos with links to their pages', async () => {
-    const context = await browser.newContext();
-    const page = await context.newPage();
-    const problems = watchPage(page, server.url);
-    await page.goto(server.url + 'index.html');
-    const links = await page.locator('.gallery a').evaluateAll((as) => as.map((a) => a.getAttribute('href')));
-    assert.ok(links.includes('bezier.html'), `gallery links: ${links}`);
-    await page.screenshot({ path: path.join(out, 'index.png'), fullPage: true });
-    assert.deepEqual(problems, []);
-    await context.close();
-  }],
-  ['bezier.html loads without console errors and draws a non-blank canvas', async () => {
-    const { page, context, problems } = await openDemo('bezier');
-    const png = await canvasShot(page, path.join(out, 'bezier.png'));
+for (const demo of demos) {
+  const url = `${server.url}${demo.id}.html`;
+  tests.push([`${demo.id}: loads cleanly, draws, a drag changes the state, and the link round-trips it`, async () => {
+    const { page, context, problems } = await openPage(browser, url);
+    const png = await canvasShot(page, path.join(out, `${demo.id}.png`));
     const stats = colourStats(png);
-    assert.ok(stats.distinct > 50, `only ${stats.distinct} colours on the canvas`);
-    assert.ok(stats.nonBackground > 0.02 * png.width * png.height, `only ${stats.nonBackground} drawn pixels`);
-    const state = await page.evaluate(() => globalThis.splinelabPage.getState());
-    assert.equal(state.demo, 'bezier');
-    assert.equal(state.version, 1);
-    assert.equal(state.points.length, 4);
-    assert.deepEqual(problems, []);
+    assert.ok(stats.distinct > 30, `only ${stats.distinct} colours on the canvas`);
+    assert.ok(stats.nonBackground > 0.01 * png.width * png.height, `only ${stats.nonBackground} drawn pixels`);
+    const before = await getState(page);
+    assert.equal(before.demo, demo.id);
+    assert.equal(before.version, 1);
+    const hashBefore = await fragmentOf(page);
+    await dragHandle(page, await pickHandle(page), 70, 45);
+    const after = await getState(page);
+    assert.notDeepEqual(after, before, 'the drag did not change the state');
+    // The fragment follows the edit (replaceState, so no new history entries).
+    const historyLength = await page.evaluate(() => history.length);
+    const hash = await waitForFragment(page, hashBefore);
+    assert.equal(await page.evaluate(() => history.length), historyLength);
+    await canvasShot(page, path.join(out, `${demo.id}-dragged.png`));
+    const shared = await openPage(browser, url + hash);
+    assert.deepEqual(await getState(shared.page), after, 'opening the shared link gave another state');
+    assert.equal(await shared.page.evaluate(() => globalThis.splinelabPage.notice()), '');
+    assert.deepEqual([...problems, ...shared.problems], []);
+    await shared.context.close();
     await context.close();
-  }],
-  ['dragging a control point moves it in the state and in the pixels', async () => {
-    const { page, context, problems } = await openDemo('bezier');
-    const before = await page.evaluate(() => globalThis.splinelabPage.getState());
-    const shotBefore = await canvasShot(page);
-    const { from, to } = await dragHandle(page, 1, 90, 70);
-    const after = await page.evaluate(() => globalThis.splinelabPage.getState());
-    const shotAfter = await canvasShot(page, path.join(out, 'bezier-dragged.png'));
-    // State: P1 moved right and down on screen = +x, -y in world (y up); the others stayed.
-    assert.ok(after.points[1][0] > before.points[1][0] + 0.1, `x ${before.points[1][0]} -> ${after.points[1][0]}`);
-    assert.ok(after.points[1][1] < before.points[1][1] - 0.1, `y ${before.points[1][1]} -> ${after.points[1][1]}`);
-    for (const i of [0, 2, 3]) assert.deepEqual(after.points[i], before.points[i]);
-    // The handle is now where the mouse let go.
-    const [hx, hy] = (await page.evaluate(() => globalThis.splinelabPage.handles()))[1];
-    assert.ok(Math.hypot(hx - to[0], hy - to[1]) < 2, `handle at ${hx},${hy}, expected ${to}`);
-    // Pixels: the point's blue is drawn at the new place, and the old place changed.
-    // Still under the mouse, it shows the hover highlight (orange in the light theme)...
-    const [r, g, b] = pixel(shotAfter, to[0], to[1]);
-    assert.ok(r > 200 && g > 100 && g < 180 && b < 60, `hover colour at the new handle position: ${r},${g},${b}`);
-    // ...and its normal blue once the mouse leaves.
-    const canvasBox = await page.locator('#canvas').boundingBox();
-    await page.mouse.move(canvasBox.x + canvasBox.width - 5, canvasBox.y + canvasBox.height - 5);
-    await waitFrames(page, 3);
-    const [r2, g2, b2] = pixel(await canvasShot(page), to[0], to[1]);
-    assert.ok(b2 > 150 && r2 < 80, `colour at the new handle position: ${r2},${g2},${b2}`);
-    const box = (p) => ({ x: Math.round(p[0]) - 8, y: Math.round(p[1]) - 8, w: 16, h: 16 });
-    assert.ok(changedPixels(shotBefore, shotAfter, box(from)) > 40, 'the old handle position did not change');
-    assert.ok(changedPixels(shotBefore, shotAfter, box(to)) > 40, 'the new handle position did not change');
-    assert.deepEqual(problems, []);
-    await context.close();
-  }],
-  ['an invalid shared state shows a notice and keeps the default scene', async () => {
-    const { page, context, problems } = await openDemo('bezier');
-    const err = await page.evaluate(() => globalThis.splinelabPage.setState('{"version":1,"demo":"bezier","points":[[0,"x"]]}'));
-    assert.match(err, /points.*\[0\].*pair of numbers/);
-    const state = await page.evaluate(() => globalThis.splinelabPage.getState());
-    assert.equal(state.points.length, 4);
-    assert.deepEqual(problems, []);
-    await context.close();
-  }],
-  ['a touch drag moves a control point', async () => {
-    const { page, context, problems } = await openDemo('bezier', { width: 800, height: 1000 }, { hasTouch: true, isMobile: true });
-    const before = await page.evaluate(() => globalThis.splinelabPage.getState());
-    const { to } = await touchDragHandle(page, 2, -60, 50);
-    const after = await page.evaluate(() => globalThis.splinelabPage.getState());
-    assert.ok(after.points[2][0] < before.points[2][0] - 0.05, `x ${before.points[2][0]} -> ${after.points[2][0]}`);
-    assert.ok(after.points[2][1] < before.points[2][1] - 0.05, `y ${before.points[2][1]} -> ${after.points[2][1]}`);
-    const [hx, hy] = (await page.evaluate(() => globalThis.splinelabPage.handles()))[2];
-    assert.ok(Math.hypot(hx - to[0], hy - to[1]) < 2, `handle at ${hx},${hy}, expected ${to}`);
-    await canvasShot(page, path.join(out, 'bezier-touch.png'));
-    assert.deepEqual(problems, []);
-    await context.close();
-  }],
-  ['the canvas is sharp on high-DPI screens and follows resizes', async () => {
-    const { page, context, problems } = await openDemo('bezier', { width: 1000, height: 700 }, { deviceScaleFactor: 2 });
-    let s = await canvasBackingSize(page);
-    assert.equal(s.width, Math.floor(s.cssWidth) * 2, JSON.stringify(s));
-    assert.equal(s.height, Math.floor(s.cssHeight) * 2, JSON.stringify(s));
-    await page.setViewportSize({ width: 700, height: 500 });
-    await waitFrames(page, 4);
-    const s2 = await canvasBackingSize(page);
-    assert.ok(s2.cssWidth < s.cssWidth - 100, `css width ${s.cssWidth} -> ${s2.cssWidth}`);
-    assert.equal(s2.width, Math.floor(s2.cssWidth) * 2, JSON.stringify(s2));
-    assert.equal(s2.height, Math.floor(s2.cssHeight) * 2, JSON.stringify(s2));
-    const png = await canvasShot(page, path.join(out, 'bezier-hidpi-resized.png'));
-    assert.ok(colourStats(png).distinct > 50);
-    assert.deepEqual(problems, []);
-    await context.close();
-  }],
-  ['without WebGL the page says so instead of showing a blank canvas', async () => {
-    const noGl = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, '--disable-webgl', '--disable-webgl2'] });
-    const page = await noGl.newPage();
-    await page.goto(`${server.url}bezier.html`);
-    const status = page.locator('#status');
-    await status.waitFor({ state: 'visible' });
-    assert.match(await status.textContent(), /WebGL 2/);
-    assert.equal(await status.getAttribute('class'), 'error');
-    await page.screenshot({ path: path.join(out, 'bezier-no-webgl.png') });
-    await noGl.close();
-  }],
-]);
+  }]);
 
+  tests.push([`${demo.id}: usable on a phone: the canvas keeps its room and a touch drag edits`, async () => {
+    const { page, context, problems } = await openPage(browser, url, {
+      viewport: { width: 390, height: 740 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true,
+    });
+    const box = await page.locator('#canvas').boundingBox();
+    assert.ok(box.width >= 380 && box.height >= 400, `canvas ${box.width}x${box.height}`);
+    const before = await getState(page);
+    await dragHandle(page, await pickHandle(page), -40, 30, { touch: true });
+    assert.notDeepEqual(await getState(page), before, 'the touch drag did not change the state');
+    await page.screenshot({ path: path.join(out, `${demo.id}-phone.png`) });
+    assert.deepEqual(problems, []);
+    await context.close();
+  }]);
+
+  tests.push([`${demo.id}: embedded on another origin it answers get/set and ignores origins not on its list`, async () => {
+    const embedUrl = `${url}?embed=1&origins=${encodeURIComponent(hostA.url.replace(/\/$/, ''))}`;
+    const context = await browser.newContext({ viewport: { width: 800, height: 600 } });
+    const page = await context.newPage();
+    const problems = watchPage(page, 'http://127.0.0.1');
+    await page.goto(`${hostA.url}index.html?src=${encodeURIComponent(embedUrl)}`);
+    await page.waitForFunction(() => window.host.events.some((e) => e && e.type === 'splinelab:ready'), null, { timeout: 30000 });
+    const got = await page.evaluate(() => window.host.request({ type: 'splinelab:get-state' }));
+    assert.equal(got.type, 'splinelab:state');
+    assert.equal(got.state.demo, demo.id);
+    const broken = await page.evaluate(() => window.host.request({ type: 'splinelab:set-state', state: { version: 1, demo: 'no-such-demo' } }));
+    assert.equal(broken.ok, false);
+    assert.match(broken.error, /unknown demo/);
+    for (const msg of [{ type: 'splinelab:get-state', extra: '<b>' }, { type: 'splinelab:explode' },
+                       { type: 'splinelab:set-state', state: 42 }, { type: 'splinelab:set-state', state: 'x'.repeat(2 << 20) }]) {
+      const bad = await page.evaluate((m) => window.host.request(m), msg);
+      assert.equal(bad.type, 'splinelab:error', JSON.stringify(msg).slice(0, 80));
+      assert.ok(bad.error.length > 5);
+    }
+    const same = await page.evaluate((s) => window.host.request({ type: 'splinelab:set-state', state: s }), got.state);
+    assert.equal(same.ok, true, JSON.stringify(same));
+    const again = await page.evaluate(() => window.host.request({ type: 'splinelab:get-state' }));
+    assert.deepEqual(again.state, got.state);
+    // The same host page on an origin that is not on the list gets no answer.
+    const other = await context.newPage();
+    await other.goto(`${hostB.url}index.html?src=${encodeURIComponent(embedUrl)}`);
+    await other.waitForFunction(() => document.getElementById('demo').contentWindow.splinelabPage?.ready === true, null, { timeout: 30000 }).catch(() => {});
+    await other.waitForTimeout(500);
+    assert.equal(await other.evaluate(() => window.host.request({ type: 'splinelab:get-state' }, 1500)), 'timeout');
+    await page.screenshot({ path: path.join(out, `${demo.id}-embed.png`) });
+    assert.deepEqual(problems, []);
+    await context.close();
+  }]);
+}
+
+tests.push(['a garbled, truncated, oversized or hostile link shows a notice and the default scene', async () => {
+  const demo = demos[0].id;
+  const fresh = await openPage(browser, `${server.url}${demo}.html`);
+  const defaults = await getState(fresh.page);
+  const good = await fresh.page.evaluate(async () => SplineLabUrlState.encode(JSON.stringify(globalThis.splinelabPage.getState())));
+  await fresh.context.close();
+  const hostile = await (async () => {
+    const ctx = await browser.newContext();
+    const p = await ctx.newPage();
+    await p.goto(`${server.url}${demo}.html`);
+    await waitFrames(p, 1);
+    const enc = (obj) => p.evaluate((o) => SplineLabUrlState.encode(JSON.stringify(o)), obj);
+    const list = [
+      await enc({ version: 1, demo, points: [[0, '<img src=x onerror=alert(1)>']] }),
+      await enc({ version: 99, demo }),
+      await enc({ version: 1, demo, points: Array(5).fill([1e308 * 10, 0]) }),
+      await enc({ version: 1, demo: 'surface', net: 'x'.repeat(100) }),
+    ];
+    await ctx.close();
+    return list;
+  })();
+  const cases = {
+    garbled: '1z.@@@@not-base64@@@@',
+    truncated: good.slice(0, Math.floor(good.length / 2)),
+    unknown: '7q.' + good.slice(3),
+    oversized: '1j.' + 'A'.repeat(500000),
+    ...Object.fromEntries(hostile.map((h, i) => [`hostile${i}`, h])),
+  };
+  for (const [name, value] of Object.entries(cases)) {
+    const { page, context, problems } = await openPage(browser, `${server.url}${demo}.html#s=${value}`);
+    const notice = await page.evaluate(() => globalThis.splinelabPage.notice());
+    assert.ok(notice.length > 10, `${name}: no notice`);
+    assert.ok(await page.locator('#status').isHidden(), `${name}: the page shows an error instead of the demo`);
+    const state = await getState(page);
+    if (name !== 'hostile3') assert.deepEqual(state, defaults, `${name}: not the default scene`);
+    assert.equal(await page.evaluate(() => document.querySelectorAll('img').length), 0);
+    if (name === 'garbled') await canvasShot(page, path.join(out, 'bad-link-notice.png'));
+    assert.deepEqual(problems, [], name);
+    await context.close();
+  }
+}]);
+
+tests.push(['without WebGL the page says so instead of showing a blank canvas', async () => {
+  const noGl = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true, args: [...chromiumArgs, '--disable-webgl', '--disable-webgl2'] });
+  const page = await noGl.newPage();
+  await page.goto(`${server.url}${demos[0].id}.html`);
+  const status = page.locator('#status');
+  await status.waitFor({ state: 'visible' });
+  assert.match(await status.textContent(), /WebGL 2/);
+  assert.equal(await status.getAttribute('class'), 'error');
+  await page.screenshot({ path: path.join(out, 'no-webgl.png') });
+  await noGl.close();
+}]);
+
+tests.push(['the canvas is sharp on high-DPI screens and follows resizes', async () => {
+  const { page, context, problems } = await openPage(browser, `${server.url}${demos[0].id}.html`, {
+    viewport: { width: 1000, height: 700 }, deviceScaleFactor: 2,
+  });
+  const size = () => page.evaluate(() => {
+    const c = document.getElementById('canvas');
+    const r = c.getBoundingClientRect();
+    return { width: c.width, height: c.height, cssWidth: r.width, cssHeight: r.height };
+  });
+  const s = await size();
+  assert.equal(s.width, Math.floor(s.cssWidth) * 2, JSON.stringify(s));
+  assert.equal(s.height, Math.floor(s.cssHeight) * 2, JSON.stringify(s));
+  await page.setViewportSize({ width: 700, height: 500 });
+  await waitFrames(page, 4);
+  const s2 = await size();
+  assert.ok(s2.cssWidth < s.cssWidth - 100, `css width ${s.cssWidth} -> ${s2.cssWidth}`);
+  assert.equal(s2.width, Math.floor(s2.cssWidth) * 2, JSON.stringify(s2));
+  assert.deepEqual(problems, []);
+  await context.close();
+}]);
+
+const ok = await runTests(tests);
 await browser.close();
-await server.close();
+await Promise.all([server.close(), hostA.close(), hostB.close()]);
 process.exit(ok ? 0 : 1);

@@ -1,23 +1,29 @@
-// Starts the Spline Lab module on a demo page: checks WebGL 2, passes the URL
-// options to main, shows a readable message instead of a blank canvas when
-// anything fails, and exposes a small API (window.splinelabPage) for the embed
-// bridge and the browser tests.
+// Starts the Spline Lab module on a demo page: checks WebGL 2, reads the
+// options from the query and the scene from the fragment, passes them to main,
+// keeps the fragment in step with edits, and serves the module's requests
+// (downloads, full screen, import, PNG). Shows a readable message instead of a
+// blank canvas when anything fails. window.splinelabPage is the API the embed
+// bridge and the browser tests use.
 (function () {
   'use strict';
   const status = document.getElementById('status');
   const canvas = document.getElementById('canvas');
   const demo = document.body.dataset.demo;
+  const query = new URLSearchParams(location.search);
+  const embedded = query.get('embed') === '1' || query.get('embed') === 'true';
+  if (embedded) document.documentElement.classList.add('embed');
 
   function fail(message) {
     status.textContent = message;  // text, never HTML
     status.className = 'error';
     status.hidden = false;
   }
-  const page = { ready: false, fail };
+  const page = { ready: false, fail, embedded };
+  globalThis.splinelabPage = page;
 
   // ---- services the module asks for (web/main.cpp: serve_requests)
   page.download = (name, mime, bytes) => {
-    const url = URL.createObjectURL(new Blob([bytes], { type: mime }));
+    const url = URL.createObjectURL(bytes instanceof Blob ? bytes : new Blob([bytes], { type: mime }));
     const a = document.createElement('a');
     a.href = url;
     a.download = name;
@@ -37,10 +43,9 @@
     input.accept = '.json,application/json';
     input.addEventListener('change', () => {
       const file = input.files && input.files[0];
-      if (!file) return;
       // Read at most one byte past the module's limit: it then refuses the file
       // with a "too large" notice without the page holding a huge string.
-      file.slice(0, (1 << 20) + 1).text().then((text) => page.setState(text));
+      if (file) file.slice(0, (1 << 20) + 1).text().then((text) => page.setState(text));
     });
     input.click();
   };
@@ -56,33 +61,54 @@
     ctx.putImageData(img, 0, 0);
     c.toBlob((blob) => blob && page.download(name, 'image/png', blob), 'image/png');
   };
-  globalThis.splinelabPage = page;
 
   const probe = document.createElement('canvas');
   if (!probe.getContext('webgl2')) {
     fail('Spline Lab needs WebGL 2, which this browser does not provide (or has turned off).');
     return;
   }
-  if (typeof createSplineLab !== 'function') {
-    fail('The demo code (splinelab.js) could not be loaded.');
+  if (typeof createSplineLab !== 'function' || !globalThis.SplineLabUrlState) {
+    fail('The demo code could not be loaded.');
     return;
   }
 
   const args = ['demo=' + demo];
-  const query = new URLSearchParams(location.search);
-  for (const key of ['scale', 'theme', 'embed']) {
-    if (query.has(key)) args.push(key + '=' + query.get(key));
-  }
-
+  for (const key of ['scale', 'theme']) if (query.has(key)) args.push(key + '=' + query.get(key));
+  if (embedded) args.push('embed=1');
   canvas.addEventListener('pointerdown', () => canvas.focus());
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
+  const bridge = globalThis.SplineLabEmbed ? SplineLabEmbed.install(page, query) : null;
 
-  createSplineLab({
+  async function stateFromLink() {
+    const encoded = SplineLabUrlState.fromLocation();
+    if (encoded === null) return;
+    try {
+      args.push('state=' + (await SplineLabUrlState.decode(encoded)));
+    } catch (e) {
+      args.push('notice=' + e.message.charAt(0).toUpperCase() + e.message.slice(1) + '; showing the default scene.');
+    }
+  }
+
+  // Keeps the fragment (and an embedding host) in step with edits, at most
+  // a few times a second.
+  function followEdits() {
+    let seen = page.stateRevision();
+    setInterval(async () => {
+      const now = page.stateRevision();
+      if (now === seen) return;
+      seen = now;
+      const state = page.getState();
+      SplineLabUrlState.writeLocation(await SplineLabUrlState.encode(JSON.stringify(state)));
+      if (bridge) bridge.changed(state);
+    }, 300);
+  }
+
+  Promise.all([stateFromLink(), createSplineLab({
     canvas,
     print: (text) => console.log(text),
     printErr: (text) => console.warn(text),
     onAbort: (what) => fail('The demo stopped unexpectedly (' + what + '). Reload the page to start again.'),
-  }).then((mod) => {
+  })]).then(([, mod]) => {
     const call = (name, ...a) => mod.ccall(name, 'string', a.map(() => 'string'), a);
     page.module = mod;
     page.getState = () => JSON.parse(call('splinelab_get_state'));
@@ -90,8 +116,14 @@
     page.handles = () => JSON.parse(call('splinelab_handles'));
     page.frameCount = () => mod.ccall('splinelab_frame_count', 'number', [], []);
     page.stateRevision = () => mod.ccall('splinelab_state_revision', 'number', [], []);
+    page.notice = () => call('splinelab_notice');
+    page.frameMs = () => mod.ccall('splinelab_frame_ms', 'number', [], []);
+    page.heapBytes = () => mod.ccall('splinelab_heap_bytes', 'number', [], []);
     mod.callMain(args);
     if (!status.classList.contains('error')) status.hidden = true;
     page.ready = true;
+    if (globalThis.SplineLabShare) SplineLabShare.install(page);
+    followEdits();
+    if (bridge) bridge.ready(demo);
   }).catch((err) => fail('The demo could not start: ' + (err && err.message ? err.message : err)));
 })();

@@ -1,0 +1,79 @@
+// The host-page API of an embedded demo (docs/embedding.md), over
+// window.postMessage. Every message is validated; with ?origins=a,b only
+// those origins are answered and told about changes.
+(function () {
+  'use strict';
+  const MAX_STATE = 1 << 20;
+  // Each request type with the only keys it may carry.
+  const TYPES = new Map([
+    ['splinelab:get-state', ['type', 'id']],
+    ['splinelab:set-state', ['type', 'id', 'state']],
+  ]);
+
+  function parseOrigins(list) {
+    if (!list) return null;
+    const out = [];
+    for (const item of list.split(',')) {
+      try {
+        const u = new URL(item.trim());
+        if (u.protocol === 'http:' || u.protocol === 'https:') out.push(u.origin);
+      } catch { /* not an origin: dropped */ }
+    }
+    return out;
+  }
+
+  // Returns an error string, or '' for a well-formed request.
+  function validate(data) {
+    if (data === null || typeof data !== 'object' || Array.isArray(data)) return 'a message must be an object';
+    if (typeof data.type !== 'string' || !TYPES.has(data.type)) return 'unknown message type';
+    for (const key of Object.keys(data)) if (!TYPES.get(data.type).includes(key)) return `unknown field "${key.slice(0, 40)}"`;
+    if ('id' in data && !(typeof data.id === 'number' || (typeof data.id === 'string' && data.id.length <= 64)))
+      return '"id" must be a number or a short string';
+    if (data.type === 'splinelab:set-state') {
+      if (typeof data.state === 'string') {
+        if (data.state.length > MAX_STATE) return '"state" is too large';
+      } else if (data.state === null || typeof data.state !== 'object') {
+        return '"state" must be a state object or its JSON text';
+      }
+    }
+    return '';
+  }
+
+  function install(page, query) {
+    const allowed = parseOrigins(query.get('origins'));
+    const host = window.parent !== window ? window.parent : null;
+    const targets = () => (allowed ? allowed : ['*']);
+
+    window.addEventListener('message', (event) => {
+      if (!host || event.source !== host) return;              // only the page that embeds us
+      if (allowed && !allowed.includes(event.origin)) return;  // not on the list: ignored
+      const data = event.data;
+      const reply = (msg) => event.source.postMessage(msg, event.origin);
+      const error = validate(data);
+      const id = data && typeof data === 'object' && (typeof data.id === 'number' || typeof data.id === 'string') ? data.id : null;
+      if (error) { reply({ type: 'splinelab:error', id, error }); return; }
+      if (!page.ready) { reply({ type: 'splinelab:error', id, error: 'the demo is still starting' }); return; }
+      if (data.type === 'splinelab:get-state') {
+        reply({ type: 'splinelab:state', id, state: page.getState() });
+      } else {
+        let text;
+        try {
+          text = typeof data.state === 'string' ? data.state : JSON.stringify(data.state);
+        } catch {
+          reply({ type: 'splinelab:result', id, ok: false, error: '"state" could not be serialised' });
+          return;
+        }
+        if (text.length > MAX_STATE) { reply({ type: 'splinelab:result', id, ok: false, error: '"state" is too large' }); return; }
+        const err = page.setState(text);
+        reply(err ? { type: 'splinelab:result', id, ok: false, error: err } : { type: 'splinelab:result', id, ok: true });
+      }
+    });
+
+    return {
+      ready(demo) { if (host) for (const t of targets()) host.postMessage({ type: 'splinelab:ready', demo }, t); },
+      changed(state) { if (host) for (const t of targets()) host.postMessage({ type: 'splinelab:changed', state }, t); },
+    };
+  }
+
+  globalThis.SplineLabEmbed = { install, validate };
+})();

@@ -1,0 +1,43 @@
+// The Share panel: a link and an <iframe> snippet that carry the current
+// state in the fragment. Text only: nothing from the URL or the state is ever
+// inserted as HTML.
+(function () {
+  'use strict';
+  function install(page) {
+    const button = document.getElementById('share-button');
+    const panel = document.getElementById('share-panel');
+    if (!button || !panel) return;
+    const link = panel.querySelector('#share-link');
+    const snippet = panel.querySelector('#share-iframe');
+    const title = document.title;
+
+    async function refresh() {
+      const encoded = await SplineLabUrlState.encode(JSON.stringify(page.getState()));
+      const base = new URL(location.href);
+      base.hash = 's=' + encoded;
+      base.searchParams.delete('embed');
+      link.value = base.href;
+      const embed = new URL(base.href);
+      embed.searchParams.set('embed', '1');
+      const esc = (s) => s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+      snippet.value = `<iframe src="${esc(embed.href)}" width="800" height="500" style="border:0" ` +
+                      `allow="fullscreen" title="${esc(title)}"></iframe>`;
+    }
+    button.addEventListener('click', async () => {
+      if (!page.ready) return;
+      panel.hidden = !panel.hidden;
+      if (!panel.hidden) await refresh();
+    });
+    for (const b of panel.querySelectorAll('[data-copy]')) {
+      b.addEventListener('click', async () => {
+        const field = panel.querySelector(b.dataset.copy);
+        field.select();
+        try { await navigator.clipboard.writeText(field.value); b.textContent = 'Copied'; }
+        catch { b.textContent = 'Press Ctrl+C'; }
+        setTimeout(() => { b.textContent = 'Copy'; }, 1500);
+      });
+    }
+    panel.querySelector('#share-close').addEventListener('click', () => { panel.hidden = true; });
+  }
+  globalThis.SplineLabShare = { install };
+})();

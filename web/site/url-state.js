@@ -1,0 +1,90 @@
+// The scene in the URL fragment: compact, versioned, never sent to a server.
+//   #s=1z.<base64url(deflate-raw(state JSON))>   (1 = format version, z = deflate)
+//   #s=1j.<base64url(state JSON)>                (where CompressionStream is missing)
+// decode() refuses garbage with a message; the module validates the JSON itself.
+(function () {
+  'use strict';
+  const MAX_FRAGMENT = 400000;   // characters of the encoded value
+  const MAX_JSON = 1 << 20;      // bytes of decoded JSON, the module's own limit
+
+  const toB64url = (bytes) => {
+    let bin = '';
+    for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  };
+  const fromB64url = (text) => {
+    if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('the link contains characters that are not base64url');
+    const bin = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
+    const out = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; ++i) out[i] = bin.charCodeAt(i);
+    return out;
+  };
+
+  async function pipe(bytes, transform, limit) {
+    const reader = new Blob([bytes]).stream().pipeThrough(transform).getReader();
+    const chunks = [];
+    let total = 0;
+    for (;;) {
+      const { done, value } = await reader.read();
+      if (done) break;
+      total += value.length;
+      if (total > limit) {
+        reader.cancel();
+        throw new Error('the state in the link is too large');
+      }
+      chunks.push(value);
+    }
+    const out = new Uint8Array(total);
+    let at = 0;
+    for (const c of chunks) { out.set(c, at); at += c.length; }
+    return out;
+  }
+
+  async function encode(json) {
+    const bytes = new TextEncoder().encode(json);
+    if (typeof CompressionStream === 'function') {
+      return '1z.' + toB64url(await pipe(bytes, new CompressionStream('deflate-raw'), MAX_JSON * 2));
+    }
+    return '1j.' + toB64url(bytes);
+  }
+
+  async function decode(value) {
+    if (value.length > MAX_FRAGMENT) throw new Error('the state in the link is too long');
+    const dot = value.indexOf('.');
+    const kind = dot > 0 ? value.slice(0, dot) : '';
+    const body = value.slice(dot + 1);
+    let bytes;
+    if (kind === '1z') {
+      try {
+        bytes = await pipe(fromB64url(body), new DecompressionStream('deflate-raw'), MAX_JSON);
+      } catch (e) {
+        throw new Error(/too large/.test(e.message) ? e.message : 'the state in the link is damaged or cut off');
+      }
+    } else if (kind === '1j') {
+      bytes = fromB64url(body);
+      if (bytes.length > MAX_JSON) throw new Error('the state in the link is too large');
+    } else {
+      throw new Error('the link uses an unknown state format "' + kind.slice(0, 8) + '"');
+    }
+    try {
+      return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
+    } catch {
+      throw new Error('the state in the link is not valid text');
+    }
+  }
+
+  // The encoded state of the current location, or null.
+  function fromLocation() {
+    const m = /(?:^#|&)s=([^&]*)/.exec(location.hash);
+    return m ? m[1] : null;
+  }
+
+  // Replaces (not pushes) the history entry: editing does not flood Back.
+  function writeLocation(encoded) {
+    const url = new URL(location.href);
+    url.hash = 's=' + encoded;
+    history.replaceState(history.state, '', url);
+  }
+
+  globalThis.SplineLabUrlState = { encode, decode, fromLocation, writeLocation };
+})();
