@@ -23,7 +23,16 @@ if(NOT EMSCRIPTEN)
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/run.mjs"
               --site "${SPLINELAB_WASM_BUILD_DIR}/site"
               --out "${CMAKE_BINARY_DIR}/screenshots/browser")
-    set_tests_properties(browser PROPERTIES TIMEOUT 600)
+    add_test(NAME browser-monkey
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/monkey.mjs"
+              --site "${SPLINELAB_WASM_BUILD_DIR}/site" --report "${CMAKE_BINARY_DIR}/monkey.json")
+    add_test(NAME web-budgets
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/budgets.mjs"
+              --site "${SPLINELAB_WASM_BUILD_DIR}/site" --report "${CMAKE_BINARY_DIR}/budgets.json"
+              --markdown "${CMAKE_BINARY_DIR}/budgets.md")
+    set_tests_properties(browser PROPERTIES TIMEOUT 1500)
+    set_tests_properties(browser-monkey PROPERTIES TIMEOUT 1200)
+    set_tests_properties(web-budgets PROPERTIES TIMEOUT 300)
   endif()
   if(SPLINELAB_APPS)
     add_test(NAME native-screenshot

@@ -120,6 +120,11 @@
     page.frameMs = () => mod.ccall('splinelab_frame_ms', 'number', [], []);
     page.heapBytes = () => mod.ccall('splinelab_heap_bytes', 'number', [], []);
     mod.callMain(args);
+    const firstFrame = () => {
+      if (page.frameCount() > 0) page.firstFrameMs = performance.now();  // since navigation start
+      else requestAnimationFrame(firstFrame);
+    };
+    firstFrame();
     if (!status.classList.contains('error')) status.hidden = true;
     page.ready = true;
     if (globalThis.SplineLabShare) SplineLabShare.install(page);
