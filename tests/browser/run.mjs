@@ -6,6 +6,7 @@ import assert from 'node:assert/strict';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { PNG } from 'pngjs';
 import {
   chromiumArgs, launchBrowser, serveSite, watchPage, waitFrames, canvasShot, colourStats, runTests, option,
   readDemos, openPage, getState, pickHandle, dragHandle,
@@ -107,6 +108,11 @@ for (const demo of demos) {
     assert.equal(same.ok, true, JSON.stringify(same));
     const again = await page.evaluate(() => window.host.request({ type: 'splinelab:get-state' }));
     assert.deepEqual(again.state, got.state);
+    // The smallest supported embed still draws the demo.
+    await page.evaluate(() => { const f = document.getElementById('demo'); f.width = 320; f.height = 240; });
+    await page.waitForTimeout(800);
+    const small = PNG.sync.read(await page.locator('#demo').screenshot({ path: path.join(out, `${demo.id}-embed-320x240.png`) }));
+    assert.ok(colourStats(small).distinct > 20, 'the 320x240 embed looks blank');
     // The same host page on an origin that is not on the list gets no answer.
     const other = await context.newPage();
     await other.goto(`${hostB.url}index.html?src=${encodeURIComponent(embedUrl)}`);
