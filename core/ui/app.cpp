@@ -296,9 +296,15 @@ void App::demo_sections(Canvas& panel_canvas) {
         ImGui::TextUnformatted(demo_->explanation().c_str());
         ImGui::PopTextWrapPos();
     }
-    if (auto curve = demo_->inspected_curve(); curve && ImGui::CollapsingHeader("Continuity at the joints")) {
-        ImGui::Checkbox("Label joints on the canvas", &show_joint_marks_);
-        continuity_table(*curve, theme_);
+    // The curve is built only while the inspector is open: with thousands of
+    // points it is not free.
+    if (ImGui::CollapsingHeader("Continuity at the joints")) {
+        if (auto curve = demo_->inspected_curve()) {
+            ImGui::Checkbox("Label joints on the canvas", &show_joint_marks_);
+            continuity_table(*curve, theme_);
+        } else {
+            ImGui::TextDisabled("No curve with joints in this configuration.");
+        }
     }
 }
 
