@@ -36,6 +36,21 @@ glm::dvec2 neighbour_tangent(const std::vector<glm::dvec2>& p, const std::vector
     return du > 0 ? (p[b] - p[a]) / du : glm::dvec2(0.0);
 }
 
+// Segment i's colour from the series, skipping the tangents' and the
+// marker's colours so a segment never looks like an arrow.
+ImU32 segment_colour(const Theme& th, std::size_t i) {
+    const auto near = [](ImU32 a, ImU32 b) {
+        int d = 0;
+        for (int shift : {IM_COL32_R_SHIFT, IM_COL32_G_SHIFT, IM_COL32_B_SHIFT})
+            d += std::abs(int((a >> shift) & 0xFF) - int((b >> shift) & 0xFF));
+        return d < 120;
+    };
+    std::vector<ImU32> usable;
+    for (ImU32 c : th.series)
+        if (!near(c, th.tangent) && !near(c, th.marker)) usable.push_back(c);
+    return usable.empty() ? th.curve : usable[i % usable.size()];
+}
+
 class HermiteDemo final : public Demo {
 public:
     HermiteDemo() {
@@ -89,7 +104,7 @@ public:
                 ImGui::TextDisabled("%s", rows[r]);
                 for (std::size_t c = 0; c < 4; ++c) {
                     ImGui::TableNextColumn();
-                    ImGui::Text("%+.0f", m[r][c]);
+                    ImGui::Text("%3.0f", m[r][c]);
                 }
             }
             ImGui::EndTable();
@@ -117,7 +132,7 @@ public:
                     for (std::size_t k : {1u, 2u}) canvas.point(b[k], 3.5f * s, th.hull_edge, th.point_outline);
                 }
                 const CubicHermite<glm::dvec2> seg = spline_->segment(i);
-                const ImU32 colour = show_segments_ ? th.series_color(int(i)) : th.curve;
+                const ImU32 colour = show_segments_ ? segment_colour(th, i) : th.curve;
                 canvas.polyline(sample_curve([&](double u) { return seg.evaluate(u); }, 0.0, 1.0,
                                              samples_for_polygon(canvas.view(), ctrl)),
                                 colour, 2.5f * s);
@@ -137,9 +152,10 @@ public:
             const int idx = static_cast<int>(n + i);
             const bool hot = idx == editor_.hovered() || idx == editor_.active();
             const glm::dvec2 h = tangent_handle(i);
+            // A ring around the arrow's tip: the grab spot, with the head visible in it.
+            canvas.point(h, canvas.handle_radius() * (hot ? 1.35f : 1.1f), hot ? th.point_hover : th.background,
+                         th.tangent);
             canvas.arrow(scene_.points[i], h, th.tangent, (hot ? 3.0f : 2.0f) * s);
-            canvas.point(h, canvas.handle_radius() * (hot ? 1.1f : 0.8f), hot ? th.point_hover : th.tangent,
-                         th.point_outline);
             canvas.label(h, "m" + std::to_string(i), th.tangent);
         }
         for (std::size_t i = 0; i < n; ++i) {

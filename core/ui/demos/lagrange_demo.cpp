@@ -59,13 +59,17 @@ public:
         const int n = static_cast<int>(scene_.points.size());
         ImGui::Text("%d points → degree %d", n, std::max(0, n - 1));
 
-        ImGui::TextUnformatted("Nodes tᵢ:");
-        for (const auto& s : kSpacings) {
-            ImGui::SameLine();
-            if (ImGui::RadioButton(s.first, scene_.params.empty() && scene_.nodes == s.second)) set_spacing(s.second);
+        const char* current = "Custom (from the file)";
+        for (const auto& s : kSpacings)
+            if (scene_.params.empty() && scene_.nodes == s.second) current = s.first;
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
+        if (ImGui::BeginCombo("nodes tᵢ", current)) {
+            for (const auto& s : kSpacings)
+                if (ImGui::Selectable(s.first, scene_.params.empty() && scene_.nodes == s.second)) set_spacing(s.second);
+            ImGui::EndCombo();
         }
         if (!scene_.params.empty())
-            ImGui::TextDisabled("Custom parameters from the file; adding or deleting a point drops them.");
+            ImGui::TextWrapped("Adding or deleting a point drops the custom parameters.");
         parameter_axis(canvas);
 
         ImGui::Spacing();
@@ -116,9 +120,9 @@ public:
                 return cardinal_table_[row * std::size_t(count) + std::size_t(i)];
             },
             canvas.theme(), canvas.ui_scale(), 150.0f * canvas.ui_scale());
-        if (spec.y_max > 1.2 || spec.y_min < -0.3)
-            ImGui::TextDisabled("Plot range %.2f … %.2f: large swings mean wiggles near the ends.", spec.y_min,
-                                spec.y_max);
+        if (spec.y_max > 2.0 || spec.y_min < -1.0)
+            ImGui::TextWrapped("Lᵢ range from %.1f to %.1f: large swings mean wiggles near the ends.", spec.y_min,
+                               spec.y_max);
     }
 
     void draw(Canvas& canvas) override {
