@@ -249,24 +249,28 @@ void App::side_panel(float width, float height) {
     if (demo_) {
         const auto presets = demo_->presets();
         if (!presets.empty()) {
-            ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+            ImGui::SetNextItemWidth(std::max(120.0f * ui_scale_, ImGui::GetContentRegionAvail().x * 0.4f));
             if (ImGui::BeginCombo("##presets", "Presets…")) {
                 for (const auto& p : presets)
                     if (ImGui::Selectable(p.name.c_str()))
                         set_state_json(state::make_scene_document(demo_id_, p.fields).dump());
                 ImGui::EndCombo();
             }
-            ImGui::SameLine();
         }
-        if (ImGui::Button("Reset")) reset_demo();
-        ImGui::SameLine();
-        ImGui::BeginDisabled(!history_.can_undo());
-        if (ImGui::Button("Undo")) undo();
-        ImGui::EndDisabled();
-        ImGui::SameLine();
-        ImGui::BeginDisabled(!history_.can_redo());
-        if (ImGui::Button("Redo")) redo();
-        ImGui::EndDisabled();
+        // The buttons wrap onto the next line when the panel is narrow (3x on a small screen).
+        const auto button = [](const char* label, bool enabled, bool first) {
+            const float w = ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x;
+            if (!first && ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w <
+                              ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
+                ImGui::SameLine();
+            ImGui::BeginDisabled(!enabled);
+            const bool pressed = ImGui::Button(label);
+            ImGui::EndDisabled();
+            return pressed;
+        };
+        if (button("Reset", true, presets.empty())) reset_demo();
+        if (button("Undo", history_.can_undo(), false)) undo();
+        if (button("Redo", history_.can_redo(), false)) redo();
     }
     ImGui::Separator();
     if (demo_) {
