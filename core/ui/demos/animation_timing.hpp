@@ -1,0 +1,99 @@
+// Keyframe motion for the animation demo: a path through the keys (where the
+// particle goes) and a timing curve u(t) (when it gets there).
+//
+//   position(t) = p(u(t)),  u in [0, n] for n segments, t in [0, T]
+//   uniform:     u(t) = n t / T                      (equal time per segment)
+//   arc length:  u(t) = s⁻¹(L t / T)                 (constant speed L / T)
+//   ease:        u(t) = s⁻¹(L e(t / T)), e(x) = (1 − cos πx) / 2
+// with s(u) the arc length of the path up to u and L its total length.
+//
+// Velocity and acceleration are central finite differences of the positions
+// at a fixed time step h, as a student would measure them frame by frame.
+// Where the path has a corner (linear interpolation) the velocity jumps, and
+// the second difference there grows like |Δv| / h: a spike that becomes
+// infinite as h → 0.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "math/arc_length.hpp"
+#include "math/piecewise_curve.hpp"
+#include "math/result.hpp"
+
+namespace splinelab::ui::anim {
+
+enum class Interpolation { Linear, CatmullRom, Natural };
+enum class Timing { Uniform, ArcLength, Ease };
+
+// Sinusoidal ease-in/ease-out on [0, 1] (clamped), and its inverse.
+double ease_in_out(double x);
+double inverse_ease_in_out(double y);
+
+struct MotionSample {
+    double time = 0.0;
+    double u = 0.0;  // path parameter at this time
+    glm::dvec2 position{0.0};
+    glm::dvec2 velocity{0.0};
+    glm::dvec2 acceleration{0.0};
+};
+
+// The path through the keys, uniformly parameterised (one unit of u per
+// segment) for every interpolation: Catmull-Rom with reflected end points,
+// natural cubic with p'' = 0 at the ends. Needs >= 2 finite keys.
+Result<PiecewiseCurve<glm::dvec2>> keyframe_path(const std::vector<glm::dvec2>& keys, Interpolation interpolation);
+
+class KeyframeMotion {
+public:
+    // The keyframe_path, timed over a duration > 0. Its uniform
+    // parameterisation makes "uniform" timing mean the same for all three.
+    static Result<KeyframeMotion> build(const std::vector<glm::dvec2>& keys, Interpolation interpolation,
+                                        Timing timing, double duration);
+
+    const PiecewiseCurve<glm::dvec2>& path() const { return path_; }
+    double duration() const { return duration_; }
+    std::size_t segments() const { return path_.piece_count(); }
+    double length() const { return length_; }
+    // The timing in use: a path of zero length has no arc length to spread
+    // over time, so it moves (stands still) with uniform timing.
+    Timing timing() const { return timing_; }
+
+    double parameter_at(double time) const;  // time clamped to [0, T]
+    glm::dvec2 position(double time) const { return path_.position(parameter_at(time)); }
+    // When the particle passes key i (0 .. segments()).
+    double key_time(std::size_t i) const;
+
+    // Central differences with step h around `time`; near the ends the
+    // stencil moves inside [0, T]. Needs 0 < h <= T / 2.
+    MotionSample sample_at(double time, double h) const;
+
+private:
+    struct PathCurve;  // the path as an arc_length.hpp curve
+    KeyframeMotion(PiecewiseCurve<glm::dvec2> path, double duration) : path_(std::move(path)), duration_(duration) {}
+
+    PiecewiseCurve<glm::dvec2> path_;
+    double duration_;
+    Timing timing_ = Timing::Uniform;
+    double length_ = 0.0;
+    std::optional<ArcLengthTable> table_;
+    int subdivisions_ = 4;  // arc-length pieces per segment
+};
+
+// The motion at count+1 equal time steps t_k = k T / count (step h = T / count),
+// with the plot ranges the demo needs.
+struct MotionTable {
+    double step = 0.0;
+    std::vector<MotionSample> samples;
+    double max_speed = 0.0;
+    // A plot range for |a| that shows the finite part: the largest |a| away
+    // from the keys (whose stencils straddle a key), at least max_speed / T.
+    double acceleration_scale = 0.0;
+    // Some sample exceeds the range by far: a velocity jump at a key.
+    bool acceleration_spikes = false;
+};
+
+MotionTable tabulate_motion(const KeyframeMotion& motion, int count);
+
+}  // namespace splinelab::ui::anim
