@@ -7,6 +7,8 @@
 #include <cmath>
 #include <regex>
 
+#include <glm/gtc/constants.hpp>
+
 #include "ui/demo.hpp"
 #include "ui/demos/animation_timing.hpp"
 #include "ui_harness.hpp"
@@ -89,7 +91,7 @@ TEST_CASE("animation timing: the polyline's length and key times are the closed 
     // Ease: the distance covered follows (1 - cos(pi x)) / 2.
     const auto e = motion(anim::Interpolation::Linear, anim::Timing::Ease, 4.0);
     const double t = e.key_time(3);
-    CHECK(0.5 * (1.0 - std::cos(M_PI * t / 4.0)) == doctest::Approx(cumulative[3] / cumulative.back()).epsilon(1e-9));
+    CHECK(0.5 * (1.0 - std::cos(glm::pi<double>() * t / 4.0)) == doctest::Approx(cumulative[3] / cumulative.back()).epsilon(1e-9));
     // Uniform: every segment takes T / n.
     const auto u = motion(anim::Interpolation::Linear, anim::Timing::Uniform, 4.0);
     CHECK(u.key_time(2) == doctest::Approx(4.0 * 2.0 / 5.0));

@@ -203,7 +203,7 @@ public:
         };
         if (show_velocity_) vector_arrow(now.velocity, derived_.table.max_speed, th.tangent, "v");
         if (show_acceleration_)
-            vector_arrow(now.acceleration, derived_.table.acceleration_scale, th.series_color(2), "a");
+            vector_arrow(now.acceleration, derived_.table.acceleration_scale, th.series_color(3), "a");
         canvas.point(now.position, 9.0f * s, th.marker, th.point_outline);
         if (m.length() <= 0.0)
             canvas.notice("All keys sit at the same spot, so the particle has nowhere to go. Drag a key away.");
