@@ -107,8 +107,8 @@ TEST_CASE("compare measure: the weakest continuity at the joints") {
     CHECK(text(cmp::Family::natural) == "C2");
     CHECK(text(cmp::Family::bspline) == "C2");
     CHECK(text(cmp::Family::catmull_rom).rfind("C1", 0) == 0);
-    CHECK(text(cmp::Family::lagrange) == "C∞ (one piece)");
-    CHECK(text(cmp::Family::bezier) == "C∞ (one piece)");
+    CHECK(text(cmp::Family::lagrange) == "C∞ (1 piece)");
+    CHECK(text(cmp::Family::bezier) == "C∞ (1 piece)");
     // A polyline has corners: C0 only.
     auto poly = splinelab::piecewise_polyline(pts, false);
     REQUIRE(poly);
@@ -144,7 +144,7 @@ TEST_CASE("compare: default state, family shortcuts and overlay shortcuts") {
     CHECK(ui.state()["families"] == Json({"catmull-rom", "centripetal", "natural", "bspline", "bezier"}));
     ui.ctrl_key(ImGuiKey_Z);
     CHECK(ui.state()["families"][0] == "lagrange");
-    for (const char* key : {"polygon", "joints", "changed", "ghost"}) CHECK(ui.state()["overlays"][key] == true);
+    for (const char* key : {"polygon", "joints", "changed", "ghost", "legend"}) CHECK(ui.state()["overlays"][key] == true);
     ui.type("j");
     CHECK(ui.state()["overlays"]["joints"] == false);
     ui.type("o");

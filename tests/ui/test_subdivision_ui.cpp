@@ -90,7 +90,7 @@ TEST_CASE("subdivision: ',' and '.' step the level within 0..8, 's' steps throug
 
 TEST_CASE("subdivision: overlay shortcuts toggle the state's overlays") {
     UiHarness ui("subdivision");
-    for (const char* key : {"polygon", "levels", "points", "limit"}) CHECK(ui.state()["overlays"][key] == true);
+    for (const char* key : {"polygon", "levels", "points", "limit", "legend"}) CHECK(ui.state()["overlays"][key] == true);
     ui.type("p");
     CHECK(ui.state()["overlays"]["polygon"] == false);
     ui.type("l");
@@ -101,6 +101,8 @@ TEST_CASE("subdivision: overlay shortcuts toggle the state's overlays") {
     CHECK(ui.state()["overlays"]["limit"] == false);
     ui.type("e");
     CHECK(ui.state()["overlays"]["points"] == true);
+    ui.type("k");
+    CHECK(ui.state()["overlays"]["legend"] == false);
 }
 
 TEST_CASE("subdivision: scheme, degree, tension and open/closed live in the state") {
@@ -129,7 +131,7 @@ TEST_CASE("subdivision: the newest level's edge and vertex points are coloured a
     std::string svg = export_svg(ui);
     CHECK(count(svg, kEdgeFill) == 4 + 1);
     CHECK(count(svg, kVertexFill) == 4 + 1);
-    CHECK(svg.find(">edge point") != std::string::npos);
+    CHECK(svg.find(">edge point (new)<") != std::string::npos);
     CHECK(svg.find(">vertex point") != std::string::npos);
     CHECK(svg.find(">limit curve<") != std::string::npos);  // exact: a uniform cubic B-spline
     // Chaikin is dual: every new point is cut from an edge.

@@ -30,9 +30,46 @@ constexpr std::size_t kLiveMeasureLimit = 60;
 
 std::size_t family_count() { return compare::all_families().size(); }
 
+ImU32 family_color(const Theme& th, const FamilyInfo& info) {
+    return th.series_color(th.dark ? info.color_dark : info.color_light);
+}
+
 ImU32 with_alpha(ImU32 c, float alpha) {
     const auto a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * float((c >> IM_COL32_A_SHIFT) & 0xFF));
     return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
+}
+
+// A key in the canvas's lower-left corner on a translucent card, placed in
+// screen space and drawn through the world-coordinate helpers so SVG export
+// records it.
+struct LegendRow {
+    std::string text;
+    ImU32 color;
+    bool dot;  // a point swatch, else a line
+};
+
+void draw_legend_rows(Canvas& canvas, const std::vector<LegendRow>& rows) {
+    if (rows.empty()) return;
+    const Theme& th = canvas.theme();
+    const double s = canvas.ui_scale();
+    const View2D& v = canvas.view();
+    const double line = ImGui::GetTextLineHeightWithSpacing() + 2.0 * s;
+    double width = 0.0;
+    for (const auto& r : rows) width = std::max(width, double(ImGui::CalcTextSize(r.text.c_str()).x));
+    const glm::dvec2 corner = v.viewport_origin() + glm::dvec2(10.0 * s, v.viewport_size().y - 10.0 * s);
+    const glm::dvec2 size(width + 50.0 * s, line * double(rows.size()) + 8.0 * s);
+    // Clockwise on screen, as ImGui's anti-aliased fill expects.
+    canvas.filled_convex({v.to_world(corner), v.to_world(corner - glm::dvec2(0, size.y)),
+                          v.to_world(corner + glm::dvec2(size.x, -size.y)), v.to_world(corner + glm::dvec2(size.x, 0))},
+                         with_alpha(th.background, 0.85f));
+    glm::dvec2 at = corner + glm::dvec2(8.0 * s, 4.0 * s - size.y + 0.5 * line);
+    for (const auto& r : rows) {
+        const glm::dvec2 a = v.to_world(at), b = v.to_world(at + glm::dvec2(22.0 * s, 0));
+        if (r.dot) canvas.point(v.to_world(at + glm::dvec2(11.0 * s, 0)), 4.0f * canvas.ui_scale(), r.color, th.background);
+        else canvas.polyline({a, b}, r.color, 3.0f * canvas.ui_scale());
+        canvas.label(b, r.text, th.text, {6, ImGui::GetFontSize() * 0.5 / s});
+        at.y += line;
+    }
 }
 
 struct Built {
@@ -79,7 +116,7 @@ public:
         for (std::size_t f = 0; f < family_count(); ++f) {
             const FamilyInfo& info = compare::all_families()[f];
             ImGui::PushID(static_cast<int>(f));
-            ImGui::ColorButton("##swatch", ImGui::ColorConvertU32ToFloat4(th.series_color(info.color)),
+            ImGui::ColorButton("##swatch", ImGui::ColorConvertU32ToFloat4(family_color(th, info)),
                                ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_NoDragDrop,
                                {ImGui::GetFrameHeight(), ImGui::GetFrameHeight()});
             ImGui::SameLine();
@@ -125,7 +162,7 @@ public:
         for (std::size_t f = 0; f < family_count(); ++f) {
             if (!enabled_[f] || !built_[f].curve) continue;
             const FamilyInfo& info = compare::all_families()[f];
-            const ImU32 color = th.series_color(info.color);
+            const ImU32 color = family_color(th, info);
             const PiecewiseCurve<P>& curve = *built_[f].curve;
             if (live_valid_ && drag_base_curves_[f].curve) {
                 live_[f] = compare::changed_pieces(*drag_base_curves_[f].curve, curve,
@@ -154,7 +191,7 @@ public:
                          sel ? th.marker : th.point_outline);
             canvas.label(points_[i], "P" + std::to_string(i), th.text);
         }
-        draw_legend(canvas);
+        if (show_legend_) draw_legend(canvas);
     }
 
     state::Json save_state() const override {
@@ -200,8 +237,9 @@ public:
     OverlayList overlays() override {
         return {{"polygon", "Control polygon", 'p', &show_polygon_},
                 {"joints", "Piece boundaries (joints)", 'j', &show_joints_},
-                {"changed", "Thicken pieces that change while dragging", 'h', &show_changed_},
-                {"ghost", "Curves before the drag", 'o', &show_ghost_}};
+                {"changed", "Thicken changed pieces", 'h', &show_changed_},
+                {"ghost", "Curves before the drag", 'o', &show_ghost_},
+                {"legend", "Legend on the canvas", 'k', &show_legend_}};
     }
 
     std::string explanation() const override {
@@ -312,82 +350,112 @@ private:
             ImGui::TextDisabled("The table needs at least 2 points.");
             return;
         }
-        ImGui::Text("Measured on these points (moving P%d):", measured_index_);
+        ImGui::TextWrapped("Measured on these points (moving P%d):", measured_index_);
         if (measure_pending_) ImGui::TextDisabled("(many points: the table updates when the drag ends)");
-        const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
-        if (ImGui::BeginTable("##desiderata", 4, flags)) {
-            ImGui::TableSetupColumn("Family");
-            ImGui::TableSetupColumn("Interpolates");
-            ImGui::TableSetupColumn("Joints");
-            ImGui::TableSetupColumn("Changed");
+        // The cells first, so the table can tell whether it fits the panel.
+        struct Row {
+            const FamilyInfo* info;
+            std::string cells[3];
+            std::string tips[3];
+        };
+        std::vector<Row> rows;
+        char buf[96];
+        for (std::size_t f = 0; f < family_count(); ++f) {
+            if (!enabled_[f] || f >= measures_.size()) continue;
+            const FamilyMeasure& m = measures_[f];
+            Row r{&compare::all_families()[f], {}, {}};
+            if (!m.error.empty()) {
+                r.cells[0] = "off";
+                r.tips[0] = m.error;
+            } else {
+                if (!m.interpolation_measured) {
+                    r.cells[0] = "not measured";
+                    r.tips[0] = "more than " + std::to_string(compare::max_measured_points) + " points";
+                } else {
+                    std::snprintf(buf, sizeof buf, "%.2g", m.interpolation_error);
+                    r.cells[0] = m.interpolates ? std::string("yes") : "no, " + std::string(buf);
+                    std::snprintf(buf, sizeof buf, "largest distance from a point to the curve: %.3g",
+                                  m.interpolation_error);
+                    r.tips[0] = buf;
+                }
+                r.cells[1] = compare::continuity_text(m.continuity);
+                r.tips[1] = std::to_string(m.continuity.joints) + " joints";
+                std::snprintf(buf, sizeof buf, "%zu/%zu", m.locality.changed, m.locality.total);
+                r.cells[2] = buf;
+                std::snprintf(buf, sizeof buf, "moving P%d changes %zu of the %zu pieces", measured_index_,
+                              m.locality.changed, m.locality.total);
+                r.tips[2] = buf;
+            }
+            rows.push_back(std::move(r));
+        }
+        const char* headers[4] = {"Family", "Through?", "Joints", "Local?"};
+        float width = 0.0f;
+        for (int c = 0; c < 4; ++c) {
+            float w = ImGui::CalcTextSize(headers[c]).x;
+            for (const Row& r : rows)
+                w = std::max(w, ImGui::CalcTextSize(c == 0 ? r.info->short_label : r.cells[c - 1].c_str()).x);
+            width += w + 2.0f * ImGui::GetStyle().CellPadding.x + 1.0f;
+        }
+        // Scrolls sideways only when the panel is narrower than the table (large UI scale).
+        const bool scroll = width > ImGui::GetContentRegionAvail().x;
+        ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit;
+        ImVec2 size{0.0f, 0.0f};
+        if (scroll) {
+            flags |= ImGuiTableFlags_ScrollX;
+            size.y = float(rows.size() + 1) * (ImGui::GetTextLineHeight() + 2.0f * ImGui::GetStyle().CellPadding.y) +
+                     ImGui::GetStyle().ScrollbarSize + 4.0f;
+        }
+        if (ImGui::BeginTable("##desiderata", 4, flags, size)) {
+            for (const char* h : headers) ImGui::TableSetupColumn(h);
             ImGui::TableHeadersRow();
-            for (std::size_t f = 0; f < family_count(); ++f) {
-                if (!enabled_[f] || f >= measures_.size()) continue;
-                const FamilyInfo& info = compare::all_families()[f];
-                const FamilyMeasure& m = measures_[f];
+            for (const Row& r : rows) {
                 ImGui::TableNextRow();
                 ImGui::TableNextColumn();
-                ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(info.color)), "%s", info.short_label);
-                if (!m.error.empty()) {
+                ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(family_color(th, *r.info)), "%s", r.info->short_label);
+                for (int c = 0; c < 3; ++c) {
                     ImGui::TableNextColumn();
-                    ImGui::TextDisabled("off");
-                    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", m.error.c_str());
-                    ImGui::TableNextColumn();
-                    ImGui::TableNextColumn();
-                    continue;
+                    ImGui::TextUnformatted(r.cells[c].c_str());
+                    if (!r.tips[c].empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", r.tips[c].c_str());
                 }
-                ImGui::TableNextColumn();
-                if (!m.interpolation_measured) ImGui::TextDisabled("not measured");
-                else if (m.interpolates) ImGui::TextUnformatted("yes");
-                else ImGui::Text("no, %.2g", m.interpolation_error);
-                if (ImGui::IsItemHovered())
-                    ImGui::SetTooltip("largest distance from a point to the curve: %.3g", m.interpolation_error);
-                ImGui::TableNextColumn();
-                ImGui::TextUnformatted(compare::continuity_text(m.continuity).c_str());
-                ImGui::TableNextColumn();
-                ImGui::Text("%zu of %zu", m.locality.changed, m.locality.total);
             }
             ImGui::EndTable();
         }
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("Interpolates: largest distance from a point to the curve. Joints: the weakest "
-                            "continuity where pieces meet. Changed: pieces that move when P%d moves by 5%% of "
-                            "the picture; click a point to choose it.",
+        ImGui::TextDisabled("Through?: does the curve pass through every point (else the largest distance). "
+                            "Joints: the weakest continuity where pieces meet. Local?: pieces that change when "
+                            "P%d moves by 5%% of the picture; click a point to choose it.",
                             measured_index_);
-        ImGui::PopTextWrapPos();
         if (live_valid_) {
             ImGui::Text("Dragging P%d, pieces changed so far:", editor_.active());
             for (std::size_t f = 0; f < family_count(); ++f)
                 if (enabled_[f] && f < live_.size() && live_[f].total > 0)
-                    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(compare::all_families()[f].color)),
+                    ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(family_color(th, compare::all_families()[f])),
                                        "  %s: %zu of %zu", compare::all_families()[f].short_label, live_[f].changed,
                                        live_[f].total);
         } else {
             ImGui::TextDisabled("Drag a point to count the pieces that change, live.");
         }
+        ImGui::PopTextWrapPos();
     }
 
-    // The key, lower left, drawn through the world-coordinate helpers so SVG
-    // export records it; during a drag each row shows its changed pieces.
+    // The legend; during a drag each row shows how many of its pieces changed.
     void draw_legend(Canvas& canvas) {
         const Theme& th = canvas.theme();
-        const float s = canvas.ui_scale();
-        const View2D& v = canvas.view();
-        const double line = ImGui::GetTextLineHeightWithSpacing() + 2.0 * s;
-        glm::dvec2 at = v.viewport_origin() + glm::dvec2(18.0 * s, v.viewport_size().y - 14.0 * s);
-        for (std::size_t k = family_count(); k-- > 0;) {
+        std::vector<LegendRow> rows;
+        // On a small canvas (large UI scale, phone) the short names keep the key out of the way.
+        const glm::dvec2 canvas_size = canvas.view().viewport_size();
+        const bool compact = canvas_size.x < 560.0 * canvas.ui_scale() || canvas_size.y < 480.0 * canvas.ui_scale();
+        for (std::size_t k = 0; k < family_count(); ++k) {
             if (!enabled_[k]) continue;
             const FamilyInfo& info = compare::all_families()[k];
-            std::string text = info.label;
+            std::string text = compact ? info.short_label : info.label;
             if (!built_[k].curve) text += ": off (" + built_[k].error + ")";
             else if (live_valid_ && live_[k].total > 0)
                 text += ": " + std::to_string(live_[k].changed) + " of " + std::to_string(live_[k].total) +
                         " pieces changed";
-            const glm::dvec2 a = v.to_world(at), b = v.to_world(at + glm::dvec2(22.0 * s, 0));
-            canvas.polyline({a, b}, th.series_color(info.color), 3.0f * s);
-            canvas.label(b, text, built_[k].curve ? th.text : th.muted_text, {6, ImGui::GetFontSize() * 0.5 / s});
-            at.y -= line;
+            rows.push_back({text, family_color(th, info), false});
         }
+        draw_legend_rows(canvas, rows);
     }
 
     std::vector<P> points_;
@@ -397,6 +465,7 @@ private:
     bool show_joints_ = true;
     bool show_changed_ = true;
     bool show_ghost_ = true;
+    bool show_legend_ = true;
 
     // derived: the curves, keyed on points + families
     bool key_valid_ = false;

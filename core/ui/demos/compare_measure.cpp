@@ -68,13 +68,14 @@ int geometric_level(const ContinuityReport& r) { return (r.g2 && r.g1) ? 2 : r.g
 
 const std::vector<FamilyInfo>& all_families() {
     static const std::vector<FamilyInfo> list = {
-        // Colours: the two Catmull-Rom variants share a hue family.
-        {Family::lagrange, "lagrange", "Lagrange (equispaced)", "Lagrange", 3},
-        {Family::catmull_rom, "catmull-rom", "Catmull-Rom, uniform", "CR uniform", 1},
-        {Family::centripetal, "centripetal", "Catmull-Rom, centripetal", "CR centrip.", 5},
-        {Family::natural, "natural", "Natural cubic", "Natural", 2},
-        {Family::bspline, "bspline", "Cubic B-spline (open-uniform)", "B-spline", 0},
-        {Family::bezier, "bezier", "Bezier (one curve)", "Bezier", 6},
+        // Colours: the two Catmull-Rom variants share a hue family; none is
+        // the control points' colour.
+        {Family::lagrange, "lagrange", "Lagrange (equispaced)", "Lagrange", 3, 6},
+        {Family::catmull_rom, "catmull-rom", "Catmull-Rom, uniform", "CR uniform", 1, 1},
+        {Family::centripetal, "centripetal", "Catmull-Rom, centripetal", "CR centrip.", 5, 4},
+        {Family::natural, "natural", "Natural cubic", "Natural", 2, 2},
+        {Family::bspline, "bspline", "Cubic B-spline (open-uniform)", "B-spline", 0, 5},
+        {Family::bezier, "bezier", "Bezier (one curve)", "Bezier", 6, 7},
     };
     return list;
 }
@@ -122,7 +123,7 @@ ContinuitySummary weakest_continuity(const PiecewiseCurve<P>& curve) {
 }
 
 std::string continuity_text(const ContinuitySummary& s) {
-    if (s.joints == 0) return "C∞ (one piece)";
+    if (s.joints == 0) return "C∞ (1 piece)";
     if (s.parametric < 0) return "gap";
     std::string text = "C" + std::to_string(s.parametric);
     if (s.geometric > s.parametric) text += ", G" + std::to_string(s.geometric);

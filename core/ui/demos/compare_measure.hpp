@@ -29,8 +29,9 @@ struct FamilyInfo {
     Family family;
     const char* id;     // in the state document's "families"
     const char* label;  // legend
-    const char* short_label;  // table
-    int color;          // theme series index
+    const char* short_label;  // table, and the legend on a small canvas
+    int color_light;    // theme series index in the light theme
+    int color_dark;     // and in the dark one (whose series has yellows like the points)
 };
 
 // Every family, in legend order.
@@ -65,7 +66,7 @@ struct ContinuitySummary {
     int geometric = 2;       // weakest G^k
 };
 ContinuitySummary weakest_continuity(const PiecewiseCurve<glm::dvec2>& curve);
-// "C∞ (one piece)", "C2", "C1", "C1, G2", "C0, G1", "C0", "gap".
+// "C∞ (1 piece)", "C2", "C1", "C1, G2", "C0, G1", "C0", "gap".
 std::string continuity_text(const ContinuitySummary& summary);
 
 struct PieceChanges {

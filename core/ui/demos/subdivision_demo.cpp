@@ -47,9 +47,46 @@ void normalize_rule(SubdivisionRule& rule) {
     if (rule.scheme != SubdivisionScheme::four_point) rule.tension = 1.0 / 16.0;
 }
 
+// Pink in both themes: apart from the control points, the polygons and the
+// edge/vertex colours.
+ImU32 limit_color(const Theme& th) { return th.series_color(th.dark ? 6 : 3); }
+
 ImU32 with_alpha(ImU32 c, float alpha) {
     const auto a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * float((c >> IM_COL32_A_SHIFT) & 0xFF));
     return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
+}
+
+// A key in the canvas's lower-left corner on a translucent card, placed in
+// screen space and drawn through the world-coordinate helpers so SVG export
+// records it.
+struct LegendRow {
+    std::string text;
+    ImU32 color;
+    bool dot;  // a point swatch, else a line
+};
+
+void draw_legend_rows(Canvas& canvas, const std::vector<LegendRow>& rows) {
+    if (rows.empty()) return;
+    const Theme& th = canvas.theme();
+    const double s = canvas.ui_scale();
+    const View2D& v = canvas.view();
+    const double line = ImGui::GetTextLineHeightWithSpacing() + 2.0 * s;
+    double width = 0.0;
+    for (const auto& r : rows) width = std::max(width, double(ImGui::CalcTextSize(r.text.c_str()).x));
+    const glm::dvec2 corner = v.viewport_origin() + glm::dvec2(10.0 * s, v.viewport_size().y - 10.0 * s);
+    const glm::dvec2 size(width + 50.0 * s, line * double(rows.size()) + 8.0 * s);
+    // Clockwise on screen, as ImGui's anti-aliased fill expects.
+    canvas.filled_convex({v.to_world(corner), v.to_world(corner - glm::dvec2(0, size.y)),
+                          v.to_world(corner + glm::dvec2(size.x, -size.y)), v.to_world(corner + glm::dvec2(size.x, 0))},
+                         with_alpha(th.background, 0.85f));
+    glm::dvec2 at = corner + glm::dvec2(8.0 * s, 4.0 * s - size.y + 0.5 * line);
+    for (const auto& r : rows) {
+        const glm::dvec2 a = v.to_world(at), b = v.to_world(at + glm::dvec2(22.0 * s, 0));
+        if (r.dot) canvas.point(v.to_world(at + glm::dvec2(11.0 * s, 0)), 4.0f * canvas.ui_scale(), r.color, th.background);
+        else canvas.polyline({a, b}, r.color, 3.0f * canvas.ui_scale());
+        canvas.label(b, r.text, th.text, {6, ImGui::GetFontSize() * 0.5 / s});
+        at.y += line;
+    }
 }
 
 // [SECTION] the derived levels and limit curve, recomputed when the scene changes
@@ -91,8 +128,7 @@ public:
     }
 
     void controls(Canvas& canvas) override {
-        static const char* names[] = {"Chaikin corner cutting", "Cubic B-spline rule", "Four-point (interpolating)",
-                                      "Lane-Riesenfeld, degree d"};
+        static const char* names[] = {"Chaikin", "Cubic B-spline", "Four-point", "Lane-Riesenfeld"};
         int scheme = static_cast<int>(scene_.rule.scheme);
         if (ImGui::Combo("Scheme", &scheme, names, IM_ARRAYSIZE(names))) {
             scene_.rule.scheme = static_cast<SubdivisionScheme>(scheme);
@@ -137,7 +173,6 @@ public:
         if (derived_.shown > 0) {
             ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(0)), "  ● %zu edge points",
                                edges);
-            ImGui::SameLine();
             ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(2)), "  ● %zu vertex points",
                                lv.points.size() - edges);
         }
@@ -176,7 +211,7 @@ public:
                          th.point_outline);
             canvas.label(pts[i], "P" + std::to_string(i), th.text);
         }
-        if (derived_.error.empty()) draw_legend(canvas);
+        if (derived_.error.empty() && show_legend_) draw_legend(canvas);
     }
 
     state::Json save_state() const override { return state::curve_scene_fields<P>(state::CurveScene<P>{scene_}); }
@@ -197,7 +232,8 @@ public:
         return {{"polygon", "Control polygon (level 0)", 'p', &show_polygon_},
                 {"levels", "Earlier levels, fading", 'l', &show_levels_},
                 {"points", "Edge and vertex points", 'e', &show_points_},
-                {"limit", "Limit curve", 'c', &show_limit_}};
+                {"limit", "Limit curve", 'c', &show_limit_},
+                {"legend", "Legend on the canvas", 'k', &show_legend_}};
     }
 
     std::string explanation() const override {
@@ -350,7 +386,7 @@ private:
         const float s = canvas.ui_scale();
         const int shown = derived_.shown;
         if (show_limit_ && derived_.limit.size() > 1) {
-            canvas.polyline(derived_.limit, with_alpha(th.series_color(3), 0.7f), 6.0f * s, scene_.closed);
+            canvas.polyline(derived_.limit, with_alpha(limit_color(th), 0.7f), 6.0f * s, scene_.closed);
         }
         if (show_levels_) {
             // Older levels fainter: level k of `shown` at opacity 0.2 .. 0.6.
@@ -363,36 +399,31 @@ private:
         const auto& current = derived_.levels[std::size_t(shown)];
         if (shown > 0) canvas.polyline(current.points, th.curve, 2.0f * s, scene_.closed);
         if (show_points_ && shown > 0 && current.points.size() <= kMaxMarkedPoints) {
-            const float r = (current.points.size() > 400 ? 2.0f : 3.5f) * s;
+            // Dots shrink as the level fills up, so the polygon stays visible between them.
+            double length = 0.0;
+            for (std::size_t i = 1; i < current.points.size(); ++i)
+                length += glm::length(current.points[i] - current.points[i - 1]);
+            const double spacing_px = length * canvas.view().pixels_per_unit() / double(current.points.size());
+            const float r = static_cast<float>(std::clamp(0.28 * spacing_px, 1.5 * s, 3.5 * s));
             for (std::size_t i = 0; i < current.points.size(); ++i)
                 canvas.point(current.points[i], r,
                              current.is_edge_point[i] ? th.series_color(0) : th.series_color(2), th.background);
         }
     }
 
-    // A key in the canvas's lower-left corner, placed in screen space and
-    // drawn through the world-coordinate helpers so SVG export records it.
     void draw_legend(Canvas& canvas) {
         const Theme& th = canvas.theme();
-        const float s = canvas.ui_scale();
-        const View2D& v = canvas.view();
-        const double line = ImGui::GetTextLineHeightWithSpacing() + 2.0 * s;
-        glm::dvec2 at = v.viewport_origin() + glm::dvec2(18.0 * s, v.viewport_size().y - 14.0 * s);
-        const auto row = [&](const std::string& text, ImU32 color, bool dot) {
-            const glm::dvec2 a = v.to_world(at), b = v.to_world(at + glm::dvec2(22.0 * s, 0));
-            if (dot) canvas.point(v.to_world(at + glm::dvec2(11.0 * s, 0)), 4.0f * s, color, th.background);
-            else canvas.polyline({a, b}, color, 3.0f * s);
-            canvas.label(b, text, th.text, {6, ImGui::GetFontSize() * 0.5 / s});
-            at.y -= line;
-        };
-        if (show_limit_) row(derived_.limit_exact ? "limit curve" : "limit (approximated)", th.series_color(3), false);
-        if (show_levels_ && derived_.shown > 1) row("earlier levels", with_alpha(th.polygon, 0.5f), false);
-        if (derived_.shown > 0) row("level " + std::to_string(derived_.shown), th.curve, false);
+        std::vector<LegendRow> rows;
         if (show_points_ && derived_.shown > 0 &&
             derived_.levels[std::size_t(derived_.shown)].points.size() <= kMaxMarkedPoints) {
-            row("vertex point (an old point, moved)", th.series_color(2), true);
-            row("edge point (new, made from an edge)", th.series_color(0), true);
+            rows.push_back({"edge point (new)", th.series_color(0), true});
+            rows.push_back({"vertex point (old, moved)", th.series_color(2), true});
         }
+        if (derived_.shown > 0) rows.push_back({"level " + std::to_string(derived_.shown), th.curve, false});
+        if (show_levels_ && derived_.shown > 1) rows.push_back({"earlier levels", with_alpha(th.polygon, 0.5f), false});
+        if (show_limit_)
+            rows.push_back({derived_.limit_exact ? "limit curve" : "limit (approximated)", limit_color(th), false});
+        draw_legend_rows(canvas, rows);
     }
 
     Scene scene_;
@@ -404,6 +435,7 @@ private:
     bool show_levels_ = true;
     bool show_points_ = true;
     bool show_limit_ = true;
+    bool show_legend_ = true;
     PointEditor editor_;
 };
 
