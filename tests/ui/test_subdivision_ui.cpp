@@ -201,6 +201,10 @@ TEST_CASE("subdivision: every preset loads, through the App as the menu does") {
         d["demo"] = "subdivision";
         CHECK_MESSAGE(ui.set_state(d) == "", p.name);
         ui.frames(2);
-        for (const auto& [key, value] : p.fields.items()) CHECK_MESSAGE(ui.state()[key] == value, p.name << ": " << key);
+        const Json state = ui.state();
+        for (auto it = p.fields.begin(); it != p.fields.end(); ++it) {
+            const std::string key = it.key();
+            CHECK_MESSAGE(state[key] == it.value(), p.name << ": " << key);
+        }
     }
 }

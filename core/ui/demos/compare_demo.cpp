@@ -27,6 +27,8 @@ using compare::PieceChanges;
 // Above this many points the O(n²) interpolation measurement waits for the
 // end of a drag instead of running every frame.
 constexpr std::size_t kLiveMeasureLimit = 60;
+// Point names are drawn up to this many points; more would bury the picture.
+constexpr std::size_t kMaxLabels = 40;
 
 std::size_t family_count() { return compare::all_families().size(); }
 
@@ -189,7 +191,7 @@ public:
             const float r = canvas.handle_radius() * (hot ? 1.35f : sel ? 1.15f : 1.0f);
             canvas.point(points_[i], r, idx == editor_.active() ? th.point_active : hot ? th.point_hover : th.point,
                          sel ? th.marker : th.point_outline);
-            canvas.label(points_[i], "P" + std::to_string(i), th.text);
+            if (points_.size() <= kMaxLabels) canvas.label(points_[i], "P" + std::to_string(i), th.text);
         }
         if (show_legend_) draw_legend(canvas);
     }

@@ -31,6 +31,8 @@ constexpr std::size_t kMaxDrawnPoints = 200000;
 // The refinement that stands in for a limit curve without a closed form.
 constexpr std::size_t kMaxApproximationPoints = 40000;
 constexpr double kStepSeconds = 0.9;
+// Point names are drawn up to this many points; more would bury the picture.
+constexpr std::size_t kMaxLabels = 40;
 // Edge and vertex points are marked up to this many; beyond, they would merge.
 constexpr std::size_t kMaxMarkedPoints = 4096;
 
@@ -54,6 +56,21 @@ ImU32 limit_color(const Theme& th) { return th.series_color(th.dark ? 6 : 3); }
 ImU32 with_alpha(ImU32 c, float alpha) {
     const auto a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * float((c >> IM_COL32_A_SHIFT) & 0xFF));
     return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
+}
+
+// Deep levels put many points within one pixel; thick anti-aliased lines
+// through sub-pixel segments bulge at their joins, so points closer than
+// half a pixel to the last kept one are dropped (the last point is kept).
+std::vector<P> thinned(const View2D& view, const std::vector<P>& points) {
+    const double min_world = 0.5 / view.pixels_per_unit();
+    if (points.size() < 3) return points;
+    std::vector<P> out;
+    out.reserve(points.size());
+    out.push_back(points.front());
+    for (std::size_t i = 1; i + 1 < points.size(); ++i)
+        if (glm::length(points[i] - out.back()) >= min_world) out.push_back(points[i]);
+    out.push_back(points.back());
+    return out;
 }
 
 // A key in the canvas's lower-left corner on a translucent card, placed in
@@ -175,6 +192,8 @@ public:
                                edges);
             ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(2)), "  ● %zu vertex points",
                                lv.points.size() - edges);
+            if (lv.points.size() > kMaxMarkedPoints)
+                ImGui::TextDisabled("  (too dense to mark: more than %zu points)", kMaxMarkedPoints);
         }
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("%s", derived_.limit_note.c_str());
@@ -209,7 +228,7 @@ public:
             const float r = canvas.handle_radius() * (hot ? 1.35f : 1.0f);
             canvas.point(pts[i], r, idx == editor_.active() ? th.point_active : hot ? th.point_hover : th.point,
                          th.point_outline);
-            canvas.label(pts[i], "P" + std::to_string(i), th.text);
+            if (pts.size() <= kMaxLabels) canvas.label(pts[i], "P" + std::to_string(i), th.text);
         }
         if (derived_.error.empty() && show_legend_) draw_legend(canvas);
     }
@@ -386,18 +405,18 @@ private:
         const float s = canvas.ui_scale();
         const int shown = derived_.shown;
         if (show_limit_ && derived_.limit.size() > 1) {
-            canvas.polyline(derived_.limit, with_alpha(limit_color(th), 0.7f), 6.0f * s, scene_.closed);
+            canvas.polyline(thinned(canvas.view(), derived_.limit), with_alpha(limit_color(th), 0.7f), 6.0f * s, scene_.closed);
         }
         if (show_levels_) {
             // Older levels fainter: level k of `shown` at opacity 0.2 .. 0.6.
             for (int k = 1; k < shown; ++k) {
                 const float a = 0.2f + 0.4f * float(k) / float(shown);
-                canvas.polyline(derived_.levels[std::size_t(k)].points, with_alpha(th.polygon, a), 1.5f * s,
+                canvas.polyline(thinned(canvas.view(), derived_.levels[std::size_t(k)].points), with_alpha(th.polygon, a), 1.5f * s,
                                 scene_.closed);
             }
         }
         const auto& current = derived_.levels[std::size_t(shown)];
-        if (shown > 0) canvas.polyline(current.points, th.curve, 2.0f * s, scene_.closed);
+        if (shown > 0) canvas.polyline(thinned(canvas.view(), current.points), th.curve, 2.0f * s, scene_.closed);
         if (show_points_ && shown > 0 && current.points.size() <= kMaxMarkedPoints) {
             // Dots shrink as the level fills up, so the polygon stays visible between them.
             double length = 0.0;
