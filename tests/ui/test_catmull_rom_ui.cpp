@@ -1,0 +1,221 @@
+// The Catmull-Rom / cardinal demo through the real ImGui layer: editing,
+// overlays, options in the state, the uniform loop against centripetal
+// spacing, degenerate input, presets and the continuity of the joints.
+#include <doctest/doctest.h>
+
+#include "ui/demo.hpp"
+#include "ui_harness.hpp"
+
+using splinelab::test::UiHarness;
+using Json = splinelab::state::Json;
+
+namespace {
+
+glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
+
+Json doc(Json fields) {
+    fields["version"] = 1;
+    fields["demo"] = "catmull-rom";
+    return fields;
+}
+
+std::string export_svg(UiHarness& ui) {
+    ui.app().take_requests();
+    ui.app().export_svg();
+    ui.frames(1);
+    auto req = ui.app().take_requests();
+    REQUIRE(req.files.size() == 1);
+    return req.files[0].bytes;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+std::unique_ptr<splinelab::ui::Demo> make_demo() {
+    const auto* info = splinelab::ui::DemoRegistry::instance().find("catmull-rom");
+    REQUIRE(info != nullptr);
+    return info->make();
+}
+
+const Json kTight = {{0, 0}, {1, 1}, {1.1, 1}, {2, 0}};
+
+}  // namespace
+
+TEST_CASE("catmull-rom: default scene is Catmull-Rom (s = 1/2), uniform, reflected ends, open") {
+    UiHarness ui("catmull-rom");
+    const Json s = ui.state();
+    CHECK(s["demo"] == "catmull-rom");
+    CHECK(s["tension"] == 0.5);
+    CHECK(s["alpha"] == 0.0);
+    CHECK(s["end"] == "reflect");
+    CHECK(s["tangent_rule"] == "chord-difference");
+    CHECK(s["closed"] == false);
+    CHECK(s["points"].size() == 6);
+    CHECK(ui.handles().size() == 6);
+}
+
+TEST_CASE("catmull-rom: drag moves one point; double-click adds, right-click deletes") {
+    UiHarness ui("catmull-rom");
+    const Json before = ui.state();
+    auto h = ui.handles();
+    ui.drag(h[2], h[2] + glm::dvec2(0, -50));
+    Json s = ui.state();
+    CHECK(point(s, 2).y > point(before, 2).y + 0.1);  // up on screen is up in the world
+    for (std::size_t i : {0u, 1u, 3u, 4u, 5u}) CHECK(point(s, i) == point(before, i));
+
+    ui.double_click(ui.empty_canvas_point());
+    CHECK(ui.state()["points"].size() == 7);
+    h = ui.handles();
+    ui.click(h[0], 1);
+    s = ui.state();
+    CHECK(s["points"].size() == 6);
+    CHECK(point(s, 0) == point(before, 1));  // the old P1 is the new P0
+    ui.ctrl_key(ImGuiKey_Z);
+    CHECK(ui.state()["points"].size() == 7);
+}
+
+TEST_CASE("catmull-rom: overlay shortcuts switch the overlays in the state") {
+    UiHarness ui("catmull-rom");
+    Json o = ui.state()["overlays"];
+    CHECK(o["polygon"] == true);
+    CHECK(o["tangents"] == true);
+    CHECK(o["phantoms"] == true);
+    CHECK(o["bezier"] == false);
+    CHECK(o["loops"] == true);
+    ui.type("tezpl");
+    o = ui.state()["overlays"];
+    CHECK(o["tangents"] == false);
+    CHECK(o["phantoms"] == false);
+    CHECK(o["bezier"] == true);
+    CHECK(o["polygon"] == false);
+    CHECK(o["loops"] == false);
+}
+
+TEST_CASE("catmull-rom: the Bezier overlay draws the two inner control points of every segment") {
+    UiHarness ui("catmull-rom");
+    ui.type("tep");  // leave only the curve, the points and (next) the Bezier points
+    const std::size_t without = count(export_svg(ui), "<circle");
+    CHECK(without == 6);  // the six data points
+    ui.type("z");
+    // Reflected ends: six points, five segments, two inner Bezier points each.
+    CHECK(count(export_svg(ui), "<circle") == 6 + 2 * 5);
+}
+
+TEST_CASE("catmull-rom: phantom points are drawn for reflect and duplicate, not for tangent guides") {
+    UiHarness ui("catmull-rom");
+    ui.type("t");  // tangents off, so only points and phantoms are circles
+    std::string svg = export_svg(ui);
+    CHECK(count(svg, "<circle") == 6 + 2);
+    CHECK(svg.find("P₋₁") != std::string::npos);
+    Json s = ui.state();
+    s["end"] = "duplicate";
+    REQUIRE(ui.set_state(s) == "");
+    svg = export_svg(ui);
+    CHECK(count(svg, "<circle") == 6 + 2);
+    CHECK(svg.find("P₋₁ = P0") != std::string::npos);
+    s["end"] = "tangent-guides";
+    REQUIRE(ui.set_state(s) == "");
+    svg = export_svg(ui);
+    CHECK(count(svg, "<circle") == 6);
+    CHECK(svg.find("P₋₁") == std::string::npos);
+}
+
+TEST_CASE("catmull-rom: uniform spacing ties a loop into the short segment; centripetal does not") {
+    UiHarness ui("catmull-rom", {1280, 800},
+                 doc({{"points", kTight}, {"alpha", 0.0}, {"tangent_rule", "barry-goldman"}}).dump());
+    CHECK(count(export_svg(ui), ">loop<") == 1);
+    for (double alpha : {0.5, 1.0}) {
+        for (const char* rule : {"barry-goldman", "chord-difference"}) {
+            CAPTURE(alpha);
+            CAPTURE(rule);
+            REQUIRE(ui.set_state(doc({{"points", kTight}, {"alpha", alpha}, {"tangent_rule", rule}})) == "");
+            CHECK(count(export_svg(ui), ">loop<") == 0);
+        }
+    }
+    // The loop marks are an overlay.
+    REQUIRE(ui.set_state(doc({{"points", kTight}, {"alpha", 0.0}})) == "");
+    ui.type("l");
+    CHECK(count(export_svg(ui), ">loop<") == 0);
+}
+
+TEST_CASE("catmull-rom: tension, alpha, tangent rule and closed round-trip through the state") {
+    UiHarness ui("catmull-rom");
+    Json s = ui.state();
+    s["tension"] = 0.2;
+    s["alpha"] = 0.3;
+    s["tangent_rule"] = "barry-goldman";
+    s["closed"] = true;
+    REQUIRE(ui.set_state(s) == "");
+    const Json back = ui.state();
+    CHECK(back["tension"] == 0.2);
+    CHECK(back["alpha"] == 0.3);
+    CHECK(back["tangent_rule"] == "barry-goldman");
+    CHECK(back["closed"] == true);
+    CHECK(ui.set_state(doc({{"points", kTight}, {"alpha", 2.0}})).find("alpha") != std::string::npos);
+    CHECK(ui.set_state(doc({{"points", kTight}, {"end", "mirror"}})).find("\"end\" must be one of") == 0);
+    CHECK(ui.set_state(doc({{"points", kTight}, {"tensoin", 1}})) == "unknown field \"tensoin\"");
+    CHECK(ui.state() == back);
+}
+
+TEST_CASE("catmull-rom: degenerate input shows a notice and keeps running") {
+    // Tangent guides need four points; closed needs three; coincident points
+    // with alpha > 0 give a zero knot interval.
+    for (const Json& fields :
+         {Json{{"points", {{0, 0}, {1, 1}, {2, 0}}}, {"end", "tangent-guides"}},
+          Json{{"points", {{0, 0}, {1, 1}}}, {"closed", true}},
+          Json{{"points", {{0, 0}, {1, 1}, {1, 1}, {2, 0}}}, {"alpha", 0.5}}}) {
+        CAPTURE(fields.dump());
+        UiHarness ui("catmull-rom", {1280, 800}, doc(fields).dump());
+        CHECK(ui.state()["points"] == fields["points"]);
+        const std::string svg = export_svg(ui);
+        CHECK(svg.find("<polyline") != std::string::npos);  // the dashed polygon is still drawn
+        auto h = ui.handles();
+        ui.drag(h[0], h[0] + glm::dvec2(20, 20));
+        ui.frames(2);
+        CHECK(point(ui.state(), 0) != glm::dvec2(0, 0));
+        auto demo = make_demo();
+        REQUIRE(demo->load_state(fields) == "");
+        CHECK(!demo->inspected_curve().has_value());
+    }
+}
+
+TEST_CASE("catmull-rom: every preset loads, and the joints are C1 but not C2") {
+    auto demo = make_demo();
+    const auto presets = demo->presets();
+    CHECK(presets.size() >= 5);
+    UiHarness ui("catmull-rom");
+    for (const auto& p : presets) {
+        CAPTURE(p.name);
+        CHECK(ui.set_state(doc(p.fields)) == "");
+        CHECK(demo->load_state(p.fields) == "");
+        const auto curve = demo->inspected_curve();
+        REQUIRE(curve.has_value());
+        bool any_c2_break = false;
+        for (const auto& j : curve->joints()) {
+            CHECK(j.continuity.c1);
+            any_c2_break = any_c2_break || !j.continuity.c2;
+        }
+        CHECK(any_c2_break);
+    }
+}
+
+TEST_CASE("catmull-rom: centripetal spacing needs the Barry-Goldman tangent for its no-loop guarantee") {
+    auto demo = make_demo();
+    Json fields;
+    for (const auto& p : demo->presets())
+        if (p.name.find("still loops") != std::string::npos) fields = p.fields;
+    REQUIRE(fields.is_object());
+    CHECK(fields["alpha"] == 0.5);
+    CHECK(fields["tangent_rule"] == "chord-difference");
+    UiHarness ui("catmull-rom", {1280, 800}, doc(fields).dump());
+    CHECK(count(export_svg(ui), ">loop<") == 1);
+    fields["tangent_rule"] = "barry-goldman";
+    REQUIRE(ui.set_state(doc(fields)) == "");
+    CHECK(count(export_svg(ui), ">loop<") == 0);
+    fields["alpha"] = 0.0;  // uniform spacing happens not to loop here either
+    REQUIRE(ui.set_state(doc(fields)) == "");
+    CHECK(count(export_svg(ui), ">loop<") == 0);
+}

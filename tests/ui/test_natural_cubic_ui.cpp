@@ -1,0 +1,213 @@
+// The natural cubic demo, registered as "natural-cubic" and
+// "natural-cubic-closed", through the real ImGui layer: editing, the clamped
+// tangent handles, boundary and parameterisation in the state, the locality
+// shading during a drag, degenerate input, presets and C2 joints.
+#include <doctest/doctest.h>
+
+#include "ui/demo.hpp"
+#include "ui_harness.hpp"
+
+using splinelab::test::UiHarness;
+using Json = splinelab::state::Json;
+
+namespace {
+
+glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
+
+Json doc(const char* id, Json fields) {
+    fields["version"] = 1;
+    fields["demo"] = id;
+    return fields;
+}
+
+std::string export_svg(UiHarness& ui) {
+    ui.app().take_requests();
+    ui.app().export_svg();
+    ui.frames(1);
+    auto req = ui.app().take_requests();
+    REQUIRE(req.files.size() == 1);
+    return req.files[0].bytes;
+}
+
+std::unique_ptr<splinelab::ui::Demo> make_demo(const char* id) {
+    const auto* info = splinelab::ui::DemoRegistry::instance().find(id);
+    REQUIRE(info != nullptr);
+    return info->make();
+}
+
+const char* const kIds[] = {"natural-cubic", "natural-cubic-closed"};
+
+}  // namespace
+
+TEST_CASE("natural-cubic: the two ids start open/natural and closed") {
+    UiHarness open("natural-cubic");
+    CHECK(open.state()["boundary"] == "natural");
+    CHECK(open.state()["parameterization"] == "uniform");
+    CHECK(!open.state().contains("end_tangents"));
+    UiHarness closed("natural-cubic-closed");
+    CHECK(closed.state()["demo"] == "natural-cubic-closed");
+    CHECK(closed.state()["boundary"] == "closed");
+    // A closed document may leave "boundary" out; an open one may close.
+    CHECK(closed.set_state(doc("natural-cubic-closed", {{"points", {{0, 0}, {1, 0}, {0, 1}}}})) == "");
+    CHECK(closed.state()["boundary"] == "closed");
+    CHECK(open.set_state(doc("natural-cubic", {{"points", {{0, 0}, {1, 0}, {0, 1}}}, {"boundary", "closed"}})) == "");
+    CHECK(open.state()["boundary"] == "closed");
+}
+
+TEST_CASE("natural-cubic: drag, add and delete, for both ids") {
+    for (const char* id : kIds) {
+        CAPTURE(id);
+        UiHarness ui(id);
+        const Json before = ui.state();
+        const std::size_t n = before["points"].size();
+        auto h = ui.handles();
+        REQUIRE(h.size() == n);
+        ui.drag(h[1], h[1] + glm::dvec2(40, 0));
+        Json s = ui.state();
+        CHECK(point(s, 1).x > point(before, 1).x + 0.1);
+        for (std::size_t i = 0; i < n; ++i)
+            if (i != 1) CHECK(point(s, i) == point(before, i));
+        ui.double_click(ui.empty_canvas_point());
+        CHECK(ui.state()["points"].size() == n + 1);
+        h = ui.handles();
+        ui.click(h[3], 1);
+        CHECK(ui.state()["points"].size() == n);
+        ui.ctrl_key(ImGuiKey_Z);
+        CHECK(ui.state()["points"].size() == n + 1);
+    }
+}
+
+TEST_CASE("natural-cubic: a drag changes every segment (no local control), and the canvas says so") {
+    for (const char* id : kIds) {
+        CAPTURE(id);
+        UiHarness ui(id);
+        const auto h = ui.handles();
+        const std::size_t n = ui.state()["points"].size();
+        const std::size_t segments = std::string(id) == "natural-cubic" ? n - 1 : n;
+        const std::string message = std::to_string(segments) + " of " + std::to_string(segments) + " segments changed";
+        CHECK(export_svg(ui).find("segments changed") == std::string::npos);  // nothing before a drag
+        ui.move_to(h[0]);
+        ui.press(0);
+        for (int k = 1; k <= 4; ++k) ui.move_to(h[0] + glm::dvec2(0, -10.0 * k));
+        const std::string during = export_svg(ui);
+        CHECK(during.find(message) != std::string::npos);
+        ui.release(0);
+        CHECK(export_svg(ui).find(message) != std::string::npos);  // the last drag's shading stays
+        ui.type("l");  // the overlay hides it
+        CHECK(ui.state()["overlays"]["locality"] == false);
+        CHECK(export_svg(ui).find("segments changed") == std::string::npos);
+        ui.type("l");
+        CHECK(export_svg(ui).find(message) != std::string::npos);
+        ui.ctrl_key(ImGuiKey_Z);  // any other edit (here: undo the drag) ends the locality view
+        CHECK(export_svg(ui).find("segments changed") == std::string::npos);
+    }
+}
+
+TEST_CASE("natural-cubic: clamped ends get two tangent handles that edit end_tangents") {
+    UiHarness ui("natural-cubic", {1280, 800},
+                 doc("natural-cubic", {{"points", {{-3, 0}, {-1, 1}, {1, -1}, {3, 0}}},
+                                       {"boundary", "clamped"},
+                                       {"end_tangents", {{2, 0}, {0, 2}}}})
+                     .dump());
+    const auto h = ui.handles();
+    REQUIRE(h.size() == 6);  // four points, two handles
+    const Json before = ui.state();
+    ui.drag(h[4], h[4] + glm::dvec2(0, -30));  // the start handle, upwards
+    Json s = ui.state();
+    CHECK(s["points"] == before["points"]);
+    CHECK(s["end_tangents"][0][1].get<double>() > 0.1);
+    CHECK(s["end_tangents"][1] == before["end_tangents"][1]);
+    // Moving P0 carries its handle along: the tangent is unchanged.
+    const Json mid = ui.state();
+    ui.drag(ui.handles()[0], ui.handles()[0] + glm::dvec2(-20, 0));
+    s = ui.state();
+    CHECK(s["end_tangents"] == mid["end_tangents"]);
+    CHECK(point(s, 0).x < point(mid, 0).x);
+    // Right-clicking a handle deletes nothing.
+    ui.click(ui.handles()[5], 1);
+    CHECK(ui.state()["points"].size() == 4);
+    CHECK(ui.handles().size() == 6);
+}
+
+TEST_CASE("natural-cubic: overlay shortcuts and the comb") {
+    UiHarness ui("natural-cubic");
+    Json o = ui.state()["overlays"];
+    CHECK(o["polygon"] == true);
+    CHECK(o["locality"] == true);
+    CHECK(o["comb"] == false);
+    const std::size_t lines = [&] {
+        const std::string svg = export_svg(ui);
+        std::size_t k = 0;
+        for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++k;
+        return k;
+    }();
+    ui.type("cp");
+    o = ui.state()["overlays"];
+    CHECK(o["comb"] == true);
+    CHECK(o["polygon"] == false);
+    const std::string svg = export_svg(ui);
+    std::size_t k = 0;
+    for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++k;
+    CHECK(k > lines + 20);  // the comb's teeth
+}
+
+TEST_CASE("natural-cubic: bad states are refused and change nothing") {
+    UiHarness ui("natural-cubic");
+    const Json before = ui.state();
+    const Json pts = {{0, 0}, {1, 1}, {2, 0}};
+    CHECK(ui.set_state(doc("natural-cubic", {{"points", pts}, {"boundary", "clamped"}})).find("end_tangents") !=
+          std::string::npos);
+    CHECK(ui.set_state(doc("natural-cubic", {{"points", pts}, {"params", {0, 1}}})).find("\"params\"") == 0);
+    CHECK(ui.set_state(doc("natural-cubic", {{"points", pts}, {"boundary", "periodic"}})).find("\"boundary\"") == 0);
+    CHECK(ui.set_state(doc("natural-cubic", {{"points", {{0, 0}}}})).find("\"points\"") == 0);
+    CHECK(ui.state() == before);
+    // Explicit parameters are kept, and dropped when a point is added.
+    REQUIRE(ui.set_state(doc("natural-cubic", {{"points", pts}, {"params", {0, 1, 3}}})) == "");
+    CHECK(ui.state()["params"] == Json({0, 1, 3}));
+    ui.double_click(ui.empty_canvas_point());
+    CHECK(ui.state()["points"].size() == 4);
+    CHECK(!ui.state().contains("params"));
+}
+
+TEST_CASE("natural-cubic: degenerate input shows a notice and keeps running") {
+    for (const Json& fields :
+         {Json{{"points", {{0, 0}, {1, 1}, {2, 0}}}, {"boundary", "not-a-knot"}},
+          Json{{"points", {{0, 0}, {1, 1}}}, {"boundary", "closed"}},
+          Json{{"points", {{0, 0}, {1, 1}, {1, 1}, {2, 0}}}, {"parameterization", "chord-length"}}}) {
+        for (const char* id : kIds) {
+            CAPTURE(fields.dump());
+            CAPTURE(id);
+            UiHarness ui(id, {1280, 800}, doc(id, fields).dump());
+            CHECK(ui.state()["points"] == fields["points"]);
+            CHECK(export_svg(ui).find("<circle") != std::string::npos);  // the points are still drawn
+            const auto h = ui.handles();
+            ui.drag(h[0], h[0] + glm::dvec2(25, 10));
+            CHECK(point(ui.state(), 0) != glm::dvec2(0, 0));
+            auto demo = make_demo(id);
+            REQUIRE(demo->load_state(fields) == "");
+            CHECK(!demo->inspected_curve().has_value());
+        }
+    }
+}
+
+TEST_CASE("natural-cubic: every preset loads under both ids, and every joint is C2") {
+    for (const char* id : kIds) {
+        auto demo = make_demo(id);
+        const auto presets = demo->presets();
+        CHECK(presets.size() >= 5);
+        UiHarness ui(id);
+        for (const auto& p : presets) {
+            CAPTURE(id);
+            CAPTURE(p.name);
+            CHECK(ui.set_state(doc(id, p.fields)) == "");
+            CHECK(ui.state()["boundary"] == p.fields["boundary"]);
+            REQUIRE(demo->load_state(p.fields) == "");
+            const auto curve = demo->inspected_curve();
+            REQUIRE(curve.has_value());
+            const auto joints = curve->joints(splinelab::ContinuityTolerance{1e-7, 1e-7, 0.0});
+            CHECK(!joints.empty());
+            for (const auto& j : joints) CHECK(j.continuity.c2);
+            CHECK(curve->closed() == (p.fields["boundary"] == "closed"));
+        }
+    }
+}
