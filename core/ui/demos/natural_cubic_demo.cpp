@@ -102,8 +102,7 @@ public:
         }
         if (!scene_.params.empty()) {
             ImGui::TextDisabled("Explicit parameters from the state.");
-            ImGui::SameLine();
-            if (ImGui::SmallButton("Drop them")) scene_.params.clear();
+            if (ImGui::SmallButton("Use uniform/chord length instead")) scene_.params.clear();
         }
         ImGui::TextDisabled("Double-click: add, right-click: delete");
         refresh();
@@ -449,19 +448,27 @@ private:
         const auto& u = spline_->params();
         const int per = static_cast<int>(std::clamp<std::size_t>(600 / std::max<std::size_t>(segs, 1), 2, 40));
         std::vector<std::vector<double>> k(segs);
-        double most = 0.0, jump = 0.0;
+        double most = 0.0, lo = 0.0, hi = 0.0, jump = 0.0;
         for (std::size_t i = 0; i < segs; ++i) {
             const CubicHermite<P> seg = spline_->segment(i);
             k[i].resize(std::size_t(per) + 1);
             for (int j = 0; j <= per; ++j) {
                 k[i][std::size_t(j)] = segment_curvature(seg, double(j) / per);
-                if (std::isfinite(k[i][std::size_t(j)])) most = std::max(most, std::abs(k[i][std::size_t(j)]));
+                const double kappa = k[i][std::size_t(j)];
+                if (!std::isfinite(kappa)) continue;
+                most = std::max(most, std::abs(kappa));
+                lo = std::min(lo, kappa);
+                hi = std::max(hi, kappa);
             }
             if (i > 0) jump = std::max(jump, std::abs(k[i].front() - k[i - 1].back()));
         }
         if (scene_.ends.condition == EndCondition::Closed && segs > 1)
             jump = std::max(jump, std::abs(k.front().front() - k.back().back()));
-        const double ymax = most > 0 ? most * 1.1 : 1.0;
+        // The y range always holds 0, so the sign of κ reads off the plot.
+        if (!(hi > lo)) hi = 1.0;
+        const double margin = 0.08 * (hi - lo);
+        lo -= margin;
+        hi += margin;
 
         ImGui::TextUnformatted("Signed curvature κ(u); knots dotted");
         const float width = ImGui::GetContentRegionAvail().x, height = 140.0f * sc;
@@ -475,7 +482,7 @@ private:
         const double u0 = u.front(), u1 = u.back();
         const auto sx = [&](double x) { return p0.x + pad + float((x - u0) / (u1 - u0)) * (width - 2 * pad); };
         const auto sy = [&](double y) {
-            return p0.y + 0.5f * height - float(std::clamp(y / ymax, -1.0, 1.0)) * (0.5f * height - pad);
+            return p1.y - pad - float((std::clamp(y, lo, hi) - lo) / (hi - lo)) * (height - 2 * pad);
         };
         dl->PushClipRect(p0, p1, true);
         dl->AddLine({p0.x, sy(0)}, {p1.x, sy(0)}, th.grid);
