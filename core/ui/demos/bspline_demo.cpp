@@ -57,20 +57,16 @@ public:
     void controls(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        ImGui::Text("%d control points, degree p = %d (order %d)", static_cast<int>(scene_.points.size()),
-                    scene_.degree, scene_.degree + 1);
+        ImGui::TextWrapped("%d control points, degree p = %d (order %d)", static_cast<int>(scene_.points.size()),
+                           scene_.degree, scene_.degree + 1);
         int p = scene_.degree;
         if (ImGui::SliderInt("degree p", &p, 1, kMaxDemoDegree)) set_degree(p);
 
         ImGui::BeginDisabled(scene_.closed);
-        int mode = static_cast<int>(scene_.knot_mode);
-        bool mode_changed = ImGui::RadioButton("uniform", &mode, 0);
-        ImGui::SameLine();
-        mode_changed |= ImGui::RadioButton("open uniform", &mode, 1);
-        ImGui::SameLine();
-        mode_changed |= ImGui::RadioButton("custom", &mode, 2);
+        KnotMode mode = scene_.knot_mode;
+        const bool mode_changed = knot_mode_radios(mode);
         ImGui::EndDisabled();
-        if (mode_changed) set_knot_mode(static_cast<KnotMode>(mode));
+        if (mode_changed) set_knot_mode(mode);
         if (ImGui::Checkbox("closed (periodic)", &scene_.closed)) {
             insert_preview_ = false;
             knot_editor_.select(-1);
@@ -205,7 +201,7 @@ public:
         } else {
             draw_span_samples(canvas, spans, th.curve, 2.5f * s);
         }
-        if (show_knots_) {
+        if (show_knots_ && point_radius(canvas) > 3.0f * s) {  // not where they would pave the curve
             const auto& t = curve->knots().values();
             for (std::size_t i = pu; i + pu < t.size(); ++i)
                 if (i == pu || t[i] != t[i - 1]) canvas.point(poly.evaluate(t[i]), 3.0f * s, th.curve, th.background);
@@ -493,19 +489,31 @@ private:
         }
     }
 
+    // The handle size, smaller where the points crowd on screen (long curves).
+    float point_radius(const Canvas& canvas) const {
+        double len = 0;
+        for (std::size_t i = 1; i < scene_.points.size(); ++i) len += glm::length(scene_.points[i] - scene_.points[i - 1]);
+        const double spacing = len * canvas.view().pixels_per_unit() / double(std::max<std::size_t>(1, scene_.points.size() - 1));
+        return std::clamp(static_cast<float>(0.3 * spacing), 1.0f * canvas.ui_scale(), canvas.handle_radius());
+    }
+
     void draw_points(Canvas& canvas) {
         const Theme& th = canvas.theme();
         const glm::dvec2 v0 = canvas.view().viewport_origin(), v1 = v0 + canvas.view().viewport_size();
         const bool labels = scene_.points.size() <= 60;
+        const auto names = labels ? point_names(canvas.view(), scene_.points) : std::vector<std::string>{};
+        const float radius = point_radius(canvas);
+        const bool crowded = radius < 2.5f * canvas.ui_scale();
         for (std::size_t i = 0; i < scene_.points.size(); ++i) {
             const glm::dvec2 sp = canvas.view().to_screen(scene_.points[i]);
             if (sp.x < v0.x - 20 || sp.x > v1.x + 20 || sp.y < v0.y - 20 || sp.y > v1.y + 20) continue;
             const int idx = static_cast<int>(i);
             const bool hot = idx == editor_.hovered() || idx == editor_.active();
-            const float r = canvas.handle_radius() * (hot ? 1.35f : 1.0f) * (labels ? 1.0f : 0.6f);
+            if (crowded && !hot) continue;  // zoom in to see them; they stay pickable
+            const float r = (hot ? 1.35f : 1.0f) * radius;
             const ImU32 fill = idx == editor_.active() ? th.point_active : hot ? th.point_hover : th.point;
             canvas.point(scene_.points[i], r, fill, th.point_outline);
-            if (labels) canvas.label(scene_.points[i], "P" + std::to_string(i), th.text);
+            if (labels && !names[i].empty()) point_label(canvas, scene_.points[i], names[i], th.text, r);
         }
     }
 

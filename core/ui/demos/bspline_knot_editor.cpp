@@ -90,10 +90,52 @@ KnotWindow knot_window(const KnotVector& knots, double u) {
     return {t[lo], t[hi]};
 }
 
+bool knot_mode_radios(state::KnotMode& mode) {
+    int m = static_cast<int>(mode);
+    bool changed = false;
+    const char* labels[] = {"uniform", "open uniform", "custom"};
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    for (int i = 0; i < 3; ++i) {
+        const float w = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(labels[i]).x;
+        if (i > 0 && ImGui::GetItemRectMax().x + style.ItemSpacing.x + w < right) ImGui::SameLine();
+        changed |= ImGui::RadioButton(labels[i], &m, i);
+    }
+    if (changed) mode = static_cast<state::KnotMode>(m);
+    return changed;
+}
+
+std::vector<std::string> point_names(const View2D& view, const std::vector<glm::dvec2>& points) {
+    std::vector<std::string> names(points.size());
+    std::vector<std::size_t> shown_as(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        shown_as[i] = i;
+        names[i] = "P" + std::to_string(i);
+        const glm::dvec2 s = view.to_screen(points[i]);
+        for (std::size_t j : {i - 1, std::size_t(0)}) {
+            if (i == 0 || glm::length(view.to_screen(points[j]) - s) >= 3.0) continue;
+            shown_as[i] = shown_as[j];
+            names[shown_as[i]] += " = P" + std::to_string(i);
+            names[i].clear();
+            break;
+        }
+    }
+    return names;
+}
+
+void point_label(Canvas& canvas, glm::dvec2 at, const std::string& text, ImU32 color, float radius_px) {
+    const double s = canvas.ui_scale();
+    const double gap = 4.0 + double(radius_px) / s;  // in unscaled pixels, as Canvas::label takes them
+    const double width = double(ImGui::CalcTextSize(text.c_str()).x);
+    const double right = canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
+    const bool flip = canvas.view().to_screen(at).x + gap * s + width > right - 4.0;
+    canvas.label(at, text, color, {flip ? -gap - width / s : gap, -gap});
+}
+
 // [SECTION] basis plot
 
 void basis_plot(const BasisPlotSpec& spec, const Theme& theme, float ui_scale, float height) {
-    ImGui::TextUnformatted(spec.title.c_str());
+    ImGui::TextWrapped("%s", spec.title.c_str());
     if (!spec.knots) return;
     const KnotVector& kv = *spec.knots;
     const std::vector<double>& t = kv.values();

@@ -38,6 +38,19 @@ struct KnotWindow {
 };
 KnotWindow knot_window(const KnotVector& knots, double u);
 
+// Radio buttons for the three knot modes, wrapping onto a new line when the
+// panel is narrow. Returns true when the choice changed.
+bool knot_mode_radios(state::KnotMode& mode);
+
+// "P0", "P1", ...; a point drawn on top of an earlier one (within 3 pixels of
+// its predecessor or of P0, as where a closed-looking curve ends) is named
+// with it, "P0 = P8", and gets "" itself, so labels never overprint.
+std::vector<std::string> point_names(const View2D& view, const std::vector<glm::dvec2>& points);
+
+// A point's label to its upper right, or upper left near the canvas's right
+// edge so it stays readable. radius_px: the drawn point's radius.
+void point_label(Canvas& canvas, glm::dvec2 at, const std::string& text, ImU32 color, float radius_px);
+
 // [SECTION] basis plot
 
 struct BasisPlotSpec {

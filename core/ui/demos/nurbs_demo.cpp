@@ -95,16 +95,12 @@ public:
     void controls(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        ImGui::Text("%d control points, degree p = %d", static_cast<int>(scene_.points.size()), scene_.degree);
+        ImGui::TextWrapped("%d control points, degree p = %d", static_cast<int>(scene_.points.size()), scene_.degree);
         int p = scene_.degree;
         if (ImGui::SliderInt("degree p", &p, 1, kMaxDemoDegree)) set_degree(p);
-        int mode = static_cast<int>(scene_.knot_mode);
-        bool mode_changed = ImGui::RadioButton("uniform", &mode, 0);
-        ImGui::SameLine();
-        mode_changed |= ImGui::RadioButton("open uniform", &mode, 1);
-        ImGui::SameLine();
-        mode_changed |= ImGui::RadioButton("custom", &mode, 2);
-        if (mode_changed) set_knot_mode(static_cast<KnotMode>(mode));
+        KnotMode mode = scene_.knot_mode;
+        const bool mode_changed = knot_mode_radios(mode);
+        if (mode_changed) set_knot_mode(mode);
 
         const int sel = editor_.selected();
         if (sel >= 0 && sel < static_cast<int>(scene_.weights.size())) {
@@ -115,7 +111,9 @@ public:
         } else {
             ImGui::TextDisabled("Click a point to set its weight.");
         }
-        ImGui::TextDisabled("Shift+drag a point up/down: change its weight");
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("Shift+drag a point up or down to change its weight.");
+        ImGui::PopTextWrapPos();
 
         const auto curve = build();
         if (!curve) return;
@@ -421,6 +419,7 @@ private:
 
     void draw_points(Canvas& canvas) {
         const Theme& th = canvas.theme();
+        const auto names = point_names(canvas.view(), scene_.points);
         for (std::size_t i = 0; i < scene_.points.size(); ++i) {
             const int idx = static_cast<int>(i);
             const bool hot = idx == editor_.hovered() || idx == editor_.active();
@@ -432,10 +431,11 @@ private:
                                : hot || idx == editor_.selected() ? th.point_hover
                                                                   : th.point;
             canvas.point(scene_.points[i], r, fill, th.point_outline);
+            if (names[i].empty()) continue;
             char buf[48];
-            if (show_weights_) std::snprintf(buf, sizeof buf, "P%d  w=%.3g", idx, w);
-            else std::snprintf(buf, sizeof buf, "P%d", idx);
-            canvas.label(scene_.points[i], buf, th.text, {8.0 + r / canvas.ui_scale(), -8.0});
+            if (show_weights_) std::snprintf(buf, sizeof buf, "%s  w=%.3g", names[i].c_str(), w);
+            else std::snprintf(buf, sizeof buf, "%s", names[i].c_str());
+            point_label(canvas, scene_.points[i], buf, th.text, r);
         }
     }
 
