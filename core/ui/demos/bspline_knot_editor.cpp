@@ -129,7 +129,9 @@ void point_label(Canvas& canvas, glm::dvec2 at, const std::string& text, ImU32 c
     const double width = double(ImGui::CalcTextSize(text.c_str()).x);
     const double right = canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
     const bool flip = canvas.view().to_screen(at).x + gap * s + width > right - 4.0;
-    canvas.label(at, text, color, {flip ? -gap - width / s : gap, -gap});
+    // Flipped labels go below the point, clear of the labels of points on its row.
+    const double below = gap + double(ImGui::GetFontSize()) / s;
+    canvas.label(at, text, color, flip ? glm::dvec2{-gap - width / s, below} : glm::dvec2{gap, -gap});
 }
 
 // [SECTION] basis plot

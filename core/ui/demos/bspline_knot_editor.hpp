@@ -47,7 +47,7 @@ bool knot_mode_radios(state::KnotMode& mode);
 // with it, "P0 = P8", and gets "" itself, so labels never overprint.
 std::vector<std::string> point_names(const View2D& view, const std::vector<glm::dvec2>& points);
 
-// A point's label to its upper right, or upper left near the canvas's right
+// A point's label to its upper right, or lower left near the canvas's right
 // edge so it stays readable. radius_px: the drawn point's radius.
 void point_label(Canvas& canvas, glm::dvec2 at, const std::string& text, ImU32 color, float radius_px);
 

@@ -221,7 +221,10 @@ public:
             canvas.dashed_polyline(conic, th.tangent, 1.5f * s, 6.0f * s);
             char buf[80];
             std::snprintf(buf, sizeof buf, "max radial error %.1e", conic_error(*curve));
-            canvas.label(reference_->center, buf, th.tangent, {-60, 10});
+            // In the canvas's lower right corner, clear of the points and their labels.
+            const glm::dvec2 corner = canvas.view().viewport_origin() + canvas.view().viewport_size();
+            const double w = double(ImGui::CalcTextSize(buf).x);
+            canvas.label(canvas.view().to_world(corner - glm::dvec2(w + 16.0 * s, 12.0 * s)), buf, th.tangent, {0, 0});
         }
         if (show_point_) {
             const glm::dvec2 c = eval(current_u(*curve));
