@@ -26,6 +26,8 @@ if(NOT EMSCRIPTEN)
     set_tests_properties(browser PROPERTIES TIMEOUT 600)
   endif()
   if(SPLINELAB_APPS)
+    add_test(NAME cli
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh" $<TARGET_FILE:splinelab> "${PROJECT_SOURCE_DIR}")
     add_test(NAME native-screenshot
       COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/native/screenshot_test.sh"
               $<TARGET_FILE:splinelab-app> "${CMAKE_BINARY_DIR}/screenshots/native")

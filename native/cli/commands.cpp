@@ -1,0 +1,213 @@
+#include "commands.hpp"
+
+#include <algorithm>
+#include <utility>
+#include <variant>
+
+#include <nlohmann/json.hpp>
+
+#include "state/curve_scene.hpp"
+#include "svg_figure.hpp"
+
+namespace splinelab::cli {
+namespace {
+
+using state::CurveScene;
+using state::SubdivisionScene;
+
+const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, natural-cubic, natural-cubic-closed, "
+                                "bspline, nurbs, subdivision";
+
+// The envelope, then the demo: only the curve demos have one curve to show.
+Result<state::SceneDocument> read_curve_document(const std::string& text) {
+    auto doc = state::parse_scene_document(text);
+    if (!doc) return make_error(doc.error());
+    const std::string& id = doc->demo;
+    if (state::is_curve_demo(id)) return doc;
+    for (const char* other : {"compare", "animation", "forward-differencing", "surface"})
+        if (id == other)
+            return make_error("demo \"" + id + "\" has no single curve to work on; splinelab reads the curve demos: " +
+                              kCurveDemos);
+    return make_error("unknown demo \"" + id + "\"; splinelab reads the curve demos: " + kCurveDemos);
+}
+
+// Parses the scene in the dimension of its points and calls fn(doc, scene)
+// with a CurveScene<dvec2> or CurveScene<dvec3>.
+template <class Fn>
+Result<bool> with_scene(const std::string& text, Fn&& fn) {
+    auto doc = read_curve_document(text);
+    if (!doc) return make_error(doc.error());
+    if (state::point_dimension(doc->body) == 3) {
+        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value());
+        if (!scene) return make_error(scene.error());
+        return fn(doc.value(), scene.value());
+    }
+    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
+    if (!scene) return make_error(scene.error());
+    return fn(doc.value(), scene.value());
+}
+
+template <class P>
+void print_row(std::FILE* out, double first, const P& p) {
+    std::fprintf(out, "%.17g", first);
+    for (int k = 0; k < P::length(); ++k) std::fprintf(out, ",%.17g", p[k]);
+    std::fputc('\n', out);
+}
+
+template <class P>
+const char* coordinate_header() {
+    return P::length() == 3 ? "x,y,z" : "x,y";
+}
+
+template <class P>
+Result<bool> sample_scene(const CurveScene<P>& scene, long long samples, std::FILE* out) {
+    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) {
+        auto polygon = state::refine_subdivision_scene(*sub);
+        if (!polygon) return make_error(polygon.error());
+        std::fprintf(out, "i,%s\n", coordinate_header<P>());
+        for (std::size_t i = 0; i < polygon->size(); ++i) print_row(out, double(i), (*polygon)[i]);
+        return true;
+    }
+    auto curve = state::build_curve(scene);
+    if (!curve) return make_error(curve.error());
+    const double a = curve->begin(), b = curve->end();
+    std::fprintf(out, "u,%s\n", coordinate_header<P>());
+    for (long long i = 0; i < samples; ++i) {
+        // The last parameter is b itself, not a + (b - a) * 1 rounded.
+        const double s = static_cast<double>(i) / static_cast<double>(samples - 1);
+        const double u = i + 1 == samples ? b : a + (b - a) * s;
+        print_row(out, u, curve->position(u));
+    }
+    return true;
+}
+
+using OrderedJson = nlohmann::ordered_json;
+
+template <class P>
+Result<OrderedJson> subdivision_info(const state::SceneDocument& doc, const SubdivisionScene<P>& s) {
+    auto curve = SubdivisionCurve<P>::create(s.points, s.closed, s.rule);
+    if (!curve) return make_error(curve.error());
+    auto levels = curve->levels(s.levels);
+    if (!levels) return make_error(levels.error());
+    OrderedJson counts = OrderedJson::array();
+    for (const auto& level : levels.value()) counts.push_back(level.points.size());
+    const state::Json fields = state::curve_scene_fields<P>(CurveScene<P>{s});
+    OrderedJson j;
+    j["demo"] = doc.demo;
+    j["dimension"] = P::length();
+    j["scheme"] = fields["scheme"];
+    j["closed"] = s.closed;
+    j["levels"] = s.levels;
+    j["point_counts"] = counts;
+    return j;
+}
+
+template <class P>
+Result<OrderedJson> curve_info(const state::SceneDocument& doc, const CurveScene<P>& scene) {
+    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) return subdivision_info(doc, *sub);
+    auto curve = state::build_curve(scene);
+    if (!curve) return make_error(curve.error());
+    auto params = state::scene_parameters(scene);
+    if (!params) return make_error(params.error());
+    OrderedJson joints = OrderedJson::array();
+    for (const auto& joint : curve->joints()) {
+        const ContinuityReport& c = joint.continuity;
+        OrderedJson j;
+        j["u"] = joint.u;
+        j["C0"] = c.c0;
+        j["C1"] = c.c1;
+        j["C2"] = c.c2;
+        j["G1"] = c.g1;
+        j["G2"] = c.g2;
+        j["tangent_angle"] = c.tangent_angle;
+        j["position_gap"] = c.position_gap;
+        joints.push_back(std::move(j));
+    }
+    OrderedJson j;
+    j["demo"] = doc.demo;
+    j["dimension"] = P::length();
+    j["domain"] = {curve->begin(), curve->end()};
+    j["parameters"] = params.value();
+    j["points"] = state::scene_points(scene).size();
+    j["segments"] = curve->piece_count();
+    j["closed"] = curve->closed();
+    j["joints"] = std::move(joints);
+    return j;
+}
+
+// The curve sampled piece by piece, so every joint is a vertex of the polyline.
+template <class P>
+std::vector<glm::dvec2> sample_for_drawing(const PiecewiseCurve<P>& curve) {
+    const std::size_t per_piece = std::clamp<std::size_t>(4096 / curve.piece_count(), 16, 128);
+    std::vector<glm::dvec2> out;
+    for (std::size_t i = 0; i < curve.piece_count(); ++i) {
+        const auto& piece = curve.piece(i);
+        for (std::size_t k = 0; k < per_piece; ++k) {
+            const double u = piece.begin + (piece.end - piece.begin) * double(k) / double(per_piece);
+            out.push_back(glm::dvec2(piece.evaluate(u).position));
+        }
+    }
+    out.push_back(glm::dvec2(curve.piece(curve.piece_count() - 1).evaluate(curve.end()).position));
+    return out;
+}
+
+template <class P>
+std::vector<glm::dvec2> to_2d(const std::vector<P>& points) {
+    std::vector<glm::dvec2> out;
+    out.reserve(points.size());
+    for (const P& p : points) out.push_back(glm::dvec2(p));  // 3D: orthographic view onto x-y
+    return out;
+}
+
+template <class P>
+Result<std::string> scene_svg(const state::SceneDocument& doc, const CurveScene<P>& scene, const SvgOptions& options) {
+    SvgFigure figure;
+    figure.width = options.width;
+    figure.height = options.height;
+    figure.title = "Spline Lab: " + doc.demo;
+    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) {
+        auto polygon = state::refine_subdivision_scene(*sub);
+        if (!polygon) return make_error(polygon.error());
+        figure.curve = to_2d(polygon.value());
+        figure.curve_closed = sub->closed;
+    } else {
+        auto curve = state::build_curve(scene);
+        if (!curve) return make_error(curve.error());
+        figure.curve = sample_for_drawing(curve.value());
+        figure.curve_closed = curve->closed();
+    }
+    if (options.polygon) {
+        figure.polygon = to_2d(state::scene_points(scene));
+        figure.polygon_closed = state::scene_closed(scene);
+    }
+    return render_svg(figure);
+}
+
+}  // namespace
+
+Result<bool> run_sample(const std::string& state_text, long long samples, std::FILE* out) {
+    return with_scene(state_text, [&](const state::SceneDocument&, const auto& scene) {
+        return sample_scene(scene, samples, out);
+    });
+}
+
+Result<bool> run_info(const std::string& state_text, std::FILE* out) {
+    return with_scene(state_text, [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+        auto info = curve_info(doc, scene);
+        if (!info) return make_error(info.error());
+        const std::string text = info->dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+        std::fprintf(out, "%s\n", text.c_str());
+        return true;
+    });
+}
+
+Result<bool> run_svg(const std::string& state_text, const SvgOptions& options, std::FILE* out) {
+    return with_scene(state_text, [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+        auto svg = scene_svg(doc, scene, options);
+        if (!svg) return make_error(svg.error());
+        std::fputs(svg->c_str(), out);
+        return true;
+    });
+}
+
+}  // namespace splinelab::cli

@@ -1,0 +1,32 @@
+// The three commands of the splinelab CLI (sample, info, svg), on a state
+// document already read into memory. They print to `out` and report a bad
+// state or bad option as an Error; main.cpp turns that into one line on
+// stderr and exit code 2. Nothing here touches files.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "math/result.hpp"
+
+namespace splinelab::cli {
+
+inline constexpr long long kDefaultSamples = 101;
+inline constexpr long long kMinSamples = 2;
+inline constexpr long long kMaxSamples = 10'000'000;
+
+struct SvgOptions {
+    double width = 800;
+    double height = 600;
+    bool polygon = false;  // also draw the control polygon and its points
+};
+
+// CSV "u,x,y[,z]": n parameters spread uniformly over the whole domain,
+// endpoints included. Subdivision: the refined polygon as "i,x,y[,z]".
+Result<bool> run_sample(const std::string& state_text, long long samples, std::FILE* out);
+// A JSON summary: domain, parameters, segments, joints with their continuity.
+Result<bool> run_info(const std::string& state_text, std::FILE* out);
+// A standalone SVG figure of the curve (3D scenes: projected onto x-y).
+Result<bool> run_svg(const std::string& state_text, const SvgOptions& options, std::FILE* out);
+
+}  // namespace splinelab::cli

@@ -1,0 +1,224 @@
+#!/usr/bin/env bash
+# Tests of the splinelab CLI: output formats, stdin, exit codes and one-line
+# errors, and every example document in docs/state-format.md.
+#   run_cli_tests.sh path/to/splinelab path/to/repo
+set -u
+bin=${1:?usage: run_cli_tests.sh SPLINELAB REPO_DIR}
+repo=${2:?usage: run_cli_tests.sh SPLINELAB REPO_DIR}
+fx="$repo/tests/cli/fixtures"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+
+pass() { passed=$((passed + 1)); }
+fail() { failed=$((failed + 1)); echo "FAIL: $*" >&2; }
+# check NAME COMMAND...: passes when the command succeeds.
+check() { local name=$1; shift; if "$@"; then pass; else fail "$name"; fi; }
+
+# run ARGS...: runs splinelab, leaving $tmp/out, $tmp/err and $rc.
+run() { "$bin" "$@" >"$tmp/out" 2>"$tmp/err"; rc=$?; }
+run_stdin() { local input=$1; shift; "$bin" "$@" <"$input" >"$tmp/out" 2>"$tmp/err"; rc=$?; }
+
+# py 'python body' reading the output from sys.stdin; exit status is the verdict.
+py() { python3 -c "import json, sys, math; $1" <"$tmp/out"; }
+
+# expect_error NAME ARGS...: exit 2, nothing on stdout, one line "splinelab: ..." on stderr.
+expect_error() {
+    local name=$1; shift
+    run "$@"
+    local lines; lines=$(wc -l <"$tmp/err")
+    if [[ $rc -eq 2 && $lines -eq 1 && ! -s "$tmp/out" ]] && grep -q '^splinelab: ' "$tmp/err"; then
+        pass
+    else
+        fail "$name: rc=$rc, stderr lines=$lines: $(head -c 300 "$tmp/err")"
+    fi
+}
+expect_error_stdin() {
+    local name=$1 input=$2; shift 2
+    run_stdin "$input" "$@"
+    local lines; lines=$(wc -l <"$tmp/err")
+    if [[ $rc -eq 2 && $lines -eq 1 ]] && grep -q '^splinelab: ' "$tmp/err"; then pass
+    else fail "$name: rc=$rc, stderr lines=$lines: $(head -c 300 "$tmp/err")"; fi
+}
+# stderr_mentions NAME TEXT: the last error message contains TEXT.
+stderr_mentions() { if grep -qF -- "$2" "$tmp/err"; then pass; else fail "$1: stderr lacks '$2': $(cat "$tmp/err")"; fi; }
+
+# ---- help
+run --help
+check "--help exits 0" test $rc -eq 0
+check "--help prints usage" grep -q '^usage: splinelab' "$tmp/out"
+run sample --help
+check "sample --help exits 0" test $rc -eq 0
+
+# ---- sample
+run sample "$fx/natural-cubic.json"
+check "sample exits 0" test $rc -eq 0
+check "sample header u,x,y" test "$(head -n1 "$tmp/out")" = "u,x,y"
+check "sample default 101 rows" test "$(($(wc -l <"$tmp/out") - 1))" -eq 101
+check "sample endpoints are the first and last point of an interpolating spline" py '
+rows = [list(map(float, l.split(","))) for l in sys.stdin.read().split()[1:]]
+pts = [[0, 0], [1, 2], [3, 1], [4, 3], [6, 0]]
+ok = rows[0][0] == 0 and rows[-1][0] == 4
+ok = ok and all(abs(a - b) < 1e-12 for a, b in zip(rows[0][1:], pts[0]))
+ok = ok and all(abs(a - b) < 1e-12 for a, b in zip(rows[-1][1:], pts[-1]))
+# uniform spread over [0, 4]
+ok = ok and all(abs(r[0] - 4 * i / 100) < 1e-15 for i, r in enumerate(rows))
+sys.exit(0 if ok else 1)'
+
+run sample "$fx/lagrange.json" --samples 7
+check "--samples 7 gives 7 rows" test "$(($(wc -l <"$tmp/out") - 1))" -eq 7
+check "lagrange endpoints interpolate" py '
+rows = [list(map(float, l.split(","))) for l in sys.stdin.read().split()[1:]]
+sys.exit(0 if rows[0][1:] == [0, 0] and max(abs(rows[-1][1] - 4), abs(rows[-1][2] - 3)) < 1e-12 else 1)'
+run sample --samples=2 "$fx/lagrange.json"
+check "--samples=2 before the path" test "$(($(wc -l <"$tmp/out") - 1))" -eq 2
+
+run sample "$fx/line.json" --samples 1001
+check "a line through 2 points samples exactly collinear values" py '
+rows = [list(map(float, l.split(","))) for l in sys.stdin.read().split()[1:]]
+ok = len(rows) == 1001 and rows[0] == [0, 0, 0] and rows[-1] == [1, 2, 1]
+ok = ok and all(x == 2 * y and y == u for u, x, y in rows)
+sys.exit(0 if ok else 1)'
+check "numbers printed with full precision" grep -q '^0.001,0.002,0.001$' "$tmp/out"
+check "full precision: 17 significant digits" grep -q '^0.0030000000000000001,' "$tmp/out"
+
+run sample "$fx/bspline-3d.json" --samples 5
+check "3D header u,x,y,z" test "$(head -n1 "$tmp/out")" = "u,x,y,z"
+check "3D rows have 4 columns" py 'sys.exit(0 if all(len(l.split(",")) == 4 for l in sys.stdin.read().split()) else 1)'
+
+run sample "$fx/subdivision.json"
+check "subdivision header i,x,y" test "$(head -n1 "$tmp/out")" = "i,x,y"
+check "subdivision: chaikin doubles a closed square twice (16 points)" test "$(($(wc -l <"$tmp/out") - 1))" -eq 16
+
+run_stdin "$fx/line.json" sample - --samples 3
+check "stdin '-' works" test "$rc" -eq 0 -a "$(wc -l <"$tmp/out")" -eq 4
+
+# ---- info
+run info "$fx/natural-cubic.json"
+check "info exits 0" test $rc -eq 0
+check "info: natural cubic joints are all C2" py '
+j = json.load(sys.stdin)
+ok = j["demo"] == "natural-cubic" and j["dimension"] == 2 and j["domain"] == [0, 4]
+ok = ok and j["parameters"] == [0, 1, 2, 3, 4] and j["segments"] == 4 and j["closed"] is False
+ok = ok and len(j["joints"]) == 3 and all(x["C0"] and x["C1"] and x["C2"] and x["G2"] for x in j["joints"])
+ok = ok and [x["u"] for x in j["joints"]] == [1, 2, 3]
+ok = ok and all(x["position_gap"] < 1e-12 and x["tangent_angle"] < 1e-9 for x in j["joints"])
+sys.exit(0 if ok else 1)'
+run info "$fx/catmull-rom.json"
+check "info: catmull-rom joints C1, C2 false" py '
+j = json.load(sys.stdin)
+sys.exit(0 if j["joints"] and all(x["C1"] and x["C2"] is False for x in j["joints"]) else 1)'
+run info "$fx/nurbs-circle.json"
+check "info: NURBS circle joints G1 and C1" py '
+j = json.load(sys.stdin)
+sys.exit(0 if [x["u"] for x in j["joints"]] == [0.25, 0.5, 0.75] and all(x["G1"] and x["C1"] for x in j["joints"]) else 1)'
+run info "$fx/bspline-3d.json"
+check "info: 3D open-uniform knots" py '
+j = json.load(sys.stdin)
+sys.exit(0 if j["dimension"] == 3 and j["parameters"] == [0, 0, 0, 0, 0.5, 1, 1, 1, 1] and j["segments"] == 2 else 1)'
+run info "$fx/subdivision.json"
+check "info: subdivision levels and point counts" py '
+j = json.load(sys.stdin)
+sys.exit(0 if j["levels"] == 2 and j["point_counts"] == [4, 8, 16] and j["scheme"] == "chaikin" else 1)'
+
+# ---- svg
+run svg "$fx/catmull-rom.json" --polygon --width 640 --height 360
+check "svg exits 0" test $rc -eq 0
+check "svg starts with <?xml" test "$(head -c 5 "$tmp/out")" = "<?xml"
+check "svg has the curve" grep -q '<polyline class="curve"' "$tmp/out"
+check "svg --polygon draws the control points" test "$(grep -c '<circle' "$tmp/out")" -eq 5
+check "svg size" grep -q 'viewBox="0 0 640 360"' "$tmp/out"
+check "svg is well-formed XML inside the viewBox" py '
+import xml.etree.ElementTree as ET
+root = ET.fromstring(sys.stdin.read().split("?>", 1)[1])
+ns = "{http://www.w3.org/2000/svg}"
+pts = [tuple(map(float, p.split(","))) for p in root.find(ns + "polyline[@class=\"curve\"]").get("points").split()]
+sys.exit(0 if root.tag == ns + "svg" and all(0 <= x <= 640 and 0 <= y <= 360 for x, y in pts) else 1)'
+run svg "$fx/line.json"
+check "svg: y points up (the line rises to the right)" py '
+import re
+pts = re.search(r"class=\"curve\"[^>]* points=\"([^\"]*)\"", sys.stdin.read()).group(1).split()
+(x0, y0), (x1, y1) = [tuple(map(float, p.split(","))) for p in (pts[0], pts[-1])]
+sys.exit(0 if x1 > x0 and y1 < y0 else 1)'
+check "svg without --polygon has no points" test "$(grep -c '<circle' "$tmp/out")" -eq 0
+run svg "$fx/subdivision.json"
+check "svg: closed subdivision is a polygon" grep -q '<polygon class="curve"' "$tmp/out"
+run_stdin "$fx/bspline-3d.json" svg -
+check "svg of a 3D scene from stdin" grep -q '<polyline class="curve"' "$tmp/out"
+
+# ---- errors: exit 2, one line on stderr
+expect_error "invalid JSON" info "$fx/invalid-json.json"
+stderr_mentions "invalid JSON" "not valid JSON"
+expect_error "wrong version" info "$fx/wrong-version.json"
+stderr_mentions "wrong version" "unsupported state version 2"
+expect_error "unknown demo" sample "$fx/unknown-demo.json"
+stderr_mentions "unknown demo" '"spirograph"'
+expect_error "bad field" svg "$fx/bad-field.json"
+stderr_mentions "bad field" 'unknown field "tensoin"'
+expect_error "too few points" sample "$fx/too-few-points.json"
+expect_error "compare demo" info "$fx/compare.json"
+stderr_mentions "compare demo" '"compare" has no single curve'
+for demo in animation forward-differencing surface; do
+    echo "{\"version\": 1, \"demo\": \"$demo\"}" >"$tmp/$demo.json"
+    expect_error "$demo demo" sample "$tmp/$demo.json"
+done
+expect_error "missing file" info "$tmp/no-such-file.json"
+stderr_mentions "missing file" "no-such-file.json"
+expect_error "--samples 1" sample "$fx/line.json" --samples 1
+expect_error "--samples too many" sample "$fx/line.json" --samples 10000001
+expect_error "--samples not a number" sample "$fx/line.json" --samples many
+expect_error "--samples missing value" sample "$fx/line.json" --samples
+stderr_mentions "--samples" "--samples must be a whole number"
+expect_error "--width 0" svg "$fx/line.json" --width 0
+expect_error "--polygon for sample" sample "$fx/line.json" --polygon
+expect_error "no command" 
+expect_error "unknown command" plot "$fx/line.json"
+expect_error "missing state path" info
+expect_error "two state paths" info "$fx/line.json" "$fx/line.json"
+printf '[1, 2, 3]' >"$tmp/array.json"
+expect_error "not an object" info "$tmp/array.json"
+python3 -c 'print("{\"version\": 1, \"demo\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"pad\": \"" + " " * (1 << 20) + "\"}")' >"$tmp/huge.json"
+expect_error "over 1 MiB" info "$tmp/huge.json"
+stderr_mentions "over 1 MiB" "too large"
+printf '{"version": 1, "demo": "bezier", "points": [[0, 0], [1, 1]\n\n' >"$tmp/multiline.json"
+expect_error_stdin "invalid JSON on stdin" "$tmp/multiline.json" info -
+stderr_mentions "invalid JSON on stdin" "<stdin>"
+printf '{"version": 1, "demo": "bezier", "points": [[0, 0, 0], [1, 1]]}' >"$tmp/mixed.json"
+expect_error "mixed dimensions" sample "$tmp/mixed.json"
+stderr_mentions "mixed dimensions" '"points"[1]'
+
+# ---- every example in docs/state-format.md is valid
+doc="$repo/docs/state-format.md"
+if [[ -f "$doc" ]]; then
+    mkdir -p "$tmp/examples"
+    python3 - "$doc" "$tmp/examples" <<'PY'
+import json, re, sys, os
+text = open(sys.argv[1], encoding="utf-8").read()
+curve = {"bezier", "lagrange", "hermite", "catmull-rom", "natural-cubic", "natural-cubic-closed",
+         "bspline", "nurbs", "subdivision"}
+n = 0
+for i, block in enumerate(re.findall(r"```json\n(.*?)```", text, re.S)):
+    try:
+        demo = json.loads(block).get("demo")
+    except (ValueError, AttributeError):
+        demo = "invalid"  # kept, so that the CLI's rejection fails the test
+    if demo == "invalid" or demo in curve:
+        n += 1
+        with open(os.path.join(sys.argv[2], "example-%02d-%s.json" % (i, demo)), "w", encoding="utf-8") as f:
+            f.write(block)
+PY
+    count=0
+    for example in "$tmp"/examples/*.json; do
+        [[ -e "$example" ]] || continue
+        count=$((count + 1))
+        run info "$example"
+        if [[ $rc -eq 0 ]]; then pass; else fail "docs example $(basename "$example"): $(cat "$tmp/err")"; fi
+    done
+    check "docs/state-format.md has an example for every curve demo (found $count)" test "$count" -ge 10
+else
+    fail "docs/state-format.md is missing"
+fi
+
+echo "$passed passed, $failed failed"
+[[ $failed -eq 0 ]]
