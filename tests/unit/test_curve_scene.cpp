@@ -4,6 +4,7 @@
 // evaluator. No file IO: runs natively and under node alike.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 #include <variant>
 
@@ -143,7 +144,9 @@ const std::string kSquare = R"("points": [[0, 0], [1, 0], [1, 1], [0, 1]])";
 
 TEST_CASE_TEMPLATE("parse(fields(scene)) reproduces the scene for every curve demo", P, glm::dvec2, glm::dvec3) {
     std::vector<std::string> seen;
-    for (const auto& [id, scene] : sample_scenes<P>()) {
+    for (const auto& entry : sample_scenes<P>()) {
+        const std::string& id = entry.first;
+        const CurveScene<P>& scene = entry.second;
         CAPTURE(id);
         const Json document = make_scene_document(id, curve_scene_fields<P>(scene));
         // Through text, as a file or URL carries it.
