@@ -191,6 +191,12 @@ bool is_curve_demo(const std::string& demo) {
     return false;
 }
 
+const std::vector<std::string>& presentation_fields(const std::string& demo) {
+    static const std::vector<std::string> none;
+    static const std::vector<std::string> lagrange = {"runge"};
+    return demo == "lagrange" ? lagrange : none;
+}
+
 template <class P>
 Result<CurveScene<P>> parse_curve_scene(const SceneDocument& doc, const std::vector<std::string>& extra) {
     const Json& d = doc.body;

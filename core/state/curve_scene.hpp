@@ -118,4 +118,9 @@ Result<std::vector<double>> scene_parameters(const CurveScene<P>& scene);
 
 bool is_curve_demo(const std::string& demo);
 
+// The fields a demo's UI adds to its curve scene besides the geometry (the
+// lagrange demo's "runge" switch), for parse_curve_scene's extra_fields.
+// Readers that want only the curve (the CLI) accept and ignore them.
+const std::vector<std::string>& presentation_fields(const std::string& demo);
+
 }  // namespace splinelab::state

@@ -32,17 +32,19 @@ Result<state::SceneDocument> read_curve_document(const std::string& text) {
 }
 
 // Parses the scene in the dimension of its points and calls fn(doc, scene)
-// with a CurveScene<dvec2> or CurveScene<dvec3>.
+// with a CurveScene<dvec2> or CurveScene<dvec3>. A demo's presentation
+// fields are accepted (a document exported from the app reads as is) and
+// do not change the curve.
 template <class Fn>
 Result<bool> with_scene(const std::string& text, Fn&& fn) {
     auto doc = read_curve_document(text);
     if (!doc) return make_error(doc.error());
     if (state::point_dimension(doc->body) == 3) {
-        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value());
+        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value(), state::presentation_fields(doc->demo));
         if (!scene) return make_error(scene.error());
         return fn(doc.value(), scene.value());
     }
-    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
+    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value(), state::presentation_fields(doc->demo));
     if (!scene) return make_error(scene.error());
     return fn(doc.value(), scene.value());
 }

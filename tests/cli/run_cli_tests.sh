@@ -122,6 +122,12 @@ check "info: subdivision levels and point counts" py '
 j = json.load(sys.stdin)
 sys.exit(0 if j["levels"] == 2 and j["point_counts"] == [4, 8, 16] and j["scheme"] == "chaikin" else 1)'
 
+printf '{"version": 1, "demo": "lagrange", "points": [[-1, 0], [0, 1], [1, 0]], "runge": true, "t": 0.5}' >"$tmp/runge.json"
+run info "$tmp/runge.json"
+check "info accepts a demo's presentation field (lagrange \"runge\")" test $rc -eq 0
+printf '{"version": 1, "demo": "hermite", "points": [[0, 0], [1, 1]], "tangents": [[1, 0], [1, 0]], "runge": true}' >"$tmp/runge-hermite.json"
+expect_error "presentation fields belong to their demo" info "$tmp/runge-hermite.json"
+
 # ---- svg
 run svg "$fx/catmull-rom.json" --polygon --width 640 --height 360
 check "svg exits 0" test $rc -eq 0

@@ -138,6 +138,8 @@ std::string doc(const std::string& demo, const std::string& fields) {
 
 const std::string kSquare = R"("points": [[0, 0], [1, 0], [1, 1], [0, 1]])";
 
+std::string doc_text_with_runge() { return doc("lagrange", kSquare + R"(, "runge": true)"); }
+
 }  // namespace
 
 // [SECTION] round trip
@@ -185,6 +187,15 @@ TEST_CASE("defaults: a document with points only") {
     CHECK(std::get<SubdivisionScene<glm::dvec2>>(sub.value()).closed);
     // Common fields are accepted by every curve demo.
     CHECK(parse_error(doc("lagrange", kSquare + R"(, "overlays": {"hull": true}, "t": 0.25)")).empty());
+}
+
+TEST_CASE("presentation fields are accepted only by their demo") {
+    CHECK(presentation_fields("lagrange") == std::vector<std::string>{"runge"});
+    CHECK(presentation_fields("bezier").empty());
+    auto parsed = parse_scene_document(doc_text_with_runge());
+    REQUIRE(parsed.ok());
+    CHECK(contains(parse_curve_scene<glm::dvec2>(parsed.value()).error(), "unknown field \"runge\""));
+    CHECK(parse_curve_scene<glm::dvec2>(parsed.value(), presentation_fields("lagrange")).ok());
 }
 
 // [SECTION] errors name the field
