@@ -1,0 +1,26 @@
+# ---- the benchmark: a program, not a timed test (speed never fails a build).
+# It is built in every normal build (SPLINELAB_BENCH defaults to ON) so it
+# cannot rot; scripts/bench.sh runs it natively and as wasm under node.
+add_executable(splinelab_bench bench_main.cpp)
+target_link_libraries(splinelab_bench PRIVATE splinelab_math splinelab_warnings)
+if(EMSCRIPTEN)
+  target_compile_options(splinelab_bench PRIVATE -O3)
+  target_link_options(splinelab_bench PRIVATE -O3
+    -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1)
+endif()
+add_custom_target(bench DEPENDS splinelab_bench)
+
+# Only checks that the program runs to the end; the times are not looked at.
+if(SPLINELAB_TESTS)
+  if(EMSCRIPTEN)
+    add_test(NAME bench-smoke-wasm
+      COMMAND node --no-experimental-fetch $<TARGET_FILE:splinelab_bench> --quick)
+  else()
+    add_test(NAME bench-smoke COMMAND splinelab_bench --quick)
+    # The wasm build's bench too, when this ctest drives a wasm tree (scripts/test.sh).
+    if(SPLINELAB_WASM_BUILD_DIR)
+      add_test(NAME bench-smoke-wasm
+        COMMAND "${NODE}" --no-experimental-fetch "${SPLINELAB_WASM_BUILD_DIR}/tests/bench/splinelab_bench.js" --quick)
+    endif()
+  endif()
+endif()

@@ -1,0 +1,216 @@
+// Spline Lab benchmark: how fast the hot paths of the math library run,
+// natively and as wasm under node. Not a test: it reports times, it never
+// fails on them. scripts/bench.sh runs both builds and writes BENCHMARKS.md.
+//
+//   splinelab_bench [--quick] [--reps K] [--cold-malloc]
+//
+// --quick shrinks every case (for the bench-smoke ctest, which only checks
+// that the program runs). --cold-malloc leaves glibc's allocator at its
+// defaults (see keep_freed_memory), to see what page faults cost. Output: one JSON line per case, then a table.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "bench_harness.hpp"
+#include "math/bspline.hpp"
+#include "math/bspline_sampling.hpp"
+#include "math/natural_cubic.hpp"
+#include "math/subdivision.hpp"
+
+#ifdef __EMSCRIPTEN__
+#include <emscripten/heap.h>
+#else
+#include <sys/resource.h>
+#endif
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
+using namespace splinelab;
+using namespace splinelab::bench;
+using glm::dvec2;
+
+namespace {
+
+#ifdef __EMSCRIPTEN__
+constexpr const char* kPlatform = "wasm";
+#else
+constexpr const char* kPlatform = "native";
+#endif
+
+struct Options {
+    bool quick = false;
+    int reps = 15;
+};
+
+double checksum(const std::vector<dvec2>& points, std::size_t count) {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < count; ++i) sum += points[i].x + 0.5 * points[i].y;
+    return sum;
+}
+
+std::vector<dvec2> random_points(std::size_t n, std::uint64_t seed) {
+    SplitMix rng(seed);
+    std::vector<dvec2> p(n);
+    for (dvec2& q : p) q = dvec2(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    return p;
+}
+
+// [SECTION] 1 + 2: the piecewise power form of a uniform cubic B-spline
+
+PiecewisePolynomial<dvec2> cubic_bspline_pieces(std::size_t control_points) {
+    auto curve = BSpline<dvec2>::uniform(random_points(control_points, 1), 3);
+    if (!curve) {
+        std::fprintf(stderr, "bench: %s\n", curve.error().c_str());
+        std::exit(1);
+    }
+    return PiecewisePolynomial<dvec2>::from_bspline(*curve);
+}
+
+CaseResult bench_sample_uniform(const Options& o) {
+    const std::size_t count = o.quick ? 10'000 : 1'000'000;
+    const auto pieces = cubic_bspline_pieces(1000);
+    std::vector<dvec2> out(count);
+    CaseResult r{"sample_uniform", "1 sample_uniform, cubic, 1000 ctrl", count, {}, 0.0, {"mpoints_per_s", 300.0}};
+    r.timing = measure(o.reps, [] {}, [&] { pieces.sample_uniform(count, out.data()); });
+    r.checksum = checksum(out, count);
+    return r;
+}
+
+CaseResult bench_evaluate_random(const Options& o) {
+    const std::size_t count = o.quick ? 10'000 : 1'000'000;
+    const auto pieces = cubic_bspline_pieces(1000);
+    SplitMix rng(2);
+    std::vector<double> u(count);
+    for (double& x : u) x = rng.uniform(pieces.domain_begin(), pieces.domain_end());
+    std::vector<dvec2> out(count);
+    CaseResult r{"evaluate_random", "2 evaluate_many, random u, 1000 ctrl", count, {}, 0.0, {"mpoints_per_s", 60.0}};
+    r.timing = measure(o.reps, [] {}, [&] { pieces.evaluate_many(u.data(), count, out.data()); });
+    r.checksum = checksum(out, count);
+    return r;
+}
+
+// [SECTION] 3: natural cubic spline build, chord-length parameters, 2D
+
+CaseResult bench_natural_cubic(const Options& o, std::size_t n) {
+    // A random walk, so no chord has zero length.
+    SplitMix rng(3);
+    std::vector<dvec2> points(n);
+    dvec2 at(0.0);
+    for (dvec2& p : points) {
+        at += dvec2(rng.uniform(0.1, 1.0), rng.uniform(-1.0, 1.0));
+        p = at;
+    }
+    NaturalCubicWorkspace workspace;
+    std::vector<dvec2> input;
+    std::optional<Result<HermiteSpline<dvec2>>> built;
+    // Small systems take microseconds: more repetitions for a stable best.
+    const int reps = n >= 100'000 ? o.reps : o.reps * (n >= 10'000 ? 4 : 20);
+    const std::string size = std::to_string(n);
+    CaseResult r{"natural_cubic_build/" + size, "3 natural cubic build, n = " + size, n, {}, 0.0, {}};
+    if (n == 1'000'000) r.goal = {"best_ms", 25.0, false};
+    r.timing = measure(
+        reps,
+        [&] {
+            built.reset();   // free the last result outside the clock
+            input = points;  // the API takes its points by value
+        },
+        [&] { built.emplace(natural_cubic_spline(std::move(input), Parameterization::ChordLength, {}, workspace)); });
+    if (!*built) {
+        std::fprintf(stderr, "bench: %s\n", built->error().c_str());
+        std::exit(1);
+    }
+    r.checksum = checksum((*built)->tangents(), n);
+    return r;
+}
+
+// [SECTION] 4: five levels of cubic B-spline subdivision of a closed polygon
+
+CaseResult bench_subdivision(const Options& o) {
+    const std::size_t n = o.quick ? 1'000 : 100'000;
+    const int levels = 5;
+    auto curve = SubdivisionCurve<dvec2>::create(random_points(n, 4), true, SubdivisionRule::cubic_bspline());
+    if (!curve) {
+        std::fprintf(stderr, "bench: %s\n", curve.error().c_str());
+        std::exit(1);
+    }
+    std::vector<dvec2> out, scratch;
+    std::size_t written = 0;
+    CaseResult r{"subdivision_cubic_5", "4 cubic subdivision x5, closed " + std::to_string(n), n << levels, {}, 0.0,
+                 {}};
+    r.timing = measure(o.reps, [] {}, [&] {
+        auto w = curve->refine_into(levels, out, scratch);
+        written = w ? *w : 0;
+    });
+    if (written != r.points) {
+        std::fprintf(stderr, "bench: subdivision wrote %zu points, expected %zu\n", written, r.points);
+        std::exit(1);
+    }
+    r.checksum = checksum(out, written);
+    return r;
+}
+
+// Warm memory: glibc serves large blocks with fresh mmap pages and trims a
+// large free heap top back to the kernel, so without this every 10^6-point
+// build would pay ~6,000 page faults for its result (tangents, parameters)
+// and time the kernel's page zeroing rather than the spline. Fixed thresholds
+// keep freed blocks in the heap for the next repetition. (Emscripten's
+// allocator never returns memory, so wasm is warm after the first growth.)
+void keep_freed_memory() {
+#ifdef __GLIBC__
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
+void print_memory() {
+#ifdef __EMSCRIPTEN__
+    std::printf("{\"case\":\"memory\",\"platform\":\"wasm\",\"heap_mb\":%.1f}\n",
+                double(emscripten_get_heap_size()) / (1024.0 * 1024.0));
+#else
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("{\"case\":\"memory\",\"platform\":\"native\",\"peak_rss_mb\":%.1f}\n",
+                double(usage.ru_maxrss) / 1024.0);  // ru_maxrss is in KiB on Linux
+#endif
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    Options o;
+    bool no_malloc_tuning = false;
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--quick") == 0) {
+            o.quick = true;
+            o.reps = 2;
+        } else if (std::strcmp(argv[i], "--cold-malloc") == 0) {
+            no_malloc_tuning = true;
+        } else if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc) {
+            o.reps = std::max(1, std::atoi(argv[++i]));
+        } else {
+            std::fprintf(stderr, "usage: %s [--quick] [--reps K] [--cold-malloc]\n", argv[0]);
+            return 2;
+        }
+    }
+    if (!no_malloc_tuning) keep_freed_memory();
+    std::vector<CaseResult> results;
+    const auto run = [&](CaseResult r) {
+        print_json(r, kPlatform);
+        results.push_back(std::move(r));
+    };
+    run(bench_sample_uniform(o));
+    run(bench_evaluate_random(o));
+    const std::vector<std::size_t> sizes =
+        o.quick ? std::vector<std::size_t>{1'000, 10'000} : std::vector<std::size_t>{1'000, 10'000, 100'000, 1'000'000};
+    for (std::size_t n : sizes) run(bench_natural_cubic(o, n));
+    run(bench_subdivision(o));
+    print_memory();
+    print_table(results, kPlatform);
+    return 0;
+}
