@@ -49,8 +49,8 @@ cat "$out/native-$runs.txt" "$out/wasm-$runs.txt" | grep -v '^{'
 BENCH_NPROC=$(nproc) \
 BENCH_CPU=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//') \
 BENCH_DATE=$(date -u '+%Y-%m-%d %H:%M UTC') \
-BENCH_CXX=$(grep -m1 '^CMAKE_CXX_COMPILER:' build/native/CMakeCache.txt | cut -d= -f2- | xargs -I{} sh -c '{} --version | head -1') \
-BENCH_EMXX=$(em++ --version | head -1) \
+BENCH_CXX=$(grep -m1 '^CMAKE_CXX_COMPILER:' build/native/CMakeCache.txt | cut -d= -f2- | xargs -I{} sh -c '{} --version | sed -n 1p') \
+BENCH_EMXX=$(em++ --version | sed -n 1p) \
 BENCH_NODE=$(node --version) \
 BENCH_LOAD_BEFORE=$load_before BENCH_LOAD_AFTER=$load_after BENCH_RUNS=$runs \
 BENCH_NATIVE_CMD=$native_cmd BENCH_WASM_CMD=$wasm_cmd \

@@ -57,7 +57,10 @@ double checksum(const std::vector<dvec2>& points, std::size_t count) {
 std::vector<dvec2> random_points(std::size_t n, std::uint64_t seed) {
     SplitMix rng(seed);
     std::vector<dvec2> p(n);
-    for (dvec2& q : p) q = dvec2(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+    for (dvec2& q : p) {
+        q.x = rng.uniform(-1.0, 1.0);  // two statements: argument order is unspecified
+        q.y = rng.uniform(-1.0, 1.0);
+    }
     return p;
 }
 
@@ -103,7 +106,8 @@ CaseResult bench_natural_cubic(const Options& o, std::size_t n) {
     std::vector<dvec2> points(n);
     dvec2 at(0.0);
     for (dvec2& p : points) {
-        at += dvec2(rng.uniform(0.1, 1.0), rng.uniform(-1.0, 1.0));
+        at.x += rng.uniform(0.1, 1.0);
+        at.y += rng.uniform(-1.0, 1.0);
         p = at;
     }
     NaturalCubicWorkspace workspace;
