@@ -1,5 +1,7 @@
 #include "forward_difference.hpp"
 
+#include <cmath>
+#include <limits>
 #include <string>
 
 #include "validate.hpp"
@@ -69,6 +71,58 @@ Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<P>
         w.step();
     }
     return drift;
+}
+
+// ---- PrecisionForwardDifferencer
+
+namespace {
+
+bool fits_float(const glm::dvec2& v) {
+    const double limit = double(std::numeric_limits<float>::max());
+    return std::abs(v.x) <= limit && std::abs(v.y) <= limit;
+}
+
+glm::dvec2 to_float(const glm::dvec2& v) { return glm::dvec2(glm::vec2(v)); }
+
+}  // namespace
+
+Result<PrecisionForwardDifferencer> PrecisionForwardDifferencer::create(const CubicPowerBasis<glm::dvec2>& cubic,
+                                                                        std::size_t steps, Precision precision) {
+    auto walker = ForwardDifferencer<glm::dvec2>::create(cubic, steps);
+    if (!walker) return make_error(walker.error());
+    const auto& w = walker.value();
+    glm::dvec2 p = w.point(), d1 = w.first_difference(), d2 = w.second_difference(), d3 = w.third_difference();
+    if (precision == Precision::Float) {
+        if (!fits_float(p) || !fits_float(d1) || !fits_float(d2) || !fits_float(d3))
+            return make_error("the cubic's coefficients are beyond single-precision range");
+        p = to_float(p);
+        d1 = to_float(d1);
+        d2 = to_float(d2);
+        d3 = to_float(d3);
+    }
+    return PrecisionForwardDifferencer(precision, steps, 1.0 / double(steps), p, d1, d2, d3);
+}
+
+void PrecisionForwardDifferencer::step() {
+    if (done()) return;
+    if (precision_ == Precision::Double) {
+        point_ += d1_;
+        d1_ += d2_;
+        d2_ += d3_;
+    } else {
+        // Float additions on float values (exact conversions both ways).
+        point_ = glm::dvec2(glm::vec2(point_) + glm::vec2(d1_));
+        d1_ = glm::dvec2(glm::vec2(d1_) + glm::vec2(d2_));
+        d2_ = glm::dvec2(glm::vec2(d2_) + glm::vec2(d3_));
+    }
+    ++k_;
+}
+
+glm::dvec2 evaluate_horner(const CubicPowerBasis<glm::dvec2>& cubic, double t, Precision precision) {
+    if (precision == Precision::Double) return cubic.evaluate(t);
+    const glm::vec2 a(cubic.a), b(cubic.b), c(cubic.c), d(cubic.d);
+    const float s = static_cast<float>(t);
+    return glm::dvec2(((a * s + b) * s + c) * s + d);
 }
 
 template struct CubicPowerBasis<glm::dvec2>;

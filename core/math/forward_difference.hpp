@@ -81,4 +81,50 @@ extern template struct CubicPowerBasis<glm::dvec3>;
 extern template class ForwardDifferencer<glm::dvec2>;
 extern template class ForwardDifferencer<glm::dvec3>;
 
+// ---- the same walk in a chosen arithmetic precision (2D), for showing drift
+//
+// In single precision the rounding error of every addition is about 1e-7
+// relative instead of 1e-16, so the k^3/6 growth becomes visible on screen
+// after a few hundred steps. The start values are computed in double and
+// rounded once to float; from then on every addition is a float addition, as
+// in a rasteriser that steps in float. Values are reported as doubles (in
+// Float mode they are exactly representable in float).
+enum class Precision { Double, Float };
+
+class PrecisionForwardDifferencer {
+public:
+    // Same preconditions as ForwardDifferencer::create; in Float mode the
+    // start values must also fit in float range.
+    static Result<PrecisionForwardDifferencer> create(const CubicPowerBasis<glm::dvec2>& cubic, std::size_t steps,
+                                                      Precision precision);
+
+    Precision precision() const { return precision_; }
+    std::size_t step_index() const { return k_; }
+    std::size_t steps() const { return steps_; }
+    double t() const { return double(k_) * h_; }
+    bool done() const { return k_ >= steps_; }
+
+    const glm::dvec2& point() const { return point_; }
+    const glm::dvec2& first_difference() const { return d1_; }
+    const glm::dvec2& second_difference() const { return d2_; }
+    const glm::dvec2& third_difference() const { return d3_; }
+
+    void step();
+
+private:
+    PrecisionForwardDifferencer(Precision precision, std::size_t steps, double h, const glm::dvec2& p,
+                                const glm::dvec2& d1, const glm::dvec2& d2, const glm::dvec2& d3)
+        : precision_(precision), steps_(steps), h_(h), point_(p), d1_(d1), d2_(d2), d3_(d3) {}
+    Precision precision_;
+    std::size_t steps_;
+    double h_;
+    std::size_t k_ = 0;
+    glm::dvec2 point_, d1_, d2_, d3_;
+};
+
+// Direct Horner evaluation in the given precision (Float: coefficients and t
+// rounded to float, every operation in float), the fair comparison for a
+// single-precision walk.
+glm::dvec2 evaluate_horner(const CubicPowerBasis<glm::dvec2>& cubic, double t, Precision precision);
+
 }  // namespace splinelab

@@ -325,6 +325,8 @@ Result<HermiteSpline<P>> make_hermite(const HermiteScene<P>& s) {
     return HermiteSpline<P>::from_tangents(s.points, s.tangents);
 }
 
+}  // namespace
+
 template <class P>
 Result<BezierSpline<P>> make_bezier_spline(const BezierScene<P>& s) {
     // Points run a0, out0, in1, a1, out1, ..., so anchor k sits at 3k.
@@ -334,18 +336,39 @@ Result<BezierSpline<P>> make_bezier_spline(const BezierScene<P>& s) {
                           " Bezier spline needs " + (s.closed ? "3k points (k >= 2)" : "3k+1 points (k >= 1)") +
                           ": anchors with two handles between them; got " + std::to_string(n));
     const std::size_t anchors = s.closed ? n / 3 : n / 3 + 1;
+    if (!s.joints.empty() && s.joints.size() != anchors)
+        return make_error("\"joints\" must have one entry per anchor (" + std::to_string(anchors) + "), got " +
+                          std::to_string(s.joints.size()));
     std::vector<Anchor<P>> list;
     for (std::size_t k = 0; k < anchors; ++k) {
         const P a = s.points[3 * k];
         const P in = k > 0 ? s.points[3 * k - 1] : (s.closed ? s.points[n - 1] : a);
         const P out = (3 * k + 1 < n) ? s.points[3 * k + 1] : a;
-        const JointType joint = k < s.joints.size() ? s.joints[k] : JointType::Corner;
+        // The ends of an open path are not joints: their outer handle does not
+        // exist, so no constraint may move the inner one.
+        const bool open_end = !s.closed && (k == 0 || k + 1 == anchors);
+        const JointType joint = open_end || k >= s.joints.size() ? JointType::Corner : s.joints[k];
         list.push_back(Anchor<P>{a, in, out, joint});
     }
     return BezierSpline<P>::from_anchors(std::move(list), s.closed);
 }
 
-}  // namespace
+template <class P>
+BezierScene<P> bezier_scene_from_spline(const BezierSpline<P>& spline, const std::vector<JointType>& joints) {
+    BezierScene<P> s;
+    s.spline = true;
+    s.closed = spline.closed();
+    const auto& anchors = spline.anchors();
+    for (std::size_t k = 0; k < anchors.size(); ++k) {
+        if (k > 0) s.points.push_back(anchors[k].handle_in);
+        s.points.push_back(anchors[k].position);
+        if (spline.closed() || k + 1 < anchors.size()) s.points.push_back(anchors[k].handle_out);
+    }
+    if (spline.closed()) s.points.push_back(anchors.front().handle_in);
+    for (std::size_t k = 0; k < anchors.size(); ++k)
+        s.joints.push_back(k < joints.size() ? joints[k] : anchors[k].joint);
+    return s;
+}
 
 template <class P>
 Result<PiecewiseCurve<P>> build_curve(const CurveScene<P>& scene) {
@@ -463,7 +486,9 @@ Result<std::vector<double>> scene_parameters(const CurveScene<P>& scene) {
     template Result<std::vector<P>> refine_subdivision_scene(const SubdivisionScene<P>&);                  \
     template const std::vector<P>& scene_points(const CurveScene<P>&);                                     \
     template bool scene_closed(const CurveScene<P>&);                                                      \
-    template Result<std::vector<double>> scene_parameters(const CurveScene<P>&);
+    template Result<std::vector<double>> scene_parameters(const CurveScene<P>&);                         \
+    template Result<BezierSpline<P>> make_bezier_spline(const BezierScene<P>&);                            \
+    template BezierScene<P> bezier_scene_from_spline(const BezierSpline<P>&, const std::vector<JointType>&);
 SPLINELAB_INSTANTIATE(glm::dvec2)
 SPLINELAB_INSTANTIATE(glm::dvec3)
 

@@ -102,6 +102,16 @@ Json curve_scene_fields(const CurveScene<P>& scene);
 template <class P>
 Result<PiecewiseCurve<P>> build_curve(const CurveScene<P>& scene);
 
+// The Bezier spline of a scene with spline = true (points a0, out0, in1, a1,
+// ...; "joints" empty or one per anchor; the ends of an open path are corners).
+template <class P>
+Result<BezierSpline<P>> make_bezier_spline(const BezierScene<P>& scene);
+// The scene of a spline, in the same point layout. `joints` gives the types to
+// store (the user's choice, also at open ends); missing entries take the
+// spline's own.
+template <class P>
+BezierScene<P> bezier_scene_from_spline(const BezierSpline<P>& spline, const std::vector<JointType>& joints = {});
+
 template <class P>
 Result<std::vector<P>> refine_subdivision_scene(const SubdivisionScene<P>& scene);
 

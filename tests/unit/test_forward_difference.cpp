@@ -85,3 +85,55 @@ TEST_CASE("invalid walks are rejected with a message") {
     CHECK(ForwardDifferencer<glm::dvec2>::create(bad, 4).error() == "cubic coefficient[1] is not a finite number");
     CHECK(ForwardDifferencer<glm::dvec2>::create(c, 1).ok());
 }
+
+TEST_CASE("the precision walk: double mode is the plain walk, float mode is float arithmetic") {
+    const auto cubic = CubicPowerBasis<glm::dvec2>::from_bezier({{{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}}});
+    auto plain = ForwardDifferencer<glm::dvec2>::create(cubic, 300).value();
+    auto twin = PrecisionForwardDifferencer::create(cubic, 300, Precision::Double).value();
+    auto single = PrecisionForwardDifferencer::create(cubic, 300, Precision::Float).value();
+    // An independent float walk written out here: start values rounded once, then float additions.
+    glm::vec2 p(plain.point()), d1(plain.first_difference()), d2(plain.second_difference());
+    const glm::vec2 d3(plain.third_difference());
+    while (!plain.done()) {
+        plain.step();
+        twin.step();
+        single.step();
+        p += d1;
+        d1 += d2;
+        d2 += d3;
+        CHECK(twin.point() == plain.point());
+        CHECK(single.point() == glm::dvec2(p));
+        CHECK(single.first_difference() == glm::dvec2(d1));
+    }
+    CHECK(single.done());
+    CHECK(single.t() == doctest::Approx(1.0));
+}
+
+TEST_CASE("single precision drifts far more than double, and more than float Horner") {
+    const auto cubic = CubicPowerBasis<glm::dvec2>::from_bezier({{{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}}});
+    const auto max_error = [&](Precision precision, std::size_t steps, bool horner) {
+        auto w = PrecisionForwardDifferencer::create(cubic, steps, precision).value();
+        double worst = 0;
+        for (;;) {
+            const glm::dvec2 exact = cubic.evaluate(w.t());
+            const glm::dvec2 got = horner ? evaluate_horner(cubic, w.t(), precision) : w.point();
+            worst = std::max(worst, glm::length(got - exact));
+            if (w.done()) break;
+            w.step();
+        }
+        return worst;
+    };
+    const double fd_float = max_error(Precision::Float, 2000, false);
+    const double fd_double = max_error(Precision::Double, 2000, false);
+    const double horner_float = max_error(Precision::Float, 2000, true);
+    CHECK(fd_double < 1e-11);
+    CHECK(horner_float < 1e-5);        // a few float roundings of values of size ~3
+    CHECK(fd_float > 1e-5);            // thousands of accumulated roundings
+    CHECK(fd_float > 10.0 * horner_float);
+    CHECK(evaluate_horner(cubic, 0.25, Precision::Double) == cubic.evaluate(0.25));
+    CHECK(PrecisionForwardDifferencer::create(cubic, 0, Precision::Float).error() ==
+          "need at least 1 forward-difference step, got 0");
+    const CubicPowerBasis<glm::dvec2> huge{{1e300, 0}, {0, 0}, {0, 0}, {0, 0}};
+    CHECK(!PrecisionForwardDifferencer::create(huge, 4, Precision::Float));
+    CHECK(PrecisionForwardDifferencer::create(huge, 4, Precision::Double));
+}
