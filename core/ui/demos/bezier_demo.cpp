@@ -40,6 +40,13 @@ JointType next_joint(JointType j) {
                                                                                  : JointType::Corner;
 }
 
+// Muted text that wraps at the panel's edge (for hints in any UI scale).
+void hint(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
+
 bool all_coincide(const std::vector<glm::dvec2>& points) {
     for (const auto& p : points)
         if (p != points.front()) return false;
@@ -79,7 +86,7 @@ public:
     void controls(Canvas& canvas) override {
         if (ImGui::RadioButton("One curve", !spline_mode_)) set_mode(false);
         ImGui::SameLine();
-        if (ImGui::RadioButton("Spline (vector-tool path)", spline_mode_)) set_mode(true);
+        if (ImGui::RadioButton("Spline path", spline_mode_)) set_mode(true);
         if (spline_mode_) spline_controls(canvas);
         else curve_controls(canvas);
     }
@@ -102,11 +109,10 @@ public:
             editor_.select(-1);
         }
         if (!can_delete) ImGui::EndDisabled();
-        ImGui::SameLine();
         if (ImGui::Button("Elevate degree [e]")) elevate();
         if (ImGui::IsItemHovered())
             ImGui::SetTooltip("The same curve with one more control point: degree %d → %d", degree(), degree() + 1);
-        ImGui::TextDisabled("Double-click: add, right-click: delete");
+        hint("Double-click: add, right-click: delete");
 
         parameter_slider("t", 1.0);
         split_controls();
@@ -123,7 +129,7 @@ public:
     }
 
     void split_controls() {
-        ImGui::TextDisabled("Split at t (overlay [s] shows both halves)");
+        hint("Split at t (overlay [s] shows both halves)");
         const auto curve = Curve::from_points(curve_.points);
         const bool inside = t_ > 0.01 && t_ < 0.99;
         ImGui::BeginDisabled(!curve || !inside);
@@ -131,7 +137,6 @@ public:
         ImGui::SameLine();
         if (ImGui::Button("Keep [t, 1]  [r]")) keep_half(false);
         ImGui::EndDisabled();
-        ImGui::SameLine();
         const bool cubic_or_less = curve && curve->degree() <= 3;
         ImGui::BeginDisabled(!cubic_or_less || !inside);
         if (ImGui::Button("As 2-segment spline [2]")) split_to_spline();
@@ -152,7 +157,7 @@ public:
 
         const int sel = selected_anchor();
         if (sel < 0) {
-            ImGui::TextDisabled("Click an anchor or a handle to choose its joint.");
+            hint("Click an anchor or a handle to choose its joint type.");
         } else if (edit::is_open_end(spline_, std::size_t(sel))) {
             ImGui::Text("A%d is an end of the open path: no joint.", sel);
         } else {
@@ -171,15 +176,14 @@ public:
         ImGui::EndDisabled();
         ImGui::SameLine();
         if (ImGui::Button("Insert anchor at u [i]")) insert_at_parameter();
-        ImGui::TextDisabled("Double-click near the path: insert an anchor\n(the shape stays); elsewhere: append one.\n"
-                            "Right-click an anchor: delete it.");
+        hint("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
+             "Right-click an anchor: delete it.");
 
         parameter_slider("u", double(segment_count()));
 
         const auto [segment, local] = locate(t_);
         PlotSpec spec;
-        spec.title = "Cubic Bernstein basis on segment " + std::to_string(segment) + " (t = u − " +
-                     std::to_string(segment) + ")";
+        spec.title = "Bernstein basis Bᵢ³(t) on segment " + std::to_string(segment);
         spec.function_count = 4;
         spec.marker = local;
         function_plot(spec, [](int i, double x) { return bernstein(3, i, x); }, canvas.theme(), canvas.ui_scale(),
@@ -303,17 +307,6 @@ public:
     void draw_parameter_figure(Canvas& canvas, const Curve& curve, double t, const std::string& label) {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        if (show_split_ && t > 0.0 && t < 1.0) {
-            // The halves' control points are the outer edges of the de Casteljau triangle.
-            const auto [left, right] = curve.split(t);
-            const ImU32 cl = th.series_color(3), cr = th.series_color(5);
-            canvas.polyline(left.control(), cl, 3.0f * s);
-            canvas.polyline(right.control(), cr, 3.0f * s);
-            for (const auto& p : left.control()) canvas.point(p, 4.0f * s, cl, th.point_outline);
-            for (const auto& p : right.control()) canvas.point(p, 4.0f * s, cr, th.point_outline);
-            canvas.label(left.control()[left.control().size() / 2], "[0, t]", cl, {-40, 14});
-            canvas.label(right.control()[right.control().size() / 2], "[t, 1]", cr, {8, 14});
-        }
         if (show_construction_) {
             // Level k of the triangle holds the points after k rounds of
             // linear interpolation; each level gets its own colour.
@@ -323,6 +316,18 @@ public:
                 canvas.polyline(levels[k], c, 1.5f * s);
                 for (const auto& p : levels[k]) canvas.point(p, 3.5f * s, c, th.point_outline);
             }
+        }
+        if (show_split_ && t > 0.0 && t < 1.0) {
+            // The halves' control points are the outer edges of the de Casteljau
+            // triangle: drawn over the construction, they trace its two sides.
+            const auto [left, right] = curve.split(t);
+            const ImU32 cl = th.series_color(3), cr = th.series_color(5);
+            canvas.polyline(left.control(), cl, 3.0f * s);
+            canvas.polyline(right.control(), cr, 3.0f * s);
+            for (const auto& p : left.control()) canvas.point(p, 4.0f * s, cl, th.point_outline);
+            for (const auto& p : right.control()) canvas.point(p, 4.0f * s, cr, th.point_outline);
+            canvas.label(left.control()[left.control().size() / 2], "[0, t]", cl, {-40, 14});
+            canvas.label(right.control()[right.control().size() / 2], "[t, 1]", cr, {8, 14});
         }
         if (show_tangent_) {
             const glm::dvec2 p = curve.evaluate(t);

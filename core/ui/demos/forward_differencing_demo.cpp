@@ -127,13 +127,16 @@ public:
         ImGui::SameLine();
         if (ImGui::Button("Restart [r]")) restart();
         ImGui::Text("Step k = %d of %d,  t = k·h = %.4f", step_, steps_, double(step_) / double(steps_));
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+        ImGui::TextWrapped("Dot: pₖ by additions; ring: p(tₖ) evaluated directly.");
+        ImGui::PopStyleColor();
         if (w.samples.empty()) return;
 
         const Sample& s = w.samples[std::size_t(step_)];
         const glm::dvec2 casteljau = Curve::from_points({points_.begin(), points_.end()})->evaluate(
             double(step_) / double(steps_));
         if (ImGui::BeginTable("##differences", 3, ImGuiTableFlags_Borders | ImGuiTableFlags_SizingStretchProp)) {
-            ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 1.6f);
+            ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch, 0.9f);
             ImGui::TableSetupColumn("x", ImGuiTableColumnFlags_WidthStretch, 1.0f);
             ImGui::TableSetupColumn("y", ImGuiTableColumnFlags_WidthStretch, 1.0f);
             ImGui::TableHeadersRow();
@@ -142,24 +145,25 @@ public:
                 ImGui::TableNextColumn();
                 ImGui::TextUnformatted(name);
                 ImGui::TableNextColumn();
-                ImGui::Text("%.9g", v.x);
+                ImGui::Text("%.6g", v.x);
                 ImGui::TableNextColumn();
-                ImGui::Text("%.9g", v.y);
+                ImGui::Text("%.6g", v.y);
             };
-            row("pₖ (forward diff.)", s.point);
+            row("pₖ walked", s.point);
             row("Δpₖ", s.d1);
             row("Δ²pₖ", s.d2);
-            row("Δ³p (constant)", s.d3);
-            row("p(tₖ) Horner", s.direct);
-            row("p(tₖ) de Casteljau", casteljau);
+            row("Δ³p", s.d3);
+            row("Horner", s.direct);
+            row("Casteljau", casteljau);
             ImGui::EndTable();
         }
         ImGui::Text("Error |pₖ − p(tₖ)| = %.3e", s.error);
         double so_far = 0.0;
         for (int k = 0; k <= step_; ++k) so_far = std::max(so_far, w.samples[std::size_t(k)].error);
-        ImGui::Text("Largest so far %.3e,  whole walk %.3e", so_far, w.max_error);
+        ImGui::Text("Largest so far   %.3e", so_far);
+        ImGui::Text("Whole walk        %.3e", w.max_error);
         if (precision_ == Precision::Float)
-            ImGui::TextDisabled("Horner in float, for comparison: at most %.3e", w.max_horner_error);
+            ImGui::TextDisabled("Horner in float: at most %.3e", w.max_horner_error);
 
         PlotSpec spec;
         spec.title = "Error vs step (whole walk; line = step k)";
@@ -229,18 +233,23 @@ public:
             canvas.arrow(b + cur.d1, c, th.series_color(3), 2.5f * s);
             canvas.label(0.5 * (a + b), "Δp", th.series_color(1), {8, 8});
             canvas.label(c, "Δ²p", th.series_color(3), {8, -8});
+            canvas.label(0.5 * (b + c), "Δpₖ₊₁ = Δpₖ + Δ²pₖ", th.series_color(2), {-60, 22});
         }
         if (show_error_ && cur.error > 0.0) {
             const double px = canvas.view().pixels_per_unit();
             const double m = magnification(cur.error * px, 40.0 * double(s));
-            canvas.arrow(cur.direct, cur.direct + m * (cur.point - cur.direct), th.marker, 2.0f * s);
+            const glm::dvec2 tip = cur.direct + m * (cur.point - cur.direct);
+            canvas.arrow(cur.direct, tip, th.marker, 2.0f * s);
             char buf[48];
             std::snprintf(buf, sizeof buf, "error ×%.0e", m);
-            canvas.label(cur.direct + m * (cur.point - cur.direct), buf, th.marker);
+            // Keep the label inside the canvas when the tip is near its right edge.
+            const double right = canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
+            const bool flip = double(canvas.screen(tip).x) > right - 120.0 * double(s);
+            canvas.label(tip, buf, th.marker, {flip ? -110.0 : 8.0, -8.0});
         }
         canvas.point(cur.direct, 7.0f * s, th.tangent, th.point_outline);
         canvas.point(cur.point, 4.5f * s, th.marker, th.point_outline);
-        canvas.label(cur.point, "p" + subscript(step_), th.marker, {10, -14});
+        canvas.label(cur.point, "p" + subscript(step_), th.marker, {-30, -26});
         draw_control_points(canvas);
 
         if (all_coincide())
@@ -277,7 +286,7 @@ public:
         if (points->size() != 4)
             return "\"points\" must hold exactly 4 control points (one cubic segment), got " +
                    std::to_string(points->size());
-        auto steps = state::read_int(doc, "steps", 16, 1, kMaxSteps);
+        auto steps = state::read_int(doc, "steps", 10, 1, kMaxSteps);
         if (!steps) return steps.error();
         auto precision = state::read_choice(doc, "precision", Precision::Double, kPrecisions);
         if (!precision) return precision.error();
