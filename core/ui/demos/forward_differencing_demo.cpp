@@ -106,7 +106,6 @@ public:
     // [SECTION] panel
 
     void controls(Canvas& canvas) override {
-        const Walk& w = walk();
         int n = steps_;
         if (ImGui::SliderInt("Steps N", &n, 1, kMaxSteps, "%d", ImGuiSliderFlags_Logarithmic)) set_steps(n);
         ImGui::Text("h = 1/N = %.6g", 1.0 / double(steps_));
@@ -130,6 +129,8 @@ public:
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
         ImGui::TextWrapped("Dot: pₖ by additions; ring: p(tₖ) evaluated directly.");
         ImGui::PopStyleColor();
+        // After the widgets, so the walk matches any N or precision just chosen.
+        const Walk& w = walk();
         if (w.samples.empty()) return;
 
         const Sample& s = w.samples[std::size_t(step_)];
