@@ -40,6 +40,15 @@ JointType next_joint(JointType j) {
                                                                                  : JointType::Corner;
 }
 
+// SameLine() only if a widget labelled `next` (plus `extra` px, e.g. a radio
+// circle) still fits in the panel; otherwise it starts a new row.
+void same_line_if_fits(const char* next, float extra = 0.0f) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float w = ImGui::CalcTextSize(next, nullptr, true).x + 2 * st.FramePadding.x + extra;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= right) ImGui::SameLine();
+}
+
 // Muted text that wraps at the panel's edge (for hints in any UI scale).
 void hint(const char* text) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
@@ -85,7 +94,7 @@ public:
 
     void controls(Canvas& canvas) override {
         if (ImGui::RadioButton("One curve", !spline_mode_)) set_mode(false);
-        ImGui::SameLine();
+        same_line_if_fits("Spline path", ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
         if (ImGui::RadioButton("Spline path", spline_mode_)) set_mode(true);
         if (spline_mode_) spline_controls(canvas);
         else curve_controls(canvas);
@@ -100,7 +109,7 @@ public:
             points.push_back(last + (last - prev) * 0.5 + glm::dvec2(0.0, 0.5));
             editor_.select(static_cast<int>(points.size()) - 1);
         }
-        ImGui::SameLine();
+        same_line_if_fits("Delete point");
         const bool can_delete = points.size() > 1;
         if (!can_delete) ImGui::BeginDisabled();
         if (ImGui::Button("Delete point")) {
@@ -134,7 +143,7 @@ public:
         const bool inside = t_ > 0.01 && t_ < 0.99;
         ImGui::BeginDisabled(!curve || !inside);
         if (ImGui::Button("Keep [0, t]  [l]")) keep_half(true);
-        ImGui::SameLine();
+        same_line_if_fits("Keep [t, 1]  [r]");
         if (ImGui::Button("Keep [t, 1]  [r]")) keep_half(false);
         ImGui::EndDisabled();
         const bool cubic_or_less = curve && curve->degree() <= 3;
@@ -167,14 +176,14 @@ public:
                                                                  {"Aligned (G¹)", JointType::Aligned},
                                                                  {"Smooth (C¹)", JointType::Smooth}};
             for (const auto& [label, joint] : choices) {
-                if (joint != JointType::Corner) ImGui::SameLine();
+                if (joint != JointType::Corner) same_line_if_fits(label, ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
                 if (ImGui::RadioButton(label, current == joint)) edit::set_joint(spline_, std::size_t(sel), joint);
             }
         }
         ImGui::BeginDisabled(sel < 0 || anchors <= 2);
         if (ImGui::Button("Delete anchor") && sel >= 0) delete_anchor(std::size_t(sel));
         ImGui::EndDisabled();
-        ImGui::SameLine();
+        same_line_if_fits("Insert anchor at u [i]");
         if (ImGui::Button("Insert anchor at u [i]")) insert_at_parameter();
         hint("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
              "Right-click an anchor: delete it.");

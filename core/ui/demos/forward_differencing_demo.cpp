@@ -81,6 +81,15 @@ Walk compute_walk(const std::array<glm::dvec2, 4>& control, int steps, Precision
     return w;
 }
 
+// SameLine() only if a widget labelled `next` (plus `extra` px, e.g. a radio
+// circle) still fits in the panel; otherwise it starts a new row.
+void same_line_if_fits(const char* next, float extra = 0.0f) {
+    const ImGuiStyle& st = ImGui::GetStyle();
+    const float w = ImGui::CalcTextSize(next, nullptr, true).x + 2 * st.FramePadding.x + extra;
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    if (ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= right) ImGui::SameLine();
+}
+
 // A power of ten that brings `length` to about `target` (for magnified error vectors).
 double magnification(double length, double target) {
     if (!(length > 0.0) || !std::isfinite(length)) return 1.0;
@@ -113,17 +122,17 @@ public:
         ImGui::TextUnformatted("Additions in");
         ImGui::SameLine();
         if (ImGui::RadioButton("double", &p, 0)) precision_ = Precision::Double;
-        ImGui::SameLine();
+        same_line_if_fits("float (single)", ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
         if (ImGui::RadioButton("float (single)", &p, 1)) precision_ = Precision::Float;
 
         ImGui::BeginDisabled(step_ >= steps_);
         if (ImGui::Button("Step [n]")) step_once();
-        ImGui::SameLine();
+        same_line_if_fits("Pause [a]");
         if (ImGui::Button(playing_ ? "Pause [a]" : "Play [a]")) playing_ = !playing_;
-        ImGui::SameLine();
+        same_line_if_fits("Run to end");
         if (ImGui::Button("Run to end")) step_ = steps_;
         ImGui::EndDisabled();
-        ImGui::SameLine();
+        same_line_if_fits("Restart [r]");
         if (ImGui::Button("Restart [r]")) restart();
         ImGui::Text("Step k = %d of %d,  t = k·h = %.4f", step_, steps_, double(step_) / double(steps_));
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
@@ -234,7 +243,7 @@ public:
             canvas.arrow(b + cur.d1, c, th.series_color(3), 2.5f * s);
             canvas.label(0.5 * (a + b), "Δp", th.series_color(1), {8, 8});
             canvas.label(c, "Δ²p", th.series_color(3), {8, -8});
-            canvas.label(0.5 * (b + c), "Δpₖ₊₁ = Δpₖ + Δ²pₖ", th.series_color(2), {-60, 22});
+            canvas.label(0.5 * (b + c), "Δpₖ₊₁", th.series_color(2), {8, 8});
         }
         if (show_error_ && cur.error > 0.0) {
             const double px = canvas.view().pixels_per_unit();
