@@ -21,6 +21,7 @@ App::App(const AppOptions& options)
         if (!all.empty()) select_demo(all.front()->id);
         show_notice("Unknown demo \"" + options.demo + "\"; showing " + demo_title_ + " instead.");
     }
+    if (!options.notice.empty()) show_notice(options.notice);
     if (!options.state_json.empty()) {
         const std::string err = set_state_json(options.state_json);
         if (!err.empty()) show_notice("The shared state could not be used (" + err + "). Showing the default scene.");
@@ -295,9 +296,15 @@ void App::demo_sections(Canvas& panel_canvas) {
         ImGui::TextUnformatted(demo_->explanation().c_str());
         ImGui::PopTextWrapPos();
     }
-    if (auto curve = demo_->inspected_curve(); curve && ImGui::CollapsingHeader("Continuity at the joints")) {
-        ImGui::Checkbox("Label joints on the canvas", &show_joint_marks_);
-        continuity_table(*curve, theme_);
+    // The curve is built only while the inspector is open: with thousands of
+    // points it is not free.
+    if (ImGui::CollapsingHeader("Continuity at the joints")) {
+        if (auto curve = demo_->inspected_curve()) {
+            ImGui::Checkbox("Label joints on the canvas", &show_joint_marks_);
+            continuity_table(*curve, theme_);
+        } else {
+            ImGui::TextDisabled("No curve with joints in this configuration.");
+        }
     }
 }
 

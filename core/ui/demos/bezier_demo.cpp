@@ -430,6 +430,12 @@ public:
         return text;
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(p(t) = \sum_{i=0}^{n} B_i^n(t)\,P_i,\qquad B_i^n(t) = \binom{n}{i} t^i (1-t)^{n-i})",
+                R"(P_i^{(k)} = (1-t)\,P_i^{(k-1)} + t\,P_{i+1}^{(k-1)},\qquad p(t) = P_0^{(n)})",
+                R"(p'(t) = n \sum_{i=0}^{n-1} B_i^{n-1}(t)\,(P_{i+1} - P_i))"};
+    }
+
     std::vector<Preset> presets() const override {
         const auto spline_preset = [](const Scene& s, double u) {
             state::Json j = state::curve_scene_fields<glm::dvec2>(s);
