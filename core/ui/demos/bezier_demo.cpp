@@ -433,7 +433,10 @@ public:
     std::vector<std::string> formulas() const override {
         return {R"(p(t) = \sum_{i=0}^{n} B_i^n(t)\,P_i,\qquad B_i^n(t) = \binom{n}{i} t^i (1-t)^{n-i})",
                 R"(P_i^{(k)} = (1-t)\,P_i^{(k-1)} + t\,P_{i+1}^{(k-1)},\qquad p(t) = P_0^{(n)})",
-                R"(p'(t) = n \sum_{i=0}^{n-1} B_i^{n-1}(t)\,(P_{i+1} - P_i))"};
+                R"(p'(t) = n \sum_{i=0}^{n-1} B_i^{n-1}(t)\,(P_{i+1} - P_i))",
+                R"(Q_i = \tfrac{i}{n+1}\,P_{i-1} + \left(1 - \tfrac{i}{n+1}\right) P_i,\qquad i = 0, \dots, n+1)",
+                R"(p'(A_i^-) = 3\,(A_i - \mathrm{in}_i),\quad p'(A_i^+) = 3\,(\mathrm{out}_i - A_i),\qquad )"
+                R"(\text{smooth: } \mathrm{in}_i = 2A_i - \mathrm{out}_i)"};
     }
 
     std::vector<Preset> presets() const override {

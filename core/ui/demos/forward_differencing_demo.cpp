@@ -338,6 +338,12 @@ public:
                "in float stays at the level of one rounding.";
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(\Delta p_0 = a h^3 + b h^2 + c h,\quad \Delta^2 p_0 = 6 a h^3 + 2 b h^2,\quad \Delta^3 p = 6 a h^3)",
+                R"(p_{k+1} = p_k + \Delta p_k,\quad \Delta p_{k+1} = \Delta p_k + \Delta^2 p_k,\quad )"
+                R"(\Delta^2 p_{k+1} = \Delta^2 p_k + \Delta^3 p)"};
+    }
+
     std::vector<Preset> presets() const override {
         const state::Json arch = {{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}};
         return {{"Four steps", {{"points", arch}, {"steps", 4}, {"precision", "double"}, {"t", 0.0}}},
