@@ -50,5 +50,7 @@ if(NOT EMSCRIPTEN)
   add_executable(splinelab_ui_tests ${ui_test_sources})
   target_include_directories(splinelab_ui_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/ui")
   target_link_libraries(splinelab_ui_tests PRIVATE splinelab_ui splinelab_warnings)
+  target_compile_definitions(splinelab_ui_tests PRIVATE
+    SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md")
   add_test(NAME ui-headless COMMAND splinelab_ui_tests)
 endif()

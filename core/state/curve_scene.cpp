@@ -192,9 +192,16 @@ bool is_curve_demo(const std::string& demo) {
 }
 
 const std::vector<std::string>& presentation_fields(const std::string& demo) {
+    // Settings a demo page keeps beside the curve (docs/state-format.md, "What
+    // each demo page adds"): every reader accepts them, the CLI ignores them.
     static const std::vector<std::string> none;
     static const std::vector<std::string> lagrange = {"runge"};
-    return demo == "lagrange" ? lagrange : none;
+    static const std::vector<std::string> bspline = {"bezier_step"};
+    static const std::vector<std::string> nurbs = {"reference"};
+    if (demo == "lagrange") return lagrange;
+    if (demo == "bspline") return bspline;
+    if (demo == "nurbs") return nurbs;
+    return none;
 }
 
 template <class P>
@@ -212,6 +219,7 @@ Result<CurveScene<P>> parse_curve_scene(const SceneDocument& doc, const std::vec
     else if (id == "nurbs") fields = {"points", "degree", "knots", "closed", "weights"};
     else if (id == "subdivision") fields = {"points", "scheme", "degree", "tension", "levels", "closed"};
     else return make_error("demo \"" + id + "\" has no curve state");
+    fields.insert(fields.end(), presentation_fields(id).begin(), presentation_fields(id).end());
     if (auto known = check_known_fields(d, with_common(fields, extra)); !known) return make_error(known.error());
     if (d.contains("overlays") && !d["overlays"].is_object())
         return make_error("\"overlays\" must be an object of true/false switches");

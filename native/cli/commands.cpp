@@ -40,11 +40,11 @@ Result<bool> with_scene(const std::string& text, Fn&& fn) {
     auto doc = read_curve_document(text);
     if (!doc) return make_error(doc.error());
     if (state::point_dimension(doc->body) == 3) {
-        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value(), state::presentation_fields(doc->demo));
+        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value());
         if (!scene) return make_error(scene.error());
         return fn(doc.value(), scene.value());
     }
-    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value(), state::presentation_fields(doc->demo));
+    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
     if (!scene) return make_error(scene.error());
     return fn(doc.value(), scene.value());
 }

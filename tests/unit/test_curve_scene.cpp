@@ -191,11 +191,16 @@ TEST_CASE("defaults: a document with points only") {
 
 TEST_CASE("presentation fields are accepted only by their demo") {
     CHECK(presentation_fields("lagrange") == std::vector<std::string>{"runge"});
+    CHECK(presentation_fields("bspline") == std::vector<std::string>{"bezier_step"});
+    CHECK(presentation_fields("nurbs") == std::vector<std::string>{"reference"});
     CHECK(presentation_fields("bezier").empty());
     auto parsed = parse_scene_document(doc_text_with_runge());
     REQUIRE(parsed.ok());
-    CHECK(contains(parse_curve_scene<glm::dvec2>(parsed.value()).error(), "unknown field \"runge\""));
-    CHECK(parse_curve_scene<glm::dvec2>(parsed.value(), presentation_fields("lagrange")).ok());
+    CHECK(parse_curve_scene<glm::dvec2>(parsed.value()).ok());
+    // The same field on another demo is a typo, and says so.
+    auto elsewhere = parse_scene_document(doc("hermite", kSquare + R"(, "tangents": [[1,0],[1,0],[1,0],[1,0]], "runge": true)"));
+    REQUIRE(elsewhere.ok());
+    CHECK(contains(parse_curve_scene<glm::dvec2>(elsewhere.value()).error(), "unknown field \"runge\""));
 }
 
 // [SECTION] errors name the field

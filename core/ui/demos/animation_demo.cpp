@@ -252,6 +252,12 @@ public:
                 {"acceleration", "Acceleration vector a", 'a', &show_acceleration_}};
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(s(u) = \int_0^u \lVert p'(v) \rVert\,dv,\qquad u(t) = s^{-1}\!\left(\frac{t}{T}\,L\right)\ \text{(constant speed)})",
+                R"(\text{ease in/out: } e(x) = \tfrac{1}{2}\,(1 - \cos \pi x))",
+                R"(v(t) = \frac{dp}{dt} = p'(u)\,\frac{du}{dt},\qquad a(t) = \frac{dv}{dt})"};
+    }
+
     std::string explanation() const override {
         return "Keyframing splits a motion in two. The path p(u) runs through the keys, one unit of u per "
                "segment; the timing u(t) decides where on the path the particle is at time t.\n\n"

@@ -237,7 +237,7 @@ public:
     }
 
     std::string load_state(const state::Json& doc) override {
-        auto parsed = state::parse_curve_scene<glm::dvec2>({"bspline", doc}, {"bezier_step"});
+        auto parsed = state::parse_curve_scene<glm::dvec2>({"bspline", doc});
         if (!parsed) return parsed.error();
         const Scene scene = std::get<Scene>(parsed.value());
         if (scene.degree > kMaxDemoDegree)
@@ -266,6 +266,13 @@ public:
                 {"construction", "de Boor construction at u", 'c', &show_construction_},
                 {"locality", "Local control while dragging", 'l', &show_locality_},
                 {"bezier", "Bezier segments (knot insertion)", 'e', &show_bezier_}};
+    }
+
+    std::vector<std::string> formulas() const override {
+        return {R"(C(u) = \sum_{i=0}^{n-1} N_{i,p}(u)\,P_i)",
+                R"(N_{i,p}(u) = \frac{u - t_i}{t_{i+p} - t_i}\,N_{i,p-1}(u) + \frac{t_{i+p+1} - u}{t_{i+p+1} - t_{i+1}}\,N_{i+1,p-1}(u))",
+                R"(P_i^{[r]} = (1 - \alpha_{i,r})\,P_{i-1}^{[r-1]} + \alpha_{i,r}\,P_i^{[r-1]},\qquad \alpha_{i,r} = \frac{u - t_i}{t_{i+p+1-r} - t_i})",
+                R"(p(t) = \frac{1}{6} \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} -1 & 3 & -3 & 1 \\ 3 & -6 & 3 & 0 \\ -3 & 0 & 3 & 0 \\ 1 & 4 & 1 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ P_2 \\ P_3 \end{bmatrix})"};
     }
 
     std::string explanation() const override {

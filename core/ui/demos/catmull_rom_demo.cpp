@@ -221,6 +221,12 @@ public:
                 {"loops", "Mark looping segments", 'l', &show_loops_}};
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(m_i = s\,(P_{i+1} - P_{i-1}),\qquad s = \tfrac{1}{2}\ \text{gives Catmull-Rom})",
+                R"(t_{i+1} = t_i + \lVert P_{i+1} - P_i \rVert^{\alpha},\qquad \alpha = 0,\ \tfrac{1}{2},\ 1)",
+                R"(m_i = 2s\,\frac{P_{i+1} - P_{i-1}}{t_{i+1} - t_{i-1}})"};
+    }
+
     std::string explanation() const override {
         return "A cardinal spline is a Hermite spline that works out its own tangents from the data: at every point "
                "the tangent is parallel to the chord between the two neighbours,\n"

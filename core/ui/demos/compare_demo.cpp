@@ -244,6 +244,11 @@ public:
                 {"legend", "Legend on the canvas", 'k', &show_legend_}};
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(C^k:\ p_-^{(j)}(u) = p_+^{(j)}(u)\ \text{for } j \le k)",
+                R"(G^1:\ p_-'(u) = \lambda\,p_+'(u),\ \lambda > 0)"};
+    }
+
     std::string explanation() const override {
         return "What do we want from a curve? It should pass through the points (interpolation), be smooth "
                "where its pieces meet (continuity), and let one point change only the nearby part "

@@ -204,6 +204,13 @@ public:
                 {"bezier", "Bezier control points of each segment", 'c', &show_bezier_}};
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(p(t) = H_0(t)\,P_0 + H_1(t)\,P_1 + H_2(t)\,m_0 + H_3(t)\,m_1)",
+                R"(H_0 = 2t^3 - 3t^2 + 1,\quad H_1 = -2t^3 + 3t^2,\quad H_2 = t^3 - 2t^2 + t,\quad H_3 = t^3 - t^2)",
+                R"(p(t) = \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} 2 & -2 & 1 & 1 \\ -3 & 3 & -2 & -1 \\ 0 & 0 & 1 & 0 \\ 1 & 0 & 0 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ m_0 \\ m_1 \end{bmatrix})",
+                R"(b_0 = P_0,\quad b_1 = P_0 + \tfrac{1}{3} m_0,\quad b_2 = P_1 - \tfrac{1}{3} m_1,\quad b_3 = P_1)"};
+    }
+
     std::string explanation() const override {
         return "A cubic Hermite segment is pinned down by four facts: where it starts and ends (P₀, P₁) and the "
                "velocity it has there (m₀, m₁). Writing p(t) = at³ + bt² + ct + d and imposing p(0), p(1), p'(0), "

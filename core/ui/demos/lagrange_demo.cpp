@@ -183,7 +183,7 @@ public:
     }
 
     std::string load_state(const state::Json& doc) override {
-        auto parsed = state::parse_curve_scene<glm::dvec2>({"lagrange", doc}, {"runge"});
+        auto parsed = state::parse_curve_scene<glm::dvec2>({"lagrange", doc});
         if (!parsed) return parsed.error();
         Scene scene = std::get<Scene>(parsed.value());
         auto runge_flag = state::read_bool(doc, "runge", false);
@@ -221,6 +221,12 @@ public:
                 {"node_labels", "Node parameters tᵢ at the points", 'l', &show_node_labels_},
                 {"runge_function", "True function f(x) = 1/(1+25x²)", 'r', &show_reference_},
                 {"natural_cubic", "Natural cubic spline, for comparison", 'n', &show_cubic_}};
+    }
+
+    std::vector<std::string> formulas() const override {
+        return {R"(p(t) = \sum_{i=0}^{n} L_i(t)\,P_i,\qquad L_i(t) = \prod_{j \ne i} \frac{t - t_j}{t_i - t_j})",
+                R"(p(t) = \frac{\sum_i \frac{w_i}{t - t_i}\,P_i}{\sum_i \frac{w_i}{t - t_i}},\qquad w_i = \frac{1}{\prod_{j \ne i} (t_i - t_j)})",
+                R"(t_i = \tfrac{1}{2}\left(1 - \cos\frac{i\pi}{n}\right)\quad\text{(Chebyshev nodes on [0, 1])})"};
     }
 
     std::string explanation() const override {

@@ -243,6 +243,12 @@ public:
                 {"comb", "Curvature comb", 'c', &show_comb_}};
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(p_{i-1}''(u_i) = p_i''(u_i)\quad\text{at every interior knot})",
+                R"(h_i\,m_{i-1} + 2(h_{i-1} + h_i)\,m_i + h_{i-1}\,m_{i+1} = 3\,(h_i\,d_{i-1} + h_{i-1}\,d_i),\qquad d_i = \frac{P_{i+1} - P_i}{h_i})",
+                R"(\text{natural: } p''(u_0) = p''(u_n) = 0\qquad \text{clamped: } p'(u_0) = T_0,\ p'(u_n) = T_n)"};
+    }
+
     std::string explanation() const override {
         return "A natural cubic spline asks for more than Catmull-Rom: through every point, and C² at every knot "
                "(equal position, tangent and second derivative). Writing segment i in Hermite form with unknown "

@@ -248,7 +248,7 @@ public:
     }
 
     std::string load_state(const state::Json& doc) override {
-        auto parsed = state::parse_curve_scene<glm::dvec2>({"nurbs", doc}, {"reference"});
+        auto parsed = state::parse_curve_scene<glm::dvec2>({"nurbs", doc});
         if (!parsed) return parsed.error();
         Scene scene = std::get<Scene>(parsed.value());
         if (scene.degree > kMaxDemoDegree)
@@ -278,6 +278,12 @@ public:
                 {"unweighted", "The same points with all weights 1", 'u', &show_unweighted_},
                 {"reference", "True circle / ellipse and the error", 'r', &show_reference_},
                 {"point", "Point at u", 'c', &show_point_}};
+    }
+
+    std::vector<std::string> formulas() const override {
+        return {R"(C(u) = \frac{\sum_i N_{i,p}(u)\,w_i\,P_i}{\sum_i N_{i,p}(u)\,w_i} = \sum_i R_{i,p}(u)\,P_i)",
+                R"((w_i P_i,\ w_i)\ \text{is an ordinary B-spline in homogeneous coordinates})",
+                R"(\text{quarter circle: } P = (1,0),\,(1,1),\,(0,1),\quad w = 1,\ \tfrac{\sqrt{2}}{2},\ 1)"};
     }
 
     std::string explanation() const override {

@@ -255,6 +255,12 @@ public:
                 {"legend", "Legend on the canvas", 'k', &show_legend_}};
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(\text{Chaikin: } Q_{2i} = \tfrac{3}{4} P_i + \tfrac{1}{4} P_{i+1},\qquad Q_{2i+1} = \tfrac{1}{4} P_i + \tfrac{3}{4} P_{i+1})",
+                R"(\text{cubic: } E_i = \tfrac{1}{2} (P_i + P_{i+1}),\qquad V_i = \tfrac{1}{8} (P_{i-1} + 6 P_i + P_{i+1}))",
+                R"(\text{four-point: } Q_{2i+1} = \left(\tfrac{1}{2} + w\right)(P_i + P_{i+1}) - w\,(P_{i-1} + P_{i+2}),\qquad w = \tfrac{1}{16})"};
+    }
+
     std::string explanation() const override {
         return "Subdivision defines a smooth curve by a rule instead of a formula: refine the control polygon, "
                "refine the result again, and the polygons converge. Each level doubles the points. Edge points are "

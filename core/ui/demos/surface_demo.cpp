@@ -205,6 +205,11 @@ public:
                 {"axes", "Axes", 'x', &show_axes_}};
     }
 
+    std::vector<std::string> formulas() const override {
+        return {R"(S(u, v) = \sum_{i=0}^{3} \sum_{j=0}^{3} B_i^3(u)\,B_j^3(v)\,P_{ij})",
+                R"(n(u, v) = \frac{S_u \times S_v}{\lVert S_u \times S_v \rVert})"};
+    }
+
     std::string explanation() const override {
         return "A bicubic Bezier patch is the tensor product of two Bezier curves: "
                "S(u,v) = Σᵢ Σₖ Bᵢ³(u) Bₖ³(v) Pᵢₖ over a 4×4 net of control points. Fix u and the rows "

@@ -1,0 +1,33 @@
+// Every example document in docs/state-format.md loads into the app as it
+// stands, for every demo: the documentation and the validator cannot drift apart.
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "ui_harness.hpp"
+
+TEST_CASE("every JSON example in docs/state-format.md loads into its demo") {
+    std::ifstream in(SPLINELAB_STATE_FORMAT_DOC);
+    REQUIRE(in);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string doc = ss.str();
+    const std::regex block("```json\\n([\\s\\S]*?)```");
+    std::set<std::string> demos;
+    splinelab::test::UiHarness ui("bezier");
+    for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator(); ++it) {
+        const std::string text = (*it)[1].str();
+        const auto json = splinelab::state::Json::parse(text, nullptr, false);
+        REQUIRE_MESSAGE(!json.is_discarded(), text);
+        CAPTURE(text);
+        CHECK(ui.app().set_state_json(text) == "");
+        CHECK(ui.app().demo_id() == json["demo"].get<std::string>());
+        ui.frames(2);  // and it draws
+        demos.insert(json["demo"].get<std::string>());
+    }
+    // One example at least for every registered demo.
+    for (const auto* info : splinelab::ui::DemoRegistry::instance().list()) CHECK_MESSAGE(demos.count(info->id) == 1, info->id);
+}
