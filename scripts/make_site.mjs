@@ -43,8 +43,17 @@ for (const d of demos) {
     explanation: paragraphs(d.explanation), formulas: formulas(d.formulas),
   }));
 }
+// Thumbnails: each demo's default scene drawn by the same code as the app,
+// recorded as SVG without a window (core/ui/thumbnail.hpp).
+fs.mkdirSync(path.join(out, 'thumbs'), { recursive: true });
+for (const d of demos) {
+  const svg = mod.ccall('splinelab_thumbnail_svg', 'string', ['string'], [d.id]);
+  if (!svg.startsWith('<?xml')) throw new Error(`no thumbnail for ${d.id}`);
+  fs.writeFileSync(path.join(out, 'thumbs', `${d.id}.svg`), svg);
+}
 const cards = demos.map((d) =>
-  `    <li><a href="${escapeHtml(d.id)}.html"><h2>${escapeHtml(d.title)}</h2><p>${escapeHtml(d.summary)}</p></a></li>`).join('\n');
+  `    <li><a href="${escapeHtml(d.id)}.html"><img src="thumbs/${escapeHtml(d.id)}.svg" alt="" width="480" height="300" loading="lazy">` +
+  `<h2>${escapeHtml(d.title)}</h2><p>${escapeHtml(d.summary)}</p></a></li>`).join('\n');
 fs.writeFileSync(path.join(out, 'index.html'), fill(fs.readFileSync(path.join(templates, 'index.html'), 'utf8'), { cards }));
 
 for (const f of ['style.css', 'splinelab-page.js', 'url-state.js', 'embed-bridge.js', 'share-panel.js']) fs.copyFileSync(path.join(templates, f), path.join(out, f));

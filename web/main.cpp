@@ -1,6 +1,7 @@
 // Spline Lab in the browser: SDL2 + WebGL 2 through Emscripten, running the
 // shared UI layer. The page's JS (web/splinelab-page.js) creates the module and
 // calls main with key=value options taken from the URL.
+#include <cfloat>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -15,8 +16,48 @@
 #include <imgui_impl_sdl.h>
 
 #include "ui/app.hpp"
+#include "ui/thumbnail.hpp"
 
 namespace {
+
+// Touch input, fed to ImGui as the left mouse button. SDL also synthesises
+// mouse events from touches, but the ImGui SDL backend only forwards the mouse
+// position while the window has mouse or keyboard focus, which a finger alone
+// does not give it on the web.
+struct TouchMouse {
+    bool down = false;      // a finger is on the screen
+    bool pressed = false;   // went down since the last frame (short taps)
+    int release_frames = 0; // frames to report the lifted position, then none
+    float x = 0, y = 0;     // ImGui pixels
+    SDL_FingerID finger = 0;
+
+    void handle(const SDL_Event& ev, int window_w, int window_h) {
+        if (ev.type != SDL_FINGERDOWN && ev.type != SDL_FINGERMOTION && ev.type != SDL_FINGERUP) return;
+        if (ev.type == SDL_FINGERDOWN && !down) {
+            down = pressed = true;
+            finger = ev.tfinger.fingerId;
+        }
+        if (ev.tfinger.fingerId != finger) return;  // one finger drives the mouse
+        x = ev.tfinger.x * float(window_w);
+        y = ev.tfinger.y * float(window_h);
+        if (ev.type == SDL_FINGERUP && down) {
+            down = false;
+            release_frames = 2;
+        }
+    }
+    // After the backend's NewFrame, before ImGui::NewFrame.
+    void apply(ImGuiIO& io) {
+        if (down || pressed) {
+            io.MousePos = ImVec2(x, y);
+            io.MouseDown[0] = true;
+            pressed = false;
+        } else if (release_frames > 0) {
+            io.MousePos = release_frames == 1 ? ImVec2(-FLT_MAX, -FLT_MAX) : ImVec2(x, y);
+            io.MouseDown[0] = false;
+            --release_frames;
+        }
+    }
+};
 
 struct WebApp {
     SDL_Window* window = nullptr;
@@ -24,6 +65,7 @@ struct WebApp {
     double last_time = 0.0;
     int css_width = 0, css_height = 0;
     unsigned frames = 0;
+    TouchMouse touch;
     // CPU time of the frame's own work (update, tessellation, ImGui), over the
     // last 120 frames: the budget the browser tests and BENCHMARKS.md report.
     double frame_ms[120] = {};
@@ -81,10 +123,14 @@ void follow_container_size() {
 }
 
 void frame() {
-    SDL_Event ev;
-    while (SDL_PollEvent(&ev)) ImGui_ImplSDL2_ProcessEvent(&ev);
-    follow_container_size();
     int ww = 0, wh = 0, fw = 0, fh = 0;
+    SDL_GetWindowSize(g.window, &ww, &wh);
+    SDL_Event ev;
+    while (SDL_PollEvent(&ev)) {
+        ImGui_ImplSDL2_ProcessEvent(&ev);
+        g.touch.handle(ev, ww, wh);
+    }
+    follow_container_size();
     SDL_GetWindowSize(g.window, &ww, &wh);
     SDL_GL_GetDrawableSize(g.window, &fw, &fh);
     if (g.app->prepare_frame(ww > 0 ? float(fw) / float(ww) : 1.0f)) {
@@ -97,6 +143,7 @@ void frame() {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplSDL2_NewFrame();
+    g.touch.apply(ImGui::GetIO());
     const double work_start = emscripten_get_now();
     ImGui::NewFrame();
     g.app->frame(dt > 0.25 ? 0.25 : dt);
@@ -144,6 +191,11 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_notice() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }
+// Build time only (scripts/make_site.mjs): the gallery thumbnail of a demo.
+EMSCRIPTEN_KEEPALIVE const char* splinelab_thumbnail_svg(const char* id) {
+    reply_buffer() = splinelab::ui::render_demo_svg(id ? id : "", 480, 300);
+    return reply_buffer().c_str();
+}
 EMSCRIPTEN_KEEPALIVE const char* splinelab_demos() {
     splinelab::state::Json list = splinelab::state::Json::array();
     for (const auto* d : splinelab::ui::DemoRegistry::instance().list()) {

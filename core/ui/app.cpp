@@ -25,6 +25,7 @@ App::App(const AppOptions& options)
     if (!options.state_json.empty()) {
         const std::string err = set_state_json(options.state_json);
         if (!err.empty()) show_notice("The shared state could not be used (" + err + "). Showing the default scene.");
+        history_.reset(state_json());  // the opened scene is where undo stops
     }
 }
 

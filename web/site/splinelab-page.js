@@ -75,7 +75,8 @@
   const args = ['demo=' + demo];
   for (const key of ['scale', 'theme']) if (query.has(key)) args.push(key + '=' + query.get(key));
   if (embedded) args.push('embed=1');
-  canvas.addEventListener('pointerdown', () => canvas.focus());
+  // Focus for keyboard shortcuts, without scrolling the page under the finger.
+  canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   const bridge = globalThis.SplineLabEmbed ? SplineLabEmbed.install(page, query) : null;
 
