@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "bspline_common.hpp"
 #include "bspline_knot_editor.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_refine.hpp"
@@ -48,10 +49,8 @@ public:
     }
 
     void advance(double dt) override {
-        notice_time_ -= dt;
-        if (!playing_) return;
-        t_ += dt * 0.08;
-        if (t_ > 1.0) t_ -= 1.0;
+        notice_.advance(dt);
+        sweep_.advance(dt);
     }
 
     void controls(Canvas& canvas) override {
@@ -74,12 +73,7 @@ public:
 
         const auto curve = build();
         if (!curve) return;
-        const double a = curve->domain_begin(), b = curve->domain_end();
-        float u = static_cast<float>(current_u(*curve));
-        if (ImGui::SliderFloat("u", &u, static_cast<float>(a), static_cast<float>(b), "%.3f"))
-            t_ = std::clamp((double(u) - a) / (b - a), 0.0, 1.0);
-        ImGui::SameLine();
-        if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
+        sweep_.controls(curve->domain_begin(), curve->domain_end());
 
         // The basis plot and the knot line share one parameter axis.
         const KnotWindow window = knot_window(curve->knots(), current_u(*curve));
@@ -106,9 +100,11 @@ public:
             ImGui::Text("t%d = %.3f, multiplicity %d: C%s there", sel, v, mult,
                         mult > scene_.degree ? "⁻¹ (a break)"
                                              : (std::to_string(scene_.degree - mult)).c_str());
-            if (ImGui::Button("Raise multiplicity")) edit_multiplicity(+1, *curve);
-            ImGui::SameLine();
-            if (ImGui::Button("Lower")) edit_multiplicity(-1, *curve);
+            std::vector<double> edited = curve->knots().values();
+            if (const auto err = multiplicity_buttons(knot_editor_, edited, scene_.degree, scene_.points.size())) {
+                if (!err->empty()) notice_.show("Cannot change the multiplicity: " + *err + ".");
+                else set_custom_knots(std::move(edited), *curve);
+            }
         }
 
         ImGui::Spacing();
@@ -219,19 +215,15 @@ public:
                 canvas.polyline(tri.levels[k], c, 1.5f * s);
                 for (const auto& q : tri.levels[k]) canvas.point(q, 3.5f * s, c, th.point_outline);
             }
-            const glm::dvec2 c = poly.evaluate(u);
-            canvas.point(c, 5.0f * s, th.marker, th.point_outline);
-            char buf[40];
-            std::snprintf(buf, sizeof buf, "C(%.2f)", u);
-            canvas.label(c, buf, th.marker);
+            draw_point_at_u(canvas, poly.evaluate(u), u);
         }
         draw_points(canvas);
-        if (notice_time_ > 0 && !notice_.empty()) canvas.notice(notice_);
+        notice_.draw(canvas);
     }
 
     state::Json save_state() const override {
         state::Json j = state::curve_scene_fields<glm::dvec2>(state::CurveScene<glm::dvec2>{scene_});
-        j["t"] = t_;
+        j["t"] = sweep_.t;
         if (bezier_step_ > 0) j["bezier_step"] = bezier_step_;
         return j;
     }
@@ -240,19 +232,15 @@ public:
         auto parsed = state::parse_curve_scene<glm::dvec2>({"bspline", doc});
         if (!parsed) return parsed.error();
         const Scene scene = std::get<Scene>(parsed.value());
-        if (scene.degree > kMaxDemoDegree)
-            return "\"degree\" must be between 1 and " + std::to_string(kMaxDemoDegree) + " in this demo, got " +
-                   std::to_string(scene.degree);
+        if (auto err = check_demo_degree(scene, kMaxDemoDegree); !err.empty()) return err;
         if (scene.points.size() < 2) return "\"points\" must hold at least 2 points";
-        if (scene.knot_mode == KnotMode::Custom)
-            if (auto kv = KnotVector::from_values(scene.knots, scene.degree, scene.points.size()); !kv)
-                return "\"knots\": " + kv.error();
+        if (auto err = check_custom_knots(scene); !err.empty()) return err;
         auto t = state::read_number(doc, "t", 0.3, 0.0, 1.0);
         if (!t) return t.error();
         auto step = state::read_int(doc, "bezier_step", 0, 0, 1 << 20);
         if (!step) return step.error();
         scene_ = scene;
-        t_ = t.value();
+        sweep_.t = t.value();
         bezier_step_ = step.value();
         insert_preview_ = false;
         return "";
@@ -333,83 +321,39 @@ private:
         return Curve::create(scene_.points, std::move(kv).value());
     }
 
-    double current_u(const Curve& c) const {
-        return c.domain_begin() + std::clamp(t_, 0.0, 1.0) * (c.domain_end() - c.domain_begin());
-    }
+    double current_u(const Curve& c) const { return sweep_.u(c.domain_begin(), c.domain_end()); }
 
     std::string degenerate_message(const std::string& err) const {
         const std::size_t n = scene_.points.size();
-        const auto need = static_cast<std::size_t>(scene_.degree) + 1;
         if (scene_.closed && n < 3)
             return "A closed curve needs at least 3 control points. Double-click to add one.";
-        if (!scene_.closed && n < need)
-            return "Degree " + std::to_string(scene_.degree) + " needs at least " + std::to_string(need) +
-                   " control points, there are " + std::to_string(n) +
-                   ". Double-click to add points, or lower the degree.";
+        if (!scene_.closed && n < static_cast<std::size_t>(scene_.degree) + 1)
+            return too_few_points_message(scene_.degree, n);
         return "These knots cannot make a curve: " + err + ".";
-    }
-
-    void show_notice(std::string text) {
-        notice_ = std::move(text);
-        notice_time_ = 5.0;
-    }
-
-    // Custom knots follow a change of the point count or degree (n + p + 1
-    // knots); when they cannot, the curve falls back to open-uniform knots.
-    void refit_custom_knots(int old_degree) {
-        if (scene_.knot_mode != KnotMode::Custom) return;
-        if (KnotVector::from_values(scene_.knots, scene_.degree, scene_.points.size())) return;
-        auto adapted = adapt_custom_knots(scene_.knots, old_degree, scene_.degree, scene_.points.size());
-        if (adapted.empty() || !KnotVector::from_values(adapted, scene_.degree, scene_.points.size())) {
-            scene_.knot_mode = KnotMode::OpenUniform;
-            scene_.knots.clear();
-            show_notice("The custom knots no longer fit, so the knots are open-uniform again.");
-            return;
-        }
-        scene_.knots = std::move(adapted);
-        show_notice("Custom knots adjusted to " + std::to_string(scene_.knots.size()) +
-                    " knots (n + p + 1), with clamped ends.");
     }
 
     void point_count_changed(int) {
         insert_preview_ = false;
         knot_editor_.select(-1);
-        refit_custom_knots(scene_.degree);
+        notice_.show(refit_custom_knots(scene_, scene_.degree));
     }
 
     void set_degree(int p) {
-        const int old = scene_.degree;
-        scene_.degree = std::clamp(p, 1, kMaxDemoDegree);
         knot_editor_.select(-1);
-        refit_custom_knots(old);
+        notice_.show(set_scene_degree(scene_, p, kMaxDemoDegree));
     }
 
     void set_knot_mode(KnotMode mode) {
-        if (mode == KnotMode::Custom && scene_.knot_mode != KnotMode::Custom) {
-            // Custom starts from the knots in use.
-            auto kv = scene_knots(scene_);
-            if (!kv) {
-                show_notice("Add control points first: there are no knots to start from.");
-                return;
-            }
-            scene_.knots = kv->values();
+        if (const std::string err = set_scene_knot_mode(scene_, mode); !err.empty()) {
+            notice_.show(err);
+            return;
         }
-        scene_.knot_mode = mode;
         knot_editor_.select(-1);
     }
 
     void set_custom_knots(std::vector<double> knots, const Curve&) {
         scene_.knot_mode = KnotMode::Custom;
         scene_.knots = std::move(knots);
-    }
-
-    void edit_multiplicity(int direction, const Curve& curve) {
-        std::vector<double> knots = curve.knots().values();
-        const std::string err = direction > 0
-                                    ? knot_editor_.raise_multiplicity(knots, scene_.degree, scene_.points.size())
-                                    : knot_editor_.lower_multiplicity(knots, scene_.degree, scene_.points.size());
-        if (!err.empty()) show_notice("Cannot change the multiplicity: " + err + ".");
-        else set_custom_knots(std::move(knots), curve);
     }
 
     void apply_insertion(const Curve& curve) {
@@ -420,7 +364,7 @@ private:
         scene_.knots = refined->knots().values();
         insert_preview_ = false;
         editor_.select(-1);
-        show_notice("One more control point, the same curve.");
+        notice_.show("One more control point, the same curve.");
     }
 
     // The knots to insert, in order, until every breakpoint of the domain
@@ -525,8 +469,7 @@ private:
     }
 
     Scene scene_;
-    double t_ = 0.3;  // position in the domain, 0..1
-    bool playing_ = false;
+    ParameterSweep sweep_{0.3};  // position in the domain, 0..1
     int bezier_step_ = 0;
     bool insert_preview_ = false;
     bool show_polygon_ = true;
@@ -539,8 +482,7 @@ private:
     std::optional<Poly> drag_base_;
     int locality_changed_ = 0;
     int locality_total_ = 0;
-    std::string notice_;
-    double notice_time_ = 0.0;
+    TimedNotice notice_;
     PointEditor editor_;
     KnotEditor knot_editor_;
 };

@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "bspline_common.hpp"
 #include "bspline_knot_editor.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_sampling.hpp"
@@ -86,10 +87,8 @@ public:
     }
 
     void advance(double dt) override {
-        notice_time_ -= dt;
-        if (!playing_) return;
-        t_ += dt * 0.08;
-        if (t_ > 1.0) t_ -= 1.0;
+        notice_.advance(dt);
+        sweep_.advance(dt);
     }
 
     void controls(Canvas& canvas) override {
@@ -117,12 +116,7 @@ public:
 
         const auto curve = build();
         if (!curve) return;
-        const double a = curve->domain_begin(), b = curve->domain_end();
-        float u = static_cast<float>(current_u(*curve));
-        if (ImGui::SliderFloat("u", &u, static_cast<float>(a), static_cast<float>(b), "%.3f"))
-            t_ = std::clamp((double(u) - a) / (b - a), 0.0, 1.0);
-        ImGui::SameLine();
-        if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
+        sweep_.controls(curve->domain_begin(), curve->domain_end());
 
         const KnotWindow window = knot_window(curve->knots(), current_u(*curve));
         BasisPlotSpec spec;
@@ -144,16 +138,12 @@ public:
         if (ks >= 0 && ks < static_cast<int>(knots.size())) {
             ImGui::Text("t%d = %.3f, multiplicity %d", ks, knots[std::size_t(ks)],
                         static_cast<int>(std::count(knots.begin(), knots.end(), knots[std::size_t(ks)])));
-            std::optional<std::string> err;  // set when a button was pressed; "" = done
-            if (ImGui::Button("Raise multiplicity"))
-                err = knot_editor_.raise_multiplicity(knots, scene_.degree, scene_.points.size());
-            ImGui::SameLine();
-            if (ImGui::Button("Lower")) err = knot_editor_.lower_multiplicity(knots, scene_.degree, scene_.points.size());
+            const auto err = multiplicity_buttons(knot_editor_, knots, scene_.degree, scene_.points.size());
             if (err && err->empty()) {
                 scene_.knot_mode = KnotMode::Custom;
                 scene_.knots = knots;
             } else if (err) {
-                show_notice("Cannot change the multiplicity: " + *err + ".");
+                notice_.show("Cannot change the multiplicity: " + *err + ".");
             }
         }
         if (reference_ && show_reference_) {
@@ -176,7 +166,7 @@ public:
             scene_.weights.erase(scene_.weights.begin() + ev.deleted);
         if (ev.added >= 0 || ev.deleted >= 0) {
             knot_editor_.select(-1);
-            refit_custom_knots(scene_.degree);
+            notice_.show(refit_custom_knots(scene_, scene_.degree));
         }
         const int act = editor_.active();
         if (io.KeyShift && act >= 0 && ev.moved && before.size() == scene_.points.size()) {
@@ -227,19 +217,15 @@ public:
             canvas.label(canvas.view().to_world(corner - glm::dvec2(w + 16.0 * s, 12.0 * s)), buf, th.tangent, {0, 0});
         }
         if (show_point_) {
-            const glm::dvec2 c = eval(current_u(*curve));
-            canvas.point(c, 5.0f * s, th.marker, th.point_outline);
-            char buf[40];
-            std::snprintf(buf, sizeof buf, "C(%.2f)", current_u(*curve));
-            canvas.label(c, buf, th.marker);
+            draw_point_at_u(canvas, eval(current_u(*curve)), current_u(*curve));
         }
         draw_points(canvas);
-        if (notice_time_ > 0 && !notice_.empty()) canvas.notice(notice_);
+        notice_.draw(canvas);
     }
 
     state::Json save_state() const override {
         Json j = state::curve_scene_fields<glm::dvec2>(state::CurveScene<glm::dvec2>{scene_});
-        j["t"] = t_;
+        j["t"] = sweep_.t;
         if (reference_)
             j["reference"] = {{"center", pair_json(reference_->center)},
                               {"axis_u", pair_json(reference_->axis_u)},
@@ -251,24 +237,20 @@ public:
         auto parsed = state::parse_curve_scene<glm::dvec2>({"nurbs", doc});
         if (!parsed) return parsed.error();
         Scene scene = std::get<Scene>(parsed.value());
-        if (scene.degree > kMaxDemoDegree)
-            return "\"degree\" must be between 1 and " + std::to_string(kMaxDemoDegree) + " in this demo, got " +
-                   std::to_string(scene.degree);
+        if (auto err = check_demo_degree(scene, kMaxDemoDegree); !err.empty()) return err;
         if (scene.closed) return "\"closed\" NURBS curves are not available; use clamped knots (see the circle presets)";
         if (scene.points.size() < 2) return "\"points\" must hold at least 2 points";
         for (std::size_t i = 0; i < scene.weights.size(); ++i)
             if (scene.weights[i] < kMinWeight || scene.weights[i] > kMaxWeight)
                 return "\"weights\"[" + std::to_string(i) + "] must be between 0.01 and 100";
-        if (scene.knot_mode == KnotMode::Custom)
-            if (auto kv = KnotVector::from_values(scene.knots, scene.degree, scene.points.size()); !kv)
-                return "\"knots\": " + kv.error();
+        if (auto err = check_custom_knots(scene); !err.empty()) return err;
         auto ref = read_reference(doc);
         if (!ref) return ref.error();
         auto t = state::read_number(doc, "t", 0.1, 0.0, 1.0);
         if (!t) return t.error();
         scene_ = std::move(scene);
         reference_ = ref.value();
-        t_ = t.value();
+        sweep_.t = t.value();
         return "";
     }
 
@@ -348,9 +330,7 @@ private:
         return Curve::create(scene_.points, scene_.weights, std::move(kv).value());
     }
 
-    double current_u(const Curve& c) const {
-        return c.domain_begin() + std::clamp(t_, 0.0, 1.0) * (c.domain_end() - c.domain_begin());
-    }
+    double current_u(const Curve& c) const { return sweep_.u(c.domain_begin(), c.domain_end()); }
 
     bool is_circle() const {
         return reference_ && std::abs(glm::dot(reference_->axis_u, reference_->axis_v)) < 1e-12 &&
@@ -378,51 +358,20 @@ private:
 
     std::string degenerate_message(const std::string& err) const {
         const std::size_t n = scene_.points.size();
-        const auto need = static_cast<std::size_t>(scene_.degree) + 1;
-        if (n < need)
-            return "Degree " + std::to_string(scene_.degree) + " needs at least " + std::to_string(need) +
-                   " control points, there are " + std::to_string(n) +
-                   ". Double-click to add points, or lower the degree.";
+        if (n < static_cast<std::size_t>(scene_.degree) + 1) return too_few_points_message(scene_.degree, n);
         return "This curve cannot be drawn: " + err + ".";
     }
 
-    void show_notice(std::string text) {
-        notice_ = std::move(text);
-        notice_time_ = 5.0;
-    }
-
-    void refit_custom_knots(int old_degree) {
-        if (scene_.knot_mode != KnotMode::Custom) return;
-        if (KnotVector::from_values(scene_.knots, scene_.degree, scene_.points.size())) return;
-        auto adapted = adapt_custom_knots(scene_.knots, old_degree, scene_.degree, scene_.points.size());
-        if (adapted.empty() || !KnotVector::from_values(adapted, scene_.degree, scene_.points.size())) {
-            scene_.knot_mode = KnotMode::OpenUniform;
-            scene_.knots.clear();
-            show_notice("The custom knots no longer fit, so the knots are open-uniform again.");
-            return;
-        }
-        scene_.knots = std::move(adapted);
-        show_notice("Custom knots adjusted to " + std::to_string(scene_.knots.size()) +
-                    " knots (n + p + 1), with clamped ends.");
-    }
-
     void set_degree(int p) {
-        const int old = scene_.degree;
-        scene_.degree = std::clamp(p, 1, kMaxDemoDegree);
         knot_editor_.select(-1);
-        refit_custom_knots(old);
+        notice_.show(set_scene_degree(scene_, p, kMaxDemoDegree));
     }
 
     void set_knot_mode(KnotMode mode) {
-        if (mode == KnotMode::Custom && scene_.knot_mode != KnotMode::Custom) {
-            auto kv = scene_knots(scene_);
-            if (!kv) {
-                show_notice("Add control points first: there are no knots to start from.");
-                return;
-            }
-            scene_.knots = kv->values();
+        if (const std::string err = set_scene_knot_mode(scene_, mode); !err.empty()) {
+            notice_.show(err);
+            return;
         }
-        scene_.knot_mode = mode;
         knot_editor_.select(-1);
     }
 
@@ -450,15 +399,13 @@ private:
 
     Scene scene_;
     std::optional<Conic> reference_;
-    double t_ = 0.1;
-    bool playing_ = false;
+    ParameterSweep sweep_{0.1};
     bool show_polygon_ = true;
     bool show_weights_ = true;
     bool show_unweighted_ = false;
     bool show_reference_ = true;
     bool show_point_ = true;
-    std::string notice_;
-    double notice_time_ = 0.0;
+    TimedNotice notice_;
     PointEditor editor_;
     KnotEditor knot_editor_;
 };
