@@ -1,5 +1,7 @@
 #include "theme.hpp"
 
+#include <algorithm>
+
 namespace splinelab::ui {
 
 Theme make_theme(bool dark) {
@@ -70,6 +72,11 @@ void apply_imgui_style(const Theme& theme, float ui_scale) {
     style.WindowRounding = 0.0f;
     style.ScaleAllSizes(ui_scale);
     ImGui::GetStyle() = style;
+}
+
+ImU32 with_alpha(ImU32 c, float alpha) {
+    const auto a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * float((c >> IM_COL32_A_SHIFT) & 0xFF));
+    return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
 }
 
 }  // namespace splinelab::ui

@@ -23,6 +23,9 @@ struct Theme {
 
 Theme make_theme(bool dark);
 
+// The colour with its alpha scaled by `alpha` (clamped to 0..1).
+ImU32 with_alpha(ImU32 c, float alpha);
+
 // Rebuilds ImGui's style for the theme at the given UI scale.
 void apply_imgui_style(const Theme& theme, float ui_scale);
 

@@ -12,6 +12,7 @@
 #include "compare_measure.hpp"
 #include "state/curve_scene.hpp"
 #include "ui/demo.hpp"
+#include "ui/legend.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
 
@@ -34,44 +35,6 @@ std::size_t family_count() { return compare::all_families().size(); }
 
 ImU32 family_color(const Theme& th, const FamilyInfo& info) {
     return th.series_color(th.dark ? info.color_dark : info.color_light);
-}
-
-ImU32 with_alpha(ImU32 c, float alpha) {
-    const auto a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * float((c >> IM_COL32_A_SHIFT) & 0xFF));
-    return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
-}
-
-// A key in the canvas's lower-left corner on a translucent card, placed in
-// screen space and drawn through the world-coordinate helpers so SVG export
-// records it.
-struct LegendRow {
-    std::string text;
-    ImU32 color;
-    bool dot;  // a point swatch, else a line
-};
-
-void draw_legend_rows(Canvas& canvas, const std::vector<LegendRow>& rows) {
-    if (rows.empty()) return;
-    const Theme& th = canvas.theme();
-    const double s = canvas.ui_scale();
-    const View2D& v = canvas.view();
-    const double line = ImGui::GetTextLineHeightWithSpacing() + 2.0 * s;
-    double width = 0.0;
-    for (const auto& r : rows) width = std::max(width, double(ImGui::CalcTextSize(r.text.c_str()).x));
-    const glm::dvec2 corner = v.viewport_origin() + glm::dvec2(10.0 * s, v.viewport_size().y - 10.0 * s);
-    const glm::dvec2 size(width + 50.0 * s, line * double(rows.size()) + 8.0 * s);
-    // Clockwise on screen, as ImGui's anti-aliased fill expects.
-    canvas.filled_convex({v.to_world(corner), v.to_world(corner - glm::dvec2(0, size.y)),
-                          v.to_world(corner + glm::dvec2(size.x, -size.y)), v.to_world(corner + glm::dvec2(size.x, 0))},
-                         with_alpha(th.background, 0.85f));
-    glm::dvec2 at = corner + glm::dvec2(8.0 * s, 4.0 * s - size.y + 0.5 * line);
-    for (const auto& r : rows) {
-        const glm::dvec2 a = v.to_world(at), b = v.to_world(at + glm::dvec2(22.0 * s, 0));
-        if (r.dot) canvas.point(v.to_world(at + glm::dvec2(11.0 * s, 0)), 4.0f * canvas.ui_scale(), r.color, th.background);
-        else canvas.polyline({a, b}, r.color, 3.0f * canvas.ui_scale());
-        canvas.label(b, r.text, th.text, {6, ImGui::GetFontSize() * 0.5 / s});
-        at.y += line;
-    }
 }
 
 struct Built {
@@ -462,7 +425,7 @@ private:
                         " pieces changed";
             rows.push_back({text, family_color(th, info), false});
         }
-        draw_legend_rows(canvas, rows);
+        ui::draw_legend(canvas, rows);  // the shared card, not this member
     }
 
     std::vector<P> points_;

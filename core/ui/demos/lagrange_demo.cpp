@@ -43,11 +43,6 @@ std::vector<glm::dvec2> runge_samples(std::size_t count, NodeSpacing spacing) {
     return pts;
 }
 
-ImU32 with_alpha(ImU32 c, float alpha) {
-    const auto a = static_cast<ImU32>(static_cast<float>((c >> IM_COL32_A_SHIFT) & 0xFF) * alpha);
-    return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
-}
-
 class LagrangeDemo final : public Demo {
 public:
     LagrangeDemo() {

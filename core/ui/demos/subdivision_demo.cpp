@@ -13,6 +13,7 @@
 
 #include "state/curve_scene.hpp"
 #include "ui/demo.hpp"
+#include "ui/legend.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
 
@@ -53,11 +54,6 @@ void normalize_rule(SubdivisionRule& rule) {
 // edge/vertex colours.
 ImU32 limit_color(const Theme& th) { return th.series_color(th.dark ? 6 : 3); }
 
-ImU32 with_alpha(ImU32 c, float alpha) {
-    const auto a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * float((c >> IM_COL32_A_SHIFT) & 0xFF));
-    return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
-}
-
 // Deep levels put many points within one pixel; thick anti-aliased lines
 // through sub-pixel segments bulge at their joins, so points closer than
 // half a pixel to the last kept one are dropped (the last point is kept).
@@ -71,39 +67,6 @@ std::vector<P> thinned(const View2D& view, const std::vector<P>& points) {
         if (glm::length(points[i] - out.back()) >= min_world) out.push_back(points[i]);
     out.push_back(points.back());
     return out;
-}
-
-// A key in the canvas's lower-left corner on a translucent card, placed in
-// screen space and drawn through the world-coordinate helpers so SVG export
-// records it.
-struct LegendRow {
-    std::string text;
-    ImU32 color;
-    bool dot;  // a point swatch, else a line
-};
-
-void draw_legend_rows(Canvas& canvas, const std::vector<LegendRow>& rows) {
-    if (rows.empty()) return;
-    const Theme& th = canvas.theme();
-    const double s = canvas.ui_scale();
-    const View2D& v = canvas.view();
-    const double line = ImGui::GetTextLineHeightWithSpacing() + 2.0 * s;
-    double width = 0.0;
-    for (const auto& r : rows) width = std::max(width, double(ImGui::CalcTextSize(r.text.c_str()).x));
-    const glm::dvec2 corner = v.viewport_origin() + glm::dvec2(10.0 * s, v.viewport_size().y - 10.0 * s);
-    const glm::dvec2 size(width + 50.0 * s, line * double(rows.size()) + 8.0 * s);
-    // Clockwise on screen, as ImGui's anti-aliased fill expects.
-    canvas.filled_convex({v.to_world(corner), v.to_world(corner - glm::dvec2(0, size.y)),
-                          v.to_world(corner + glm::dvec2(size.x, -size.y)), v.to_world(corner + glm::dvec2(size.x, 0))},
-                         with_alpha(th.background, 0.85f));
-    glm::dvec2 at = corner + glm::dvec2(8.0 * s, 4.0 * s - size.y + 0.5 * line);
-    for (const auto& r : rows) {
-        const glm::dvec2 a = v.to_world(at), b = v.to_world(at + glm::dvec2(22.0 * s, 0));
-        if (r.dot) canvas.point(v.to_world(at + glm::dvec2(11.0 * s, 0)), 4.0f * canvas.ui_scale(), r.color, th.background);
-        else canvas.polyline({a, b}, r.color, 3.0f * canvas.ui_scale());
-        canvas.label(b, r.text, th.text, {6, ImGui::GetFontSize() * 0.5 / s});
-        at.y += line;
-    }
 }
 
 // [SECTION] the derived levels and limit curve, recomputed when the scene changes
@@ -448,7 +411,7 @@ private:
         if (show_levels_ && derived_.shown > 1) rows.push_back({"earlier levels", with_alpha(th.polygon, 0.5f), false});
         if (show_limit_)
             rows.push_back({derived_.limit_exact ? "limit curve" : "limit (approximated)", limit_color(th), false});
-        draw_legend_rows(canvas, rows);
+        ui::draw_legend(canvas, rows);  // the shared card, not this member
     }
 
     Scene scene_;
