@@ -8,6 +8,7 @@
 #include "continuity_panel.hpp"
 #include "fonts.hpp"
 #include "state/scene_document.hpp"
+#include "widgets.hpp"
 
 namespace splinelab::ui {
 
@@ -259,10 +260,7 @@ void App::side_panel(float width, float height) {
         }
         // The buttons wrap onto the next line when the panel is narrow (3x on a small screen).
         const auto button = [](const char* label, bool enabled, bool first) {
-            const float w = ImGui::CalcTextSize(label).x + 2 * ImGui::GetStyle().FramePadding.x;
-            if (!first && ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + w <
-                              ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x)
-                ImGui::SameLine();
+            if (!first) same_line_if_fits(label);
             ImGui::BeginDisabled(!enabled);
             const bool pressed = ImGui::Button(label);
             ImGui::EndDisabled();

@@ -17,6 +17,7 @@
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -38,15 +39,6 @@ const char* joint_name(JointType j) {
 JointType next_joint(JointType j) {
     return j == JointType::Corner ? JointType::Aligned : j == JointType::Aligned ? JointType::Smooth
                                                                                  : JointType::Corner;
-}
-
-// SameLine() only if a widget labelled `next` (plus `extra` px, e.g. a radio
-// circle) still fits in the panel; otherwise it starts a new row.
-void same_line_if_fits(const char* next, float extra = 0.0f) {
-    const ImGuiStyle& st = ImGui::GetStyle();
-    const float w = ImGui::CalcTextSize(next, nullptr, true).x + 2 * st.FramePadding.x + extra;
-    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
-    if (ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= right) ImGui::SameLine();
 }
 
 // Muted text that wraps at the panel's edge (for hints in any UI scale).

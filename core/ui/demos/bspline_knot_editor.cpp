@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "math/bspline_basis.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -94,11 +95,8 @@ bool knot_mode_radios(state::KnotMode& mode) {
     int m = static_cast<int>(mode);
     bool changed = false;
     const char* labels[] = {"uniform", "open uniform", "custom"};
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
     for (int i = 0; i < 3; ++i) {
-        const float w = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(labels[i]).x;
-        if (i > 0 && ImGui::GetItemRectMax().x + style.ItemSpacing.x + w < right) ImGui::SameLine();
+        if (i > 0) same_line_if_fits(radio_width(labels[i]));
         changed |= ImGui::RadioButton(labels[i], &m, i);
     }
     if (changed) mode = static_cast<state::KnotMode>(m);

@@ -13,6 +13,7 @@
 #include "ui/demo.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -52,14 +53,6 @@ bool segment_loop(const CubicHermite<P>& seg, P& at) {
     return false;
 }
 
-// Keeps the next radio button on this line if it fits in the panel.
-void same_line_if_fits(const char* next_label) {
-    const ImGuiStyle& st = ImGui::GetStyle();
-    const float need = ImGui::GetFrameHeight() + st.ItemInnerSpacing.x + ImGui::CalcTextSize(next_label).x;
-    const float right = ImGui::GetItemRectMax().x + st.ItemSpacing.x + need;
-    if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
-}
-
 class CatmullRomDemo final : public Demo {
 public:
     CatmullRomDemo() {
@@ -88,9 +81,9 @@ public:
         ImGui::TextUnformatted("Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α");
         int which = o.alpha == alpha_uniform ? 0 : o.alpha == alpha_centripetal ? 1 : o.alpha == alpha_chordal ? 2 : 3;
         if (ImGui::RadioButton("uniform", which == 0)) o.alpha = alpha_uniform;
-        same_line_if_fits("centripetal");
+        same_line_if_fits(radio_width("centripetal"));
         if (ImGui::RadioButton("centripetal", which == 1)) o.alpha = alpha_centripetal;
-        same_line_if_fits("chordal");
+        same_line_if_fits(radio_width("chordal"));
         if (ImGui::RadioButton("chordal", which == 2)) o.alpha = alpha_chordal;
         float a = static_cast<float>(o.alpha);
         ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);

@@ -16,6 +16,7 @@
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -79,15 +80,6 @@ Walk compute_walk(const std::array<glm::dvec2, 4>& control, int steps, Precision
         fd.step();
     }
     return w;
-}
-
-// SameLine() only if a widget labelled `next` (plus `extra` px, e.g. a radio
-// circle) still fits in the panel; otherwise it starts a new row.
-void same_line_if_fits(const char* next, float extra = 0.0f) {
-    const ImGuiStyle& st = ImGui::GetStyle();
-    const float w = ImGui::CalcTextSize(next, nullptr, true).x + 2 * st.FramePadding.x + extra;
-    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
-    if (ImGui::GetItemRectMax().x + st.ItemSpacing.x + w <= right) ImGui::SameLine();
 }
 
 // A power of ten that brings `length` to about `target` (for magnified error vectors).

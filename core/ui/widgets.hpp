@@ -1,0 +1,19 @@
+// Side-panel layout helpers: widgets that stay on the current line while they
+// fit in the panel and wrap onto a new row when it is narrow (3x UI scale on a
+// small screen).
+#pragma once
+
+namespace splinelab::ui {
+
+// The width ImGui gives a button labelled `label` (text after "##" hidden).
+float button_width(const char* label);
+// The width of a radio button or checkbox: the box, inner spacing and text.
+float radio_width(const char* label);
+
+// SameLine() only if a widget `width` px wide still fits in the panel to the
+// right of the last item; otherwise the next widget starts a new row.
+void same_line_if_fits(float width);
+// The same for a button labelled `next`, plus `extra` px (e.g. a radio box).
+void same_line_if_fits(const char* next, float extra = 0.0f);
+
+}  // namespace splinelab::ui
