@@ -13,7 +13,7 @@
 #include "ui/demos/animation_timing.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 namespace anim = splinelab::ui::anim;
 
@@ -39,17 +39,10 @@ std::pair<double, double> speed_range(const anim::MotionTable& table) {
     return {lo, hi};
 }
 
-glm::dvec2 key(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-
 // Where the particle is drawn in the canvas (SVG coordinates): the circle of
 // the particle's radius (9 px + outline at scale 1).
 std::vector<glm::dvec2> particle_in_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto req = ui.app().take_requests();
-    REQUIRE(req.files.size() == 1);
-    const std::string& svg = req.files[0].bytes;
+    const std::string svg = ui.export_svg();
     CHECK(svg.find("nan") == std::string::npos);
     std::vector<glm::dvec2> out;
     const std::regex circle("<circle cx=\"([-0-9.e]+)\" cy=\"([-0-9.e]+)\" r=\"9.75\"");
@@ -143,9 +136,9 @@ TEST_CASE("animation: drag moves one key, double-click adds, right-click deletes
     REQUIRE(h.size() == 6);
     ui.drag(h[3], h[3] + glm::dvec2(40, 50));
     Json s = ui.state();
-    CHECK(key(s, 3).y < key(before, 3).y - 0.1);  // screen down is world down
-    CHECK(key(s, 3).x > key(before, 3).x + 0.1);
-    for (std::size_t i : {0u, 1u, 2u, 4u, 5u}) CHECK(key(s, i) == key(before, i));
+    CHECK(point(s, 3).y < point(before, 3).y - 0.1);  // screen down is world down
+    CHECK(point(s, 3).x > point(before, 3).x + 0.1);
+    for (std::size_t i : {0u, 1u, 2u, 4u, 5u}) CHECK(point(s, i) == point(before, i));
 
     ui.double_click(ui.empty_canvas_point());
     CHECK(ui.state()["points"].size() == 7);
@@ -270,15 +263,11 @@ TEST_CASE("animation: coincident keys show a notice, keep running, draw no NaN")
 }
 
 TEST_CASE("animation: every preset loads") {
-    const auto* info = splinelab::ui::DemoRegistry::instance().find("animation");
-    REQUIRE(info);
-    const auto presets = info->make()->presets();
+    const auto presets = make_demo("animation")->presets();
     CHECK(presets.size() >= 4);
     UiHarness ui("animation");
     for (const auto& p : presets) {
-        Json doc = p.fields;
-        doc["version"] = 1;
-        doc["demo"] = "animation";
+        const Json doc = scene_doc("animation", p.fields);
         CHECK_MESSAGE(ui.set_state(doc) == "", p.name);
         ui.frames(2);
         CHECK(ui.state()["interpolation"] == p.fields["interpolation"]);

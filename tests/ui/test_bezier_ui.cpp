@@ -9,12 +9,8 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
-
-namespace {
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-}  // namespace
 
 TEST_CASE("bezier: drag moves exactly the grabbed point, in world units (y up)") {
     UiHarness ui("bezier");
@@ -97,26 +93,13 @@ TEST_CASE("bezier: exporting SVG records the figure that is drawn") {
     const auto& svg = requests.files[0];
     CHECK(svg.filename == "splinelab-bezier.svg");
     CHECK(svg.bytes.find("<svg xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
-    const auto count = [&](const std::string& what) {
-        std::size_t n = 0;
-        for (auto at = svg.bytes.find(what); at != std::string::npos; at = svg.bytes.find(what, at + 1)) ++n;
-        return n;
-    };
     // 4 control points + the de Casteljau points of a cubic (3 + 2 + 1) + p(t).
-    CHECK(count("<circle") == 4 + 6 + 1);
-    CHECK(count("<text") >= 5);  // P0..P3 and p(t)
-    CHECK(count("<polyline") >= 4);  // curve, dashed polygon, two construction levels
+    CHECK(count_of(svg.bytes, "<circle") == 4 + 6 + 1);
+    CHECK(count_of(svg.bytes, "<text") >= 5);  // P0..P3 and p(t)
+    CHECK(count_of(svg.bytes, "<polyline") >= 4);  // curve, dashed polygon, two construction levels
     // Turning the construction off removes its points from the next figure.
     ui.type("c");
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto again = ui.app().take_requests();
-    REQUIRE(again.files.size() == 1);
-    std::size_t circles = 0;
-    for (auto at = again.files[0].bytes.find("<circle"); at != std::string::npos;
-         at = again.files[0].bytes.find("<circle", at + 1))
-        ++circles;
-    CHECK(circles == 4 + 1);
+    CHECK(count_of(ui.export_svg(), "<circle") == 4 + 1);
 }
 
 // ---- splitting and degree elevation (one curve)
@@ -133,21 +116,6 @@ std::vector<glm::dvec2> points_of(const Json& s) {
 
 BezierCurve<glm::dvec2> curve_of(const Json& s) { return BezierCurve<glm::dvec2>::from_points(points_of(s)).value(); }
 
-std::size_t count_of(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-}
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto requests = ui.app().take_requests();
-    REQUIRE(requests.files.size() == 1);
-    return requests.files[0].bytes;
-}
-
 // World <-> screen from two handles (the view is a uniform scale with y up).
 struct ScreenMap {
     glm::dvec2 origin;
@@ -159,10 +127,6 @@ ScreenMap screen_map(UiHarness& ui, std::size_t a, std::size_t b) {
     const auto pts = points_of(ui.state());
     const double scale = (h[b].x - h[a].x) / (pts[b].x - pts[a].x);
     return {h[a] - scale * glm::dvec2(pts[a].x, -pts[a].y), scale};
-}
-
-std::unique_ptr<splinelab::ui::Demo> make_demo() {
-    return splinelab::ui::DemoRegistry::instance().find("bezier")->make();
 }
 
 Json spline_doc(const Json& fields) {
@@ -213,10 +177,10 @@ TEST_CASE("bezier: keeping a half replaces the curve by its part on [0,t] or [t,
 
 TEST_CASE("bezier: the split overlay draws both halves' control polygons") {
     UiHarness ui("bezier");
-    const std::size_t circles = count_of(export_svg(ui), "<circle");
+    const std::size_t circles = count_of(ui.export_svg(), "<circle");
     ui.type("s");
     CHECK(ui.state()["overlays"]["split"] == true);
-    const std::string svg = export_svg(ui);
+    const std::string svg = ui.export_svg();
     CHECK(count_of(svg, "<circle") == circles + 8);  // 4 + 4 control points of the halves
     CHECK(svg.find("[0, t]") != std::string::npos);
     CHECK(svg.find("[t, 1]") != std::string::npos);
@@ -231,7 +195,7 @@ TEST_CASE("bezier: '2' turns the curve into a two-segment spline joined at p(t)"
     REQUIRE(s["points"].size() == 7);
     CHECK(s["joints"] == Json({"smooth", "aligned", "smooth"}));
     CHECK(s["t"].get<double>() == doctest::Approx(1.0));
-    auto demo = make_demo();
+    auto demo = make_demo("bezier");
     REQUIRE(demo->load_state(s) == "");
     const auto path = demo->inspected_curve();
     REQUIRE(path);
@@ -252,7 +216,7 @@ TEST_CASE("bezier: '2' turns the curve into a two-segment spline joined at p(t)"
 // ---- spline mode
 
 TEST_CASE("bezier spline: the measured continuity at each joint matches its joint type") {
-    auto demo = make_demo();
+    auto demo = make_demo("bezier");
     REQUIRE(demo->load_state(Json::parse(kSpline)) == "");
     const auto path = demo->inspected_curve();
     REQUIRE(path);
@@ -330,7 +294,7 @@ TEST_CASE("bezier spline: select an anchor, then 'j' cycles its joint type and e
 
 TEST_CASE("bezier spline: double-click on the path inserts an anchor without changing the shape") {
     UiHarness ui("bezier", {1280, 800}, kSpline);
-    auto old_demo = make_demo();
+    auto old_demo = make_demo("bezier");
     REQUIRE(old_demo->load_state(Json::parse(kSpline)) == "");
     const auto old_path = old_demo->inspected_curve().value();
     const ScreenMap map = screen_map(ui, 0, 12);
@@ -340,7 +304,7 @@ TEST_CASE("bezier spline: double-click on the path inserts an anchor without cha
     REQUIRE(s["points"].size() == 16);
     CHECK(s["joints"].size() == 6);
     CHECK(glm::length(point(s, 3) - on_path) < 3.0 / map.scale);  // the new anchor A1
-    auto new_demo = make_demo();
+    auto new_demo = make_demo("bezier");
     REQUIRE(new_demo->load_state(s) == "");
     const auto new_path = new_demo->inspected_curve().value();
     // Every old point is on the new path: sample the new one densely and compare.
@@ -374,7 +338,7 @@ TEST_CASE("bezier spline: double-click off the path appends an anchor, right-cli
 }
 
 TEST_CASE("bezier spline: a closed path measures its seam, and bad spline states are refused") {
-    auto demo = make_demo();
+    auto demo = make_demo("bezier");
     Json circle;
     for (const auto& p : demo->presets())
         if (p.name == "Spline: closed circle") circle = p.fields;
@@ -420,7 +384,7 @@ TEST_CASE("bezier: degenerate scenes keep running, and every preset loads") {
     ui.frames(3);
     ui.double_click(ui.empty_canvas_point());
     ui.frames(2);
-    for (const auto& p : make_demo()->presets()) {
+    for (const auto& p : make_demo("bezier")->presets()) {
         CAPTURE(p.name);
         CHECK(ui.set_state(spline_doc(p.fields)) == "");
         ui.frames(2);

@@ -13,33 +13,12 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
 
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-
-Json doc(Json fields) {
-    fields["version"] = 1;
-    fields["demo"] = "bspline";
-    return fields;
-}
-
-std::string svg_of(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto requests = ui.app().take_requests();
-    REQUIRE(requests.files.size() == 1);
-    return requests.files[0].bytes;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-}
+Json doc(Json fields) { return scene_doc("bspline", std::move(fields)); }
 
 Json twelve_uniform() {
     Json pts = Json::array();
@@ -122,11 +101,11 @@ TEST_CASE("bspline: overlay shortcuts toggle the state's overlays") {
 TEST_CASE("bspline: the de Boor construction draws p+1 points less one per level") {
     UiHarness ui("bspline");
     ui.type("k");  // knot points off, so the circles are the points and the construction
-    const std::string with = svg_of(ui);
+    const std::string with = ui.export_svg();
     ui.type("c");
-    const std::string without = svg_of(ui);
-    CHECK(count(without, "<circle") == 7);
-    CHECK(count(with, "<circle") == 7 + (3 + 2 + 1) + 1);  // levels 1..3 and C(u)
+    const std::string without = ui.export_svg();
+    CHECK(count_of(without, "<circle") == 7);
+    CHECK(count_of(with, "<circle") == 7 + (3 + 2 + 1) + 1);  // levels 1..3 and C(u)
 }
 
 TEST_CASE("bspline: the Bezier conversion goes one knot insertion per step") {
@@ -138,7 +117,7 @@ TEST_CASE("bspline: the Bezier conversion goes one knot insertion per step") {
         d["overlays"] = {{"bezier", true}, {"construction", false}, {"knots", false}};
         REQUIRE(ui.set_state(d) == "");
         ui.frames(1);
-        return count(svg_of(ui), "<circle");
+        return count_of(ui.export_svg(), "<circle");
     };
     CHECK(circles_at(1) == 7 + 8);
     CHECK(ui.state()["bezier_step"] == 1);
@@ -156,10 +135,10 @@ TEST_CASE("bspline: dragging one point of a uniform cubic changes exactly p+1 se
     ui.move_to(h[5]);
     ui.press(0);
     for (int k = 1; k <= 4; ++k) ui.move_to(h[5] + glm::dvec2(0, -10.0 * k));
-    const std::string svg = svg_of(ui);
+    const std::string svg = ui.export_svg();
     ui.release(0);
     // Shaded segments are the thick strokes.
-    CHECK(count(svg, "stroke-width=\"9\"") == 4);
+    CHECK(count_of(svg, "stroke-width=\"9\"") == 4);
     CHECK(svg.find("4 of 9 segments changed") != std::string::npos);
     CHECK(svg.find("nan") == std::string::npos);
 }
@@ -191,22 +170,20 @@ TEST_CASE("bspline: bad states are refused with the field named, degenerate ones
     // Too few points for the degree: loads, keeps running, draws only the polygon.
     REQUIRE(ui.set_state(doc({{"points", {{0, 0}, {1, 1}, {2, 0}}}, {"degree", 3}})) == "");
     ui.frames(3);
-    const std::string svg = svg_of(ui);
-    CHECK(count(svg, "<circle") == 3);
-    CHECK(count(svg, "<polyline") == 1);  // the dashed polygon, no curve
+    const std::string svg = ui.export_svg();
+    CHECK(count_of(svg, "<circle") == 3);
+    CHECK(count_of(svg, "<polyline") == 1);  // the dashed polygon, no curve
     CHECK(svg.find("nan") == std::string::npos);
     ui.double_click(ui.empty_canvas_point());  // the fourth point makes it a curve
-    CHECK(count(svg_of(ui), "<polyline") > 1);
+    CHECK(count_of(ui.export_svg(), "<polyline") > 1);
     // Coincident points are no problem either.
     REQUIRE(ui.set_state(doc({{"points", {{1, 1}, {1, 1}, {1, 1}, {1, 1}}}, {"degree", 3}})) == "");
     ui.frames(3);
-    CHECK(svg_of(ui).find("nan") == std::string::npos);
+    CHECK(ui.export_svg().find("nan") == std::string::npos);
 }
 
 TEST_CASE("bspline: every preset loads, including the 2000-point curve") {
-    const auto* info = splinelab::ui::DemoRegistry::instance().find("bspline");
-    REQUIRE(info);
-    const auto presets = info->make()->presets();
+    const auto presets = make_demo("bspline")->presets();
     CHECK(presets.size() >= 8);
     UiHarness ui("bspline");
     for (const auto& p : presets) {

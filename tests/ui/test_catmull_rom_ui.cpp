@@ -6,39 +6,12 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
 
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-
-Json doc(Json fields) {
-    fields["version"] = 1;
-    fields["demo"] = "catmull-rom";
-    return fields;
-}
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    auto req = ui.app().take_requests();
-    REQUIRE(req.files.size() == 1);
-    return req.files[0].bytes;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-}
-
-std::unique_ptr<splinelab::ui::Demo> make_demo() {
-    const auto* info = splinelab::ui::DemoRegistry::instance().find("catmull-rom");
-    REQUIRE(info != nullptr);
-    return info->make();
-}
+Json doc(Json fields) { return scene_doc("catmull-rom", std::move(fields)); }
 
 const Json kTight = {{0, 0}, {1, 1}, {1.1, 1}, {2, 0}};
 
@@ -97,48 +70,48 @@ TEST_CASE("catmull-rom: overlay shortcuts switch the overlays in the state") {
 TEST_CASE("catmull-rom: the Bezier overlay draws the two inner control points of every segment") {
     UiHarness ui("catmull-rom");
     ui.type("tep");  // leave only the curve, the points and (next) the Bezier points
-    const std::size_t without = count(export_svg(ui), "<circle");
+    const std::size_t without = count_of(ui.export_svg(), "<circle");
     CHECK(without == 6);  // the six data points
     ui.type("z");
     // Reflected ends: six points, five segments, two inner Bezier points each.
-    CHECK(count(export_svg(ui), "<circle") == 6 + 2 * 5);
+    CHECK(count_of(ui.export_svg(), "<circle") == 6 + 2 * 5);
 }
 
 TEST_CASE("catmull-rom: phantom points are drawn for reflect and duplicate, not for tangent guides") {
     UiHarness ui("catmull-rom");
     ui.type("t");  // tangents off, so only points and phantoms are circles
-    std::string svg = export_svg(ui);
-    CHECK(count(svg, "<circle") == 6 + 2);
+    std::string svg = ui.export_svg();
+    CHECK(count_of(svg, "<circle") == 6 + 2);
     CHECK(svg.find("P₋₁") != std::string::npos);
     Json s = ui.state();
     s["end"] = "duplicate";
     REQUIRE(ui.set_state(s) == "");
-    svg = export_svg(ui);
-    CHECK(count(svg, "<circle") == 6 + 2);
+    svg = ui.export_svg();
+    CHECK(count_of(svg, "<circle") == 6 + 2);
     CHECK(svg.find("P₋₁ = P0") != std::string::npos);
     s["end"] = "tangent-guides";
     REQUIRE(ui.set_state(s) == "");
-    svg = export_svg(ui);
-    CHECK(count(svg, "<circle") == 6);
+    svg = ui.export_svg();
+    CHECK(count_of(svg, "<circle") == 6);
     CHECK(svg.find("P₋₁") == std::string::npos);
 }
 
 TEST_CASE("catmull-rom: uniform spacing ties a loop into the short segment; centripetal does not") {
     UiHarness ui("catmull-rom", {1280, 800},
                  doc({{"points", kTight}, {"alpha", 0.0}, {"tangent_rule", "barry-goldman"}}).dump());
-    CHECK(count(export_svg(ui), ">loop<") == 1);
+    CHECK(count_of(ui.export_svg(), ">loop<") == 1);
     for (double alpha : {0.5, 1.0}) {
         for (const char* rule : {"barry-goldman", "chord-difference"}) {
             CAPTURE(alpha);
             CAPTURE(rule);
             REQUIRE(ui.set_state(doc({{"points", kTight}, {"alpha", alpha}, {"tangent_rule", rule}})) == "");
-            CHECK(count(export_svg(ui), ">loop<") == 0);
+            CHECK(count_of(ui.export_svg(), ">loop<") == 0);
         }
     }
     // The loop marks are an overlay.
     REQUIRE(ui.set_state(doc({{"points", kTight}, {"alpha", 0.0}})) == "");
     ui.type("l");
-    CHECK(count(export_svg(ui), ">loop<") == 0);
+    CHECK(count_of(ui.export_svg(), ">loop<") == 0);
 }
 
 TEST_CASE("catmull-rom: tension, alpha, tangent rule and closed round-trip through the state") {
@@ -170,20 +143,20 @@ TEST_CASE("catmull-rom: degenerate input shows a notice and keeps running") {
         CAPTURE(fields.dump());
         UiHarness ui("catmull-rom", {1280, 800}, doc(fields).dump());
         CHECK(ui.state()["points"] == fields["points"]);
-        const std::string svg = export_svg(ui);
+        const std::string svg = ui.export_svg();
         CHECK(svg.find("<polyline") != std::string::npos);  // the dashed polygon is still drawn
         auto h = ui.handles();
         ui.drag(h[0], h[0] + glm::dvec2(20, 20));
         ui.frames(2);
         CHECK(point(ui.state(), 0) != glm::dvec2(0, 0));
-        auto demo = make_demo();
+        auto demo = make_demo("catmull-rom");
         REQUIRE(demo->load_state(fields) == "");
         CHECK(!demo->inspected_curve().has_value());
     }
 }
 
 TEST_CASE("catmull-rom: every preset loads, and the joints are C1 but not C2") {
-    auto demo = make_demo();
+    auto demo = make_demo("catmull-rom");
     const auto presets = demo->presets();
     CHECK(presets.size() >= 5);
     UiHarness ui("catmull-rom");
@@ -203,7 +176,7 @@ TEST_CASE("catmull-rom: every preset loads, and the joints are C1 but not C2") {
 }
 
 TEST_CASE("catmull-rom: centripetal spacing needs the Barry-Goldman tangent for its no-loop guarantee") {
-    auto demo = make_demo();
+    auto demo = make_demo("catmull-rom");
     Json fields;
     for (const auto& p : demo->presets())
         if (p.name.find("still loops") != std::string::npos) fields = p.fields;
@@ -211,11 +184,11 @@ TEST_CASE("catmull-rom: centripetal spacing needs the Barry-Goldman tangent for 
     CHECK(fields["alpha"] == 0.5);
     CHECK(fields["tangent_rule"] == "chord-difference");
     UiHarness ui("catmull-rom", {1280, 800}, doc(fields).dump());
-    CHECK(count(export_svg(ui), ">loop<") == 1);
+    CHECK(count_of(ui.export_svg(), ">loop<") == 1);
     fields["tangent_rule"] = "barry-goldman";
     REQUIRE(ui.set_state(doc(fields)) == "");
-    CHECK(count(export_svg(ui), ">loop<") == 0);
+    CHECK(count_of(ui.export_svg(), ">loop<") == 0);
     fields["alpha"] = 0.0;  // uniform spacing happens not to loop here either
     REQUIRE(ui.set_state(doc(fields)) == "");
-    CHECK(count(export_svg(ui), ">loop<") == 0);
+    CHECK(count_of(ui.export_svg(), ">loop<") == 0);
 }

@@ -10,27 +10,16 @@
 #include "ui/demos/compare_measure.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 namespace cmp = splinelab::ui::compare;
 
 namespace {
 
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-
 std::vector<glm::dvec2> wave(std::size_t n) {
     std::vector<glm::dvec2> p;
     for (std::size_t i = 0; i < n; ++i) p.push_back({double(i), std::sin(1.3 * double(i)) + 0.3 * double(i % 3)});
     return p;
-}
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    auto req = ui.app().take_requests();
-    REQUIRE(req.files.size() == 1);
-    return req.files[0].bytes;
 }
 
 }  // namespace
@@ -163,7 +152,7 @@ TEST_CASE("compare: drag moves one point and shows live changed-piece counts; ad
     ui.move_to(h[4]);
     ui.press();
     for (int k = 1; k <= 6; ++k) ui.move_to(h[4] + glm::dvec2(0, -8.0 * k));
-    const std::string live = export_svg(ui);
+    const std::string live = ui.export_svg();
     CHECK(live.find("Catmull-Rom, uniform: 4 of 8 pieces changed") != std::string::npos);
     CHECK(live.find("Natural cubic: 8 of 8 pieces changed") != std::string::npos);
     CHECK(live.find("Cubic B-spline (open-uniform): 4 of 6 pieces changed") != std::string::npos);
@@ -173,7 +162,7 @@ TEST_CASE("compare: drag moves one point and shows live changed-piece counts; ad
     for (std::size_t i = 0; i < 9; ++i)
         if (i != 4) CHECK(point(after, i) == point(before, i));
     // After the drag the legend has no counts.
-    CHECK(export_svg(ui).find("pieces changed") == std::string::npos);
+    CHECK(ui.export_svg().find("pieces changed") == std::string::npos);
 
     ui.double_click(ui.empty_canvas_point());
     CHECK(ui.state()["points"].size() == 10);
@@ -189,7 +178,7 @@ TEST_CASE("compare: degenerate scenes keep running") {
     // Coincident points: centripetal Catmull-Rom is off, the others draw.
     CHECK(ui.set_state(Json{{"version", 1}, {"demo", "compare"}, {"points", {{0, 0}, {1, 1}, {1, 1}, {2, 0}}},
                             {"families", {"centripetal", "natural"}}}) == "");
-    const std::string svg = export_svg(ui);
+    const std::string svg = ui.export_svg();
     CHECK(svg.find("Catmull-Rom, centripetal: off") != std::string::npos);
     CHECK(svg.find(">Natural cubic<") != std::string::npos);
     // No family at all.
@@ -201,7 +190,7 @@ TEST_CASE("compare: degenerate scenes keep running") {
     Json many = {{"version", 1}, {"demo", "compare"}, {"points", Json::array()}};
     for (int i = 0; i < 400; ++i) many["points"].push_back({i * 0.05, std::sin(i * 0.3)});
     CHECK(ui.set_state(many) == "");
-    CHECK(export_svg(ui).find("Lagrange (equispaced): off") != std::string::npos);
+    CHECK(ui.export_svg().find("Lagrange (equispaced): off") != std::string::npos);
 }
 
 TEST_CASE("compare: strict validation names the field") {
@@ -224,14 +213,10 @@ TEST_CASE("compare: strict validation names the field") {
 
 TEST_CASE("compare: every preset loads") {
     UiHarness ui("compare");
-    const auto* info = splinelab::ui::DemoRegistry::instance().find("compare");
-    REQUIRE(info != nullptr);
-    const auto presets = info->make()->presets();
+    const auto presets = make_demo("compare")->presets();
     REQUIRE(presets.size() >= 4);
     for (const auto& p : presets) {
-        Json d = p.fields;
-        d["version"] = 1;
-        d["demo"] = "compare";
+        const Json d = scene_doc("compare", p.fields);
         CHECK_MESSAGE(ui.set_state(d) == "", p.name);
         ui.frames(2);
         CHECK(ui.state()["families"] == p.fields["families"]);

@@ -10,26 +10,12 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
 
-Json doc(Json fields) {
-    fields["version"] = 1;
-    fields["demo"] = "forward-differencing";
-    return fields;
-}
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto requests = ui.app().take_requests();
-    REQUIRE(requests.files.size() == 1);
-    return requests.files[0].bytes;
-}
+Json doc(Json fields) { return scene_doc("forward-differencing", std::move(fields)); }
 
 // The power of ten in the canvas label "error ×1e+NN" (the magnification that
 // makes the current error about 40 px long), or -99 without a label.
@@ -87,12 +73,12 @@ TEST_CASE("forward-differencing: drag moves one control point; there is no addin
 TEST_CASE("forward-differencing: overlay shortcuts toggle what is drawn") {
     UiHarness ui("forward-differencing");
     ui.type("nnn");
-    const std::string with = export_svg(ui);
+    const std::string with = ui.export_svg();
     CHECK(with.find("Δp") != std::string::npos);
     CHECK(ui.state()["overlays"]["differences"] == true);
     ui.type("v");
     CHECK(ui.state()["overlays"]["differences"] == false);
-    CHECK(export_svg(ui).find("Δp") == std::string::npos);
+    CHECK(ui.export_svg().find("Δp") == std::string::npos);
     for (const char* key : {"e", "x", "p"}) ui.type(key);
     const Json o = ui.state()["overlays"];
     CHECK(o["exact"] == false);
@@ -103,9 +89,9 @@ TEST_CASE("forward-differencing: overlay shortcuts toggle what is drawn") {
 TEST_CASE("forward-differencing: in float the walk drifts far more than in double") {
     UiHarness ui("forward-differencing");
     REQUIRE(ui.set_state(doc({{"points", kArch}, {"steps", 10000}, {"precision", "double"}, {"t", 1.0}})) == "");
-    const int double_m = error_magnification(export_svg(ui));
+    const int double_m = error_magnification(ui.export_svg());
     REQUIRE(ui.set_state(doc({{"points", kArch}, {"steps", 10000}, {"precision", "float"}, {"t", 1.0}})) == "");
-    const int float_m = error_magnification(export_svg(ui));
+    const int float_m = error_magnification(ui.export_svg());
     CAPTURE(double_m);
     CAPTURE(float_m);
     REQUIRE(float_m != -99);
@@ -139,7 +125,7 @@ TEST_CASE("forward-differencing: degenerate input keeps running, and every prese
     ui.type("nna");
     ui.frames(10);
     CHECK(ui.state()["t"].get<double>() == 1.0);
-    const auto demo = splinelab::ui::DemoRegistry::instance().find("forward-differencing")->make();
+    const auto demo = make_demo("forward-differencing");
     for (const auto& p : demo->presets()) {
         CAPTURE(p.name);
         CHECK(ui.set_state(doc(p.fields)) == "");

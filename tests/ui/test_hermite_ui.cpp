@@ -9,20 +9,14 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
 
-glm::dvec2 vec(const Json& a) { return {a[0].get<double>(), a[1].get<double>()}; }
-glm::dvec2 point(const Json& s, std::size_t i) { return vec(s["points"][i]); }
-glm::dvec2 tangent(const Json& s, std::size_t i) { return vec(s["tangents"][i]); }
+glm::dvec2 tangent(const Json& s, std::size_t i) { return vec2(s["tangents"][i]); }
 
-Json doc(Json fields) {
-    fields["version"] = 1;
-    fields["demo"] = "hermite";
-    return fields;
-}
+Json doc(Json fields) { return scene_doc("hermite", std::move(fields)); }
 
 // Screen pixels per world unit, from two handles a known world distance apart.
 double pixels_per_unit(UiHarness& ui) {
@@ -128,19 +122,11 @@ TEST_CASE("hermite: overlay shortcuts toggle the overlays; hidden tangents are n
     CHECK(o["bezier"] == true);
     // The Bezier control points: two inner points per segment, and nothing else
     // besides the three knots (p(t) and the tangent handles are off).
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto files = ui.app().take_requests().files;
-    REQUIRE(files.size() == 1);
-    std::size_t circles = 0;
-    for (auto at = files[0].bytes.find("<circle"); at != std::string::npos; at = files[0].bytes.find("<circle", at + 1))
-        ++circles;
-    CHECK(circles == 3 + 2 * 2);
+    CHECK(count_of(ui.export_svg(), "<circle") == 3 + 2 * 2);
 }
 
 TEST_CASE("hermite: the inspected curve has C1 joints, even with a zero tangent") {
-    const auto demo = splinelab::ui::DemoRegistry::instance().find("hermite")->make();
+    const auto demo = make_demo("hermite");
     REQUIRE(demo->load_state(Json{{"points", {{-3, 0}, {0, 2}, {3, 0}, {4, 1}}},
                                   {"tangents", {{2, 3}, {0, 0}, {2, -3}, {1, 1}}}}) == "");
     const auto curve = demo->inspected_curve();
@@ -194,7 +180,7 @@ TEST_CASE("hermite: explicit parameters survive adding and deleting points") {
 
 TEST_CASE("hermite: every preset loads") {
     UiHarness ui("hermite");
-    const auto demo = splinelab::ui::DemoRegistry::instance().find("hermite")->make();
+    const auto demo = make_demo("hermite");
     const auto presets = demo->presets();
     CHECK(presets.size() >= 4);
     for (const auto& p : presets) {

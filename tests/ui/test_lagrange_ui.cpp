@@ -9,22 +9,17 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
 
 const double kPi = std::acos(-1.0);
 
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
 
 double runge(double x) { return 1.0 / (1.0 + 25.0 * x * x); }
 
-Json doc(Json fields) {
-    fields["version"] = 1;
-    fields["demo"] = "lagrange";
-    return fields;
-}
+Json doc(Json fields) { return scene_doc("lagrange", std::move(fields)); }
 
 // The interpolant of the state's points y(x) as a function of x, written out
 // from the product formula (independent of the library's barycentric form):
@@ -48,21 +43,6 @@ double max_runge_error(const Json& s) {
         worst = std::max(worst, std::abs(interpolate_y(s, x) - runge(x)));
     }
     return worst;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-}
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto requests = ui.app().take_requests();
-    REQUIRE(requests.files.size() == 1);
-    return requests.files[0].bytes;
 }
 
 }  // namespace
@@ -105,7 +85,7 @@ TEST_CASE("lagrange: overlay shortcuts toggle the overlays in the state") {
     CHECK(o["natural_cubic"] == false);
     CHECK(o["node_labels"] == false);
     CHECK(o["runge_function"] == true);
-    const std::size_t circles = count(export_svg(ui), "<circle");
+    const std::size_t circles = count_of(ui.export_svg(), "<circle");
     ui.type("tnlr");
     o = ui.state()["overlays"];
     CHECK(o["point"] == false);
@@ -113,9 +93,9 @@ TEST_CASE("lagrange: overlay shortcuts toggle the overlays in the state") {
     CHECK(o["node_labels"] == true);
     CHECK(o["runge_function"] == false);
     // Without p(t) one circle fewer; the natural cubic adds a polyline.
-    const std::string svg = export_svg(ui);
-    CHECK(count(svg, "<circle") == circles - 1);
-    CHECK(count(svg, "<polyline") == 2);
+    const std::string svg = ui.export_svg();
+    CHECK(count_of(svg, "<circle") == circles - 1);
+    CHECK(count_of(svg, "<polyline") == 2);
     CHECK(svg.find("t=0.25") != std::string::npos);  // the node labels of P1
 }
 
@@ -189,30 +169,30 @@ TEST_CASE("lagrange: degenerate scenes show a notice and draw no NaN") {
     // Deleting down to one point: the editor stops there, the demo keeps running.
     for (int k = 0; k < 6; ++k) ui.click(ui.handles()[0], 1);
     CHECK(ui.state()["points"].size() == 1);
-    std::string svg = export_svg(ui);
+    std::string svg = ui.export_svg();
     CHECK(svg.find("nan") == std::string::npos);
-    CHECK(count(svg, "<circle") == 1);  // the point, but no curve and no p(t)
+    CHECK(count_of(svg, "<circle") == 1);  // the point, but no curve and no p(t)
     ui.ctrl_key(ImGuiKey_Z);
     CHECK(ui.state()["points"].size() == 2);
 
     // Coincident neighbours have no chord-length parameters, yet the scene loads.
     REQUIRE(ui.set_state(doc({{"points", {{0, 0}, {0, 0}, {1, 1}}}, {"nodes", "chord-length"}})) == "");
-    svg = export_svg(ui);
+    svg = ui.export_svg();
     CHECK(svg.find("nan") == std::string::npos);
-    CHECK(count(svg, "<polyline") == 0);
+    CHECK(count_of(svg, "<polyline") == 0);
 
     // A high degree with equispaced nodes blows up, but what is drawn stays finite.
     Json pts = Json::array();
     for (int i = 0; i < 31; ++i) pts.push_back({0, 0});
     REQUIRE(ui.set_state(doc({{"points", pts}, {"runge", true}})) == "");
-    svg = export_svg(ui);
+    svg = ui.export_svg();
     CHECK(svg.find("nan") == std::string::npos);
     CHECK(svg.find("inf") == std::string::npos);
 }
 
 TEST_CASE("lagrange: every preset loads") {
     UiHarness ui("lagrange");
-    const auto demo = splinelab::ui::DemoRegistry::instance().find("lagrange")->make();
+    const auto demo = make_demo("lagrange");
     const auto presets = demo->presets();
     CHECK(presets.size() >= 5);
     bool has_runge = false;

@@ -7,33 +7,10 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
-
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-
-Json doc(const char* id, Json fields) {
-    fields["version"] = 1;
-    fields["demo"] = id;
-    return fields;
-}
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    auto req = ui.app().take_requests();
-    REQUIRE(req.files.size() == 1);
-    return req.files[0].bytes;
-}
-
-std::unique_ptr<splinelab::ui::Demo> make_demo(const char* id) {
-    const auto* info = splinelab::ui::DemoRegistry::instance().find(id);
-    REQUIRE(info != nullptr);
-    return info->make();
-}
 
 const char* const kIds[] = {"natural-cubic", "natural-cubic-closed"};
 
@@ -48,9 +25,9 @@ TEST_CASE("natural-cubic: the two ids start open/natural and closed") {
     CHECK(closed.state()["demo"] == "natural-cubic-closed");
     CHECK(closed.state()["boundary"] == "closed");
     // A closed document may leave "boundary" out; an open one may close.
-    CHECK(closed.set_state(doc("natural-cubic-closed", {{"points", {{0, 0}, {1, 0}, {0, 1}}}})) == "");
+    CHECK(closed.set_state(scene_doc("natural-cubic-closed", {{"points", {{0, 0}, {1, 0}, {0, 1}}}})) == "");
     CHECK(closed.state()["boundary"] == "closed");
-    CHECK(open.set_state(doc("natural-cubic", {{"points", {{0, 0}, {1, 0}, {0, 1}}}, {"boundary", "closed"}})) == "");
+    CHECK(open.set_state(scene_doc("natural-cubic", {{"points", {{0, 0}, {1, 0}, {0, 1}}}, {"boundary", "closed"}})) == "");
     CHECK(open.state()["boundary"] == "closed");
 }
 
@@ -85,27 +62,27 @@ TEST_CASE("natural-cubic: a drag changes every segment (no local control), and t
         const std::size_t n = ui.state()["points"].size();
         const std::size_t segments = std::string(id) == "natural-cubic" ? n - 1 : n;
         const std::string message = std::to_string(segments) + " of " + std::to_string(segments) + " segments changed";
-        CHECK(export_svg(ui).find("segments changed") == std::string::npos);  // nothing before a drag
+        CHECK(ui.export_svg().find("segments changed") == std::string::npos);  // nothing before a drag
         ui.move_to(h[0]);
         ui.press(0);
         for (int k = 1; k <= 4; ++k) ui.move_to(h[0] + glm::dvec2(0, -10.0 * k));
-        const std::string during = export_svg(ui);
+        const std::string during = ui.export_svg();
         CHECK(during.find(message) != std::string::npos);
         ui.release(0);
-        CHECK(export_svg(ui).find(message) != std::string::npos);  // the last drag's shading stays
+        CHECK(ui.export_svg().find(message) != std::string::npos);  // the last drag's shading stays
         ui.type("l");  // the overlay hides it
         CHECK(ui.state()["overlays"]["locality"] == false);
-        CHECK(export_svg(ui).find("segments changed") == std::string::npos);
+        CHECK(ui.export_svg().find("segments changed") == std::string::npos);
         ui.type("l");
-        CHECK(export_svg(ui).find(message) != std::string::npos);
+        CHECK(ui.export_svg().find(message) != std::string::npos);
         ui.ctrl_key(ImGuiKey_Z);  // any other edit (here: undo the drag) ends the locality view
-        CHECK(export_svg(ui).find("segments changed") == std::string::npos);
+        CHECK(ui.export_svg().find("segments changed") == std::string::npos);
     }
 }
 
 TEST_CASE("natural-cubic: clamped ends get two tangent handles that edit end_tangents") {
     UiHarness ui("natural-cubic", {1280, 800},
-                 doc("natural-cubic", {{"points", {{-3, 0}, {-1, 1}, {1, -1}, {3, 0}}},
+                 scene_doc("natural-cubic", {{"points", {{-3, 0}, {-1, 1}, {1, -1}, {3, 0}}},
                                        {"boundary", "clamped"},
                                        {"end_tangents", {{2, 0}, {0, 2}}}})
                      .dump());
@@ -136,7 +113,7 @@ TEST_CASE("natural-cubic: overlay shortcuts and the comb") {
     CHECK(o["locality"] == true);
     CHECK(o["comb"] == false);
     const std::size_t lines = [&] {
-        const std::string svg = export_svg(ui);
+        const std::string svg = ui.export_svg();
         std::size_t k = 0;
         for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++k;
         return k;
@@ -145,7 +122,7 @@ TEST_CASE("natural-cubic: overlay shortcuts and the comb") {
     o = ui.state()["overlays"];
     CHECK(o["comb"] == true);
     CHECK(o["polygon"] == false);
-    const std::string svg = export_svg(ui);
+    const std::string svg = ui.export_svg();
     std::size_t k = 0;
     for (auto at = svg.find("<polyline"); at != std::string::npos; at = svg.find("<polyline", at + 1)) ++k;
     CHECK(k > lines + 20);  // the comb's teeth
@@ -155,14 +132,14 @@ TEST_CASE("natural-cubic: bad states are refused and change nothing") {
     UiHarness ui("natural-cubic");
     const Json before = ui.state();
     const Json pts = {{0, 0}, {1, 1}, {2, 0}};
-    CHECK(ui.set_state(doc("natural-cubic", {{"points", pts}, {"boundary", "clamped"}})).find("end_tangents") !=
+    CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", pts}, {"boundary", "clamped"}})).find("end_tangents") !=
           std::string::npos);
-    CHECK(ui.set_state(doc("natural-cubic", {{"points", pts}, {"params", {0, 1}}})).find("\"params\"") == 0);
-    CHECK(ui.set_state(doc("natural-cubic", {{"points", pts}, {"boundary", "periodic"}})).find("\"boundary\"") == 0);
-    CHECK(ui.set_state(doc("natural-cubic", {{"points", {{0, 0}}}})).find("\"points\"") == 0);
+    CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", pts}, {"params", {0, 1}}})).find("\"params\"") == 0);
+    CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", pts}, {"boundary", "periodic"}})).find("\"boundary\"") == 0);
+    CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", {{0, 0}}}})).find("\"points\"") == 0);
     CHECK(ui.state() == before);
     // Explicit parameters are kept, and dropped when a point is added.
-    REQUIRE(ui.set_state(doc("natural-cubic", {{"points", pts}, {"params", {0, 1, 3}}})) == "");
+    REQUIRE(ui.set_state(scene_doc("natural-cubic", {{"points", pts}, {"params", {0, 1, 3}}})) == "");
     CHECK(ui.state()["params"] == Json({0, 1, 3}));
     ui.double_click(ui.empty_canvas_point());
     CHECK(ui.state()["points"].size() == 4);
@@ -177,9 +154,9 @@ TEST_CASE("natural-cubic: degenerate input shows a notice and keeps running") {
         for (const char* id : kIds) {
             CAPTURE(fields.dump());
             CAPTURE(id);
-            UiHarness ui(id, {1280, 800}, doc(id, fields).dump());
+            UiHarness ui(id, {1280, 800}, scene_doc(id, fields).dump());
             CHECK(ui.state()["points"] == fields["points"]);
-            CHECK(export_svg(ui).find("<circle") != std::string::npos);  // the points are still drawn
+            CHECK(ui.export_svg().find("<circle") != std::string::npos);  // the points are still drawn
             const auto h = ui.handles();
             ui.drag(h[0], h[0] + glm::dvec2(25, 10));
             CHECK(point(ui.state(), 0) != glm::dvec2(0, 0));
@@ -199,7 +176,7 @@ TEST_CASE("natural-cubic: every preset loads under both ids, and every joint is 
         for (const auto& p : presets) {
             CAPTURE(id);
             CAPTURE(p.name);
-            CHECK(ui.set_state(doc(id, p.fields)) == "");
+            CHECK(ui.set_state(scene_doc(id, p.fields)) == "");
             CHECK(ui.state()["boundary"] == p.fields["boundary"]);
             REQUIRE(demo->load_state(p.fields) == "");
             const auto curve = demo->inspected_curve();

@@ -10,27 +10,12 @@
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
 
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-
-Json doc(Json fields) {
-    fields["version"] = 1;
-    fields["demo"] = "nurbs";
-    return fields;
-}
-
-std::string svg_of(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto requests = ui.app().take_requests();
-    REQUIRE(requests.files.size() == 1);
-    return requests.files[0].bytes;
-}
+Json doc(Json fields) { return scene_doc("nurbs", std::move(fields)); }
 
 // The number the canvas prints after "max radial error ".
 double drawn_error(const std::string& svg) {
@@ -51,7 +36,7 @@ TEST_CASE("nurbs: the default 9-point circle is exact to rounding error") {
     CHECK(std::abs(s["weights"][1].get<double>() - std::sqrt(0.5)) < 1e-12);
     CHECK(s["weights"][2] == 1.0);
     CHECK(s["reference"]["axis_u"][0] == 2.0);
-    const double e = drawn_error(svg_of(ui));
+    const double e = drawn_error(ui.export_svg());
     CHECK(e >= 0.0);
     CHECK(e < 1e-12);
 }
@@ -60,7 +45,7 @@ TEST_CASE("nurbs: moving a point of the circle makes the error visible") {
     UiHarness ui("nurbs");
     const auto h = ui.handles();
     ui.drag(h[1], h[1] + glm::dvec2(40, -40));
-    CHECK(drawn_error(svg_of(ui)) > 1e-3);
+    CHECK(drawn_error(ui.export_svg()) > 1e-3);
 }
 
 TEST_CASE("nurbs: Shift+drag changes the weight, not the position") {
@@ -111,12 +96,12 @@ TEST_CASE("nurbs: overlay shortcuts toggle the state's overlays") {
     CHECK(ui.state()["overlays"]["reference"] == true);
     ui.type("r");
     CHECK(ui.state()["overlays"]["reference"] == false);
-    CHECK(drawn_error(svg_of(ui)) < 0);  // no comparison drawn
+    CHECK(drawn_error(ui.export_svg()) < 0);  // no comparison drawn
     ui.type("u");
     CHECK(ui.state()["overlays"]["unweighted"] == true);
     ui.type("w");
     CHECK(ui.state()["overlays"]["weights"] == false);
-    CHECK(svg_of(ui).find("w=") == std::string::npos);
+    CHECK(ui.export_svg().find("w=") == std::string::npos);
 }
 
 TEST_CASE("nurbs: bad states are refused with the field named, degenerate ones keep running") {
@@ -135,15 +120,13 @@ TEST_CASE("nurbs: bad states are refused with the field named, degenerate ones k
 
     REQUIRE(ui.set_state(doc({{"points", {{0, 0}, {1, 1}}}, {"degree", 2}})) == "");
     ui.frames(3);
-    const std::string svg = svg_of(ui);
+    const std::string svg = ui.export_svg();
     CHECK(svg.find("<circle") != std::string::npos);
     CHECK(svg.find("nan") == std::string::npos);
 }
 
 TEST_CASE("nurbs: every preset loads; the conic presets are exact") {
-    const auto* info = splinelab::ui::DemoRegistry::instance().find("nurbs");
-    REQUIRE(info);
-    const auto presets = info->make()->presets();
+    const auto presets = make_demo("nurbs")->presets();
     CHECK(presets.size() >= 6);
     UiHarness ui("nurbs");
     int conics = 0;
@@ -153,7 +136,7 @@ TEST_CASE("nurbs: every preset loads; the conic presets are exact") {
         ui.frames(2);
         if (p.fields.contains("reference")) {
             ++conics;
-            const double e = drawn_error(svg_of(ui));
+            const double e = drawn_error(ui.export_svg());
             CHECK(e >= 0.0);
             CHECK(e < 1e-12);
         }

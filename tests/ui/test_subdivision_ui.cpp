@@ -7,29 +7,12 @@
 
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using Json = splinelab::state::Json;
 
 namespace {
 
-glm::dvec2 point(const Json& s, std::size_t i) { return {s["points"][i][0].get<double>(), s["points"][i][1].get<double>()}; }
-
 std::string doc(const std::string& fields) { return R"({"version":1,"demo":"subdivision",)" + fields + "}"; }
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    auto req = ui.app().take_requests();
-    REQUIRE(req.files.size() == 1);
-    return req.files[0].bytes;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
-}
 
 // Light theme: series 0 (edge points) and series 2 (vertex points).
 const std::string kEdgeFill = "fill=\"#d55e00\"";
@@ -128,27 +111,27 @@ TEST_CASE("subdivision: the newest level's edge and vertex points are coloured a
     // points (+1 of each in the legend).
     UiHarness ui("subdivision", {1280, 800},
                  doc(R"("points":[[-2,-2],[-2,2],[2,2],[2,-2]],"scheme":"cubic-bspline","levels":1,"closed":true)"));
-    std::string svg = export_svg(ui);
-    CHECK(count(svg, kEdgeFill) == 4 + 1);
-    CHECK(count(svg, kVertexFill) == 4 + 1);
+    std::string svg = ui.export_svg();
+    CHECK(count_of(svg, kEdgeFill) == 4 + 1);
+    CHECK(count_of(svg, kVertexFill) == 4 + 1);
     CHECK(svg.find(">edge point (new)<") != std::string::npos);
     CHECK(svg.find(">vertex point") != std::string::npos);
     CHECK(svg.find(">limit curve<") != std::string::npos);  // exact: a uniform cubic B-spline
     // Chaikin is dual: every new point is cut from an edge.
     ui.set_state(Json::parse(doc(R"("points":[[-2,-2],[-2,2],[2,2],[2,-2]],"scheme":"chaikin","levels":1)")));
-    svg = export_svg(ui);
-    CHECK(count(svg, kEdgeFill) == 8 + 1);
-    CHECK(count(svg, kVertexFill) == 0 + 1);
+    svg = ui.export_svg();
+    CHECK(count_of(svg, kEdgeFill) == 8 + 1);
+    CHECK(count_of(svg, kVertexFill) == 0 + 1);
     // Switching the points overlay off removes them.
     ui.type("e");
-    svg = export_svg(ui);
-    CHECK(count(svg, kEdgeFill) == 0);
+    svg = ui.export_svg();
+    CHECK(count_of(svg, kEdgeFill) == 0);
 }
 
 TEST_CASE("subdivision: a limit without closed form says so and draws an approximation") {
     UiHarness ui("subdivision", {1280, 800},
                  doc(R"("points":[[-2,-2],[-2,2],[2,2],[2,-2]],"scheme":"four-point","levels":2)"));
-    const std::string svg = export_svg(ui);
+    const std::string svg = ui.export_svg();
     CHECK(svg.find(">limit (approximated)<") != std::string::npos);
     CHECK(svg.find(">limit curve<") == std::string::npos);
 }
@@ -159,12 +142,12 @@ TEST_CASE("subdivision: too few points and too many points give notices, not cra
     // and shows no levels (no legend).
     CHECK(ui.set_state(Json::parse(doc(R"("points":[[0,0],[1,1]],"closed":true)"))) == "");
     ui.frames(3);
-    std::string svg = export_svg(ui);
+    std::string svg = ui.export_svg();
     CHECK(svg.find(">level ") == std::string::npos);
-    CHECK(count(svg, "<circle") == 2);  // just the control points
+    CHECK(count_of(svg, "<circle") == 2);  // just the control points
     // Open, the same two points are enough.
     ui.set_state(Json::parse(doc(R"("points":[[0,0],[1,1]],"closed":false,"levels":2)")));
-    svg = export_svg(ui);
+    svg = ui.export_svg();
     CHECK(svg.find(">level 2<") != std::string::npos);
 
     // 1000 points at level 8 would need 1000 (2^9 - 1) points: the guard stops
@@ -173,7 +156,7 @@ TEST_CASE("subdivision: too few points and too many points give notices, not cra
     big["points"] = Json::array();
     for (int i = 0; i < 1000; ++i) big["points"].push_back({std::cos(i * 0.00628318), std::sin(i * 0.00628318)});
     CHECK(ui.set_state(big) == "");
-    svg = export_svg(ui);
+    svg = ui.export_svg();
     CHECK(svg.find(">level 6<") != std::string::npos);
     CHECK(ui.state()["levels"] == 8);  // the request is kept; only the drawing is limited
 }
@@ -191,14 +174,10 @@ TEST_CASE("subdivision: bad documents are refused and change nothing") {
 
 TEST_CASE("subdivision: every preset loads, through the App as the menu does") {
     UiHarness ui("subdivision");
-    const auto* info = splinelab::ui::DemoRegistry::instance().find("subdivision");
-    REQUIRE(info != nullptr);
-    const auto presets = info->make()->presets();
+    const auto presets = make_demo("subdivision")->presets();
     REQUIRE(presets.size() >= 5);
     for (const auto& p : presets) {
-        Json d = p.fields;
-        d["version"] = 1;
-        d["demo"] = "subdivision";
+        const Json d = scene_doc("subdivision", p.fields);
         CHECK_MESSAGE(ui.set_state(d) == "", p.name);
         ui.frames(2);
         const Json state = ui.state();

@@ -10,7 +10,7 @@
 #include "ui/orbit_camera.hpp"
 #include "ui_harness.hpp"
 
-using splinelab::test::UiHarness;
+using namespace splinelab::test;
 using splinelab::ui::OrbitCamera;
 using Json = splinelab::state::Json;
 
@@ -26,21 +26,6 @@ glm::dvec3 net_point(const Json& s, std::size_t i, std::size_t j) {
 glm::dvec3 forward_of(const Json& camera) {
     const double y = glm::radians(camera["yaw"].get<double>()), p = glm::radians(camera["pitch"].get<double>());
     return -glm::dvec3(std::cos(p) * std::cos(y), std::cos(p) * std::sin(y), std::sin(p));
-}
-
-std::string export_svg(UiHarness& ui) {
-    ui.app().take_requests();
-    ui.app().export_svg();
-    ui.frames(1);
-    const auto req = ui.app().take_requests();
-    REQUIRE(req.files.size() == 1);
-    return req.files[0].bytes;
-}
-
-std::size_t count(const std::string& text, const std::string& what) {
-    std::size_t n = 0;
-    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
-    return n;
 }
 
 }  // namespace
@@ -124,15 +109,15 @@ TEST_CASE("surface: dragging empty canvas orbits and the wheel zooms; the net st
 TEST_CASE("surface: render modes and overlays change the figure and the state") {
     UiHarness ui("surface");
     CHECK(ui.state()["mode"] == "shaded");
-    const std::string shaded = export_svg(ui);
-    CHECK(count(shaded, "<polygon") >= 2 * 20 * 20);  // the tessellation's triangles
+    const std::string shaded = ui.export_svg();
+    CHECK(count_of(shaded, "<polygon") >= 2 * 20 * 20);  // the tessellation's triangles
     Json doc = ui.state();
     doc["mode"] = "wireframe";
     doc["lines"] = 5;
     REQUIRE(ui.set_state(doc) == "");
-    const std::string wire = export_svg(ui);
-    CHECK(count(wire, "<polygon") < 20);  // only arrow heads
-    CHECK(count(wire, "<polyline") >= 2 * 5);
+    const std::string wire = ui.export_svg();
+    CHECK(count_of(wire, "<polygon") < 20);  // only arrow heads
+    CHECK(count_of(wire, "<polyline") >= 2 * 5);
 
     CHECK(ui.state()["overlays"]["net"] == true);
     ui.type("c");
@@ -145,28 +130,24 @@ TEST_CASE("surface: render modes and overlays change the figure and the state") 
     CHECK(ui.state()["overlays"]["axes"] == false);
     // With everything but the normals off, the figure is the iso lines,
     // the 16 control points and the normals.
-    const std::string bare = export_svg(ui);
-    CHECK(count(bare, "<circle") == 16);
-    CHECK(count(bare, "<polyline") >= 2 * 5 + 11 * 11);
+    const std::string bare = ui.export_svg();
+    CHECK(count_of(bare, "<circle") == 16);
+    CHECK(count_of(bare, "<polyline") >= 2 * 5 + 11 * 11);
 }
 
 TEST_CASE("surface: every preset loads, and the collapsed edge shades without NaN") {
-    const auto* info = splinelab::ui::DemoRegistry::instance().find("surface");
-    REQUIRE(info);
-    const auto presets = info->make()->presets();
+    const auto presets = make_demo("surface")->presets();
     CHECK(presets.size() >= 4);
     UiHarness ui("surface");
     bool saw_collapsed = false;
     for (const auto& p : presets) {
-        Json doc = p.fields;
-        doc["version"] = 1;
-        doc["demo"] = "surface";
+        Json doc = scene_doc("surface", p.fields);
         doc["overlays"] = {{"normals", true}};
         CHECK_MESSAGE(ui.set_state(doc) == "", p.name);
         ui.frames(2);
-        const std::string svg = export_svg(ui);
+        const std::string svg = ui.export_svg();
         CHECK_MESSAGE(svg.find("nan") == std::string::npos, p.name);
-        CHECK(count(svg, "<polygon") >= 800);
+        CHECK(count_of(svg, "<polygon") >= 800);
         const Json& row0 = p.fields["net"][0];
         if (row0[0] == row0[1] && row0[1] == row0[2] && row0[2] == row0[3]) saw_collapsed = true;
     }

@@ -122,4 +122,37 @@ glm::dvec2 UiHarness::empty_canvas_point(double clearance) {
     return {0, 0};
 }
 
+std::string UiHarness::export_svg() {
+    app_->take_requests();
+    app_->export_svg();
+    frames(1);
+    const auto requests = app_->take_requests();
+    REQUIRE(requests.files.size() == 1);
+    return requests.files[0].bytes;
+}
+
+// [SECTION] helpers for reading what the app shows
+
+glm::dvec2 vec2(const state::Json& pair) { return {pair[0].get<double>(), pair[1].get<double>()}; }
+
+glm::dvec2 point(const state::Json& state, std::size_t i) { return vec2(state["points"][i]); }
+
+std::size_t count_of(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+state::Json scene_doc(const std::string& demo, state::Json fields) {
+    fields["version"] = 1;
+    fields["demo"] = demo;
+    return fields;
+}
+
+std::unique_ptr<ui::Demo> make_demo(const std::string& id) {
+    const auto* info = ui::DemoRegistry::instance().find(id);
+    REQUIRE(info != nullptr);
+    return info->make();
+}
+
 }  // namespace splinelab::test

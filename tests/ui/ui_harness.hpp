@@ -4,6 +4,8 @@
 // draw calls.
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 
 #include "state/json_fields.hpp"
 #include "ui/app.hpp"
+#include "ui/demo.hpp"
 
 namespace splinelab::test {
 
@@ -41,11 +44,28 @@ public:
     // A canvas point at least `clearance` pixels from every handle (for
     // double-clicks that must land on empty canvas).
     glm::dvec2 empty_canvas_point(double clearance = 60.0);
+    // Exports the canvas as SVG and returns the one file's text.
+    std::string export_svg();
 
 private:
     ImGuiContext* context_;
     ui::App* app_;
     glm::dvec2 size_;
 };
+
+// [SECTION] helpers for reading what the app shows
+
+// An [x, y] pair of the state document, and its i-th "points" entry.
+glm::dvec2 vec2(const state::Json& pair);
+glm::dvec2 point(const state::Json& state, std::size_t i);
+
+// How often `what` occurs in `text` (e.g. "<circle" in an exported SVG).
+std::size_t count_of(const std::string& text, const std::string& what);
+
+// A state document for `demo`: the fields plus version and demo id.
+state::Json scene_doc(const std::string& demo, state::Json fields);
+
+// A fresh instance of a registered demo (for its presets and defaults).
+std::unique_ptr<ui::Demo> make_demo(const std::string& id);
 
 }  // namespace splinelab::test
