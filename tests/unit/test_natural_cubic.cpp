@@ -10,6 +10,8 @@
 #include "test_helpers.hpp"
 
 using namespace splinelab;
+using splinelab::test::Dense;
+using splinelab::test::dense_solve;
 using splinelab::test::distance;
 using splinelab::test::random_points;
 
@@ -53,31 +55,8 @@ P third_derivative(const HermiteSpline<P>& s, std::size_t i) {
 }
 
 // ---- The dense reference: every segment as a + b s + c s^2 + d s^3 with
-// s = u - u_i, all 4 x segments unknowns in one system, per coordinate.
-using Dense = std::vector<std::vector<double>>;
-
-std::vector<double> dense_solve(Dense a, std::vector<double> r) {
-    const std::size_t n = r.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        std::size_t best = k;
-        for (std::size_t i = k + 1; i < n; ++i)
-            if (std::abs(a[i][k]) > std::abs(a[best][k])) best = i;
-        std::swap(a[k], a[best]);
-        std::swap(r[k], r[best]);
-        for (std::size_t i = k + 1; i < n; ++i) {
-            const double f = a[i][k] / a[k][k];
-            for (std::size_t j = k; j < n; ++j) a[i][j] -= f * a[k][j];
-            r[i] -= f * r[k];
-        }
-    }
-    std::vector<double> x(n);
-    for (std::size_t k = n; k-- > 0;) {
-        double s = r[k];
-        for (std::size_t j = k + 1; j < n; ++j) s -= a[k][j] * x[j];
-        x[k] = s / a[k][k];
-    }
-    return x;
-}
+// s = u - u_i, all 4 x segments unknowns in one system, per coordinate,
+// solved by the dense elimination in test_helpers.hpp.
 
 // Row of the k-th derivative of segment i at local offset s.
 std::vector<double> derivative_row(std::size_t unknowns, std::size_t i, int k, double s) {

@@ -10,6 +10,8 @@
 #include "test_helpers.hpp"
 
 using namespace splinelab;
+using splinelab::test::Dense;
+using splinelab::test::dense_solve;
 
 namespace {
 
@@ -30,8 +32,6 @@ Bands random_bands(std::size_t n, unsigned seed) {
     return b;
 }
 
-using Dense = std::vector<std::vector<double>>;
-
 Dense dense_matrix(const Bands& b, bool cyclic) {
     const std::size_t n = b.diag.size();
     Dense a(n, std::vector<double>(n, 0.0));
@@ -45,30 +45,6 @@ Dense dense_matrix(const Bands& b, bool cyclic) {
         a[n - 1][0] += b.super[n - 1];
     }
     return a;
-}
-
-// Dense Gaussian elimination with partial pivoting, one column of the rhs at a time.
-std::vector<double> dense_solve(Dense a, std::vector<double> r) {
-    const std::size_t n = r.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        std::size_t best = k;
-        for (std::size_t i = k + 1; i < n; ++i)
-            if (std::abs(a[i][k]) > std::abs(a[best][k])) best = i;
-        std::swap(a[k], a[best]);
-        std::swap(r[k], r[best]);
-        for (std::size_t i = k + 1; i < n; ++i) {
-            const double f = a[i][k] / a[k][k];
-            for (std::size_t j = k; j < n; ++j) a[i][j] -= f * a[k][j];
-            r[i] -= f * r[k];
-        }
-    }
-    std::vector<double> x(n);
-    for (std::size_t k = n; k-- > 0;) {
-        double s = r[k];
-        for (std::size_t j = k + 1; j < n; ++j) s -= a[k][j] * x[j];
-        x[k] = s / a[k][k];
-    }
-    return x;
 }
 
 template <class P>
