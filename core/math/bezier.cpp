@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "cubic_matrix_form.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -114,15 +115,7 @@ std::array<std::array<double, 4>, 4> cubic_bezier_matrix() {
 
 template <class P>
 P evaluate_cubic_matrix_form(const std::array<P, 4>& geometry, double t) {
-    const std::array<double, 4> powers{t * t * t, t * t, t, 1.0};
-    const auto m = cubic_bezier_matrix();
-    P p(0.0);
-    for (std::size_t col = 0; col < 4; ++col) {
-        double weight = 0.0;  // ([t^3 t^2 t 1] M)_col
-        for (std::size_t row = 0; row < 4; ++row) weight += powers[row] * m[row][col];
-        p += weight * geometry[col];
-    }
-    return p;
+    return evaluate_matrix_form(cubic_bezier_matrix(), geometry, t);
 }
 
 template class BezierCurve<glm::dvec2>;

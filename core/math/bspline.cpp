@@ -4,6 +4,7 @@
 
 #include "bspline_basis.hpp"
 #include "bspline_kernels.hpp"
+#include "cubic_matrix_form.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -161,15 +162,7 @@ std::array<std::array<double, 4>, 4> uniform_cubic_bspline_matrix() {
 
 template <class P>
 P evaluate_uniform_cubic_matrix_form(const std::array<P, 4>& geometry, double t) {
-    const std::array<double, 4> powers{t * t * t, t * t, t, 1.0};
-    const auto m = uniform_cubic_bspline_matrix();
-    P p(0.0);
-    for (std::size_t col = 0; col < 4; ++col) {
-        double weight = 0.0;  // ([t^3 t^2 t 1] M)_col
-        for (std::size_t row = 0; row < 4; ++row) weight += powers[row] * m[row][col];
-        p += weight * geometry[col];
-    }
-    return p;
+    return evaluate_matrix_form(uniform_cubic_bspline_matrix(), geometry, t);
 }
 
 template class BSpline<glm::dvec2>;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "cubic_matrix_form.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -76,15 +77,7 @@ CubicHermite<P> hermite_on_interval(const P& p0, const P& p1, const P& g0, const
 
 template <class P>
 P evaluate_hermite_matrix_form(const std::array<P, 4>& geometry, double t) {
-    const std::array<double, 4> powers{t * t * t, t * t, t, 1.0};
-    const auto m = hermite_matrix();
-    P p(0.0);
-    for (std::size_t col = 0; col < 4; ++col) {
-        double weight = 0.0;  // ([t^3 t^2 t 1] M_H)_col
-        for (std::size_t row = 0; row < 4; ++row) weight += powers[row] * m[row][col];
-        p += weight * geometry[col];
-    }
-    return p;
+    return evaluate_matrix_form(hermite_matrix(), geometry, t);
 }
 
 template <class P>
