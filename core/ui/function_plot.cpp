@@ -8,16 +8,24 @@
 
 namespace splinelab::ui {
 
-void function_plot(const PlotSpec& spec, const std::function<double(int, double)>& value, const Theme& theme,
-                   float ui_scale, float height) {
-    ImGui::TextUnformatted(spec.title.c_str());
+PlotArea reserve_plot_area(float height, const Theme& theme, bool outline) {
     const float width = ImGui::GetContentRegionAvail().x;
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 p1{p0.x + width, p0.y + height};
     ImGui::Dummy({width, height});
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddRectFilled(p0, p1, theme.background);
-    dl->AddRect(p0, p1, theme.axis);
+    if (outline) dl->AddRect(p0, p1, theme.axis);
+    return {p0, p1, width, height, dl};
+}
+
+void function_plot(const PlotSpec& spec, const std::function<double(int, double)>& value, const Theme& theme,
+                   float ui_scale, float height) {
+    ImGui::TextUnformatted(spec.title.c_str());
+    const PlotArea area = reserve_plot_area(height, theme, true);
+    const ImVec2 p0 = area.p0, p1 = area.p1;
+    const float width = area.width;
+    ImDrawList* dl = area.draw_list;
 
     const float pad = 4 * ui_scale;
     const auto sx = [&](double x) {

@@ -7,6 +7,8 @@
 #include <functional>
 #include <string>
 
+#include <imgui.h>
+
 #include "theme.hpp"
 
 namespace splinelab::ui {
@@ -21,6 +23,15 @@ struct PlotSpec {
     bool show_marker_values = true;
     int highlight = -1;          // function drawn thicker
 };
+
+// A panel-wide rectangle of `height` px reserved at the cursor, filled with
+// the theme's background (and outlined in its axis colour when `outline`).
+struct PlotArea {
+    ImVec2 p0, p1;  // upper left, lower right, in screen pixels
+    float width, height;
+    ImDrawList* draw_list;
+};
+PlotArea reserve_plot_area(float height, const Theme& theme, bool outline);
 
 // value(i, x) gives function i at x. Height in pixels (already scaled).
 void function_plot(const PlotSpec& spec, const std::function<double(int, double)>& value, const Theme& theme,

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "math/bspline_basis.hpp"
+#include "ui/function_plot.hpp"
 #include "ui/widgets.hpp"
 
 namespace splinelab::ui {
@@ -144,12 +145,10 @@ void basis_plot(const BasisPlotSpec& spec, const Theme& theme, float ui_scale, f
     const std::size_t n = kv.control_count();
     const bool rational = spec.weights && spec.weights->size() == n;
 
-    const float width = ImGui::GetContentRegionAvail().x;
-    const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const ImVec2 p1{p0.x + width, p0.y + height};
-    ImGui::Dummy({width, height});
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    dl->AddRectFilled(p0, p1, theme.background);
+    const PlotArea area = reserve_plot_area(height, theme, false);
+    const ImVec2 p0 = area.p0, p1 = area.p1;
+    const float width = area.width;
+    ImDrawList* dl = area.draw_list;
     const double x0 = spec.window.x0, x1 = spec.window.x1;
     const float pad = 8 * ui_scale;
     const auto sx = [&](double x) { return p0.x + pad + float((x - x0) / (x1 - x0)) * (width - 2 * pad); };

@@ -13,6 +13,7 @@
 #include "math/natural_cubic.hpp"
 #include "state/curve_scene.hpp"
 #include "ui/demo.hpp"
+#include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
 
@@ -477,13 +478,10 @@ private:
         hi += margin;
 
         ImGui::TextUnformatted("Signed curvature κ(u); knots dotted");
-        const float width = ImGui::GetContentRegionAvail().x, height = 140.0f * sc;
-        const ImVec2 p0 = ImGui::GetCursorScreenPos();
-        const ImVec2 p1{p0.x + width, p0.y + height};
-        ImGui::Dummy({width, height});
-        ImDrawList* dl = ImGui::GetWindowDrawList();
-        dl->AddRectFilled(p0, p1, th.background);
-        dl->AddRect(p0, p1, th.axis);
+        const PlotArea area = reserve_plot_area(140.0f * sc, th, true);
+        const ImVec2 p0 = area.p0, p1 = area.p1;
+        const float width = area.width, height = area.height;
+        ImDrawList* dl = area.draw_list;
         const float pad = 4 * sc;
         const double u0 = u.front(), u1 = u.back();
         const auto sx = [&](double x) { return p0.x + pad + float((x - u0) / (u1 - u0)) * (width - 2 * pad); };
