@@ -7,6 +7,8 @@
 #include <imgui.h>
 
 #include "math/bspline_basis.hpp"
+#include "ui/function_plot.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -94,11 +96,8 @@ bool knot_mode_radios(state::KnotMode& mode) {
     int m = static_cast<int>(mode);
     bool changed = false;
     const char* labels[] = {"uniform", "open uniform", "custom"};
-    const ImGuiStyle& style = ImGui::GetStyle();
-    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
     for (int i = 0; i < 3; ++i) {
-        const float w = ImGui::GetFrameHeight() + style.ItemInnerSpacing.x + ImGui::CalcTextSize(labels[i]).x;
-        if (i > 0 && ImGui::GetItemRectMax().x + style.ItemSpacing.x + w < right) ImGui::SameLine();
+        if (i > 0) same_line_if_fits(radio_width(labels[i]));
         changed |= ImGui::RadioButton(labels[i], &m, i);
     }
     if (changed) mode = static_cast<state::KnotMode>(m);
@@ -146,12 +145,10 @@ void basis_plot(const BasisPlotSpec& spec, const Theme& theme, float ui_scale, f
     const std::size_t n = kv.control_count();
     const bool rational = spec.weights && spec.weights->size() == n;
 
-    const float width = ImGui::GetContentRegionAvail().x;
-    const ImVec2 p0 = ImGui::GetCursorScreenPos();
-    const ImVec2 p1{p0.x + width, p0.y + height};
-    ImGui::Dummy({width, height});
-    ImDrawList* dl = ImGui::GetWindowDrawList();
-    dl->AddRectFilled(p0, p1, theme.background);
+    const PlotArea area = reserve_plot_area(height, theme, false);
+    const ImVec2 p0 = area.p0, p1 = area.p1;
+    const float width = area.width;
+    ImDrawList* dl = area.draw_list;
     const double x0 = spec.window.x0, x1 = spec.window.x1;
     const float pad = 8 * ui_scale;
     const auto sx = [&](double x) { return p0.x + pad + float((x - x0) / (x1 - x0)) * (width - 2 * pad); };
