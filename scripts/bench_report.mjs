@@ -1,9 +1,11 @@
+import path from 'node:path';
 // Turns the JSON lines of the native and the wasm bench (several runs each)
 // into BENCHMARKS.md on stdout. Called by scripts/bench.sh, which passes the
 // machine description in BENCH_* environment variables.
 //
 //   node scripts/bench_report.mjs native.jsonl wasm.jsonl > BENCHMARKS.md
-import { readFileSync } from 'node:fs';
+import fs, { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
 
 const wasmGoalRatio = 2.0;  // wasm within 2x of native
 const env = process.env;
@@ -127,4 +129,32 @@ out.push('cmake --preset wasm && cmake --build build/wasm --target splinelab_ben
 out.push(env.BENCH_NATIVE_CMD ?? 'build/native/tests/bench/splinelab_bench');
 out.push(env.BENCH_WASM_CMD ?? 'node --no-experimental-fetch build/wasm/tests/bench/splinelab_bench.js');
 out.push('```');
+// ---- the web budgets and the monkey test's heap peaks, from the last test run
+// (ctest tests web-budgets and browser-monkey write them into build/native/).
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
+const budgets = path.join(root, 'build/native/budgets.md');
+const monkey = path.join(root, 'build/native/monkey.json');
+out.push('');
+out.push('## Web budgets');
+out.push('');
+out.push('Measured in headless chromium (SwiftShader, no GPU) on this machine by `tests/browser/budgets.mjs`,');
+out.push('the ctest test `web-budgets` of `scripts/test.sh`. Byte budgets fail the test when missed; times');
+out.push('are reported, never asserted. Bytes are on the wire, gzip, headers included; the second page re-uses');
+out.push('the module through ETag revalidation (a 304 of a few hundred bytes each).');
+out.push('');
+if (fs.existsSync(budgets)) out.push(fs.readFileSync(budgets, 'utf8').trim());
+else out.push('(not measured yet: run scripts/test.sh, then scripts/bench.sh)');
+out.push('');
+out.push('One wasm module serves every demo page. Per-demo modules would each carry Dear ImGui, SDL2 and');
+out.push('the shell, which are most of the module, so a second page would download them again: several');
+out.push('hundred KiB instead of a few, against the 100 KiB budget. The single module is the choice.');
+if (fs.existsSync(monkey)) {
+  const m = JSON.parse(fs.readFileSync(monkey, 'utf8'));
+  out.push('');
+  out.push('Monkey test (`browser-monkey`, 30 s of random input per page): peak wasm heap per page.');
+  out.push('');
+  out.push('| page | actions | peak heap |');
+  out.push('|---|---|---|');
+  for (const [id, r] of Object.entries(m)) out.push(`| ${id} | ${r.actions} | ${r.peak_heap_mib} MiB |`);
+}
 console.log(out.join('\n'));
