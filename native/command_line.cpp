@@ -8,7 +8,7 @@ namespace splinelab::native {
 const char* usage() {
     return "usage: splinelab-app [--demo ID] [--scale 1..3] [--theme light|dark] [--embed]\n"
            "                     [--state FILE.json] [--size WxH]\n"
-           "                     [--screenshot OUT.png [--frames N]]\n";
+           "                     [--screenshot OUT.png [--frames N]] [--list-demos]\n";
 }
 
 CommandLine parse_command_line(int argc, char** argv) {
@@ -23,6 +23,7 @@ CommandLine parse_command_line(int argc, char** argv) {
             return argv[++i];
         };
         if (arg == "--help" || arg == "-h") cl.help = true;
+        else if (arg == "--list-demos") cl.list_demos = true;
         else if (arg == "--demo") cl.options.emplace_back("demo", value("--demo"));
         else if (arg == "--scale") cl.options.emplace_back("scale", value("--scale"));
         else if (arg == "--theme") cl.options.emplace_back("theme", value("--theme"));

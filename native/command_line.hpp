@@ -17,6 +17,7 @@ struct CommandLine {
     int frames = 3;                    // --frames N before the screenshot
     std::string error;                 // non-empty: print usage and exit 2
     bool help = false;
+    bool list_demos = false;           // --list-demos: print the registered ids
 };
 
 CommandLine parse_command_line(int argc, char** argv);

@@ -62,6 +62,10 @@ int main(int argc, char** argv) {
         std::fputs(native::usage(), cl.help ? stdout : stderr);
         return cl.help ? 0 : 2;
     }
+    if (cl.list_demos) {
+        for (const auto* d : ui::DemoRegistry::instance().list()) std::printf("%s\n", d->id.c_str());
+        return 0;
+    }
     if (!cl.state_file.empty()) {
         std::string text;
         if (!read_file(cl.state_file, text)) {

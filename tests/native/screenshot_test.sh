@@ -64,3 +64,14 @@ assert len(colours) > 100, f'only {len(colours)} colours'
 assert not missing, f'missing in the screenshot: {missing}'
 print(f'native screenshot ok: {w}x{h}, {len(colours)} colours, ' + ', '.join(f'{k}: {v}' for k, v in checks.items()))
 PY
+# Every registered demo renders a real picture natively too (looked at by eye;
+# here: it starts, draws and writes a PNG of a plausible size).
+count=0
+for id in $("$app" --list-demos); do
+  xvfb-run -a -s "-screen 0 1600x1000x24" "$app" --demo "$id" --size 1280x800 --screenshot "$out/$id.png" >/dev/null
+  size=$(stat -c %s "$out/$id.png")
+  [ "$size" -gt 20000 ] || { echo "FAIL: $id screenshot is only $size bytes"; exit 1; }
+  count=$((count + 1))
+done
+[ "$count" -ge 13 ] || { echo "FAIL: only $count demos listed"; exit 1; }
+echo "native screenshots of $count demos in $out"
