@@ -171,7 +171,7 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_get_state() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_set_state(const char* json) {
-    reply_buffer() = g.app ? g.app->set_state_json(json ? json : "") : "not started";
+    reply_buffer() = g.app ? g.app->set_state_json(json ? json : "").error() : "not started";
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_handles() {
@@ -199,9 +199,8 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_thumbnail_svg(const char* id) {
 EMSCRIPTEN_KEEPALIVE const char* splinelab_demos() {
     splinelab::state::Json list = splinelab::state::Json::array();
     for (const auto* d : splinelab::ui::DemoRegistry::instance().list()) {
-        const auto demo = d->make();  // for its page text; build time only (scripts/make_site.mjs)
         list.push_back({{"id", d->id}, {"title", d->title}, {"summary", d->summary},
-                        {"explanation", demo->explanation()}, {"formulas", demo->formulas()}});
+                        {"explanation", d->explanation}, {"formulas", d->formulas}});
     }
     reply_buffer() = list.dump();
     return reply_buffer().c_str();

@@ -39,8 +39,10 @@ P cardinal_tangent(const P& prev, const P& here, const P& next, double d, double
 }
 
 Error zero_interval_error(std::size_t i, std::size_t j) {
-    return make_error("point[" + std::to_string(i) + "] and point[" + std::to_string(j) +
-                      "] coincide: with alpha > 0 that is a zero-length knot interval");
+    return make_error(ErrorCode::coincident_points,
+                      "point[" + std::to_string(i) + "] and point[" + std::to_string(j) +
+                          "] coincide: with alpha > 0 that is a zero-length knot interval",
+                      "points[" + std::to_string(j) + "]");
 }
 
 template <class P>

@@ -53,8 +53,10 @@ Result<std::vector<double>> cubic_spline_parameters(const std::vector<P>& points
         const std::size_t j = i == n ? 0 : i;  // the closing chord returns to points[0]
         const double chord = glm::length(points[j] - points[i - 1]);
         if (!(chord > 0.0)) {
-            return make_error("point[" + std::to_string(i - 1) + "] and point[" + std::to_string(j) +
-                              "] coincide, so chord-length parameters give a zero interval");
+            return make_error(ErrorCode::coincident_points,
+                              "point[" + std::to_string(i - 1) + "] and point[" + std::to_string(j) +
+                                  "] coincide, so chord-length parameters give a zero interval",
+                              "points[" + std::to_string(j) + "]");
         }
         params[i] = params[i - 1] + chord;
     }

@@ -1,11 +1,14 @@
-// The one error convention of the math library.
+// The one error convention of Spline Lab, from the math up to the pages.
 //
 // Anything that can be given invalid input (too few points, decreasing knots,
 // NaN, zero weights, a singular system...) is built through a factory that
-// returns Result<T>: either a valid value, or an Error whose message names the
-// problem. Once a value exists it is valid, so evaluating it never fails and
-// never aborts. No exceptions are thrown, because the WebAssembly build runs
-// without exception support.
+// returns Result<T>: either a valid value, or an Error. Once a value exists it
+// is valid, so evaluating it never fails and never aborts. No exceptions are
+// thrown, because the WebAssembly build runs without exception support.
+//
+// An Error carries a code for code to branch on, the field of the input it
+// is about (for documents: "points[3]", "knots"; empty when it is about the
+// whole input) and a message for people. Code never searches the message.
 #pragma once
 
 #include <string>
@@ -14,8 +17,24 @@
 
 namespace splinelab {
 
+enum class ErrorCode {
+    invalid,           // anything not covered below
+    parse,             // not JSON, or not the expected shape of document
+    unknown_field,     // a key the format does not have
+    wrong_type,        // a value of the wrong JSON type
+    out_of_range,      // a number or count outside its documented bounds
+    not_finite,        // NaN or infinity
+    too_few_points,    // fewer points than the construction needs
+    coincident_points, // points that coincide where a construction needs distinct ones
+    bad_knots,         // decreasing, too many or wrongly spaced knots
+    singular,          // a linear system without a unique solution
+    unknown_demo,      // a document for a demo this build does not have
+};
+
 struct Error {
     std::string message;
+    ErrorCode code = ErrorCode::invalid;
+    std::string field;
 };
 
 template <class T>
@@ -38,11 +57,35 @@ public:
         static const std::string none;
         return ok() ? none : std::get<Error>(data_).message;
     }
+    // Precondition: !ok().
+    const Error& failure() const { return std::get<Error>(data_); }
+    ErrorCode code() const { return ok() ? ErrorCode::invalid : std::get<Error>(data_).code; }
 
 private:
     std::variant<T, Error> data_;
 };
 
-inline Error make_error(std::string message) { return Error{std::move(message)}; }
+// Success or an Error, for operations that produce nothing (loading a scene).
+template <>
+class Result<void> {
+public:
+    Result() = default;
+    Result(Error error) : error_(std::move(error)), failed_(true) {}  // NOLINT: implicit by design
+
+    bool ok() const { return !failed_; }
+    explicit operator bool() const { return ok(); }
+    const std::string& error() const { return error_.message; }
+    const Error& failure() const { return error_; }
+    ErrorCode code() const { return error_.code; }
+
+private:
+    Error error_;
+    bool failed_ = false;
+};
+
+inline Error make_error(std::string message) { return Error{std::move(message), ErrorCode::invalid, {}}; }
+inline Error make_error(ErrorCode code, std::string message, std::string field = {}) {
+    return Error{std::move(message), code, std::move(field)};
+}
 
 }  // namespace splinelab

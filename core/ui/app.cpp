@@ -24,22 +24,29 @@ App::App(const AppOptions& options)
     }
     if (!options.notice.empty()) show_notice(options.notice);
     if (!options.state_json.empty()) {
-        const std::string err = set_state_json(options.state_json);
-        if (!err.empty()) show_notice("The shared state could not be used (" + err + "). Showing the default scene.");
+        const Result<void> loaded = set_state_json(options.state_json);
+        if (!loaded)
+            show_notice("The shared state could not be used (" + loaded.error() + "). Showing the default scene.");
         history_.reset(state_json());  // the opened scene is where undo stops
     }
+}
+
+void App::adopt(std::unique_ptr<Demo> demo, const DemoInfo& info, Overlays overlays) {
+    demo_ = std::move(demo);
+    info_ = &info;
+    overlays_ = std::move(overlays);
+    demo_id_ = info.id;
+    demo_title_ = info.title;
+    fit_pending_ = true;
+    reveal_ = -1;
+    ++revision_;
 }
 
 bool App::select_demo(const std::string& id) {
     const DemoInfo* info = DemoRegistry::instance().find(id);
     if (!info) return false;
-    demo_ = info->make();
-    demo_id_ = info->id;
-    demo_title_ = info->title;
-    fit_pending_ = true;
-    reveal_ = -1;
+    adopt(info->make(), *info, Overlays(info->overlays));
     history_.reset(state_json());
-    ++revision_;
     return true;
 }
 
@@ -49,63 +56,67 @@ void App::reset_demo() {
 
 std::string App::state_json() const {
     if (!demo_) return "{}";
-    state::Json fields = demo_->save_state();
-    const OverlayList overlays = demo_->overlays();
-    if (!overlays.empty()) fields["overlays"] = write_overlays(overlays);
+    state::Json fields = demo_->save();
+    if (!info_->overlays.empty()) fields["overlays"] = write_overlays(info_->overlays, overlays_);
     return state::make_scene_document(demo_id_, std::move(fields)).dump();
 }
 
-std::string App::set_state_json(const std::string& text) {
-    const auto fail = [this](const std::string& err) {
-        show_notice("Could not load the state: " + err + ".");
-        return err;
+Result<void> App::set_state_json(const std::string& text) {
+    const auto fail = [this](Error error) -> Result<void> {
+        show_notice("Could not load the state: " + error.message + ".");
+        return error;
     };
     auto doc = state::parse_scene_document(text);
-    if (!doc) return fail(doc.error());
+    if (!doc) return fail(doc.failure());
     const DemoInfo* info = DemoRegistry::instance().find(doc->demo);
-    if (!info) return fail("unknown demo \"" + doc->demo + "\"");
+    if (!info) return fail(make_error(ErrorCode::unknown_demo, "unknown demo \"" + doc->demo + "\"", "demo"));
     // Load into a fresh instance and swap it in only on success, so a bad
     // document never leaves a half-loaded scene behind.
+    auto overlays = read_overlays(doc->body, info->overlays, Overlays(info->overlays));
+    if (!overlays) return fail(overlays.failure());
     std::unique_ptr<Demo> candidate = info->make();
-    OverlayList overlays = candidate->overlays();
-    std::vector<char> values(overlays.size());
-    OverlayList trial = overlays;
-    for (std::size_t i = 0; i < trial.size(); ++i) {
-        values[i] = *overlays[i].on;
-        trial[i].on = reinterpret_cast<bool*>(&values[i]);
-    }
-    if (std::string err = read_overlays(doc->body, trial); !err.empty()) return fail(err);
-    if (std::string err = candidate->load_state(doc->body); !err.empty()) return fail(err);
-    for (std::size_t i = 0; i < overlays.size(); ++i) *overlays[i].on = values[i] != 0;
+    if (Result<void> loaded = candidate->load(doc->body); !loaded) return fail(loaded.failure());
     const bool same_demo = info->id == demo_id_;
-    demo_ = std::move(candidate);
-    demo_id_ = info->id;
-    demo_title_ = info->title;
-    fit_pending_ = true;
-    reveal_ = -1;
+    adopt(std::move(candidate), *info, std::move(overlays).value());
     if (same_demo) history_.record(state_json());
     else history_.reset(state_json());
-    ++revision_;
-    return "";
+    return {};
 }
 
 std::string App::handles_json() const {
     state::Json arr = state::Json::array();
     if (demo_)
-        for (const auto& h : demo_->handles()) {
+        for (const auto& h : demo_->handles(overlays_)) {
             const glm::dvec2 s = view_.to_screen(h);
             arr.push_back({s.x, s.y});
         }
     return arr.dump();
 }
 
+std::string App::controls_json() const {
+    state::Json arr = state::Json::array();
+    if (demo_)
+        for (const Control& c : demo_->controls()) arr.push_back(control_json(c));
+    return arr.dump();
+}
+
+Result<void> App::set_control(const std::string& name, double value) {
+    if (demo_)
+        for (Control& c : demo_->controls())
+            if (c.spec.name == name) {
+                Result<void> set = set_control_value(c, value);
+                if (set && history_.record(state_json())) ++revision_;
+                return set;
+            }
+    return make_error(ErrorCode::unknown_field, "no control \"" + name + "\" in this demo", name);
+}
+
 void App::restore(const std::string& state) {
     // Overlays and fields both come back; the history keeps its position.
     auto doc = state::parse_scene_document(state);
     if (doc && demo_) {
-        OverlayList overlays = demo_->overlays();
-        read_overlays(doc->body, overlays);
-        demo_->load_state(doc->body);
+        if (auto overlays = read_overlays(doc->body, info_->overlays, overlays_)) overlays_ = std::move(overlays).value();
+        demo_->load(doc->body);
     }
     ++revision_;
 }
@@ -175,16 +186,38 @@ void App::request_file(const std::string& ext, const std::string& mime, std::str
 }
 
 void App::reveal_step(int direction) {
-    if (!demo_) return;
-    OverlayList overlays = demo_->overlays();
-    if (overlays.empty()) return;
-    const int n = static_cast<int>(overlays.size());
+    if (!demo_ || info_->overlays.empty()) return;
+    const int n = static_cast<int>(info_->overlays.size());
     reveal_ = reveal_ < 0 ? 0 : std::clamp(reveal_ + direction, 0, n);
-    for (int i = 0; i < n; ++i) *overlays[std::size_t(i)].on = i < reveal_;
+    for (int i = 0; i < n; ++i) overlays_.set(std::size_t(i), i < reveal_);
     if (reveal_ == n && direction > 0) show_notice("All overlays shown. Press B to step back.", 3.0);
 }
 
 // [SECTION] per frame
+
+KeyMap App::key_map() {
+    KeyMap keys;
+    keys.add('?', "this help (Esc closes)", "shell", [this] { show_help_ = !show_help_; });
+    keys.add('f', "fit the view", "shell", [this] { fit_view(); });
+    keys.add('g', "snap to grid", "shell", [this] { snap_ = !snap_; });
+    keys.add('d', "dark / light theme", "shell", [this] { set_dark(!theme_.dark); });
+    keys.add('+', "larger UI", "shell", [this] { set_ui_scale(ui_scale_ + 0.25f); });
+    keys.add('=', "larger UI", "shell", [this] { set_ui_scale(ui_scale_ + 0.25f); });
+    keys.add('-', "smaller UI", "shell", [this] { set_ui_scale(ui_scale_ - 0.25f); });
+    keys.add(' ', "step-by-step reveal: next overlay", "shell", [this] { reveal_step(+1); });
+    keys.add('b', "step-by-step reveal: back", "shell", [this] { reveal_step(-1); });
+    if (!demo_) return keys;
+    for (std::size_t i = 0; i < info_->overlays.size(); ++i) {
+        const OverlaySpec& o = info_->overlays[i];
+        keys.add(o.shortcut, o.label, "overlay", [this, i] { overlays_.set(i, !overlays_[i]); });
+    }
+    for (Control& c : demo_->controls()) {
+        Control* control = &c;
+        keys.add(c.spec.key, c.spec.label, "control", [control] { apply_control_key(*control); });
+    }
+    for (const KeyCommand& k : demo_->commands()) keys.add(k.key, k.label, "demo", k.run);
+    return keys;
+}
 
 void App::handle_shortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
@@ -194,21 +227,12 @@ void App::handle_shortcuts() {
     if ((io.KeyCtrl || io.KeySuper) && z) io.KeyShift ? redo() : undo();
     if ((io.KeyCtrl || io.KeySuper) && y) redo();
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) show_help_ = false;
-    if (io.KeyCtrl || io.KeyAlt || io.KeySuper) return;
+    if (io.KeyCtrl || io.KeyAlt || io.KeySuper || io.InputQueueCharacters.Size == 0) return;
+    const KeyMap keys = key_map();
     for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
-        switch (io.InputQueueCharacters[i]) {
-            case '?': show_help_ = !show_help_; break;
-            case 'f': fit_view(); break;
-            case 'g': snap_ = !snap_; break;
-            case 'd': set_dark(!theme_.dark); break;
-            case '+': case '=': set_ui_scale(ui_scale_ + 0.25f); break;
-            case '-': set_ui_scale(ui_scale_ - 0.25f); break;
-            case ' ': reveal_step(+1); break;
-            case 'b': reveal_step(-1); break;
-            default: break;
-        }
+        const ImWchar c = io.InputQueueCharacters[i];
+        if (c < 128) keys.dispatch(static_cast<char>(c));
     }
-    if (demo_) overlay_shortcuts(demo_->overlays());
 }
 
 void App::frame(double dt) {
@@ -249,7 +273,7 @@ void App::side_panel(float width, float height) {
     ImGui::BeginChild("##panel", {width, height}, true);
     ImGui::TextUnformatted(demo_title_.c_str());
     if (demo_) {
-        const auto presets = demo_->presets();
+        const auto& presets = info_->presets;
         if (!presets.empty()) {
             ImGui::SetNextItemWidth(std::max(120.0f * ui_scale_, ImGui::GetContentRegionAvail().x * 0.4f));
             if (ImGui::BeginCombo("##presets", "Presets…")) {
@@ -285,18 +309,12 @@ void App::side_panel(float width, float height) {
 void App::demo_sections(Canvas& panel_canvas) {
     if (ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushID("demo");
-        demo_->controls(panel_canvas);
-        const OverlayList overlays = demo_->overlays();
-        if (!overlays.empty()) {
-            ImGui::Spacing();
-            ImGui::TextDisabled("Overlays");
-            overlay_checkboxes(overlays);
-        }
+        demo_controls(panel_canvas);
         ImGui::PopID();
     }
     if (ImGui::CollapsingHeader("Explanation", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextUnformatted(demo_->explanation().c_str());
+        ImGui::TextUnformatted(info_->explanation.c_str());
         ImGui::PopTextWrapPos();
     }
     // The curve is built only while the inspector is open: with thousands of
@@ -311,9 +329,19 @@ void App::demo_sections(Canvas& panel_canvas) {
     }
 }
 
+void App::demo_controls(Canvas& panel_canvas) {
+    draw_controls(demo_->controls());
+    demo_->panel(panel_canvas, overlays_);
+    if (!info_->overlays.empty()) {
+        ImGui::Spacing();
+        ImGui::TextDisabled("Overlays");
+        overlay_checkboxes(info_->overlays, overlays_);
+    }
+}
+
 void App::lecture_section() {
     if (!ImGui::CollapsingHeader("Lecture mode")) return;
-    const int n = demo_ ? static_cast<int>(demo_->overlays().size()) : 0;
+    const int n = demo_ ? static_cast<int>(info_->overlays.size()) : 0;
     if (n > 0) {
         if (reveal_ < 0) {
             if (ImGui::Button("Start step-by-step reveal  [space]")) reveal_step(+1);
@@ -380,7 +408,7 @@ void App::canvas_area(float width, float height) {
     requests_.canvas_w = size.x;
     requests_.canvas_h = size.y;
     if (fit_pending_ && demo_) {
-        const auto h = demo_->handles();
+        const auto h = demo_->handles(overlays_);
         if (!h.empty()) view_.fit(bounds_of(h), 48.0 * ui_scale_);
         fit_pending_ = false;
     }
@@ -395,7 +423,7 @@ void App::canvas_area(float width, float height) {
     SvgRecorder recorder(origin, size);
     if (record_svg_) canvas.set_recorder(&recorder);
     if (demo_) {
-        demo_->draw(canvas);
+        demo_->draw(canvas, overlays_);
         if (show_joint_marks_)
             if (auto curve = demo_->inspected_curve()) continuity_marks(canvas, *curve);
     }
@@ -405,7 +433,7 @@ void App::canvas_area(float width, float height) {
         canvas.set_recorder(nullptr);
     }
     if (reveal_ >= 0 && demo_) {
-        const OverlayList overlays = demo_->overlays();
+        const OverlaySpecs& overlays = info_->overlays;
         const std::string step = reveal_ == 0 ? "Reveal: press space to show the first overlay"
                                  : reveal_ <= static_cast<int>(overlays.size())
                                      ? std::string("Showing: ") + overlays[std::size_t(reveal_ - 1)].label
@@ -444,8 +472,7 @@ void App::embed_toolbar(float x, float y) {
         ImGui::SetNextWindowSizeConstraints({160, 80}, {std::max(160.0f, canvas_rect_[2] - 12), std::max(80.0f, canvas_rect_[3] - 40)});
         if (ImGui::Begin(demo_title_.c_str(), &embed_controls_open_, ImGuiWindowFlags_AlwaysAutoResize)) {
             Canvas panel_canvas(view_, theme_, ui_scale_, ImGui::GetWindowDrawList(), false);
-            demo_->controls(panel_canvas);
-            overlay_checkboxes(demo_->overlays());
+            demo_controls(panel_canvas);
         }
         ImGui::End();
     }
@@ -475,18 +502,8 @@ void App::help_window() {
         row("click again", "pick the next of overlapping points");
         row("wheel", "zoom about the mouse");
         row("Ctrl+Z / Ctrl+Shift+Z", "undo / redo");
-        row("f", "fit the view");
-        row("g", "snap to grid");
-        row("d", "dark / light theme");
-        row("+ / -", "UI scale");
-        row("space / b", "step-by-step reveal: next / back");
-        row("?", "this help (Esc closes)");
-        if (demo_)
-            for (const auto& o : demo_->overlays())
-                if (o.shortcut) {
-                    const char key[2] = {o.shortcut, 0};
-                    row(key, o.label);
-                }
+        const KeyMap keys = key_map();
+        for (const KeyBinding& k : keys.bindings()) row(key_name(k.key).c_str(), k.label.c_str());
         ImGui::EndTable();
     }
     ImGui::End();

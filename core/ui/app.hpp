@@ -14,6 +14,7 @@
 
 #include "app_options.hpp"
 #include "demo.hpp"
+#include "key_map.hpp"
 #include "theme.hpp"
 #include "undo_history.hpp"
 #include "view.hpp"
@@ -52,14 +53,26 @@ public:
 
     // The full state document of the current demo.
     std::string state_json() const;
-    // Loads a full state document; returns "" or the error (also shown as a
-    // notice). The current state is kept on error.
-    std::string set_state_json(const std::string& text);
+    // Loads a full state document; on error (also shown as a notice) the
+    // current state is kept.
+    Result<void> set_state_json(const std::string& text);
     // The draggable points in screen pixels (ImGui coordinates): [[x,y],...].
     std::string handles_json() const;
     // Bumped whenever the state may have changed (edits, undo, loads), so the
     // web page can update the URL and notify an embedding host cheaply.
     unsigned state_revision() const { return revision_; }
+
+    // The current demo's descriptor, controls and overlay values.
+    const DemoInfo& demo_info() const { return *info_; }
+    Demo& demo() { return *demo_; }
+    const Overlays& overlay_values() const { return overlays_; }
+    // The declared controls with their current values ([control_json...]).
+    std::string controls_json() const;
+    // Sets a declared control by name, as the panel would (one undo step).
+    Result<void> set_control(const std::string& name, double value);
+    // Every key of the current demo (shell, overlays, controls, commands), and
+    // the keys bound twice.
+    KeyMap key_map();
 
     void set_ui_scale(float scale);
     float ui_scale() const { return ui_scale_; }
@@ -86,10 +99,14 @@ private:
     void handle_shortcuts();
     void record_history_if_edit_ended();
     void restore(const std::string& state);
+    void adopt(std::unique_ptr<Demo> demo, const DemoInfo& info, Overlays overlays);
+    void demo_controls(Canvas& panel_canvas);
     void reveal_step(int direction);
     void request_file(const std::string& ext, const std::string& mime, std::string bytes);
 
     std::unique_ptr<Demo> demo_;
+    const DemoInfo* info_ = nullptr;  // the registry's entry, stable for the program's life
+    Overlays overlays_;
     std::string demo_id_;
     std::string demo_title_;
     View2D view_;

@@ -108,8 +108,11 @@ void Canvas::notice(const std::string& text) {
     const float wrap = std::min(float(s.x) - 40 * scale_, 520 * scale_);
     const ImVec2 ts = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);
     const float pad = 10 * scale_;
-    const ImVec2 p0{float(o.x + 0.5 * s.x) - ts.x * 0.5f - pad, float(o.y) + 16 * scale_};
+    // Notices of one frame (the demo's, then the shell's) stack downwards
+    // instead of drawing over each other.
+    const ImVec2 p0{float(o.x + 0.5 * s.x) - ts.x * 0.5f - pad, float(o.y) + 16 * scale_ + notice_bottom_};
     const ImVec2 p1{p0.x + ts.x + 2 * pad, p0.y + ts.y + 2 * pad};
+    notice_bottom_ = p1.y + 6 * scale_ - float(o.y) - 16 * scale_;
     dl_->AddRectFilled(p0, p1, theme_.notice_fill, 6 * scale_);
     dl_->AddText(ImGui::GetFont(), ImGui::GetFontSize(), {p0.x + pad, p0.y + pad}, theme_.notice_text, text.c_str(),
                  nullptr, wrap);

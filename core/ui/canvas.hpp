@@ -50,7 +50,8 @@ public:
     void grid();
     // The grid spacing grid() draws: 1, 2 or 5 times a power of ten, about 60 px apart.
     double grid_step() const;
-    // A friendly message in the canvas, for degenerate input.
+    // A friendly message in the canvas, for degenerate input. Several in one
+    // frame stack below each other.
     void notice(const std::string& text);
 
 private:
@@ -61,6 +62,7 @@ private:
     bool hovered_;
     double snap_ = 0.0;
     SvgRecorder* svg_ = nullptr;
+    float notice_bottom_ = 0.0f;  // pixels below the first notice's top taken by notices so far
 };
 
 }  // namespace splinelab::ui

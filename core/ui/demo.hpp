@@ -1,103 +1,140 @@
-// What a demo is: one file in core/ui/demos/ that implements Demo and
-// registers itself with SPLINELAB_REGISTER_DEMO. The platform code never names
-// a demo; the pages, the gallery and the native --demo flag all come from the
-// registry.
+// What a demo is. Like a sokol sample's descriptor, a DemoDescriptor says
+// what the demo is as data (id, title, order, explanation, formulas,
+// presets, overlays); the Demo instance declares its controls and key
+// commands bound to its state, and draws. The shell makes everything else
+// from those declarations: the panel, the help overlay, the keyboard map, the
+// state document's envelope and overlays, undo, and the page's mirror. A demo
+// is one file in core/ui/demos/ that registers itself with
+// SPLINELAB_REGISTER_DEMO; the platform code never names a demo.
 #pragma once
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
-#include <optional>
-
 #include "canvas.hpp"
+#include "control.hpp"
 #include "math/piecewise_curve.hpp"
+#include "math/result.hpp"
 #include "overlays.hpp"
 #include "state/json_fields.hpp"
 
 namespace splinelab::ui {
 
+// A named scene, as the demo's state fields (without the envelope).
+struct Preset {
+    std::string name;
+    state::Json fields;
+};
+
+struct DemoDescriptor {
+    std::string id;       // also the page name: <id>.html
+    std::string title;
+    std::string summary;  // one line for the gallery
+    int order = 0;        // gallery position, following the lectures
+    // A few paragraphs in our own words for the explanation panel (plain
+    // UTF-8: the font has Greek, sub/superscripts and math symbols).
+    std::string explanation;
+    // The key formulas in LaTeX, for the demo's web page (MathML at build time).
+    std::vector<std::string> formulas;
+    std::vector<Preset> presets;
+    // In the order a presenter reveals them; the App owns the values.
+    OverlaySpecs overlays;
+};
+
+// A key of the demo's own (split, elevate, cycle a joint...), beside those
+// of its controls and overlays.
+struct KeyCommand {
+    char key;
+    std::string label;
+    std::function<void()> run;
+};
+
 class Demo {
 public:
     virtual ~Demo() = default;
 
-    // Side-panel widgets (ImGui calls inside the panel window).
-    virtual void controls(Canvas& canvas) = 0;
     // Interaction and drawing on the canvas, once per frame.
-    virtual void draw(Canvas& canvas) = 0;
+    virtual void draw(Canvas& canvas, const Overlays& overlays) = 0;
+    // Custom panel widgets (plots, tables, editors) below the declared controls.
+    virtual void panel(Canvas& /*panel_canvas*/, const Overlays& /*overlays*/) {}
     // Time-based updates (play buttons); dt in seconds.
     virtual void advance(double /*dt*/) {}
 
-    // The demo's scene in the versioned state format (docs/state-format.md),
-    // without the "version"/"demo" envelope, which the App adds.
-    virtual state::Json save_state() const = 0;
-    // Returns "" on success. On error the demo keeps its previous state.
-    virtual std::string load_state(const state::Json& doc) = 0;
+    // The demo's fields in the state format (docs/state-format.md), without
+    // the "version"/"demo" envelope and "overlays", which the App adds.
+    virtual state::Json save() const = 0;
+    // On error the demo keeps its previous state.
+    virtual Result<void> load(const state::Json& fields) = 0;
 
     // Draggable points in world coordinates: for fit-to-view and for tests
     // that need to know where to press.
-    virtual std::vector<glm::dvec2> handles() const = 0;
-
-    // The toggleable overlays, in the order a presenter reveals them. The App
-    // owns their checkboxes' shortcuts, the step-by-step reveal, the help
-    // overlay and the "overlays" object of the state (the demo must not read
-    // or write "overlays" itself).
-    virtual OverlayList overlays() { return {}; }
-
-    // A few sentences in our own words and the key formula, for the
-    // explanation panel (plain UTF-8: the font has Greek, sub/superscripts
-    // and math symbols).
-    virtual std::string explanation() const = 0;
-    // The key formulas in LaTeX, for the demo's web page (rendered to MathML
-    // at build time). The in-app panel shows explanation() only.
-    virtual std::vector<std::string> formulas() const { return {}; }
-
-    // Named scenes, as the demo's state fields (without the envelope). The
-    // App offers them in a menu and loads them through load_state.
-    struct Preset {
-        std::string name;
-        state::Json fields;
-    };
-    virtual std::vector<Preset> presets() const { return {}; }
+    virtual std::vector<glm::dvec2> handles(const Overlays& overlays) const = 0;
 
     // The curve whose joints the continuity inspector measures, or nothing
     // (no joints, or a degenerate configuration).
     virtual std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const { return std::nullopt; }
+
+    Controls& controls() { return controls_; }
+    const Controls& controls() const { return controls_; }
+    const std::vector<KeyCommand>& commands() const { return commands_; }
+
+protected:
+    Control& add_control(ControlSpec spec, std::function<double()> get, std::function<void(double)> set) {
+        controls_.push_back(Control{std::move(spec), std::move(get), std::move(set), {}, {}});
+        return controls_.back();
+    }
+    void add_command(char key, std::string label, std::function<void()> run) {
+        commands_.push_back({key, std::move(label), std::move(run)});
+    }
+
+private:
+    Controls controls_;
+    std::vector<KeyCommand> commands_;
 };
 
-struct DemoInfo {
-    std::string id;       // also the page name: <id>.html
-    std::string title;
-    std::string summary;  // one line for the gallery
+struct DemoInfo : DemoDescriptor {
     std::function<std::unique_ptr<Demo>()> make;
 };
 
-// Demos in registration order sorted by `order`, so the gallery follows the lectures.
+// Demos sorted by `order`, so the gallery follows the lectures. Descriptors
+// are made on first use, after static initialisation.
 class DemoRegistry {
 public:
     static DemoRegistry& instance();
-    void add(DemoInfo info, int order);
+    void add(std::function<DemoInfo()> describe);
     const DemoInfo* find(const std::string& id) const;
     std::vector<const DemoInfo*> list() const;
 
 private:
-    struct Entry { DemoInfo info; int order; };
-    std::vector<Entry> entries_;
+    void materialize() const;
+    std::vector<std::function<DemoInfo()>> pending_;
+    mutable std::vector<DemoInfo> infos_;
+    mutable bool sorted_ = false;
 };
 
 struct DemoRegistration {
-    DemoRegistration(DemoInfo info, int order) { DemoRegistry::instance().add(std::move(info), order); }
+    explicit DemoRegistration(std::function<DemoInfo()> describe) { DemoRegistry::instance().add(std::move(describe)); }
 };
+
+template <class Type>
+DemoInfo make_demo_info(DemoDescriptor descriptor) {
+    DemoInfo info;
+    static_cast<DemoDescriptor&>(info) = std::move(descriptor);
+    info.make = [] { return std::make_unique<Type>(); };
+    return info;
+}
 
 }  // namespace splinelab::ui
 
 #define SPLINELAB_CONCAT_INNER(a, b) a##b
 #define SPLINELAB_CONCAT(a, b) SPLINELAB_CONCAT_INNER(a, b)
-// SPLINELAB_REGISTER_DEMO(order, "id", "Title", "summary", DemoClass)
-#define SPLINELAB_REGISTER_DEMO(order, id, title, summary, Type)                          \
-    static const ::splinelab::ui::DemoRegistration SPLINELAB_CONCAT(demo_registration_, \
-                                                                    __LINE__)(           \
-        ::splinelab::ui::DemoInfo{id, title, summary, [] { return std::make_unique<Type>(); }}, order)
+// SPLINELAB_REGISTER_DEMO(DemoClass, describe) where describe() returns the
+// DemoDescriptor.
+#define SPLINELAB_REGISTER_DEMO(Type, describe)                                                             \
+    static const ::splinelab::ui::DemoRegistration SPLINELAB_CONCAT(demo_registration_, __LINE__)(          \
+        [] { return ::splinelab::ui::make_demo_info<Type>(describe()); })

@@ -1,56 +1,59 @@
 #include "overlays.hpp"
 
-#include <cctype>
 #include <cstdio>
 
 #include <imgui.h>
 
 namespace splinelab::ui {
 
-void overlay_checkboxes(const OverlayList& overlays) {
-    for (const auto& o : overlays) {
-        char label[96];
-        if (o.shortcut) std::snprintf(label, sizeof label, "%s  [%c]", o.label, o.shortcut);
-        else std::snprintf(label, sizeof label, "%s", o.label);
-        ImGui::Checkbox(label, o.on);
-    }
+Overlays::Overlays(const OverlaySpecs& specs) {
+    for (const auto& s : specs) on_.push_back(s.on ? 1 : 0);
 }
 
-bool overlay_shortcuts(const OverlayList& overlays) {
-    const ImGuiIO& io = ImGui::GetIO();
-    if (io.WantTextInput || io.KeyCtrl || io.KeyAlt || io.KeySuper) return false;
+void Overlays::set(std::size_t i, bool on) {
+    if (i < on_.size()) on_[i] = on ? 1 : 0;
+}
+
+bool overlay_checkboxes(const OverlaySpecs& specs, Overlays& values) {
     bool changed = false;
-    for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
-        const auto c = static_cast<char>(std::tolower(static_cast<int>(io.InputQueueCharacters[i])));
-        for (const auto& o : overlays)
-            if (o.shortcut && c == o.shortcut) {
-                *o.on = !*o.on;
-                changed = true;
-            }
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const OverlaySpec& o = specs[i];
+        char label[112];
+        if (o.shortcut) std::snprintf(label, sizeof label, "%s  [%c]##ov%zu", o.label, o.shortcut, i);
+        else std::snprintf(label, sizeof label, "%s##ov%zu", o.label, i);
+        bool on = values[i];
+        if (ImGui::Checkbox(label, &on)) {
+            values.set(i, on);
+            changed = true;
+        }
     }
     return changed;
 }
 
-state::Json write_overlays(const OverlayList& overlays) {
+state::Json write_overlays(const OverlaySpecs& specs, const Overlays& values) {
     state::Json j = state::Json::object();
-    for (const auto& o : overlays) j[o.key] = *o.on;
+    for (std::size_t i = 0; i < specs.size(); ++i) j[specs[i].key] = values[i];
     return j;
 }
 
-std::string read_overlays(const state::Json& doc, const OverlayList& overlays) {
-    if (!doc.contains("overlays")) return "";
+Result<Overlays> read_overlays(const state::Json& doc, const OverlaySpecs& specs, const Overlays& current) {
+    Overlays out = current;
+    if (!doc.contains("overlays")) return out;
     const state::Json& obj = doc["overlays"];
-    if (!obj.is_object()) return "\"overlays\" must be an object of true/false switches";
+    if (!obj.is_object())
+        return make_error(ErrorCode::wrong_type, "\"overlays\" must be an object of true/false switches", "overlays");
     for (auto it = obj.begin(); it != obj.end(); ++it) {
-        const Overlay* match = nullptr;
-        for (const auto& o : overlays)
-            if (it.key() == o.key) match = &o;
-        if (!match) return "unknown overlay \"" + it.key() + "\"";
-        if (!it.value().is_boolean()) return "overlay \"" + it.key() + "\" must be true or false";
+        std::size_t match = specs.size();
+        for (std::size_t i = 0; i < specs.size(); ++i)
+            if (it.key() == specs[i].key) match = i;
+        if (match == specs.size())
+            return make_error(ErrorCode::unknown_field, "unknown overlay \"" + it.key() + "\"", "overlays." + it.key());
+        if (!it.value().is_boolean())
+            return make_error(ErrorCode::wrong_type, "overlay \"" + it.key() + "\" must be true or false",
+                              "overlays." + it.key());
+        out.set(match, it.value().get<bool>());
     }
-    for (const auto& o : overlays)
-        if (obj.contains(o.key)) *o.on = obj[o.key].get<bool>();
-    return "";
+    return out;
 }
 
 }  // namespace splinelab::ui

@@ -1,32 +1,49 @@
-// A demo's toggleable overlays, declared once and used for the checkboxes,
-// the keyboard shortcuts, the step-by-step reveal and the "overlays" object
-// of the state document, so a shared link shows exactly what was switched on.
+// A demo's toggleable overlays, declared once (key, label, shortcut, default)
+// and used for the checkboxes, the keyboard shortcuts, the step-by-step
+// reveal and the "overlays" object of the state document, so a shared link
+// shows exactly what was switched on. The App owns the values; a demo reads
+// them, by the index of its declaration, while it draws.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
+#include "math/result.hpp"
 #include "state/json_fields.hpp"
 
 namespace splinelab::ui {
 
-struct Overlay {
+struct OverlaySpec {
     const char* key;    // name in the state document
     const char* label;  // checkbox text
-    char shortcut;      // key that toggles it, or 0
-    bool* on;
+    char shortcut = 0;  // key that toggles it, or 0
+    bool on = true;     // the default
 };
 
-using OverlayList = std::vector<Overlay>;
+using OverlaySpecs = std::vector<OverlaySpec>;
 
-// One checkbox per overlay, with its shortcut in the label.
-void overlay_checkboxes(const OverlayList& overlays);
-// Toggles overlays whose shortcut key was typed this frame (not while a text
-// field has focus). Returns true if anything changed.
-bool overlay_shortcuts(const OverlayList& overlays);
+// The on/off values of one demo's overlays, in declaration order.
+class Overlays {
+public:
+    Overlays() = default;
+    explicit Overlays(const OverlaySpecs& specs);
 
-state::Json write_overlays(const OverlayList& overlays);
-// Missing keys keep their value; unknown keys and non-booleans are errors.
-std::string read_overlays(const state::Json& doc, const OverlayList& overlays);
+    // Out-of-range indices read as off, so a demo never reads past the list.
+    bool operator[](std::size_t i) const { return i < on_.size() && on_[i] != 0; }
+    void set(std::size_t i, bool on);
+    std::size_t size() const { return on_.size(); }
+
+private:
+    std::vector<char> on_;
+};
+
+// One checkbox per overlay, with its shortcut in the label. True if one changed.
+bool overlay_checkboxes(const OverlaySpecs& specs, Overlays& values);
+
+state::Json write_overlays(const OverlaySpecs& specs, const Overlays& values);
+// The values a document's "overlays" object gives, starting from `current`:
+// missing keys keep their value; unknown keys and non-booleans are errors.
+Result<Overlays> read_overlays(const state::Json& doc, const OverlaySpecs& specs, const Overlays& current);
 
 }  // namespace splinelab::ui

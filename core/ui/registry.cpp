@@ -11,20 +11,30 @@ DemoRegistry& DemoRegistry::instance() {
     return registry;
 }
 
-void DemoRegistry::add(DemoInfo info, int order) { entries_.push_back({std::move(info), order}); }
+void DemoRegistry::add(std::function<DemoInfo()> describe) {
+    pending_.push_back(std::move(describe));
+    sorted_ = false;
+}
+
+void DemoRegistry::materialize() const {
+    if (sorted_) return;
+    infos_.clear();
+    for (const auto& describe : pending_) infos_.push_back(describe());
+    std::stable_sort(infos_.begin(), infos_.end(), [](const DemoInfo& a, const DemoInfo& b) { return a.order < b.order; });
+    sorted_ = true;
+}
 
 const DemoInfo* DemoRegistry::find(const std::string& id) const {
-    for (const auto& e : entries_)
-        if (e.info.id == id) return &e.info;
+    materialize();
+    for (const auto& info : infos_)
+        if (info.id == id) return &info;
     return nullptr;
 }
 
 std::vector<const DemoInfo*> DemoRegistry::list() const {
-    std::vector<const Entry*> sorted;
-    for (const auto& e : entries_) sorted.push_back(&e);
-    std::stable_sort(sorted.begin(), sorted.end(), [](const Entry* a, const Entry* b) { return a->order < b->order; });
+    materialize();
     std::vector<const DemoInfo*> out;
-    for (const Entry* e : sorted) out.push_back(&e->info);
+    for (const auto& info : infos_) out.push_back(&info);
     return out;
 }
 

@@ -263,7 +263,7 @@ TEST_CASE("animation: coincident keys show a notice, keep running, draw no NaN")
 }
 
 TEST_CASE("animation: every preset loads") {
-    const auto presets = make_demo("animation")->presets();
+    const auto presets = demo_info("animation").presets;
     CHECK(presets.size() >= 4);
     UiHarness ui("animation");
     for (const auto& p : presets) {

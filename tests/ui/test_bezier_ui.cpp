@@ -196,7 +196,7 @@ TEST_CASE("bezier: '2' turns the curve into a two-segment spline joined at p(t)"
     CHECK(s["joints"] == Json({"smooth", "aligned", "smooth"}));
     CHECK(s["t"].get<double>() == doctest::Approx(1.0));
     auto demo = make_demo("bezier");
-    REQUIRE(demo->load_state(s) == "");
+    REQUIRE(load(*demo, s) == "");
     const auto path = demo->inspected_curve();
     REQUIRE(path);
     for (double u : {0.0, 0.5, 1.0}) CHECK(glm::length(path->position(u) - whole.evaluate(0.4 * u)) < 1e-12);
@@ -217,7 +217,7 @@ TEST_CASE("bezier: '2' turns the curve into a two-segment spline joined at p(t)"
 
 TEST_CASE("bezier spline: the measured continuity at each joint matches its joint type") {
     auto demo = make_demo("bezier");
-    REQUIRE(demo->load_state(Json::parse(kSpline)) == "");
+    REQUIRE(load(*demo, Json::parse(kSpline)) == "");
     const auto path = demo->inspected_curve();
     REQUIRE(path);
     const auto joints = path->joints();
@@ -227,7 +227,7 @@ TEST_CASE("bezier spline: the measured continuity at each joint matches its join
     CHECK_FALSE(joints[1].continuity.c1);
     CHECK(joints[2].continuity.c0);  // A3 corner
     CHECK_FALSE(joints[2].continuity.g1);
-    CHECK(demo->handles().size() == 13);
+    CHECK(demo->handles(splinelab::ui::Overlays(demo_info("bezier").overlays)).size() == 13);
 }
 
 TEST_CASE("bezier spline: dragging a handle keeps its joint's rule, dragging an anchor carries its handles") {
@@ -295,7 +295,7 @@ TEST_CASE("bezier spline: select an anchor, then 'j' cycles its joint type and e
 TEST_CASE("bezier spline: double-click on the path inserts an anchor without changing the shape") {
     UiHarness ui("bezier", {1280, 800}, kSpline);
     auto old_demo = make_demo("bezier");
-    REQUIRE(old_demo->load_state(Json::parse(kSpline)) == "");
+    REQUIRE(load(*old_demo, Json::parse(kSpline)) == "");
     const auto old_path = old_demo->inspected_curve().value();
     const ScreenMap map = screen_map(ui, 0, 12);
     const glm::dvec2 on_path = old_path.position(0.5);  // middle of segment 0
@@ -305,7 +305,7 @@ TEST_CASE("bezier spline: double-click on the path inserts an anchor without cha
     CHECK(s["joints"].size() == 6);
     CHECK(glm::length(point(s, 3) - on_path) < 3.0 / map.scale);  // the new anchor A1
     auto new_demo = make_demo("bezier");
-    REQUIRE(new_demo->load_state(s) == "");
+    REQUIRE(load(*new_demo, s) == "");
     const auto new_path = new_demo->inspected_curve().value();
     // Every old point is on the new path: sample the new one densely and compare.
     for (double u = 0.0; u <= 4.0; u += 0.125) {
@@ -340,13 +340,13 @@ TEST_CASE("bezier spline: double-click off the path appends an anchor, right-cli
 TEST_CASE("bezier spline: a closed path measures its seam, and bad spline states are refused") {
     auto demo = make_demo("bezier");
     Json circle;
-    for (const auto& p : demo->presets())
+    for (const auto& p : demo_info("bezier").presets)
         if (p.name == "Spline: closed circle") circle = p.fields;
     REQUIRE(!circle.is_null());
     UiHarness ui("bezier");
     REQUIRE(ui.set_state(spline_doc(circle)) == "");
     CHECK(ui.handles().size() == 12);
-    REQUIRE(demo->load_state(circle) == "");
+    REQUIRE(load(*demo, circle) == "");
     const auto joints = demo->inspected_curve()->joints();
     REQUIRE(joints.size() == 4);  // three inner joints and the seam
     for (const auto& j : joints) CHECK(j.continuity.c1);
@@ -384,7 +384,7 @@ TEST_CASE("bezier: degenerate scenes keep running, and every preset loads") {
     ui.frames(3);
     ui.double_click(ui.empty_canvas_point());
     ui.frames(2);
-    for (const auto& p : make_demo("bezier")->presets()) {
+    for (const auto& p : demo_info("bezier").presets) {
         CAPTURE(p.name);
         CHECK(ui.set_state(spline_doc(p.fields)) == "");
         ui.frames(2);

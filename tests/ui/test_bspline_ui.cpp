@@ -183,12 +183,12 @@ TEST_CASE("bspline: bad states are refused with the field named, degenerate ones
 }
 
 TEST_CASE("bspline: every preset loads, including the 2000-point curve") {
-    const auto presets = make_demo("bspline")->presets();
+    const auto presets = demo_info("bspline").presets;
     CHECK(presets.size() >= 8);
     UiHarness ui("bspline");
     for (const auto& p : presets) {
         CAPTURE(p.name);
-        CHECK(ui.app().set_state_json(splinelab::state::make_scene_document("bspline", p.fields).dump()) == "");
+        CHECK(ui.app().set_state_json(splinelab::state::make_scene_document("bspline", p.fields).dump()).error() == "");
         ui.frames(2);
     }
     CHECK(ui.state()["points"].size() == 2000);

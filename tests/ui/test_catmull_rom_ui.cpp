@@ -150,20 +150,20 @@ TEST_CASE("catmull-rom: degenerate input shows a notice and keeps running") {
         ui.frames(2);
         CHECK(point(ui.state(), 0) != glm::dvec2(0, 0));
         auto demo = make_demo("catmull-rom");
-        REQUIRE(demo->load_state(fields) == "");
+        REQUIRE(load(*demo, fields) == "");
         CHECK(!demo->inspected_curve().has_value());
     }
 }
 
 TEST_CASE("catmull-rom: every preset loads, and the joints are C1 but not C2") {
     auto demo = make_demo("catmull-rom");
-    const auto presets = demo->presets();
+    const auto presets = demo_info("catmull-rom").presets;
     CHECK(presets.size() >= 5);
     UiHarness ui("catmull-rom");
     for (const auto& p : presets) {
         CAPTURE(p.name);
         CHECK(ui.set_state(doc(p.fields)) == "");
-        CHECK(demo->load_state(p.fields) == "");
+        CHECK(load(*demo, p.fields) == "");
         const auto curve = demo->inspected_curve();
         REQUIRE(curve.has_value());
         bool any_c2_break = false;
@@ -178,7 +178,7 @@ TEST_CASE("catmull-rom: every preset loads, and the joints are C1 but not C2") {
 TEST_CASE("catmull-rom: centripetal spacing needs the Barry-Goldman tangent for its no-loop guarantee") {
     auto demo = make_demo("catmull-rom");
     Json fields;
-    for (const auto& p : demo->presets())
+    for (const auto& p : demo_info("catmull-rom").presets)
         if (p.name.find("still loops") != std::string::npos) fields = p.fields;
     REQUIRE(fields.is_object());
     CHECK(fields["alpha"] == 0.5);

@@ -213,7 +213,7 @@ TEST_CASE("compare: strict validation names the field") {
 
 TEST_CASE("compare: every preset loads") {
     UiHarness ui("compare");
-    const auto presets = make_demo("compare")->presets();
+    const auto presets = demo_info("compare").presets;
     REQUIRE(presets.size() >= 4);
     for (const auto& p : presets) {
         const Json d = scene_doc("compare", p.fields);

@@ -126,7 +126,7 @@ TEST_CASE("forward-differencing: degenerate input keeps running, and every prese
     ui.frames(10);
     CHECK(ui.state()["t"].get<double>() == 1.0);
     const auto demo = make_demo("forward-differencing");
-    for (const auto& p : demo->presets()) {
+    for (const auto& p : demo_info("forward-differencing").presets) {
         CAPTURE(p.name);
         CHECK(ui.set_state(doc(p.fields)) == "");
         ui.frames(2);

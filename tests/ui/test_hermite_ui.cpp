@@ -127,7 +127,7 @@ TEST_CASE("hermite: overlay shortcuts toggle the overlays; hidden tangents are n
 
 TEST_CASE("hermite: the inspected curve has C1 joints, even with a zero tangent") {
     const auto demo = make_demo("hermite");
-    REQUIRE(demo->load_state(Json{{"points", {{-3, 0}, {0, 2}, {3, 0}, {4, 1}}},
+    REQUIRE(load(*demo, Json{{"points", {{-3, 0}, {0, 2}, {3, 0}, {4, 1}}},
                                   {"tangents", {{2, 3}, {0, 0}, {2, -3}, {1, 1}}}}) == "");
     const auto curve = demo->inspected_curve();
     REQUIRE(curve);
@@ -139,7 +139,7 @@ TEST_CASE("hermite: the inspected curve has C1 joints, even with a zero tangent"
     }
     CHECK(curve->position(1.0) == glm::dvec2(0, 2));
     // One segment has no joints to inspect.
-    REQUIRE(demo->load_state(Json{{"points", {{0, 0}, {1, 0}}}, {"tangents", {{1, 0}, {1, 0}}}}) == "");
+    REQUIRE(load(*demo, Json{{"points", {{0, 0}, {1, 0}}}, {"tangents", {{1, 0}, {1, 0}}}}) == "");
     CHECK_FALSE(demo->inspected_curve());
 }
 
@@ -181,7 +181,7 @@ TEST_CASE("hermite: explicit parameters survive adding and deleting points") {
 TEST_CASE("hermite: every preset loads") {
     UiHarness ui("hermite");
     const auto demo = make_demo("hermite");
-    const auto presets = demo->presets();
+    const auto presets = demo_info("hermite").presets;
     CHECK(presets.size() >= 4);
     for (const auto& p : presets) {
         INFO(p.name);

@@ -193,7 +193,7 @@ TEST_CASE("lagrange: degenerate scenes show a notice and draw no NaN") {
 TEST_CASE("lagrange: every preset loads") {
     UiHarness ui("lagrange");
     const auto demo = make_demo("lagrange");
-    const auto presets = demo->presets();
+    const auto presets = demo_info("lagrange").presets;
     CHECK(presets.size() >= 5);
     bool has_runge = false;
     for (const auto& p : presets) {

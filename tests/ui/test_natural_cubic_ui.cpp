@@ -161,7 +161,7 @@ TEST_CASE("natural-cubic: degenerate input shows a notice and keeps running") {
             ui.drag(h[0], h[0] + glm::dvec2(25, 10));
             CHECK(point(ui.state(), 0) != glm::dvec2(0, 0));
             auto demo = make_demo(id);
-            REQUIRE(demo->load_state(fields) == "");
+            REQUIRE(load(*demo, fields) == "");
             CHECK(!demo->inspected_curve().has_value());
         }
     }
@@ -170,7 +170,7 @@ TEST_CASE("natural-cubic: degenerate input shows a notice and keeps running") {
 TEST_CASE("natural-cubic: every preset loads under both ids, and every joint is C2") {
     for (const char* id : kIds) {
         auto demo = make_demo(id);
-        const auto presets = demo->presets();
+        const auto presets = demo_info(id).presets;
         CHECK(presets.size() >= 5);
         UiHarness ui(id);
         for (const auto& p : presets) {
@@ -178,7 +178,7 @@ TEST_CASE("natural-cubic: every preset loads under both ids, and every joint is 
             CAPTURE(p.name);
             CHECK(ui.set_state(scene_doc(id, p.fields)) == "");
             CHECK(ui.state()["boundary"] == p.fields["boundary"]);
-            REQUIRE(demo->load_state(p.fields) == "");
+            REQUIRE(load(*demo, p.fields) == "");
             const auto curve = demo->inspected_curve();
             REQUIRE(curve.has_value());
             const auto joints = curve->joints(splinelab::ContinuityTolerance{1e-7, 1e-7, 0.0});

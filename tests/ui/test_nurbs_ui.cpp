@@ -126,13 +126,13 @@ TEST_CASE("nurbs: bad states are refused with the field named, degenerate ones k
 }
 
 TEST_CASE("nurbs: every preset loads; the conic presets are exact") {
-    const auto presets = make_demo("nurbs")->presets();
+    const auto presets = demo_info("nurbs").presets;
     CHECK(presets.size() >= 6);
     UiHarness ui("nurbs");
     int conics = 0;
     for (const auto& p : presets) {
         CAPTURE(p.name);
-        REQUIRE(ui.app().set_state_json(splinelab::state::make_scene_document("nurbs", p.fields).dump()) == "");
+        REQUIRE(ui.app().set_state_json(splinelab::state::make_scene_document("nurbs", p.fields).dump()).error() == "");
         ui.frames(2);
         if (p.fields.contains("reference")) {
             ++conics;

@@ -23,7 +23,7 @@ TEST_CASE("every JSON example in docs/state-format.md loads into its demo") {
         const auto json = splinelab::state::Json::parse(text, nullptr, false);
         REQUIRE_MESSAGE(!json.is_discarded(), text);
         CAPTURE(text);
-        CHECK(ui.app().set_state_json(text) == "");
+        CHECK(ui.app().set_state_json(text).error() == "");
         CHECK(ui.app().demo_id() == json["demo"].get<std::string>());
         ui.frames(2);  // and it draws
         demos.insert(json["demo"].get<std::string>());

@@ -174,7 +174,7 @@ TEST_CASE("subdivision: bad documents are refused and change nothing") {
 
 TEST_CASE("subdivision: every preset loads, through the App as the menu does") {
     UiHarness ui("subdivision");
-    const auto presets = make_demo("subdivision")->presets();
+    const auto presets = demo_info("subdivision").presets;
     REQUIRE(presets.size() >= 5);
     for (const auto& p : presets) {
         const Json d = scene_doc("subdivision", p.fields);

@@ -136,7 +136,7 @@ TEST_CASE("surface: render modes and overlays change the figure and the state") 
 }
 
 TEST_CASE("surface: every preset loads, and the collapsed edge shades without NaN") {
-    const auto presets = make_demo("surface")->presets();
+    const auto presets = demo_info("surface").presets;
     CHECK(presets.size() >= 4);
     UiHarness ui("surface");
     bool saw_collapsed = false;

@@ -155,4 +155,12 @@ std::unique_ptr<ui::Demo> make_demo(const std::string& id) {
     return info->make();
 }
 
+const ui::DemoInfo& demo_info(const std::string& id) {
+    const auto* info = ui::DemoRegistry::instance().find(id);
+    REQUIRE(info != nullptr);
+    return *info;
+}
+
+std::string load(ui::Demo& demo, const state::Json& fields) { return demo.load(fields).error(); }
+
 }  // namespace splinelab::test

@@ -40,7 +40,8 @@ public:
 
     std::vector<glm::dvec2> handles();       // screen positions
     state::Json state();                     // the full state document
-    std::string set_state(const state::Json& doc) { return app_->set_state_json(doc.dump()); }
+    // "" on success, else the error's message.
+    std::string set_state(const state::Json& doc) { return app_->set_state_json(doc.dump()).error(); }
     // A canvas point at least `clearance` pixels from every handle (for
     // double-clicks that must land on empty canvas).
     glm::dvec2 empty_canvas_point(double clearance = 60.0);
@@ -65,7 +66,10 @@ std::size_t count_of(const std::string& text, const std::string& what);
 // A state document for `demo`: the fields plus version and demo id.
 state::Json scene_doc(const std::string& demo, state::Json fields);
 
-// A fresh instance of a registered demo (for its presets and defaults).
+// A fresh instance of a registered demo (for its defaults), and its descriptor.
 std::unique_ptr<ui::Demo> make_demo(const std::string& id);
+const ui::DemoInfo& demo_info(const std::string& id);
+// Loads fields into a demo: "" on success, else the error's message.
+std::string load(ui::Demo& demo, const state::Json& fields);
 
 }  // namespace splinelab::test

@@ -10,7 +10,7 @@
 
 #include "animation_timing.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -67,7 +67,7 @@ struct Derived {
     }
 };
 
-class AnimationDemo final : public Demo {
+class AnimationDemo final : public LegacyDemo {
 public:
     AnimationDemo() {
         keys_ = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
@@ -82,7 +82,7 @@ public:
 
     // [SECTION] panel
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         refresh();
         ImGui::TextUnformatted("Path through the keys");
         radio_row(interpolation_, {{"Linear", Interpolation::Linear},
@@ -161,7 +161,7 @@ public:
 
     // [SECTION] canvas
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         EditorOptions opts;
         opts.min_points = 2;
         editor_.update(canvas, keys_, opts);
@@ -293,7 +293,7 @@ public:
         return path.value();
     }
 
-    std::vector<glm::dvec2> handles() const override { return keys_; }
+    std::vector<glm::dvec2> legacy_handles() const override { return keys_; }
 
 private:
     template <class E>
@@ -364,7 +364,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(100, "animation", "Keyframe animation",
+SPLINELAB_REGISTER_LEGACY_DEMO(100, "animation", "Keyframe animation",
                         "A particle through keyframes: path interpolation, arc-length timing, ease in/out", AnimationDemo);
 
 }  // namespace splinelab::ui

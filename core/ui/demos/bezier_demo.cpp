@@ -13,7 +13,7 @@
 #include "math/bezier.hpp"
 #include "math/closest_point.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -64,7 +64,7 @@ Scene default_spline() {
     return s;
 }
 
-class BezierDemo final : public Demo {
+class BezierDemo final : public LegacyDemo {
 public:
     BezierDemo() { reset(); }
 
@@ -84,7 +84,7 @@ public:
 
     // [SECTION] panel
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         if (ImGui::RadioButton("One curve", !spline_mode_)) set_mode(false);
         same_line_if_fits("Spline path", ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x);
         if (ImGui::RadioButton("Spline path", spline_mode_)) set_mode(true);
@@ -200,7 +200,7 @@ public:
 
     // [SECTION] canvas
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         handle_action_keys();
         if (spline_mode_) draw_spline(canvas);
         else draw_curve(canvas);
@@ -470,7 +470,7 @@ public:
         return piecewise_from(c.value());
     }
 
-    std::vector<glm::dvec2> handles() const override { return spline_mode_ ? spline_.points : curve_.points; }
+    std::vector<glm::dvec2> legacy_handles() const override { return spline_mode_ ? spline_.points : curve_.points; }
 
 private:
     int degree() const { return static_cast<int>(curve_.points.size()) - 1; }
@@ -595,7 +595,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(30, "bezier", "Bezier curves",
+SPLINELAB_REGISTER_LEGACY_DEMO(30, "bezier", "Bezier curves",
                         "de Casteljau's construction, the Bernstein basis, splitting, degree elevation and "
                         "spline paths with corner, aligned and smooth joints",
                         BezierDemo);

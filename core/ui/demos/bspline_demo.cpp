@@ -14,7 +14,7 @@
 #include "math/bspline_refine.hpp"
 #include "math/bspline_sampling.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/point_editor.hpp"
 
 namespace splinelab::ui {
@@ -41,7 +41,7 @@ std::vector<glm::dvec2> long_curve(std::size_t n) {
     return pts;
 }
 
-class BSplineDemo final : public Demo {
+class BSplineDemo final : public LegacyDemo {
 public:
     BSplineDemo() {
         scene_.points = {{-3.5, -1.0}, {-2.5, 1.5}, {-0.8, 2.0}, {0.2, -0.5}, {1.5, -1.8}, {2.8, 0.2}, {3.5, 2.0}};
@@ -53,7 +53,7 @@ public:
         sweep_.advance(dt);
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         ImGui::TextWrapped("%d control points, degree p = %d (order %d)", static_cast<int>(scene_.points.size()),
@@ -151,7 +151,7 @@ public:
                                locality_total_, scene_.degree + 1);
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         EditorOptions opts;
@@ -311,7 +311,7 @@ public:
         return piecewise_from(curve.value(), scene_.closed);
     }
 
-    std::vector<glm::dvec2> handles() const override { return scene_.points; }
+    std::vector<glm::dvec2> legacy_handles() const override { return scene_.points; }
 
 private:
     Result<Curve> build() const {
@@ -489,7 +489,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(60, "bspline", "B-splines",
+SPLINELAB_REGISTER_LEGACY_DEMO(60, "bspline", "B-splines",
                         "Knots, the Cox-de Boor basis, de Boor's construction, local control and knot insertion",
                         BSplineDemo);
 

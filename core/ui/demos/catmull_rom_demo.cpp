@@ -10,7 +10,7 @@
 
 #include "math/cardinal.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
 #include "ui/widgets.hpp"
@@ -53,14 +53,14 @@ bool segment_loop(const CubicHermite<P>& seg, P& at) {
     return false;
 }
 
-class CatmullRomDemo final : public Demo {
+class CatmullRomDemo final : public LegacyDemo {
 public:
     CatmullRomDemo() {
         // Steep end segments keep the reflected phantoms inside the fitted view.
         scene_.points = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         CardinalOptions& o = scene_.options;
         // ---- tension
         float s = static_cast<float>(o.tension);
@@ -122,7 +122,7 @@ public:
         }
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         EditorOptions opts;
         opts.min_points = 2;
         opts.closed = scene_.options.closed;
@@ -204,7 +204,7 @@ public:
         return "";
     }
 
-    std::vector<P> handles() const override { return scene_.points; }
+    std::vector<P> legacy_handles() const override { return scene_.points; }
 
     OverlayList overlays() override {
         return {{"polygon", "Control polygon", 'p', &show_polygon_},
@@ -381,7 +381,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(40, "catmull-rom", "Catmull-Rom and cardinal splines",
+SPLINELAB_REGISTER_LEGACY_DEMO(40, "catmull-rom", "Catmull-Rom and cardinal splines",
                         "Tangents from the neighbours: tension, knot spacing, end modes and the Bezier form",
                         CatmullRomDemo);
 

@@ -11,7 +11,7 @@
 
 #include "compare_measure.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/legend.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -65,7 +65,7 @@ std::vector<std::vector<P>> sample_pieces(const PiecewiseCurve<P>& curve, int to
     return out;
 }
 
-class CompareDemo final : public Demo {
+class CompareDemo final : public LegacyDemo {
 public:
     CompareDemo() { reset(); }
 
@@ -74,7 +74,7 @@ public:
         enabled_ = {true, true, false, true, true, true};
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         refresh(editor_.active() >= 0);
         ImGui::TextDisabled("Families (keys 1-%zu)", family_count());
@@ -96,7 +96,7 @@ public:
         measure_table(th);
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         family_shortcuts();
         if (editor_.active() < 0) drag_base_ = points_;
         EditorOptions opts;
@@ -260,7 +260,7 @@ public:
         return std::nullopt;
     }
 
-    std::vector<P> handles() const override { return points_; }
+    std::vector<P> legacy_handles() const override { return points_; }
 
 private:
     static std::vector<std::string> with_common(std::vector<std::string> own) {
@@ -459,7 +459,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(90, "compare", "Comparing splines",
+SPLINELAB_REGISTER_LEGACY_DEMO(90, "compare", "Comparing splines",
                         "Interpolation, continuity and locality measured side by side on the same points",
                         CompareDemo);
 

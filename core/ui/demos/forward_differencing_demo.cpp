@@ -12,7 +12,7 @@
 #include "math/bezier.hpp"
 #include "math/forward_difference.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -88,7 +88,7 @@ double magnification(double length, double target) {
     return std::pow(10.0, std::max(0.0, std::round(std::log10(target / length))));
 }
 
-class ForwardDifferencingDemo final : public Demo {
+class ForwardDifferencingDemo final : public LegacyDemo {
 public:
     ForwardDifferencingDemo() {
         points_ = {glm::dvec2{-3.0, -1.5}, glm::dvec2{-2.0, 1.5}, glm::dvec2{1.0, 2.0}, glm::dvec2{3.0, -1.0}};
@@ -106,7 +106,7 @@ public:
 
     // [SECTION] panel
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         int n = steps_;
         if (ImGui::SliderInt("Steps N", &n, 1, kMaxSteps, "%d", ImGuiSliderFlags_Logarithmic)) set_steps(n);
         ImGui::Text("h = 1/N = %.6g", 1.0 / double(steps_));
@@ -191,7 +191,7 @@ public:
 
     // [SECTION] canvas
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         handle_step_shortcut();
         EditorOptions opts;
         opts.allow_add = false;
@@ -346,7 +346,7 @@ public:
                 {"Loop", {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"steps", 12}, {"t", 0.0}}}};
     }
 
-    std::vector<glm::dvec2> handles() const override { return {points_.begin(), points_.end()}; }
+    std::vector<glm::dvec2> legacy_handles() const override { return {points_.begin(), points_.end()}; }
 
 private:
     const Walk& walk() {
@@ -410,7 +410,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(110, "forward-differencing", "Forward differencing",
+SPLINELAB_REGISTER_LEGACY_DEMO(110, "forward-differencing", "Forward differencing",
                         "Drawing a cubic with three additions per point, and the rounding error that builds up",
                         ForwardDifferencingDemo);
 

@@ -10,7 +10,7 @@
 
 #include "math/hermite.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -51,7 +51,7 @@ ImU32 segment_colour(const Theme& th, std::size_t i) {
     return usable.empty() ? th.curve : usable[i % usable.size()];
 }
 
-class HermiteDemo final : public Demo {
+class HermiteDemo final : public LegacyDemo {
 public:
     HermiteDemo() {
         scene_.points = {{-3.0, -1.0}, {0.0, 1.0}, {3.0, -0.5}};
@@ -65,7 +65,7 @@ public:
         if (t_ > b) t_ = a + std::fmod(t_ - a, std::max(b - a, 1e-9));
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         refresh();
         const int n = static_cast<int>(scene_.points.size());
         ImGui::Text("%d points, %d segment%s, C1 at every joint", n, std::max(0, n - 1), n == 2 ? "" : "s");
@@ -111,7 +111,7 @@ public:
         }
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         refresh();
         edit(canvas);
         refresh();
@@ -245,7 +245,7 @@ public:
         return std::move(curve).value();
     }
 
-    std::vector<glm::dvec2> handles() const override { return handle_positions(); }
+    std::vector<glm::dvec2> legacy_handles() const override { return handle_positions(); }
 
 private:
     double domain_start() const { return spline_ ? spline_->domain_start() : 0.0; }
@@ -355,7 +355,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(20, "hermite", "Hermite curves",
+SPLINELAB_REGISTER_LEGACY_DEMO(20, "hermite", "Hermite curves",
                         "Cubic segments from end points and tangents: the Hermite basis and C1 joints", HermiteDemo);
 
 }  // namespace splinelab::ui

@@ -11,7 +11,7 @@
 #include "math/lagrange.hpp"
 #include "math/natural_cubic.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -43,13 +43,13 @@ std::vector<glm::dvec2> runge_samples(std::size_t count, NodeSpacing spacing) {
     return pts;
 }
 
-class LagrangeDemo final : public Demo {
+class LagrangeDemo final : public LegacyDemo {
 public:
     LagrangeDemo() {
         scene_.points = {{-3.0, -1.0}, {-1.5, 1.2}, {0.0, 0.2}, {1.5, 1.5}, {3.0, -0.5}};
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         refresh();
         const int n = static_cast<int>(scene_.points.size());
         ImGui::Text("%d points → degree %d", n, std::max(0, n - 1));
@@ -120,7 +120,7 @@ public:
                                spec.y_max);
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         EditorOptions opts;
         opts.min_points = 1;
         const EditEvents ev = editor_.update(canvas, scene_.points, opts);
@@ -255,7 +255,7 @@ public:
                  {{"points", {{-3, 0}, {-2.6, 0.8}, {-2.2, 0}, {1, 1}, {3, -1}}}, {"nodes", "chord-length"}}}};
     }
 
-    std::vector<glm::dvec2> handles() const override { return scene_.points; }
+    std::vector<glm::dvec2> legacy_handles() const override { return scene_.points; }
 
 private:
     double domain_start() const { return curve_ ? curve_->domain_start() : 0.0; }
@@ -416,7 +416,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(10, "lagrange", "Lagrange interpolation",
+SPLINELAB_REGISTER_LEGACY_DEMO(10, "lagrange", "Lagrange interpolation",
                         "One polynomial through all the points: cardinal functions, node choice and Runge's wiggles",
                         LagrangeDemo);
 

@@ -12,7 +12,7 @@
 #include "math/curvature.hpp"
 #include "math/natural_cubic.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -65,7 +65,7 @@ const char* boundary_name(EndCondition c) {
 }
 
 template <bool StartsClosed>
-class NaturalCubicDemo final : public Demo {
+class NaturalCubicDemo final : public LegacyDemo {
 public:
     static constexpr const char* kId = StartsClosed ? "natural-cubic-closed" : "natural-cubic";
 
@@ -78,7 +78,7 @@ public:
         }
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float sc = canvas.ui_scale();
         refresh();
@@ -122,7 +122,7 @@ public:
         curvature_plot(th, sc);
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float sc = canvas.ui_scale();
         pixels_per_unit_ = canvas.view().pixels_per_unit();
@@ -132,7 +132,7 @@ public:
         const bool closed = scene_.ends.condition == EndCondition::Closed;
 
         // ---- one editor for the points and (clamped) the two tangent handles
-        std::vector<P> h = handles();
+        std::vector<P> h = legacy_handles();
         EditorOptions opts;
         opts.min_points = 2 + (clamped ? 2 : 0);
         opts.closed = closed;
@@ -196,7 +196,7 @@ public:
         }
         if (show_comb_) draw_comb(canvas);
         if (clamped) {
-            const auto hs = handles();
+            const auto hs = legacy_handles();
             canvas.arrow(scene_.points[0], hs[n], th.tangent, 2.0f * sc);
             canvas.arrow(scene_.points[n - 1], hs[n + 1], th.tangent, 2.0f * sc);
         }
@@ -228,7 +228,7 @@ public:
 
     // The points, then (clamped) the tips of the two end-tangent handles,
     // drawn where the end segments' inner Bezier points lie: p ± h m / 3.
-    std::vector<P> handles() const override {
+    std::vector<P> legacy_handles() const override {
         std::vector<P> h = scene_.points;
         const std::size_t n = h.size();
         if (scene_.ends.condition == EndCondition::Clamped && n >= 2) {
@@ -429,7 +429,7 @@ private:
 
     void draw_points(Canvas& canvas, bool clamped) {
         const Theme& th = canvas.theme();
-        const std::vector<P> h = handles();
+        const std::vector<P> h = legacy_handles();
         for (std::size_t i = 0; i < h.size(); ++i) {
             const int idx = static_cast<int>(i);
             const bool hot = idx == editor_.hovered() || idx == editor_.active();
@@ -535,10 +535,10 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(50, "natural-cubic", "Natural cubic splines",
+SPLINELAB_REGISTER_LEGACY_DEMO(50, "natural-cubic", "Natural cubic splines",
                         "C² interpolation from one tridiagonal solve: smooth curvature, no local control",
                         NaturalCubicDemo<false>);
-SPLINELAB_REGISTER_DEMO(55, "natural-cubic-closed", "Closed natural cubic splines",
+SPLINELAB_REGISTER_LEGACY_DEMO(55, "natural-cubic-closed", "Closed natural cubic splines",
                         "A periodic C² spline through a loop of points: the seam is a knot like any other",
                         NaturalCubicDemo<true>);
 

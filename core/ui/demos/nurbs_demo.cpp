@@ -14,7 +14,7 @@
 #include "math/bspline_sampling.hpp"
 #include "math/nurbs.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/point_editor.hpp"
 
 namespace splinelab::ui {
@@ -79,7 +79,7 @@ Json conic_preset(const Result<Curve>& curve, const std::optional<Conic>& ref) {
     return j;
 }
 
-class NurbsDemo final : public Demo {
+class NurbsDemo final : public LegacyDemo {
 public:
     NurbsDemo() {
         const auto preset = presets().front().fields;
@@ -91,7 +91,7 @@ public:
         sweep_.advance(dt);
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         ImGui::TextWrapped("%d control points, degree p = %d", static_cast<int>(scene_.points.size()), scene_.degree);
@@ -152,7 +152,7 @@ public:
         }
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         const ImGuiIO& io = ImGui::GetIO();
@@ -321,7 +321,7 @@ public:
         return piecewise_from(curve.value());
     }
 
-    std::vector<glm::dvec2> handles() const override { return scene_.points; }
+    std::vector<glm::dvec2> legacy_handles() const override { return scene_.points; }
 
 private:
     Result<Curve> build() const {
@@ -412,7 +412,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(70, "nurbs", "NURBS",
+SPLINELAB_REGISTER_LEGACY_DEMO(70, "nurbs", "NURBS",
                         "Weights, the rational basis and exact circles and ellipses", NurbsDemo);
 
 }  // namespace splinelab::ui

@@ -12,7 +12,7 @@
 #include <imgui.h>
 
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/legend.hpp"
 #include "ui/point_editor.hpp"
 #include "ui/tessellate.hpp"
@@ -84,7 +84,7 @@ struct Derived {
     std::string limit_note;
 };
 
-class SubdivisionDemo final : public Demo {
+class SubdivisionDemo final : public LegacyDemo {
 public:
     SubdivisionDemo() { reset(); }
 
@@ -107,7 +107,7 @@ public:
         scene_.levels = scene_.levels >= top ? 0 : scene_.levels + 1;
     }
 
-    void controls(Canvas& canvas) override {
+    void legacy_controls(Canvas& canvas) override {
         static const char* names[] = {"Chaikin", "Cubic B-spline", "Four-point", "Lane-Riesenfeld"};
         int scheme = static_cast<int>(scene_.rule.scheme);
         if (ImGui::Combo("Scheme", &scheme, names, IM_ARRAYSIZE(names))) {
@@ -163,7 +163,7 @@ public:
         ImGui::PopTextWrapPos();
     }
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         level_shortcuts();
         EditorOptions opts;
         opts.min_points = 1;
@@ -259,7 +259,7 @@ public:
                  {{"points", square}, {"scheme", "lane-riesenfeld"}, {"degree", 1}, {"levels", 2}, {"closed", true}}}};
     }
 
-    std::vector<P> handles() const override { return scene_.points; }
+    std::vector<P> legacy_handles() const override { return scene_.points; }
 
 private:
     // [SECTION] stepping through the levels
@@ -429,7 +429,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(80, "subdivision", "Subdivision curves",
+SPLINELAB_REGISTER_LEGACY_DEMO(80, "subdivision", "Subdivision curves",
                         "Chaikin, the cubic B-spline rule, four-point and Lane-Riesenfeld, level by level",
                         SubdivisionDemo);
 

@@ -17,7 +17,7 @@
 
 #include "math/bezier_surface.hpp"
 #include "state/curve_scene.hpp"
-#include "ui/demo.hpp"
+#include "ui/legacy_demo.hpp"
 #include "ui/orbit_camera.hpp"
 #include "ui/point_editor.hpp"
 
@@ -81,7 +81,7 @@ ImU32 shade(ImU32 color, ImU32 background, double intensity) {
     return ImGui::ColorConvertFloat4ToU32({mix(c.x, b.x), mix(c.y, b.y), mix(c.z, b.z), 1.0f});
 }
 
-class SurfaceDemo final : public Demo {
+class SurfaceDemo final : public LegacyDemo {
 public:
     SurfaceDemo() {
         net_ = bump_net();
@@ -92,7 +92,7 @@ public:
 
     // [SECTION] panel
 
-    void controls(Canvas&) override {
+    void legacy_controls(Canvas&) override {
         ImGui::TextUnformatted("Render");
         if (ImGui::RadioButton("Wireframe", mode_ == Mode::Wireframe)) mode_ = Mode::Wireframe;
         ImGui::SameLine();
@@ -139,7 +139,7 @@ public:
 
     // [SECTION] canvas
 
-    void draw(Canvas& canvas) override {
+    void legacy_draw(Canvas& canvas) override {
         interact(canvas);
         const auto surface = BezierSurface::from_net(net_rows(net_));
         if (!surface) {  // load_state validated the net, so only a bug gets here
@@ -235,7 +235,7 @@ public:
                 preset("Wave", wave_net()), preset("Collapsed edge (degenerate)", collapsed_net())};
     }
 
-    std::vector<glm::dvec2> handles() const override {
+    std::vector<glm::dvec2> legacy_handles() const override {
         std::vector<glm::dvec2> out;
         for (const auto& row : net_)
             for (const auto& p : row) out.push_back(camera_.project(p).image);
@@ -273,7 +273,7 @@ private:
     // [SECTION] interaction: drag points in 3D, orbit, zoom
 
     void interact(Canvas& canvas) {
-        std::vector<glm::dvec2> image = handles();
+        std::vector<glm::dvec2> image = legacy_handles();
         // The editor picks and drags the projected points. Its pan and zoom of
         // the 2D view are undone: here empty drags orbit and the wheel dollies.
         const View2D view = canvas.view();
@@ -473,7 +473,7 @@ private:
 
     void draw_points(Canvas& canvas) {
         const Theme& th = canvas.theme();
-        const auto image = handles();
+        const auto image = legacy_handles();
         for (int idx = 0; idx < 16; ++idx) {
             if (!camera_.project(point(idx)).visible) continue;
             const bool hot = idx == editor_.hovered() || idx == editor_.active();
@@ -586,7 +586,7 @@ private:
 
 }  // namespace
 
-SPLINELAB_REGISTER_DEMO(120, "surface", "Bezier surfaces",
+SPLINELAB_REGISTER_LEGACY_DEMO(120, "surface", "Bezier surfaces",
                         "A bicubic patch in 3D: drag its 4×4 control net, orbit, wireframe and shaded views",
                         SurfaceDemo);
 

@@ -1,0 +1,70 @@
+// A panel control as data: what it is called, what kind of widget it is, its
+// range, the help text, an optional key, and a binding to the demo's state.
+// The ImGui panel, the help overlay, the keyboard map in the docs and the
+// page's accessible mirror are all made from these declarations, so they
+// cannot drift apart. Values travel as doubles: a checkbox is 0/1, a choice
+// or menu the index of its option, a button is pressed by setting 1.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "math/result.hpp"
+#include "state/json_fields.hpp"
+
+namespace splinelab::ui {
+
+enum class ControlKind { slider, integer, checkbox, choice, menu, button, number };
+
+struct ControlSpec {
+    std::string name;   // stable id, e.g. "degree": for the mirror, tests and docs
+    std::string label;  // what the panel shows
+    ControlKind kind = ControlKind::slider;
+    double min = 0.0, max = 1.0;  // slider, integer, number
+    double step = 0.0;            // keyboard / mirror step; 0: (max - min) / 100
+    std::vector<std::string> choices;  // choice, menu
+    std::string help;   // one sentence: the tooltip and the mirror's description
+    char key = 0;       // checkbox: toggles; choice/menu: next option; button: presses
+    const char* format = "%.3f";  // slider / number display
+};
+
+struct ControlRange {
+    double min, max;
+};
+
+// A declaration bound to one demo instance (the lambdas capture it).
+struct Control {
+    ControlSpec spec;
+    std::function<double()> get;
+    std::function<void(double)> set;
+    // Optional: a range that follows the scene (t over the curve's domain).
+    std::function<ControlRange()> range;
+    // Optional: greyed out (and skipped by keys) when false.
+    std::function<bool()> enabled;
+
+    ControlRange current_range() const { return range ? range() : ControlRange{spec.min, spec.max}; }
+    bool is_enabled() const { return !enabled || enabled(); }
+};
+
+using Controls = std::vector<Control>;
+
+// Draws one control as its ImGui widget; true when the user changed it.
+bool draw_control(Control& control);
+// Every enabled control, in order, with radios and buttons kept on one row
+// while they fit. True when any changed.
+bool draw_controls(Controls& controls);
+
+// Sets a control from outside the panel (the mirror, a key, a test): checks
+// the kind, the range and the option count, then calls the binding.
+Result<void> set_control_value(Control& control, double value);
+// The key's action: toggle, next option or press. False if the key does
+// nothing for this kind.
+bool apply_control_key(Control& control);
+
+// {"name", "label", "kind", "min", "max", "step", "value", "choices", "help",
+// "key", "enabled"}: the mirror's description of a control.
+state::Json control_json(const Control& control);
+const char* control_kind_name(ControlKind kind);
+
+}  // namespace splinelab::ui
