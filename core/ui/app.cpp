@@ -332,6 +332,10 @@ void App::demo_sections(Canvas& panel_canvas) {
 void App::demo_controls(Canvas& panel_canvas) {
     draw_controls(demo_->controls());
     demo_->panel(panel_canvas, overlays_);
+    for (const ResultTable& table : demo_->tables()) {
+        ImGui::Spacing();
+        draw_result_table(table);
+    }
     if (!info_->overlays.empty()) {
         ImGui::Spacing();
         ImGui::TextDisabled("Overlays");

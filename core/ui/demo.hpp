@@ -21,6 +21,7 @@
 #include "math/piecewise_curve.hpp"
 #include "math/result.hpp"
 #include "overlays.hpp"
+#include "result_table.hpp"
 #include "state/json_fields.hpp"
 
 namespace splinelab::ui {
@@ -56,6 +57,9 @@ struct KeyCommand {
 
 class Demo {
 public:
+    Demo() = default;
+    Demo(const Demo&) = delete;  // the controls' bindings point into this instance
+    Demo& operator=(const Demo&) = delete;
     virtual ~Demo() = default;
 
     // Interaction and drawing on the canvas, once per frame.
@@ -78,6 +82,10 @@ public:
     // The curve whose joints the continuity inspector measures, or nothing
     // (no joints, or a degenerate configuration).
     virtual std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const { return std::nullopt; }
+
+    // Results as data (a basis matrix, differences, basis values at u): the
+    // panel shows them after panel(), the page mirrors them as HTML tables.
+    virtual std::vector<ResultTable> tables() const { return {}; }
 
     Controls& controls() { return controls_; }
     const Controls& controls() const { return controls_; }

@@ -5,6 +5,8 @@
 // polygon) and rebuilds it only when that part changed.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <utility>
 
@@ -38,6 +40,14 @@ class SceneDemo : public Demo {
 public:
     state::Json save() const final { return write(doc_); }
 
+    void advance(double dt) override {
+        if (!playing_ || !parameter_) return;
+        const ControlRange r = parameter_range_();
+        double& t = doc_.*parameter_;
+        t += dt * speed_;
+        if (t > r.max) t = r.min + std::fmod(t - r.min, std::max(r.max - r.min, 1e-9));
+    }
+
     Result<void> load(const state::Json& fields) final {
         Result<Doc> doc = read(fields);
         if (!doc) return doc.failure();
@@ -67,7 +77,32 @@ protected:
                            [this, field](double v) { doc_.*field = static_cast<int>(v); });
     }
 
+    // The curve parameter (t or u): a slider over `range` (which follows the
+    // scene) and a Play switch [p] that runs it at `speed` per second, looping.
+    void declare_parameter(ControlSpec spec, double Doc::*field, std::function<ControlRange()> range,
+                           double speed = 0.5) {
+        parameter_ = field;
+        parameter_range_ = range;
+        speed_ = speed;
+        const std::string what = spec.label;
+        bind(std::move(spec), field).range = std::move(range);
+        add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs " + what + " along the curve, looping.", 'p'},
+                    [this] { return playing_ ? 1.0 : 0.0; }, [this](double v) { playing_ = v != 0.0; });
+    }
+    // Keeps the parameter inside its range after an edit changed the range.
+    void clamp_parameter() {
+        if (!parameter_) return;
+        const ControlRange r = parameter_range_();
+        doc_.*parameter_ = std::clamp(doc_.*parameter_, r.min, r.max);
+    }
+
     Doc doc_;
+    bool playing_ = false;  // transient: never saved, and off at start (reduced motion)
+
+private:
+    double Doc::*parameter_ = nullptr;
+    std::function<ControlRange()> parameter_range_;
+    double speed_ = 0.5;
 };
 
 }  // namespace splinelab::ui

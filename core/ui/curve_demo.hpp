@@ -1,0 +1,49 @@
+// What the curve demos (one state::CurveScene family each) share: reading
+// and writing their fields through core/state, so the app accepts exactly
+// the documents the CLI does; the curve the continuity inspector measures;
+// and the optional curve parameter ("t", "u") checked against the domain.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "control.hpp"
+#include "state/curve_scene.hpp"
+
+namespace splinelab::ui {
+
+template <class Scene>
+Result<Scene> read_curve_fields(const char* demo, const state::Json& fields,
+                                const std::vector<std::string>& extra_fields = {}) {
+    auto parsed = state::parse_curve_scene<glm::dvec2>({demo, fields}, extra_fields);
+    if (!parsed) return parsed.failure();
+    const Scene* scene = std::get_if<Scene>(&parsed.value());
+    if (!scene) return make_error(ErrorCode::parse, std::string("not a \"") + demo + "\" scene", "demo");
+    return *scene;
+}
+
+template <class Scene>
+state::Json write_curve_fields(const Scene& scene) {
+    return state::curve_scene_fields<glm::dvec2>(state::CurveScene<glm::dvec2>{scene});
+}
+
+// The scene's curve as the inspector measures it; nothing below
+// `min_points` points (no joint to measure) or when it cannot be built.
+template <class Scene>
+std::optional<PiecewiseCurve<glm::dvec2>> inspect_curve(const Scene& scene, std::size_t min_points = 3) {
+    if (scene.points.size() < min_points) return std::nullopt;
+    auto built = state::build_curve<glm::dvec2>(state::CurveScene<glm::dvec2>{scene});
+    if (!built) return std::nullopt;
+    return std::move(built).value();
+}
+
+// An optional parameter field within `domain` (absent: its midpoint); with
+// no domain (a scene too small for a curve) any finite value is kept.
+inline Result<double> read_parameter(const state::Json& fields, const char* name,
+                                     const std::optional<ControlRange>& domain) {
+    if (!domain) return state::read_number(fields, name, 0.0, -1e300, 1e300);
+    return state::read_number(fields, name, 0.5 * (domain->min + domain->max), domain->min, domain->max);
+}
+
+}  // namespace splinelab::ui
