@@ -1,6 +1,8 @@
 #include "theme.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <vector>
 
 namespace splinelab::ui {
 
@@ -77,6 +79,22 @@ void apply_imgui_style(const Theme& theme, float ui_scale) {
 ImU32 with_alpha(ImU32 c, float alpha) {
     const auto a = static_cast<ImU32>(std::clamp(alpha, 0.0f, 1.0f) * float((c >> IM_COL32_A_SHIFT) & 0xFF));
     return (c & ~IM_COL32_A_MASK) | (a << IM_COL32_A_SHIFT);
+}
+
+ImU32 series_colour_avoiding(const Theme& theme, std::size_t i, std::initializer_list<ImU32> avoid) {
+    const auto near = [](ImU32 a, ImU32 b) {
+        int d = 0;
+        for (int shift : {IM_COL32_R_SHIFT, IM_COL32_G_SHIFT, IM_COL32_B_SHIFT})
+            d += std::abs(int((a >> shift) & 0xFF) - int((b >> shift) & 0xFF));
+        return d < 120;
+    };
+    std::vector<ImU32> usable;
+    for (ImU32 c : theme.series) {
+        bool ok = true;
+        for (ImU32 a : avoid) ok = ok && !near(c, a);
+        if (ok) usable.push_back(c);
+    }
+    return usable.empty() ? theme.curve : usable[i % usable.size()];
 }
 
 }  // namespace splinelab::ui

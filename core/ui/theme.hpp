@@ -3,6 +3,8 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
+#include <initializer_list>
 
 #include <imgui.h>
 
@@ -25,6 +27,9 @@ Theme make_theme(bool dark);
 
 // The colour with its alpha scaled by `alpha` (clamped to 0..1).
 ImU32 with_alpha(ImU32 c, float alpha);
+// The i-th series colour among those not close to any of `avoid` (so a
+// coloured segment never looks like the tangent arrows or the marker).
+ImU32 series_colour_avoiding(const Theme& theme, std::size_t i, std::initializer_list<ImU32> avoid);
 
 // Rebuilds ImGui's style for the theme at the given UI scale.
 void apply_imgui_style(const Theme& theme, float ui_scale);

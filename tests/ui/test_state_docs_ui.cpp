@@ -1,5 +1,6 @@
 // Every example document in docs/state-format.md loads into the app as it
-// stands, for every demo: the documentation and the validator cannot drift apart.
+// stands, for every demo, and round-trips: load -> save -> load gives the same
+// scene. The documentation and the validator cannot drift apart.
 #include <doctest/doctest.h>
 
 #include <fstream>
@@ -26,6 +27,11 @@ TEST_CASE("every JSON example in docs/state-format.md loads into its demo") {
         CHECK(ui.app().set_state_json(text).error() == "");
         CHECK(ui.app().demo_id() == json["demo"].get<std::string>());
         ui.frames(2);  // and it draws
+        // What the app saves loads back to the same scene (saved again: equal).
+        const std::string saved = ui.app().state_json();
+        splinelab::test::UiHarness again("bezier");
+        CHECK(again.app().set_state_json(saved).error() == "");
+        CHECK(again.app().state_json() == saved);
         demos.insert(json["demo"].get<std::string>());
     }
     // One example at least for every registered demo.

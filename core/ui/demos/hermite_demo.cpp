@@ -43,21 +43,6 @@ glm::dvec2 neighbour_tangent(const std::vector<glm::dvec2>& p, const std::vector
     return du > 0 ? (p[b] - p[a]) / du : glm::dvec2(0.0);
 }
 
-// Segment i's colour from the series, skipping the tangents' and the
-// marker's colours so a segment never looks like an arrow.
-ImU32 segment_colour(const Theme& th, std::size_t i) {
-    const auto near = [](ImU32 a, ImU32 b) {
-        int d = 0;
-        for (int shift : {IM_COL32_R_SHIFT, IM_COL32_G_SHIFT, IM_COL32_B_SHIFT})
-            d += std::abs(int((a >> shift) & 0xFF) - int((b >> shift) & 0xFF));
-        return d < 120;
-    };
-    std::vector<ImU32> usable;
-    for (ImU32 c : th.series)
-        if (!near(c, th.tangent) && !near(c, th.marker)) usable.push_back(c);
-    return usable.empty() ? th.curve : usable[i % usable.size()];
-}
-
 Result<Spline> build(const Scene& s) {
     if (s.points.size() < 2)
         return make_error(ErrorCode::too_few_points,
@@ -126,7 +111,7 @@ public:
             const CubicHermite<glm::dvec2> seg = spline->segment(i);
             canvas.polyline(sample_curve([&](double u) { return seg.evaluate(u); }, 0.0, 1.0,
                                          samples_for_polygon(canvas.view(), ctrl)),
-                            ov[segments] ? segment_colour(th, i) : th.curve, 2.5f * s);
+                            ov[segments] ? series_colour_avoiding(th, i, {th.tangent, th.marker}) : th.curve, 2.5f * s);
         }
         if (spline && ov[point_at_t]) {
             const glm::dvec2 p = spline->evaluate(doc_.t);
