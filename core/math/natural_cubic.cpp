@@ -170,7 +170,7 @@ Result<HermiteSpline<P>> natural_cubic_spline(std::vector<P> points, Parameteriz
     if (auto e = check_count(points, minimum_points(condition), "points", needs_reason(condition))) return *e;
     if (auto e = check_clamped_tangents(ends)) return *e;
     auto params = cubic_spline_parameters(points, kind, ends.condition == EndCondition::Closed);
-    if (!params) return make_error(params.error());
+    if (!params) return params.failure();
     return solve_for_tangents(std::move(points), std::move(params).value(), ends, workspace);
 }
 

@@ -31,7 +31,7 @@ const std::vector<std::pair<const char*, KnotMode>> kKnotModes = {
 // Unwraps a Result inside a parser: on error, returns it from the caller.
 #define SPLINELAB_TRY(var, expr)              \
     auto var##_result = (expr);               \
-    if (!var##_result) return make_error(var##_result.error()); \
+    if (!var##_result) return var##_result.failure(); \
     auto var = std::move(var##_result).value()
 
 std::vector<std::string> with_common(std::vector<std::string> own, const std::vector<std::string>& extra) {

@@ -4,385 +4,293 @@
 // chordal), the end modes and the exact Bezier form of every segment.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <iterator>
 
 #include <imgui.h>
 
 #include "math/cardinal.hpp"
-#include "state/curve_scene.hpp"
-#include "ui/legacy_demo.hpp"
-#include "ui/point_editor.hpp"
-#include "ui/tessellate.hpp"
-#include "ui/widgets.hpp"
+#include "state/scene_equality.hpp"
+#include "ui/curve_demo.hpp"
+#include "ui/demos/interpolating_spline.hpp"
+#include "ui/handles.hpp"
+#include "ui/scene_demo.hpp"
 
 namespace splinelab::ui {
 namespace {
 
 using P = glm::dvec2;
 using Scene = state::CardinalScene<P>;
-using Spline = HermiteSpline<P>;
 
-bool same_scene(const Scene& a, const Scene& b) {
-    const CardinalOptions &x = a.options, &y = b.options;
-    return a.points == b.points && x.tension == y.tension && x.alpha == y.alpha && x.end_mode == y.end_mode &&
-           x.closed == y.closed && x.tangent_rule == y.tangent_rule;
-}
+enum Overlay : std::size_t { polygon, tangents, phantoms, bezier, loops };
 
-double cross(P a, P b) { return a.x * b.y - a.y * b.x; }
+constexpr double kAlphas[] = {alpha_uniform, alpha_centripetal, alpha_chordal};
 
-// Where two polyline edges ab and cd cross properly, if they do.
-bool edges_cross(P a, P b, P c, P d, P& at) {
-    const P r = b - a, s = d - c;
-    const double den = cross(r, s);
-    if (std::abs(den) < 1e-300) return false;
-    const double t = cross(c - a, s) / den, u = cross(c - a, r) / den;
-    if (t <= 0.0 || t >= 1.0 || u <= 0.0 || u >= 1.0) return false;
-    at = a + t * r;
-    return true;
-}
-
-// A segment that crosses itself: the loop a large uniform tangent ties into a
-// short chord. Sampled densely enough for a teaching figure, not a proof.
+// A segment that crosses itself (two edges of its sampled polyline cross
+// properly): the loop a large uniform tangent ties into a short chord.
+// Sampled densely enough for a teaching figure, not a proof.
 bool segment_loop(const CubicHermite<P>& seg, P& at) {
     constexpr int k = 40;
     P s[k + 1];
     for (int i = 0; i <= k; ++i) s[i] = seg.evaluate(double(i) / k);
+    const auto cross = [](P x, P y) { return x.x * y.y - x.y * y.x; };
     for (int i = 0; i < k; ++i)
-        for (int j = i + 2; j < k; ++j)
-            if (edges_cross(s[i], s[i + 1], s[j], s[j + 1], at)) return true;
+        for (int j = i + 2; j < k; ++j) {
+            const P r = s[i + 1] - s[i], q = s[j + 1] - s[j], w = s[j] - s[i];
+            const double den = cross(r, q);
+            if (std::abs(den) < 1e-300) continue;
+            const double t = cross(w, q) / den, u = cross(w, r) / den;
+            if (t <= 0.0 || t >= 1.0 || u <= 0.0 || u >= 1.0) continue;
+            at = s[i] + t * r;
+            return true;
+        }
     return false;
 }
 
-class CatmullRomDemo final : public LegacyDemo {
+struct Built {  // the spline, and where its segments cross themselves
+    BuiltSpline curve;
+    std::vector<P> loops;
+};
+
+Built build(const Scene& s) {
+    Built b{built_spline(cardinal_spline(s.points, s.options)), {}};
+    // A loop check per segment costs ~800 edge tests; skip it for huge inputs.
+    for (std::size_t i = 0; b.curve.spline && b.curve.bezier.size() <= 400 && i < b.curve.bezier.size(); ++i)
+        if (P at; segment_loop(b.curve.spline->segment(i), at)) b.loops.push_back(at);
+    return b;
+}
+
+class CatmullRomDemo final : public SceneDemo<Scene> {
 public:
     CatmullRomDemo() {
         // Steep end segments keep the reflected phantoms inside the fitted view.
-        scene_.points = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
+        doc_.points = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
+        CardinalOptions& o = doc_.options;
+        add_control({"tension", "tension s", ControlKind::slider, -0.5, 1.5, 0.01, {},
+                     "Scales every tangent: ½ is Catmull-Rom, 0 gives corners.", 0, "%.2f"},
+                    [&o] { return o.tension; }, [&o](double v) { o.tension = v; });
+        add_control({"catmull-rom", "s = ½", ControlKind::button, 0, 1, 0, {}, "Back to Catmull-Rom.", 0},
+                    [] { return 0.0; }, [&o](double) { o.tension = 0.5; });
+        add_control({"spacing", "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α", ControlKind::choice, 0, 1, 0,
+                     {"uniform", "centripetal", "chordal"}, "α = 0, ½ or 1.", 'k'},
+                    [&o] {  // -1: an α between the named ones
+                        const auto at = std::find(std::begin(kAlphas), std::end(kAlphas), o.alpha);
+                        return at == std::end(kAlphas) ? -1.0 : double(at - std::begin(kAlphas));
+                    },
+                    [&o](double v) { o.alpha = kAlphas[static_cast<int>(v)]; });
+        add_control({"alpha", "α", ControlKind::slider, 0, 1, 0.01, {}, "The knot spacing's exponent.", 0, "%.2f"},
+                    [&o] { return o.alpha; }, [&o](double v) { o.alpha = v; });
+        add_control({"tangent_rule", "tangent rule", ControlKind::menu, 0, 1, 0, {"chord difference", "Barry-Goldman"},
+                     "How a tangent uses non-uniform knots; with uniform knots both agree.", 'r'},
+                    [&o] { return o.tangent_rule == TangentRule::BarryGoldman ? 1.0 : 0.0; },
+                    [&o](double v) { o.tangent_rule = v != 0.0 ? TangentRule::BarryGoldman : TangentRule::ChordDifference; });
+        add_control({"closed", "closed curve", ControlKind::checkbox, 0, 1, 0, {}, "Joins the last point to the first.", 'o'},
+                    [&o] { return o.closed ? 1.0 : 0.0; }, [&o](double v) { o.closed = v != 0.0; });
+        add_control({"end", "ends", ControlKind::menu, 0, 1, 0, {"tangent guides", "duplicate ends", "reflect ends"},
+                     "What stands in for the missing neighbour of an end point.", 'n'},
+                    [&o] { return double(static_cast<int>(o.end_mode)); },
+                    [&o](double v) { o.end_mode = static_cast<EndMode>(static_cast<int>(v)); })
+            .enabled = [&o] { return !o.closed; };
     }
 
-    void legacy_controls(Canvas& canvas) override {
-        CardinalOptions& o = scene_.options;
-        // ---- tension
-        float s = static_cast<float>(o.tension);
-        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-        if (ImGui::SliderFloat("tension s", &s, -0.5f, 1.5f, "%.2f")) o.tension = s;
-        ImGui::SameLine();
-        if (ImGui::SmallButton("½")) o.tension = 0.5;
+    void panel(Canvas& canvas, const Overlays&) override {
+        const CardinalOptions& o = doc_.options;
         const bool catmull_rom = o.tension == 0.5;
         ImGui::Text("s = %.2f: %s spline", o.tension, catmull_rom ? "Catmull-Rom" : "cardinal");
         if (!catmull_rom) {
             ImGui::SameLine();
-            ImGui::TextDisabled(o.tension == 0.0 ? "(zero tangents: corners)" : o.tension < 0.5 ? "(tighter)"
-                                                                                                : "(looser)");
+            ImGui::TextDisabled(o.tension == 0.0 ? "(zero tangents: corners)" : o.tension < 0.5 ? "(tighter)" : "(looser)");
         }
-
-        // ---- knot spacing
-        ImGui::Spacing();
-        ImGui::TextUnformatted("Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α");
-        int which = o.alpha == alpha_uniform ? 0 : o.alpha == alpha_centripetal ? 1 : o.alpha == alpha_chordal ? 2 : 3;
-        if (ImGui::RadioButton("uniform", which == 0)) o.alpha = alpha_uniform;
-        same_line_if_fits(radio_width("centripetal"));
-        if (ImGui::RadioButton("centripetal", which == 1)) o.alpha = alpha_centripetal;
-        same_line_if_fits(radio_width("chordal"));
-        if (ImGui::RadioButton("chordal", which == 2)) o.alpha = alpha_chordal;
-        float a = static_cast<float>(o.alpha);
-        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-        if (ImGui::SliderFloat("α", &a, 0.0f, 1.0f, "%.2f")) o.alpha = a;
-
-        // ---- tangent rule
-        const char* rules[] = {"chord difference", "Barry-Goldman"};
-        int rule = o.tangent_rule == TangentRule::BarryGoldman ? 1 : 0;
-        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-        if (ImGui::Combo("tangent rule", &rule, rules, 2))
-            o.tangent_rule = rule == 1 ? TangentRule::BarryGoldman : TangentRule::ChordDifference;
-        if (o.alpha == 0.0) ImGui::TextDisabled("With uniform knots both rules agree.");
-
-        // ---- ends
-        ImGui::Spacing();
-        ImGui::Checkbox("closed curve", &o.closed);
-        ImGui::BeginDisabled(o.closed);
-        const char* ends[] = {"tangent guides", "duplicate ends", "reflect ends"};
-        int end = static_cast<int>(o.end_mode);
-        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.55f);
-        if (ImGui::Combo("ends", &end, ends, 3)) o.end_mode = static_cast<EndMode>(end);
-        ImGui::EndDisabled();
+        if (o.alpha == 0.0) ImGui::TextDisabled("With uniform knots both tangent rules agree.");
         ImGui::TextDisabled("Double-click: add, right-click: delete");
-
-        refresh();
-        if (spline_) {
-            ImGui::Text("%d points, %d segments", static_cast<int>(scene_.points.size()),
-                        static_cast<int>(spline_->segment_count()));
-            if (loops_.empty()) {
-                ImGui::TextUnformatted("No segment crosses itself.");
-            } else {
-                ImGui::PushStyleColor(ImGuiCol_Text, canvas.theme().marker);
-                ImGui::TextWrapped("%d segment(s) loop back over themselves.", static_cast<int>(loops_.size()));
-                ImGui::PopStyleColor();
-            }
-        }
+        const Built& b = built();
+        spline_summary(doc_.points.size(), b.curve);
+        if (!b.curve.spline) return;
+        if (b.loops.empty()) ImGui::TextUnformatted("No segment crosses itself.");
+        else ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker),
+                                "%d segment(s) loop back over themselves.", static_cast<int>(b.loops.size()));
     }
 
-    void legacy_draw(Canvas& canvas) override {
-        EditorOptions opts;
-        opts.min_points = 2;
-        opts.closed = scene_.options.closed;
-        editor_.update(canvas, scene_.points, opts);
-        refresh();
-
+    void draw(Canvas& canvas, const Overlays& ov) override {
+        editor_.update(canvas, doc_.points, {true, true, 2, doc_.options.closed, 0.0});
         const Theme& th = canvas.theme();
         const float sc = canvas.ui_scale();
-        if (show_polygon_)
-            canvas.dashed_polyline(polygon_with_closure(), th.polygon, 1.2f * sc, 5.0f * sc);
-        if (!spline_) {
-            canvas.notice(error_);
+        if (ov[polygon]) draw_data_polygon(canvas, doc_.points, doc_.options.closed);
+        const Built& b = built();
+        if (!b.curve.spline) {
+            canvas.notice(notice(b.curve.spline.failure()));
             draw_points(canvas);
             return;
         }
-        if (show_phantoms_) draw_phantoms(canvas);
-
-        // The curve, segment by segment, sampled by each segment's Bezier polygon.
-        const auto& bez = bezier_;
-        for (std::size_t i = 0; i < bez.size(); ++i) {
-            const CubicHermite<P> seg = spline_->segment(i);
-            const int n = samples_for_polygon(canvas.view(), {bez[i].begin(), bez[i].end()}, 3.0, 4, 2048);
-            canvas.polyline(sample_curve([&](double t) { return seg.evaluate(t); }, 0.0, 1.0, n), th.curve,
-                            2.5f * sc);
-        }
-        if (show_bezier_) {
+        if (ov[phantoms]) draw_phantoms(canvas);
+        draw_spline_segments(canvas, b.curve);
+        if (ov[bezier]) {
             // b1 = pᵢ + hᵢ mᵢ / 3 and b2 = pᵢ₊₁ − hᵢ mᵢ₊₁ / 3: the exact Bezier form.
             const ImU32 c = th.series_color(2);
-            for (const auto& b : bez) {
-                canvas.polyline({b[0], b[1]}, c, 1.2f * sc);
-                canvas.polyline({b[2], b[3]}, c, 1.2f * sc);
-                canvas.point(b[1], 3.5f * sc, c, th.point_outline);
-                canvas.point(b[2], 3.5f * sc, c, th.point_outline);
-            }
-        }
-        if (show_tangents_) {
-            // mᵢ times a third of the average neighbouring knot interval: in
-            // the uniform case the arrow is s (pᵢ₊₁ − pᵢ₋₁) / 3 and ends on the
-            // next segment's Bezier point b₁.
-            const auto& pts = spline_->points();
-            const auto& tan = spline_->tangents();
-            const auto& u = spline_->params();
-            const std::size_t count = scene_.options.closed ? pts.size() - 1 : pts.size();
-            for (std::size_t i = 0; i < count; ++i) {
-                double span = 0;
-                if (scene_.options.closed) {
-                    const std::size_t m = pts.size() - 1;
-                    span = 0.5 * ((u[i + 1] - u[i]) + (i == 0 ? u[m] - u[m - 1] : u[i] - u[i - 1]));
-                } else if (i == 0) {
-                    span = u[1] - u[0];
-                } else if (i + 1 == pts.size()) {
-                    span = u[i] - u[i - 1];
-                } else {
-                    span = 0.5 * (u[i + 1] - u[i - 1]);
+            for (const auto& q : b.curve.bezier)
+                for (std::size_t k : {1u, 2u}) {
+                    canvas.polyline({q[k == 1 ? 0 : 3], q[k]}, c, 1.2f * sc);
+                    canvas.point(q[k], 3.5f * sc, c, th.point_outline);
                 }
-                canvas.arrow(pts[i], pts[i] + tan[i] * (span / 3.0), th.tangent, 2.0f * sc);
-            }
         }
-        if (show_loops_)
-            for (const P& at : loops_) {
-                canvas.point(at, 3.0f * sc, th.marker, th.marker);
-                canvas.label(at, "loop", th.marker, {16, 12});
-            }
+        if (ov[tangents]) draw_tangents(canvas, *b.curve.spline);
+        for (std::size_t i = 0; ov[loops] && i < b.loops.size(); ++i) {
+            canvas.point(b.loops[i], 3.0f * sc, th.marker, th.marker);
+            canvas.label(b.loops[i], "loop", th.marker, {16, 12});
+        }
         draw_points(canvas);
     }
 
-    state::Json save_state() const override {
-        return state::curve_scene_fields<P>(state::CurveScene<P>{scene_});
-    }
+    std::vector<P> handles(const Overlays&) const override { return doc_.points; }
 
-    std::string load_state(const state::Json& doc) override {
-        auto scene = state::parse_curve_scene<P>({"catmull-rom", doc});
-        if (!scene) return scene.error();
-        const Scene& s = std::get<Scene>(scene.value());
-        if (s.points.empty()) return "\"points\" needs at least 2 points, got 0";
-        scene_ = s;
-        editor_.select(-1);
-        refresh();
-        return "";
-    }
-
-    std::vector<P> legacy_handles() const override { return scene_.points; }
-
-    OverlayList overlays() override {
-        return {{"polygon", "Control polygon", 'p', &show_polygon_},
-                {"tangents", "Derived tangents (mᵢ/3)", 't', &show_tangents_},
-                {"phantoms", "Phantom end points", 'e', &show_phantoms_},
-                {"bezier", "Bezier control points of each segment", 'z', &show_bezier_},
-                {"loops", "Mark looping segments", 'l', &show_loops_}};
-    }
-
-    std::vector<std::string> formulas() const override {
-        return {R"(m_i = s\,(P_{i+1} - P_{i-1}),\qquad s = \tfrac{1}{2}\ \text{gives Catmull-Rom})",
-                R"(t_{i+1} = t_i + \lVert P_{i+1} - P_i \rVert^{\alpha},\qquad \alpha = 0,\ \tfrac{1}{2},\ 1)",
-                R"(m_i = 2s\,\frac{P_{i+1} - P_{i-1}}{t_{i+1} - t_{i-1}})"};
-    }
-
-    std::string explanation() const override {
-        return "A cardinal spline is a Hermite spline that works out its own tangents from the data: at every point "
-               "the tangent is parallel to the chord between the two neighbours,\n"
-               "    mᵢ = 2s (pᵢ₊₁ − pᵢ₋₁) / (tᵢ₊₁ − tᵢ₋₁).\n"
-               "With unit knot spacing this is mᵢ = s (pᵢ₊₁ − pᵢ₋₁), and s = ½ is the Catmull-Rom spline "
-               "(the lecture's difference of neighbours). Smaller s tightens the curve (s = 0 gives corners), "
-               "larger s loosens it. Each segment depends on four points only, so editing is local; the "
-               "curve passes through the points and is C¹, but its second derivative jumps at the joints.\n\n"
-               "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α: α = 0 uniform, ½ centripetal, 1 chordal. Load the preset "
-               "\"Uniform loop\": two close points between far ones give a short segment with long uniform "
-               "tangents, and it ties a loop. Centripetal spacing with the Barry-Goldman tangent (the "
-               "non-uniform Catmull-Rom of Yuksel et al.) provably never loops or cusps inside a segment, so the "
-               "loop presets use that rule. The lecture's chord-difference tangent keeps the chord direction and "
-               "only rescales the handles: it also avoids this loop, but without the guarantee, as the preset "
-               "\"Centripetal with the chord-difference tangent still loops\" shows (switch the tangent rule to "
-               "Barry-Goldman and the loop opens).\n\n"
-               "The end points lack a neighbour: either they only guide the end tangents, or a phantom point "
-               "is made up by duplicating or reflecting the end. Each segment is exactly a cubic Bezier with "
-               "b₁ = pᵢ + hᵢmᵢ/3, b₂ = pᵢ₊₁ − hᵢmᵢ₊₁/3 (hᵢ = tᵢ₊₁ − tᵢ); the tangent arrows are drawn at that third, "
-               "so with uniform knots they end on the Bezier points.";
-    }
-
-    std::vector<Preset> presets() const override {
-        const state::Json wave = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
-        const state::Json tight = {{0, 0}, {1, 1}, {1.1, 1}, {2, 0}};
-        const auto doc = [](const state::Json& pts, double s, double alpha, const char* end, const char* rule,
-                            bool closed) {
-            return state::Json{{"points", pts},   {"tension", s},      {"alpha", alpha},
-                               {"end", end},      {"tangent_rule", rule}, {"closed", closed}};
-        };
-        return {{"Catmull-Rom wave", doc(wave, 0.5, 0.0, "reflect", "chord-difference", false)},
-                {"Uniform loop (α = 0)", doc(tight, 0.5, 0.0, "reflect", "barry-goldman", false)},
-                {"Same points, centripetal (α = ½)", doc(tight, 0.5, 0.5, "reflect", "barry-goldman", false)},
-                {"Same points, chordal (α = 1)", doc(tight, 0.5, 1.0, "reflect", "barry-goldman", false)},
-                {"Centripetal with the chord-difference tangent still loops",
-                 doc({{0, 0}, {1.5, 0.9}, {1.2, 0.9}, {-2.7, 1.8}}, 0.5, 0.5, "reflect", "chord-difference", false)},
-                {"Tight cardinal (s = 0.2)", doc(wave, 0.2, 0.0, "reflect", "chord-difference", false)},
-                {"Tangent guides at the ends", doc(wave, 0.5, 0.0, "tangent-guides", "chord-difference", false)},
-                {"Closed loop",
-                 doc({{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}, 0.5, 0.5, "reflect",
-                     "barry-goldman", true)}};
-    }
-
-    std::optional<PiecewiseCurve<P>> inspected_curve() const override {
-        auto spline = cardinal_spline(scene_.points, scene_.options);
-        if (!spline) return std::nullopt;
-        return piecewise_from(spline.value(), scene_.options.closed);
-    }
+    std::optional<PiecewiseCurve<P>> inspected_curve() const override { return inspect_curve(doc_, 2); }
 
 private:
-    // Rebuilds the spline and what is derived from it when the scene changed.
-    void refresh() {
-        if (cached_ && same_scene(cached_scene_, scene_)) return;
-        cached_scene_ = scene_;
-        cached_ = true;
-        loops_.clear();
-        bezier_.clear();
-        auto spline = cardinal_spline(scene_.points, scene_.options);
-        if (!spline) {
-            spline_.reset();
-            error_ = friendly(spline.error());
-            return;
-        }
-        spline_ = std::move(spline).value();
-        bezier_ = spline_->to_bezier_segments();
-        // A loop check per segment costs ~800 edge tests; skip it for huge inputs.
-        if (bezier_.size() <= 400) {
-            for (std::size_t i = 0; i < bezier_.size(); ++i) {
-                P at;
-                if (segment_loop(spline_->segment(i), at)) loops_.push_back(at);
-            }
-        }
+    Result<Scene> read(const state::Json& fields) const override {
+        auto scene = read_curve_fields<Scene>("catmull-rom", fields);
+        if (scene && scene->points.empty())
+            return make_error(ErrorCode::too_few_points, "\"points\" needs at least 2 points, got 0", "points");
+        return scene;
     }
+    state::Json write(const Scene& s) const override { return write_curve_fields(s); }
+    void loaded() override { editor_.select(-1); }
 
-    std::string friendly(const std::string& err) const {
-        const auto& o = scene_.options;
-        if (o.closed && scene_.points.size() < 3) return "A closed curve needs at least three points: add one.";
-        if (!o.closed && o.end_mode == EndMode::TangentGuides && scene_.points.size() < 4)
+    const Built& built() { return cache_.get(doc_, build); }
+
+    std::string notice(const Error& e) const {
+        const auto& o = doc_.options;
+        if (o.closed && doc_.points.size() < 3) return "A closed curve needs at least three points: add one.";
+        if (!o.closed && o.end_mode == EndMode::TangentGuides && doc_.points.size() < 4)
             return "With tangent guides the first and last points only steer the ends: add points until there "
                    "are four.";
-        if (err.find("coincide") != std::string::npos)
-            return "Two neighbouring points sit on top of each other, so their knot interval |Δp|^α is zero. "
-                   "Move one of them, or use uniform spacing (α = 0).";
-        return "This configuration has no curve: " + err + ".";
+        return no_curve_notice(e, "Two neighbouring points sit on top of each other, so their knot interval |Δp|^α "
+                                  "is zero. Move one of them, or use uniform spacing (α = 0).", "curve");
     }
 
-    std::vector<P> polygon_with_closure() const {
-        std::vector<P> poly = scene_.points;
-        if (scene_.options.closed && poly.size() > 2) poly.push_back(poly.front());
-        return poly;
+    // mᵢ times a third of the average neighbouring knot interval: in the
+    // uniform case the arrow is s (pᵢ₊₁ − pᵢ₋₁) / 3 and ends on the next
+    // segment's Bezier point b₁.
+    void draw_tangents(Canvas& canvas, const HermiteSpline2& spline) const {
+        const auto& pts = spline.points();
+        const auto& tan = spline.tangents();
+        const auto& u = spline.params();
+        const bool closed = doc_.options.closed;
+        const std::size_t count = closed ? pts.size() - 1 : pts.size();  // closed: the last point is the first
+        const std::size_t m = pts.size() - 1;
+        for (std::size_t i = 0; i < count; ++i) {
+            const double before = i > 0 ? u[i] - u[i - 1] : closed ? u[m] - u[m - 1] : -1.0;
+            const double after = i < m ? u[i + 1] - u[i] : -1.0;
+            const double span = before < 0 ? after : after < 0 ? before : 0.5 * (before + after);
+            canvas.arrow(pts[i], pts[i] + tan[i] * (span / 3.0), canvas.theme().tangent, 2.0f * canvas.ui_scale());
+        }
     }
 
-    void draw_phantoms(Canvas& canvas) {
-        const auto& o = scene_.options;
-        const auto& p = scene_.points;
+    // The phantoms the math library stands in for the missing neighbours.
+    void draw_phantoms(Canvas& canvas) const {
+        const auto& o = doc_.options;
+        const auto& p = doc_.points;
         if (o.closed || o.end_mode == EndMode::TangentGuides || p.size() < 2) return;
         const Theme& th = canvas.theme();
         const float sc = canvas.ui_scale();
         const std::size_t n = p.size();
         const bool reflect = o.end_mode == EndMode::Reflect;
-        // The phantoms the math library stands in for the missing neighbours.
-        const P before = reflect ? 2.0 * p[0] - p[1] : p[0];
-        const P after = reflect ? 2.0 * p[n - 1] - p[n - 2] : p[n - 1];
-        const std::string name = "P" + std::to_string(n);
-        if (reflect) {
-            canvas.dashed_polyline({before, p[0]}, th.muted_text, 1.0f * sc, 4.0f * sc);
-            canvas.dashed_polyline({p[n - 1], after}, th.muted_text, 1.0f * sc, 4.0f * sc);
-            canvas.point(before, 4.0f * sc, th.background, th.muted_text);
-            canvas.point(after, 4.0f * sc, th.background, th.muted_text);
-            canvas.label(before, "P₋₁", th.muted_text);
-            canvas.label(after, name, th.muted_text, {-14.0 - 9.0 * double(name.size()), -6});
-        } else {
-            canvas.point(before, canvas.handle_radius() * 1.8f, th.background, th.muted_text);
-            canvas.point(after, canvas.handle_radius() * 1.8f, th.background, th.muted_text);
-            canvas.label(before, "P₋₁ = P0", th.muted_text, {10, 14});
-            canvas.label(after, name + " = P" + std::to_string(n - 1), th.muted_text, {10, 14});
+        const P ends[2][2] = {{p[0], p[1]}, {p[n - 1], p[n - 2]}};  // the end point and its neighbour
+        const std::string names[2] = {"P₋₁", "P" + std::to_string(n)};
+        for (std::size_t e = 0; e < 2; ++e) {
+            const P end = ends[e][0], phantom = reflect ? 2.0 * end - ends[e][1] : end;
+            if (reflect) {
+                canvas.dashed_polyline({phantom, end}, th.muted_text, 1.0f * sc, 4.0f * sc);
+                canvas.point(phantom, 4.0f * sc, th.background, th.muted_text);
+                canvas.label(phantom, names[e], th.muted_text,
+                             e == 0 ? glm::dvec2(8, -8) : glm::dvec2(-14.0 - 9.0 * double(names[e].size()), -6));
+            } else {
+                canvas.point(phantom, canvas.handle_radius() * 1.8f, th.background, th.muted_text);
+                canvas.label(phantom, names[e] + " = P" + std::to_string(e == 0 ? 0 : n - 1), th.muted_text, {10, 14});
+            }
         }
     }
 
-    void draw_points(Canvas& canvas) {
+    // With tangent guides the end points are hollow: they steer, the curve
+    // does not reach them. A point crowding its predecessor gets its name
+    // below, so both stay readable.
+    void draw_points(Canvas& canvas) const {
         const Theme& th = canvas.theme();
-        const bool guides = !scene_.options.closed && scene_.options.end_mode == EndMode::TangentGuides;
-        const std::size_t n = scene_.points.size();
-        for (std::size_t i = 0; i < n; ++i) {
-            const int idx = static_cast<int>(i);
-            const bool hot = idx == editor_.hovered() || idx == editor_.active();
-            const float r = canvas.handle_radius() * (hot ? 1.35f : 1.0f);
-            const bool guide = guides && (i == 0 || i + 1 == n);
-            const ImU32 fill = idx == editor_.active() ? th.point_active
-                               : hot                   ? th.point_hover
-                               : guide                 ? th.background
-                                                       : th.point;
-            canvas.point(scene_.points[i], r, fill, guide ? th.point : th.point_outline);
-            // A point crowding its predecessor gets its label below, so both stay readable.
-            const bool crowded = i > 0 && glm::length(canvas.view().to_screen(scene_.points[i]) -
-                                                      canvas.view().to_screen(scene_.points[i - 1])) <
-                                              36.0 * double(canvas.ui_scale());
-            canvas.label(scene_.points[i], "P" + std::to_string(i), guide ? th.muted_text : th.text,
-                         crowded ? glm::dvec2(8, 30) : glm::dvec2(8, -8));
+        const bool guides = !doc_.options.closed && doc_.options.end_mode == EndMode::TangentGuides;
+        const auto& pts = doc_.points;
+        for (std::size_t i = 0; i < pts.size(); ++i) {
+            const HandleState state = handle_state(editor_, static_cast<int>(i));
+            const double gap = i > 0 ? glm::length(canvas.view().to_screen(pts[i]) - canvas.view().to_screen(pts[i - 1]))
+                                     : 1e300;
+            const bool crowded = gap < 36.0 * double(canvas.ui_scale());
+            const glm::dvec2 offset = crowded ? glm::dvec2(8, 30) : glm::dvec2(8, -8);
+            const std::string name = "P" + std::to_string(i);
+            if (!(guides && (i == 0 || i + 1 == pts.size()))) {
+                draw_handle(canvas, pts[i], state, name, offset);
+                continue;
+            }
+            const ImU32 fill = state == HandleState::idle ? th.background : handle_fill(th, state);
+            canvas.point(pts[i], handle_radius(canvas, state), fill, th.point);
+            canvas.label(pts[i], name, th.muted_text, offset);
         }
     }
 
-    Scene scene_;
     PointEditor editor_;
-    bool show_polygon_ = true;
-    bool show_tangents_ = true;
-    bool show_phantoms_ = true;
-    bool show_bezier_ = false;
-    bool show_loops_ = true;
-
-    // Derived from scene_ (see refresh()).
-    bool cached_ = false;
-    Scene cached_scene_;
-    std::optional<Spline> spline_;
-    std::string error_;
-    std::vector<std::array<P, 4>> bezier_;
-    std::vector<P> loops_;
+    Cached<Scene, Built> cache_;
 };
+
+DemoDescriptor describe() {
+    DemoDescriptor d{"catmull-rom", "Catmull-Rom and cardinal splines",
+                     "Tangents from the neighbours: tension, knot spacing, end modes and the Bezier form", 40, {}, {}, {}, {}};
+    d.overlays = {{"polygon", "Control polygon", 'p', true},
+                  {"tangents", "Derived tangents (mᵢ/3)", 't', true},
+                  {"phantoms", "Phantom end points", 'e', true},
+                  {"bezier", "Bezier control points of each segment", 'z', false},
+                  {"loops", "Mark looping segments", 'l', true}};
+    d.formulas = {R"(m_i = s\,(P_{i+1} - P_{i-1}),\qquad s = \tfrac{1}{2}\ \text{gives Catmull-Rom})",
+                  R"(t_{i+1} = t_i + \lVert P_{i+1} - P_i \rVert^{\alpha},\qquad \alpha = 0,\ \tfrac{1}{2},\ 1)",
+                  R"(m_i = 2s\,\frac{P_{i+1} - P_{i-1}}{t_{i+1} - t_{i-1}})"};
+    d.explanation =
+        "A cardinal spline is a Hermite spline that works out its own tangents from the data: at every point "
+        "the tangent is parallel to the chord between the two neighbours,\n"
+        "    mᵢ = 2s (pᵢ₊₁ − pᵢ₋₁) / (tᵢ₊₁ − tᵢ₋₁).\n"
+        "With unit knot spacing this is mᵢ = s (pᵢ₊₁ − pᵢ₋₁), and s = ½ is the Catmull-Rom spline "
+        "(the lecture's difference of neighbours). Smaller s tightens the curve (s = 0 gives corners), "
+        "larger s loosens it. Each segment depends on four points only, so editing is local; the "
+        "curve passes through the points and is C¹, but its second derivative jumps at the joints.\n\n"
+        "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α: α = 0 uniform, ½ centripetal, 1 chordal. Load the preset "
+        "\"Uniform loop\": two close points between far ones give a short segment with long uniform "
+        "tangents, and it ties a loop. Centripetal spacing with the Barry-Goldman tangent (the "
+        "non-uniform Catmull-Rom of Yuksel et al.) provably never loops or cusps inside a segment, so the "
+        "loop presets use that rule. The lecture's chord-difference tangent keeps the chord direction and "
+        "only rescales the handles: it also avoids this loop, but without the guarantee, as the preset "
+        "\"Centripetal with the chord-difference tangent still loops\" shows (switch the tangent rule to "
+        "Barry-Goldman and the loop opens).\n\n"
+        "The end points lack a neighbour: either they only guide the end tangents, or a phantom point "
+        "is made up by duplicating or reflecting the end. Each segment is exactly a cubic Bezier with "
+        "b₁ = pᵢ + hᵢmᵢ/3, b₂ = pᵢ₊₁ − hᵢmᵢ₊₁/3 (hᵢ = tᵢ₊₁ − tᵢ); the tangent arrows are drawn at that third, "
+        "so with uniform knots they end on the Bezier points.";
+    const state::Json wave = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
+    const state::Json tight = {{0, 0}, {1, 1}, {1.1, 1}, {2, 0}};
+    const auto doc = [](const state::Json& pts, double s, double alpha, const char* end, const char* rule,
+                        bool closed) {
+        return state::Json{{"points", pts},   {"tension", s},      {"alpha", alpha},
+                           {"end", end},      {"tangent_rule", rule}, {"closed", closed}};
+    };
+    d.presets = {{"Catmull-Rom wave", doc(wave, 0.5, 0.0, "reflect", "chord-difference", false)},
+                 {"Uniform loop (α = 0)", doc(tight, 0.5, 0.0, "reflect", "barry-goldman", false)},
+                 {"Same points, centripetal (α = ½)", doc(tight, 0.5, 0.5, "reflect", "barry-goldman", false)},
+                 {"Same points, chordal (α = 1)", doc(tight, 0.5, 1.0, "reflect", "barry-goldman", false)},
+                 {"Centripetal with the chord-difference tangent still loops",
+                  doc({{0, 0}, {1.5, 0.9}, {1.2, 0.9}, {-2.7, 1.8}}, 0.5, 0.5, "reflect", "chord-difference", false)},
+                 {"Tight cardinal (s = 0.2)", doc(wave, 0.2, 0.0, "reflect", "chord-difference", false)},
+                 {"Tangent guides at the ends", doc(wave, 0.5, 0.0, "tangent-guides", "chord-difference", false)},
+                 {"Closed loop",
+                  doc({{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}, 0.5, 0.5, "reflect",
+                      "barry-goldman", true)}};
+    return d;
+}
 
 }  // namespace
 
-SPLINELAB_REGISTER_LEGACY_DEMO(40, "catmull-rom", "Catmull-Rom and cardinal splines",
-                        "Tangents from the neighbours: tension, knot spacing, end modes and the Bezier form",
-                        CatmullRomDemo);
+SPLINELAB_REGISTER_DEMO(CatmullRomDemo, describe);
 
 }  // namespace splinelab::ui

@@ -1,0 +1,47 @@
+// What the demos of interpolating Hermite splines (Catmull-Rom and the
+// natural cubic) share: the built spline with its exact Bezier form, the
+// data polygon (subdivision draws its control polygon with it too), the
+// curve drawn segment by segment, and the notice for a configuration that
+// has no curve.
+#pragma once
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "math/hermite.hpp"
+#include "ui/canvas.hpp"
+
+namespace splinelab::ui {
+
+using HermiteSpline2 = HermiteSpline<glm::dvec2>;
+
+// A spline (or why there is none) and each segment's Bezier polygon, which
+// sets how densely the segment is sampled.
+struct BuiltSpline {
+    Result<HermiteSpline2> spline;
+    std::vector<std::array<glm::dvec2, 4>> bezier;  // empty without a curve
+};
+BuiltSpline built_spline(Result<HermiteSpline2> spline);
+
+// The data (or control) points as a dashed polygon, closed back to the
+// first point; `width` in unscaled pixels.
+void draw_data_polygon(Canvas& canvas, const std::vector<glm::dvec2>& points, bool closed, float width = 1.2f);
+
+struct SegmentStyle {
+    ImU32 colour;
+    float width;  // in unscaled pixels
+};
+// Every segment of the spline, in `style(i)` (default: the curve colour, 2.5 px).
+void draw_spline_segments(Canvas& canvas, const BuiltSpline& built,
+                          const std::function<SegmentStyle(std::size_t)>& style = {});
+
+// "N points, M segments" for the panel.
+void spline_summary(std::size_t points, const BuiltSpline& built);
+
+// The notice for a spline that could not be built: `coincident` when two
+// neighbouring points coincide (by the error's code), else the message.
+std::string no_curve_notice(const Error& error, const std::string& coincident, const char* noun);
+
+}  // namespace splinelab::ui
