@@ -3,7 +3,9 @@
 // spacing, degenerate input, presets and the continuity of the joints.
 #include <doctest/doctest.h>
 
+#include "state/curve_scene.hpp"
 #include "ui/demo.hpp"
+#include "ui/demos/interpolating_spline.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
@@ -191,4 +193,39 @@ TEST_CASE("catmull-rom: centripetal spacing needs the Barry-Goldman tangent for 
     fields["alpha"] = 0.0;  // uniform spacing happens not to loop here either
     REQUIRE(ui.set_state(doc(fields)) == "");
     CHECK(count_of(ui.export_svg(), ">loop<") == 0);
+}
+
+TEST_CASE("catmull-rom: declared controls and their keys edit the scene; the ends are off while closed") {
+    UiHarness ui("catmull-rom");
+    ui.type("k");  // knot spacing: uniform -> centripetal
+    CHECK(ui.state()["alpha"] == 0.5);
+    ui.type("r");  // tangent rule: chord difference -> Barry-Goldman
+    CHECK(ui.state()["tangent_rule"] == "barry-goldman");
+    ui.type("n");  // ends: reflect -> tangent guides (the menu wraps)
+    CHECK(ui.state()["end"] == "tangent-guides");
+    REQUIRE(ui.app().set_control("tension", 1.2).ok());
+    CHECK(ui.state()["tension"] == doctest::Approx(1.2));
+    REQUIRE(ui.app().set_control("catmull-rom", 1).ok());
+    CHECK(ui.state()["tension"] == 0.5);
+    REQUIRE(ui.app().set_control("alpha", 0.3).ok());
+    CHECK(ui.state()["alpha"] == doctest::Approx(0.3));
+    ui.type("o");
+    CHECK(ui.state()["closed"] == true);
+    CHECK(ui.app().set_control("end", 1).code() == splinelab::ErrorCode::invalid);  // greyed out while closed
+    ui.type("n");
+    CHECK(ui.state()["end"] == "tangent-guides");
+}
+
+TEST_CASE("catmull-rom: coincident points fail with the coincident code, through the state layer too") {
+    const Json fields = {{"points", {{0, 0}, {1, 1}, {1, 1}, {2, 0}}}, {"alpha", 0.5}};
+    auto scene = splinelab::state::parse_curve_scene<glm::dvec2>({"catmull-rom", fields});
+    REQUIRE(scene);
+    const auto built = splinelab::state::build_curve<glm::dvec2>(scene.value());
+    REQUIRE_FALSE(built);
+    CHECK(built.code() == splinelab::ErrorCode::coincident_points);
+    // The notice is chosen by the code, not by the words of the message.
+    const auto e = splinelab::make_error(splinelab::ErrorCode::coincident_points, "unrelated words");
+    CHECK(splinelab::ui::no_curve_notice(e, "coincident!", "curve") == "coincident!");
+    CHECK(splinelab::ui::no_curve_notice(splinelab::make_error("points coincide"), "coincident!", "curve") ==
+          "This configuration has no curve: points coincide.");
 }
