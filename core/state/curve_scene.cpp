@@ -127,6 +127,14 @@ Result<CurveScene<P>> parse_natural(const Json& d, EndCondition default_boundary
     } else if (boundary == EndCondition::Clamped) {
         return make_error("\"boundary\": \"clamped\" needs \"end_tangents\": [[start], [end]]");
     }
+    // One parameter per point, and one more for the seam of a closed curve.
+    const bool closed = boundary == EndCondition::Closed;
+    const std::size_t want = s.points.size() + (closed ? 1 : 0);
+    if (!s.params.empty() && s.params.size() != want)
+        return make_error(ErrorCode::out_of_range,
+                          "\"params\" must have " + std::to_string(want) + " entries (one per point" +
+                              (closed ? " plus the closing seam" : "") + "), got " + std::to_string(s.params.size()),
+                          "params");
     return CurveScene<P>{std::move(s)};
 }
 

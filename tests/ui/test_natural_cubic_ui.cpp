@@ -4,6 +4,7 @@
 // shading during a drag, degenerate input, presets and C2 joints.
 #include <doctest/doctest.h>
 
+#include "state/curve_scene.hpp"
 #include "ui/demo.hpp"
 #include "ui_harness.hpp"
 
@@ -187,4 +188,42 @@ TEST_CASE("natural-cubic: every preset loads under both ids, and every joint is 
             CHECK(curve->closed() == (p.fields["boundary"] == "closed"));
         }
     }
+}
+
+TEST_CASE("natural-cubic: declared controls: boundary and parameterisation keys, clamping keeps the curve") {
+    UiHarness ui("natural-cubic");
+    const auto h = ui.handles();
+    ui.type("n");  // natural -> clamped, from the tangents the natural curve has at its ends
+    Json s = ui.state();
+    REQUIRE(s["boundary"] == "clamped");
+    REQUIRE(s.contains("end_tangents"));
+    // Clamped to the natural spline's own end tangents: the same spline, so
+    // p'' = 0 still holds at the ends (the tangent handles appear, the points stay).
+    const auto demo = make_demo("natural-cubic");
+    REQUIRE(load(*demo, Json{{"points", s["points"]}, {"boundary", "natural"}}) == "");
+    const auto natural = demo->inspected_curve();
+    REQUIRE(load(*demo, Json{{"points", s["points"]}, {"boundary", "clamped"}, {"end_tangents", s["end_tangents"]}}) == "");
+    const auto clamped = demo->inspected_curve();
+    REQUIRE(natural);
+    REQUIRE(clamped);
+    for (double u : {0.3, 1.7, 4.5}) CHECK(glm::length(natural->position(u) - clamped->position(u)) < 1e-9);
+    CHECK(ui.handles().size() == h.size() + 2);
+    ui.type("u");
+    CHECK(ui.state()["parameterization"] == "chord-length");
+    // The button that drops explicit parameters is only there when there are some.
+    CHECK_FALSE(ui.app().set_control("computed_params", 1).ok());
+    REQUIRE(ui.set_state(scene_doc("natural-cubic", {{"points", {{0, 0}, {1, 1}, {2, 0}}}, {"params", {0, 1, 3}}})) == "");
+    REQUIRE(ui.app().set_control("computed_params", 1).ok());
+    CHECK(!ui.state().contains("params"));
+    REQUIRE(ui.app().set_control("boundary", 2).ok());
+    CHECK(ui.state()["boundary"] == "closed");
+}
+
+TEST_CASE("natural-cubic: coincident points with chord length fail with the coincident code") {
+    const Json fields = {{"points", {{0, 0}, {1, 1}, {1, 1}, {2, 0}}}, {"parameterization", "chord-length"}};
+    auto scene = splinelab::state::parse_curve_scene<glm::dvec2>({"natural-cubic", fields});
+    REQUIRE(scene);
+    const auto built = splinelab::state::build_curve<glm::dvec2>(scene.value());
+    REQUIRE_FALSE(built);
+    CHECK(built.code() == splinelab::ErrorCode::coincident_points);
 }
