@@ -187,3 +187,31 @@ TEST_CASE("subdivision: every preset loads, through the App as the menu does") {
         }
     }
 }
+
+TEST_CASE("subdivision: declared controls: level buttons, scheme-dependent degree and tension, closed") {
+    UiHarness ui("subdivision");
+    REQUIRE(ui.app().set_control("level_deeper", 1).ok());
+    CHECK(ui.state()["levels"] == 4);
+    REQUIRE(ui.app().set_control("level_back", 1).ok());
+    CHECK(ui.state()["levels"] == 3);
+    // Degree belongs to Lane-Riesenfeld, tension to the four-point scheme.
+    CHECK_FALSE(ui.app().set_control("degree", 4).ok());
+    CHECK_FALSE(ui.app().set_control("tension", 0.1).ok());
+    REQUIRE(ui.app().set_control("scheme", 3).ok());  // Lane-Riesenfeld starts at degree 3
+    CHECK(ui.state()["scheme"] == "lane-riesenfeld");
+    CHECK(ui.state()["degree"] == 3);
+    REQUIRE(ui.app().set_control("degree", 5).ok());
+    CHECK(ui.state()["degree"] == 5);
+    REQUIRE(ui.app().set_control("scheme", 2).ok());
+    CHECK_FALSE(ui.state().contains("degree"));
+    REQUIRE(ui.app().set_control("tension", 0.1).ok());
+    CHECK(ui.state()["tension"] == doctest::Approx(0.1));
+    REQUIRE(ui.app().set_control("tension_classic", 1).ok());
+    CHECK(ui.state()["tension"] == 0.0625);
+    REQUIRE(ui.app().set_control("closed", 0).ok());
+    CHECK(ui.state()["closed"] == false);
+    // At the deepest level the deeper button is greyed out, and '.' does nothing.
+    for (int i = 0; i < 10; ++i) ui.type(".");
+    CHECK(ui.state()["levels"] == 8);
+    CHECK_FALSE(ui.app().set_control("level_deeper", 1).ok());
+}
