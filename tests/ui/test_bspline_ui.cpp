@@ -159,7 +159,7 @@ TEST_CASE("bspline: a closed curve adds points on the closing edge and stays clo
 TEST_CASE("bspline: bad states are refused with the field named, degenerate ones draw a notice") {
     UiHarness ui("bspline");
     const Json before = ui.state();
-    CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 1}, {2, 0}, {3, 1}}}, {"degree", 6}})).find("\"degree\"") == 0);
+    CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 1}, {2, 0}, {3, 1}}}, {"degree", 8}})).find("\"degree\"") == 0);
     CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 1}, {2, 0}, {3, 1}}}, {"knots", {0, 0, 0, 0, 1, 1, 1}}}))
               .find("\"knots\"") == 0);
     CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 1}, {2, 0}, {3, 1}}}, {"knots", {0, 0, 0, 1, 0.5, 1, 1, 1}}}))
@@ -192,6 +192,55 @@ TEST_CASE("bspline: every preset loads, including the 2000-point curve") {
         ui.frames(2);
     }
     CHECK(ui.state()["points"].size() == 2000);
+}
+
+TEST_CASE("bspline: the demo offers every degree the state format allows, and degree 7 draws") {
+    UiHarness ui("bspline", {1280, 800}, twelve_uniform().dump());
+    REQUIRE(ui.app().set_control("degree", 7).ok());
+    ui.frames(2);
+    CHECK(ui.state()["degree"] == 7);
+    const std::string svg = ui.export_svg();
+    CHECK(count_of(svg, "<polyline") > 1);  // a curve, not only the polygon
+    CHECK(svg.find("nan") == std::string::npos);
+    CHECK(ui.set_state(ui.state()) == "");  // and loads back
+    CHECK_FALSE(ui.app().set_control("degree", 8).ok());
+}
+
+TEST_CASE("bspline: the knot editor's keys select, nudge and stack knots; the tables follow") {
+    UiHarness ui("bspline");
+    const auto knots = [&] { return ui.state()["knots"]; };
+    CHECK(knots() == "open-uniform");
+    ui.type("]]]]]");  // t0..t3 are the clamped start, t4 = 0.25 the first interior knot
+    ui.type(".");  // nudging makes the knots custom
+    REQUIRE(knots().is_array());
+    std::vector<double> k = knots().get<std::vector<double>>();
+    CHECK(k[4] == doctest::Approx(0.26));  // one hundredth of the domain [0, 1]
+    CHECK(splinelab::KnotVector::from_values(k, 3, 7).ok());
+    ui.type(",,");
+    CHECK(knots()[4].get<double>() == doctest::Approx(0.24));
+    ui.type("m");  // pulls the nearest knot onto t4: a double knot
+    k = knots().get<std::vector<double>>();
+    CHECK(std::count(k.begin(), k.end(), k[4]) == 2);
+    CHECK(splinelab::KnotVector::from_values(k, 3, 7).ok());
+    ui.type("n");
+    k = knots().get<std::vector<double>>();
+    CHECK(std::count(k.begin(), k.end(), k[4]) == 1);
+
+    // The basis values at u are the p+1 non-zero N, and they sum to one on the domain.
+    const auto tables = ui.app().demo().tables();
+    REQUIRE(tables.size() == 2);
+    CHECK(tables[0].id == "basis-at-u");
+    REQUIRE(tables[0].rows.size() == 4);
+    double sum = 0;
+    for (const auto& row : tables[0].rows) sum += std::stod(row[1]);
+    CHECK(sum == doctest::Approx(1.0).epsilon(0.005));
+    CHECK(tables[1].id == "knots");
+    CHECK(tables[1].rows.size() == k.size());
+    int selected = -1;
+    for (const auto& c : ui.app().demo().controls())
+        if (c.spec.name == "knot") selected = static_cast<int>(c.get());
+    REQUIRE(selected >= 0);
+    for (std::size_t i = 0; i < k.size(); ++i) CHECK((tables[1].rows[i][0].find("▶") == 0) == (int(i) == selected));
 }
 
 TEST_CASE("bspline knot editor: adapted and multiplicity-edited knots stay valid") {

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include <imgui.h>
-
 namespace splinelab::ui {
 
 using state::KnotMode;
@@ -24,9 +22,9 @@ std::string refit_custom_knots(KnotScene& scene, int old_degree) {
     return "Custom knots adjusted to " + std::to_string(scene.knots.size()) + " knots (n + p + 1), with clamped ends.";
 }
 
-std::string set_scene_degree(KnotScene& scene, int p, int max_degree) {
+std::string set_scene_degree(KnotScene& scene, int p) {
     const int old = scene.degree;
-    scene.degree = std::clamp(p, 1, max_degree);
+    scene.degree = std::clamp(p, 1, kMaxDegree);
     return refit_custom_knots(scene, old);
 }
 
@@ -40,28 +38,19 @@ std::string set_scene_knot_mode(KnotScene& scene, KnotMode mode) {
     return "";
 }
 
-std::optional<std::string> multiplicity_buttons(KnotEditor& editor, std::vector<double>& knots, int degree,
-                                                std::size_t control_count) {
-    std::optional<std::string> err;
-    if (ImGui::Button("Raise multiplicity")) err = editor.raise_multiplicity(knots, degree, control_count);
-    ImGui::SameLine();
-    if (ImGui::Button("Lower")) err = editor.lower_multiplicity(knots, degree, control_count);
-    return err;
-}
+// [SECTION] reading
 
-// [SECTION] state checks
-
-std::string check_demo_degree(const KnotScene& scene, int max_degree) {
-    if (scene.degree <= max_degree) return "";
-    return "\"degree\" must be between 1 and " + std::to_string(max_degree) + " in this demo, got " +
-           std::to_string(scene.degree);
-}
-
-std::string check_custom_knots(const KnotScene& scene) {
-    if (scene.knot_mode != KnotMode::Custom) return "";
-    if (auto kv = KnotVector::from_values(scene.knots, scene.degree, scene.points.size()); !kv)
-        return "\"knots\": " + kv.error();
-    return "";
+Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
+                                  const std::vector<std::string>& extra_fields) {
+    auto scene = read_curve_fields<KnotScene>(demo, fields, extra_fields);
+    if (!scene) return scene.failure();
+    // The point editor keeps two points at least (min_points).
+    if (scene->points.size() < 2)
+        return make_error(ErrorCode::too_few_points, "\"points\" must hold at least 2 points", "points");
+    if (scene->knot_mode == KnotMode::Custom)
+        if (auto kv = KnotVector::from_values(scene->knots, scene->degree, scene->points.size()); !kv)
+            return make_error(ErrorCode::bad_knots, "\"knots\": " + kv.error(), "knots");
+    return scene;
 }
 
 std::string too_few_points_message(int degree, std::size_t n) {
@@ -78,18 +67,6 @@ void draw_point_at_u(Canvas& canvas, glm::dvec2 c, double u) {
     char buf[40];
     std::snprintf(buf, sizeof buf, "C(%.2f)", u);
     canvas.label(c, buf, th.marker);
-}
-
-// [SECTION] parameter sweep
-
-double ParameterSweep::u(double a, double b) const { return a + std::clamp(t, 0.0, 1.0) * (b - a); }
-
-void ParameterSweep::controls(double a, double b) {
-    float uf = static_cast<float>(u(a, b));
-    if (ImGui::SliderFloat("u", &uf, static_cast<float>(a), static_cast<float>(b), "%.3f"))
-        t = std::clamp((double(uf) - a) / (b - a), 0.0, 1.0);
-    ImGui::SameLine();
-    if (ImGui::Button(playing ? "Pause" : "Play")) playing = !playing;
 }
 
 }  // namespace splinelab::ui

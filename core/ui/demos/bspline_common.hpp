@@ -1,45 +1,50 @@
-// The scene edits, state checks and parameter sweep the B-spline and NURBS
-// demos share: degree and knot-mode changes that keep custom knots valid,
-// the multiplicity buttons, a timed canvas notice, and the u slider.
+// What the B-spline and NURBS demos share: the scene edits that keep custom
+// knots valid, and KnotSceneDemo, the base that declares the degree, the knot
+// mode, u with Play, and the knot editor's controls and commands (select a
+// knot, nudge it, change its multiplicity), draws the basis plot and the knot
+// line, and gives the basis values at u and the knot vector as tables.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <imgui.h>
 
 #include "bspline_knot_editor.hpp"
 #include "state/curve_scene.hpp"
+#include "state/scene_equality.hpp"
 #include "ui/canvas.hpp"
+#include "ui/curve_demo.hpp"
+#include "ui/scene_demo.hpp"
 
 namespace splinelab::ui {
 
 using KnotScene = state::BSplineScene<glm::dvec2>;
+
+// The continuity inspector measures curves of at most this many control
+// points: the Bezier conversion behind it is O(n²) for now.
+constexpr std::size_t kMaxInspectedPoints = 400;
+constexpr int kMaxDegree = 7;  // the state format's bound (core/state): "degree" 1..7
 
 // [SECTION] scene edits (each returns the notice to show, or "")
 
 // Custom knots follow a change of the point count or degree (n + p + 1
 // knots); when they cannot, the curve falls back to open-uniform knots.
 std::string refit_custom_knots(KnotScene& scene, int old_degree);
-
-// Sets the degree (clamped to 1..max_degree) and refits custom knots.
-std::string set_scene_degree(KnotScene& scene, int p, int max_degree);
-
+// Sets the degree (clamped to 1..kMaxDegree) and refits custom knots.
+std::string set_scene_degree(KnotScene& scene, int p);
 // Switches the knot mode; Custom starts from the knots in use.
 std::string set_scene_knot_mode(KnotScene& scene, state::KnotMode mode);
 
-// "Raise multiplicity" / "Lower" for the knot selected in `editor`: nullopt
-// when neither was pressed, "" when `knots` changed, otherwise why not.
-std::optional<std::string> multiplicity_buttons(KnotEditor& editor, std::vector<double>& knots, int degree,
-                                                std::size_t control_count);
+// [SECTION] reading
 
-// [SECTION] state checks (each returns the error, or "")
-
-std::string check_demo_degree(const KnotScene& scene, int max_degree);
-std::string check_custom_knots(const KnotScene& scene);
-
+// The scene of `demo` with at least 2 points and, if custom, valid knots.
+Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
+                                  const std::vector<std::string>& extra_fields);
 // The message for an open curve with fewer than p + 1 points.
 std::string too_few_points_message(int degree, std::size_t n);
 
@@ -66,20 +71,191 @@ private:
 // The point C(u), labelled with u.
 void draw_point_at_u(Canvas& canvas, glm::dvec2 c, double u);
 
-// [SECTION] parameter sweep
+// [SECTION] the shared base
 
-// A position t in 0..1 along the domain [a, b], with a u slider and Play.
-struct ParameterSweep {
-    double t = 0.0;
-    bool playing = false;
-
-    void advance(double dt) {
-        if (!playing) return;
-        t += dt * 0.08;
-        if (t > 1.0) t -= 1.0;
+// Doc holds `scene` (a KnotScene) and `t`, the position 0..1 along the domain
+// (the state format's "t"); the u slider shows it as u in [t_p, t_n].
+template <class Doc>
+class KnotSceneDemo : public SceneDemo<Doc> {
+public:
+    void advance(double dt) override {
+        notice_.advance(dt);
+        SceneDemo<Doc>::advance(dt);
     }
-    double u(double a, double b) const;
-    void controls(double a, double b);  // the slider, then Play/Pause on the same line
+
+protected:
+    using SceneDemo<Doc>::doc_;
+
+    void declare_knot_controls() {
+        KnotScene& sc = doc_.scene;
+        this->add_control({"degree", "degree p", ControlKind::integer, 1, kMaxDegree, 1, {},
+                           "The degree of every polynomial piece; p+1 points act at each u."},
+                          [&sc] { return double(sc.degree); },
+                          [this](double v) {
+                              knot_editor_.select(-1);
+                              notice_.show(set_scene_degree(doc_.scene, static_cast<int>(v)));
+                          });
+        this->add_control({"knot_mode", "knots", ControlKind::choice, 0, 2, 1, {"uniform", "open uniform", "custom"},
+                           "How the knots are spaced: open uniform repeats the end knots p+1 times."},
+                          [&sc] { return double(static_cast<int>(sc.knot_mode)); },
+                          [this](double v) { set_knot_mode(static_cast<state::KnotMode>(static_cast<int>(v))); })
+            .enabled = [&sc] { return !sc.closed; };
+        this->declare_parameter({"u", "u", ControlKind::slider, 0, 1, 0.001, {}, "The parameter of the point C(u)."},
+                                &Doc::t, [] { return ControlRange{0.0, 1.0}; }, 0.08);
+        Control& u = this->controls()[this->controls().size() - 2];  // the slider before Play
+        u.get = [this] { return current_u(); };
+        u.set = [this](double v) {
+            const ControlRange d = domain();
+            doc_.t = d.max > d.min ? std::clamp((v - d.min) / (d.max - d.min), 0.0, 1.0) : 0.0;
+        };
+        u.range = [this] { return domain(); };
+        declare_knot_editor_controls();
+    }
+
+    // The basis plot over the knot line, and the selected knot.
+    void knot_panel(Canvas& canvas, const std::string& title, const std::vector<double>* weights, int hovered) {
+        const auto kv = knots();
+        if (!kv) return;
+        const Theme& th = canvas.theme();
+        const float s = canvas.ui_scale();
+        const bool closed = doc_.scene.closed;
+        BasisPlotSpec spec{title, &kv.value(), knot_window(*kv, current_u()), current_u(), hovered,
+                           closed ? doc_.scene.points.size() : 0, weights};
+        basis_plot(spec, th, s, 130.0f * s);
+        ImGui::TextDisabled(closed ? "Knots (uniform while closed)"
+                                   : "Knots: drag a marker; stacked = multiple. Keys [ ] select, , . nudge");
+        std::vector<double> values = kv->values();
+        if (knot_editor_.update(values, doc_.scene.degree, kv->control_count(), current_u(), spec.window, !closed, th,
+                                s))
+            set_custom_knots(values);
+        const int k = knot_editor_.selected();
+        if (closed || k < 0 || k >= static_cast<int>(values.size())) return;
+        const double v = values[std::size_t(k)];
+        const int mult = static_cast<int>(std::count(values.begin(), values.end(), v));
+        const int p = doc_.scene.degree;
+        ImGui::Text("t%d = %.3f, multiplicity %d: C%s there", knot_editor_.selected(), v, mult,
+                    mult > p ? "⁻¹ (a break)" : std::to_string(p - mult).c_str());
+    }
+
+    std::vector<ResultTable> knot_tables(const std::vector<double>* weights) const {
+        const auto kv = knots();
+        if (!kv) return {};
+        const double u = current_u();
+        return {basis_table(*kv, u, weights, doc_.scene.closed ? doc_.scene.points.size() : 0),
+                knot_table(*kv, knot_window(*kv, u), knot_editor_.selected())};
+    }
+
+    template <class Run, class Enabled>
+    void button(const char* name, const char* label, const char* help, Run run, Enabled enabled, char key = 0) {
+        this->add_control({name, label, ControlKind::button, 0, 1, 1, {}, help, key}, [] { return 0.0; },
+                          [run](double) { run(); })
+            .enabled = enabled;
+    }
+
+    int hovered_point() const { return editor_.hovered() >= 0 ? editor_.hovered() : editor_.active(); }
+    void clear_selection() {
+        editor_.select(-1);
+        knot_editor_.select(-1);
+    }
+
+    // After the point editor added or deleted a point.
+    void point_count_changed() {
+        knot_editor_.select(-1);
+        notice_.show(refit_custom_knots(doc_.scene, doc_.scene.degree));
+    }
+
+    Result<KnotVector> knots() const { return scene_knots(doc_.scene); }
+    ControlRange domain() const {
+        const auto kv = knots();
+        return kv ? ControlRange{kv->domain_begin(), kv->domain_end()} : ControlRange{0.0, 1.0};
+    }
+    double current_u() const {
+        const ControlRange d = domain();
+        return d.min + std::clamp(doc_.t, 0.0, 1.0) * (d.max - d.min);
+    }
+    std::string degenerate_message(const std::string& err) const {
+        const std::size_t n = doc_.scene.points.size();
+        if (doc_.scene.closed && n < 3) return "A closed curve needs at least 3 control points. Double-click to add one.";
+        if (!doc_.scene.closed && n < static_cast<std::size_t>(doc_.scene.degree) + 1)
+            return too_few_points_message(doc_.scene.degree, n);
+        return "These knots cannot make a curve: " + err + ".";
+    }
+
+    TimedNotice notice_;
+    PointEditor editor_;
+    KnotEditor knot_editor_;
+
+private:
+    void set_custom_knots(std::vector<double> values) {
+        doc_.scene.knot_mode = state::KnotMode::Custom;
+        doc_.scene.knots = std::move(values);
+    }
+
+    void set_knot_mode(state::KnotMode mode) {
+        if (const std::string err = set_scene_knot_mode(doc_.scene, mode); !err.empty()) return notice_.show(err);
+        knot_editor_.select(-1);
+    }
+
+    // An edit of the knots in use (any mode; the result is custom knots).
+    template <class Edit>
+    void edit_knots(const char* what, Edit edit) {
+        const auto kv = knots();
+        if (!kv || doc_.scene.closed) return;
+        std::vector<double> values = kv->values();
+        const std::string err = edit(values, kv->control_count());
+        if (!err.empty()) return notice_.show(std::string("Cannot ") + what + ": " + err + ".");
+        set_custom_knots(std::move(values));
+    }
+
+    void select_knot(int step) {
+        const auto kv = knots();
+        if (!kv || doc_.scene.closed) return;
+        const int last = static_cast<int>(kv->values().size()) - 1;
+        const int k = knot_editor_.selected();
+        knot_editor_.select(std::clamp(k < 0 ? (step > 0 ? 0 : last) : k + step, 0, last));
+    }
+
+    using KnotEdit = std::string (KnotEditor::*)(std::vector<double>&, int, std::size_t);
+    void change_multiplicity(KnotEdit edit) {
+        edit_knots("change the multiplicity", [this, edit](std::vector<double>& v, std::size_t n) {
+            return (knot_editor_.*edit)(v, doc_.scene.degree, n);
+        });
+    }
+
+    void nudge_knot(double direction) {
+        const ControlRange d = domain();
+        edit_knots("move the knot", [&](std::vector<double>& v, std::size_t n) {
+            return knot_editor_.nudge(v, direction * 0.01 * (d.max - d.min), doc_.scene.degree, n);
+        });
+    }
+
+    // The knot editor's accessible equivalent: the knot table plus these.
+    void declare_knot_editor_controls() {
+        const auto editable = [this] { return !doc_.scene.closed && knots().ok(); };
+        this->add_control({"knot", "selected knot", ControlKind::integer, -1, 1, 1, {},
+                           "The index i of the knot tᵢ that the keys and buttons edit; -1: none."},
+                          [this] { return double(knot_editor_.selected()); },
+                          [this](double v) { knot_editor_.select(static_cast<int>(v)); })
+            .range = [this] {
+            const auto kv = knots();
+            return ControlRange{-1.0, kv ? double(kv->values().size()) - 1.0 : -1.0};
+        };
+        this->controls().back().enabled = editable;
+        const auto selected = [this, editable] {
+            const auto kv = knots();
+            return editable() && knot_editor_.selected() >= 0 &&
+                   knot_editor_.selected() < static_cast<int>(kv->values().size());
+        };
+        button("raise", "Raise multiplicity",
+               "Pulls the nearest other knot onto the selected one: one order less smooth there.",
+               [this] { change_multiplicity(&KnotEditor::raise_multiplicity); }, selected, 'm');
+        button("lower", "Lower", "Moves one copy of the selected knot halfway to the next knot.",
+               [this] { change_multiplicity(&KnotEditor::lower_multiplicity); }, selected, 'n');
+        this->add_command('[', "select the previous knot", [this] { select_knot(-1); });
+        this->add_command(']', "select the next knot", [this] { select_knot(+1); });
+        this->add_command(',', "move the selected knot left", [this] { nudge_knot(-1.0); });
+        this->add_command('.', "move the selected knot right", [this] { nudge_knot(+1.0); });
+    }
 };
 
 }  // namespace splinelab::ui

@@ -27,6 +27,18 @@ std::string subscript_name(const char* letter, std::size_t index) {
     return out;
 }
 
+// The p+1 functions non-zero on `span` at u; with weights the rational
+// R_i = N_i w_i / Σ N_j w_j.
+BasisValues active_basis(const KnotVector& kv, std::size_t span, double u, const std::vector<double>* weights) {
+    BasisValues at = cox_de_boor_basis(kv, span, u);
+    if (!weights) return at;
+    const auto pu = static_cast<std::size_t>(kv.degree());
+    double sum = 0;
+    for (std::size_t j = 0; j <= pu; ++j) sum += at[j] * (*weights)[span - pu + j];
+    for (std::size_t j = 0; j <= pu; ++j) at[j] *= (*weights)[span - pu + j] / sum;
+    return at;
+}
+
 }  // namespace
 
 // [SECTION] knot vectors
@@ -246,13 +258,8 @@ void basis_plot(const BasisPlotSpec& spec, const Theme& theme, float ui_scale, f
                             w);
         }
 
-    // The marker at u and the p+1 non-zero values there.
-    BasisValues at_u = cox_de_boor_basis(kv, span_u, u);
-    if (rational) {
-        double sum = 0;
-        for (std::size_t j = 0; j <= pu; ++j) sum += at_u[j] * (*spec.weights)[span_u - pu + j];
-        for (std::size_t j = 0; j <= pu; ++j) at_u[j] *= (*spec.weights)[span_u - pu + j] / sum;
-    }
+    // The marker at u on the p+1 non-zero functions (their values: basis_table).
+    const BasisValues at_u = active_basis(kv, span_u, u, rational ? spec.weights : nullptr);
     if (u >= x0 && u <= x1) {
         dl->AddLine({sx(u), p0.y}, {sx(u), p1.y}, theme.marker, 1.5f * ui_scale);
         for (std::size_t j = 0; j <= pu; ++j)
@@ -261,15 +268,34 @@ void basis_plot(const BasisPlotSpec& spec, const Theme& theme, float ui_scale, f
     }
     dl->PopClipRect();
     dl->AddRect(p0, p1, theme.axis);
+}
 
+ResultTable basis_table(const KnotVector& kv, double u, const std::vector<double>* weights, std::size_t wrap) {
+    const bool rational = weights && weights->size() == kv.control_count();
+    const auto pu = static_cast<std::size_t>(kv.degree());
+    const double at = kv.clamp(u);
+    const std::size_t span = kv.find_span(at);
+    const BasisValues values = active_basis(kv, span, at, rational ? weights : nullptr);
     const char* letter = rational ? "R" : "N";
+    ResultTable table{"basis-at-u", std::string("The p+1 non-zero ") + (rational ? "Rᵢ,ₚ" : "Nᵢ,ₚ") + " at u = " +
+                                        format_cell(at),
+                      {"", "value"}, {}};
     for (std::size_t j = 0; j <= pu; ++j) {
-        const std::size_t i = span_u - pu + j;
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%s %.3f", subscript_name(letter, owner(i)).c_str(), at_u[j]);
-        if (j % 3 != 0) ImGui::SameLine();
-        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(theme.series_color(static_cast<int>(owner(i)))), "%s", buf);
+        const std::size_t i = span - pu + j;
+        table.rows.push_back({subscript_name(letter, wrap ? i % wrap : i), format_cell(values[j])});
     }
+    return table;
+}
+
+ResultTable knot_table(const KnotVector& kv, const KnotWindow& window, int selected) {
+    const std::vector<double>& t = kv.values();
+    ResultTable table{"knots", "Knot vector (the knots in view; ▶ selected)", {"", "tᵢ", "multiplicity"}, {}};
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (t[i] < window.x0 || t[i] > window.x1) continue;
+        const std::string mark = static_cast<int>(i) == selected ? "▶ " : "";
+        table.rows.push_back({mark + subscript_name("t", i), format_cell(t[i]), std::to_string(kv.multiplicity(t[i]))});
+    }
+    return table;
 }
 
 // [SECTION] knot editor
@@ -398,6 +424,19 @@ std::string KnotEditor::raise_multiplicity(std::vector<double>& knots, int degre
         }
     }
     return "no neighbouring knot can join this one without emptying the domain";
+}
+
+std::string KnotEditor::nudge(std::vector<double>& knots, double delta, int degree, std::size_t control_count) {
+    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return "select a knot first";
+    const auto k = static_cast<std::size_t>(selected_);
+    std::vector<double> candidate = knots;
+    // Between its neighbours, like a drag: the order of the knots never changes.
+    candidate[k] = std::clamp(knots[k] + delta, k > 0 ? knots[k - 1] : -1e300,
+                              k + 1 < knots.size() ? knots[k + 1] : 1e300);
+    if (candidate[k] == knots[k]) return "this knot is against its neighbour";
+    if (auto valid = KnotVector::from_values(candidate, degree, control_count); !valid) return valid.error();
+    knots = std::move(candidate);
+    return "";
 }
 
 std::string KnotEditor::lower_multiplicity(std::vector<double>& knots, int degree, std::size_t control_count) {

@@ -15,6 +15,7 @@
 #include "state/curve_scene.hpp"
 #include "ui/canvas.hpp"
 #include "ui/point_editor.hpp"
+#include "ui/result_table.hpp"
 
 namespace splinelab::ui {
 
@@ -64,8 +65,14 @@ struct BasisPlotSpec {
 };
 
 // All N_(i,p) (or R_(i,p)) visible in the window, the p+1 non-zero ones at u
-// drawn bold with their values listed below, the others faded.
+// drawn bold, the others faded.
 void basis_plot(const BasisPlotSpec& spec, const Theme& theme, float ui_scale, float height);
+
+// The values of the p+1 non-zero functions at u (rational with `weights`;
+// closed curves: function i named after point i % wrap).
+ResultTable basis_table(const KnotVector& knots, double u, const std::vector<double>* weights, std::size_t wrap);
+// The knots in `window`: the knot editor's accessible equivalent.
+ResultTable knot_table(const KnotVector& knots, const KnotWindow& window, int selected);
 
 // [SECTION] knot editor
 
@@ -85,6 +92,8 @@ public:
     // halfway to the next distinct knot. Return "" or why not.
     std::string raise_multiplicity(std::vector<double>& knots, int degree, std::size_t control_count);
     std::string lower_multiplicity(std::vector<double>& knots, int degree, std::size_t control_count);
+    // Moves the selected knot by delta, kept between its neighbours: "" or why not.
+    std::string nudge(std::vector<double>& knots, double delta, int degree, std::size_t control_count);
 
 private:
     PointEditor editor_;

@@ -29,6 +29,26 @@ using state::KnotMode;
 constexpr int kMaxDemoDegree = 5;
 constexpr double kMinWeight = 0.01, kMaxWeight = 100.0;
 
+// Until this demo moves to the declarative model (next commit): the u sweep
+// the shared base now declares as controls.
+struct ParameterSweep {
+    double t = 0.0;
+    bool playing = false;
+    void advance(double dt) {
+        if (!playing) return;
+        t += dt * 0.08;
+        if (t > 1.0) t -= 1.0;
+    }
+    double u(double a, double b) const { return a + std::clamp(t, 0.0, 1.0) * (b - a); }
+    void controls(double a, double b) {
+        float uf = static_cast<float>(u(a, b));
+        if (ImGui::SliderFloat("u", &uf, static_cast<float>(a), static_cast<float>(b), "%.3f"))
+            t = std::clamp((double(uf) - a) / (b - a), 0.0, 1.0);
+        ImGui::SameLine();
+        if (ImGui::Button(playing ? "Pause" : "Play")) playing = !playing;
+    }
+};
+
 // The conic c + cos(a) U + sin(a) V a preset was built from.
 struct Conic {
     glm::dvec2 center, axis_u, axis_v;
@@ -138,7 +158,11 @@ public:
         if (ks >= 0 && ks < static_cast<int>(knots.size())) {
             ImGui::Text("t%d = %.3f, multiplicity %d", ks, knots[std::size_t(ks)],
                         static_cast<int>(std::count(knots.begin(), knots.end(), knots[std::size_t(ks)])));
-            const auto err = multiplicity_buttons(knot_editor_, knots, scene_.degree, scene_.points.size());
+            std::optional<std::string> err;
+            if (ImGui::Button("Raise multiplicity"))
+                err = knot_editor_.raise_multiplicity(knots, scene_.degree, scene_.points.size());
+            ImGui::SameLine();
+            if (ImGui::Button("Lower")) err = knot_editor_.lower_multiplicity(knots, scene_.degree, scene_.points.size());
             if (err && err->empty()) {
                 scene_.knot_mode = KnotMode::Custom;
                 scene_.knots = knots;
@@ -237,13 +261,15 @@ public:
         auto parsed = state::parse_curve_scene<glm::dvec2>({"nurbs", doc});
         if (!parsed) return parsed.error();
         Scene scene = std::get<Scene>(parsed.value());
-        if (auto err = check_demo_degree(scene, kMaxDemoDegree); !err.empty()) return err;
+        if (scene.degree > kMaxDemoDegree) return "\"degree\" must be between 1 and 5 in this demo";
         if (scene.closed) return "\"closed\" NURBS curves are not available; use clamped knots (see the circle presets)";
         if (scene.points.size() < 2) return "\"points\" must hold at least 2 points";
         for (std::size_t i = 0; i < scene.weights.size(); ++i)
             if (scene.weights[i] < kMinWeight || scene.weights[i] > kMaxWeight)
                 return "\"weights\"[" + std::to_string(i) + "] must be between 0.01 and 100";
-        if (auto err = check_custom_knots(scene); !err.empty()) return err;
+        if (scene.knot_mode == KnotMode::Custom)
+            if (auto kv = KnotVector::from_values(scene.knots, scene.degree, scene.points.size()); !kv)
+                return "\"knots\": " + kv.error();
         auto ref = read_reference(doc);
         if (!ref) return ref.error();
         auto t = state::read_number(doc, "t", 0.1, 0.0, 1.0);
@@ -315,7 +341,7 @@ public:
     }
 
     std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const override {
-        if (scene_.points.size() > 400) return std::nullopt;
+        if (scene_.points.size() > kMaxInspectedPoints) return std::nullopt;
         const auto curve = build();
         if (!curve) return std::nullopt;
         return piecewise_from(curve.value());
@@ -364,7 +390,7 @@ private:
 
     void set_degree(int p) {
         knot_editor_.select(-1);
-        notice_.show(set_scene_degree(scene_, p, kMaxDemoDegree));
+        notice_.show(set_scene_degree(scene_, std::min(p, kMaxDemoDegree)));
     }
 
     void set_knot_mode(KnotMode mode) {
