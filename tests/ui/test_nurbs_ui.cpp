@@ -125,6 +125,20 @@ TEST_CASE("nurbs: bad states are refused with the field named, degenerate ones k
     CHECK(svg.find("nan") == std::string::npos);
 }
 
+TEST_CASE("nurbs: weights above 100 load as the state reader accepts them; the weight control edits one") {
+    UiHarness ui("nurbs");
+    const Json pts = {{-2, 0}, {0, 2}, {2, 0}};
+    REQUIRE(ui.set_state(doc({{"points", pts}, {"weights", {1, 250, 1}}, {"degree", 2}})) == "");
+    ui.frames(2);
+    CHECK(ui.state()["weights"][1] == 250.0);
+    CHECK(ui.export_svg().find("nan") == std::string::npos);
+    CHECK_FALSE(ui.app().set_control("weight", 2.0).ok());  // no point selected
+    ui.click(ui.handles()[1]);
+    REQUIRE(ui.app().set_control("weight", 0.5).ok());
+    CHECK(ui.state()["weights"][1] == 0.5);
+    CHECK(ui.set_state(ui.state()) == "");
+}
+
 TEST_CASE("nurbs: every preset loads; the conic presets are exact") {
     const auto presets = demo_info("nurbs").presets;
     CHECK(presets.size() >= 6);
