@@ -122,8 +122,10 @@ protected:
         BasisPlotSpec spec{title, &kv.value(), knot_window(*kv, current_u()), current_u(), hovered,
                            closed ? doc_.scene.points.size() : 0, weights};
         basis_plot(spec, th, s, 130.0f * s);
+        ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(closed ? "Knots (uniform while closed)"
                                    : "Knots: drag a marker; stacked = multiple. Keys [ ] select, , . nudge");
+        ImGui::PopTextWrapPos();
         std::vector<double> values = kv->values();
         if (knot_editor_.update(values, doc_.scene.degree, kv->control_count(), current_u(), spec.window, !closed, th,
                                 s))

@@ -59,7 +59,7 @@ class NurbsDemo final : public KnotSceneDemo<Doc> {
 public:
     NurbsDemo() {
         declare_knot_controls();
-        add_control({"weight", "weight of the selected point", ControlKind::number, kMinWeight, kMaxWeight, 0.1, {},
+        add_control({"weight", "weight wᵢ", ControlKind::number, kMinWeight, kMaxWeight, 0.1, {},
                      "wᵢ of the selected point: larger pulls the curve towards it.", 0, "%.4g"},
                     [this] { return selected_point() ? doc_.scene.weights[std::size_t(editor_.selected())] : 1.0; },
                     [this](double v) {
