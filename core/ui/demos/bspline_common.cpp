@@ -53,12 +53,6 @@ Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
     return scene;
 }
 
-std::string too_few_points_message(int degree, std::size_t n) {
-    const auto need = static_cast<std::size_t>(degree) + 1;
-    return "Degree " + std::to_string(degree) + " needs at least " + std::to_string(need) +
-           " control points, there are " + std::to_string(n) + ". Double-click to add points, or lower the degree.";
-}
-
 // [SECTION] canvas
 
 void draw_point_at_u(Canvas& canvas, glm::dvec2 c, double u) {

@@ -45,8 +45,6 @@ std::string set_scene_knot_mode(KnotScene& scene, state::KnotMode mode);
 // The scene of `demo` with at least 2 points and, if custom, valid knots.
 Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
                                   const std::vector<std::string>& extra_fields);
-// The message for an open curve with fewer than p + 1 points.
-std::string too_few_points_message(int degree, std::size_t n);
 
 // [SECTION] canvas
 
@@ -178,8 +176,10 @@ protected:
     std::string degenerate_message(const std::string& err) const {
         const std::size_t n = doc_.scene.points.size();
         if (doc_.scene.closed && n < 3) return "A closed curve needs at least 3 control points. Double-click to add one.";
-        if (!doc_.scene.closed && n < static_cast<std::size_t>(doc_.scene.degree) + 1)
-            return too_few_points_message(doc_.scene.degree, n);
+        const int p = doc_.scene.degree;
+        if (!doc_.scene.closed && n < static_cast<std::size_t>(p) + 1)
+            return "Degree " + std::to_string(p) + " needs at least " + std::to_string(p + 1) +
+                   " control points, there are " + std::to_string(n) + ". Double-click to add points, or lower the degree.";
         return "These knots cannot make a curve: " + err + ".";
     }
 

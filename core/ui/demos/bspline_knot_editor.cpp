@@ -8,7 +8,6 @@
 
 #include "math/bspline_basis.hpp"
 #include "ui/function_plot.hpp"
-#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -102,18 +101,6 @@ KnotWindow knot_window(const KnotVector& knots, double u) {
     const std::size_t lo = s >= 16 ? s - 16 : 0;
     const std::size_t hi = std::min(t.size() - 1, s + 17);
     return {t[lo], t[hi]};
-}
-
-bool knot_mode_radios(state::KnotMode& mode) {
-    int m = static_cast<int>(mode);
-    bool changed = false;
-    const char* labels[] = {"uniform", "open uniform", "custom"};
-    for (int i = 0; i < 3; ++i) {
-        if (i > 0) same_line_if_fits(radio_width(labels[i]));
-        changed |= ImGui::RadioButton(labels[i], &m, i);
-    }
-    if (changed) mode = static_cast<state::KnotMode>(m);
-    return changed;
 }
 
 std::vector<std::string> point_names(const View2D& view, const std::vector<glm::dvec2>& points) {

@@ -39,10 +39,6 @@ struct KnotWindow {
 };
 KnotWindow knot_window(const KnotVector& knots, double u);
 
-// Radio buttons for the three knot modes, wrapping onto a new line when the
-// panel is narrow. Returns true when the choice changed.
-bool knot_mode_radios(state::KnotMode& mode);
-
 // "P0", "P1", ...; a point drawn on top of an earlier one (within 3 pixels of
 // its predecessor or of P0, as where a closed-looking curve ends) is named
 // with it, "P0 = P8", and gets "" itself, so labels never overprint.
