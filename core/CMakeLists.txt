@@ -15,16 +15,21 @@ add_library(splinelab::state ALIAS splinelab_state)
 target_link_libraries(splinelab_state PUBLIC splinelab_math PRIVATE splinelab_warnings)
 
 # ---- the embedded UI font: DejaVu Sans from fonts-dejavu-core, subset to the
-# glyphs the UI draws (Latin, Greek, math symbols) to keep the download small.
+# glyphs the UI can draw: the blocks in ui/font_glyphs.txt (for text that
+# comes from a scene file) and every character written in the core's sources
+# (labels, formulas, messages), so a new label never shows a missing glyph.
 set(font_source "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 set(font_subset "${CMAKE_CURRENT_BINARY_DIR}/DejaVuSans-subset.ttf")
 set(font_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp")
 find_program(PYFTSUBSET pyftsubset REQUIRED)
+file(GLOB_RECURSE font_text_sources CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp")
+list(TRANSFORM font_text_sources PREPEND "--text-file=" OUTPUT_VARIABLE font_text_args)
 add_custom_command(OUTPUT "${font_subset}"
   COMMAND "${PYFTSUBSET}" "${font_source}" --output-file=${font_subset}
-          "--unicodes-file=${CMAKE_CURRENT_SOURCE_DIR}/ui/font_glyphs.txt"
-          --layout-features= --no-hinting --desubroutinize
-  DEPENDS "${font_source}" "${CMAKE_CURRENT_SOURCE_DIR}/ui/font_glyphs.txt"
+          "--unicodes-file=${CMAKE_CURRENT_SOURCE_DIR}/ui/font_glyphs.txt" ${font_text_args}
+          --layout-features= --no-hinting --desubroutinize --drop-tables+=FFTM,GDEF,GPOS,GSUB,kern,name,post
+  DEPENDS "${font_source}" "${CMAKE_CURRENT_SOURCE_DIR}/ui/font_glyphs.txt" ${font_text_sources}
   COMMENT "Subsetting DejaVu Sans")
 add_custom_command(OUTPUT "${font_cpp}"
   COMMAND "${CMAKE_COMMAND}" -DINPUT=${font_subset} -DOUTPUT=${font_cpp} -DSYMBOL=embedded_font

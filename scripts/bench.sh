@@ -54,5 +54,6 @@ BENCH_EMXX=$(em++ --version | sed -n 1p) \
 BENCH_NODE=$(node --version) \
 BENCH_LOAD_BEFORE=$load_before BENCH_LOAD_AFTER=$load_after BENCH_RUNS=$runs \
 BENCH_NATIVE_CMD=$native_cmd BENCH_WASM_CMD=$wasm_cmd \
-  node scripts/bench_report.mjs "$out/native.jsonl" "$out/wasm.jsonl" >BENCHMARKS.md
+  node scripts/bench_report.mjs "$out/native.jsonl" "$out/wasm.jsonl" >"$out/BENCHMARKS.md"
+mv "$out/BENCHMARKS.md" BENCHMARKS.md  # after the report has read the hand-written part
 echo "[bench] wrote BENCHMARKS.md"

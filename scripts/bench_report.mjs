@@ -157,4 +157,10 @@ if (fs.existsSync(monkey)) {
   out.push('|---|---|---|');
   for (const [id, r] of Object.entries(m)) out.push(`| ${id} | ${r.actions} | ${r.peak_heap_mib} MiB |`);
 }
+// Sections written by hand (the web module's bytes and load time, issue 11)
+// follow this marker in BENCHMARKS.md and are carried over unchanged.
+const marker = '<!-- hand-written sections below: kept by scripts/bench_report.mjs -->';
+const previous = path.join(root, 'BENCHMARKS.md');
+const kept = fs.existsSync(previous) ? fs.readFileSync(previous, 'utf8').split(marker)[1] : undefined;
+if (kept !== undefined) out.push('', marker + kept.replace(/\n+$/, ''));
 console.log(out.join('\n'));

@@ -6,6 +6,8 @@
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
+import crypto from 'node:crypto';
+import zlib from 'node:zlib';
 
 function arg(name) {
   const i = process.argv.indexOf(name);
@@ -28,7 +30,7 @@ const mod = await createSplineLab({ print: () => {}, printErr: () => {} });
 const demos = JSON.parse(mod.ccall('splinelab_demos', 'string', [], []));
 if (!demos.length) throw new Error('the registry has no demos');
 
-fs.mkdirSync(out, { recursive: true });
+fs.mkdirSync(path.join(out, 'offline'), { recursive: true });
 const pageTemplate = fs.readFileSync(path.join(templates, 'demo.html'), 'utf8');
 // The explanation is the demo's own text (the same as its in-app panel);
 // formulas are LaTeX rendered to MathML now, so pages need no math library.
@@ -37,11 +39,50 @@ const paragraphs = (text) => String(text || '').split(/\n\s*\n/).filter((p) => p
   .map((p) => `    <p>${escapeHtml(p.trim())}</p>`).join('\n');
 const formulas = (list) => (list || []).length === 0 ? '' : '    <div class="formulas">\n' + list.map((tex) =>
   '      <div class="formula">' + katex.renderToString(tex, { output: 'mathml', displayMode: true, throwOnError: true }) + '</div>').join('\n') + '\n    </div>';
+
+// ---- the two forms of a demo page. Online: files the browser caches across
+// pages, the module fetched early (preload) and compiled while it streams in,
+// scripts deferred so nothing blocks the first paint. Offline: one file with
+// everything inside, and a CSP that allows only what the file itself carries.
+const moduleDir = path.dirname(modulePath);
+const pageScripts = ['url-state.js', 'embed-bridge.js', 'share-panel.js', 'splinelab-page.js'];
+const read = (dir, f) => fs.readFileSync(path.join(dir, f), 'utf8');
+const shareLinks = '  <label>Link to this scene <input id="share-link" type="text" readonly></label>\n' +
+  '  <button type="button" data-copy="#share-link">Copy</button>\n' +
+  '  <label>Embed in a course page <textarea id="share-iframe" rows="3" readonly></textarea></label>\n' +
+  '  <button type="button" data-copy="#share-iframe">Copy</button>\n';
+const online = (d) => ({
+  csp: "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data: blob:; " +
+       "connect-src 'self'; base-uri 'none'; form-action 'none'",
+  head_assets: '<link rel="preload" href="splinelab.wasm" as="fetch" type="application/wasm" crossorigin>\n' +
+               '<link rel="preload" href="splinelab.js" as="script">\n<link rel="stylesheet" href="style.css">',
+  share_links: shareLinks,
+  offline_link: `<a class="offline-link" href="offline/${escapeHtml(d.id)}.html" download="spline-lab-${escapeHtml(d.id)}.html">Download for offline use</a>`,
+  body_scripts: ['splinelab.js', ...pageScripts].map((f) => `<script src="${f}" defer></script>`).join('\n'),
+});
+const sha256 = (text) => "'sha256-" + crypto.createHash('sha256').update(text, 'utf8').digest('base64') + "'";
+// Inline code must not close its own element early.
+const inlineSafe = (text) => {
+  if (/<\/(script|style)/i.test(text)) throw new Error('inline code contains a closing tag');
+  return text;
+};
+const offlineScripts = [read(moduleDir, 'splinelab.js'), read(templates, 'offline-module.js'),
+  ...pageScripts.map((f) => read(templates, f))].map(inlineSafe);
+const offlineStyle = inlineSafe(read(templates, 'style.css'));
+const wasmPacked = zlib.gzipSync(fs.readFileSync(path.join(moduleDir, 'splinelab.wasm')), { level: 9 }).toString('base64');
+const offline = () => ({
+  csp: `default-src 'none'; script-src ${offlineScripts.map(sha256).join(' ')} 'wasm-unsafe-eval'; ` +
+       `style-src ${sha256(offlineStyle)}; img-src data: blob:; base-uri 'none'; form-action 'none'`,
+  head_assets: `<style>${offlineStyle}</style>`,
+  share_links: '',
+  offline_link: '',
+  body_scripts: `<script type="application/octet-stream" id="splinelab-wasm">${wasmPacked}</script>\n` +
+                offlineScripts.map((code) => `<script>${code}</script>`).join('\n'),
+});
 for (const d of demos) {
-  fs.writeFileSync(path.join(out, `${d.id}.html`), fill(pageTemplate, {
-    id: escapeHtml(d.id), title: escapeHtml(d.title),
-    explanation: paragraphs(d.explanation), formulas: formulas(d.formulas),
-  }));
+  const values = { id: escapeHtml(d.id), title: escapeHtml(d.title), explanation: paragraphs(d.explanation), formulas: formulas(d.formulas) };
+  fs.writeFileSync(path.join(out, `${d.id}.html`), fill(pageTemplate, { ...values, ...online(d) }));
+  fs.writeFileSync(path.join(out, 'offline', `${d.id}.html`), fill(pageTemplate, { ...values, ...offline() }));
 }
 // Thumbnails: each demo's default scene drawn by the same code as the app,
 // recorded as SVG without a window (core/ui/thumbnail.hpp).
@@ -51,13 +92,37 @@ for (const d of demos) {
   if (!svg.startsWith('<?xml')) throw new Error(`no thumbnail for ${d.id}`);
   fs.writeFileSync(path.join(out, 'thumbs', `${d.id}.svg`), svg);
 }
-const cards = demos.map((d) =>
-  `    <li><a href="${escapeHtml(d.id)}.html"><img src="thumbs/${escapeHtml(d.id)}.svg" alt="" width="480" height="300" loading="lazy">` +
+// The gallery, online and as the offline folder's index (thumbnails inline).
+const galleryTemplate = fs.readFileSync(path.join(templates, 'index.html'), 'utf8');
+const thumb = (d, inline) => inline
+  ? 'data:image/svg+xml;base64,' + fs.readFileSync(path.join(out, 'thumbs', `${d.id}.svg`)).toString('base64')
+  : `thumbs/${escapeHtml(d.id)}.svg`;
+const cards = (inline) => demos.map((d) =>
+  `    <li><a href="${escapeHtml(d.id)}.html"><img src="${thumb(d, inline)}" alt="" width="480" height="300" loading="lazy">` +
   `<h2>${escapeHtml(d.title)}</h2><p>${escapeHtml(d.summary)}</p></a></li>`).join('\n');
-fs.writeFileSync(path.join(out, 'index.html'), fill(fs.readFileSync(path.join(templates, 'index.html'), 'utf8'), { cards }));
+const archiveName = 'spline-lab-offline.zip';
+const offlineIndex = fill(galleryTemplate, {
+  csp: `default-src 'none'; style-src ${sha256(offlineStyle)}; img-src data:; base-uri 'none'; form-action 'none'`,
+  head_assets: `<style>${offlineStyle}</style>`,
+  offline_note: '  <p class="lead">Offline copies: each page is one file that runs from disk, without a network.</p>',
+  cards: cards(true),
+});
+fs.writeFileSync(path.join(out, 'offline', 'index.html'), offlineIndex);
+// One archive of every offline page, for a course's file area (fflate from npm).
+const { zipSync, strToU8 } = require('fflate');
+const files = { 'spline-lab/index.html': strToU8(offlineIndex) };
+for (const d of demos) files[`spline-lab/${d.id}.html`] = fs.readFileSync(path.join(out, 'offline', `${d.id}.html`));
+const archive = zipSync(files, { level: 9, mtime: new Date('2026-01-01T00:00:00Z') });
+fs.writeFileSync(path.join(out, archiveName), archive);
+fs.writeFileSync(path.join(out, 'index.html'), fill(galleryTemplate, {
+  csp: "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'",
+  head_assets: '<link rel="stylesheet" href="style.css">',
+  offline_note: `  <p class="offline-all"><a href="${archiveName}" download>Download every demo for offline use</a> ` +
+                `(zip, ${(archive.length / 1048576).toFixed(1)} MB: one HTML file per demo that runs from disk, without a network)</p>`,
+  cards: cards(false),
+}));
 
-for (const f of ['style.css', 'splinelab-page.js', 'url-state.js', 'embed-bridge.js', 'share-panel.js']) fs.copyFileSync(path.join(templates, f), path.join(out, f));
-const moduleDir = path.dirname(modulePath);
+for (const f of ['style.css', ...pageScripts]) fs.copyFileSync(path.join(templates, f), path.join(out, f));
 for (const f of ['splinelab.js', 'splinelab.wasm']) fs.copyFileSync(path.join(moduleDir, f), path.join(out, f));
 fs.writeFileSync(path.join(out, 'demos.json'), JSON.stringify(demos, null, 2) + '\n');
-console.log(`site: ${demos.length} demo page(s) + index.html in ${out}`);
+console.log(`site: ${demos.length} demo page(s) + index.html in ${out}, offline copies in ${path.join(out, 'offline')}`);

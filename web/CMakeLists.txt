@@ -3,8 +3,10 @@
 add_executable(splinelab_web main.cpp)
 set_target_properties(splinelab_web PROPERTIES OUTPUT_NAME splinelab SUFFIX ".js")
 target_link_libraries(splinelab_web PRIVATE splinelab_ui splinelab_imgui_backends)
+include(WasmSiteSize)
+splinelab_size_optimize(splinelab_web splinelab_ui splinelab_state splinelab_imgui splinelab_imgui_backends)
 target_link_options(splinelab_web PRIVATE
-  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  -Oz -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432
   -sMODULARIZE=1 -sEXPORT_NAME=createSplineLab -sINVOKE_RUN=0 -sEXIT_RUNTIME=0
   -sENVIRONMENT=web,node -sDYNAMIC_EXECUTION=0

@@ -1,17 +1,24 @@
-// Web budgets (issue: "within measured budgets"), measured in headless chromium:
-//   - bytes transferred for a first visit to one demo page     <= 1 MB (gzip)
-//   - new bytes for a second demo page after the first          <= 100 KB
-//   - navigation to the first drawn frame                       <= 1.5 s
+// Web budgets (issue 11: lecture-hall ready), measured in headless chromium:
+//   - bytes transferred for a first visit to one demo page (gzip)  enforced at
+//     FIRST_VISIT_KIB; the goal is 450 KiB
+//   - the wasm module alone (gzip, level 9)                         enforced at
+//     MODULE_KIB; the goal is 400 KiB
+//   - new bytes for a second demo page after the first             <= 100 KB
+//   - one offline copy (offline/<id>.html, on disk)                 <= 1.2 MiB
+//   - navigation to the first drawn frame, empty cache              goal 1.0 s
 //   - CPU time of a frame's own work (update + tessellation + ImGui), mean
 //     over 120 frames, B-spline demo with all overlays: 1,000 points <= 8 ms,
 //     10,000 points <= 16 ms
-// Byte budgets are deterministic and fail the test when missed. Times depend
-// on the machine and its load, so they are reported (and marked) but never
-// fail a test: speed is for BENCHMARKS.md, not for timed tests.
+// Byte budgets are deterministic and fail the test when missed; the enforced
+// byte limits sit at what the build reaches now, so that a regression fails,
+// and the goals are reported beside them. Times depend on the machine and its
+// load, so they are reported (and marked) but never fail a test: speed is
+// for BENCHMARKS.md, not for timed tests.
 //   node tests/browser/budgets.mjs --site build/wasm/site [--report budgets.json] [--markdown budgets.md]
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
+import zlib from 'node:zlib';
 import { launchBrowser, serveSite, option, readDemos, waitFrames } from './harness.mjs';
 
 const site = path.resolve(option('--site', 'build/wasm/site'));
@@ -35,6 +42,8 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
+const FIRST_VISIT_KIB = 580;
+const MODULE_KIB = 520;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
@@ -48,12 +57,23 @@ const first = demos.includes('bezier') ? 'bezier' : demos[0];
 const second = demos.find((d) => d !== first) || first;
 const visit1 = await transferred(page, () => page.goto(`${server.url}${first}.html`));
 await waitFrames(page, 3);
-add(`first visit to ${first}.html`, Math.round(visit1.bytes / 1024), 'KiB', 1000, true);
+add(`first visit to ${first}.html`, Math.round(visit1.bytes / 1024), 'KiB', FIRST_VISIT_KIB, true);
+add(`first visit to ${first}.html, goal`, Math.round(visit1.bytes / 1024), 'KiB', 450, false);
+const moduleGzip = zlib.gzipSync(fs.readFileSync(path.join(site, 'splinelab.wasm')), { level: 9 }).length;
+add('wasm module (gzip)', Math.round(moduleGzip / 1024), 'KiB', MODULE_KIB, true);
+add('wasm module (gzip), goal', Math.round(moduleGzip / 1024), 'KiB', 400, false);
+const offlineBytes = fs.statSync(path.join(site, 'offline', `${first}.html`)).size;
+add(`offline copy offline/${first}.html (on disk)`, Math.round(offlineBytes / 1024), 'KiB', 1229, true);
 const firstFrameMs = await page.evaluate(() => globalThis.splinelabPage.firstFrameMs);
+const timing = await page.evaluate(() => ({ ...globalThis.splinelabPage.timing,
+  responseEndMs: performance.getEntriesByType('navigation')[0].responseEnd,
+  domContentLoadedMs: performance.getEntriesByType('navigation')[0].domContentLoadedEventEnd,
+  wasmResponseEndMs: (performance.getEntriesByType('resource').find((e) => e.name.endsWith('.wasm')) || {}).responseEnd }));
+console.log('first visit milestones (ms since navigation start):', JSON.stringify(timing, (k, v) => (typeof v === 'number' ? Math.round(v) : v)));
 const visit2 = await transferred(page, () => page.goto(`${server.url}${second}.html`));
 await waitFrames(page, 3);
 add(`then ${second}.html (new bytes)`, Math.round(visit2.bytes / 1024), 'KiB', 100, true);
-add('navigation to first drawn frame', Math.round(firstFrameMs), 'ms', 1500, false);
+add('navigation to first drawn frame, empty cache', Math.round(firstFrameMs), 'ms', 1000, false);
 
 // Frame cost with many points and every overlay on.
 async function frameCost(count) {
@@ -85,7 +105,7 @@ await browser.close();
 await server.close();
 
 const load = fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
-if (reportPath) fs.writeFileSync(reportPath, JSON.stringify({ load, rows, first_visit: visit1.urls, second_visit: visit2.urls }, null, 2) + '\n');
+if (reportPath) fs.writeFileSync(reportPath, JSON.stringify({ load, rows, timing, first_visit: visit1.urls, second_visit: visit2.urls }, null, 2) + '\n');
 if (markdownPath) {
   const md = ['| budget | measured | limit | status |', '| --- | --- | --- | --- |',
     ...rows.map((r) => `| ${r.name} | ${r.value} ${r.unit} | ${r.goal} ${r.unit} | ${r.met ? 'met' : '**MISSED**'} |`),

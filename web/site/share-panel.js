@@ -1,6 +1,7 @@
 // The Share panel: a link and an <iframe> snippet that carry the current
-// state in the fragment. Text only: nothing from the URL or the state is ever
-// inserted as HTML.
+// state in the fragment (online pages only: a file:// link means nothing to
+// anyone else), and the scene as a JSON file to save and open again. Text
+// only: nothing from the URL or the state is ever inserted as HTML.
 (function () {
   'use strict';
   function install(page) {
@@ -12,6 +13,7 @@
     const title = document.title;
 
     async function refresh() {
+      if (!link || !snippet) return;
       const encoded = await SplineLabUrlState.encode(JSON.stringify(page.getState()));
       const base = new URL(location.href);
       base.hash = 's=' + encoded;
@@ -37,6 +39,11 @@
         setTimeout(() => { b.textContent = 'Copy'; }, 1500);
       });
     }
+    panel.querySelector('#share-save').addEventListener('click', () => {
+      const json = JSON.stringify(page.getState(), null, 2) + '\n';
+      page.download(`${document.body.dataset.demo}-scene.json`, 'application/json', new TextEncoder().encode(json));
+    });
+    panel.querySelector('#share-open').addEventListener('click', () => page.importState());
     panel.querySelector('#share-close').addEventListener('click', () => { panel.hidden = true; });
   }
   globalThis.SplineLabShare = { install };

@@ -1,7 +1,7 @@
 // Starts the Spline Lab module on a demo page: checks WebGL 2, reads the
 // options from the query and the scene from the fragment, passes them to main,
 // keeps the fragment in step with edits, and serves the module's requests
-// (downloads, full screen, import, PNG). Shows a readable message instead of a
+// (downloads, full screen, import, PNG), online and in an offline copy. Shows a readable message instead of a
 // blank canvas when anything fails. window.splinelabPage is the API the embed
 // bridge and the browser tests use.
 (function () {
@@ -104,12 +104,20 @@
     }, 300);
   }
 
-  Promise.all([stateFromLink(), createSplineLab({
+  // Online, emscripten compiles the module while it downloads (streaming,
+  // application/wasm, started early by the page's preload hint); an offline
+  // copy hands it the bytes it carries inside (web/site/offline-module.js).
+  const offline = globalThis.SplineLabOffline;
+  const moduleOptions = {
     canvas,
     print: (text) => console.log(text),
     printErr: (text) => console.warn(text),
     onAbort: (what) => fail('The demo stopped unexpectedly (' + what + '). Reload the page to start again.'),
-  })]).then(([, mod]) => {
+  };
+  const started = offline
+    ? offline.wasmBinary().then((wasmBinary) => createSplineLab({ ...moduleOptions, wasmBinary }))
+    : createSplineLab(moduleOptions);
+  Promise.all([stateFromLink(), started]).then(([, mod]) => {
     const call = (name, ...a) => mod.ccall(name, 'string', a.map(() => 'string'), a);
     page.module = mod;
     page.getState = () => JSON.parse(call('splinelab_get_state'));
@@ -120,7 +128,10 @@
     page.notice = () => call('splinelab_notice');
     page.frameMs = () => mod.ccall('splinelab_frame_ms', 'number', [], []);
     page.heapBytes = () => mod.ccall('splinelab_heap_bytes', 'number', [], []);
+    // Milestones since navigation start, for the budget test's report.
+    page.timing = { moduleReadyMs: performance.now() };
     mod.callMain(args);
+    page.timing.mainDoneMs = performance.now();
     const firstFrame = () => {
       if (page.frameCount() > 0) page.firstFrameMs = performance.now();  // since navigation start
       else requestAnimationFrame(firstFrame);

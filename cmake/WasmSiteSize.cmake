@@ -1,0 +1,16 @@
+# Size-oriented flags for the browser module (issue 11: a first visit of at
+# most 450 KiB gzip). Everything the page runs is compiled for size, except
+# the spline math, which keeps the speed flags it is benchmarked with
+# (tests/bench links splinelab_math only, at -O3). Exceptions are off in
+# emscripten's default build already (no catching); the core reports errors
+# as values (splinelab::Result) and never catches, so the page's own code is
+# compiled without them too. splinelab_state is shared with the wasm unit
+# tests, which are built with exceptions for doctest: size only there.
+function(splinelab_size_optimize)
+  foreach(target ${ARGN})
+    target_compile_options(${target} PRIVATE -Oz)
+    if(NOT target STREQUAL "splinelab_state")
+      target_compile_options(${target} PRIVATE -fno-exceptions)
+    endif()
+  endforeach()
+endfunction()
