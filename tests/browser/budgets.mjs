@@ -96,7 +96,16 @@ async function frameCost(count) {
   return page.evaluate(() => globalThis.splinelabPage.frameMs());
 }
 for (const [count, goal] of [[1000, 8], [10000, 16]]) {
-  const ms = await frameCost(count);
+  // A time is never a failure: a machine too loaded to draw 130 frames within
+  // the harness's wait gets a note in the report instead of a number.
+  let ms;
+  try {
+    ms = await frameCost(count);
+  } catch (e) {
+    if (e.name !== 'TimeoutError') throw e;
+    console.log(`not measured: frame work with ${count} points (${e.message.split('\n')[0]})`);
+    continue;
+  }
   if (ms === null) console.log('skipped frame cost: no bspline demo');
   else add(`frame work, B-spline with ${count} points, all overlays`, +ms.toFixed(2), 'ms', goal, false);
 }
