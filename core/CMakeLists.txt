@@ -17,13 +17,15 @@ target_link_libraries(splinelab_state PUBLIC splinelab_math PRIVATE splinelab_wa
 # ---- the embedded UI font: DejaVu Sans from fonts-dejavu-core, subset to the
 # glyphs the UI can draw: the blocks in ui/font_glyphs.txt (for text that
 # comes from a scene file) and every character written in the core's sources
-# (labels, formulas, messages), so a new label never shows a missing glyph.
+# and the two shells (labels, formulas, messages), so a new label never shows
+# a missing glyph.
 set(font_source "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 set(font_subset "${CMAKE_CURRENT_BINARY_DIR}/DejaVuSans-subset.ttf")
 set(font_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp")
 find_program(PYFTSUBSET pyftsubset REQUIRED)
 file(GLOB_RECURSE font_text_sources CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp")
+  "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp"
+  "${PROJECT_SOURCE_DIR}/native/*.cpp" "${PROJECT_SOURCE_DIR}/web/*.cpp")
 list(TRANSFORM font_text_sources PREPEND "--text-file=" OUTPUT_VARIABLE font_text_args)
 add_custom_command(OUTPUT "${font_subset}"
   COMMAND "${PYFTSUBSET}" "${font_source}" --output-file=${font_subset}
