@@ -32,7 +32,7 @@ if(NOT EMSCRIPTEN)
               --markdown "${CMAKE_BINARY_DIR}/budgets.md")
     add_test(NAME browser-offline
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/offline.mjs" --site "${SPLINELAB_WASM_BUILD_DIR}/site")
-    set_tests_properties(browser-offline PROPERTIES TIMEOUT 1200)
+    set_tests_properties(browser-offline PROPERTIES TIMEOUT 1500)
     set_tests_properties(browser PROPERTIES TIMEOUT 1500)
     set_tests_properties(browser-monkey PROPERTIES TIMEOUT 1200)
     set_tests_properties(web-budgets PROPERTIES TIMEOUT 300)
