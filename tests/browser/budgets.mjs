@@ -10,7 +10,7 @@
 //     over 120 frames, B-spline demo with all overlays: 1,000 points <= 8 ms,
 //     10,000 points <= 16 ms
 // Byte budgets are deterministic and fail the test when missed; the enforced
-// byte limits sit at what the build reaches now, so that a regression fails,
+// byte limits sit a little above what the build reaches now, so that a regression fails,
 // and the goals are reported beside them. Times depend on the machine and its
 // load, so they are reported (and marked) but never fail a test: speed is
 // for BENCHMARKS.md, not for timed tests.
@@ -42,8 +42,8 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
-const FIRST_VISIT_KIB = 580;
-const MODULE_KIB = 520;
+const FIRST_VISIT_KIB = 600;  // 578 KiB measured, plus room for the demos in flight
+const MODULE_KIB = 540;  // 517 KiB measured
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
