@@ -2,6 +2,9 @@
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(splinelab_unit_tests ${unit_sources})
 target_link_libraries(splinelab_unit_tests PRIVATE splinelab_state splinelab_warnings)
+target_compile_definitions(splinelab_unit_tests PRIVATE
+  SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md"
+  SPLINELAB_LIMITS_HEADER="${PROJECT_SOURCE_DIR}/core/state/limits.hpp")
 if(EMSCRIPTEN)
   target_compile_options(splinelab_unit_tests PRIVATE -fexceptions)
   target_link_options(splinelab_unit_tests PRIVATE -fexceptions
@@ -33,6 +36,19 @@ if(NOT EMSCRIPTEN)
     set_tests_properties(browser PROPERTIES TIMEOUT 1500)
     set_tests_properties(browser-monkey PROPERTIES TIMEOUT 1200)
     set_tests_properties(web-budgets PROPERTIES TIMEOUT 300)
+  endif()
+  # ---- the unit, UI and CLI tests of a sanitizer build (the "sanitize"
+  # preset, built by scripts/test.sh): ASan + UBSan, any report fails.
+  set(SPLINELAB_SANITIZE_BUILD_DIR "" CACHE PATH "A sanitize-preset build tree whose tests this native ctest also runs")
+  if(SPLINELAB_SANITIZE_BUILD_DIR)
+    set(san "${SPLINELAB_SANITIZE_BUILD_DIR}")
+    add_test(NAME sanitizers-unit COMMAND "${san}/tests/splinelab_unit_tests")
+    add_test(NAME sanitizers-ui COMMAND "${san}/tests/splinelab_ui_tests")
+    add_test(NAME sanitizers-cli
+      COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_tests.sh" "${san}/native/splinelab" "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(sanitizers-unit sanitizers-ui sanitizers-cli PROPERTIES
+      TIMEOUT 1200
+      ENVIRONMENT "ASAN_OPTIONS=abort_on_error=0:halt_on_error=1:detect_stack_use_after_return=0;UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
   endif()
   if(SPLINELAB_APPS)
     add_test(NAME cli

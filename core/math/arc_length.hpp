@@ -119,7 +119,8 @@ double gauss_legendre_speed(const Curve& curve, double a, double b) {
 }  // namespace detail
 
 // The length of the curve between parameters a and b (clamped to the domain),
-// to a relative accuracy of about `tolerance`. Negative when b < a. No heap
+// to a relative accuracy of about `tolerance` (at most 2^14 splits, so noisy
+// derivatives cost a bounded time). Negative when b < a. No heap
 // allocation: the pending intervals live on a fixed-size stack.
 template <class Curve>
 double arc_length(const Curve& curve, double a, double b, double tolerance = 1e-12) {
@@ -132,6 +133,11 @@ double arc_length(const Curve& curve, double a, double b, double tolerance = 1e-
         int depth;
     };
     constexpr int kMaxDepth = 40;
+    // Splits in all: noisy derivatives (finite differences, rounding at huge
+    // scales) may never meet a halved tolerance, and without a budget the
+    // depth limit alone would allow 2^40 intervals.
+    constexpr int kMaxSplits = 1 << 14;
+    int splits = 0;
     std::array<Pending, kMaxDepth + 2> stack;
     std::size_t top = 0;
     const double whole = detail::gauss_legendre_speed(curve, a, b);
@@ -143,10 +149,12 @@ double arc_length(const Curve& curve, double a, double b, double tolerance = 1e-
         const double mid = 0.5 * (p.a + p.b);
         const double left = detail::gauss_legendre_speed(curve, p.a, mid);
         const double right = detail::gauss_legendre_speed(curve, mid, p.b);
-        if (std::abs(left + right - p.whole) <= p.tolerance || p.depth >= kMaxDepth || !(mid > p.a && mid < p.b)) {
+        if (std::abs(left + right - p.whole) <= p.tolerance || p.depth >= kMaxDepth || splits >= kMaxSplits ||
+            !(mid > p.a && mid < p.b)) {
             total += left + right;
             continue;
         }
+        ++splits;
         // Depth first: at most one pending interval per level, so the stack cannot overflow.
         stack[top++] = {mid, p.b, right, 0.5 * p.tolerance, p.depth + 1};
         stack[top++] = {p.a, mid, left, 0.5 * p.tolerance, p.depth + 1};

@@ -1,6 +1,7 @@
 #include "hermite.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "cubic_matrix_form.hpp"
@@ -107,6 +108,18 @@ Result<HermiteSpline<P>> HermiteSpline<P>::from_tangents(std::vector<P> points, 
             return make_error("parameters must be strictly increasing: parameter[" + std::to_string(i) +
                               "] is not greater than parameter[" + std::to_string(i - 1) + "]");
         }
+    }
+    // Every segment's Bezier form b1 = p0 + h g0 / 3, b2 = p1 - h g1 / 3 must be
+    // finite, so that evaluating, converting and measuring never overflow.
+    for (std::size_t i = 1; i < params.size(); ++i) {
+        const double h = params[i] - params[i - 1];
+        if (!std::isfinite(h))
+            return make_error("parameter[" + std::to_string(i - 1) + "] to parameter[" + std::to_string(i) +
+                              "] is an interval beyond double range");
+        const auto b = hermite_on_interval(points[i - 1], points[i], tangents[i - 1], tangents[i], h).to_bezier();
+        if (!is_finite(b[1]) || !is_finite(b[2]))
+            return make_error("tangent[" + std::to_string(is_finite(b[1]) ? i : i - 1) +
+                              "] times its parameter interval is beyond double range");
     }
     return HermiteSpline(std::move(points), std::move(tangents), std::move(params));
 }

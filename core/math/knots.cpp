@@ -36,6 +36,11 @@ Result<KnotVector> KnotVector::from_values(std::vector<double> knots, int degree
     for (std::size_t i = 0; i < knots.size(); ++i) {
         if (!std::isfinite(knots[i])) return make_error("knot[" + std::to_string(i) + "] is not a finite number");
     }
+    // Basis functions divide by knot differences and samples interpolate
+    // across the whole vector, so its full span must be a finite number.
+    if (!knots.empty() && !std::isfinite(knots.back() - knots.front()))
+        return make_error("knot vector spans beyond double range (knot[" + std::to_string(knots.size() - 1) +
+                          "] - knot[0] overflows)");
     for (std::size_t i = 1; i < knots.size(); ++i) {
         if (knots[i] < knots[i - 1]) {
             return make_error("knots must be non-decreasing, but knot[" + std::to_string(i) + "] = " +

@@ -107,6 +107,11 @@ Result<LagrangeCurve<P>> LagrangeCurve<P>::from_points(std::vector<P> points, st
                               " is out of double range (too many or too clustered parameters)");
         }
     }
+    // One more common factor: the largest weight becomes 1, so no term of the
+    // barycentric sums exceeds its point.
+    double largest = 0.0;
+    for (double wi : w) largest = std::max(largest, std::abs(wi));
+    for (double& wi : w) wi /= largest;
     return LagrangeCurve(std::move(points), std::move(params), std::move(w));
 }
 
@@ -139,14 +144,30 @@ double LagrangeCurve<P>::clamp_to_domain(double t) const {
 }
 
 template <class P>
+std::size_t LagrangeCurve<P>::nearest_node(double t) const {
+    std::size_t nearest = 0;
+    for (std::size_t j = 1; j < params_.size(); ++j)
+        if (std::abs(t - params_[j]) < std::abs(t - params_[nearest])) nearest = j;
+    return nearest;
+}
+
+// The barycentric term w_j / (t - t_j) multiplied by near = t - t_k for the
+// nearest node k (a common factor of all terms, which cancels): it is then at
+// most |w_j| <= 1, so nothing overflows however close t comes to a node.
+template <class P>
+double LagrangeCurve<P>::scaled_term(std::size_t j, std::size_t k, double t) const {
+    return j == k ? weights_[j] : weights_[j] * ((t - params_[k]) / (t - params_[j]));
+}
+
+template <class P>
 P LagrangeCurve<P>::evaluate(double t) const {
     t = clamp_to_domain(t);
+    const std::size_t k = nearest_node(t);
+    if (t == params_[k]) return points_[k];
     P numerator(0.0);
     double denominator = 0.0;
     for (std::size_t j = 0; j < points_.size(); ++j) {
-        const double c = weights_[j] / (t - params_[j]);
-        // A node hit exactly (or so closely that c overflows) is the data point.
-        if (!std::isfinite(c)) return points_[j];
+        const double c = scaled_term(j, k, t);
         numerator += c * points_[j];
         denominator += c;
     }
@@ -163,17 +184,16 @@ std::vector<double> LagrangeCurve<P>::cardinal_functions(double t) const {
 template <class P>
 void LagrangeCurve<P>::cardinal_functions(double t, std::vector<double>& out) const {
     t = clamp_to_domain(t);
+    const std::size_t k = nearest_node(t);
     out.assign(points_.size(), 0.0);
+    if (t == params_[k]) {
+        out[k] = 1.0;
+        return;
+    }
     double denominator = 0.0;
     for (std::size_t j = 0; j < points_.size(); ++j) {
-        const double c = weights_[j] / (t - params_[j]);
-        if (!std::isfinite(c)) {
-            std::fill(out.begin(), out.end(), 0.0);
-            out[j] = 1.0;
-            return;
-        }
-        out[j] = c;
-        denominator += c;
+        out[j] = scaled_term(j, k, t);
+        denominator += out[j];
     }
     for (double& l : out) l /= denominator;
 }

@@ -80,6 +80,8 @@ public:
 
 private:
     LagrangeCurve(std::vector<P> points, std::vector<double> params, std::vector<double> weights);
+    std::size_t nearest_node(double t) const;
+    double scaled_term(std::size_t j, std::size_t k, double t) const;
     double clamp_to_domain(double t) const;
 
     std::vector<P> points_;

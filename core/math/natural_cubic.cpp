@@ -1,5 +1,6 @@
 #include "natural_cubic.hpp"
 
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -57,6 +58,10 @@ Result<std::vector<double>> cubic_spline_parameters(const std::vector<P>& points
                               "] coincide, so chord-length parameters give a zero interval");
         }
         params[i] = params[i - 1] + chord;
+        if (!std::isfinite(params[i])) {
+            return make_error("the chord from point[" + std::to_string(i - 1) + "] to point[" + std::to_string(j) +
+                              "] (or the running length up to it) is beyond double range");
+        }
     }
     return params;
 }

@@ -104,6 +104,13 @@ Result<NurbsCurve<P>> NurbsCurve<P>::create(std::vector<P> control, std::vector<
                           " control points, got " + std::to_string(control.size()));
     }
     if (auto e = check_weights(weights, control.size())) return *e;
+    // The homogeneous points (w P, w) are what every evaluation and the
+    // Bezier decomposition work on: they must be finite too.
+    for (std::size_t i = 0; i < control.size(); ++i) {
+        if (!is_finite(lift(control[i], weights[i])))
+            return make_error("weight[" + std::to_string(i) + "] times control point[" + std::to_string(i) +
+                              "] is beyond double range");
+    }
     return NurbsCurve(std::move(control), std::move(weights), std::move(knots));
 }
 

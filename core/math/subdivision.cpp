@@ -1,5 +1,7 @@
 #include "subdivision.hpp"
 
+#include <cmath>
+
 #include <sstream>
 #include <string>
 #include <utility>
@@ -83,6 +85,12 @@ Result<SubdivisionCurve<P>> SubdivisionCurve<P>::create(std::vector<P> polygon, 
     if (rule.scheme == SubdivisionScheme::lane_riesenfeld) reason += " of degree " + std::to_string(rule.degree);
     if (auto e = check_count(polygon, minimum_points(rule, closed), "points", reason)) return *e;
     if (auto e = check_finite(polygon, "point")) return *e;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        for (int k = 0; k < P::length(); ++k)
+            if (!(std::abs(polygon[i][k]) <= max_subdivision_coordinate))
+                return make_error("point[" + std::to_string(i) + "] has a coordinate beyond +-" +
+                                  number_text(max_subdivision_coordinate) + ", which refinement could overflow");
+    }
     return SubdivisionCurve(std::move(polygon), closed, rule);
 }
 

@@ -80,6 +80,10 @@ constexpr int max_subdivision_levels = 12;
 // No request may create more points than this (2^24, about 400 MB of dvec3):
 // beyond it the allocation itself would abort the WebAssembly build.
 constexpr std::size_t max_subdivision_points = std::size_t(1) << 24;
+// Every rule's intermediate sums stay within 8 times the largest coordinate,
+// and the four-point rule grows the polygon by at most 1 + 4w < 1.62 per
+// level (1.62^12 < 400), so coordinates up to this refine without overflow.
+constexpr double max_subdivision_coordinate = 1e300;
 
 // "Chaikin", "cubic B-spline", "four-point", "Lane-Riesenfeld".
 const char* scheme_name(SubdivisionScheme scheme);

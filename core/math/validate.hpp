@@ -18,6 +18,9 @@ inline bool is_finite(const glm::dvec2& p) { return std::isfinite(p.x) && std::i
 inline bool is_finite(const glm::dvec3& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
+inline bool is_finite(const glm::dvec4& p) {
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
+}
 
 // "what" names the input in the message, e.g. "control points".
 template <class P>

@@ -1,5 +1,9 @@
 #include "curve_scene.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+
 #include "math/bspline.hpp"
 #include "math/lagrange.hpp"
 #include "math/nurbs.hpp"
@@ -40,16 +44,44 @@ std::vector<std::string> with_common(std::vector<std::string> own, const std::ve
     return own;
 }
 
-Result<std::vector<double>> optional_numbers(const Json& doc, const char* field) {
+// Neighbouring distinct values (in increasing order) at least
+// kMinParameterGap apart; equal ones are left to the family's own checks
+// (a repeated knot is a multiplicity, a repeated parameter an error).
+std::optional<Error> check_gaps(const std::vector<double>& values, const char* field) {
+    std::vector<std::size_t> order(values.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return values[i] < values[j]; });
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        const double gap = values[order[k]] - values[order[k - 1]];
+        if (gap > 0.0 && gap < limits::kMinParameterGap) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "\"%s\"[%zu] and \"%s\"[%zu] are %g apart, closer than the limit of %g",
+                          field, std::min(order[k], order[k - 1]), field, std::max(order[k], order[k - 1]), gap,
+                          limits::kMinParameterGap);
+            return make_error(buf);
+        }
+    }
+    return std::nullopt;
+}
+
+// Parameters or knots: within +-kMaxParameter, distinct ones kMinParameterGap apart.
+Result<std::vector<double>> read_parameters(const Json& doc, const char* field) {
+    SPLINELAB_TRY(values, read_numbers(doc, field, -limits::kMaxParameter, limits::kMaxParameter));
+    if (auto e = check_gaps(values, field)) return *e;
+    return values;
+}
+
+Result<std::vector<double>> optional_parameters(const Json& doc, const char* field) {
     if (!doc.contains(field)) return std::vector<double>{};
-    return read_numbers(doc, field);
+    return read_parameters(doc, field);
 }
 
 template <class P>
 Result<CurveScene<P>> parse_bezier(const Json& d) {
     BezierScene<P> s;
-    SPLINELAB_TRY(points, read_points<P>(d, "points"));
     SPLINELAB_TRY(spline, read_bool(d, "spline", false));
+    SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate,
+                                         spline ? limits::kMaxPoints : limits::kMaxPolynomialPoints));
     SPLINELAB_TRY(closed, read_bool(d, "closed", false));
     s.points = std::move(points);
     s.spline = spline;
@@ -70,9 +102,9 @@ Result<CurveScene<P>> parse_bezier(const Json& d) {
 template <class P>
 Result<CurveScene<P>> parse_lagrange(const Json& d) {
     LagrangeScene<P> s;
-    SPLINELAB_TRY(points, read_points<P>(d, "points"));
+    SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate, limits::kMaxPolynomialPoints));
     SPLINELAB_TRY(nodes, read_choice(d, "nodes", NodeSpacing::Equispaced, kNodes));
-    SPLINELAB_TRY(params, optional_numbers(d, "params"));
+    SPLINELAB_TRY(params, optional_parameters(d, "params"));
     s.points = std::move(points);
     s.nodes = nodes;
     s.params = std::move(params);
@@ -83,8 +115,8 @@ template <class P>
 Result<CurveScene<P>> parse_hermite(const Json& d) {
     HermiteScene<P> s;
     SPLINELAB_TRY(points, read_points<P>(d, "points"));
-    SPLINELAB_TRY(tangents, read_points<P>(d, "tangents"));
-    SPLINELAB_TRY(params, optional_numbers(d, "params"));
+    SPLINELAB_TRY(tangents, read_points<P>(d, "tangents", limits::kMaxTangent));
+    SPLINELAB_TRY(params, optional_parameters(d, "params"));
     if (tangents.size() != points.size())
         return make_error("\"tangents\" must have one entry per point (" + std::to_string(points.size()) + "), got " +
                           std::to_string(tangents.size()));
@@ -98,8 +130,9 @@ template <class P>
 Result<CurveScene<P>> parse_cardinal(const Json& d) {
     CardinalScene<P> s;
     SPLINELAB_TRY(points, read_points<P>(d, "points"));
-    SPLINELAB_TRY(tension, read_number(d, "tension", 0.5, -4.0, 4.0));
-    SPLINELAB_TRY(alpha, read_number(d, "alpha", 0.0, 0.0, 1.0));
+    SPLINELAB_TRY(tension,
+                  read_number(d, "tension", 0.5, -limits::kMaxCardinalTension, limits::kMaxCardinalTension));
+    SPLINELAB_TRY(alpha, read_number(d, "alpha", 0.0, 0.0, limits::kMaxAlpha));
     SPLINELAB_TRY(end, read_choice(d, "end", EndMode::Reflect, kEndModes));
     SPLINELAB_TRY(rule, read_choice(d, "tangent_rule", TangentRule::ChordDifference, kTangentRules));
     SPLINELAB_TRY(closed, read_bool(d, "closed", false));
@@ -114,13 +147,13 @@ Result<CurveScene<P>> parse_natural(const Json& d, EndCondition default_boundary
     SPLINELAB_TRY(points, read_points<P>(d, "points"));
     SPLINELAB_TRY(boundary, read_choice(d, "boundary", default_boundary, kBoundaries));
     SPLINELAB_TRY(param, read_choice(d, "parameterization", Parameterization::Uniform, kParameterizations));
-    SPLINELAB_TRY(params, optional_numbers(d, "params"));
+    SPLINELAB_TRY(params, optional_parameters(d, "params"));
     s.points = std::move(points);
     s.ends.condition = boundary;
     s.parameterization = param;
     s.params = std::move(params);
     if (d.contains("end_tangents")) {
-        SPLINELAB_TRY(t, read_points<P>(d, "end_tangents"));
+        SPLINELAB_TRY(t, read_points<P>(d, "end_tangents", limits::kMaxTangent));
         if (t.size() != 2) return make_error("\"end_tangents\" must hold two vectors: [start, end]");
         s.ends.start_tangent = t[0];
         s.ends.end_tangent = t[1];
@@ -135,13 +168,13 @@ Result<CurveScene<P>> parse_bspline(const Json& d, bool rational) {
     BSplineScene<P> s;
     s.rational = rational;
     SPLINELAB_TRY(points, read_points<P>(d, "points"));
-    SPLINELAB_TRY(degree, read_int(d, "degree", rational ? 2 : 3, 1, 7));
+    SPLINELAB_TRY(degree, read_int(d, "degree", rational ? 2 : 3, limits::kMinDegree, limits::kMaxDegree));
     SPLINELAB_TRY(closed, read_bool(d, "closed", false));
     s.points = std::move(points);
     s.degree = degree;
     s.closed = closed;
     if (d.contains("knots") && d["knots"].is_array()) {
-        SPLINELAB_TRY(knots, read_numbers(d, "knots"));
+        SPLINELAB_TRY(knots, read_parameters(d, "knots"));
         s.knot_mode = KnotMode::Custom;
         s.knots = std::move(knots);
     } else {
@@ -150,7 +183,7 @@ Result<CurveScene<P>> parse_bspline(const Json& d, bool rational) {
     }
     if (rational) {
         if (d.contains("weights")) {
-            SPLINELAB_TRY(w, read_numbers(d, "weights"));
+            SPLINELAB_TRY(w, read_numbers(d, "weights", limits::kMinWeight, limits::kMaxWeight));
             s.weights = std::move(w);
         } else {
             s.weights.assign(s.points.size(), 1.0);
@@ -158,9 +191,6 @@ Result<CurveScene<P>> parse_bspline(const Json& d, bool rational) {
         if (s.weights.size() != s.points.size())
             return make_error("\"weights\" must have one entry per point (" + std::to_string(s.points.size()) +
                               "), got " + std::to_string(s.weights.size()));
-        for (std::size_t i = 0; i < s.weights.size(); ++i)
-            if (!(s.weights[i] > 0))
-                return make_error("\"weights\"[" + std::to_string(i) + "] must be positive");
     }
     return CurveScene<P>{std::move(s)};
 }
@@ -170,9 +200,9 @@ Result<CurveScene<P>> parse_subdivision(const Json& d) {
     SubdivisionScene<P> s;
     SPLINELAB_TRY(points, read_points<P>(d, "points"));
     SPLINELAB_TRY(scheme, read_choice(d, "scheme", SubdivisionScheme::chaikin, kSchemes));
-    SPLINELAB_TRY(degree, read_int(d, "degree", 3, min_lane_riesenfeld_degree, max_lane_riesenfeld_degree));
-    SPLINELAB_TRY(tension, read_number(d, "tension", 1.0 / 16.0, 0.0, max_four_point_tension));
-    SPLINELAB_TRY(levels, read_int(d, "levels", 3, 0, 8));
+    SPLINELAB_TRY(degree, read_int(d, "degree", 3, limits::kMinDegree, limits::kMaxDegree));
+    SPLINELAB_TRY(tension, read_number(d, "tension", 1.0 / 16.0, 0.0, limits::kMaxFourPointTension));
+    SPLINELAB_TRY(levels, read_int(d, "levels", 3, 0, limits::kMaxSubdivisionLevels));
     SPLINELAB_TRY(closed, read_bool(d, "closed", true));
     s.points = std::move(points);
     s.rule = SubdivisionRule{scheme, degree, tension};
@@ -223,7 +253,8 @@ Result<CurveScene<P>> parse_curve_scene(const SceneDocument& doc, const std::vec
     if (auto known = check_known_fields(d, with_common(fields, extra)); !known) return make_error(known.error());
     if (d.contains("overlays") && !d["overlays"].is_object())
         return make_error("\"overlays\" must be an object of true/false switches");
-    if (auto t = read_number(d, "t", 0.0, -1e9, 1e9); !t) return make_error(t.error());
+    if (auto t = read_number(d, "t", 0.0, -limits::kMaxParameter, limits::kMaxParameter); !t)
+        return make_error(t.error());
 
     if (id == "bezier") return parse_bezier<P>(d);
     if (id == "lagrange") return parse_lagrange<P>(d);

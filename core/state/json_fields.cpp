@@ -1,11 +1,33 @@
 #include "json_fields.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace splinelab::state {
 namespace {
 std::string quoted(const char* field) { return "\"" + std::string(field) + "\""; }
+
+// "%g" of a bound: 1e+06, 1e-09, 100000.
+std::string bound_text(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+std::string too_many(const char* field, std::size_t count, std::size_t max_count) {
+    return quoted(field) + " has " + std::to_string(count) + " entries, more than the limit of " +
+           std::to_string(max_count);
+}
 }  // namespace
+
+std::string describe(const Json& value) {
+    if (value.is_array()) return "an array of " + std::to_string(value.size());
+    if (value.is_object()) return "an object";
+    std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
+    constexpr std::size_t kShown = 40;
+    if (text.size() > kShown) text = text.substr(0, kShown) + "...";
+    return text;
+}
 
 Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>& allowed) {
     if (!doc.is_object()) return make_error("expected a JSON object");
@@ -18,11 +40,12 @@ Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>&
 }
 
 template <class P>
-Result<std::vector<P>> read_points(const Json& doc, const char* field) {
+Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound, std::size_t max_count) {
     constexpr int dim = P::length();
     if (!doc.contains(field)) return make_error("missing field " + quoted(field));
     const Json& arr = doc[field];
     if (!arr.is_array()) return make_error(quoted(field) + " must be an array of points");
+    if (arr.size() > max_count) return make_error(too_many(field, arr.size(), max_count));
     std::vector<P> points;
     points.reserve(arr.size());
     for (std::size_t i = 0; i < arr.size(); ++i) {
@@ -34,8 +57,12 @@ Result<std::vector<P>> read_points(const Json& doc, const char* field) {
             return make_error(where + (dim == 2 ? " must be a pair of numbers [x, y]" : " must be three numbers [x, y, z]"));
         P v;
         for (int k = 0; k < dim; ++k) v[k] = p[std::size_t(k)].get<double>();
-        for (int k = 0; k < dim; ++k)
+        for (int k = 0; k < dim; ++k) {
             if (!std::isfinite(v[k])) return make_error(where + " is not finite");
+            if (std::abs(v[k]) > bound)
+                return make_error(where + "[" + std::to_string(k) + "] is " + bound_text(v[k]) +
+                                  ", outside the limit of " + bound_text(bound) + " in absolute value");
+        }
         points.push_back(v);
     }
     return points;
@@ -66,7 +93,7 @@ Result<double> read_number(const Json& doc, const char* field, double fallback, 
     const double d = v.get<double>();
     if (!std::isfinite(d) || d < lo || d > hi) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, " must be a number from %g to %g, got %s", lo, hi, v.dump().c_str());
+        std::snprintf(buf, sizeof buf, " must be a number from %g to %g, got %s", lo, hi, describe(v).c_str());
         return make_error(quoted(field) + buf);
     }
     return d;
@@ -77,7 +104,7 @@ Result<int> read_int(const Json& doc, const char* field, int fallback, int lo, i
     const Json& v = doc[field];
     if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
         return make_error(quoted(field) + " must be a whole number from " + std::to_string(lo) + " to " +
-                          std::to_string(hi) + ", got " + v.dump());
+                          std::to_string(hi) + ", got " + describe(v));
     return static_cast<int>(v.get<long long>());
 }
 
@@ -87,22 +114,29 @@ Result<bool> read_bool(const Json& doc, const char* field, bool fallback) {
     return doc[field].get<bool>();
 }
 
-Result<std::vector<double>> read_numbers(const Json& doc, const char* field) {
+Result<std::vector<double>> read_numbers(const Json& doc, const char* field, double lo, double hi,
+                                         std::size_t max_count) {
     if (!doc.contains(field)) return make_error("missing field " + quoted(field));
     const Json& arr = doc[field];
     if (!arr.is_array()) return make_error(quoted(field) + " must be an array of numbers");
+    if (arr.size() > max_count) return make_error(too_many(field, arr.size(), max_count));
     std::vector<double> out;
     out.reserve(arr.size());
     for (std::size_t i = 0; i < arr.size(); ++i) {
+        const std::string where = quoted(field) + "[" + std::to_string(i) + "]";
         if (!arr[i].is_number() || !std::isfinite(arr[i].get<double>()))
-            return make_error(quoted(field) + "[" + std::to_string(i) + "] must be a finite number");
-        out.push_back(arr[i].get<double>());
+            return make_error(where + " must be a finite number");
+        const double d = arr[i].get<double>();
+        if (d < lo || d > hi)
+            return make_error(where + " is " + bound_text(d) + ", outside the limits " + bound_text(lo) + " to " +
+                              bound_text(hi));
+        out.push_back(d);
     }
     return out;
 }
 
-template Result<std::vector<glm::dvec2>> read_points(const Json&, const char*);
-template Result<std::vector<glm::dvec3>> read_points(const Json&, const char*);
+template Result<std::vector<glm::dvec2>> read_points(const Json&, const char*, double, std::size_t);
+template Result<std::vector<glm::dvec3>> read_points(const Json&, const char*, double, std::size_t);
 template Json write_points(const std::vector<glm::dvec2>&);
 template Json write_points(const std::vector<glm::dvec3>&);
 

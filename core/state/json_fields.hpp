@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "limits.hpp"
 #include "math/result.hpp"
 
 namespace splinelab::state {
@@ -20,9 +21,11 @@ using Json = nlohmann::json;
 // "tensoin" is reported rather than silently ignored.
 Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>& allowed);
 
-// [[x, y], ...] for P = dvec2, [[x, y, z], ...] for P = dvec3; finite numbers only.
+// [[x, y], ...] for P = dvec2, [[x, y, z], ...] for P = dvec3: at most
+// max_count entries, each coordinate a finite number with |c| <= bound.
 template <class P>
-Result<std::vector<P>> read_points(const Json& doc, const char* field);
+Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound = limits::kMaxCoordinate,
+                                   std::size_t max_count = limits::kMaxPoints);
 template <class P>
 Json write_points(const std::vector<P>& points);
 
@@ -33,7 +36,13 @@ int point_dimension(const Json& doc, const char* field = "points");
 Result<double> read_number(const Json& doc, const char* field, double fallback, double lo, double hi);
 Result<int> read_int(const Json& doc, const char* field, int fallback, int lo, int hi);
 Result<bool> read_bool(const Json& doc, const char* field, bool fallback);
-Result<std::vector<double>> read_numbers(const Json& doc, const char* field);  // required, finite
+// Required; at most max_count finite numbers, each from lo to hi.
+Result<std::vector<double>> read_numbers(const Json& doc, const char* field, double lo, double hi,
+                                         std::size_t max_count = limits::kMaxPoints + limits::kMaxDegree + 1);
+
+// A short description of a value for messages: scalars as written (cut to a
+// few dozen characters), containers by kind and size, never a deep dump.
+std::string describe(const Json& value);
 
 // A string chosen from names; the error lists the choices.
 template <class E>
@@ -48,7 +57,7 @@ Result<E> read_choice(const Json& doc, const char* field, E fallback,
         for (const auto& n : names)
             if (s == n.first) return n.second;
     }
-    return make_error("\"" + std::string(field) + "\" must be one of " + choices + ", got " + v.dump());
+    return make_error("\"" + std::string(field) + "\" must be one of " + choices + ", got " + describe(v));
 }
 
 template <class E>

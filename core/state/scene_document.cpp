@@ -1,5 +1,7 @@
 #include "scene_document.hpp"
 
+#include <algorithm>
+
 namespace splinelab::state {
 
 Result<SceneDocument> parse_scene_document(const std::string& text) {
@@ -7,14 +9,23 @@ Result<SceneDocument> parse_scene_document(const std::string& text) {
         return make_error("state is too large (" + std::to_string(text.size()) + " bytes, limit " +
                           std::to_string(kMaxStateBytes) + ")");
     // allow_exceptions = false: a parse error yields a "discarded" value instead
-    // of a throw, which would abort the exception-free wasm build.
-    Json doc = Json::parse(text, nullptr, false);
+    // of a throw, which would abort the exception-free wasm build. The
+    // callback only measures the nesting.
+    int depth = 0;
+    const Json::parser_callback_t measure = [&depth](int d, Json::parse_event_t, Json&) {
+        depth = std::max(depth, d);
+        return true;
+    };
+    Json doc = Json::parse(text, measure, false);
     if (doc.is_discarded()) return make_error("state is not valid JSON");
+    if (depth > limits::kMaxNestingDepth)
+        return make_error("state nests " + std::to_string(depth) + " levels deep, more than the limit of " +
+                          std::to_string(limits::kMaxNestingDepth));
     if (!doc.is_object()) return make_error("state must be a JSON object");
     if (!doc.contains("version")) return make_error("missing field \"version\"");
     if (!doc["version"].is_number_integer()) return make_error("\"version\" must be an integer");
     if (doc["version"].get<long long>() != kStateVersion)
-        return make_error("unsupported state version " + doc["version"].dump() + " (this build reads version " +
+        return make_error("unsupported state version " + describe(doc["version"]) + " (this build reads version " +
                           std::to_string(kStateVersion) + ")");
     if (!doc.contains("demo") || !doc["demo"].is_string()) return make_error("missing string field \"demo\"");
     return SceneDocument{doc["demo"].get<std::string>(), std::move(doc)};

@@ -6,12 +6,13 @@
 #include <string>
 
 #include "json_fields.hpp"
+#include "limits.hpp"
 
 namespace splinelab::state {
 
 inline constexpr int kStateVersion = 1;
 // Documents larger than this are refused before parsing (hostile URLs/messages).
-inline constexpr std::size_t kMaxStateBytes = 1u << 20;
+inline constexpr std::size_t kMaxStateBytes = limits::kMaxStateBytes;
 
 struct SceneDocument {
     std::string demo;

@@ -194,6 +194,66 @@ printf '{"version": 1, "demo": "bezier", "points": [[0, 0, 0], [1, 1]]}' >"$tmp/
 expect_error "mixed dimensions" sample "$tmp/mixed.json"
 stderr_mentions "mixed dimensions" '"points"[1]'
 
+# ---- numeric limits (docs/state-format.md, "Limits"): past a bound, exit 2
+# naming the field and the bound; at the bounds, every printed number finite.
+limit_case() {  # limit_case NAME DOCUMENT FIELD_AND_BOUND
+    printf '%s' "$2" >"$tmp/limit.json"
+    expect_error "$1" info "$tmp/limit.json"
+    stderr_mentions "$1" "$3"
+}
+limit_case "hermite with a huge tangent" \
+    '{"version": 1, "demo": "hermite", "points": [[0, 0], [1, 1]], "tangents": [[1e300, 0], [1, 1]]}' \
+    '"tangents"[0][0] is 1e+300, outside the limit of 1e+06'
+limit_case "nurbs with a huge point" \
+    '{"version": 1, "demo": "nurbs", "points": [[1e300, 0], [1, 1], [2, 0]], "weights": [1e10, 1, 1]}' \
+    '"points"[0][0] is 1e+300, outside the limit of 1e+06'
+limit_case "nurbs with a huge weight" \
+    '{"version": 1, "demo": "nurbs", "points": [[0, 0], [1, 1], [2, 0]], "weights": [1e10, 1, 1]}' \
+    '"weights"[0] is 1e+10, outside the limits 1e-06 to 1e+06'
+limit_case "bspline with huge knots" \
+    '{"version": 1, "demo": "bspline", "degree": 1, "points": [[0, 0], [1, 1]], "knots": [-1e308, -1e308, 1e308, 1e308]}' \
+    '"knots"[0] is -1e+308, outside the limits -1e+06 to 1e+06'
+limit_case "lagrange with 1e308 coordinates" \
+    '{"version": 1, "demo": "lagrange", "points": [[1e308, 1e308], [-1e308, 1e308], [1e308, -1e308]]}' \
+    '"points"[0][0] is 1e+308'
+limit_case "natural cubic chord length on huge points" \
+    '{"version": 1, "demo": "natural-cubic", "parameterization": "chord-length", "points": [[1e308, 0], [-1e308, 0], [1e308, 1]]}' \
+    'outside the limit of 1e+06'
+limit_case "four-point subdivision with huge points" \
+    '{"version": 1, "demo": "subdivision", "scheme": "four-point", "points": [[1e308, 0], [-1e308, 0], [0, 1e308]]}' \
+    'outside the limit of 1e+06'
+limit_case "knots closer than the smallest gap" \
+    '{"version": 1, "demo": "bspline", "degree": 1, "points": [[0, 0], [1, 1], [2, 0]], "knots": [0, 0, 1e-12, 1, 1]}' \
+    'closer than the limit of 1e-09'
+limit_case "deep nesting" \
+    "{\"version\": 1, \"demo\": \"bezier\", \"points\": $(printf '[%.0s' {1..40})$(printf ']%.0s' {1..40})}" \
+    'more than the limit of 32'
+
+# At the bounds: the widest coordinates, tangents, parameters and weights.
+no_nonfinite() { if grep -qiE 'nan|inf' "$tmp/out"; then fail "$1: non-finite number in the output"; else pass; fi; }
+at_bounds() {  # at_bounds NAME DOCUMENT
+    printf '%s' "$2" >"$tmp/bound.json"
+    for cmd in info sample svg; do
+        run "$cmd" "$tmp/bound.json"
+        if [[ $rc -eq 0 ]]; then pass; else fail "$1 ($cmd): rc=$rc $(cat "$tmp/err")"; fi
+        no_nonfinite "$1 ($cmd)"
+    done
+}
+box='[[1e6, 1e6], [-1e6, -1e6], [1e6, -1e6], [-1e6, 1e6], [1e6, 1e6]]'
+at_bounds "hermite at the bounds" \
+    "{\"version\": 1, \"demo\": \"hermite\", \"points\": $box, \"tangents\": $box, \"params\": [-1e6, -999999.999999999, 0, 5e5, 1e6]}"
+at_bounds "nurbs at the bounds" \
+    "{\"version\": 1, \"demo\": \"nurbs\", \"degree\": 3, \"points\": $box, \"weights\": [1e6, 1e-6, 1e6, 1e-6, 1e6]}"
+at_bounds "bspline at the bounds" \
+    "{\"version\": 1, \"demo\": \"bspline\", \"degree\": 2, \"points\": $box, \"knots\": [-1e6, -1e6, -1e6, -999999.999999999, 0, 1e6, 1e6, 1e6]}"
+at_bounds "lagrange at the bounds" "{\"version\": 1, \"demo\": \"lagrange\", \"nodes\": \"chord-length\", \"points\": $box}"
+at_bounds "natural cubic at the bounds" \
+    "{\"version\": 1, \"demo\": \"natural-cubic-closed\", \"parameterization\": \"chord-length\", \"points\": [[1e6, 1e6], [-1e6, -1e6], [1e6, -1e6], [-1e6, 1e6]]}"
+at_bounds "four-point subdivision at the bounds" \
+    "{\"version\": 1, \"demo\": \"subdivision\", \"scheme\": \"four-point\", \"tension\": 0.1545, \"levels\": 8, \"points\": $box}"
+at_bounds "cubic subdivision at the bounds" \
+    "{\"version\": 1, \"demo\": \"subdivision\", \"scheme\": \"cubic-bspline\", \"levels\": 8, \"points\": $box}"
+
 # ---- every example in docs/state-format.md is valid
 doc="$repo/docs/state-format.md"
 if [[ -f "$doc" ]]; then

@@ -250,7 +250,7 @@ TEST_CASE("field errors name the field") {
                    "\"tangents\" must have one entry per point (4), got 1"));
     CHECK(contains(parse_error(doc("nurbs", kSquare + R"(, "weights": [1, 1, 1])")),
                    "\"weights\" must have one entry per point (4), got 3"));
-    CHECK(contains(parse_error(doc("nurbs", kSquare + R"(, "weights": [1, 0, 1, 1])")), "\"weights\"[1] must be positive"));
+    CHECK(contains(parse_error(doc("nurbs", kSquare + R"(, "weights": [1, 0, 1, 1])")), "\"weights\"[1] is 0, outside the limits 1e-06 to 1e+06"));
     CHECK(contains(parse_error(doc("natural-cubic", kSquare + R"(, "boundary": "clamped")")), "\"end_tangents\""));
     CHECK(contains(parse_error(doc("natural-cubic", kSquare + R"(, "boundary": "clamped", "end_tangents": [[1, 0]])")),
                    "\"end_tangents\" must hold two vectors"));

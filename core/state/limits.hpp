@@ -1,0 +1,70 @@
+// Every numeric bound of the state format, in one place (docs/state-format.md,
+// "Limits", holds the same table; tests/unit/test_state_limits.cpp keeps the
+// two in step). The readers in core/state enforce them, the demos read them
+// from here, and inside them every number the math computes from a document
+// (samples, derivatives, joints, arc length, curvature, figures) is finite.
+//
+// The bounds are far beyond what a lecture needs and far inside double range:
+// products of a few bounded numbers (a weight times a coordinate, a tangent
+// times a parameter interval, a cubic's coefficients) stay below about 1e30.
+#pragma once
+
+#include <cstddef>
+
+#include "math/knots.hpp"
+#include "math/subdivision.hpp"
+
+namespace splinelab::state::limits {
+
+// A document is refused before parsing above this size: URLs, imports and
+// embedding messages come from anywhere.
+inline constexpr std::size_t kMaxStateBytes = std::size_t(1) << 20;
+// Arrays inside arrays inside objects: the format itself nests 4 deep
+// (surface nets); deeper input is refused before any field is read, so no
+// recursive walk (a message quoting the value) can exhaust the stack.
+inline constexpr int kMaxNestingDepth = 32;
+
+// |x|, |y|, |z| of every point: a figure spans at most 2e6 units, so a
+// distance squared (4e12), a weighted point (1e12) or a cubic's coefficient
+// (~1e7) never approaches overflow.
+inline constexpr double kMaxCoordinate = 1e6;
+// Every component of a tangent vector ("tangents", "end_tangents"). Times a
+// parameter interval (at most 2e6) it stays near 1e12.
+inline constexpr double kMaxTangent = 1e6;
+// Parameters, knots and the marker "t": the domain lies within +-1e6.
+inline constexpr double kMaxParameter = 1e6;
+// Two distinct neighbouring parameters or knots are at least this far apart:
+// second derivatives divide by the gap squared (1e-18), which keeps them
+// below about 1e25 for bounded points.
+inline constexpr double kMinParameterGap = 1e-9;
+// NURBS weights: positive, and within a ratio of 1e12 of each other, so the
+// rational quotient and its derivatives keep full range.
+inline constexpr double kMinWeight = 1e-6;
+inline constexpr double kMaxWeight = 1e6;
+
+// Points in "points" (the vectors "tangents", "weights", "params" and
+// "knots" follow it): the piecewise families cost O(n) to build and sample.
+inline constexpr std::size_t kMaxPoints = 100000;
+// A single Bezier curve and a Lagrange polynomial have degree n - 1 and cost
+// O(n^2) to evaluate (de Casteljau) or to build (barycentric weights).
+inline constexpr std::size_t kMaxPolynomialPoints = 100;
+
+// B-spline and NURBS degree, and Lane-Riesenfeld subdivision degree.
+inline constexpr int kMinDegree = 1;
+inline constexpr int kMaxDegree = splinelab::kMaxDegree;
+static_assert(kMinDegree == min_lane_riesenfeld_degree && kMaxDegree == max_lane_riesenfeld_degree,
+              "one degree range for B-splines and Lane-Riesenfeld subdivision");
+// Subdivision: refinement steps; the refined polygon may hold at most
+// splinelab::max_subdivision_points points over all levels (the math refuses more).
+inline constexpr int kMaxSubdivisionLevels = 8;
+// Four-point tension w: the scheme converges to a C1 limit for
+// 0 <= w < (sqrt 5 - 1)/8 = 0.154508...; the bound is inclusive, so just below.
+inline constexpr double kMaxFourPointTension = 0.1545;
+static_assert(kMaxFourPointTension < splinelab::max_four_point_tension, "the math refuses the supremum itself");
+// Cardinal-spline tension s: -4..4 covers every shape the slider shows
+// (-0.5..1.5) with room; the tangents 2s(p+ - p-)/dt stay bounded.
+inline constexpr double kMaxCardinalTension = 4.0;
+// Cardinal knot exponent alpha: 0 uniform, 0.5 centripetal, 1 chordal.
+inline constexpr double kMaxAlpha = 1.0;
+
+}  // namespace splinelab::state::limits

@@ -1,0 +1,193 @@
+// The limits of the state format: docs/state-format.md's table says what
+// core/state/limits.hpp holds (names and values), and the readers accept a
+// document at each bound and refuse it just past, naming the field and the
+// bound.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <sstream>
+#include <string>
+
+#include "state/curve_scene.hpp"
+#include "state/limits.hpp"
+
+using namespace splinelab;
+using namespace splinelab::state;
+
+namespace {
+
+std::string read_text(const char* path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// The values of limits.hpp by name, as the compiler sees them.
+const std::map<std::string, double>& limit_values() {
+    static const std::map<std::string, double> values = {
+        {"kMaxStateBytes", double(limits::kMaxStateBytes)},
+        {"kMaxNestingDepth", limits::kMaxNestingDepth},
+        {"kMaxCoordinate", limits::kMaxCoordinate},
+        {"kMaxTangent", limits::kMaxTangent},
+        {"kMaxParameter", limits::kMaxParameter},
+        {"kMinParameterGap", limits::kMinParameterGap},
+        {"kMinWeight", limits::kMinWeight},
+        {"kMaxWeight", limits::kMaxWeight},
+        {"kMaxPoints", double(limits::kMaxPoints)},
+        {"kMaxPolynomialPoints", double(limits::kMaxPolynomialPoints)},
+        {"kMinDegree", limits::kMinDegree},
+        {"kMaxDegree", limits::kMaxDegree},
+        {"kMaxSubdivisionLevels", limits::kMaxSubdivisionLevels},
+        {"kMaxFourPointTension", limits::kMaxFourPointTension},
+        {"kMaxCardinalTension", limits::kMaxCardinalTension},
+        {"kMaxAlpha", limits::kMaxAlpha}};
+    return values;
+}
+
+std::string parse_error(const std::string& text) {
+    auto doc = parse_scene_document(text);
+    if (!doc) return doc.error();
+    if (!is_curve_demo(doc->demo)) return "";
+    auto scene = parse_curve_scene<glm::dvec2>(doc.value());
+    return scene ? std::string() : scene.error();
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// n points on a zigzag of amplitude a, as JSON.
+std::string zigzag(std::size_t n, double a) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < n; ++i) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s[%.17g, %.17g]", i ? ", " : "", i % 2 ? a : -a, i % 3 ? -a : a);
+        s += buf;
+    }
+    return s + "]";
+}
+
+}  // namespace
+
+TEST_CASE("docs/state-format.md's limits table lists exactly the constants of limits.hpp, with their values") {
+    const std::string doc = read_text(SPLINELAB_STATE_FORMAT_DOC);
+    const std::string header = read_text(SPLINELAB_LIMITS_HEADER);
+    REQUIRE(contains(doc, "## Limits"));
+    REQUIRE(!header.empty());
+
+    std::map<std::string, double> in_doc;
+    const std::regex row(R"(\n\| `(k[A-Za-z]+)` \| ([0-9.e+-]+) \|)");
+    for (std::sregex_iterator it(doc.begin(), doc.end(), row), end; it != end; ++it)
+        in_doc[(*it)[1]] = std::stod((*it)[2]);
+    std::map<std::string, bool> in_header;
+    const std::regex constant(R"(inline constexpr [a-z:_ ]+ (k[A-Za-z]+) =)");
+    for (std::sregex_iterator it(header.begin(), header.end(), constant), end; it != end; ++it)
+        in_header[(*it)[1]] = true;
+
+    CHECK(in_header.size() == limit_values().size());
+    CHECK(in_doc.size() == in_header.size());
+    for (const auto& [name, present] : in_header) {
+        CAPTURE(name);
+        CHECK(present);
+        REQUIRE(limit_values().count(name) == 1);
+        REQUIRE(in_doc.count(name) == 1);
+        const double want = limit_values().at(name);
+        CHECK(std::abs(in_doc.at(name) - want) <= 1e-15 * std::abs(want));
+    }
+}
+
+TEST_CASE("coordinates, tangents, parameters and knots: accepted at the bound, refused past it") {
+    const std::string p = R"("points": [[-1000000, 1000000], [1000000, -1000000], [0, 1000000]])";
+    CHECK(parse_error(R"({"version": 1, "demo": "catmull-rom", )" + p + "}") == "");
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "catmull-rom", "points": [[0, 0], [1, 1000000.5]]})"),
+                   "\"points\"[1][1] is 1e+06, outside the limit of 1e+06 in absolute value"));
+
+    const std::string hermite = R"({"version": 1, "demo": "hermite", )" + p + R"(, "params": [-1000000, 0, 1000000], )";
+    CHECK(parse_error(hermite + R"("tangents": [[1e6, -1e6], [0, 0], [-1e6, 1e6]]})") == "");
+    CHECK(contains(parse_error(hermite + R"("tangents": [[1e6, -1e6], [0, -2e6], [-1e6, 1e6]]})"),
+                   "\"tangents\"[1][1] is -2e+06, outside the limit of 1e+06"));
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "hermite", )" + p +
+                               R"(, "params": [0, 1, 1000001], "tangents": [[0, 0], [0, 0], [0, 0]]})"),
+                   "\"params\"[2] is 1e+06, outside the limits -1e+06 to 1e+06"));
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "natural-cubic", "points": [[0, 0], [1, 1]],
+                                   "boundary": "clamped", "end_tangents": [[0, 0], [3e6, 0]]})"),
+                   "\"end_tangents\"[1][0] is 3e+06"));
+
+    const std::string knots = R"({"version": 1, "demo": "bspline", "degree": 1, "points": [[0, 0], [1, 1], [2, 0]], "knots": )";
+    CHECK(parse_error(knots + "[-1e6, -1e6, 0.5, 1e6, 1e6]}") == "");
+    CHECK(parse_error(knots + "[0, 0, 1e-9, 1, 1]}") == "");
+    CHECK(contains(parse_error(knots + "[0, 0, 1e-12, 1, 1]}"),
+                   "\"knots\"[1] and \"knots\"[2] are 1e-12 apart, closer than the limit of 1e-09"));
+    CHECK(contains(parse_error(knots + "[0, 0, 0.5, 1, 1.5e6]}"), "\"knots\"[4] is 1.5e+06"));
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "lagrange", "points": [[0, 0], [1, 1], [2, 0]],
+                                   "params": [1, 0, 1.0000000000001]})"),
+                   "\"params\"[0] and \"params\"[2] are"));
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "bezier", "points": [[0, 0]], "t": 2e6})"),
+                   "\"t\" must be a number from -1e+06 to 1e+06"));
+}
+
+TEST_CASE("weights, degree, levels, tension and alpha: accepted at the bound, refused past it") {
+    const std::string nurbs = R"({"version": 1, "demo": "nurbs", "points": [[0, 0], [1, 1], [2, 0]], "weights": )";
+    CHECK(parse_error(nurbs + "[1e-6, 1e6, 1]}") == "");
+    CHECK(contains(parse_error(nurbs + "[1e-7, 1, 1]}"), "\"weights\"[0] is 1e-07, outside the limits 1e-06 to 1e+06"));
+    CHECK(contains(parse_error(nurbs + "[1, 1, 1.1e6]}"), "\"weights\"[2] is 1.1e+06"));
+
+    const std::string bspline = R"({"version": 1, "demo": "bspline", "points": )" + zigzag(9, 1) + R"(, "degree": )";
+    CHECK(parse_error(bspline + "7}") == "");
+    CHECK(contains(parse_error(bspline + "8}"), "\"degree\" must be a whole number from 1 to 7, got 8"));
+    CHECK(contains(parse_error(bspline + "0}"), "\"degree\" must be a whole number from 1 to 7, got 0"));
+
+    const std::string sub = R"({"version": 1, "demo": "subdivision", "points": [[0, 0], [1, 0], [0, 1]], )";
+    CHECK(parse_error(sub + R"("levels": 8})") == "");
+    CHECK(contains(parse_error(sub + R"("levels": 9})"), "\"levels\" must be a whole number from 0 to 8"));
+    CHECK(parse_error(sub + R"("scheme": "four-point", "tension": 0.154})") == "");
+    CHECK(contains(parse_error(sub + R"("scheme": "four-point", "tension": 0.16})"), "\"tension\" must be a number from 0 to"));
+
+    const std::string cr = R"({"version": 1, "demo": "catmull-rom", "points": [[0, 0], [1, 1], [2, 0]], )";
+    CHECK(parse_error(cr + R"("tension": -4, "alpha": 1})") == "");
+    CHECK(contains(parse_error(cr + R"("tension": 4.5})"), "\"tension\" must be a number from -4 to 4"));
+    CHECK(contains(parse_error(cr + R"("alpha": 1.5})"), "\"alpha\" must be a number from 0 to 1"));
+}
+
+TEST_CASE("counts: kMaxPoints for the piecewise families, kMaxPolynomialPoints for one polynomial") {
+    const std::string at = zigzag(limits::kMaxPoints, 1), past = zigzag(limits::kMaxPoints + 1, 1);
+    CHECK(parse_error(R"({"version": 1, "demo": "catmull-rom", "points": )" + at + "}") == "");
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "catmull-rom", "points": )" + past + "}"),
+                   "\"points\" has 100001 entries, more than the limit of 100000"));
+
+    const std::string poly = zigzag(limits::kMaxPolynomialPoints, 1), poly_past = zigzag(limits::kMaxPolynomialPoints + 1, 1);
+    CHECK(parse_error(R"({"version": 1, "demo": "bezier", "points": )" + poly + "}") == "");
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "bezier", "points": )" + poly_past + "}"),
+                   "\"points\" has 101 entries, more than the limit of 100"));
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "lagrange", "points": )" + poly_past + "}"),
+                   "more than the limit of 100"));
+    // A spline path is piecewise: its points count against kMaxPoints.
+    CHECK(parse_error(R"({"version": 1, "demo": "bezier", "spline": true, "points": )" + zigzag(3001, 1) + "}") == "");
+}
+
+TEST_CASE("nesting deeper than kMaxNestingDepth is refused before any field is read") {
+    const auto nested = [](int depth) {
+        return R"({"version": 1, "demo": "bezier", "points": [[0, 0]], "overlays": )" + std::string(std::size_t(depth), '[') +
+               std::string(std::size_t(depth), ']') + "}";
+    };
+    CHECK(contains(parse_error(nested(limits::kMaxNestingDepth - 1)), "\"overlays\" must be an object"));
+    CHECK(contains(parse_error(nested(limits::kMaxNestingDepth + 1)), "more than the limit of 32"));
+    // Half a megabyte of brackets: refused, with a short message.
+    const std::string deep = parse_error(nested(200000));
+    CHECK(contains(deep, "levels deep"));
+    CHECK(deep.size() < 200);
+}
+
+TEST_CASE("messages quote a bad value briefly, never the whole of it") {
+    const std::string big = R"({"version": 1, "demo": "catmull-rom", "points": [[0, 0], [1, 1]], "end": )" +
+                            zigzag(5000, 1) + "}";
+    const std::string e = parse_error(big);
+    CHECK(contains(e, "\"end\" must be one of"));
+    CHECK(contains(e, "an array of 5000"));
+    CHECK(e.size() < 200);
+    const std::string s = parse_error(R"({"version": 1, "demo": "catmull-rom", "points": [[0, 0], [1, 1]], "end": ")" +
+                                      std::string(10000, 'x') + "\"}");
+    CHECK(s.size() < 200);
+}
