@@ -33,6 +33,10 @@ if(NOT EMSCRIPTEN)
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/budgets.mjs"
               --site "${SPLINELAB_WASM_BUILD_DIR}/site" --report "${CMAKE_BINARY_DIR}/budgets.json"
               --markdown "${CMAKE_BINARY_DIR}/budgets.md")
+    add_test(NAME browser-hostile
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/hostile_input.mjs"
+              --site "${SPLINELAB_WASM_BUILD_DIR}/site")
+    set_tests_properties(browser-hostile PROPERTIES TIMEOUT 900)
     set_tests_properties(browser PROPERTIES TIMEOUT 1500)
     set_tests_properties(browser-monkey PROPERTIES TIMEOUT 1200)
     set_tests_properties(web-budgets PROPERTIES TIMEOUT 300)
