@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 #include <imgui.h>
 
+#include "state/limits.hpp"
 #include "bspline_knot_editor.hpp"
 #include "state/curve_scene.hpp"
 #include "state/scene_equality.hpp"
@@ -28,7 +29,7 @@ using KnotScene = state::BSplineScene<glm::dvec2>;
 // The continuity inspector measures curves of at most this many control
 // points: the Bezier conversion behind it is O(n²) for now.
 constexpr std::size_t kMaxInspectedPoints = 400;
-constexpr int kMaxDegree = 7;  // the state format's bound (core/state): "degree" 1..7
+constexpr int kMaxDegree = state::limits::kMaxDegree;
 
 // [SECTION] scene edits (each returns the notice to show, or "")
 

@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "state/limits.hpp"
 #include "bspline_common.hpp"
 #include "nurbs_conic.hpp"
 #include "math/bspline.hpp"
@@ -21,10 +22,8 @@ using Curve = NurbsCurve<glm::dvec2>;
 using HomogeneousPoly = PiecewisePolynomial<glm::dvec3>;
 using state::Json;
 
-// The weight control's range and the Shift+drag limits. The state format's
-// bound (core/state) is only w > 0: these stand for it until core/state names
-// one; a loaded document is never refused for its weights here.
-constexpr double kMinWeight = 1e-6, kMaxWeight = 1e6;
+// The weight control's range and the Shift+drag limits: the state format's bounds.
+constexpr double kMinWeight = state::limits::kMinWeight, kMaxWeight = state::limits::kMaxWeight;
 
 // A preset from a curve the math library builds, with its reference conic.
 Json conic_preset(const Result<Curve>& curve, const std::optional<Conic>& ref) {

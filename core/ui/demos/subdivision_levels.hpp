@@ -8,13 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "state/limits.hpp"
 #include "math/subdivision.hpp"
 #include "state/curve_scene.hpp"
 #include "ui/view.hpp"
 
 namespace splinelab::ui {
 
-constexpr int kMaxSubdivisionLevel = 8;  // the state format's bound (core/state)
+constexpr int kMaxSubdivisionLevel = state::limits::kMaxSubdivisionLevels;
 
 struct SubdivisionLevels {
     std::string error;  // too few points or another refusal: nothing to draw
