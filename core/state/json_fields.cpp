@@ -30,11 +30,11 @@ std::string describe(const Json& value) {
 }
 
 Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>& allowed) {
-    if (!doc.is_object()) return make_error("expected a JSON object");
+    if (!doc.is_object()) return make_error(ErrorCode::parse, "expected a JSON object", "");
     for (auto it = doc.begin(); it != doc.end(); ++it) {
         bool known = false;
         for (const auto& a : allowed) known = known || it.key() == a;
-        if (!known) return make_error("unknown field \"" + it.key() + "\"");
+        if (!known) return make_error(ErrorCode::unknown_field, "unknown field \"" + it.key() + "\"", it.key());
     }
     return true;
 }
@@ -42,10 +42,10 @@ Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>&
 template <class P>
 Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound, std::size_t max_count) {
     constexpr int dim = P::length();
-    if (!doc.contains(field)) return make_error("missing field " + quoted(field));
+    if (!doc.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
     const Json& arr = doc[field];
-    if (!arr.is_array()) return make_error(quoted(field) + " must be an array of points");
-    if (arr.size() > max_count) return make_error(too_many(field, arr.size(), max_count));
+    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be an array of points", field);
+    if (arr.size() > max_count) return make_error(ErrorCode::out_of_range, too_many(field, arr.size(), max_count), field);
     std::vector<P> points;
     points.reserve(arr.size());
     for (std::size_t i = 0; i < arr.size(); ++i) {
@@ -54,14 +54,14 @@ Result<std::vector<P>> read_points(const Json& doc, const char* field, double bo
         bool numbers = p.is_array() && p.size() == std::size_t(dim);
         for (std::size_t k = 0; numbers && k < std::size_t(dim); ++k) numbers = p[k].is_number();
         if (!numbers)
-            return make_error(where + (dim == 2 ? " must be a pair of numbers [x, y]" : " must be three numbers [x, y, z]"));
+            return make_error(ErrorCode::wrong_type, where + (dim == 2 ? " must be a pair of numbers [x, y]" : " must be three numbers [x, y, z]"), field);
         P v;
         for (int k = 0; k < dim; ++k) v[k] = p[std::size_t(k)].get<double>();
         for (int k = 0; k < dim; ++k) {
-            if (!std::isfinite(v[k])) return make_error(where + " is not finite");
+            if (!std::isfinite(v[k])) return make_error(ErrorCode::not_finite, where + " is not finite", field);
             if (std::abs(v[k]) > bound)
-                return make_error(where + "[" + std::to_string(k) + "] is " + bound_text(v[k]) +
-                                  ", outside the limit of " + bound_text(bound) + " in absolute value");
+                return make_error(ErrorCode::out_of_range, where + "[" + std::to_string(k) + "] is " + bound_text(v[k]) +
+                                  ", outside the limit of " + bound_text(bound) + " in absolute value", field);
         }
         points.push_back(v);
     }
@@ -89,12 +89,12 @@ int point_dimension(const Json& doc, const char* field) {
 Result<double> read_number(const Json& doc, const char* field, double fallback, double lo, double hi) {
     if (!doc.contains(field)) return fallback;
     const Json& v = doc[field];
-    if (!v.is_number()) return make_error(quoted(field) + " must be a number");
+    if (!v.is_number()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be a number", field);
     const double d = v.get<double>();
     if (!std::isfinite(d) || d < lo || d > hi) {
         char buf[160];
         std::snprintf(buf, sizeof buf, " must be a number from %g to %g, got %s", lo, hi, describe(v).c_str());
-        return make_error(quoted(field) + buf);
+        return make_error(ErrorCode::out_of_range, quoted(field) + buf, field);
     }
     return d;
 }
@@ -103,33 +103,33 @@ Result<int> read_int(const Json& doc, const char* field, int fallback, int lo, i
     if (!doc.contains(field)) return fallback;
     const Json& v = doc[field];
     if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
-        return make_error(quoted(field) + " must be a whole number from " + std::to_string(lo) + " to " +
-                          std::to_string(hi) + ", got " + describe(v));
+        return make_error(ErrorCode::out_of_range, quoted(field) + " must be a whole number from " + std::to_string(lo) + " to " +
+                          std::to_string(hi) + ", got " + describe(v), field);
     return static_cast<int>(v.get<long long>());
 }
 
 Result<bool> read_bool(const Json& doc, const char* field, bool fallback) {
     if (!doc.contains(field)) return fallback;
-    if (!doc[field].is_boolean()) return make_error(quoted(field) + " must be true or false");
+    if (!doc[field].is_boolean()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be true or false", field);
     return doc[field].get<bool>();
 }
 
 Result<std::vector<double>> read_numbers(const Json& doc, const char* field, double lo, double hi,
                                          std::size_t max_count) {
-    if (!doc.contains(field)) return make_error("missing field " + quoted(field));
+    if (!doc.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
     const Json& arr = doc[field];
-    if (!arr.is_array()) return make_error(quoted(field) + " must be an array of numbers");
-    if (arr.size() > max_count) return make_error(too_many(field, arr.size(), max_count));
+    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be an array of numbers", field);
+    if (arr.size() > max_count) return make_error(ErrorCode::out_of_range, too_many(field, arr.size(), max_count), field);
     std::vector<double> out;
     out.reserve(arr.size());
     for (std::size_t i = 0; i < arr.size(); ++i) {
         const std::string where = quoted(field) + "[" + std::to_string(i) + "]";
         if (!arr[i].is_number() || !std::isfinite(arr[i].get<double>()))
-            return make_error(where + " must be a finite number");
+            return make_error(ErrorCode::not_finite, where + " must be a finite number", field);
         const double d = arr[i].get<double>();
         if (d < lo || d > hi)
-            return make_error(where + " is " + bound_text(d) + ", outside the limits " + bound_text(lo) + " to " +
-                              bound_text(hi));
+            return make_error(ErrorCode::out_of_range, where + " is " + bound_text(d) + ", outside the limits " + bound_text(lo) + " to " +
+                              bound_text(hi), field);
         out.push_back(d);
     }
     return out;
