@@ -223,3 +223,45 @@ TEST_CASE("compare: every preset loads") {
         CHECK(ui.state()["points"].size() == p.fields["points"].size());
     }
 }
+
+TEST_CASE("compare: families are declared controls with keys 1-6, and the desiderata are a result table") {
+    UiHarness ui("compare", {1280, 800},
+                 R"({"version":1,"demo":"compare","families":["catmull-rom","natural","bspline"],)"
+                 R"("points":[[-4,0],[-3,1],[-2,0],[-1,1],[0,0],[1,1],[2,0],[3,1],[4,0]]})");
+    const auto table = [&ui](const std::string& id) {
+        for (const auto& t : ui.app().demo().tables())
+            if (t.id == id) return t;
+        return splinelab::ui::ResultTable{};
+    };
+    ui.frames(2);
+    auto d = table("desiderata");
+    REQUIRE(d.rows.size() == 3);
+    CHECK(d.columns == std::vector<std::string>{"Family", "Through?", "Joints", "Local?"});
+    // Moving the middle point P4: Catmull-Rom changes 4 of 8 segments, the
+    // natural spline all 8, the B-spline 4 of its 6 spans (as measured above).
+    CHECK(d.rows[0] == std::vector<std::string>{cmp::family_info(cmp::Family::catmull_rom).short_label, "yes",
+                                                d.rows[0][2], "4/8"});
+    CHECK(d.rows[1][3] == "8/8");
+    CHECK(d.rows[1][2] == "C2");
+    CHECK(d.rows[2][1].rfind("no, ", 0) == 0);
+    CHECK(d.rows[2][3] == "4/6");
+    CHECK(table("live").rows.empty());  // no drag, no live table
+
+    REQUIRE(ui.app().set_control("bezier", 1).ok());
+    ui.frames(1);
+    CHECK(ui.state()["families"] == Json({"catmull-rom", "natural", "bspline", "bezier"}));
+    CHECK(table("desiderata").rows.size() == 4);
+    ui.type("6");
+    CHECK(ui.state()["families"] == Json({"catmull-rom", "natural", "bspline"}));
+
+    // During a drag the live counts are a table too.
+    const auto h = ui.handles();
+    ui.move_to(h[4]);
+    ui.press();
+    for (int k = 1; k <= 4; ++k) ui.move_to(h[4] + glm::dvec2(0, -8.0 * k));
+    const auto live = table("live");
+    ui.release();
+    REQUIRE(live.rows.size() == 3);
+    CHECK(live.rows[0] == std::vector<std::string>{cmp::family_info(cmp::Family::catmull_rom).short_label, "4", "8"});
+    CHECK(live.rows[1][1] == "8");
+}
