@@ -59,10 +59,9 @@ TEST_CASE("animation timing: arc length gives constant speed L/T, uniform timing
         const auto table = anim::tabulate_motion(m, 240);
         const auto [lo, hi] = speed_range(table);
         const double expected = m.length() / m.duration();
-        // Finite differences measure chords, a little shorter than the arc
-        // in the bends (and at a corner of the linear path).
+        // The exact speed |p'| u̇ is L/T up to the arc-length table's accuracy.
         CHECK(hi <= expected * (1.0 + 1e-6));
-        CHECK(lo >= expected * (interp == anim::Interpolation::Linear ? 0.85 : 0.98));
+        CHECK(lo >= expected * (1.0 - 1e-6));
         // Most samples are much closer than that.
         CHECK(glm::length(table.samples[120].velocity) == doctest::Approx(expected).epsilon(0.005));
     }
@@ -104,15 +103,51 @@ TEST_CASE("animation timing: linear interpolation jumps in velocity at a key, Ca
     const double jump = glm::length(v_after - v_before);
     CHECK(glm::length(lin.sample_at(t1, 0.01).acceleration) == doctest::Approx(jump / 0.01).epsilon(1e-6));
     CHECK(glm::length(lin.sample_at(t1, 0.001).acceleration) == doctest::Approx(jump / 0.001).epsilon(1e-6));
-    CHECK(anim::tabulate_motion(lin, 240).acceleration_spikes);
+    CHECK(anim::tabulate_motion(lin, 240).velocity_jumps);
 
     const auto cr = motion(anim::Interpolation::CatmullRom, anim::Timing::Uniform, T);
     const double k = cr.key_time(2);
     const auto b = cr.sample_at(k - 0.002, 0.0005), a = cr.sample_at(k + 0.002, 0.0005);
     CHECK(glm::length(a.velocity - b.velocity) < 0.02 * glm::length(a.velocity));
-    CHECK_FALSE(anim::tabulate_motion(cr, 240).acceleration_spikes);
+    CHECK_FALSE(anim::tabulate_motion(cr, 240).velocity_jumps);
     CHECK_FALSE(anim::tabulate_motion(motion(anim::Interpolation::Natural, anim::Timing::Ease, T), 240)
-                    .acceleration_spikes);
+                    .velocity_jumps);
+}
+
+TEST_CASE("animation timing: the exact velocity and acceleration agree with finite differences away from keys") {
+    const double T = 6.0, h = 1e-3;
+    for (auto interp : {anim::Interpolation::Linear, anim::Interpolation::CatmullRom, anim::Interpolation::Natural})
+        for (auto timing : {anim::Timing::Uniform, anim::Timing::ArcLength, anim::Timing::Ease}) {
+            const auto m = motion(interp, timing, T);
+            const double scale = anim::tabulate_motion(m, 240).acceleration_scale;
+            int compared = 0;
+            for (int k = 1; k < 120; ++k) {
+                const double t = T * k / 120.0;
+                bool near_key = false;
+                for (std::size_t j = 0; j <= m.segments(); ++j) near_key = near_key || std::abs(t - m.key_time(j)) < 4 * h;
+                if (near_key) continue;
+                const auto exact = m.exact_at(t), fd = m.sample_at(t, h);
+                CAPTURE(int(interp));
+                CAPTURE(int(timing));
+                CAPTURE(t);
+                CHECK(glm::length(exact.position - fd.position) < 1e-12);
+                CHECK(glm::length(exact.velocity - fd.velocity) < 1e-4 * std::max(1.0, glm::length(exact.velocity)));
+                CHECK(glm::length(exact.acceleration - fd.acceleration) < 2e-3 * std::max(1.0, scale));
+                ++compared;
+            }
+            CHECK(compared > 60);
+        }
+    // Closed form: uniform timing on a straight 2-key line is at rest in a,
+    // and ease on it has a = L e''(x)/T² along the line, e'' = (π²/2) cos πx.
+    const auto line = motion(anim::Interpolation::Linear, anim::Timing::Ease, 2.0, {{0, 0}, {3, 0}});
+    const double pi = glm::pi<double>();
+    for (double t : {0.2, 0.7, 1.5}) {
+        const auto s = line.exact_at(t);
+        CHECK(s.acceleration.x == doctest::Approx(3.0 * 0.5 * pi * pi * std::cos(pi * t / 2.0) / 4.0).epsilon(1e-9));
+        CHECK(s.velocity.x == doctest::Approx(3.0 * 0.5 * pi * std::sin(pi * t / 2.0) / 2.0).epsilon(1e-9));
+        CHECK(s.acceleration.y == doctest::Approx(0.0));
+    }
+    CHECK(glm::length(motion(anim::Interpolation::Linear, anim::Timing::Uniform, 2.0, {{0, 0}, {3, 0}}).exact_at(0.5).acceleration) == 0.0);
 }
 
 TEST_CASE("animation timing: keys at one spot stand still instead of failing") {
@@ -260,6 +295,46 @@ TEST_CASE("animation: coincident keys show a notice, keep running, draw no NaN")
                               {"timing", "arc-length"}}) == "");
     ui.frames(3);
     CHECK(particle_in_svg(ui).size() == 1);
+}
+
+TEST_CASE("animation: declared controls (path, timing, duration, delete, play) and the key table") {
+    UiHarness ui("animation");
+    ui.type("i");
+    CHECK(ui.state()["interpolation"] == "natural");
+    ui.type("t");
+    CHECK(ui.state()["timing"] == "arc-length");
+    ui.type("tt");
+    CHECK(ui.state()["timing"] == "uniform");
+    // The duration keeps the time's fraction of the motion.
+    const double t0 = ui.state()["time"].get<double>(), d0 = ui.state()["duration"].get<double>();
+    REQUIRE(ui.app().set_control("duration", 2 * d0).ok());
+    ui.frames(1);
+    CHECK(ui.state()["time"].get<double>() == doctest::Approx(2 * t0));
+    CHECK_FALSE(ui.app().set_control("duration", 100).ok());
+    // The table lists every key with the time the particle passes it.
+    ui.app().demo().tables();
+    auto keys = ui.app().demo().tables().at(0);
+    CHECK(keys.id == "keys");
+    REQUIRE(keys.rows.size() == 6);
+    CHECK(keys.rows[0] == std::vector<std::string>{"K0", "-4.00", "-1.00", "0.00 s"});
+    CHECK(keys.rows[5][3] == splinelab::ui::format_cell(2 * d0, "%.2f s"));
+    // Uniform timing: key i at i T / n.
+    CHECK(keys.rows[2][3] == splinelab::ui::format_cell(2 * d0 * 2 / 5, "%.2f s"));
+    // Delete: the last key (nothing selected), down to two keys, then greyed out.
+    for (int n = 5; n >= 2; --n) {
+        (void)ui.app().set_control("delete", 1);
+        ui.frames(1);
+        CHECK(ui.state()["points"].size() == std::size_t(n));
+    }
+    CHECK_FALSE(ui.app().set_control("delete", 1).ok());
+    CHECK(ui.state()["points"].size() == 2);
+    // Play [p] moves the time on; it is not part of the state.
+    const double before = ui.state()["time"].get<double>();
+    ui.type("p");
+    ui.frames(10);
+    ui.type("p");
+    const double after = ui.state()["time"].get<double>();
+    CHECK(after != before);
 }
 
 TEST_CASE("animation: every preset loads") {

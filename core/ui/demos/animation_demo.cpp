@@ -8,332 +8,221 @@
 
 #include <imgui.h>
 
-#include "animation_timing.hpp"
-#include "state/curve_scene.hpp"
-#include "ui/legacy_demo.hpp"
+#include "animation_scene.hpp"
 #include "ui/function_plot.hpp"
-#include "ui/point_editor.hpp"
+#include "ui/handles.hpp"
+#include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
 
 namespace splinelab::ui {
 namespace {
 
-using anim::Interpolation;
+using anim::AnimationDoc;
+using anim::AnimationScene;
 using anim::KeyframeMotion;
 using anim::MotionTable;
-using anim::Timing;
 
-const std::vector<std::pair<const char*, Interpolation>> kInterpolations = {
-    {"linear", Interpolation::Linear}, {"catmull-rom", Interpolation::CatmullRom}, {"natural", Interpolation::Natural}};
-const std::vector<std::pair<const char*, Timing>> kTimings = {
-    {"uniform", Timing::Uniform}, {"arc-length", Timing::ArcLength}, {"ease", Timing::Ease}};
+enum Overlay : std::size_t { ticks, trail, velocity, acceleration };
 
-constexpr int kPlotSamples = 240;  // also the finite-difference step: h = T / 240
-constexpr double kMinDuration = 0.5, kMaxDuration = 60.0;
+constexpr int kPlotSamples = 240;
 
-// [SECTION] derived data: rebuilt whenever keys, interpolation, timing or duration change
-
-struct Derived {
-    std::vector<glm::dvec2> keys;
-    Interpolation interpolation = Interpolation::Linear;
-    Timing timing = Timing::Uniform;
-    double duration = -1.0;
-
+// What is built from the scene: the timed motion, its table and the
+// equal-time ticks; or why there is none.
+struct Built {
     std::optional<KeyframeMotion> motion;
     std::string error;
     MotionTable table;
-    std::vector<glm::dvec2> ticks;  // positions at equal time steps
-    std::vector<double> key_times;
-
-    bool matches(const std::vector<glm::dvec2>& k, Interpolation i, Timing t, double d) const {
-        return k == keys && i == interpolation && t == timing && d == duration;
-    }
-    void rebuild(const std::vector<glm::dvec2>& k, Interpolation i, Timing t, double d) {
-        keys = k;
-        interpolation = i;
-        timing = t;
-        duration = d;
-        motion.reset();
-        ticks.clear();
-        key_times.clear();
-        auto m = KeyframeMotion::build(keys, interpolation, timing, duration);
-        error = m.error();
-        if (!m) return;
-        motion = std::move(m).value();
-        table = anim::tabulate_motion(*motion, kPlotSamples);
-        const int n = std::clamp(4 * static_cast<int>(motion->segments()), 12, 160);
-        for (int k2 = 0; k2 <= n; ++k2) ticks.push_back(motion->position(duration * k2 / n));
-        for (std::size_t j = 0; j <= motion->segments(); ++j) key_times.push_back(motion->key_time(j));
-    }
+    std::vector<glm::dvec2> ticks;
 };
 
-class AnimationDemo final : public LegacyDemo {
+Built build(const AnimationScene& s) {
+    Built b;
+    auto m = KeyframeMotion::build(s.keys, s.interpolation, s.timing, s.duration);
+    if (!m) {
+        b.error = m.error();
+        return b;
+    }
+    b.motion = std::move(m).value();
+    b.table = anim::tabulate_motion(*b.motion, kPlotSamples);
+    const int n = std::clamp(4 * static_cast<int>(b.motion->segments()), 12, 160);
+    for (int k = 0; k <= n; ++k) b.ticks.push_back(b.motion->position(s.duration * k / n));
+    return b;
+}
+
+// One plot of a quantity over the motion's time, from the table's samples.
+void plot_over_time(const char* title, const MotionTable& table, double T, double now, double y_max,
+                    glm::dvec2 anim::MotionSample::*field, const Canvas& canvas) {
+    const int count = static_cast<int>(table.samples.size()) - 1;
+    PlotSpec spec;
+    spec.title = title;
+    spec.x_max = T;
+    spec.y_max = y_max;
+    spec.function_count = 1;
+    spec.samples = count;
+    spec.marker = now;
+    spec.show_marker_values = false;
+    function_plot(
+        spec,
+        [&](int, double x) {
+            const int k = std::clamp(static_cast<int>(std::lround(x / T * count)), 0, count);
+            return glm::length(table.samples[std::size_t(k)].*field);
+        },
+        canvas.theme(), canvas.ui_scale(), 110.0f * canvas.ui_scale());
+}
+
+class AnimationDemo final : public SceneDemo<AnimationDoc> {
 public:
     AnimationDemo() {
-        keys_ = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
-        time_ = 3.0;
+        doc_ = {{{{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}}}, 3.0};
+        add_control({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1,
+                     {"Linear", "Catmull-Rom", "Natural"}, "How the path runs through the keys.", 'i'},
+                    [this] { return double(doc_.scene.interpolation); },
+                    [this](double v) { doc_.scene.interpolation = anim::Interpolation(int(v)); });
+        add_control({"timing", "Timing u(t)", ControlKind::choice, 0, 2, 1, {"Uniform u", "Arc length", "Ease"},
+                     "When the particle is where on the path.", 't'},
+                    [this] { return double(doc_.scene.timing); },
+                    [this](double v) { doc_.scene.timing = anim::Timing(int(v)); });
+        ControlSpec time{"time", "time", ControlKind::slider, 0, 6, 0.05, {}, "Seconds since the start."};
+        time.format = "%.2f s";
+        declare_parameter(time, &AnimationDoc::time, [this] { return ControlRange{0.0, doc_.scene.duration}; }, 1.0);
+        ControlSpec duration{"duration", "duration", ControlKind::slider, anim::kMinDuration, anim::kMaxDuration, 0.5,
+                             {}, "Seconds for the whole motion; the time keeps its fraction."};
+        duration.format = "%.1f s";
+        add_control(duration, [this] { return doc_.scene.duration; },
+                    [this](double v) {
+                        const double fraction = doc_.time / doc_.scene.duration;
+                        doc_.scene.duration = std::clamp(v, anim::kMinDuration, anim::kMaxDuration);
+                        doc_.time = fraction * doc_.scene.duration;
+                    });
+        add_control({"delete", "Delete key", ControlKind::button, 0, 1, 1, {}, "Deletes the selected (else the last) key."},
+                    [] { return 0.0; }, [this](double) { delete_key(); })
+            .enabled = [this] { return doc_.scene.keys.size() > 2; };
     }
 
-    void advance(double dt) override {
-        if (!playing_) return;
-        time_ += dt;
-        if (time_ > duration_) time_ = std::fmod(time_, duration_);
-    }
-
-    // [SECTION] panel
-
-    void legacy_controls(Canvas& canvas) override {
-        refresh();
-        ImGui::TextUnformatted("Path through the keys");
-        radio_row(interpolation_, {{"Linear", Interpolation::Linear},
-                                   {"Catmull-Rom", Interpolation::CatmullRom},
-                                   {"Natural", Interpolation::Natural}});
-        ImGui::TextUnformatted("Timing u(t)");
-        radio_row(timing_, {{"Uniform u", Timing::Uniform}, {"Arc length", Timing::ArcLength}, {"Ease", Timing::Ease}});
-
-        if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
-        ImGui::SameLine();
-        float t = static_cast<float>(time_);
-        if (ImGui::SliderFloat("time", &t, 0.0f, static_cast<float>(duration_), "%.2f s")) time_ = t;
-        float d = static_cast<float>(duration_);
-        if (ImGui::SliderFloat("duration", &d, float(kMinDuration), float(kMaxDuration), "%.1f s",
-                               ImGuiSliderFlags_Logarithmic)) {
-            const double fraction = time_ / duration_;
-            duration_ = std::clamp(double(d), kMinDuration, kMaxDuration);
-            time_ = fraction * duration_;
-        }
-        const bool can_delete = keys_.size() > 2;
-        if (!can_delete) ImGui::BeginDisabled();
-        if (ImGui::Button("Delete key")) {
-            const int sel = editor_.selected();
-            keys_.erase(keys_.begin() + (sel >= 0 ? sel : static_cast<int>(keys_.size()) - 1));
-            editor_.select(-1);
-        }
-        if (!can_delete) ImGui::EndDisabled();
+    void panel(Canvas& canvas, const Overlays&) override {
         ImGui::TextDisabled("Double-click: add, right-click: delete");
-
-        refresh();
-        if (!derived_.motion) return;
-        const KeyframeMotion& m = *derived_.motion;
-        const MotionTable& table = derived_.table;
-        const auto now = m.sample_at(time_, table.step);
+        const Built& b = built();
+        if (!b.motion) return;
+        const KeyframeMotion& m = *b.motion;
+        const MotionTable& table = b.table;
+        const auto now = m.exact_at(doc_.time);
         ImGui::Text("u = %.3f of %d segments, path length %.2f", now.u, static_cast<int>(m.segments()), m.length());
-        if (m.timing() != timing_) ImGui::TextDisabled("The path has no length: timing falls back to uniform.");
-
-        const float plot_h = 110.0f * canvas.ui_scale();
-        const int count = static_cast<int>(table.samples.size()) - 1;
-        const double T = duration_;
-        const auto at = [&table, count, T](double x) -> const anim::MotionSample& {
-            const int k = std::clamp(static_cast<int>(std::lround(x / T * count)), 0, count);
-            return table.samples[std::size_t(k)];
-        };
-        PlotSpec speed;
-        speed.title = "Speed |v(t)| over time";
-        speed.x_max = T;
-        speed.y_max = std::max(table.max_speed * 1.2, 1e-9);
-        speed.function_count = 1;
-        speed.samples = count;
-        speed.marker = time_;
-        speed.show_marker_values = false;
-        function_plot(speed, [&](int, double x) { return glm::length(at(x).velocity); }, canvas.theme(),
-                      canvas.ui_scale(), plot_h);
+        if (m.timing() != doc_.scene.timing) ImGui::TextDisabled("The path has no length: timing falls back to uniform.");
+        const double T = doc_.scene.duration;
+        plot_over_time("Speed |v(t)| over time", table, T, doc_.time, std::max(table.max_speed * 1.2, 1e-9),
+                       &anim::MotionSample::velocity, canvas);
         ImGui::Text("|v| = %.3f units/s   (0 .. %.3f)", glm::length(now.velocity), table.max_speed);
-
-        PlotSpec accel;
-        accel.title = "Acceleration |a(t)|, finite differences";
-        accel.x_max = T;
-        accel.y_max = table.acceleration_scale * 1.25;
-        accel.function_count = 1;
-        accel.samples = count;
-        accel.marker = time_;
-        accel.show_marker_values = false;
-        function_plot(accel, [&](int, double x) { return glm::length(at(x).acceleration); }, canvas.theme(),
-                      canvas.ui_scale(), plot_h);
-        ImGui::Text("|a| = %.3f units/s²   (Δt = T/%d = %.3f s)", glm::length(now.acceleration), count, table.step);
-        if (table.acceleration_spikes) {
+        plot_over_time("Acceleration |a(t)| = |p''u̇² + p'ü|", table, T, doc_.time, table.acceleration_scale * 1.25,
+                       &anim::MotionSample::acceleration, canvas);
+        ImGui::Text("|a| = %.3f units/s²", glm::length(now.acceleration));
+        if (table.velocity_jumps) {
             ImGui::PushTextWrapPos(0.0f);
             ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker),
-                               "Spikes cut off at the top: the velocity jumps at a key, so |a| ≈ |Δv|/Δt grows "
-                               "without bound as Δt → 0.");
+                               "The velocity jumps at a corner key: there a is an impulse, which no plot can "
+                               "draw. Measured frame by frame, |a| ≈ |Δv|/Δt grows without bound as Δt → 0.");
             ImGui::PopTextWrapPos();
         }
     }
 
-    // [SECTION] canvas
+    // When the particle passes each key.
+    std::vector<ResultTable> tables() const override {
+        ResultTable t{"keys", "Keys and when the particle passes them", {"Key", "x", "y", "time"}, {}};
+        const auto& motion = built_.get(doc_.scene, build).motion;
+        for (std::size_t i = 0; i < doc_.scene.keys.size(); ++i)
+            t.rows.push_back({"K" + std::to_string(i), format_cell(doc_.scene.keys[i].x, "%.2f"),
+                              format_cell(doc_.scene.keys[i].y, "%.2f"),
+                              motion ? format_cell(motion->key_time(i), "%.2f s") : "–"});
+        return {t};
+    }
 
-    void legacy_draw(Canvas& canvas) override {
+    void draw(Canvas& canvas, const Overlays& ov) override {
         EditorOptions opts;
         opts.min_points = 2;
-        editor_.update(canvas, keys_, opts);
-        refresh();
-
+        const EditEvents ev = editor_.update(canvas, doc_.scene.keys, opts);
+        if (ev.deleted >= 0) editor_.select(-1);
+        clamp_parameter();
+        const Built& b = built();
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        if (!derived_.motion) {
-            canvas.notice("This path cannot be built: " + derived_.error);
-            draw_keys(canvas);
+        if (!b.motion) {
+            canvas.notice("This path cannot be built: " + b.error);
+            draw_keys(canvas, nullptr);
             return;
         }
-        const KeyframeMotion& m = *derived_.motion;
+        const KeyframeMotion& m = *b.motion;
         const auto& path = m.path();
-        const int samples = std::max(samples_for_polygon(canvas.view(), keys_) * 2, 16 * static_cast<int>(m.segments()));
+        const int samples =
+            std::max(samples_for_polygon(canvas.view(), doc_.scene.keys) * 2, 16 * static_cast<int>(m.segments()));
         canvas.polyline(sample_curve([&](double u) { return path.position(u); }, path.begin(), path.end(),
                                      std::min(samples, 16384)),
                         th.curve, 2.5f * s);
+        if (ov[ticks])
+            for (const auto& p : b.ticks) canvas.point(p, 2.5f * s, th.polygon, th.background);
+        if (ov[trail]) draw_trail(canvas, b.table);
+        draw_keys(canvas, &m);
 
-        if (show_ticks_)
-            for (const auto& p : derived_.ticks) canvas.point(p, 2.5f * s, th.polygon, th.background);
-        if (show_trail_) draw_trail(canvas);
-        draw_keys(canvas);
-
-        const auto now = m.sample_at(time_, derived_.table.step);
+        const auto now = m.exact_at(doc_.time);
         // Arrows at a fixed scale for the whole motion: the fastest moment
-        // (or the largest finite acceleration) is 110 pixels long.
+        // (or the largest acceleration) is 110 pixels long.
         const double ppu = canvas.view().pixels_per_unit();
-        const double limit = 160.0 * s / ppu;
         const auto vector_arrow = [&](glm::dvec2 value, double largest, ImU32 color, const char* name) {
             if (!(largest > 0.0)) return;
-            glm::dvec2 d = value * (110.0 * s / ppu / largest);
-            const double len = glm::length(d);
-            if (!(len * ppu > 2.0)) return;
-            const bool clipped = len > limit;
-            if (clipped) d *= limit / len;
+            const glm::dvec2 d = value * (110.0 * s / ppu / largest);
+            if (!(glm::length(d) * ppu > 2.0)) return;
             canvas.arrow(now.position, now.position + d, color, 2.5f * s);
-            canvas.label(now.position + d, clipped ? std::string(name) + " (spike, cut off)" : name, color);
+            canvas.label(now.position + d, name, color);
         };
-        if (show_velocity_) vector_arrow(now.velocity, derived_.table.max_speed, th.tangent, "v");
-        if (show_acceleration_)
-            vector_arrow(now.acceleration, derived_.table.acceleration_scale, th.series_color(3), "a");
+        if (ov[velocity]) vector_arrow(now.velocity, b.table.max_speed, th.tangent, "v");
+        if (ov[acceleration]) vector_arrow(now.acceleration, b.table.acceleration_scale, th.series_color(3), "a");
         canvas.point(now.position, 9.0f * s, th.marker, th.point_outline);
         if (m.length() <= 0.0)
             canvas.notice("All keys sit at the same spot, so the particle has nowhere to go. Drag a key away.");
     }
 
-    // [SECTION] state
-
-    state::Json save_state() const override {
-        return {{"points", state::write_points(keys_)},
-                {"interpolation", state::choice_name(interpolation_, kInterpolations)},
-                {"timing", state::choice_name(timing_, kTimings)},
-                {"duration", duration_},
-                {"time", time_}};
-    }
-
-    std::string load_state(const state::Json& doc) override {
-        std::vector<std::string> known = {"points", "interpolation", "timing", "duration", "time"};
-        known.insert(known.end(), state::kCommonFields.begin(), state::kCommonFields.end());
-        if (auto ok = state::check_known_fields(doc, known); !ok) return ok.error();
-        auto points = state::read_points<glm::dvec2>(doc, "points");
-        if (!points) return points.error();
-        if (points->size() < 2)
-            return "\"points\" needs at least 2 keys, got " + std::to_string(points->size());
-        auto interpolation = state::read_choice(doc, "interpolation", Interpolation::CatmullRom, kInterpolations);
-        if (!interpolation) return interpolation.error();
-        auto timing = state::read_choice(doc, "timing", Timing::Uniform, kTimings);
-        if (!timing) return timing.error();
-        auto duration = state::read_number(doc, "duration", 6.0, kMinDuration, kMaxDuration);
-        if (!duration) return duration.error();
-        auto time = state::read_number(doc, "time", 0.0, 0.0, duration.value());
-        if (!time) return time.error();
-        if (auto path = anim::keyframe_path(points.value(), interpolation.value()); !path) return path.error();
-        keys_ = points.value();
-        interpolation_ = interpolation.value();
-        timing_ = timing.value();
-        duration_ = duration.value();
-        time_ = time.value();
-        editor_.select(-1);
-        return "";
-    }
-
-    OverlayList overlays() override {
-        return {{"ticks", "Equal-time ticks along the path", 'k', &show_ticks_},
-                {"trail", "Trail of past positions", 'r', &show_trail_},
-                {"velocity", "Velocity vector v", 'v', &show_velocity_},
-                {"acceleration", "Acceleration vector a", 'a', &show_acceleration_}};
-    }
-
-    std::vector<std::string> formulas() const override {
-        return {R"(s(u) = \int_0^u \lVert p'(v) \rVert\,dv,\qquad u(t) = s^{-1}\!\left(\frac{t}{T}\,L\right)\ \text{(constant speed)})",
-                R"(\text{ease in/out: } e(x) = \tfrac{1}{2}\,(1 - \cos \pi x))",
-                R"(v(t) = \frac{dp}{dt} = p'(u)\,\frac{du}{dt},\qquad a(t) = \frac{dv}{dt})"};
-    }
-
-    std::string explanation() const override {
-        return "Keyframing splits a motion in two. The path p(u) runs through the keys, one unit of u per "
-               "segment; the timing u(t) decides where on the path the particle is at time t.\n\n"
-               "Uniform timing, u = n·t/T, gives every segment the same time, so the particle rushes along "
-               "long segments and crawls along short ones. For constant speed, measure the arc length "
-               "s(u) = ∫₀ᵘ |p'(w)| dw and invert it: u(t) = s⁻¹(L·t/T). Easing keeps the arc-length idea but "
-               "runs the distance through e(x) = (1 − cos πx)/2, so the particle starts and stops gently.\n\n"
-               "By the chain rule v = p'(u)·u̇ and a = p''(u)·u̇² + p'(u)·ü. A linear path has a corner at every "
-               "key: p' jumps, so the velocity jumps and the acceleration is an impulse there. The plot "
-               "measures a by finite differences, (x(t+Δt) − 2x(t) + x(t−Δt))/Δt², which turns the impulse "
-               "into a spike of height |Δv|/Δt. Catmull-Rom is C¹ (no jumps in v, a may jump); the natural "
-               "cubic is C² (a is continuous too).";
-    }
-
-    std::vector<Preset> presets() const override {
-        const state::Json uneven = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
-        const state::Json zigzag = {{-4, -1}, {-2, 1.5}, {0, -1}, {2, 1.5}, {4, -1}};
-        return {{"Uneven keys, uniform timing",
-                 {{"points", uneven}, {"interpolation", "catmull-rom"}, {"timing", "uniform"}, {"duration", 6.0}, {"time", 3.0}}},
-                {"Constant speed (arc length)",
-                 {{"points", uneven}, {"interpolation", "catmull-rom"}, {"timing", "arc-length"}, {"duration", 6.0}, {"time", 3.0}}},
-                {"Ease in and out",
-                 {{"points", uneven}, {"interpolation", "natural"}, {"timing", "ease"}, {"duration", 6.0}, {"time", 3.0}}},
-                {"Corners: linear keys",
-                 {{"points", zigzag}, {"interpolation", "linear"}, {"timing", "uniform"}, {"duration", 5.0}, {"time", 3.0}}},
-                {"Smooth zig-zag (natural cubic)",
-                 {{"points", zigzag}, {"interpolation", "natural"}, {"timing", "uniform"}, {"duration", 5.0}, {"time", 3.0}}}};
-    }
-
     std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const override {
-        auto path = anim::keyframe_path(keys_, interpolation_);
+        auto path = anim::keyframe_path(doc_.scene.keys, doc_.scene.interpolation);
         if (!path) return std::nullopt;
         return path.value();
     }
 
-    std::vector<glm::dvec2> legacy_handles() const override { return keys_; }
+    std::vector<glm::dvec2> handles(const Overlays&) const override { return doc_.scene.keys; }
 
 private:
-    template <class E>
-    static void radio_row(E& value, const std::vector<std::pair<const char*, E>>& choices) {
-        for (std::size_t i = 0; i < choices.size(); ++i) {
-            if (i > 0) ImGui::SameLine();
-            if (ImGui::RadioButton(choices[i].first, value == choices[i].second)) value = choices[i].second;
-        }
+    Result<AnimationDoc> read(const state::Json& fields) const override { return anim::read_animation(fields); }
+    state::Json write(const AnimationDoc& doc) const override { return anim::write_animation(doc); }
+    void loaded() override { editor_.select(-1); }
+
+    const Built& built() const { return built_.get(doc_.scene, build); }
+
+    void delete_key() {
+        auto& keys = doc_.scene.keys;
+        if (keys.size() <= 2) return;
+        const int sel = editor_.selected();
+        keys.erase(keys.begin() + (sel >= 0 ? sel : static_cast<int>(keys.size()) - 1));
+        editor_.select(-1);
     }
 
-    void refresh() {
-        if (!derived_.matches(keys_, interpolation_, timing_, duration_))
-            derived_.rebuild(keys_, interpolation_, timing_, duration_);
-        time_ = std::clamp(time_, 0.0, duration_);
-    }
-
-    void draw_keys(Canvas& canvas) {
-        const Theme& th = canvas.theme();
-        for (std::size_t i = 0; i < keys_.size(); ++i) {
-            const int idx = static_cast<int>(i);
-            const bool hot = idx == editor_.hovered() || idx == editor_.active();
-            const float r = canvas.handle_radius() * (hot ? 1.35f : 1.0f);
-            const ImU32 fill = idx == editor_.active() ? th.point_active : hot ? th.point_hover : th.point;
-            canvas.point(keys_[i], r, fill, th.point_outline);
+    // The keys as handles, each named with the time the particle passes it.
+    void draw_keys(Canvas& canvas, const KeyframeMotion* motion) {
+        const auto& keys = doc_.scene.keys;
+        for (std::size_t i = 0; i < keys.size(); ++i) {
             char buf[48];
-            if (i < derived_.key_times.size()) std::snprintf(buf, sizeof buf, "K%zu  %.2f s", i, derived_.key_times[i]);
+            if (motion) std::snprintf(buf, sizeof buf, "K%zu  %.2f s", i, motion->key_time(i));
             else std::snprintf(buf, sizeof buf, "K%zu", i);
             // Near the right edge the label goes to the left of its key.
             const float width = ImGui::CalcTextSize(buf).x / canvas.ui_scale();
-            const bool flip = canvas.view().to_screen(keys_[i]).x + 12.0 * canvas.ui_scale() + ImGui::CalcTextSize(buf).x >
+            const bool flip = canvas.view().to_screen(keys[i]).x + 12.0 * canvas.ui_scale() + ImGui::CalcTextSize(buf).x >
                               canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
-            canvas.label(keys_[i], buf, th.text, {flip ? -8.0 - width : 8.0, -8.0});
+            draw_handle(canvas, keys[i], handle_state(editor_, static_cast<int>(i)), buf,
+                        {flip ? -8.0 - width : 8.0, -8.0});
         }
     }
 
     // The last fifth of the duration, fading out towards the past.
-    void draw_trail(Canvas& canvas) {
-        const auto& samples = derived_.table.samples;
+    void draw_trail(Canvas& canvas, const MotionTable& table) {
+        const auto& samples = table.samples;
         const int count = static_cast<int>(samples.size()) - 1;
-        const int now = std::clamp(static_cast<int>(std::floor(time_ / duration_ * count)), 0, count);
+        const int now = std::clamp(static_cast<int>(std::floor(doc_.time / doc_.scene.duration * count)), 0, count);
         const int first = std::max(0, now - count / 5);
         constexpr int kChunks = 6;
         const ImVec4 base = ImGui::ColorConvertU32ToFloat4(canvas.theme().marker);
@@ -348,23 +237,51 @@ private:
         }
     }
 
-    std::vector<glm::dvec2> keys_;
-    Interpolation interpolation_ = Interpolation::CatmullRom;
-    Timing timing_ = Timing::Uniform;
-    double duration_ = 6.0;
-    double time_ = 0.0;
-    bool playing_ = false;
-    bool show_ticks_ = true;
-    bool show_trail_ = true;
-    bool show_velocity_ = true;
-    bool show_acceleration_ = false;
     PointEditor editor_;
-    Derived derived_;
+    mutable Cached<AnimationScene, Built> built_;
 };
+
+DemoDescriptor describe() {
+    DemoDescriptor d{"animation", "Keyframe animation",
+                     "A particle through keyframes: path interpolation, arc-length timing, ease in/out", 100,
+                     {}, {}, {}, {}};
+    d.overlays = {{"ticks", "Equal-time ticks along the path", 'k', true},
+                  {"trail", "Trail of past positions", 'r', true},
+                  {"velocity", "Velocity vector v", 'v', true},
+                  {"acceleration", "Acceleration vector a", 'a', false}};
+    d.formulas = {
+        R"(s(u) = \int_0^u \lVert p'(v) \rVert\,dv,\qquad u(t) = s^{-1}\!\left(\frac{t}{T}\,L\right)\ \text{(constant speed)})",
+        R"(\text{ease in/out: } e(x) = \tfrac{1}{2}\,(1 - \cos \pi x))",
+        R"(v(t) = p'(u)\,\dot u,\qquad a(t) = p''(u)\,\dot u^2 + p'(u)\,\ddot u)"};
+    d.explanation =
+        "Keyframing splits a motion in two. The path p(u) runs through the keys, one unit of u per "
+        "segment; the timing u(t) decides where on the path the particle is at time t.\n\n"
+        "Uniform timing, u = n·t/T, gives every segment the same time, so the particle rushes along "
+        "long segments and crawls along short ones. For constant speed, measure the arc length "
+        "s(u) = ∫₀ᵘ |p'(w)| dw and invert it: u(t) = s⁻¹(L·t/T). Easing keeps the arc-length idea but "
+        "runs the distance through e(x) = (1 − cos πx)/2, so the particle starts and stops gently.\n\n"
+        "By the chain rule v = p'(u)·u̇ and a = p''(u)·u̇² + p'(u)·ü; the plots use these exact values "
+        "(u̇ and ü follow from differentiating s(u(t)) twice). A linear path has a corner at every key: p' "
+        "jumps, so the velocity jumps and the acceleration is an impulse there, which a frame-by-frame "
+        "estimate (x(t+Δt) − 2x(t) + x(t−Δt))/Δt² shows as a spike of height |Δv|/Δt. Catmull-Rom is C¹ "
+        "(no jumps in v, a may jump); the natural cubic is C² (a is continuous too).";
+    const state::Json uneven = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
+    const state::Json zigzag = {{-4, -1}, {-2, 1.5}, {0, -1}, {2, 1.5}, {4, -1}};
+    const auto preset = [](const char* name, const state::Json& keys, const char* interpolation, const char* timing,
+                           double duration) {
+        return Preset{name, {{"points", keys}, {"interpolation", interpolation}, {"timing", timing},
+                             {"duration", duration}, {"time", 3.0}}};
+    };
+    d.presets = {preset("Uneven keys, uniform timing", uneven, "catmull-rom", "uniform", 6.0),
+                 preset("Constant speed (arc length)", uneven, "catmull-rom", "arc-length", 6.0),
+                 preset("Ease in and out", uneven, "natural", "ease", 6.0),
+                 preset("Corners: linear keys", zigzag, "linear", "uniform", 5.0),
+                 preset("Smooth zig-zag (natural cubic)", zigzag, "natural", "uniform", 5.0)};
+    return d;
+}
 
 }  // namespace
 
-SPLINELAB_REGISTER_LEGACY_DEMO(100, "animation", "Keyframe animation",
-                        "A particle through keyframes: path interpolation, arc-length timing, ease in/out", AnimationDemo);
+SPLINELAB_REGISTER_DEMO(AnimationDemo, describe);
 
 }  // namespace splinelab::ui

@@ -34,12 +34,12 @@ Result<PiecewiseCurve<glm::dvec2>> keyframe_path(const std::vector<glm::dvec2>& 
         case Interpolation::Linear: return piecewise_polyline(keys, false);
         case Interpolation::CatmullRom: {
             auto s = catmull_rom_spline(keys, alpha_uniform, EndMode::Reflect);
-            if (!s) return make_error(s.error());
+            if (!s) return s.failure();
             return piecewise_from(s.value());
         }
         case Interpolation::Natural: {
             auto s = natural_cubic_spline(keys, Parameterization::Uniform);
-            if (!s) return make_error(s.error());
+            if (!s) return s.failure();
             return piecewise_from(s.value());
         }
     }
@@ -50,12 +50,12 @@ Result<KeyframeMotion> KeyframeMotion::build(const std::vector<glm::dvec2>& keys
                                              Timing timing, double duration) {
     if (!(duration > 0.0) || !std::isfinite(duration)) return make_error("the duration must be positive");
     auto path = keyframe_path(keys, interpolation);
-    if (!path) return make_error(path.error());
+    if (!path) return path.failure();
     KeyframeMotion motion(std::move(path).value(), duration);
     std::vector<double> knots(motion.segments() + 1);
     for (std::size_t i = 0; i < knots.size(); ++i) knots[i] = double(i);
     auto table = ArcLengthTable::build(PathCurve{&motion.path_}, knots, motion.subdivisions_, 1e-10);
-    if (!table) return make_error(table.error());
+    if (!table) return table.failure();
     motion.length_ = table->total_length();
     motion.table_ = std::move(table).value();
     motion.timing_ = motion.length_ > 0.0 ? timing : Timing::Uniform;
@@ -81,6 +81,46 @@ double KeyframeMotion::key_time(std::size_t i) const {
     return duration_ * (timing_ == Timing::Ease ? inverse_ease_in_out(fraction) : fraction);
 }
 
+// Timing maps time to distance σ(t) along the path and then u = s⁻¹(σ), so
+// s(u(t)) = σ(t) with s' = |p'|. Differentiating twice:
+//   |p'| u̇ = σ̇,   (p'·p''/|p'|) u̇² + |p'| ü = σ̈,
+// with σ = L t/T (arc length: σ̇ = L/T, σ̈ = 0) or σ = L e(t/T) (ease:
+// σ̇ = L e'/T, σ̈ = L e''/T², e' = (π/2) sin πx, e'' = (π²/2) cos πx). Uniform
+// timing is u = n t/T: u̇ = n/T, ü = 0. Where p' = 0 (a standstill of the
+// path, which arc-length timing passes in no time) u̇ is unbounded: the
+// sample reports the particle at rest instead.
+MotionSample KeyframeMotion::chain_rule(double time, double u, const JointSide<glm::dvec2>& d) const {
+    const double x = std::clamp(time / duration_, 0.0, 1.0), T = duration_;
+    double du = double(segments()) / T, ddu = 0.0;
+    if (timing_ != Timing::Uniform) {
+        const double pi = glm::pi<double>();
+        const bool ease = timing_ == Timing::Ease;
+        const double ds = ease ? length_ * 0.5 * pi * std::sin(pi * x) / T : length_ / T;
+        const double dds = ease ? length_ * 0.5 * pi * pi * std::cos(pi * x) / (T * T) : 0.0;
+        const double speed = glm::length(d.first);
+        du = speed > 1e-12 ? ds / speed : 0.0;
+        ddu = speed > 1e-12 ? (dds - glm::dot(d.first, d.second) / speed * du * du) / speed : 0.0;
+    }
+    MotionSample s;
+    s.time = time;
+    s.u = u;
+    s.position = d.position;
+    s.velocity = d.first * du;
+    s.acceleration = d.second * (du * du) + d.first * ddu;
+    return s;
+}
+
+MotionSample KeyframeMotion::exact_at(double time) const {
+    const double u = parameter_at(time);
+    return chain_rule(time, u, path_.evaluate(u));
+}
+
+MotionSample KeyframeMotion::at_key(std::size_t i, bool after) const {
+    const CurvePiece<glm::dvec2>& piece = path_.piece(after ? i : i - 1);
+    const double u = after ? piece.begin : piece.end;
+    return chain_rule(key_time(i), u, piece.evaluate(u));
+}
+
 MotionSample KeyframeMotion::sample_at(double time, double h) const {
     const double c = std::clamp(time, h, duration_ - h);
     const glm::dvec2 before = position(c - h), here = position(c), after = position(c + h);
@@ -98,36 +138,22 @@ MotionTable tabulate_motion(const KeyframeMotion& motion, int count) {
     count = std::max(count, 2);
     const double T = motion.duration();
     table.step = T / count;
-    const double h = table.step;
-    std::vector<glm::dvec2> positions(std::size_t(count) + 1);
-    std::vector<double> us(positions.size());
-    for (std::size_t k = 0; k < positions.size(); ++k) {
-        us[k] = motion.parameter_at(T * double(k) / count);
-        positions[k] = motion.path().position(us[k]);
-    }
-    // The same stencils as sample_at: centred, moved inside at the ends.
-    table.samples.resize(positions.size());
-    double smooth_max = 0.0;
-    const double last_key = double(motion.segments());
-    for (std::size_t k = 0; k < positions.size(); ++k) {
-        const std::size_t c = std::clamp<std::size_t>(k, 1, positions.size() - 2);
+    table.samples.resize(std::size_t(count) + 1);
+    double largest_acceleration = 0.0;
+    for (std::size_t k = 0; k < table.samples.size(); ++k) {
         MotionSample& s = table.samples[k];
-        s.time = T * double(k) / count;
-        s.u = us[k];
-        s.position = positions[k];
-        s.velocity = (positions[c + 1] - positions[c - 1]) / (2.0 * h);
-        s.acceleration = (positions[c + 1] - 2.0 * positions[c] + positions[c - 1]) / (h * h);
+        s = motion.exact_at(T * double(k) / count);
         table.max_speed = std::max(table.max_speed, glm::length(s.velocity));
-        // Does an interior key lie inside this stencil?
-        const double lo = std::ceil(us[c - 1]), hi = std::floor(us[c + 1]);
-        const bool straddles_key = std::max(lo, 1.0) <= std::min(hi, last_key - 1.0);
-        if (!straddles_key) smooth_max = std::max(smooth_max, glm::length(s.acceleration));
+        largest_acceleration = std::max(largest_acceleration, glm::length(s.acceleration));
     }
-    table.acceleration_scale = std::max(smooth_max, table.max_speed / T);
+    table.acceleration_scale = std::max(largest_acceleration, table.max_speed / T);
     if (!(table.acceleration_scale > 0.0)) table.acceleration_scale = 1.0;
-    for (const auto& s : table.samples)
-        table.acceleration_spikes =
-            table.acceleration_spikes || glm::length(s.acceleration) > 1.5 * table.acceleration_scale;
+    // A jump far above rounding: Catmull-Rom and natural paths are C1 by
+    // construction, a polyline's corner changes v by a sizeable fraction.
+    for (std::size_t i = 1; i < motion.segments(); ++i) {
+        const glm::dvec2 jump = motion.at_key(i, true).velocity - motion.at_key(i, false).velocity;
+        table.velocity_jumps = table.velocity_jumps || glm::length(jump) > 1e-6 * std::max(table.max_speed, 1e-300);
+    }
     return table;
 }
 

@@ -7,11 +7,12 @@
 //   ease:        u(t) = s⁻¹(L e(t / T)), e(x) = (1 − cos πx) / 2
 // with s(u) the arc length of the path up to u and L its total length.
 //
-// Velocity and acceleration are central finite differences of the positions
-// at a fixed time step h, as a student would measure them frame by frame.
-// Where the path has a corner (linear interpolation) the velocity jumps, and
-// the second difference there grows like |Δv| / h: a spike that becomes
-// infinite as h → 0.
+// Velocity and acceleration are exact, by the chain rule through the timing:
+//   v = p'(u) u̇,  a = p''(u) u̇² + p'(u) ü.
+// Where the path has a corner (linear interpolation) the velocity jumps and
+// the acceleration is an impulse there, which no plot can draw; central
+// finite differences (sample_at, as a student would measure frame by frame)
+// turn it into a spike of height |Δv| / h that grows without bound as h → 0.
 #pragma once
 
 #include <optional>
@@ -20,6 +21,7 @@
 #include <glm/glm.hpp>
 
 #include "math/arc_length.hpp"
+#include "math/continuity.hpp"
 #include "math/piecewise_curve.hpp"
 #include "math/result.hpp"
 
@@ -65,6 +67,11 @@ public:
     // When the particle passes key i (0 .. segments()).
     double key_time(std::size_t i) const;
 
+    // The exact velocity and acceleration at `time` (clamped to [0, T]).
+    MotionSample exact_at(double time) const;
+    // The one-sided exact motion at key i (1 .. segments() - 1): the side
+    // of the segment before it, or after it.
+    MotionSample at_key(std::size_t i, bool after) const;
     // Central differences with step h around `time`; near the ends the
     // stencil moves inside [0, T]. Needs 0 < h <= T / 2.
     MotionSample sample_at(double time, double h) const;
@@ -72,6 +79,8 @@ public:
 private:
     struct PathCurve;  // the path as an arc_length.hpp curve
     KeyframeMotion(PiecewiseCurve<glm::dvec2> path, double duration) : path_(std::move(path)), duration_(duration) {}
+    // The chain rule at `time`, from the path's derivatives d at u(time).
+    MotionSample chain_rule(double time, double u, const JointSide<glm::dvec2>& d) const;
 
     PiecewiseCurve<glm::dvec2> path_;
     double duration_;
@@ -81,17 +90,16 @@ private:
     int subdivisions_ = 4;  // arc-length pieces per segment
 };
 
-// The motion at count+1 equal time steps t_k = k T / count (step h = T / count),
-// with the plot ranges the demo needs.
+// The exact motion at count+1 equal time steps t_k = k T / count (step
+// h = T / count), with the plot ranges the demo needs.
 struct MotionTable {
     double step = 0.0;
     std::vector<MotionSample> samples;
     double max_speed = 0.0;
-    // A plot range for |a| that shows the finite part: the largest |a| away
-    // from the keys (whose stencils straddle a key), at least max_speed / T.
+    // A plot range for |a|: its largest value, at least max_speed / T.
     double acceleration_scale = 0.0;
-    // Some sample exceeds the range by far: a velocity jump at a key.
-    bool acceleration_spikes = false;
+    // The velocity jumps at some key (a corner): an impulse in a there.
+    bool velocity_jumps = false;
 };
 
 MotionTable tabulate_motion(const KeyframeMotion& motion, int count);
