@@ -188,3 +188,48 @@ TEST_CASE("surface: the state is validated strictly and a bad document changes n
     CHECK(with("camera", {{"yaw", 120}, {"pitch", -20}, {"distance", 12}}) == "");
     CHECK(ui.state()["camera"]["yaw"] == 120.0);
 }
+
+TEST_CASE("surface: declared controls: render key, drag axis, the selected point's coordinates, camera, look at") {
+    UiHarness ui("surface");
+    CHECK(ui.state()["mode"] == "shaded");
+    ui.type("m");
+    CHECK(ui.state()["mode"] == "wireframe");
+    // No selection: the coordinate fields are greyed out.
+    CHECK_FALSE(ui.app().set_control("z", 1.0).ok());
+    // Select P₁₂ (row 1, column 2) by clicking it, then type its z.
+    const auto h = ui.handles();
+    REQUIRE(h.size() == 16);
+    ui.click(h[6]);
+    const Json before = ui.state();
+    REQUIRE(ui.app().set_control("z", -0.75).ok());
+    ui.frames(1);
+    const Json after = ui.state();
+    CHECK(net_point(after, 1, 2) == glm::dvec3(net_point(before, 1, 2).x, net_point(before, 1, 2).y, -0.75));
+    CHECK(net_point(after, 1, 1) == net_point(before, 1, 1));
+    CHECK_FALSE(ui.app().set_control("x", 150).ok());  // the format's bound
+    // Dragging along z ('a' cycles view plane, x, y, z) moves only z.
+    ui.type("aaa");
+    const auto h2 = ui.handles();
+    ui.drag(h2[6], h2[6] + glm::dvec2(30, -40));
+    const Json dragged = ui.state();
+    CHECK(net_point(dragged, 1, 2).x == net_point(after, 1, 2).x);
+    CHECK(net_point(dragged, 1, 2).y == net_point(after, 1, 2).y);
+    CHECK(net_point(dragged, 1, 2).z > -0.75 + 0.05);
+    // Camera sliders and the look-at button are the state's camera.
+    REQUIRE(ui.app().set_control("yaw", 30).ok());
+    ui.frames(1);
+    CHECK(ui.state()["camera"]["yaw"] == 30.0);
+    Json moved = ui.state();
+    for (auto& row : moved["net"])
+        for (auto& p : row) p[0] = p[0].get<double>() + 2.0;
+    REQUIRE(ui.set_state(moved) == "");
+    ui.type("l");
+    const Json looked = ui.state();
+    double lo = 1e300, hi = -1e300;
+    for (const auto& row : looked["net"])
+        for (const auto& p : row) {
+            lo = std::min(lo, p[0].get<double>());
+            hi = std::max(hi, p[0].get<double>());
+        }
+    CHECK(looked["camera"]["target"][0].get<double>() == doctest::Approx(0.5 * (lo + hi)));
+}

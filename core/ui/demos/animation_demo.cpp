@@ -94,7 +94,8 @@ public:
                         doc_.scene.duration = std::clamp(v, anim::kMinDuration, anim::kMaxDuration);
                         doc_.time = fraction * doc_.scene.duration;
                     });
-        add_control({"delete", "Delete key", ControlKind::button, 0, 1, 1, {}, "Deletes the selected (else the last) key."},
+        add_control({"delete", "Delete key", ControlKind::button, 0, 1, 1, {},
+                     "Deletes the selected (else the last) key."},
                     [] { return 0.0; }, [this](double) { delete_key(); })
             .enabled = [this] { return doc_.scene.keys.size() > 2; };
     }
