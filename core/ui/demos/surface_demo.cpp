@@ -21,13 +21,8 @@
 namespace splinelab::ui {
 namespace {
 
-using surface::Mode;
-using surface::Net;
-using surface::SurfaceDoc;
-using surface::net_box;
-using surface::net_size;
-using surface::sample3;
-using surface::surface_of;
+// The scene (surface_scene.hpp) and its 3D drawing (surface_view.hpp).
+using namespace surface;
 
 enum Overlay : std::size_t { net, iso, normals, axes };
 enum class DragAxis { ViewPlane, X, Y, Z };
