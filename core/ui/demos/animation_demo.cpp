@@ -113,7 +113,7 @@ public:
         plot_over_time("Speed |v(t)| over time", table, T, doc_.time, std::max(table.max_speed * 1.2, 1e-9),
                        &anim::MotionSample::velocity, canvas);
         ImGui::Text("|v| = %.3f units/s   (0 .. %.3f)", glm::length(now.velocity), table.max_speed);
-        plot_over_time("Acceleration |a(t)| = |p''u̇² + p'ü|", table, T, doc_.time, table.acceleration_scale * 1.25,
+        plot_over_time("Acceleration |a(t)|, exact (chain rule)", table, T, doc_.time, table.acceleration_scale * 1.25,
                        &anim::MotionSample::acceleration, canvas);
         ImGui::Text("|a| = %.3f units/s²", glm::length(now.acceleration));
         if (table.velocity_jumps) {
