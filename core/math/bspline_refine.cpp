@@ -50,26 +50,66 @@ Result<BSpline<P>> insert_knot(const BSpline<P>& curve, double u, int times) {
     return refined;
 }
 
+namespace {
+
+// Inserts u until it has multiplicity p (or already has), so that the span
+// beside it starts or ends with a Bezier end point. At most p insertions.
+template <class P>
+BSpline<P> with_full_multiplicity(BSpline<P> curve, double u) {
+    const int missing = curve.degree() - curve.knots().multiplicity(u);
+    if (missing <= 0) return curve;
+    return insert_knot(curve, u, missing).value();  // u is a knot of the domain, missing <= p
+}
+
+}  // namespace
+
+// NURBS Book A5.6 (DecomposeCurve), in one sweep over the spans. A5.6 wants
+// clamped ends, so the domain ends are first raised to multiplicity p (at most
+// 2p Boehm insertions, O(n p)). Then, span by span, the next breakpoint t_b of
+// multiplicity s is inserted p - s times into the current p+1 points only:
+// insertion j computes the points with alphas (t_b - t_a) / (t_(a+k) - t_a),
+// and its last point is also point r-j of the next span. O(n p^2) in all.
 template <class P>
 std::vector<BezierPiece<P>> to_bezier_segments(const BSpline<P>& curve) {
-    const int p = curve.degree();
-    std::vector<double> breaks = curve.knots().interior_breakpoints();
-    breaks.insert(breaks.begin(), curve.domain_begin());
-    breaks.push_back(curve.domain_end());
-    BSpline<P> refined = curve;
-    for (double b : breaks) {
-        const int missing = p - refined.knots().multiplicity(b);
-        for (int r = 0; r < missing; ++r) refined = insert_once(refined, b);
-    }
+    const BSpline<P> clamped =
+        with_full_multiplicity(with_full_multiplicity(curve, curve.domain_begin()), curve.domain_end());
+    const std::vector<double>& t = clamped.knots().values();
+    const std::vector<P>& c = clamped.control();
+    const auto p = static_cast<std::size_t>(clamped.degree());
+    const double end = clamped.domain_end();
+
+    // a: the last index of the knot value that starts the current span.
+    auto a = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), clamped.domain_begin()) - t.begin()) - 1;
+    std::vector<P> q(c.begin() + static_cast<std::ptrdiff_t>(a - p), c.begin() + static_cast<std::ptrdiff_t>(a + 1));
+    std::vector<P> next(p + 1);
+    std::vector<double> alphas(p);
     std::vector<BezierPiece<P>> pieces;
-    const std::vector<double>& t = refined.knots().values();
-    const std::vector<P>& c = refined.control();
-    const auto pu = static_cast<std::size_t>(p);
-    for (std::size_t k = pu; k < c.size(); ++k) {
-        if (!(t[k] < t[k + 1])) continue;
-        std::vector<P> points(c.begin() + static_cast<std::ptrdiff_t>(k - pu),
-                              c.begin() + static_cast<std::ptrdiff_t>(k + 1));
-        pieces.push_back({t[k], t[k + 1], BezierCurve<P>::from_points(std::move(points)).value()});
+    for (;;) {
+        std::size_t b = a + 1;
+        const std::size_t first = b;
+        while (b + 1 < t.size() && t[b + 1] == t[b]) ++b;
+        const std::size_t mult = b - first + 1;
+        std::size_t kept = 0;  // next[0..kept-1] come from the insertions
+        if (mult < p) {
+            const double numer = t[b] - t[a];
+            for (std::size_t j = p; j > mult; --j) alphas[j - mult - 1] = numer / (t[a + j] - t[a]);
+            const std::size_t r = p - mult;
+            for (std::size_t j = 1; j <= r; ++j) {
+                const std::size_t s = mult + j;
+                for (std::size_t k = p; k >= s; --k) {
+                    const double alpha = alphas[k - s];
+                    q[k] = alpha * q[k] + (1.0 - alpha) * q[k - 1];
+                }
+                next[r - j] = q[p];
+            }
+            kept = r;
+        }
+        pieces.push_back({t[a], t[b], BezierCurve<P>::from_points(q).value()});
+        if (t[b] >= end) break;
+        // A knot of multiplicity p+1 (a break) starts the next span afresh.
+        for (std::size_t i = kept; i <= p; ++i) next[i] = c[b - p + i];
+        std::swap(q, next);
+        a = b;
     }
     return pieces;
 }

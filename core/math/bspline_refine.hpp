@@ -6,9 +6,10 @@
 //   Q_i = (1 - a_i) P_(i-1) + a_i P_i,   a_i = (u - t_i) / (t_(i+p) - t_i),
 // for k-p+1 <= i <= k-s; earlier points are kept, later ones shift by one.
 //
-// Bezier decomposition inserts every breakpoint of the domain (its ends
-// included) until it has multiplicity p; then the p+1 control points of each
-// span are that span's Bezier control points.
+// Bezier decomposition raises every breakpoint of the domain (its ends
+// included) to multiplicity p; then the p+1 control points of each span are
+// that span's Bezier control points. to_bezier_segments does it in one sweep
+// (NURBS Book A5.6, DecomposeCurve), O(n p^2), not by repeated insertion.
 #pragma once
 
 #include <vector>
