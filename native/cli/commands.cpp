@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "state/curve_scene.hpp"
+#include "state/scene_document.hpp"
 #include "svg_figure.hpp"
 
 namespace splinelab::cli {
@@ -20,7 +21,7 @@ const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, natural
 
 // The envelope, then the demo: only the curve demos have one curve to show.
 Result<state::SceneDocument> read_curve_document(const std::string& text) {
-    auto doc = state::parse_scene_document(text);
+    auto doc = state::parse_scene_document(text, state::kMaxLocalFileBytes);
     if (!doc) return make_error(doc.error());
     const std::string& id = doc->demo;
     if (state::is_curve_demo(id)) return doc;
@@ -137,12 +138,18 @@ Result<OrderedJson> curve_info(const state::SceneDocument& doc, const CurveScene
     return j;
 }
 
-// The curve sampled piece by piece, so every joint is a vertex of the polyline.
+// The curve sampled piece by piece, so every joint is a vertex of the polyline:
+// about 4096 vertices for a short curve (16 to 128 per piece); a long one gets
+// fewer per piece, 65536 vertices in all but at least 2 per piece, so the
+// figure's size stays linear in the pieces with a small constant.
 template <class P>
 std::vector<glm::dvec2> sample_for_drawing(const PiecewiseCurve<P>& curve) {
-    const std::size_t per_piece = std::clamp<std::size_t>(4096 / curve.piece_count(), 16, 128);
+    const std::size_t pieces = curve.piece_count();
+    const std::size_t per_piece = pieces <= 4096 ? std::clamp<std::size_t>(4096 / pieces, 16, 128)
+                                                 : std::max<std::size_t>(65536 / pieces, 2);
     std::vector<glm::dvec2> out;
-    for (std::size_t i = 0; i < curve.piece_count(); ++i) {
+    out.reserve(pieces * per_piece + 1);
+    for (std::size_t i = 0; i < pieces; ++i) {
         const auto& piece = curve.piece(i);
         for (std::size_t k = 0; k < per_piece; ++k) {
             const double u = piece.begin + (piece.end - piece.begin) * double(k) / double(per_piece);
