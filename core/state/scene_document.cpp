@@ -2,10 +2,10 @@
 
 namespace splinelab::state {
 
-Result<SceneDocument> parse_scene_document(const std::string& text) {
-    if (text.size() > kMaxStateBytes)
+Result<SceneDocument> parse_scene_document(const std::string& text, std::size_t max_bytes) {
+    if (text.size() > max_bytes)
         return make_error("state is too large (" + std::to_string(text.size()) + " bytes, limit " +
-                          std::to_string(kMaxStateBytes) + ")");
+                          std::to_string(max_bytes) + ")");
     // allow_exceptions = false: a parse error yields a "discarded" value instead
     // of a throw, which would abort the exception-free wasm build.
     Json doc = Json::parse(text, nullptr, false);

@@ -12,6 +12,8 @@ namespace splinelab::state {
 inline constexpr int kStateVersion = 1;
 // Documents larger than this are refused before parsing (hostile URLs/messages).
 inline constexpr std::size_t kMaxStateBytes = 1u << 20;
+// The limit for a local file the user chose to read (the CLI): 10^6 points fit.
+inline constexpr std::size_t kMaxLocalFileBytes = 256u << 20;
 
 struct SceneDocument {
     std::string demo;
@@ -19,7 +21,7 @@ struct SceneDocument {
 };
 
 // Parses and checks the envelope. Never throws, never aborts.
-Result<SceneDocument> parse_scene_document(const std::string& text);
+Result<SceneDocument> parse_scene_document(const std::string& text, std::size_t max_bytes = kMaxStateBytes);
 
 // Adds the envelope to a demo's fields.
 Json make_scene_document(const std::string& demo, Json fields);

@@ -25,7 +25,8 @@ constexpr int kExitUsage = 2;
 const char* const kUsage =
     "usage: splinelab <command> STATE.json [options]\n"
     "\n"
-    "Reads a Spline Lab state document (docs/state-format.md; '-' reads stdin).\n"
+    "Reads a Spline Lab state document (docs/state-format.md; '-' reads stdin;\n"
+    "at most 256 MiB).\n"
     "\n"
     "commands:\n"
     "  sample STATE.json [--samples N]   CSV u,x,y (3D: u,x,y,z): N parameters spread\n"
@@ -52,15 +53,15 @@ int fail(const std::string& message) {
     return kExitUsage;
 }
 
-// Reads at most one byte more than the state limit, so that an oversized
-// document is reported by the parser rather than read whole.
+// Reads at most one byte more than the local-file limit (256 MiB; links and
+// messages keep 1 MiB), so that an oversized document is refused, not read whole.
 bool read_state(const std::string& path, std::string& text, std::string& error) {
     std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
     if (!f) {
         error = "cannot read " + path + ": " + std::strerror(errno);
         return false;
     }
-    const std::size_t cap = splinelab::state::kMaxStateBytes + 1;
+    const std::size_t cap = splinelab::state::kMaxLocalFileBytes + 1;
     std::vector<char> buf(64 * 1024);
     while (text.size() < cap) {
         const std::size_t n = std::fread(buf.data(), 1, std::min(buf.size(), cap - text.size()), f);
@@ -73,8 +74,8 @@ bool read_state(const std::string& path, std::string& text, std::string& error) 
         error = "cannot read " + path;
         return false;
     }
-    if (text.size() > splinelab::state::kMaxStateBytes) {
-        error = path + ": state is too large (limit " + std::to_string(splinelab::state::kMaxStateBytes) + " bytes)";
+    if (text.size() > splinelab::state::kMaxLocalFileBytes) {
+        error = path + ": state is too large (limit " + std::to_string(splinelab::state::kMaxLocalFileBytes) + " bytes)";
         return false;
     }
     return true;

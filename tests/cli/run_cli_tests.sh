@@ -185,8 +185,14 @@ expect_error "two state paths" info "$fx/line.json" "$fx/line.json"
 printf '[1, 2, 3]' >"$tmp/array.json"
 expect_error "not an object" info "$tmp/array.json"
 python3 -c 'print("{\"version\": 1, \"demo\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"pad\": \"" + " " * (1 << 20) + "\"}")' >"$tmp/huge.json"
-expect_error "over 1 MiB" info "$tmp/huge.json"
-stderr_mentions "over 1 MiB" "too large"
+# A local file may be far larger than a link's 1 MiB: the CLI's limit is 256 MiB.
+python3 -c 'import json; print(json.dumps({"version": 1, "demo": "bspline", "degree": 3, "points": [[i * 0.001, (i * 7919 % 1000) * 0.001] for i in range(100000)]}))' >"$tmp/big.json"
+run info "$tmp/big.json"
+check "a local file over 1 MiB is read ($(wc -c <"$tmp/big.json") bytes)" test $rc -eq 0
+check "... with all its points" py 'sys.exit(0 if json.load(sys.stdin)["points"] == 100000 else 1)'
+truncate -s $(((256 << 20) + 1)) "$tmp/over.json"
+expect_error "over 256 MiB" info "$tmp/over.json"
+stderr_mentions "over 256 MiB" "too large (limit 268435456 bytes)"
 printf '{"version": 1, "demo": "bezier", "points": [[0, 0], [1, 1]\n\n' >"$tmp/multiline.json"
 expect_error_stdin "invalid JSON on stdin" "$tmp/multiline.json" info -
 stderr_mentions "invalid JSON on stdin" "<stdin>"
