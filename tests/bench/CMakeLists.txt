@@ -1,8 +1,11 @@
 # ---- the benchmark: a program, not a timed test (speed never fails a build).
 # It is built in every normal build (SPLINELAB_BENCH defaults to ON) so it
 # cannot rot; scripts/bench.sh runs it natively and as wasm under node.
-add_executable(splinelab_bench bench_main.cpp)
-target_link_libraries(splinelab_bench PRIVATE splinelab_math splinelab_warnings)
+# The CLI-path cases (bench_cli_path.hpp) run the CLI's own commands.
+add_executable(splinelab_bench bench_main.cpp
+  "${PROJECT_SOURCE_DIR}/native/cli/commands.cpp" "${PROJECT_SOURCE_DIR}/native/cli/svg_figure.cpp")
+target_include_directories(splinelab_bench PRIVATE "${PROJECT_SOURCE_DIR}/native")
+target_link_libraries(splinelab_bench PRIVATE splinelab_state splinelab_warnings)
 if(EMSCRIPTEN)
   target_compile_options(splinelab_bench PRIVATE -O3)
   target_link_options(splinelab_bench PRIVATE -O3

@@ -2,10 +2,11 @@
 // natively and as wasm under node. Not a test: it reports times, it never
 // fails on them. scripts/bench.sh runs both builds and writes BENCHMARKS.md.
 //
-//   splinelab_bench [--quick] [--reps K] [--cold-malloc]
+//   splinelab_bench [--quick] [--reps K] [--cold-malloc] [--no-cli]
 //
 // --quick shrinks every case (for the bench-smoke ctest, which only checks
-// that the program runs). --cold-malloc leaves glibc's allocator at its
+// that the program runs). --no-cli skips the CLI-path cases (section 5, the
+// longest). --cold-malloc leaves glibc's allocator at its
 // defaults (see keep_freed_memory), to see what page faults cost. Output: one JSON line per case, then a table.
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 
 #include <glm/glm.hpp>
 
+#include "bench_cli_path.hpp"
 #include "bench_harness.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_sampling.hpp"
@@ -189,16 +191,19 @@ void print_memory() {
 int main(int argc, char** argv) {
     Options o;
     bool no_malloc_tuning = false;
+    bool cli_path = true;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--quick") == 0) {
             o.quick = true;
             o.reps = 2;
+        } else if (std::strcmp(argv[i], "--no-cli") == 0) {
+            cli_path = false;
         } else if (std::strcmp(argv[i], "--cold-malloc") == 0) {
             no_malloc_tuning = true;
         } else if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc) {
             o.reps = std::max(1, std::atoi(argv[++i]));
         } else {
-            std::fprintf(stderr, "usage: %s [--quick] [--reps K] [--cold-malloc]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--quick] [--reps K] [--cold-malloc] [--no-cli]\n", argv[0]);
             return 2;
         }
     }
@@ -214,6 +219,11 @@ int main(int argc, char** argv) {
         o.quick ? std::vector<std::size_t>{1'000, 10'000} : std::vector<std::size_t>{1'000, 10'000, 100'000, 1'000'000};
     for (std::size_t n : sizes) run(bench_natural_cubic(o, n));
     run(bench_subdivision(o));
+    if (cli_path) {
+        const std::vector<std::size_t> cli_sizes = o.quick ? std::vector<std::size_t>{1'000}
+                                                           : std::vector<std::size_t>{1'000, 10'000, 100'000, 1'000'000};
+        bench_cli_path(cli_sizes, o.reps, run);
+    }
     print_memory();
     print_table(results, kPlatform);
     return 0;
