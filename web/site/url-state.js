@@ -14,7 +14,12 @@
   };
   const fromB64url = (text) => {
     if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('the link contains characters that are not base64url');
-    const bin = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
+    let bin;
+    try {
+      bin = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
+    } catch {  // a length of 4k+1 characters is no base64 (atob throws a DOMException)
+      throw new Error('the state in the link is damaged or cut off');
+    }
     const out = new Uint8Array(bin.length);
     for (let i = 0; i < bin.length; ++i) out[i] = bin.charCodeAt(i);
     return out;
