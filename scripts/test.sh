@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds everything (wasm and native) and runs every test through one ctest:
 # unit tests natively and as wasm under node, the browser tests in headless
-# chromium, and the native app's screenshot test under Xvfb.
+# chromium, the native app's screenshot test under Xvfb, and the libFuzzer
+# targets of a clang tree (build/fuzz) for a bounded time each.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -10,7 +11,9 @@ export NODE_PATH=/usr/share/nodejs
 jobs=$(nproc)
 cmake --preset wasm >/dev/null
 cmake --build --preset wasm -j"$jobs"
-cmake --preset native -DSPLINELAB_WASM_BUILD_DIR="$root/build/wasm" >/dev/null
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j"$jobs"
+cmake --preset native -DSPLINELAB_WASM_BUILD_DIR="$root/build/wasm" -DSPLINELAB_FUZZ_BUILD_DIR="$root/build/fuzz" >/dev/null
 cmake --build --preset native -j"$jobs"
 cd build/native
 ctest --output-on-failure

@@ -54,3 +54,27 @@ if(NOT EMSCRIPTEN)
     SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md")
   add_test(NAME ui-headless COMMAND splinelab_ui_tests)
 endif()
+
+# ---- fuzzing: the libFuzzer targets of a clang tree (`cmake --preset fuzz`,
+# built first by scripts/test.sh), each for a bounded time, and the URL
+# decoder's property test in node. See docs/robustness.md.
+if(NOT EMSCRIPTEN)
+  set(SPLINELAB_FUZZ_BUILD_DIR "" CACHE PATH "A fuzz build tree (preset fuzz) whose targets this ctest runs")
+  set(SPLINELAB_FUZZ_SECONDS 60 CACHE STRING "Seconds of fuzzing per target in the fuzz-* ctests")
+  if(SPLINELAB_FUZZ_BUILD_DIR)
+    foreach(target state_cli app_load)
+      string(REPLACE "_" "-" test_name "fuzz-${target}")
+      add_test(NAME ${test_name}
+        COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh"
+                "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/fuzz_${target}"
+                "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/seeds" "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/state.dict"
+                "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regression/${target}" "${SPLINELAB_FUZZ_SECONDS}"
+                "${CMAKE_BINARY_DIR}/fuzz-artifacts/${target}")
+      set_tests_properties(${test_name} PROPERTIES TIMEOUT 600)
+    endforeach()
+  endif()
+  add_test(NAME fuzz-url-state
+    COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/url_state_property.mjs"
+            "${PROJECT_SOURCE_DIR}/docs/state-format.md" --runs 200000 --seconds ${SPLINELAB_FUZZ_SECONDS})
+  set_tests_properties(fuzz-url-state PROPERTIES TIMEOUT 300)
+endif()
