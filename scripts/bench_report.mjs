@@ -66,6 +66,7 @@ const meets = (r, v) => (r.goal_at_least ? v >= r.goal_value : v <= r.goal_value
 const rows = [];
 const missed = [];
 for (const [name, n] of native.cases) {
+  if (name.startsWith('cli_')) continue;  // their own section, per point
   const w = wasm.cases.get(name);
   const problems = [];
   if (n.goal_metric) {
@@ -84,6 +85,34 @@ for (const [name, n] of native.cases) {
   if (problems.length) missed.push(`${title(name)}: ${problems.join(', ')}`);
   const same = w && w.checksum === n.checksum ? 'equal' : 'differ';
   rows.push(`| ${title(name)} | ${goalText(n)} | ${cell(n)} | ${w ? cell(w) : '-'} | ${ratio} | ${status} | ${same} |`);
+}
+
+// The CLI path (tests/bench/bench_cli_path.hpp): ns per control point at each
+// size, native and wasm, and how the cost per point at 10^6 compares with 10^3.
+function cliSection() {
+  const sizes = [1000, 10000, 100000, 1000000];
+  const keys = [...new Set([...native.cases.keys()].filter((k) => k.startsWith('cli_')).map((k) => k.replace(/\/\d+$/, '')))];
+  if (keys.length === 0) return [];
+  const ns = (cases, key, size) => cases.get(`${key}/${size}`)?.ns_per_point;
+  const fmt = (v) => (v === undefined ? '-' : v >= 100 ? v.toFixed(0) : v.toFixed(1));
+  const ratio = (cases, key) => {
+    const a = ns(cases, key, 1000), b = ns(cases, key, 1000000);
+    return a && b ? `${(b / a).toFixed(2)}x` : '-';
+  };
+  const out = ['', '## CLI path: cost per control point', '',
+    'A state document\'s text through the CLI\'s own commands (native/cli/commands.cpp, output to',
+    '/dev/null): parse, validate, build the curve, then `info` (domain, parameters, every joint\'s',
+    'continuity, as JSON) or `sample` with as many samples as control points. Nanoseconds per control',
+    'point (best wall time / points); the last columns divide the cost per point at 10^6 by that at',
+    '10^3 (goal: within 2x, i.e. linear cost). A single Bezier or Lagrange curve of n points is one',
+    'polynomial of degree n-1 (each evaluation costs O(n)), so only the piecewise families are here.', '',
+    '| command / family | native 10^3 | 10^4 | 10^5 | 10^6 | wasm 10^3 | 10^4 | 10^5 | 10^6 | 10^6 / 10^3 native | wasm |',
+    '|---|---|---|---|---|---|---|---|---|---|---|'];
+  for (const key of keys) {
+    const cells = [...sizes.map((n) => fmt(ns(native.cases, key, n))), ...sizes.map((n) => fmt(ns(wasm.cases, key, n)))];
+    out.push(`| ${key.replace(/^cli_/, '').replace('/', ' ')} | ${cells.join(' | ')} | ${ratio(native.cases, key)} | ${ratio(wasm.cases, key)} |`);
+  }
+  return out;
 }
 
 const mem = (m) => (m ? `${m.mb.toFixed(0)} MB (${m.kind})` : 'not reported');
@@ -108,6 +137,8 @@ out.push('');
 out.push(`Memory: native ${mem(native.memory)}, wasm ${mem(wasm.memory)}.`);
 out.push('"checksums" compares the sums of every output point of the two builds: equal means both did');
 out.push('exactly the same arithmetic (inputs come from SplitMix64, not from std:: distributions).');
+out.push('');
+out.push(...cliSection());
 out.push('');
 out.push('## Machine');
 out.push('');

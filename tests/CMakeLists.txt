@@ -2,6 +2,8 @@
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(splinelab_unit_tests ${unit_sources})
 target_link_libraries(splinelab_unit_tests PRIVATE splinelab_state splinelab_warnings)
+target_compile_definitions(splinelab_unit_tests PRIVATE
+  SPLINELAB_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regression")
 if(EMSCRIPTEN)
   target_compile_options(splinelab_unit_tests PRIVATE -fexceptions)
   target_link_options(splinelab_unit_tests PRIVATE -fexceptions

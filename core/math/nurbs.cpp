@@ -104,6 +104,11 @@ Result<NurbsCurve<P>> NurbsCurve<P>::create(std::vector<P> control, std::vector<
                           " control points, got " + std::to_string(control.size()));
     }
     if (auto e = check_weights(weights, control.size())) return *e;
+    // The homogeneous points (w P, w) must be finite too: w P can overflow.
+    for (std::size_t i = 0; i < control.size(); ++i)
+        for (int k = 0; k < P::length(); ++k)
+            if (!std::isfinite(weights[i] * control[i][k]))
+                return make_error("weighted control point " + std::to_string(i) + " (weight times point) overflows");
     return NurbsCurve(std::move(control), std::move(weights), std::move(knots));
 }
 
