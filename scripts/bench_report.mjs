@@ -93,7 +93,12 @@ function cliSection() {
   const sizes = [1000, 10000, 100000, 1000000];
   const keys = [...new Set([...native.cases.keys()].filter((k) => k.startsWith('cli_')).map((k) => k.replace(/\/\d+$/, '')))];
   if (keys.length === 0) return [];
-  const ns = (cases, key, size) => cases.get(`${key}/${size}`)?.ns_per_point;
+  // CPU time, not wall time: these repetitions take seconds, longer than a
+  // time slice, so on a shared machine the wall time mostly measures the load.
+  const ns = (cases, key, size) => {
+    const r = cases.get(`${key}/${size}`);
+    return r ? (r.best_cpu_ms * 1e6) / r.points : undefined;
+  };
   const fmt = (v) => (v === undefined ? '-' : v >= 100 ? v.toFixed(0) : v.toFixed(1));
   const ratio = (cases, key) => {
     const a = ns(cases, key, 1000), b = ns(cases, key, 1000000);
@@ -102,8 +107,9 @@ function cliSection() {
   const out = ['', '## CLI path: cost per control point', '',
     'A state document\'s text through the CLI\'s own commands (native/cli/commands.cpp, output to',
     '/dev/null): parse, validate, build the curve, then `info` (domain, parameters, every joint\'s',
-    'continuity, as JSON) or `sample` with as many samples as control points. Nanoseconds per control',
-    'point (best wall time / points); the last columns divide the cost per point at 10^6 by that at',
+    'continuity, as JSON) or `sample` with as many samples as control points. Nanoseconds of CPU time',
+    'per control point (least CPU time of a repetition / points; a repetition at 10^6 takes seconds, so',
+    'its wall time on a shared machine mostly measures the load); the last columns divide the cost per point at 10^6 by that at',
     '10^3 (goal: within 2x, i.e. linear cost). A single Bezier or Lagrange curve of n points is one',
     'polynomial of degree n-1 (each evaluation costs O(n)), so only the piecewise families are here.', '',
     '| command / family | native 10^3 | 10^4 | 10^5 | 10^6 | wasm 10^3 | 10^4 | 10^5 | 10^6 | 10^6 / 10^3 native | wasm |',

@@ -96,10 +96,12 @@ CaseResult bench_cli_command(const std::string& name, const std::string& text, s
     return r;
 }
 
-// Each family at each size, `info` and `sample` with as many samples as points.
+// `info`, and `sample` with as many samples as points.
+// Each family (or only `family`, when not empty) at each size.
 template <class Run>
-void bench_cli_path(const std::vector<std::size_t>& sizes, int reps, Run&& run) {
+void bench_cli_path(const std::vector<std::size_t>& sizes, int reps, const std::string& family, Run&& run) {
     for (const CliFamily& f : cli_families()) {
+        if (!family.empty() && family != f.id) continue;
         for (std::size_t n : sizes) {
             const std::string text = cli_document(f, n);
             const std::string size = std::to_string(n);

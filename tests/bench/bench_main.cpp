@@ -2,11 +2,13 @@
 // natively and as wasm under node. Not a test: it reports times, it never
 // fails on them. scripts/bench.sh runs both builds and writes BENCHMARKS.md.
 //
-//   splinelab_bench [--quick] [--reps K] [--cold-malloc] [--no-cli]
+//   splinelab_bench [--quick] [--reps K] [--cold-malloc] [--no-cli | --cli-only]
+//                   [--cli-max N] [--cli-family ID]
 //
 // --quick shrinks every case (for the bench-smoke ctest, which only checks
 // that the program runs). --no-cli skips the CLI-path cases (section 5, the
-// longest). --cold-malloc leaves glibc's allocator at its
+// longest); --cli-only runs only them, --cli-max N up to N points, and
+// --cli-family ID one family (e.g. bspline). --cold-malloc leaves glibc's allocator at its
 // defaults (see keep_freed_memory), to see what page faults cost. Output: one JSON line per case, then a table.
 #include <cstdio>
 #include <cstdlib>
@@ -192,18 +194,27 @@ int main(int argc, char** argv) {
     Options o;
     bool no_malloc_tuning = false;
     bool cli_path = true;
+    bool only_cli = false;
+    std::size_t cli_max = 1'000'000;
+    std::string cli_family;
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--quick") == 0) {
             o.quick = true;
             o.reps = 2;
         } else if (std::strcmp(argv[i], "--no-cli") == 0) {
             cli_path = false;
+        } else if (std::strcmp(argv[i], "--cli-only") == 0) {
+            only_cli = true;
+        } else if (std::strcmp(argv[i], "--cli-max") == 0 && i + 1 < argc) {
+            cli_max = static_cast<std::size_t>(std::max(1000ll, std::atoll(argv[++i])));
+        } else if (std::strcmp(argv[i], "--cli-family") == 0 && i + 1 < argc) {
+            cli_family = argv[++i];
         } else if (std::strcmp(argv[i], "--cold-malloc") == 0) {
             no_malloc_tuning = true;
         } else if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc) {
             o.reps = std::max(1, std::atoi(argv[++i]));
         } else {
-            std::fprintf(stderr, "usage: %s [--quick] [--reps K] [--cold-malloc] [--no-cli]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--quick] [--reps K] [--cold-malloc] [--no-cli | --cli-only] [--cli-max N] [--cli-family ID]\n", argv[0]);
             return 2;
         }
     }
@@ -213,16 +224,18 @@ int main(int argc, char** argv) {
         print_json(r, kPlatform);
         results.push_back(std::move(r));
     };
-    run(bench_sample_uniform(o));
-    run(bench_evaluate_random(o));
-    const std::vector<std::size_t> sizes =
-        o.quick ? std::vector<std::size_t>{1'000, 10'000} : std::vector<std::size_t>{1'000, 10'000, 100'000, 1'000'000};
-    for (std::size_t n : sizes) run(bench_natural_cubic(o, n));
-    run(bench_subdivision(o));
+    if (!only_cli) {
+        run(bench_sample_uniform(o));
+        run(bench_evaluate_random(o));
+        const std::vector<std::size_t> sizes = o.quick ? std::vector<std::size_t>{1'000, 10'000}
+                                                       : std::vector<std::size_t>{1'000, 10'000, 100'000, 1'000'000};
+        for (std::size_t n : sizes) run(bench_natural_cubic(o, n));
+        run(bench_subdivision(o));
+    }
     if (cli_path) {
-        const std::vector<std::size_t> cli_sizes = o.quick ? std::vector<std::size_t>{1'000}
-                                                           : std::vector<std::size_t>{1'000, 10'000, 100'000, 1'000'000};
-        bench_cli_path(cli_sizes, o.reps, run);
+        std::vector<std::size_t> cli_sizes;
+        for (std::size_t n = 1'000; n <= (o.quick ? 1'000 : cli_max); n *= 10) cli_sizes.push_back(n);
+        bench_cli_path(cli_sizes, o.reps, cli_family, run);
     }
     print_memory();
     print_table(results, kPlatform);
