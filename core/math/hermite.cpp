@@ -108,7 +108,15 @@ Result<HermiteSpline<P>> HermiteSpline<P>::from_tangents(std::vector<P> points, 
                               "] is not greater than parameter[" + std::to_string(i - 1) + "]");
         }
     }
-    return HermiteSpline(std::move(points), std::move(tangents), std::move(params));
+    // Segment i scales its tangents by h = u_(i+1) - u_i: h, and its Bezier
+    // points P + h m / 3, can overflow even when every input is finite.
+    HermiteSpline spline(std::move(points), std::move(tangents), std::move(params));
+    for (std::size_t i = 0; i < spline.segment_count(); ++i)
+        for (const P& b : spline.segment(i).to_bezier())
+            if (!is_finite(b))
+                return make_error("segment " + std::to_string(i) +
+                                  " overflows: its parameter interval times its tangents is too large");
+    return spline;
 }
 
 template <class P>

@@ -67,3 +67,15 @@ TEST_CASE("a NURBS whose weighted points overflow is refused, not aborted") {
     REQUIRE_FALSE(curve);
     CHECK(curve.error().find("weighted control point 0") != std::string::npos);
 }
+
+TEST_CASE("a Hermite spline whose parameter interval overflows its Bezier points is refused, not aborted") {
+    auto doc = state::parse_scene_document(
+        R"({"version": 1, "demo": "hermite", "points": [[-3, 0], [0, 2], [3, 0]],
+            "tangents": [[2, 4], [3, 0], [2, -4]], "params": [0, 1e308, 1.7e308]})");
+    REQUIRE(doc);
+    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
+    REQUIRE(scene);
+    const auto curve = state::build_curve(scene.value());
+    REQUIRE_FALSE(curve);
+    CHECK(curve.error().find("segment 0 overflows") != std::string::npos);
+}
