@@ -21,6 +21,7 @@ log() { printf '[setup] %s\n' "$*"; }
 # ---------------------------------------------------------------- 1. apt
 apt_packages=(
   build-essential cmake ninja-build pkg-config dpkg-dev ccache
+  clang-14 libclang-rt-14-dev
   emscripten nodejs npm
   libsdl2-dev libglm-dev doctest-dev nlohmann-json3-dev libstb-dev
   fonts-dejavu-core fonttools
