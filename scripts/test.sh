@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds everything (wasm and native) and runs every test through one ctest:
 # unit tests natively and as wasm under node, the browser tests in headless
-# chromium, the native app's screenshot test under Xvfb, and the unit, UI and
-# CLI tests of a sanitizer build.
+# chromium, the native app's screenshot test under Xvfb, the unit, UI and CLI
+# tests of a sanitizer build, and the libFuzzer targets of a clang tree
+# (build/fuzz) for a bounded time each.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -15,8 +16,10 @@ cmake --build --preset wasm -j"$jobs"
 # (sanitizers-unit, -ui, -cli) the native ctest runs.
 cmake --preset sanitize >/dev/null
 cmake --build --preset sanitize -j"$jobs"
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j"$jobs"
 cmake --preset native -DSPLINELAB_WASM_BUILD_DIR="$root/build/wasm" \
-  -DSPLINELAB_SANITIZE_BUILD_DIR="$root/build/sanitize" >/dev/null
+  -DSPLINELAB_SANITIZE_BUILD_DIR="$root/build/sanitize" -DSPLINELAB_FUZZ_BUILD_DIR="$root/build/fuzz" >/dev/null
 cmake --build --preset native -j"$jobs"
 cd build/native
 ctest --output-on-failure
