@@ -1,4 +1,5 @@
 #include "lagrange.hpp"
+#include "lagrange_derivatives.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -184,5 +185,66 @@ template Result<std::vector<double>> chord_length_nodes(const std::vector<glm::d
 template Result<std::vector<double>> chord_length_nodes(const std::vector<glm::dvec3>&);
 template glm::dvec2 evaluate_three_point_quadratic(const glm::dvec2&, const glm::dvec2&, const glm::dvec2&, double);
 template glm::dvec3 evaluate_three_point_quadratic(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, double);
+
+}  // namespace splinelab
+
+// [SECTION] Derivatives of the barycentric form (see lagrange_derivatives)
+namespace splinelab {
+namespace {
+
+template <class P>
+LagrangeJet<P> jet_at_node(const LagrangeCurve<P>& curve, std::size_t j) {
+    const auto& t = curve.params();
+    const auto& w = curve.weights();
+    const auto& p = curve.points();
+    double d_jj = 0.0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (i != j) d_jj -= (w[i] / w[j]) / (t[j] - t[i]);
+    LagrangeJet<P> jet{p[j], P(0.0), P(0.0)};
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (i == j) continue;
+        const double d_ji = (w[i] / w[j]) / (t[j] - t[i]);
+        jet.first += d_ji * (p[i] - p[j]);
+        jet.second += 2.0 * d_ji * (d_jj - 1.0 / (t[j] - t[i])) * (p[i] - p[j]);
+    }
+    return jet;
+}
+
+}  // namespace
+
+template <class P>
+LagrangeJet<P> lagrange_derivatives(const LagrangeCurve<P>& curve, double t) {
+    const double a = curve.domain_start(), b = curve.domain_end();
+    t = t > a ? (t < b ? t : b) : a;
+    const auto& nodes = curve.params();
+    const auto& p = curve.points();
+    std::size_t j = 0;  // the nearest node
+    for (std::size_t i = 1; i < nodes.size(); ++i)
+        if (std::abs(t - nodes[i]) < std::abs(t - nodes[j])) j = i;
+    const double delta = t - nodes[j];
+    if (delta == 0.0 || !std::isfinite(curve.weights()[j] / delta)) return jet_at_node(curve, j);
+    // Everything relative to p_j and g_j, so nothing cancels as t nears t_j:
+    // the L_i (i != j) are then O(delta) and exact to rounding.
+    const std::vector<double> l = curve.cardinal_functions(t);
+    P e(0.0);  // p(t) - p_j
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (i != j) e += l[i] * (p[i] - p[j]);
+    std::vector<P> g(p.size());
+    g[j] = e / delta;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (i != j) g[i] = ((p[i] - p[j]) - e) / (nodes[i] - t);
+    P s(0.0);  // p'(t) - g_j, as the L_i sum to one
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (i != j) s += l[i] * (g[i] - g[j]);
+    LagrangeJet<P> jet{p[j] + e, g[j] + s, P(0.0)};
+    P half_second = l[j] * (s / delta);  // the j term: L_j (g_j - p') / (t_j - t)
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (i != j) half_second += l[i] * (g[i] - jet.first) / (nodes[i] - t);
+    jet.second = 2.0 * half_second;
+    return jet;
+}
+
+template LagrangeJet<glm::dvec2> lagrange_derivatives(const LagrangeCurve<glm::dvec2>&, double);
+template LagrangeJet<glm::dvec3> lagrange_derivatives(const LagrangeCurve<glm::dvec3>&, double);
 
 }  // namespace splinelab

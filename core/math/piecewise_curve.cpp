@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "bspline_refine.hpp"
+#include "lagrange_derivatives.hpp"
 
 namespace splinelab {
 namespace {
@@ -123,15 +124,13 @@ PiecewiseCurve<glm::dvec2> piecewise_from(const NurbsCurve<glm::dvec2>& curve) {
 
 template <class P>
 PiecewiseCurve<P> piecewise_from(const LagrangeCurve<P>& curve) {
-    const double a = curve.domain_start(), b = curve.domain_end();
-    const double h = 1e-4 * (b - a);
-    return PiecewiseCurve<P>::from_pieces(
-               {{a, b,
-                 [curve, h](double u) {
-                     const P p = curve.evaluate(u), pp = curve.evaluate(u + h), pm = curve.evaluate(u - h);
-                     return JointSide<P>{p, (pp - pm) / (2 * h), (pp - 2.0 * p + pm) / (h * h)};
-                 }}},
-               false)
+    // Exact derivatives: central differences would step outside the domain at both ends.
+    return PiecewiseCurve<P>::from_pieces({{curve.domain_start(), curve.domain_end(),
+                                            [curve](double u) {
+                                                const LagrangeJet<P> jet = lagrange_derivatives(curve, u);
+                                                return JointSide<P>{jet.point, jet.first, jet.second};
+                                            }}},
+                                          false)
         .value();
 }
 

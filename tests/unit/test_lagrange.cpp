@@ -4,9 +4,11 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "math/lagrange.hpp"
+#include "math/lagrange_derivatives.hpp"
 #include "test_helpers.hpp"
 
 using namespace splinelab;
@@ -210,4 +212,62 @@ TEST_CASE("invalid Lagrange input is rejected with a message") {
     const auto r = LagrangeCurve<glm::dvec2>::from_points(pts, crowded);
     CHECK_FALSE(r.ok());
     CHECK(r.error().find("out of double range") != std::string::npos);
+}
+
+// The same polynomial in Newton form, p(t) = c0 + (t - t0)(c1 + (t - t1)(c2 + ...)),
+// with its coefficients from the divided-difference table and the value and
+// two derivatives carried through Horner's rule: an independent computation.
+template <class P>
+static std::array<P, 3> newton_jet(const std::vector<double>& nodes, const std::vector<P>& points, double t) {
+    std::vector<P> c = points;
+    for (std::size_t level = 1; level < c.size(); ++level)
+        for (std::size_t i = c.size() - 1; i >= level; --i)
+            c[i] = (c[i] - c[i - 1]) / (nodes[i] - nodes[i - level]);
+    P v = c.back(), d1(0.0), d2(0.0);
+    for (std::size_t k = c.size() - 1; k-- > 0;) {
+        d2 = d2 * (t - nodes[k]) + 2.0 * d1;
+        d1 = d1 * (t - nodes[k]) + v;
+        v = v * (t - nodes[k]) + c[k];
+    }
+    return {v, d1, d2};
+}
+
+TEST_CASE_TEMPLATE("analytic p' and p'' agree with the Newton form, at the ends and the nodes too", P, glm::dvec2,
+                   glm::dvec3) {
+    const auto points = random_points<P>(7, 11);
+    const auto nodes = uneven_nodes(7);
+    const auto curve = LagrangeCurve<P>::from_points(points, nodes).value();
+    const double a = curve.domain_start(), b = curve.domain_end();
+    std::vector<double> ts = {a, b, a + 1e-9 * (b - a), b - 3e-7 * (b - a)};  // both ends and just inside
+    for (int k = 1; k < 10; ++k) ts.push_back(a + (b - a) * k / 10.0);       // interior
+    for (double node : nodes) {
+        ts.push_back(node);  // the node formula
+        for (double d : {1e-12, 2e-6}) ts.push_back(std::clamp(node + d * (b - a), a, b));  // just beside it
+    }
+    for (double t : ts) {
+        CAPTURE(t);
+        const auto jet = lagrange_derivatives(curve, t);
+        const auto ref = newton_jet(nodes, points, t);
+        const double scale1 = 1.0 + glm::length(ref[1]), scale2 = 1.0 + glm::length(ref[2]);
+        CHECK(distance(jet.point, ref[0]) < 1e-9 * (1.0 + glm::length(ref[0])));
+        CHECK(distance(jet.first, ref[1]) < 1e-8 * scale1);
+        CHECK(distance(jet.second, ref[2]) < 1e-6 * scale2);
+    }
+}
+
+TEST_CASE("central differences are wrong at the ends; the analytic derivatives are not") {
+    // p(t) = (t, t^3) through 4 nodes on [0,1]: p'(1) = (1, 3), p''(1) = (0, 6).
+    std::vector<glm::dvec2> pts;
+    const auto nodes = equispaced_nodes(4);
+    for (double t : nodes) pts.push_back({t, t * t * t});
+    const auto curve = LagrangeCurve<glm::dvec2>::from_points(pts, nodes).value();
+    for (double t : {0.0, 1.0}) {
+        const auto jet = lagrange_derivatives(curve, t);
+        CHECK(distance(jet.first, glm::dvec2(1.0, 3.0 * t * t)) < 1e-12);
+        CHECK(distance(jet.second, glm::dvec2(0.0, 6.0 * t)) < 1e-10);
+        // The clamped central difference the plots used to take halves p' at an end.
+        const double h = 1e-4;
+        const glm::dvec2 central = (curve.evaluate(t + h) - curve.evaluate(t - h)) / (2 * h);
+        CHECK(distance(central, jet.first) > 0.4);
+    }
 }
