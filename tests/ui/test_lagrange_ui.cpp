@@ -204,3 +204,31 @@ TEST_CASE("lagrange: every preset loads") {
     }
     CHECK(has_runge);
 }
+
+TEST_CASE("lagrange: the declared controls sample Runge's function, set the count and cycle the nodes [o]") {
+    UiHarness ui("lagrange");
+    auto& app = ui.app();
+    CHECK_FALSE(app.set_control("samples", 7).ok());  // only for Runge samples
+    REQUIRE(app.set_control("sample_runge", 1).ok());
+    Json s = ui.state();
+    CHECK(s["runge"] == true);
+    CHECK(s["points"].size() == 11);
+    CHECK_FALSE(app.set_control("sample_runge", 1).ok());  // already sampled
+    REQUIRE(app.set_control("samples", 7).ok());
+    s = ui.state();
+    REQUIRE(s["points"].size() == 7);
+    for (std::size_t i = 0; i < 7; ++i) CHECK(point(s, i).x == doctest::Approx(-1.0 + double(i) / 3.0));
+    ui.type("o");  // equispaced -> Chebyshev: f sampled again at the new nodes
+    s = ui.state();
+    CHECK(s["nodes"] == "chebyshev");
+    for (std::size_t i = 0; i < 7; ++i) {
+        CHECK(point(s, i).x == doctest::Approx(-std::cos(kPi * double(i) / 6.0)));
+        CHECK(point(s, i).y == doctest::Approx(runge(point(s, i).x)));
+    }
+    // Explicit parameters show as no spacing; choosing one drops them.
+    REQUIRE(ui.set_state(doc({{"points", {{-2, 0}, {-1, 1}, {1, 1}, {2, 0}}}, {"params", {0, 1, 3, 4}}})) == "");
+    CHECK(app.demo().controls()[0].get() == -1.0);
+    REQUIRE(app.set_control("nodes", 1).ok());
+    CHECK_FALSE(ui.state().contains("params"));
+    CHECK(ui.state()["nodes"] == "chebyshev");
+}
