@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "demo.hpp"
@@ -75,6 +76,16 @@ protected:
     Control& bind(ControlSpec spec, int Doc::*field) {
         return add_control(std::move(spec), [this, field] { return double(doc_.*field); },
                            [this, field](double v) { doc_.*field = static_cast<int>(v); });
+    }
+
+    // A button `name` (pressed by `key`, if any) that runs `press`; greyed out,
+    // and its key ignored, while `enabled` says false (empty: always on).
+    Control& add_button(std::string name, std::string label, std::string help, char key,
+                        std::function<bool()> enabled, std::function<void()> press) {
+        Control& c = add_control({std::move(name), std::move(label), ControlKind::button, 0, 1, 0, {}, std::move(help), key},
+                                 [] { return 0.0; }, [press = std::move(press)](double) { press(); });
+        c.enabled = std::move(enabled);
+        return c;
     }
 
     // The curve parameter (t or u): a slider over `range` (which follows the

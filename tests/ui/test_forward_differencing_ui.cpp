@@ -132,3 +132,30 @@ TEST_CASE("forward-differencing: degenerate input keeps running, and every prese
         ui.frames(2);
     }
 }
+
+TEST_CASE("forward-differencing: the differences table is the walk at step k, and the buttons drive it") {
+    UiHarness ui("forward-differencing");
+    auto& app = ui.app();
+    ui.type("nnn");  // k = 3, t = 0.3
+    const auto tables = app.demo().tables();
+    REQUIRE(tables.size() == 1);
+    const auto& rows = tables[0].rows;
+    REQUIRE(rows.size() == 6);
+    // The cubic Bezier at t = 0.3 from its Bernstein form, independent of the demo.
+    const double t = 0.3, b[4] = {(1 - t) * (1 - t) * (1 - t), 3 * t * (1 - t) * (1 - t), 3 * t * t * (1 - t), t * t * t};
+    glm::dvec2 p(0.0);
+    for (std::size_t i = 0; i < 4; ++i) p += b[i] * point(ui.state(), i);
+    for (std::size_t r : {0u, 4u, 5u}) {  // walked, Horner, de Casteljau
+        CAPTURE(rows[r][0]);
+        CHECK(std::stod(rows[r][1]) == doctest::Approx(p.x).epsilon(1e-5));
+        CHECK(std::stod(rows[r][2]) == doctest::Approx(p.y).epsilon(1e-5));
+    }
+    // Doubling N keeps t: k = 3 of 10 becomes 6 of 20.
+    REQUIRE(app.set_control("steps", 20).ok());
+    CHECK(ui.state()["t"].get<double>() == doctest::Approx(0.3));
+    REQUIRE(app.set_control("run_to_end", 1).ok());
+    CHECK(ui.state()["t"].get<double>() == 1.0);
+    CHECK_FALSE(app.set_control("step", 1).ok());  // nothing left to walk
+    REQUIRE(app.set_control("restart", 1).ok());
+    CHECK(ui.state()["t"].get<double>() == 0.0);
+}
