@@ -390,3 +390,30 @@ TEST_CASE("bezier: degenerate scenes keep running, and every preset loads") {
         ui.frames(2);
     }
 }
+
+TEST_CASE("bezier: the declared buttons and keys act in their own mode only") {
+    UiHarness ui("bezier");
+    auto& app = ui.app();
+    REQUIRE(app.set_control("add_point", 1).ok());
+    CHECK(ui.state()["points"].size() == 5);
+    REQUIRE(app.set_control("delete_point", 1).ok());
+    CHECK(ui.state()["points"].size() == 4);
+    CHECK_FALSE(app.set_control("insert_anchor", 1).ok());  // a spline-path command
+    ui.type("ij");
+    CHECK(ui.state()["points"].size() == 4);
+
+    REQUIRE(app.set_control("mode", 1).ok());
+    ui.frames(1);
+    Json s = ui.state();
+    REQUIRE(s["spline"] == true);
+    const std::size_t points = s["points"].size();
+    CHECK_FALSE(app.set_control("elevate", 1).ok());  // a one-curve command
+    ui.type("elr2");
+    CHECK(ui.state()["points"].size() == points);
+    ui.type("i");  // one anchor more: itself and its two handles
+    CHECK(ui.state()["points"].size() == points + 3);
+    CHECK(app.set_control("joint", 2).ok());  // the new anchor is selected
+    REQUIRE(app.set_control("mode", 0).ok());
+    CHECK(ui.state().value("spline", false) == false);
+    CHECK(ui.state()["points"].size() == 4);  // the curve of the other mode is kept
+}
