@@ -44,6 +44,13 @@ bool all_coincide(const std::vector<glm::dvec2>& points) {
     return points.size() > 1 && std::all_of(points.begin(), points.end(), [&](auto p) { return p == points[0]; });
 }
 
+// Muted text that wraps at the panel's edge (for hints in any UI scale).
+void hint(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
+
 // A path with one joint of each kind, so the continuity inspector shows C1, G1 and C0 side by side.
 Scene default_spline() {
     Scene s;
@@ -124,7 +131,7 @@ public:
     void panel(Canvas& canvas, const Overlays&) override {
         if (!doc_.spline_mode) {
             ImGui::Text("Degree n = %d  (%d control points)", degree(), static_cast<int>(doc_.curve.points.size()));
-            ImGui::TextDisabled("Double-click: add, right-click: delete. Overlay [s] shows both halves of a split.");
+            hint("Double-click: add, right-click: delete. Overlay [s] shows both halves of a split.");
             if (!Curve::from_points(doc_.curve.points)) return;
             PlotSpec spec;
             spec.title = "Bernstein basis Bᵢⁿ(t), n = " + std::to_string(degree());
@@ -138,10 +145,10 @@ public:
         }
         ImGui::Text("%d anchors, %d cubic segments", int(edit::anchor_count(doc_.spline)), int(segment_count()));
         const int sel = selected_anchor();
-        if (sel < 0) ImGui::TextDisabled("Click an anchor or a handle to choose its joint type.");
+        if (sel < 0) hint("Click an anchor or a handle to choose its joint type.");
         else if (edit::is_open_end(doc_.spline, std::size_t(sel))) ImGui::Text("A%d is an end of the open path: no joint.", sel);
         else ImGui::Text("Joint at A%d", sel);
-        ImGui::TextDisabled("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
+        hint("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
                             "Right-click an anchor: delete it.");
         const auto [segment, local] = locate(doc_.t);
         PlotSpec spec;

@@ -83,6 +83,13 @@ double magnification(double length, double target) {
     return std::pow(10.0, std::max(0.0, std::round(std::log10(target / length))));
 }
 
+// Muted text that wraps at the panel's edge (for hints in any UI scale).
+void hint(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
+
 std::string subscript(int k) {
     static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
     std::string out;
@@ -129,7 +136,7 @@ public:
     void panel(Canvas& canvas, const Overlays&) override {
         ImGui::Text("h = 1/N = %.6g", 1.0 / double(doc_.steps));
         ImGui::Text("Step k = %d of %d,  t = k·h = %.4f", doc_.step, doc_.steps, t());
-        ImGui::TextDisabled("Dot: pₖ by additions; ring: p(tₖ) evaluated directly.");
+        hint("Dot: pₖ by additions; ring: p(tₖ) evaluated directly.");
         const Walk& w = walk();
         if (w.samples.empty()) return;
         const Sample& s = w.samples[std::size_t(doc_.step)];
