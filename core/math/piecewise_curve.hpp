@@ -71,9 +71,8 @@ template <class P> PiecewiseCurve<P> piecewise_from(const HermiteSpline<P>& spli
 template <class P> PiecewiseCurve<P> piecewise_from(const BSpline<P>& curve, bool closed = false);
 // 2D only (the homogeneous curve of a 2D NURBS is a 3D B-spline).
 PiecewiseCurve<glm::dvec2> piecewise_from(const NurbsCurve<glm::dvec2>& curve);
-// One polynomial piece; derivatives by differentiating the cardinal functions
-// would need a second barycentric formula, so they are central differences
-// here (the curve has no joints, so only plots use them).
+// One polynomial piece, with the exact derivatives of the barycentric form
+// (lagrange_derivatives.hpp), so plots of p' and p'' are right at both ends.
 template <class P> PiecewiseCurve<P> piecewise_from(const LagrangeCurve<P>& curve);
 // A polyline through points, one linear piece per edge (closed: back to the start).
 template <class P> Result<PiecewiseCurve<P>> piecewise_polyline(const std::vector<P>& points, bool closed);
