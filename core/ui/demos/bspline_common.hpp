@@ -26,9 +26,6 @@ namespace splinelab::ui {
 
 using KnotScene = state::BSplineScene<glm::dvec2>;
 
-// The continuity inspector measures curves of at most this many control
-// points: the Bezier conversion behind it is O(n²) for now.
-constexpr std::size_t kMaxInspectedPoints = 400;
 constexpr int kMaxDegree = state::limits::kMaxDegree;
 
 // [SECTION] scene edits (each returns the notice to show, or "")

@@ -179,7 +179,6 @@ public:
     }
 
     std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const override {
-        if (doc_.scene.points.size() > kMaxInspectedPoints) return std::nullopt;
         const auto c = build(doc_.scene);
         if (!c) return std::nullopt;
         return piecewise_from(c.value(), doc_.scene.closed);
