@@ -112,7 +112,7 @@ TEST_CASE("forward-differencing: state is validated strictly and changes nothing
     CHECK(ui.set_state(doc({{"points", kArch}, {"degree", 3}})) == "unknown field \"degree\"");
     CHECK(ui.set_state(doc({{"steps", 5}})) == "missing field \"points\"");
     CHECK(ui.set_state(doc({{"points", {{1e300, 0}, {-1e300, 0}, {1e300, 0}, {0, 0}}}, {"precision", "float"}})) ==
-          "the cubic's coefficients are beyond single-precision range");
+          "\"points\"[0][0] is 1e+300, outside the limit of 1e+06 in absolute value");
     CHECK(ui.state() == before);
     // t snaps to the nearest step.
     CHECK(ui.set_state(doc({{"points", kArch}, {"steps", 8}, {"t", 0.3}})) == "");

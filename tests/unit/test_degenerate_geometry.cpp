@@ -16,7 +16,6 @@
 using namespace splinelab;
 using namespace splinelab::state;
 using P = glm::dvec2;
-using Json = nlohmann::json;
 
 namespace {
 

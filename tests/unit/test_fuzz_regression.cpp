@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "math/hermite.hpp"
+#include "math/nurbs.hpp"
 #include "state/curve_scene.hpp"
 
 using namespace splinelab;
@@ -61,11 +63,14 @@ TEST_CASE("a NURBS whose weighted points overflow is refused, not aborted") {
         R"({"version": 1, "demo": "nurbs", "points": [[1e300, 0], [1e300, 1e300], [0, 1]], "degree": 2,
             "weights": [1e10, 1e10, 1]})");
     REQUIRE(doc);
+    // The state format's bounds refuse it first; the math would refuse it too.
     auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
-    REQUIRE(scene);
-    const auto curve = state::build_curve(scene.value());
-    REQUIRE_FALSE(curve);
-    CHECK(curve.error().find("weighted control point 0") != std::string::npos);
+    REQUIRE_FALSE(scene);
+    CHECK(scene.code() == ErrorCode::out_of_range);
+    const auto knots = KnotVector::open_uniform(2, 3);
+    REQUIRE(knots);
+    const auto direct = NurbsCurve<glm::dvec2>::create({{1e300, 0}, {1e300, 1e300}, {0, 1}}, {1e10, 1e10, 1}, knots.value());
+    CHECK_FALSE(direct);
 }
 
 TEST_CASE("a Hermite spline whose parameter interval overflows its Bezier points is refused, not aborted") {
@@ -73,9 +78,11 @@ TEST_CASE("a Hermite spline whose parameter interval overflows its Bezier points
         R"({"version": 1, "demo": "hermite", "points": [[-3, 0], [0, 2], [3, 0]],
             "tangents": [[2, 4], [3, 0], [2, -4]], "params": [0, 1e308, 1.7e308]})");
     REQUIRE(doc);
+    // The state format's bounds refuse it first; the math would refuse it too.
     auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
-    REQUIRE(scene);
-    const auto curve = state::build_curve(scene.value());
-    REQUIRE_FALSE(curve);
-    CHECK(curve.error().find("segment 0 overflows") != std::string::npos);
+    REQUIRE_FALSE(scene);
+    CHECK(scene.code() == ErrorCode::out_of_range);
+    const auto direct = HermiteSpline<glm::dvec2>::from_tangents({{-3, 0}, {0, 2}, {3, 0}}, {{2, 4}, {3, 0}, {2, -4}},
+                                                                 {0, 1e308, 1.7e308});
+    CHECK_FALSE(direct);
 }
