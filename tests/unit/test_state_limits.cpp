@@ -88,7 +88,9 @@ TEST_CASE("docs/state-format.md's limits table lists exactly the constants of li
 
     CHECK(in_header.size() == limit_values().size());
     CHECK(in_doc.size() == in_header.size());
-    for (const auto& [name, present] : in_header) {
+    for (const auto& entry : in_header) {
+        const std::string& name = entry.first;  // not a structured binding: CAPTURE is a lambda
+        const bool present = entry.second;
         CAPTURE(name);
         CHECK(present);
         REQUIRE(limit_values().count(name) == 1);
