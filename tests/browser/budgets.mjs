@@ -42,8 +42,8 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
-const FIRST_VISIT_KIB = 600;  // 578 KiB measured, plus room for the demos in flight
-const MODULE_KIB = 540;  // 517 KiB measured
+const FIRST_VISIT_KIB = 640;  // 622 KiB measured with the declarative demo model (issue 11's goal is 450)
+const MODULE_KIB = 575;  // 560 KiB measured with the declarative demo model (issue 11's goal is 400)
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
