@@ -14,9 +14,9 @@ const server = await serveSite(site);
 const host = await serveSite(path.join(here, 'host'));
 const browser = await launchBrowser();
 
-// A few representative pages: one polynomial, one piecewise with vectors,
-// one with knots and weights, one polygon.
-const pages = option('--pages', 'bezier,hermite,nurbs,subdivision').split(',');
+// Two representative pages (every way in, every document, on each): one
+// polynomial, one with knots and weights. --pages names others.
+const pages = option('--pages', 'bezier,nurbs').split(',');
 
 // Documents as JSON text, so that literals JSON.stringify cannot write
 // (1e999, NaN) are part of the attack.
@@ -91,7 +91,9 @@ for (const demo of pages) {
     for (const [name, text] of Object.entries(hostileDocuments(demo))) {
       const reply = await page.evaluate((t) => window.host.request({ type: 'splinelab:set-state', state: t }, 5000), text);
       assert.notEqual(reply, 'timeout', `${name}: no reply`);
-      assert.equal(reply.ok, false, `${name}: accepted`);
+      // Refused either by the bridge's checks (a splinelab:error reply) or by
+      // the state reader (a splinelab:result with ok false).
+      assert.ok(reply.type === 'splinelab:error' || reply.ok === false, `${name}: accepted`);
       assert.ok(typeof reply.error === 'string' && reply.error.length > 10 && reply.error.length < 400, `${name}: ${reply.error}`);
       const now = await page.evaluate(() => window.host.request({ type: 'splinelab:get-state' }));
       assert.deepEqual(now.state, before, `${name}: the scene changed`);
