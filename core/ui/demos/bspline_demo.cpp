@@ -73,9 +73,11 @@ public:
     void panel(Canvas& canvas, const Overlays&) override {
         ImGui::TextWrapped("%d control points, degree p = %d (order %d)", static_cast<int>(doc_.scene.points.size()),
                            doc_.scene.degree, doc_.scene.degree + 1);
+        if (!curve()) return;
+        knot_panel(canvas, "Basis Nᵢ,ₚ(u), bold: the p+1 non-zero at u", nullptr, hovered_point());
+        // Taken after the knot editor, which may have changed the scene (and so the cache).
         const Result<Curve>& c = curve();
         if (!c) return;
-        knot_panel(canvas, "Basis Nᵢ,ₚ(u), bold: the p+1 non-zero at u", nullptr, hovered_point());
         if (insert_preview_) {
             const auto refined = insert_knot(*c, current_u());
             if (!refined) ImGui::TextWrapped("Cannot insert here: %s.", refined.error().c_str());

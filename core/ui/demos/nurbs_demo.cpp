@@ -75,10 +75,12 @@ public:
         ImGui::TextDisabled(selected_point() ? "Shift+drag a point up or down to change its weight."
                                              : "Click a point to set its weight; Shift+drag changes it too.");
         ImGui::PopTextWrapPos();
-        const Result<Curve>& c = curve();
-        if (!c) return;
+        if (!curve()) return;
         knot_panel(canvas, "Rational basis Rᵢ,ₚ(u) = Nᵢ,ₚ wᵢ / Σ Nₖ,ₚ wₖ", &doc_.scene.weights,
                    hovered_point());
+        // Taken after the knot editor, which may have changed the scene (and so the cache).
+        const Result<Curve>& c = curve();
+        if (!c) return;
         if (doc_.reference && ov[reference])
             ImGui::Text("Max radial error vs. the true %s: %.2e", is_circle(*doc_.reference) ? "circle" : "ellipse",
                         conic_error(*c, *doc_.reference));
