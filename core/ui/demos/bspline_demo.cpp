@@ -91,7 +91,7 @@ public:
         else if (doc_.bezier_step == total)
             ImGui::TextWrapped("Every knot has multiplicity %d: %d Bezier segments.", doc_.scene.degree,
                                static_cast<int>(Poly::from_bspline(*c).piece_count()));
-        else if (doc_.bezier_step > 0)
+        else if (doc_.bezier_step > 0 && doc_.bezier_step < total)  // a step past a changed plan shows nothing
             ImGui::TextWrapped("Step %d of %d: inserted u = %.3f.", doc_.bezier_step, total,
                                bezier_plan(*c)[std::size_t(doc_.bezier_step - 1)]);
         if (locality_.total > 0)
