@@ -2,6 +2,7 @@
 // shared UI layer. The page's JS (web/splinelab-page.js) creates the module and
 // calls main with key=value options taken from the URL.
 #include <cfloat>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -16,6 +17,7 @@
 #include <imgui_impl_sdl.h>
 
 #include "ui/app.hpp"
+#include "ui/draw_fingerprint.hpp"
 #include "ui/thumbnail.hpp"
 
 namespace {
@@ -69,6 +71,10 @@ struct WebApp {
     // CPU time of the frame's own work (update, tessellation, ImGui), over the
     // last 120 frames: the budget the browser tests and BENCHMARKS.md report.
     double frame_ms[120] = {};
+    // The last submitted frame's draw data; an equal frame is not submitted
+    // again (the canvas keeps showing it), see ui/draw_fingerprint.hpp.
+    std::uint64_t shown = 0;
+    bool redraw = true;
 };
 WebApp g;  // the one instance behind emscripten's C main loop and the JS exports
 
@@ -93,8 +99,7 @@ EM_JS(void, page_save_png, (const char* name, const unsigned char* rgba, int w, 
     if (globalThis.splinelabPage) globalThis.splinelabPage.savePng(UTF8ToString(name), HEAPU8.slice(rgba, rgba + w * h * 4), w, h);
 });
 
-void serve_requests(float pixel_ratio, int framebuffer_height) {
-    splinelab::ui::PlatformRequests r = g.app->take_requests();
+void serve_requests(const splinelab::ui::PlatformRequests& r, float pixel_ratio, int framebuffer_height) {
     for (const auto& f : r.files)
         page_download(f.filename.c_str(), f.mime.c_str(), f.bytes.data(), static_cast<int>(f.bytes.size()));
     if (r.toggle_fullscreen) page_toggle_fullscreen();
@@ -136,6 +141,7 @@ void frame() {
     if (g.app->prepare_frame(ww > 0 ? float(fw) / float(ww) : 1.0f)) {
         ImGui_ImplOpenGL3_DestroyFontsTexture();
         ImGui_ImplOpenGL3_CreateFontsTexture();
+        g.redraw = true;
     }
     const double now = emscripten_get_now() / 1000.0;
     const double dt = g.last_time > 0 ? now - g.last_time : 1.0 / 60.0;
@@ -149,11 +155,18 @@ void frame() {
     g.app->frame(dt > 0.25 ? 0.25 : dt);
     ImGui::Render();
     g.frame_ms[g.frames % 120] = emscripten_get_now() - work_start;
-    glViewport(0, 0, fw, fh);
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    serve_requests(ww > 0 ? float(fw) / float(ww) : 1.0f, fh);
+    splinelab::ui::PlatformRequests requests = g.app->take_requests();
+    const std::uint64_t print = splinelab::ui::draw_fingerprint(*ImGui::GetDrawData());
+    // A PNG capture reads this frame's pixels back, so it must be drawn.
+    if (g.redraw || print != g.shown || requests.capture_png) {
+        glViewport(0, 0, fw, fh);
+        glClearColor(0, 0, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        g.shown = print;
+        g.redraw = false;
+    }
+    serve_requests(requests, ww > 0 ? float(fw) / float(ww) : 1.0f, fh);
     ++g.frames;
 }
 
