@@ -24,4 +24,4 @@ cmake --preset native -DSPLINELAB_WASM_BUILD_DIR="$root/build/wasm" \
   -DSPLINELAB_SANITIZE_BUILD_DIR="$root/build/sanitize" -DSPLINELAB_FUZZ_BUILD_DIR="$root/build/sanitize" >/dev/null
 cmake --build --preset native -j"$jobs"
 cd build/native
-ctest --output-on-failure
+ctest --output-on-failure -j"$jobs"

@@ -102,3 +102,17 @@ if(NOT EMSCRIPTEN)
             "${PROJECT_SOURCE_DIR}/docs/state-format.md" --runs 200000 --seconds ${SPLINELAB_FUZZ_SECONDS})
   set_tests_properties(fuzz-url-state PROPERTIES TIMEOUT 300)
 endif()
+
+# ---- scheduling: scripts/test.sh runs `ctest -j<cores>`. The chromium tests
+# share one lock (each already keeps a browser and both cores busy while it
+# renders), so they run one after another beside the CPU-only tests; the
+# budget test, which reports timings, runs alone.
+get_property(splinelab_tests DIRECTORY PROPERTY TESTS)
+foreach(test_name IN LISTS splinelab_tests)
+  if(test_name MATCHES "^browser")
+    set_tests_properties(${test_name} PROPERTIES RESOURCE_LOCK chromium)
+  endif()
+endforeach()
+if(TEST web-budgets)
+  set_tests_properties(web-budgets PROPERTIES RUN_SERIAL TRUE)
+endif()
