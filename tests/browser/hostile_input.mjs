@@ -48,8 +48,12 @@ for (const demo of pages) {
   tests.push([`${demo}: hostile links show a notice and the default scene`, async () => {
     const fresh = await openPage(browser, `${server.url}${demo}.html`);
     const defaults = await getState(fresh.page);
+    // A link is decoded and then read like an import, which the next test
+    // tries with every document; a fresh page load per document is costly, so
+    // links carry one document of each kind of attack (numbers, syntax, depth, size).
     const encoded = {};
-    for (const [name, text] of Object.entries(hostileDocuments(demo)))
+    const viaLink = ['1e308 coordinates', 'NaN literal', 'deep nesting', 'larger than 1 MiB'];
+    for (const [name, text] of Object.entries(hostileDocuments(demo)).filter(([n]) => viaLink.includes(n)))
       encoded[name] = await fresh.page.evaluate((t) => SplineLabUrlState.encode(t), text);
     await fresh.context.close();
     for (const [name, value] of Object.entries(encoded)) {
