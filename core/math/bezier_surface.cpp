@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <sstream>
 #include <string>
 
+#include "number_text.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -61,10 +61,8 @@ Result<BezierSurface> BezierSurface::from_net(const std::vector<std::vector<glm:
         for (std::size_t j = 0; j < net[i].size(); ++j) {
             const glm::dvec3 a = glm::abs(net[i][j]);
             if (std::max({a.x, a.y, a.z}) > max_surface_coordinate) {
-                std::ostringstream limit;
-                limit << max_surface_coordinate;
                 return make_error(name + "[" + std::to_string(j) + "] is too large (a coordinate beyond " +
-                                  limit.str() + ")");
+                                  number_text(max_surface_coordinate) + ")");
             }
         }
     }

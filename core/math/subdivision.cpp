@@ -2,24 +2,15 @@
 
 #include <cmath>
 
-#include <sstream>
 #include <string>
 #include <utility>
 
 #include "subdivision_rules.hpp"
+#include "number_text.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
 
-namespace {
-
-std::string number_text(double v) {
-    std::ostringstream s;
-    s << v;
-    return s.str();
-}
-
-}  // namespace
 
 const char* scheme_name(SubdivisionScheme scheme) {
     switch (scheme) {

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "math/number_text.hpp"
+
 namespace splinelab::ui {
 namespace {
 
@@ -12,7 +14,8 @@ std::string rgb(ImU32 c) {
     return buf;
 }
 
-double alpha(ImU32 c) { return double((c >> IM_COL32_A_SHIFT) & 0xFF) / 255.0; }
+std::string alpha(ImU32 c) { return number_text(double((c >> IM_COL32_A_SHIFT) & 0xFF) / 255.0); }
+std::string num(float v) { return number_text(double(v)); }
 
 std::string escape_xml(const std::string& s) {
     std::string out;
@@ -42,23 +45,23 @@ std::string SvgRecorder::point_list(const std::vector<ImVec2>& pts) const {
 
 void SvgRecorder::polyline(const std::vector<ImVec2>& pts, ImU32 color, float width, bool closed, float dash) {
     if (pts.size() < 2) return;
-    body_ << '<' << (closed ? "polygon" : "polyline") << " points=\"" << point_list(pts) << "\" fill=\"none\" stroke=\""
-          << rgb(color) << "\" stroke-opacity=\"" << alpha(color) << "\" stroke-width=\"" << width
-          << "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"";
-    if (dash > 0) body_ << " stroke-dasharray=\"" << dash << ' ' << dash << '"';
-    body_ << "/>\n";
+    body_ += std::string("<") + (closed ? "polygon" : "polyline") + " points=\"" + point_list(pts) +
+             "\" fill=\"none\" stroke=\"" + rgb(color) + "\" stroke-opacity=\"" + alpha(color) + "\" stroke-width=\"" +
+             num(width) + "\" stroke-linejoin=\"round\" stroke-linecap=\"round\"";
+    if (dash > 0) body_ += " stroke-dasharray=\"" + num(dash) + ' ' + num(dash) + '"';
+    body_ += "/>\n";
 }
 
 void SvgRecorder::polygon_fill(const std::vector<ImVec2>& pts, ImU32 fill) {
     if (pts.size() < 3) return;
-    body_ << "<polygon points=\"" << point_list(pts) << "\" fill=\"" << rgb(fill) << "\" fill-opacity=\"" << alpha(fill)
-          << "\" stroke=\"none\"/>\n";
+    body_ += "<polygon points=\"" + point_list(pts) + "\" fill=\"" + rgb(fill) + "\" fill-opacity=\"" + alpha(fill) +
+             "\" stroke=\"none\"/>\n";
 }
 
 void SvgRecorder::circle(ImVec2 c, float r, ImU32 fill, ImU32 stroke, float stroke_width) {
-    body_ << "<circle cx=\"" << c.x - origin_.x << "\" cy=\"" << c.y - origin_.y << "\" r=\"" << r << "\" fill=\""
-          << rgb(fill) << "\" fill-opacity=\"" << alpha(fill) << "\" stroke=\"" << rgb(stroke) << "\" stroke-width=\""
-          << stroke_width << "\"/>\n";
+    body_ += "<circle cx=\"" + num(c.x - origin_.x) + "\" cy=\"" + num(c.y - origin_.y) + "\" r=\"" + num(r) +
+             "\" fill=\"" + rgb(fill) + "\" fill-opacity=\"" + alpha(fill) + "\" stroke=\"" + rgb(stroke) +
+             "\" stroke-width=\"" + num(stroke_width) + "\"/>\n";
 }
 
 void SvgRecorder::line(ImVec2 a, ImVec2 b, ImU32 color, float width) { polyline({a, b}, color, width, false); }
@@ -66,18 +69,15 @@ void SvgRecorder::line(ImVec2 a, ImVec2 b, ImU32 color, float width) { polyline(
 void SvgRecorder::triangle(ImVec2 a, ImVec2 b, ImVec2 c, ImU32 fill) { polygon_fill({a, b, c}, fill); }
 
 void SvgRecorder::text(ImVec2 top_left, float font_size, ImU32 color, const std::string& text) {
-    body_ << "<text x=\"" << top_left.x - origin_.x << "\" y=\"" << top_left.y - origin_.y + font_size * 0.8f
-          << "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"" << font_size << "\" fill=\"" << rgb(color)
-          << "\">" << escape_xml(text) << "</text>\n";
+    body_ += "<text x=\"" + num(top_left.x - origin_.x) + "\" y=\"" + num(top_left.y - origin_.y + font_size * 0.8f) +
+             "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"" + num(font_size) + "\" fill=\"" + rgb(color) +
+             "\">" + escape_xml(text) + "</text>\n";
 }
 
 std::string SvgRecorder::finish() const {
-    std::ostringstream doc;
-    doc << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-        << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << size_.x << "\" height=\"" << size_.y
-        << "\" viewBox=\"0 0 " << size_.x << ' ' << size_.y << "\">\n"
-        << body_.str() << "</svg>\n";
-    return doc.str();
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+           num(size_.x) + "\" height=\"" + num(size_.y) + "\" viewBox=\"0 0 " + num(size_.x) + ' ' + num(size_.y) +
+           "\">\n" + body_ + "</svg>\n";
 }
 
 }  // namespace splinelab::ui

@@ -3,7 +3,6 @@
 // Canvas forwards every drawing helper here while a recording is active.
 #pragma once
 
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,7 +27,7 @@ public:
 private:
     std::string point_list(const std::vector<ImVec2>& pts) const;
     ImVec2 origin_, size_;
-    std::ostringstream body_;
+    std::string body_;
 };
 
 }  // namespace splinelab::ui
