@@ -1,7 +1,9 @@
 #include "json_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 namespace splinelab::state {
 namespace {
@@ -18,7 +20,37 @@ std::string too_many(const char* field, std::size_t count, std::size_t max_count
     return quoted(field) + " has " + std::to_string(count) + " entries, more than the limit of " +
            std::to_string(max_count);
 }
+// Neighbouring distinct values (in increasing order) at least
+// kMinParameterGap apart; equal ones are left to the family's own checks
+// (a repeated knot is a multiplicity, a repeated parameter an error).
+std::optional<Error> check_gaps(const std::vector<double>& values, const char* field) {
+    std::vector<std::size_t> order(values.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return values[i] < values[j]; });
+    for (std::size_t k = 1; k < order.size(); ++k) {
+        const double gap = values[order[k]] - values[order[k - 1]];
+        if (gap > 0.0 && gap < limits::kMinParameterGap) {
+            char buf[200];
+            std::snprintf(buf, sizeof buf, "\"%s\"[%zu] and \"%s\"[%zu] are %g apart, closer than the limit of %g",
+                          field, std::min(order[k], order[k - 1]), field, std::max(order[k], order[k - 1]), gap,
+                          limits::kMinParameterGap);
+            return make_error(buf);
+        }
+    }
+    return std::nullopt;
+}
 }  // namespace
+
+Result<std::vector<double>> read_parameters(const Json& doc, const char* field) {
+    SPLINELAB_TRY(values, read_numbers(doc, field, -limits::kMaxParameter, limits::kMaxParameter));
+    if (auto e = check_gaps(values, field)) return *e;
+    return values;
+}
+
+Result<std::vector<double>> optional_parameters(const Json& doc, const char* field) {
+    if (!doc.contains(field)) return std::vector<double>{};
+    return read_parameters(doc, field);
+}
 
 std::string describe(const Json& value) {
     if (value.is_array()) return "an array of " + std::to_string(value.size());

@@ -13,6 +13,13 @@
 #include "limits.hpp"
 #include "math/result.hpp"
 
+// Unwraps a Result inside a reader: on error, returns its failure (code,
+// field and message) from the caller; else declares `var` with the value.
+#define SPLINELAB_TRY(var, expr)                      \
+    auto var##_result = (expr);                       \
+    if (!var##_result) return var##_result.failure(); \
+    auto var = std::move(var##_result).value()
+
 namespace splinelab::state {
 
 using Json = nlohmann::json;
@@ -39,6 +46,12 @@ Result<bool> read_bool(const Json& doc, const char* field, bool fallback);
 // Required; at most max_count finite numbers, each from lo to hi.
 Result<std::vector<double>> read_numbers(const Json& doc, const char* field, double lo, double hi,
                                          std::size_t max_count = limits::kMaxPoints + limits::kMaxDegree + 1);
+
+// Parameters or knots ("params", "knots"): at most the points' limit of
+// numbers within +-kMaxParameter, distinct neighbours kMinParameterGap apart.
+Result<std::vector<double>> read_parameters(const Json& doc, const char* field);
+// The same for an optional field: absent gives none.
+Result<std::vector<double>> optional_parameters(const Json& doc, const char* field);
 
 // A short description of a value for messages: scalars as written (cut to a
 // few dozen characters), containers by kind and size, never a deep dump.

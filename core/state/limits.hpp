@@ -12,6 +12,7 @@
 #include <cstddef>
 
 #include "math/knots.hpp"
+#include "math/orbit_camera.hpp"
 #include "math/subdivision.hpp"
 
 namespace splinelab::state::limits {
@@ -66,5 +67,39 @@ static_assert(kMaxFourPointTension < splinelab::max_four_point_tension, "the mat
 inline constexpr double kMaxCardinalTension = 4.0;
 // Cardinal knot exponent alpha: 0 uniform, 0.5 centripetal, 1 chordal.
 inline constexpr double kMaxAlpha = 1.0;
+
+// [SECTION] the families with a format of their own (core/state/scenes)
+
+// "animation": the playback "duration" in seconds.
+inline constexpr double kMinDuration = 0.5;
+inline constexpr double kMaxDuration = 60.0;
+// "surface": |x|, |y|, |z| of the net's points and the camera target (a
+// patch the orbit camera frames from at most kMaxCameraDistance).
+inline constexpr double kMaxSurfaceCoordinate = 100.0;
+// "surface" camera: yaw in degrees (wraps), pitch short of the poles (the
+// view's up vector is undefined there), distance to the target.
+inline constexpr double kMaxCameraYaw = 180.0;
+inline constexpr double kMaxCameraPitch = 85.0;
+inline constexpr double kMinCameraDistance = 1.0;
+inline constexpr double kMaxCameraDistance = 100.0;
+static_assert(kMaxCameraPitch == OrbitCamera::kMaxPitch && kMinCameraDistance == OrbitCamera::kMinDistance &&
+                  kMaxCameraDistance == OrbitCamera::kMaxDistance,
+              "the camera accepts every document value and keeps its own moves within them");
+// "surface": iso lines drawn per direction.
+inline constexpr int kMinIsoLines = 2;
+inline constexpr int kMaxIsoLines = 24;
+// "lagrange" with "runge": true: the number of samples of Runge's function
+// (degree 30 already swings by about 1e4 at equispaced nodes).
+inline constexpr std::size_t kMaxRungeSamples = 31;
+// "forward-differencing": steps N of the walk (h = 1/N); each is one drawn point.
+inline constexpr int kMaxForwardSteps = 10000;
+// "compare": one polynomial through many points says nothing new (Lagrange
+// oscillates, Bezier shrinks to the centroid) and costs O(n) to O(n^2) per
+// sample, so these families are built only up to this many points; the
+// interpolation error (O(n) closest-point searches over O(n) pieces) is
+// measured up to kMaxMeasuredPoints.
+inline constexpr std::size_t kMaxCompareLagrangePoints = 25;
+inline constexpr std::size_t kMaxCompareBezierPoints = 40;
+inline constexpr std::size_t kMaxMeasuredPoints = 500;
 
 }  // namespace splinelab::state::limits

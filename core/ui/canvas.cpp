@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "math/bounds.hpp"
+
 namespace splinelab::ui {
 
 glm::dvec2 Canvas::mouse_world() const {
@@ -40,6 +42,12 @@ void Canvas::dashed_polyline(const std::vector<glm::dvec2>& world, ImU32 color, 
                          {a.x + (b.x - a.x) * s1, a.y + (b.y - a.y) * s1}, color, thickness);
         }
     }
+}
+
+void Canvas::convex_hull(const std::vector<glm::dvec2>& world) {
+    const auto hull = splinelab::convex_hull(world);
+    filled_convex(hull, theme_.hull_fill);
+    polyline(hull, theme_.hull_edge, 1.0f * ui_scale(), true);
 }
 
 void Canvas::filled_convex(const std::vector<glm::dvec2>& world, ImU32 fill) {

@@ -44,6 +44,8 @@ public:
     void polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, bool closed = false);
     void dashed_polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, float dash_px);
     void filled_convex(const std::vector<glm::dvec2>& world, ImU32 fill);
+    // The convex hull of the points, filled and outlined in the theme's hull colours.
+    void convex_hull(const std::vector<glm::dvec2>& world);
     void point(glm::dvec2 world, float radius, ImU32 fill, ImU32 outline);
     void arrow(glm::dvec2 from, glm::dvec2 to, ImU32 color, float thickness);
     void label(glm::dvec2 world, const std::string& text, ImU32 color, glm::dvec2 offset_px = {8, -8});

@@ -48,7 +48,8 @@ bool draw_control(Control& c) {
         }
         case ControlKind::integer: {
             int v = static_cast<int>(std::lround(value));
-            if (ImGui::SliderInt(label.c_str(), &v, static_cast<int>(r.min), static_cast<int>(r.max))) {
+            const char* format = s.none && v == static_cast<int>(r.min) ? s.none : "%d";
+            if (ImGui::SliderInt(label.c_str(), &v, static_cast<int>(r.min), static_cast<int>(r.max), format)) {
                 value = std::clamp(double(v), r.min, r.max);
                 changed = true;
             }

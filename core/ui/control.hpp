@@ -27,6 +27,7 @@ struct ControlSpec {
     std::string help;   // one sentence: the tooltip and the mirror's description
     char key = 0;       // checkbox: toggles; choice/menu: next option; button: presses
     const char* format = "%.3f";  // slider / number display
+    const char* none = nullptr;   // integer: what the panel shows at `min` (a "no selection" value)
 };
 
 struct ControlRange {

@@ -39,10 +39,12 @@ std::optional<PiecewiseCurve<glm::dvec2>> inspect_curve(const Scene& scene, std:
 }
 
 // An optional parameter field within `domain` (absent: its midpoint); with
-// no domain (a scene too small for a curve) any finite value is kept.
+// no domain (a scene too small for a curve) any value within the format's
+// bound is kept.
 inline Result<double> read_parameter(const state::Json& fields, const char* name,
                                      const std::optional<ControlRange>& domain) {
-    if (!domain) return state::read_number(fields, name, 0.0, -1e300, 1e300);
+    constexpr double bound = state::limits::kMaxParameter;
+    if (!domain) return state::read_number(fields, name, 0.0, -bound, bound);
     return state::read_number(fields, name, 0.5 * (domain->min + domain->max), domain->min, domain->max);
 }
 

@@ -23,14 +23,20 @@ void draw_result_table(const ResultTable& table, int max_visible_rows) {
         if (scroll) ImGui::TableSetupScrollFreeze(0, 1);
         ImGui::TableHeadersRow();
     }
-    for (const auto& row : table.rows) {
-        ImGui::TableNextRow();
-        for (std::size_t c = 0; c < row.size(); ++c) {
-            ImGui::TableNextColumn();
-            if (c == 0) ImGui::TextDisabled("%s", row[c].c_str());
-            else ImGui::TextUnformatted(row[c].c_str());
+    // Only the rows in view are laid out: a table of thousands of rows (a
+    // long walk, a big knot vector) costs what a screenful does.
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(table.rows.size()));
+    while (clipper.Step())
+        for (int r = clipper.DisplayStart; r < clipper.DisplayEnd; ++r) {
+            const auto& row = table.rows[std::size_t(r)];
+            ImGui::TableNextRow();
+            for (std::size_t c = 0; c < row.size(); ++c) {
+                ImGui::TableNextColumn();
+                if (c == 0) ImGui::TextDisabled("%s", row[c].c_str());
+                else ImGui::TextUnformatted(row[c].c_str());
+            }
         }
-    }
     ImGui::EndTable();
 }
 

@@ -45,7 +45,7 @@ public:
         if (!playing_ || !parameter_) return;
         const ControlRange r = parameter_range_();
         double& t = doc_.*parameter_;
-        t += dt * speed_;
+        t += dt * speed_();
         if (t > r.max) t = r.min + std::fmod(t - r.min, std::max(r.max - r.min, 1e-9));
     }
 
@@ -89,15 +89,22 @@ protected:
     }
 
     // The curve parameter (t or u): a slider over `range` (which follows the
-    // scene) and a Play switch [p] that runs it at `speed` per second, looping.
+    // scene) and a Play switch (key `play_key`, 0 for none) that runs it at
+    // `speed` per second, looping.
     void declare_parameter(ControlSpec spec, double Doc::*field, std::function<ControlRange()> range,
-                           double speed = 0.5) {
+                           double speed = 0.5, char play_key = 'p') {
+        declare_parameter(std::move(spec), field, std::move(range), [speed] { return speed; }, play_key);
+    }
+    // The same with a speed that follows the scene (a mode, a segment count).
+    void declare_parameter(ControlSpec spec, double Doc::*field, std::function<ControlRange()> range,
+                           std::function<double()> speed, char play_key) {
         parameter_ = field;
         parameter_range_ = range;
-        speed_ = speed;
+        speed_ = std::move(speed);
         const std::string what = spec.label;
         bind(std::move(spec), field).range = std::move(range);
-        add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs " + what + " along the curve, looping.", 'p'},
+        add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs " + what + " along the curve, looping.",
+                     play_key},
                     [this] { return playing_ ? 1.0 : 0.0; }, [this](double v) { playing_ = v != 0.0; });
     }
     // Keeps the parameter inside its range after an edit changed the range.
@@ -113,7 +120,7 @@ protected:
 private:
     double Doc::*parameter_ = nullptr;
     std::function<ControlRange()> parameter_range_;
-    double speed_ = 0.5;
+    std::function<double()> speed_;
 };
 
 }  // namespace splinelab::ui

@@ -19,4 +19,19 @@ void same_line_if_fits(float width) {
 
 void same_line_if_fits(const char* next, float extra) { same_line_if_fits(button_width(next) + extra); }
 
+void hint_text(const char* text) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("%s", text);
+    ImGui::PopStyleColor();
+}
+
+std::string subscript(std::size_t k) {
+    std::string out;
+    for (char d : std::to_string(k)) {
+        out += "\xE2\x82";
+        out += static_cast<char>(0x80 + (d - '0'));
+    }
+    return out;
+}
+
 }  // namespace splinelab::ui

@@ -3,6 +3,9 @@
 // small screen).
 #pragma once
 
+#include <cstddef>
+#include <string>
+
 namespace splinelab::ui {
 
 // The width ImGui gives a button labelled `label` (text after "##" hidden).
@@ -15,5 +18,11 @@ float radio_width(const char* label);
 void same_line_if_fits(float width);
 // The same for a button labelled `next`, plus `extra` px (e.g. a radio box).
 void same_line_if_fits(const char* next, float extra = 0.0f);
+
+// Muted text that wraps at the panel's edge: a hint on how to use a widget.
+void hint_text(const char* text);
+
+// 12 -> "₁₂" (U+2080..2089), for labels such as p₁₂.
+std::string subscript(std::size_t k);
 
 }  // namespace splinelab::ui

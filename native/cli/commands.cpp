@@ -210,6 +210,16 @@ Result<bool> run_info(const std::string& state_text, std::FILE* out) {
     });
 }
 
+Result<bool> run_state(const std::string& state_text, std::FILE* out) {
+    return with_scene(state_text, [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+        state::Json j = state::curve_scene_fields(scene);
+        j["version"] = state::kStateVersion;
+        j["demo"] = doc.demo;
+        std::fprintf(out, "%s\n", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace).c_str());
+        return true;
+    });
+}
+
 Result<bool> run_svg(const std::string& state_text, const SvgOptions& options, std::FILE* out) {
     return with_scene(state_text, [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         auto svg = scene_svg(doc, scene, options);

@@ -35,6 +35,8 @@ const char* const kUsage =
     "                                    subdivision: the refined polygon as i,x,y\n"
     "  info STATE.json                   JSON: domain, parameters, segments, and the\n"
     "                                    continuity (C0 C1 C2 G1 G2) at every joint\n"
+    "  state STATE.json                  JSON: the document as read, every default\n"
+    "                                    written out (reads back to the same scene)\n"
     "  svg STATE.json [--polygon] [--width W] [--height H]\n"
     "                                    a standalone SVG figure of the curve, fitted\n"
     "                                    with a margin, y up (default 800x600);\n"
@@ -118,8 +120,9 @@ bool parse_arguments(int argc, char** argv, Options& o, std::string& error) {
         o.help = true;
         return true;
     }
-    if (o.command != "sample" && o.command != "info" && o.command != "svg") {
-        error = "unknown command \"" + o.command + "\" (the commands are sample, info, svg; try 'splinelab --help')";
+    if (o.command != "sample" && o.command != "info" && o.command != "state" && o.command != "svg") {
+        error = "unknown command \"" + o.command +
+                "\" (the commands are sample, info, state, svg; try 'splinelab --help')";
         return false;
     }
     for (std::size_t i = 1; i < args.size(); ++i) {
@@ -190,6 +193,7 @@ int main(int argc, char** argv) {
     splinelab::Result<bool> done = false;
     if (o.command == "sample") done = splinelab::cli::run_sample(text, o.samples, stdout);
     else if (o.command == "info") done = splinelab::cli::run_info(text, stdout);
+    else if (o.command == "state") done = splinelab::cli::run_state(text, stdout);
     else done = splinelab::cli::run_svg(text, o.svg, stdout);
     const std::string where = o.state_path == "-" ? "<stdin>" : o.state_path;
     if (!done) return fail(where + ": " + done.error());

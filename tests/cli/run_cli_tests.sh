@@ -44,6 +44,13 @@ expect_error_stdin() {
 # stderr_mentions NAME TEXT: the last error message contains TEXT.
 stderr_mentions() { if grep -qF -- "$2" "$tmp/err"; then pass; else fail "$1: stderr lacks '$2': $(cat "$tmp/err")"; fi; }
 
+# ---- state: the document as read, defaults written out
+run state "$fx/natural-cubic.json"
+check "state exits 0" test $rc -eq 0
+check "state writes the envelope and the defaults" py '
+d = json.load(sys.stdin)
+sys.exit(0 if d["version"] == 1 and d["demo"] == "natural-cubic" and d["boundary"] == "natural" else 1)'
+
 # ---- help
 run --help
 check "--help exits 0" test $rc -eq 0
@@ -288,6 +295,26 @@ PY
         if [[ $rc -eq 0 ]]; then pass; else fail "docs example $(basename "$example"): $(cat "$tmp/err")"; fi
     done
     check "docs/state-format.md has an example for every curve demo (found $count)" test "$count" -ge 10
+
+    # Round trip: load -> save ("state") -> load gives an equal scene. The
+    # saved document reads back to itself, and to the same curve ("info").
+    for example in "$tmp"/examples/*.json; do
+        [[ -e "$example" ]] || continue
+        name=$(basename "$example")
+        run state "$example"
+        if [[ $rc -ne 0 ]]; then fail "state $name: $(cat "$tmp/err")"; continue; fi
+        cp "$tmp/out" "$tmp/saved.json"
+        run state "$tmp/saved.json"
+        check "$name: the saved document reads back to itself" python3 -c '
+import json, sys
+a, b = (json.load(open(p, encoding="utf-8")) for p in sys.argv[1:3])
+sys.exit(0 if a == b and a["demo"] == json.load(open(sys.argv[3], encoding="utf-8"))["demo"] else 1)' \
+            "$tmp/saved.json" "$tmp/out" "$example"
+        run info "$example"
+        cp "$tmp/out" "$tmp/info-original.json"
+        run info "$tmp/saved.json"
+        check "$name: the saved document is the same curve" cmp -s "$tmp/info-original.json" "$tmp/out"
+    done
 else
     fail "docs/state-format.md is missing"
 fi

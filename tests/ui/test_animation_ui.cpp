@@ -10,12 +10,12 @@
 #include <glm/gtc/constants.hpp>
 
 #include "ui/demo.hpp"
-#include "ui/demos/animation_timing.hpp"
+#include "math/keyframe_motion.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
 using Json = splinelab::state::Json;
-namespace anim = splinelab::ui::anim;
+namespace anim = splinelab::anim;
 
 namespace {
 

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <string>
 
-#include "ui/demos/compare_measure.hpp"
+#include "state/scenes/compare_measure.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
 using Json = splinelab::state::Json;
-namespace cmp = splinelab::ui::compare;
+namespace cmp = splinelab::state::compare;
 
 namespace {
 
@@ -109,7 +109,7 @@ TEST_CASE("compare measure: the weakest continuity at the joints") {
 
 TEST_CASE("compare measure: degenerate input is an error, not a crash") {
     CHECK_FALSE(cmp::build_family(cmp::Family::natural, {{0, 0}}));
-    CHECK_FALSE(cmp::build_family(cmp::Family::lagrange, wave(cmp::max_lagrange_points + 1)));
+    CHECK_FALSE(cmp::build_family(cmp::Family::lagrange, wave(splinelab::state::limits::kMaxCompareLagrangePoints + 1)));
     // Coincident neighbours: centripetal knots need distinct points.
     const std::vector<glm::dvec2> dup = {{0, 0}, {1, 1}, {1, 1}, {2, 0}};
     const auto m = cmp::measure_family(cmp::Family::centripetal, dup, 1);

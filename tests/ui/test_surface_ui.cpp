@@ -7,11 +7,11 @@
 #include <cmath>
 
 #include "ui/demo.hpp"
-#include "ui/orbit_camera.hpp"
+#include "math/orbit_camera.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
-using splinelab::ui::OrbitCamera;
+using splinelab::OrbitCamera;
 using Json = splinelab::state::Json;
 
 namespace {

@@ -13,6 +13,9 @@
 
 #include "state/curve_scene.hpp"
 #include "state/limits.hpp"
+#include "state/scenes/animation.hpp"
+#include "state/scenes/forward_differencing.hpp"
+#include "state/scenes/surface.hpp"
 
 using namespace splinelab;
 using namespace splinelab::state;
@@ -44,7 +47,21 @@ const std::map<std::string, double>& limit_values() {
         {"kMaxSubdivisionLevels", limits::kMaxSubdivisionLevels},
         {"kMaxFourPointTension", limits::kMaxFourPointTension},
         {"kMaxCardinalTension", limits::kMaxCardinalTension},
-        {"kMaxAlpha", limits::kMaxAlpha}};
+        {"kMaxAlpha", limits::kMaxAlpha},
+        {"kMinDuration", limits::kMinDuration},
+        {"kMaxDuration", limits::kMaxDuration},
+        {"kMaxSurfaceCoordinate", limits::kMaxSurfaceCoordinate},
+        {"kMaxCameraYaw", limits::kMaxCameraYaw},
+        {"kMaxCameraPitch", limits::kMaxCameraPitch},
+        {"kMinCameraDistance", limits::kMinCameraDistance},
+        {"kMaxCameraDistance", limits::kMaxCameraDistance},
+        {"kMinIsoLines", limits::kMinIsoLines},
+        {"kMaxIsoLines", limits::kMaxIsoLines},
+        {"kMaxRungeSamples", double(limits::kMaxRungeSamples)},
+        {"kMaxForwardSteps", limits::kMaxForwardSteps},
+        {"kMaxCompareLagrangePoints", double(limits::kMaxCompareLagrangePoints)},
+        {"kMaxCompareBezierPoints", double(limits::kMaxCompareBezierPoints)},
+        {"kMaxMeasuredPoints", double(limits::kMaxMeasuredPoints)}};
     return values;
 }
 
@@ -192,4 +209,60 @@ TEST_CASE("messages quote a bad value briefly, never the whole of it") {
     const std::string s = parse_error(R"({"version": 1, "demo": "catmull-rom", "points": [[0, 0], [1, 1]], "end": ")" +
                                       std::string(10000, 'x') + "\"}");
     CHECK(s.size() < 200);
+}
+
+// The families with a format of their own: the readers the app, the CLI's
+// checks, links and messages share (core/state/scenes), at the documented
+// bounds (the numbers below are the doc's, not read from limits.hpp).
+TEST_CASE("animation, surface, forward differencing and Runge samples: accepted at the bound, refused past it") {
+    const Json keys = Json::parse("[[0, 0], [1, 1], [2, 0]]");
+    const auto duration = [&](double d) { return read_animation({{"points", keys}, {"duration", d}}); };
+    CHECK(duration(0.5).ok());
+    CHECK(duration(60).ok());
+    CHECK(duration(0.49).code() == ErrorCode::out_of_range);
+    CHECK(contains(duration(60.5).error(), "\"duration\" must be a number from 0.5 to 60"));
+
+    Json net = Json::array();
+    for (int i = 0; i < 4; ++i) net.push_back(Json::parse("[[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]]"));
+    const auto surface = [&](const Json& extra) {
+        Json fields = {{"net", net}};
+        fields.update(extra);
+        return state::surface::read_surface(fields, OrbitCamera{});
+    };
+    CHECK(surface(Json::object()).ok());
+    net[1][2] = {100, -100, 100};
+    CHECK(surface(Json::object()).ok());
+    net[1][2] = {0, 0, 100.5};
+    CHECK(contains(surface(Json::object()).error(), "\"net\"[1][2] must have coordinates from -100 to 100"));
+    net[1][2] = {0, 0, 0};
+    const auto camera = [&](const char* field, double v) { return surface({{"camera", {{field, v}}}}); };
+    CHECK(camera("yaw", -180).ok());
+    CHECK(camera("yaw", 180.5).code() == ErrorCode::out_of_range);
+    CHECK(camera("pitch", 85).ok());
+    CHECK(camera("pitch", -85.5).code() == ErrorCode::out_of_range);
+    CHECK(camera("distance", 1).ok());
+    CHECK(camera("distance", 100).ok());
+    CHECK(camera("distance", 0.99).code() == ErrorCode::out_of_range);
+    CHECK(surface({{"camera", {{"target", {100, 0, -100}}}}}).ok());
+    CHECK(contains(surface({{"camera", {{"target", {101, 0, 0}}}}}).error(), "from -100 to 100"));
+    CHECK(surface({{"lines", 2}}).ok());
+    CHECK(surface({{"lines", 24}}).ok());
+    CHECK(contains(surface({{"lines", 25}}).error(), "\"lines\" must be a whole number from 2 to 24"));
+
+    const Json cubic = Json::parse("[[0, 0], [1, 2], [2, 2], [3, 0]]");
+    const auto steps = [&](int n) { return read_forward_differencing({{"points", cubic}, {"steps", n}}); };
+    CHECK(steps(1).ok());
+    CHECK(steps(10000).ok());
+    CHECK(contains(steps(10001).error(), "\"steps\" must be a whole number from 1 to 10000"));
+    CHECK(steps(0).code() == ErrorCode::out_of_range);
+
+    const auto runge = [](std::size_t n) {
+        LagrangeScene<glm::dvec2> scene;
+        scene.points.assign(n, glm::dvec2(0.0));
+        return read_runge({{"runge", true}}, scene);
+    };
+    CHECK(runge(2).ok());
+    CHECK(runge(31).ok());
+    CHECK(runge(1).code() == ErrorCode::out_of_range);
+    CHECK(contains(runge(32).error(), "\"runge\": true needs 2 to 31 \"points\""));
 }

@@ -8,7 +8,7 @@
 
 #include <imgui.h>
 
-#include "animation_scene.hpp"
+#include "state/scenes/animation.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
@@ -17,8 +17,8 @@
 namespace splinelab::ui {
 namespace {
 
-using anim::AnimationDoc;
-using anim::AnimationScene;
+using state::AnimationDoc;
+using state::AnimationScene;
 using anim::KeyframeMotion;
 using anim::MotionTable;
 
@@ -85,13 +85,13 @@ public:
         ControlSpec time{"time", "time", ControlKind::slider, 0, 6, 0.05, {}, "Seconds since the start."};
         time.format = "%.2f s";
         declare_parameter(time, &AnimationDoc::time, [this] { return ControlRange{0.0, doc_.scene.duration}; }, 1.0);
-        ControlSpec duration{"duration", "duration", ControlKind::slider, anim::kMinDuration, anim::kMaxDuration, 0.5,
-                             {}, "Seconds for the whole motion; the time keeps its fraction."};
+        ControlSpec duration{"duration", "duration", ControlKind::slider, state::limits::kMinDuration,
+                             state::limits::kMaxDuration, 0.5, {}, "Seconds for the whole motion; the time keeps its fraction."};
         duration.format = "%.1f s";
         add_control(duration, [this] { return doc_.scene.duration; },
                     [this](double v) {
                         const double fraction = doc_.time / doc_.scene.duration;
-                        doc_.scene.duration = std::clamp(v, anim::kMinDuration, anim::kMaxDuration);
+                        doc_.scene.duration = std::clamp(v, state::limits::kMinDuration, state::limits::kMaxDuration);
                         doc_.time = fraction * doc_.scene.duration;
                     });
         add_control({"delete", "Delete key", ControlKind::button, 0, 1, 1, {},
@@ -189,8 +189,8 @@ public:
     std::vector<glm::dvec2> handles(const Overlays&) const override { return doc_.scene.keys; }
 
 private:
-    Result<AnimationDoc> read(const state::Json& fields) const override { return anim::read_animation(fields); }
-    state::Json write(const AnimationDoc& doc) const override { return anim::write_animation(doc); }
+    Result<AnimationDoc> read(const state::Json& fields) const override { return state::read_animation(fields); }
+    state::Json write(const AnimationDoc& doc) const override { return state::write_animation(doc); }
     void loaded() override { editor_.select(-1); }
 
     const Built& built() const { return built_.get(doc_.scene, build); }
@@ -243,18 +243,22 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"animation", "Keyframe animation",
-                     "A particle through keyframes: path interpolation, arc-length timing, ease in/out", 100,
-                     {}, {}, {}, {}};
-    d.overlays = {{"ticks", "Equal-time ticks along the path", 'k', true},
-                  {"trail", "Trail of past positions", 'r', true},
-                  {"velocity", "Velocity vector v", 'v', true},
-                  {"acceleration", "Acceleration vector a", 'a', false}};
-    d.formulas = {
-        R"(s(u) = \int_0^u \lVert p'(v) \rVert\,dv,\qquad u(t) = s^{-1}\!\left(\frac{t}{T}\,L\right)\ \text{(constant speed)})",
-        R"(\text{ease in/out: } e(x) = \tfrac{1}{2}\,(1 - \cos \pi x))",
-        R"(v(t) = p'(u)\,\dot u,\qquad a(t) = p''(u)\,\dot u^2 + p'(u)\,\ddot u)"};
-    d.explanation =
+    const state::Json uneven = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
+    const state::Json zigzag = {{-4, -1}, {-2, 1.5}, {0, -1}, {2, 1.5}, {4, -1}};
+    const auto preset = [](const char* name, const state::Json& keys, const char* interpolation, const char* timing,
+                           double duration) {
+        return Preset{name,
+                      {{"points", keys},
+                       {"interpolation", interpolation},
+                       {"timing", timing},
+                       {"duration", duration},
+                       {"time", 3.0}}};
+    };
+    return {
+        "animation",
+        "Keyframe animation",
+        "A particle through keyframes: path interpolation, arc-length timing, ease in/out",
+        100,
         "Keyframing splits a motion in two. The path p(u) runs through the keys, one unit of u per "
         "segment; the timing u(t) decides where on the path the particle is at time t.\n\n"
         "Uniform timing, u = n·t/T, gives every segment the same time, so the particle rushes along "
@@ -265,20 +269,19 @@ DemoDescriptor describe() {
         "(u̇ and ü follow from differentiating s(u(t)) twice). A linear path has a corner at every key: p' "
         "jumps, so the velocity jumps and the acceleration is an impulse there, which a frame-by-frame "
         "estimate (x(t+Δt) − 2x(t) + x(t−Δt))/Δt² shows as a spike of height |Δv|/Δt. Catmull-Rom is C¹ "
-        "(no jumps in v, a may jump); the natural cubic is C² (a is continuous too).";
-    const state::Json uneven = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
-    const state::Json zigzag = {{-4, -1}, {-2, 1.5}, {0, -1}, {2, 1.5}, {4, -1}};
-    const auto preset = [](const char* name, const state::Json& keys, const char* interpolation, const char* timing,
-                           double duration) {
-        return Preset{name, {{"points", keys}, {"interpolation", interpolation}, {"timing", timing},
-                             {"duration", duration}, {"time", 3.0}}};
-    };
-    d.presets = {preset("Uneven keys, uniform timing", uneven, "catmull-rom", "uniform", 6.0),
-                 preset("Constant speed (arc length)", uneven, "catmull-rom", "arc-length", 6.0),
-                 preset("Ease in and out", uneven, "natural", "ease", 6.0),
-                 preset("Corners: linear keys", zigzag, "linear", "uniform", 5.0),
-                 preset("Smooth zig-zag (natural cubic)", zigzag, "natural", "uniform", 5.0)};
-    return d;
+        "(no jumps in v, a may jump); the natural cubic is C² (a is continuous too).",
+        {R"(s(u) = \int_0^u \lVert p'(v) \rVert\,dv,\qquad u(t) = s^{-1}\!\left(\frac{t}{T}\,L\right)\ \text{(constant speed)})",
+         R"(\text{ease in/out: } e(x) = \tfrac{1}{2}\,(1 - \cos \pi x))",
+         R"(v(t) = p'(u)\,\dot u,\qquad a(t) = p''(u)\,\dot u^2 + p'(u)\,\ddot u)"},
+        {preset("Uneven keys, uniform timing", uneven, "catmull-rom", "uniform", 6.0),
+         preset("Constant speed (arc length)", uneven, "catmull-rom", "arc-length", 6.0),
+         preset("Ease in and out", uneven, "natural", "ease", 6.0),
+         preset("Corners: linear keys", zigzag, "linear", "uniform", 5.0),
+         preset("Smooth zig-zag (natural cubic)", zigzag, "natural", "uniform", 5.0)},
+        {{"ticks", "Equal-time ticks along the path", 'k', true},
+         {"trail", "Trail of past positions", 'r', true},
+         {"velocity", "Velocity vector v", 'v', true},
+         {"acceleration", "Acceleration vector a", 'a', false}}};
 }
 
 }  // namespace

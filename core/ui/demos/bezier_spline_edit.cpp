@@ -1,7 +1,17 @@
 #include "bezier_spline_edit.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
+
+#include <imgui.h>
+
+#include "math/closest_point.hpp"
+#include "ui/demos/bezier_drawing.hpp"
+#include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
+#include "ui/handles.hpp"
 
 namespace splinelab::ui::bezier_edit {
 namespace {
@@ -172,6 +182,165 @@ std::optional<Scene> spline_from_split(const BezierCurve<glm::dvec2>& curve, dou
     auto spline = spline_of(s);
     if (!spline) return std::nullopt;
     return state::bezier_scene_from_spline(*spline, s.joints);
+}
+
+Scene sample_path() {
+    Scene s;
+    s.spline = true;
+    s.points = {{-4, -1},    {-3.5, 1}, {-2.8, 1.5}, {-2, 1},    {-1.2, 0.5}, {-0.6, -1.2}, {0, -1},
+                {1.2, -0.6}, {1.6, 0.6}, {2, 1.5},   {2.8, 1.2}, {3.5, -0.5}, {4, 0.5}};
+    s.joints = {JointType::Smooth, JointType::Smooth, JointType::Aligned, JointType::Corner, JointType::Smooth};
+    return s;
+}
+
+Scene circle_path(double r) {
+    Scene s;
+    s.spline = true;
+    s.closed = true;
+    const double k = 0.5523 * r;
+    s.points = {{r, 0},  {r, k},   {k, r},   {0, r},  {-k, r}, {-r, k},
+                {-r, 0}, {-r, -k}, {-k, -r}, {0, -r}, {k, -r}, {r, -k}};
+    s.joints = std::vector<JointType>(4, JointType::Smooth);
+    return s;
+}
+
+// [SECTION] one curve
+
+int append_control_point(Scene& curve) {
+    auto& points = curve.points;
+    const glm::dvec2 last = points.back();
+    const glm::dvec2 prev = points.size() > 1 ? points[points.size() - 2] : last - glm::dvec2(1, 0);
+    points.push_back(last + (last - prev) * 0.5 + glm::dvec2(0.0, 0.5));
+    return static_cast<int>(points.size()) - 1;
+}
+
+void delete_control_point(Scene& curve, int selected) {
+    auto& points = curve.points;
+    if (points.size() <= 1) return;
+    points.erase(points.begin() + (selected >= 0 && selected < int(points.size()) ? selected : int(points.size()) - 1));
+}
+
+void elevate_degree(Scene& curve) {
+    if (auto c = BezierCurve<glm::dvec2>::from_points(curve.points)) curve.points = c->elevated().control();
+}
+
+void keep_part(Scene& curve, double t, bool left) {
+    const auto c = BezierCurve<glm::dvec2>::from_points(curve.points);
+    if (!c) return;
+    const auto halves = c->split(t);
+    curve.points = left ? halves.first.control() : halves.second.control();
+}
+
+// [SECTION] the path on the canvas
+
+const char* joint_name(JointType joint) {
+    static const char* const names[] = {"corner", "aligned", "smooth"};  // JointType's order
+    return names[static_cast<int>(joint)];
+}
+
+std::size_t segment_count(const Scene& scene) {
+    const std::size_t a = anchor_count(scene);
+    return scene.closed ? a : a - 1;
+}
+
+std::pair<std::size_t, double> locate(const Scene& scene, double u) {
+    const auto i = std::min(static_cast<std::size_t>(std::max(0.0, std::floor(u))), segment_count(scene) - 1);
+    return {i, std::clamp(u - double(i), 0.0, 1.0)};
+}
+
+int selected_anchor(const Scene& scene, int selected_point) {
+    if (selected_point < 0 || std::size_t(selected_point) >= scene.points.size()) return -1;
+    return int(role_of(scene, std::size_t(selected_point)).anchor);
+}
+
+int insert_at(Scene& scene, double u) {
+    const auto [segment, local] = locate(scene, u);
+    return split_segment(scene, segment, local) ? int(anchor_point(segment + 1)) : -1;
+}
+
+std::optional<int> add_at(Scene& scene, const Canvas& canvas, glm::dvec2 world) {
+    const auto spline = state::make_bezier_spline(scene);
+    if (!spline) return std::nullopt;
+    const auto& sp = spline.value();
+    const auto path = function_curve([&](double u) { return sp.evaluate(u); },
+                                     [&](double u) { return sp.derivative(u); },
+                                     [&](double u) { return sp.second_derivative(u); }, 0.0,
+                                     double(sp.segment_count()));
+    const auto nearest = closest_point(path, world, 32 * sp.segment_count());
+    if (nearest.distance * canvas.view().pixels_per_unit() <= 1.5 * double(canvas.pick_radius()))
+        return insert_at(scene, nearest.parameter);
+    if (append_anchor(scene, world)) return int(anchor_point(anchor_count(scene) - 1));
+    return std::nullopt;
+}
+
+void apply_events(Scene& scene, const Canvas& canvas, PointEditor& editor, const EditEvents& ev,
+                  const std::vector<glm::dvec2>& moved) {
+    if (ev.added >= 0) {
+        if (auto select = add_at(scene, canvas, moved[std::size_t(ev.added)])) editor.select(*select);
+    } else if (ev.deleted >= 0) {
+        delete_point(scene, std::size_t(ev.deleted));
+        editor.select(-1);
+    } else if (ev.moved && editor.active() >= 0) {
+        drag_point(scene, std::size_t(editor.active()), moved[std::size_t(editor.active())]);
+    }
+}
+
+bool delete_point(Scene& scene, std::size_t point) {
+    const PointRole role = role_of(scene, point);
+    return role.role == Role::Anchor && delete_anchor(scene, role.anchor);
+}
+
+void draw_path(Canvas& canvas, const Spline& spline, bool hulls, bool handles) {
+    const Theme& th = canvas.theme();
+    const float s = canvas.ui_scale();
+    const auto segments = spline.segments();
+    std::size_t collapsed = segments.size();
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const std::vector<glm::dvec2> seg(segments[i].begin(), segments[i].end());
+        if (hulls) canvas.convex_hull(seg);
+        if (handles) {
+            canvas.dashed_polyline({seg[1], seg[2]}, th.polygon, 1.0f * s, 5.0f * s);
+            canvas.polyline({seg[0], seg[1]}, th.polygon, 1.5f * s);
+            canvas.polyline({seg[2], seg[3]}, th.polygon, 1.5f * s);
+        }
+        if (std::all_of(seg.begin(), seg.end(), [&](glm::dvec2 p) { return p == seg[0]; })) collapsed = i;
+    }
+    for (std::size_t i = 0; i < segments.size(); ++i)
+        canvas.polyline(sample_curve([&](double u) { return spline.evaluate(u); }, double(i), double(i) + 1.0,
+                                     samples_for_polygon(canvas.view(), {segments[i].begin(), segments[i].end()})),
+                        th.curve, 2.5f * s);
+    if (collapsed < segments.size())
+        canvas.notice("Segment " + std::to_string(collapsed) +
+                      " has all four points in one place, so it is a single point. Drag one away.");
+}
+
+void path_panel(const Canvas& canvas, const Scene& scene, int sel, double u) {
+    ImGui::Text("%d anchors, %d cubic segments", int(anchor_count(scene)), int(segment_count(scene)));
+    if (sel < 0) hint_text("Click an anchor or a handle to choose its joint type.");
+    else if (is_open_end(scene, std::size_t(sel))) ImGui::Text("A%d is an end of the open path: no joint.", sel);
+    else ImGui::Text("Joint at A%d", sel);
+    hint_text("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
+              "Right-click an anchor: delete it.");
+    const auto [segment, local] = locate(scene, u);
+    bernstein_plot(canvas, "Bernstein basis Bᵢ³(t) on segment " + std::to_string(segment), 3, local);
+}
+
+void draw_path_points(Canvas& canvas, const Scene& scene, const PointEditor& editor, int selected) {
+    const Theme& th = canvas.theme();
+    for (std::size_t i = 0; i < scene.points.size(); ++i) {
+        const PointRole role = role_of(scene, i);
+        const HandleState state = handle_state(editor, int(i));
+        if (role.role != Role::Anchor) {
+            const float r = 0.75f * handle_radius(canvas, state);
+            canvas.point(scene.points[i], r, handle_fill(th, state), th.point_outline);
+            continue;
+        }
+        if (int(role.anchor) == selected)
+            canvas.point(scene.points[i], canvas.handle_radius() * 1.8f, th.point_active, th.point_outline);
+        std::string name = "A" + std::to_string(role.anchor);
+        if (!is_open_end(scene, role.anchor)) name += " " + std::string(joint_name(scene.joints[role.anchor]));
+        draw_handle(canvas, scene.points[i], state, name);
+    }
 }
 
 }  // namespace splinelab::ui::bezier_edit

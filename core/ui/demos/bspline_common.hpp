@@ -233,7 +233,7 @@ private:
     void declare_knot_editor_controls() {
         const auto editable = [this] { return !doc_.scene.closed && knots().ok(); };
         this->add_control({"knot", "selected knot", ControlKind::integer, -1, 1, 1, {},
-                           "The index i of the knot tᵢ that the keys and buttons edit; -1: none."},
+                           "The index i of the knot tᵢ that the keys and buttons edit; -1: none.", 0, "%.3f", "none"},
                           [this] { return double(knot_editor_.selected()); },
                           [this](double v) { knot_editor_.select(static_cast<int>(v)); })
             .range = [this] {

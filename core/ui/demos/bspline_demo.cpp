@@ -233,59 +233,58 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d;
-    d.id = "bspline";
-    d.title = "B-splines";
-    d.summary = "Knots, the Cox-de Boor basis, de Boor's construction, local control and knot insertion";
-    d.order = 60;
-    d.overlays = {{"polygon", "Control polygon", 'o', true},
-                  {"knots", "Knot points C(tᵢ) on the curve", 'k', true},
-                  {"segments", "Colour the segments", 's', false},
-                  {"hull", "Convex hull of the active points", 'h', false},
-                  {"construction", "de Boor construction at u", 'c', true},
-                  {"locality", "Local control while dragging", 'l', true},
-                  {"bezier", "Bezier segments (knot insertion)", 'e', false}};
-    d.formulas = {R"(C(u) = \sum_{i=0}^{n-1} N_{i,p}(u)\,P_i)",
-            R"(N_{i,p}(u) = \frac{u - t_i}{t_{i+p} - t_i}\,N_{i,p-1}(u) + \frac{t_{i+p+1} - u}{t_{i+p+1} - t_{i+1}}\,N_{i+1,p-1}(u))",
-            R"(P_i^{[r]} = (1 - \alpha_{i,r})\,P_{i-1}^{[r-1]} + \alpha_{i,r}\,P_i^{[r-1]},\qquad \alpha_{i,r} = \frac{u - t_i}{t_{i+p+1-r} - t_i})",
-            R"(p(t) = \frac{1}{6} \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} -1 & 3 & -3 & 1 \\ 3 & -6 & 3 & 0 \\ -3 & 0 & 3 & 0 \\ 1 & 4 & 1 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ P_2 \\ P_3 \end{bmatrix})"};
-    d.explanation = "A B-spline of degree p mixes its control points with basis functions that live on a knot "
-           "vector t₀ ≤ t₁ ≤ …: "
-           "C(u) = Σ Nᵢ,ₚ(u) Pᵢ. They are built by the Cox-de Boor recursion\n"
-           "Nᵢ,ₚ(u) = (u−tᵢ)/(tᵢ₊ₚ−tᵢ) Nᵢ,ₚ₋₁(u)"
-           " + (tᵢ₊ₚ₊₁−u)/(tᵢ₊ₚ₊₁−tᵢ₊₁) Nᵢ₊₁,ₚ₋₁(u).\n\n"
-           "Each Nᵢ,ₚ is non-zero only on [tᵢ, tᵢ₊ₚ₊₁): "
-           "moving one point changes at most p+1 segments (local control), and at any u only p+1 "
-           "points matter, so the curve stays in their convex hull. The functions are never negative and "
-           "add up to 1 on the domain [tₚ, tₙ].\n\n"
-           "A knot repeated k times lowers the smoothness there to Cᵖ⁻ᵏ. Open-uniform "
-           "knots repeat the end knots p+1 times so the curve starts at the first point and ends at the "
-           "last. de Boor's construction evaluates C(u) by repeated interpolation of the p+1 active points "
-           "with knot ratios. Inserting a knot (Boehm) adds one control point and keeps the curve; inserting "
-           "every knot until it has multiplicity p splits the curve into Bezier segments.";
     const auto points_json = [](const std::vector<glm::dvec2>& pts) { return state::write_points(pts); };
-    const state::Json seven = points_json(
-        {{-3.5, -1.0}, {-2.5, 1.5}, {-0.8, 2.0}, {0.2, -0.5}, {1.5, -1.8}, {2.8, 0.2}, {3.5, 2.0}});
+    const state::Json seven =
+        points_json({{-3.5, -1.0}, {-2.5, 1.5}, {-0.8, 2.0}, {0.2, -0.5}, {1.5, -1.8}, {2.8, 0.2}, {3.5, 2.0}});
     const state::Json eight = points_json(
         {{-3.5, -1.0}, {-2.6, 1.6}, {-1.2, 2.0}, {-0.2, 0.2}, {0.4, -1.2}, {1.6, -1.8}, {2.8, 0.2}, {3.5, 2.0}});
     const state::Json hexagon = points_json({{2, 0}, {1, 1.8}, {-1, 1.8}, {-2, 0}, {-1, -1.8}, {1, -1.8}});
-    d.presets = {
-        {"Cubic, open uniform", {{"points", seven}, {"degree", 3}, {"knots", "open-uniform"}, {"t", 0.3}}},
-        {"Cubic, uniform knots", {{"points", seven}, {"degree", 3}, {"knots", "uniform"}, {"t", 0.3}}},
-        {"Quadratic", {{"points", seven}, {"degree", 2}, {"knots", "open-uniform"}, {"t", 0.3}}},
-        {"Linear (the polygon)", {{"points", seven}, {"degree", 1}, {"knots", "open-uniform"}, {"t", 0.3}}},
-        {"Double knot: C¹ at u = 0.5",
-         {{"points", eight}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.25, 0.5, 0.5, 0.75, 1, 1, 1, 1}}, {"t", 0.5}}},
-        {"Triple knot: a corner (C⁰)",
-         {{"points", seven}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1, 1}}, {"t", 0.5}}},
-        {"Non-uniform knots",
-         {{"points", eight}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.1, 0.2, 0.3, 0.8, 1, 1, 1, 1}}, {"t", 0.3}}},
-        {"Closed cubic", {{"points", hexagon}, {"degree", 3}, {"closed", true}, {"t", 0.2}}},
-        {"Closed quintic", {{"points", hexagon}, {"degree", 5}, {"closed", true}, {"t", 0.2}}},
-        {"Long curve (2000 points)",
-         {{"points", points_json(long_curve(2000))}, {"degree", 3}, {"knots", "uniform"}, {"t", 0.5}}},
-    };
-    return d;
+    return {
+        "bspline",
+        "B-splines",
+        "Knots, the Cox-de Boor basis, de Boor's construction, local control and knot insertion",
+        60,
+        "A B-spline of degree p mixes its control points with basis functions that live on a knot "
+        "vector t₀ ≤ t₁ ≤ …: "
+        "C(u) = Σ Nᵢ,ₚ(u) Pᵢ. They are built by the Cox-de Boor recursion\n"
+        "Nᵢ,ₚ(u) = (u−tᵢ)/(tᵢ₊ₚ−tᵢ) Nᵢ,ₚ₋₁(u)"
+        " + (tᵢ₊ₚ₊₁−u)/(tᵢ₊ₚ₊₁−tᵢ₊₁) Nᵢ₊₁,ₚ₋₁(u).\n\n"
+        "Each Nᵢ,ₚ is non-zero only on [tᵢ, tᵢ₊ₚ₊₁): "
+        "moving one point changes at most p+1 segments (local control), and at any u only p+1 "
+        "points matter, so the curve stays in their convex hull. The functions are never negative and "
+        "add up to 1 on the domain [tₚ, tₙ].\n\n"
+        "A knot repeated k times lowers the smoothness there to Cᵖ⁻ᵏ. Open-uniform "
+        "knots repeat the end knots p+1 times so the curve starts at the first point and ends at the "
+        "last. de Boor's construction evaluates C(u) by repeated interpolation of the p+1 active points "
+        "with knot ratios. Inserting a knot (Boehm) adds one control point and keeps the curve; inserting "
+        "every knot until it has multiplicity p splits the curve into Bezier segments.",
+        {R"(C(u) = \sum_{i=0}^{n-1} N_{i,p}(u)\,P_i)",
+         R"(N_{i,p}(u) = \frac{u - t_i}{t_{i+p} - t_i}\,N_{i,p-1}(u) + \frac{t_{i+p+1} - u}{t_{i+p+1} - t_{i+1}}\,N_{i+1,p-1}(u))",
+         R"(P_i^{[r]} = (1 - \alpha_{i,r})\,P_{i-1}^{[r-1]} + \alpha_{i,r}\,P_i^{[r-1]},\qquad \alpha_{i,r} = \frac{u - t_i}{t_{i+p+1-r} - t_i})",
+         R"(p(t) = \frac{1}{6} \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} -1 & 3 & -3 & 1 \\ 3 & -6 & 3 & 0 \\ -3 & 0 & 3 & 0 \\ 1 & 4 & 1 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ P_2 \\ P_3 \end{bmatrix})"},
+        {
+            {"Cubic, open uniform", {{"points", seven}, {"degree", 3}, {"knots", "open-uniform"}, {"t", 0.3}}},
+            {"Cubic, uniform knots", {{"points", seven}, {"degree", 3}, {"knots", "uniform"}, {"t", 0.3}}},
+            {"Quadratic", {{"points", seven}, {"degree", 2}, {"knots", "open-uniform"}, {"t", 0.3}}},
+            {"Linear (the polygon)", {{"points", seven}, {"degree", 1}, {"knots", "open-uniform"}, {"t", 0.3}}},
+            {"Double knot: C¹ at u = 0.5",
+             {{"points", eight}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.25, 0.5, 0.5, 0.75, 1, 1, 1, 1}}, {"t", 0.5}}},
+            {"Triple knot: a corner (C⁰)",
+             {{"points", seven}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1, 1}}, {"t", 0.5}}},
+            {"Non-uniform knots",
+             {{"points", eight}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.1, 0.2, 0.3, 0.8, 1, 1, 1, 1}}, {"t", 0.3}}},
+            {"Closed cubic", {{"points", hexagon}, {"degree", 3}, {"closed", true}, {"t", 0.2}}},
+            {"Closed quintic", {{"points", hexagon}, {"degree", 5}, {"closed", true}, {"t", 0.2}}},
+            {"Long curve (2000 points)",
+             {{"points", points_json(long_curve(2000))}, {"degree", 3}, {"knots", "uniform"}, {"t", 0.5}}},
+        },
+        {{"polygon", "Control polygon", 'o', true},
+         {"knots", "Knot points C(tᵢ) on the curve", 'k', true},
+         {"segments", "Colour the segments", 's', false},
+         {"hull", "Convex hull of the active points", 'h', false},
+         {"construction", "de Boor construction at u", 'c', true},
+         {"locality", "Local control while dragging", 'l', true},
+         {"bezier", "Bezier segments (knot insertion)", 'e', false}}};
 }
 
 }  // namespace

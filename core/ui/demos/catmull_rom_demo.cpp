@@ -238,55 +238,54 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"catmull-rom", "Catmull-Rom and cardinal splines",
-                     "Tangents from the neighbours: tension, knot spacing, end modes and the Bezier form", 40, {}, {}, {}, {}};
-    d.overlays = {{"polygon", "Control polygon", 'p', true},
-                  {"tangents", "Derived tangents (mᵢ/3)", 't', true},
-                  {"phantoms", "Phantom end points", 'e', true},
-                  {"bezier", "Bezier control points of each segment", 'z', false},
-                  {"loops", "Mark looping segments", 'l', true}};
-    d.formulas = {R"(m_i = s\,(P_{i+1} - P_{i-1}),\qquad s = \tfrac{1}{2}\ \text{gives Catmull-Rom})",
-                  R"(t_{i+1} = t_i + \lVert P_{i+1} - P_i \rVert^{\alpha},\qquad \alpha = 0,\ \tfrac{1}{2},\ 1)",
-                  R"(m_i = 2s\,\frac{P_{i+1} - P_{i-1}}{t_{i+1} - t_{i-1}})"};
-    d.explanation =
-        "A cardinal spline is a Hermite spline that works out its own tangents from the data: at every point "
-        "the tangent is parallel to the chord between the two neighbours,\n"
-        "    mᵢ = 2s (pᵢ₊₁ − pᵢ₋₁) / (tᵢ₊₁ − tᵢ₋₁).\n"
-        "With unit knot spacing this is mᵢ = s (pᵢ₊₁ − pᵢ₋₁), and s = ½ is the Catmull-Rom spline "
-        "(the lecture's difference of neighbours). Smaller s tightens the curve (s = 0 gives corners), "
-        "larger s loosens it. Each segment depends on four points only, so editing is local; the "
-        "curve passes through the points and is C¹, but its second derivative jumps at the joints.\n\n"
-        "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α: α = 0 uniform, ½ centripetal, 1 chordal. Load the preset "
-        "\"Uniform loop\": two close points between far ones give a short segment with long uniform "
-        "tangents, and it ties a loop. Centripetal spacing with the Barry-Goldman tangent (the "
-        "non-uniform Catmull-Rom of Yuksel et al.) provably never loops or cusps inside a segment, so the "
-        "loop presets use that rule. The lecture's chord-difference tangent keeps the chord direction and "
-        "only rescales the handles: it also avoids this loop, but without the guarantee, as the preset "
-        "\"Centripetal with the chord-difference tangent still loops\" shows (switch the tangent rule to "
-        "Barry-Goldman and the loop opens).\n\n"
-        "The end points lack a neighbour: either they only guide the end tangents, or a phantom point "
-        "is made up by duplicating or reflecting the end. Each segment is exactly a cubic Bezier with "
-        "b₁ = pᵢ + hᵢmᵢ/3, b₂ = pᵢ₊₁ − hᵢmᵢ₊₁/3 (hᵢ = tᵢ₊₁ − tᵢ); the tangent arrows are drawn at that third, "
-        "so with uniform knots they end on the Bezier points.";
     const state::Json wave = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
     const state::Json tight = {{0, 0}, {1, 1}, {1.1, 1}, {2, 0}};
     const auto doc = [](const state::Json& pts, double s, double alpha, const char* end, const char* rule,
                         bool closed) {
-        return state::Json{{"points", pts},   {"tension", s},      {"alpha", alpha},
-                           {"end", end},      {"tangent_rule", rule}, {"closed", closed}};
+        return state::Json{{"points", pts}, {"tension", s},         {"alpha", alpha},
+                           {"end", end},    {"tangent_rule", rule}, {"closed", closed}};
     };
-    d.presets = {{"Catmull-Rom wave", doc(wave, 0.5, 0.0, "reflect", "chord-difference", false)},
-                 {"Uniform loop (α = 0)", doc(tight, 0.5, 0.0, "reflect", "barry-goldman", false)},
-                 {"Same points, centripetal (α = ½)", doc(tight, 0.5, 0.5, "reflect", "barry-goldman", false)},
-                 {"Same points, chordal (α = 1)", doc(tight, 0.5, 1.0, "reflect", "barry-goldman", false)},
-                 {"Centripetal with the chord-difference tangent still loops",
-                  doc({{0, 0}, {1.5, 0.9}, {1.2, 0.9}, {-2.7, 1.8}}, 0.5, 0.5, "reflect", "chord-difference", false)},
-                 {"Tight cardinal (s = 0.2)", doc(wave, 0.2, 0.0, "reflect", "chord-difference", false)},
-                 {"Tangent guides at the ends", doc(wave, 0.5, 0.0, "tangent-guides", "chord-difference", false)},
-                 {"Closed loop",
-                  doc({{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}, 0.5, 0.5, "reflect",
-                      "barry-goldman", true)}};
-    return d;
+    return {"catmull-rom",
+            "Catmull-Rom and cardinal splines",
+            "Tangents from the neighbours: tension, knot spacing, end modes and the Bezier form",
+            40,
+            "A cardinal spline is a Hermite spline that works out its own tangents from the data: at every point "
+            "the tangent is parallel to the chord between the two neighbours,\n"
+            "    mᵢ = 2s (pᵢ₊₁ − pᵢ₋₁) / (tᵢ₊₁ − tᵢ₋₁).\n"
+            "With unit knot spacing this is mᵢ = s (pᵢ₊₁ − pᵢ₋₁), and s = ½ is the Catmull-Rom spline "
+            "(the lecture's difference of neighbours). Smaller s tightens the curve (s = 0 gives corners), "
+            "larger s loosens it. Each segment depends on four points only, so editing is local; the "
+            "curve passes through the points and is C¹, but its second derivative jumps at the joints.\n\n"
+            "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α: α = 0 uniform, ½ centripetal, 1 chordal. Load the preset "
+            "\"Uniform loop\": two close points between far ones give a short segment with long uniform "
+            "tangents, and it ties a loop. Centripetal spacing with the Barry-Goldman tangent (the "
+            "non-uniform Catmull-Rom of Yuksel et al.) provably never loops or cusps inside a segment, so the "
+            "loop presets use that rule. The lecture's chord-difference tangent keeps the chord direction and "
+            "only rescales the handles: it also avoids this loop, but without the guarantee, as the preset "
+            "\"Centripetal with the chord-difference tangent still loops\" shows (switch the tangent rule to "
+            "Barry-Goldman and the loop opens).\n\n"
+            "The end points lack a neighbour: either they only guide the end tangents, or a phantom point "
+            "is made up by duplicating or reflecting the end. Each segment is exactly a cubic Bezier with "
+            "b₁ = pᵢ + hᵢmᵢ/3, b₂ = pᵢ₊₁ − hᵢmᵢ₊₁/3 (hᵢ = tᵢ₊₁ − tᵢ); the tangent arrows are drawn at that third, "
+            "so with uniform knots they end on the Bezier points.",
+            {R"(m_i = s\,(P_{i+1} - P_{i-1}),\qquad s = \tfrac{1}{2}\ \text{gives Catmull-Rom})",
+             R"(t_{i+1} = t_i + \lVert P_{i+1} - P_i \rVert^{\alpha},\qquad \alpha = 0,\ \tfrac{1}{2},\ 1)",
+             R"(m_i = 2s\,\frac{P_{i+1} - P_{i-1}}{t_{i+1} - t_{i-1}})"},
+            {{"Catmull-Rom wave", doc(wave, 0.5, 0.0, "reflect", "chord-difference", false)},
+             {"Uniform loop (α = 0)", doc(tight, 0.5, 0.0, "reflect", "barry-goldman", false)},
+             {"Same points, centripetal (α = ½)", doc(tight, 0.5, 0.5, "reflect", "barry-goldman", false)},
+             {"Same points, chordal (α = 1)", doc(tight, 0.5, 1.0, "reflect", "barry-goldman", false)},
+             {"Centripetal with the chord-difference tangent still loops",
+              doc({{0, 0}, {1.5, 0.9}, {1.2, 0.9}, {-2.7, 1.8}}, 0.5, 0.5, "reflect", "chord-difference", false)},
+             {"Tight cardinal (s = 0.2)", doc(wave, 0.2, 0.0, "reflect", "chord-difference", false)},
+             {"Tangent guides at the ends", doc(wave, 0.5, 0.0, "tangent-guides", "chord-difference", false)},
+             {"Closed loop", doc({{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}, 0.5, 0.5, "reflect",
+                                 "barry-goldman", true)}},
+            {{"polygon", "Control polygon", 'p', true},
+             {"tangents", "Derived tangents (mᵢ/3)", 't', true},
+             {"phantoms", "Phantom end points", 'e', true},
+             {"bezier", "Bezier control points of each segment", 'z', false},
+             {"loops", "Mark looping segments", 'l', true}}};
 }
 
 }  // namespace

@@ -9,8 +9,8 @@
 
 #include <imgui.h>
 
-#include "compare_measure.hpp"
-#include "compare_scene.hpp"
+#include "state/scenes/compare.hpp"
+#include "state/scenes/compare_measure.hpp"
 #include "ui/handles.hpp"
 #include "ui/legend.hpp"
 #include "ui/scene_demo.hpp"
@@ -18,6 +18,8 @@
 
 namespace splinelab::ui {
 namespace {
+
+namespace compare = state::compare;
 
 using P = glm::dvec2;
 using compare::CompareScene;
@@ -77,7 +79,7 @@ std::vector<std::string> measure_cells(const compare::FamilyMeasure& m) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "no, %.2g", m.interpolation_error);
     const std::string through = !m.interpolation_measured ? "not measured (over " +
-                                    std::to_string(compare::max_measured_points) + " points)"
+                                    std::to_string(state::limits::kMaxMeasuredPoints) + " points)"
                                 : m.interpolates ? "yes" : buf;
     std::snprintf(buf, sizeof buf, "%zu/%zu", m.locality.changed, m.locality.total);
     return {through, compare::continuity_text(m.continuity), buf};
@@ -249,17 +251,13 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"compare", "Comparing splines",
-                     "Interpolation, continuity and locality measured side by side on the same points",
-                     90, {}, {}, {}, {}};
-    d.overlays = {{"polygon", "Control polygon", 'p', true},
-                  {"joints", "Piece boundaries (joints)", 'j', true},
-                  {"changed", "Thicken changed pieces", 'h', true},
-                  {"ghost", "Curves before the drag", 'o', true},
-                  {"legend", "Legend on the canvas", 'k', true}};
-    d.formulas = {R"(C^k:\ p_-^{(j)}(u) = p_+^{(j)}(u)\ \text{for } j \le k)",
-                  R"(G^1:\ p_-'(u) = \lambda\,p_+'(u),\ \lambda > 0)"};
-    d.explanation =
+    const auto families = [](std::vector<std::string> ids) { return state::Json(std::move(ids)); };
+    const state::Json wave = {{-3.5, -1.0}, {-2.5, 1.2}, {-1.0, 1.6}, {0.0, -0.6}, {1.2, -1.4}, {2.4, 0.8}, {3.5, 1.2}};
+    return {
+        "compare",
+        "Comparing splines",
+        "Interpolation, continuity and locality measured side by side on the same points",
+        90,
         "What do we want from a curve? It should pass through the points (interpolation), be smooth "
         "where its pieces meet (continuity), and let one point change only the nearby part "
         "(locality). No cubic family gives all three at once.\n\n"
@@ -270,25 +268,29 @@ DemoDescriptor describe() {
         "passes near its points. Lagrange and Bezier curves are one polynomial: perfectly smooth, but "
         "every point moves the whole curve, and high-degree Lagrange oscillates (Runge).\n\n"
         "The table measures this on your points: the largest distance from a point to the curve, the "
-        "weakest class at the joints, and how many pieces change when the selected point moves a little.";
-    const auto families = [](std::vector<std::string> ids) { return state::Json(std::move(ids)); };
-    const state::Json wave = {{-3.5, -1.0}, {-2.5, 1.2}, {-1.0, 1.6}, {0.0, -0.6}, {1.2, -1.4}, {2.4, 0.8}, {3.5, 1.2}};
-    d.presets = {
-        {"All six families",
-         {{"points", wave},
-          {"families", families({"lagrange", "catmull-rom", "centripetal", "natural", "bspline", "bezier"})}}},
-        {"Local or global: Catmull-Rom, natural, B-spline",
-         {{"points", {{-4, 0}, {-3, 1}, {-2, 0}, {-1, 1}, {0, 0}, {1, 1}, {2, 0}, {3, 1}, {4, 0}}},
-          {"families", families({"catmull-rom", "natural", "bspline"})}}},
-        {"Interpolating or approximating", {{"points", wave}, {"families", families({"natural", "bspline", "bezier"})}}},
-        {"Uniform vs centripetal Catmull-Rom",
-         {{"points", {{-3, -1}, {-2.8, 1.5}, {-2.6, -1}, {0.5, 0.5}, {3, -1}, {3.2, 1.2}}},
-          {"families", families({"catmull-rom", "centripetal"})}}},
-        {"Runge: Lagrange on 11 points",
-         {{"points",
-           {{-5, 0}, {-4, 0}, {-3, 0.1}, {-2, 0.3}, {-1, 1.5}, {0, 3}, {1, 1.5}, {2, 0.3}, {3, 0.1}, {4, 0}, {5, 0}}},
-          {"families", families({"lagrange", "natural"})}}}};
-    return d;
+        "weakest class at the joints, and how many pieces change when the selected point moves a little.",
+        {R"(C^k:\ p_-^{(j)}(u) = p_+^{(j)}(u)\ \text{for } j \le k)",
+         R"(G^1:\ p_-'(u) = \lambda\,p_+'(u),\ \lambda > 0)"},
+        {{"All six families",
+          {{"points", wave},
+           {"families", families({"lagrange", "catmull-rom", "centripetal", "natural", "bspline", "bezier"})}}},
+         {"Local or global: Catmull-Rom, natural, B-spline",
+          {{"points", {{-4, 0}, {-3, 1}, {-2, 0}, {-1, 1}, {0, 0}, {1, 1}, {2, 0}, {3, 1}, {4, 0}}},
+           {"families", families({"catmull-rom", "natural", "bspline"})}}},
+         {"Interpolating or approximating",
+          {{"points", wave}, {"families", families({"natural", "bspline", "bezier"})}}},
+         {"Uniform vs centripetal Catmull-Rom",
+          {{"points", {{-3, -1}, {-2.8, 1.5}, {-2.6, -1}, {0.5, 0.5}, {3, -1}, {3.2, 1.2}}},
+           {"families", families({"catmull-rom", "centripetal"})}}},
+         {"Runge: Lagrange on 11 points",
+          {{"points",
+            {{-5, 0}, {-4, 0}, {-3, 0.1}, {-2, 0.3}, {-1, 1.5}, {0, 3}, {1, 1.5}, {2, 0.3}, {3, 0.1}, {4, 0}, {5, 0}}},
+           {"families", families({"lagrange", "natural"})}}}},
+        {{"polygon", "Control polygon", 'p', true},
+         {"joints", "Piece boundaries (joints)", 'j', true},
+         {"changed", "Thicken changed pieces", 'h', true},
+         {"ghost", "Curves before the drag", 'o', true},
+         {"legend", "Legend on the canvas", 'k', true}}};
 }
 
 }  // namespace

@@ -11,11 +11,12 @@
 
 #include "math/bezier.hpp"
 #include "math/forward_difference.hpp"
-#include "state/curve_scene.hpp"
+#include "state/scenes/forward_differencing.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -23,16 +24,8 @@ namespace {
 using Cubic = CubicPowerBasis<glm::dvec2>;
 using ControlPolygon = std::array<glm::dvec2, 4>;
 
-constexpr int kMaxSteps = 10000;
-const std::vector<std::pair<const char*, Precision>> kPrecisions = {{"double", Precision::Double},
-                                                                     {"float", Precision::Float}};
-
-struct Doc {
-    ControlPolygon points{};
-    int steps = 10;
-    Precision precision = Precision::Double;
-    int step = 0;  // k of the walk; saved as t = k / steps
-};
+using Doc = state::ForwardDifferencingScene;
+constexpr int kMaxSteps = state::limits::kMaxForwardSteps;
 
 enum Overlay : std::size_t { polygon, exact, differences, error_vector };
 
@@ -83,20 +76,6 @@ double magnification(double length, double target) {
     return std::pow(10.0, std::max(0.0, std::round(std::log10(target / length))));
 }
 
-// Muted text that wraps at the panel's edge (for hints in any UI scale).
-void hint(const char* text) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
-    ImGui::TextWrapped("%s", text);
-    ImGui::PopStyleColor();
-}
-
-std::string subscript(int k) {
-    static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
-    std::string out;
-    for (char c : std::to_string(k)) out += digits[c - '0'];
-    return out;
-}
-
 class ForwardDifferencingDemo final : public SceneDemo<Doc> {
 public:
     ForwardDifferencingDemo() {
@@ -136,7 +115,7 @@ public:
     void panel(Canvas& canvas, const Overlays&) override {
         ImGui::Text("h = 1/N = %.6g", 1.0 / double(doc_.steps));
         ImGui::Text("Step k = %d of %d,  t = k·h = %.4f", doc_.step, doc_.steps, t());
-        hint("Dot: pₖ by additions; ring: p(tₖ) evaluated directly.");
+        hint_text("Dot: pₖ by additions; ring: p(tₖ) evaluated directly.");
         const Walk& w = walk();
         if (w.samples.empty()) return;
         const Sample& s = w.samples[std::size_t(doc_.step)];
@@ -243,7 +222,7 @@ public:
         }
         canvas.point(cur.direct, 7.0f * s, th.tangent, th.point_outline);
         canvas.point(cur.point, 4.5f * s, th.marker, th.point_outline);
-        canvas.label(cur.point, "p" + subscript(doc_.step), th.marker, {-30, -26});
+        canvas.label(cur.point, "p" + subscript(std::size_t(doc_.step)), th.marker, {-30, -26});
         draw_handles(canvas, pts, editor_);
 
         if (std::all_of(pts.begin(), pts.end(), [&](const glm::dvec2& p) { return p == pts[0]; }))
@@ -256,40 +235,8 @@ public:
 private:
     // [SECTION] state
 
-    Result<Doc> read(const state::Json& fields) const override {
-        std::vector<std::string> known = {"points", "steps", "precision"};
-        known.insert(known.end(), state::kCommonFields.begin(), state::kCommonFields.end());
-        if (auto ok = state::check_known_fields(fields, known); !ok) return ok.failure();
-        auto points = state::read_points<glm::dvec2>(fields, "points");
-        if (!points) return points.failure();
-        if (points->size() != 4)
-            return make_error(ErrorCode::out_of_range,
-                              "\"points\" must hold exactly 4 control points (one cubic segment), got " +
-                                  std::to_string(points->size()),
-                              "points");
-        auto steps = state::read_int(fields, "steps", 10, 1, kMaxSteps);
-        if (!steps) return steps.failure();
-        auto precision = state::read_choice(fields, "precision", Precision::Double, kPrecisions);
-        if (!precision) return precision.failure();
-        auto t = state::read_number(fields, "t", 0.0, 0.0, 1.0);
-        if (!t) return t.failure();
-        Doc d;
-        std::copy(points->begin(), points->end(), d.points.begin());
-        d.steps = steps.value();
-        d.precision = precision.value();
-        d.step = static_cast<int>(std::lround(t.value() * d.steps));
-        if (auto fd = PrecisionForwardDifferencer::create(Cubic::from_bezier(d.points), std::size_t(d.steps), d.precision);
-            !fd)
-            return fd.failure();
-        return d;
-    }
-
-    state::Json write(const Doc& d) const override {
-        return {{"points", state::write_points(std::vector<glm::dvec2>(d.points.begin(), d.points.end()))},
-                {"steps", d.steps},
-                {"precision", state::choice_name(d.precision, kPrecisions)},
-                {"t", double(d.step) / double(d.steps)}};
-    }
+    Result<Doc> read(const state::Json& fields) const override { return state::read_forward_differencing(fields); }
+    state::Json write(const Doc& d) const override { return state::write_forward_differencing(d); }
 
     void loaded() override { playing_ = false; }
 
@@ -309,38 +256,35 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d;
-    d.id = "forward-differencing";
-    d.title = "Forward differencing";
-    d.summary = "Drawing a cubic with three additions per point, and the rounding error that builds up";
-    d.order = 110;
-    d.overlays = {{"polygon", "Control polygon", 'p', true},
-                  {"exact", "Exact curve (direct evaluation)", 'e', true},
-                  {"differences", "Next differences Δp, Δ²p", 'v', true},
-                  {"error", "Error vector, magnified", 'x', true}};
-    d.explanation =
-        "Evaluating a cubic p(t) = a t³ + b t² + c t + d at t = 0, h, 2h, … by Horner's rule costs three "
-        "multiplications and three additions per coordinate and point. Forward differencing needs only "
-        "the additions. The difference Δp(t) = p(t+h) − p(t) of a cubic is a quadratic, its difference "
-        "Δ²p is linear, and Δ³p = 6 a h³ is constant. So after the start values\n"
-        "  Δp₀ = a h³ + b h² + c h,  Δ²p₀ = 6 a h³ + 2 b h²,  Δ³p = 6 a h³\n"
-        "every step is three vector additions:\n"
-        "  pₖ₊₁ = pₖ + Δpₖ,  Δpₖ₊₁ = Δpₖ + Δ²pₖ,  Δ²pₖ₊₁ = Δ²pₖ + Δ³p.\n\n"
-        "The price is accuracy: each addition rounds, and the rounding errors are never corrected. An "
-        "error in Δ²p reaches p through every later step, so the drift grows with the number of steps "
-        "(up to about k³/6 times the error in Δ³p). In double precision it stays invisible; switch to "
-        "float and raise N to watch the walked points leave the exact curve, while direct evaluation "
-        "in float stays at the level of one rounding.";
-    d.formulas = {R"(\Delta p_0 = a h^3 + b h^2 + c h,\quad \Delta^2 p_0 = 6 a h^3 + 2 b h^2,\quad \Delta^3 p = 6 a h^3)",
-                  R"(p_{k+1} = p_k + \Delta p_k,\quad \Delta p_{k+1} = \Delta p_k + \Delta^2 p_k,\quad )"
-                  R"(\Delta^2 p_{k+1} = \Delta^2 p_k + \Delta^3 p)"};
     const state::Json arch = {{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}};
-    d.presets = {{"Four steps", {{"points", arch}, {"steps", 4}, {"precision", "double"}, {"t", 0.0}}},
-                 {"Twenty steps, half way", {{"points", arch}, {"steps", 20}, {"precision", "double"}, {"t", 0.5}}},
-                 {"Float drift, 10000 steps", {{"points", arch}, {"steps", 10000}, {"precision", "float"}, {"t", 1.0}}},
-                 {"Double, 10000 steps", {{"points", arch}, {"steps", 10000}, {"precision", "double"}, {"t", 1.0}}},
-                 {"Loop", {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"steps", 12}, {"t", 0.0}}}};
-    return d;
+    return {"forward-differencing",
+            "Forward differencing",
+            "Drawing a cubic with three additions per point, and the rounding error that builds up",
+            110,
+            "Evaluating a cubic p(t) = a t³ + b t² + c t + d at t = 0, h, 2h, … by Horner's rule costs three "
+            "multiplications and three additions per coordinate and point. Forward differencing needs only "
+            "the additions. The difference Δp(t) = p(t+h) − p(t) of a cubic is a quadratic, its difference "
+            "Δ²p is linear, and Δ³p = 6 a h³ is constant. So after the start values\n"
+            "  Δp₀ = a h³ + b h² + c h,  Δ²p₀ = 6 a h³ + 2 b h²,  Δ³p = 6 a h³\n"
+            "every step is three vector additions:\n"
+            "  pₖ₊₁ = pₖ + Δpₖ,  Δpₖ₊₁ = Δpₖ + Δ²pₖ,  Δ²pₖ₊₁ = Δ²pₖ + Δ³p.\n\n"
+            "The price is accuracy: each addition rounds, and the rounding errors are never corrected. An "
+            "error in Δ²p reaches p through every later step, so the drift grows with the number of steps "
+            "(up to about k³/6 times the error in Δ³p). In double precision it stays invisible; switch to "
+            "float and raise N to watch the walked points leave the exact curve, while direct evaluation "
+            "in float stays at the level of one rounding.",
+            {R"(\Delta p_0 = a h^3 + b h^2 + c h,\quad \Delta^2 p_0 = 6 a h^3 + 2 b h^2,\quad \Delta^3 p = 6 a h^3)",
+             R"(p_{k+1} = p_k + \Delta p_k,\quad \Delta p_{k+1} = \Delta p_k + \Delta^2 p_k,\quad )"
+             R"(\Delta^2 p_{k+1} = \Delta^2 p_k + \Delta^3 p)"},
+            {{"Four steps", {{"points", arch}, {"steps", 4}, {"precision", "double"}, {"t", 0.0}}},
+             {"Twenty steps, half way", {{"points", arch}, {"steps", 20}, {"precision", "double"}, {"t", 0.5}}},
+             {"Float drift, 10000 steps", {{"points", arch}, {"steps", 10000}, {"precision", "float"}, {"t", 1.0}}},
+             {"Double, 10000 steps", {{"points", arch}, {"steps", 10000}, {"precision", "double"}, {"t", 1.0}}},
+             {"Loop", {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"steps", 12}, {"t", 0.0}}}},
+            {{"polygon", "Control polygon", 'p', true},
+             {"exact", "Exact curve (direct evaluation)", 'e', true},
+             {"differences", "Next differences Δp, Δ²p", 'v', true},
+             {"error", "Error vector, magnified", 'x', true}}};
 }
 
 }  // namespace

@@ -244,21 +244,11 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d;
-    d.id = "hermite";
-    d.title = "Hermite curves";
-    d.summary = "Cubic segments from end points and tangents: the Hermite basis and C1 joints";
-    d.order = 20;
-    d.overlays = {{"tangents", "Tangent handles mᵢ (drawn at 1/3)", 'a', true},
-                  {"point", "Point p(t) and velocity p'(t)/3", 't', true},
-                  {"segments", "Colour each segment", 's', false},
-                  {"bezier", "Bezier control points of each segment", 'c', false}};
-    d.formulas = {
-        R"(p(t) = H_0(t)\,P_0 + H_1(t)\,P_1 + H_2(t)\,m_0 + H_3(t)\,m_1)",
-        R"(H_0 = 2t^3 - 3t^2 + 1,\quad H_1 = -2t^3 + 3t^2,\quad H_2 = t^3 - 2t^2 + t,\quad H_3 = t^3 - t^2)",
-        R"(p(t) = \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} 2 & -2 & 1 & 1 \\ -3 & 3 & -2 & -1 \\ 0 & 0 & 1 & 0 \\ 1 & 0 & 0 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ m_0 \\ m_1 \end{bmatrix})",
-        R"(b_0 = P_0,\quad b_1 = P_0 + \tfrac{1}{3} m_0,\quad b_2 = P_1 - \tfrac{1}{3} m_1,\quad b_3 = P_1)"};
-    d.explanation =
+    return {
+        "hermite",
+        "Hermite curves",
+        "Cubic segments from end points and tangents: the Hermite basis and C1 joints",
+        20,
         "A cubic Hermite segment is pinned down by four facts: where it starts and ends (P₀, P₁) and the "
         "velocity it has there (m₀, m₁). Writing p(t) = at³ + bt² + ct + d and imposing p(0), p(1), p'(0), "
         "p'(1) gives four linear equations; their inverse is the basis matrix M_H, and its columns are the "
@@ -268,19 +258,25 @@ DemoDescriptor describe() {
         "A longer curve strings segments together, each joint sharing one point and one tangent, so the "
         "pieces meet with equal first derivatives (C1) and each point moves only its two segments. The same "
         "cubic is the Bezier curve P₀, P₀ + m₀/3, P₁ − m₁/3, P₁. A zero tangent is still C1, yet the curve "
-        "can turn a sharp corner there: parametric continuity is not the same as a smooth-looking curve.";
-    d.presets = {
-        {"One segment", {{"points", {{-2, 0}, {2, 0}}}, {"tangents", {{3, 6}, {3, -6}}}, {"t", 0.5}}},
-        {"Arch (3 points)",
-         {{"points", {{-3, -1}, {0, 1}, {3, -0.5}}}, {"tangents", {{1.5, 4.5}, {3, 0}, {1.5, -3}}}, {"t", 0.5}}},
-        {"Wave (5 points)",
-         {{"points", {{-4, 0}, {-2, 1.5}, {0, 0}, {2, -1.5}, {4, 0}}},
-          {"tangents", {{2, 3}, {2, 0}, {2, -3}, {2, 0}, {2, 3}}},
-          {"t", 1.5}}},
-        {"Loop (long tangents)", {{"points", {{-1, 0}, {1, 0}}}, {"tangents", {{8, 8}, {8, -8}}}, {"t", 0.5}}},
-        {"Zero tangent: C1 with a corner",
-         {{"points", {{-3, 0}, {0, 2}, {3, 0}}}, {"tangents", {{2, 3}, {0, 0}, {2, -3}}}, {"t", 1.0}}}};
-    return d;
+        "can turn a sharp corner there: parametric continuity is not the same as a smooth-looking curve.",
+        {R"(p(t) = H_0(t)\,P_0 + H_1(t)\,P_1 + H_2(t)\,m_0 + H_3(t)\,m_1)",
+         R"(H_0 = 2t^3 - 3t^2 + 1,\quad H_1 = -2t^3 + 3t^2,\quad H_2 = t^3 - 2t^2 + t,\quad H_3 = t^3 - t^2)",
+         R"(p(t) = \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} 2 & -2 & 1 & 1 \\ -3 & 3 & -2 & -1 \\ 0 & 0 & 1 & 0 \\ 1 & 0 & 0 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ m_0 \\ m_1 \end{bmatrix})",
+         R"(b_0 = P_0,\quad b_1 = P_0 + \tfrac{1}{3} m_0,\quad b_2 = P_1 - \tfrac{1}{3} m_1,\quad b_3 = P_1)"},
+        {{"One segment", {{"points", {{-2, 0}, {2, 0}}}, {"tangents", {{3, 6}, {3, -6}}}, {"t", 0.5}}},
+         {"Arch (3 points)",
+          {{"points", {{-3, -1}, {0, 1}, {3, -0.5}}}, {"tangents", {{1.5, 4.5}, {3, 0}, {1.5, -3}}}, {"t", 0.5}}},
+         {"Wave (5 points)",
+          {{"points", {{-4, 0}, {-2, 1.5}, {0, 0}, {2, -1.5}, {4, 0}}},
+           {"tangents", {{2, 3}, {2, 0}, {2, -3}, {2, 0}, {2, 3}}},
+           {"t", 1.5}}},
+         {"Loop (long tangents)", {{"points", {{-1, 0}, {1, 0}}}, {"tangents", {{8, 8}, {8, -8}}}, {"t", 0.5}}},
+         {"Zero tangent: C1 with a corner",
+          {{"points", {{-3, 0}, {0, 2}, {3, 0}}}, {"tangents", {{2, 3}, {0, 0}, {2, -3}}}, {"t", 1.0}}}},
+        {{"tangents", "Tangent handles mᵢ (drawn at 1/3)", 'a', true},
+         {"point", "Point p(t) and velocity p'(t)/3", 't', true},
+         {"segments", "Colour each segment", 's', false},
+         {"bezier", "Bezier control points of each segment", 'c', false}}};
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 // Runge phenomenon that equispaced nodes show and Chebyshev nodes avoid.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 #include <imgui.h>
@@ -35,21 +34,6 @@ enum Overlay : std::size_t { point_at_t, node_labels, runge_function, natural_cu
 constexpr NodeSpacing kSpacings[] = {NodeSpacing::Equispaced, NodeSpacing::Chebyshev, NodeSpacing::ChordLength};
 constexpr int kMaxPlottedCardinals = 24;
 constexpr int kPlotSamples = 160;
-constexpr int kMaxRungeSamples = 31;
-
-// Runge's example: smooth and bounded, yet its equispaced interpolants
-// diverge near ±1 as the degree grows.
-double runge(double x) { return 1.0 / (1.0 + 25.0 * x * x); }
-
-// The sample points (xᵢ, f(xᵢ)) at the nodes of `spacing` mapped from [0,1]
-// to x in [-1,1]. Chord-length parameters come from the points themselves,
-// so there the samples stay equispaced in x.
-std::vector<glm::dvec2> runge_samples(std::size_t count, NodeSpacing spacing) {
-    const auto t = spacing == NodeSpacing::Chebyshev ? chebyshev_nodes(count) : equispaced_nodes(count);
-    std::vector<glm::dvec2> pts;
-    for (double ti : t) pts.push_back({2.0 * ti - 1.0, runge(2.0 * ti - 1.0)});
-    return pts;
-}
 
 // What the scene builds: the polynomial, the natural cubic through the same
 // points for comparison, and the cardinal functions sampled for the plot.
@@ -95,11 +79,11 @@ public:
                         return doc_.scene.params.empty() ? double(at - std::begin(kSpacings)) : -1.0;
                     },
                     [this](double v) { set_spacing(kSpacings[std::size_t(v)]); });
-        add_control({"samples", "samples of f", ControlKind::integer, 2, kMaxRungeSamples, 1, {},
-                     "How many samples of Runge's function the polynomial interpolates."},
+        add_control({"samples", "samples of f", ControlKind::integer, 2, double(state::limits::kMaxRungeSamples), 1,
+                     {}, "How many samples of Runge's function the polynomial interpolates."},
                     [this] { return double(doc_.scene.points.size()); },
                     [this](double v) {
-                        doc_.scene.points = runge_samples(static_cast<std::size_t>(v), doc_.scene.nodes);
+                        doc_.scene.points = state::runge_samples(static_cast<std::size_t>(v), doc_.scene.nodes);
                         editor_.select(-1);
                     })
             .enabled = [this] { return doc_.runge; };
@@ -139,7 +123,7 @@ public:
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         if (doc_.runge && ov[runge_function]) {
-            const auto f = sample_curve([](double x) { return glm::dvec2(x, runge(x)); }, -1.0, 1.0, 200);
+            const auto f = sample_curve([](double x) { return glm::dvec2(x, state::runge_function(x)); }, -1, 1, 200);
             canvas.dashed_polyline(f, with_alpha(th.muted_text, 0.8f), 1.5f * s, 4.0f * s);
         }
         const Built& b = built();
@@ -148,9 +132,13 @@ public:
                 canvas.polyline(sample_curve([&](double u) { return b.cubic->evaluate(u); }, b.cubic->domain_start(),
                                              b.cubic->domain_end(), samples_for_polygon(canvas.view(), doc_.scene.points)),
                                 th.series_color(2), 2.0f * s);
-            const auto samples = curve_samples(canvas, b.curve.value());
+            const Curve& c = b.curve.value();
+            const auto samples = sample_wild_curve(canvas.view(), [&](double u) { return c.evaluate(u); },
+                                                   c.domain_start(), c.domain_end(), doc_.scene.points);
             canvas.polyline(samples, th.curve, 2.5f * s);
-            if (fit_pending_) fit_curve(canvas, samples);
+            // A new scene's swings may leave the frame the shell fitted to the
+            // points; frame the curve too (once, so undo never moves the view).
+            if (fit_pending_) canvas.view().fit(framing_box(doc_.scene.points, samples), 48.0 * canvas.ui_scale());
         } else {
             canvas.notice(b.curve.code() == ErrorCode::too_few_points ? b.curve.error()
                                                                        : "No interpolating polynomial: " + b.curve.error() + ".");
@@ -159,19 +147,13 @@ public:
 
         for (std::size_t i = 0; i < doc_.scene.points.size(); ++i) {
             std::string name = "P" + std::to_string(i);
-            if (ov[node_labels] && b.curve) {
-                char buf[32];
-                std::snprintf(buf, sizeof buf, "  t=%.2f", b.curve->params()[i]);
-                name += buf;
-            }
+            if (ov[node_labels] && b.curve) name += format_cell(b.curve->params()[i], "  t=%.2f");
             draw_handle(canvas, doc_.scene.points[i], handle_state(editor_, static_cast<int>(i)), name);
         }
         if (ov[point_at_t] && b.curve) {
             const glm::dvec2 p = b.curve->evaluate(doc_.t);
             canvas.point(p, 5.0f * s, th.marker, th.point_outline);
-            char buf[32];
-            std::snprintf(buf, sizeof buf, "p(%.2f)", doc_.t);
-            canvas.label(p, buf, th.marker, {8, 22});
+            canvas.label(p, format_cell(doc_.t, "p(%.2f)"), th.marker, {8, 22});
         }
     }
 
@@ -182,21 +164,8 @@ private:
         auto parsed = read_curve_fields<Scene>("lagrange", fields);
         if (!parsed) return parsed.failure();
         Scene scene = std::move(parsed).value();
-        auto runge_flag = state::read_bool(fields, "runge", false);
-        if (!runge_flag) return runge_flag.failure();
-        if (runge_flag.value()) {
-            // The points are samples of f at the nodes: only their count is read.
-            if (!scene.params.empty())
-                return make_error(ErrorCode::invalid,
-                                  "\"runge\": true samples f at the \"nodes\", so \"params\" must be absent", "runge");
-            const std::size_t n = scene.points.size();
-            if (n < 2 || n > std::size_t(kMaxRungeSamples))
-                return make_error(ErrorCode::out_of_range,
-                                  "\"runge\": true needs 2 to " + std::to_string(kMaxRungeSamples) +
-                                      " \"points\" (the number of samples), got " + std::to_string(n),
-                                  "runge");
-            scene.points = runge_samples(n, scene.nodes);
-        }
+        auto runge = state::read_runge(fields, scene);
+        if (!runge) return runge.failure();
         // Degenerate scenes (one point, coincident points with chord length)
         // load, so undo can return to them; the canvas then explains.
         if (scene.points.empty())
@@ -210,7 +179,7 @@ private:
         if (const Result<Curve> c = build_curve(scene)) domain = ControlRange{c->domain_start(), c->domain_end()};
         auto t = read_parameter(fields, "t", domain);
         if (!t) return t.failure();
-        return Doc{scene, t.value(), runge_flag.value()};
+        return Doc{scene, t.value(), runge.value()};
     }
 
     state::Json write(const Doc& d) const override {
@@ -230,7 +199,7 @@ private:
     void set_spacing(NodeSpacing spacing) {
         doc_.scene.nodes = spacing;
         doc_.scene.params.clear();
-        if (doc_.runge) doc_.scene.points = runge_samples(doc_.scene.points.size(), spacing);
+        if (doc_.runge) doc_.scene.points = state::runge_samples(doc_.scene.points.size(), spacing);
         clamp_parameter();
     }
 
@@ -238,7 +207,7 @@ private:
         doc_.runge = true;
         if (doc_.scene.nodes == NodeSpacing::ChordLength) doc_.scene.nodes = NodeSpacing::Equispaced;
         doc_.scene.params.clear();
-        doc_.scene.points = runge_samples(count, doc_.scene.nodes);
+        doc_.scene.points = state::runge_samples(count, doc_.scene.nodes);
         doc_.t = 0.95;
         editor_.select(-1);
         fit_pending_ = true;
@@ -275,34 +244,6 @@ private:
                                spec.y_max);
     }
 
-    // Screen-adaptive samples of p. The polygon sizes a first pass; a
-    // polynomial can be far longer than its polygon, so a second pass follows
-    // the measured length.
-    std::vector<glm::dvec2> curve_samples(const Canvas& canvas, const Curve& c) const {
-        const auto at = [&](double u) { return c.evaluate(u); };
-        int count = std::max(64, samples_for_polygon(canvas.view(), doc_.scene.points));
-        auto pts = sample_curve(at, c.domain_start(), c.domain_end(), count);
-        count = std::max(count, samples_for_polygon(canvas.view(), pts));
-        if (count > static_cast<int>(pts.size()) * 2) pts = sample_curve(at, c.domain_start(), c.domain_end(), count);
-        // Degree-50 swings reach 1e15: keep what ImGui draws within a sane box.
-        const auto box = bounds_of(doc_.scene.points);
-        const glm::dvec2 pad = glm::dvec2(1e3) + 1e3 * (box.max - box.min);
-        for (auto& p : pts) p = std::isfinite(p.x) && std::isfinite(p.y) ? glm::clamp(p, box.min - pad, box.max + pad) : box.min;
-        return pts;
-    }
-
-    // A new scene's swings may leave the frame the shell fitted to the
-    // points; frame the curve too (once, so undo never moves the view).
-    void fit_curve(Canvas& canvas, const std::vector<glm::dvec2>& samples) const {
-        auto box = bounds_of(doc_.scene.points);
-        const glm::dvec2 size = glm::max(box.max - box.min, glm::dvec2(1.0));
-        for (const auto& p : samples) {
-            box.min = glm::min(box.min, glm::max(p, box.min - size));
-            box.max = glm::max(box.max, glm::min(p, box.max + size));
-        }
-        canvas.view().fit(box, 48.0 * canvas.ui_scale());
-    }
-
     PointEditor editor_;
     bool fit_pending_ = true;
     Cached<Scene, Built> built_;
@@ -310,7 +251,7 @@ private:
 
 state::Json runge_preset(std::size_t count, NodeSpacing spacing) {
     Scene sc;
-    sc.points = runge_samples(count, spacing);
+    sc.points = state::runge_samples(count, spacing);
     sc.nodes = spacing;
     state::Json j = write_curve_fields(sc);
     j["runge"] = true;
@@ -319,20 +260,11 @@ state::Json runge_preset(std::size_t count, NodeSpacing spacing) {
 }
 
 DemoDescriptor describe() {
-    DemoDescriptor d;
-    d.id = "lagrange";
-    d.title = "Lagrange interpolation";
-    d.summary = "One polynomial through all the points: cardinal functions, node choice and Runge's wiggles";
-    d.order = 10;
-    d.overlays = {{"point", "Point p(t) on the curve", 't', true},
-                  {"node_labels", "Node parameters tᵢ at the points", 'l', false},
-                  {"runge_function", "True function f(x) = 1/(1+25x²)", 'r', true},
-                  {"natural_cubic", "Natural cubic spline, for comparison", 'n', false}};
-    d.formulas = {
-        R"(p(t) = \sum_{i=0}^{n} L_i(t)\,P_i,\qquad L_i(t) = \prod_{j \ne i} \frac{t - t_j}{t_i - t_j})",
-        R"(p(t) = \frac{\sum_i \frac{w_i}{t - t_i}\,P_i}{\sum_i \frac{w_i}{t - t_i}},\qquad w_i = \frac{1}{\prod_{j \ne i} (t_i - t_j)})",
-        R"(t_i = \tfrac{1}{2}\left(1 - \cos\frac{i\pi}{n}\right)\quad\text{(Chebyshev nodes on [0, 1])})"};
-    d.explanation =
+    return {
+        "lagrange",
+        "Lagrange interpolation",
+        "One polynomial through all the points: cardinal functions, node choice and Runge's wiggles",
+        10,
         "Through n+1 points at distinct parameters t₀ … tₙ passes exactly one polynomial curve of degree n. "
         "Lagrange writes it as a blend p(t) = Σ Lᵢ(t) Pᵢ whose cardinal functions "
         "Lᵢ(t) = Πₖ≠ᵢ (t − tₖ)/(tᵢ − tₖ) equal 1 at their own node and 0 at all the others, so no "
@@ -341,15 +273,21 @@ DemoDescriptor describe() {
         "Every Lᵢ spans the whole interval, so moving one point changes the entire curve, and high degrees "
         "swing wildly between the nodes near the ends. Sample Runge's function 1/(1+25x²) at equispaced "
         "nodes to see it; Chebyshev nodes, packed towards the ends, tame the swings. Splines avoid the "
-        "problem altogether by joining low-degree pieces (compare the natural cubic).";
-    d.presets = {{"Wave (5 points)",
-                  {{"points", {{-3, -1}, {-1.5, 1.2}, {0, 0.2}, {1.5, 1.5}, {3, -0.5}}}, {"nodes", "equispaced"}}},
-                 {"Quadratic through 3 points", {{"points", {{-2, -1}, {0, 1.5}, {2, 0}}}, {"nodes", "equispaced"}}},
-                 {"Runge, 11 equispaced nodes", runge_preset(11, NodeSpacing::Equispaced)},
-                 {"Runge, 11 Chebyshev nodes", runge_preset(11, NodeSpacing::Chebyshev)},
-                 {"Uneven spacing (chord length)",
-                  {{"points", {{-3, 0}, {-2.6, 0.8}, {-2.2, 0}, {1, 1}, {3, -1}}}, {"nodes", "chord-length"}}}};
-    return d;
+        "problem altogether by joining low-degree pieces (compare the natural cubic).",
+        {R"(p(t) = \sum_{i=0}^{n} L_i(t)\,P_i,\qquad L_i(t) = \prod_{j \ne i} \frac{t - t_j}{t_i - t_j})",
+         R"(p(t) = \frac{\sum_i \frac{w_i}{t - t_i}\,P_i}{\sum_i \frac{w_i}{t - t_i}},\qquad w_i = \frac{1}{\prod_{j \ne i} (t_i - t_j)})",
+         R"(t_i = \tfrac{1}{2}\left(1 - \cos\frac{i\pi}{n}\right)\quad\text{(Chebyshev nodes on [0, 1])})"},
+        {{"Wave (5 points)",
+          {{"points", {{-3, -1}, {-1.5, 1.2}, {0, 0.2}, {1.5, 1.5}, {3, -0.5}}}, {"nodes", "equispaced"}}},
+         {"Quadratic through 3 points", {{"points", {{-2, -1}, {0, 1.5}, {2, 0}}}, {"nodes", "equispaced"}}},
+         {"Runge, 11 equispaced nodes", runge_preset(11, NodeSpacing::Equispaced)},
+         {"Runge, 11 Chebyshev nodes", runge_preset(11, NodeSpacing::Chebyshev)},
+         {"Uneven spacing (chord length)",
+          {{"points", {{-3, 0}, {-2.6, 0.8}, {-2.2, 0}, {1, 1}, {3, -1}}}, {"nodes", "chord-length"}}}},
+        {{"point", "Point p(t) on the curve", 't', true},
+         {"node_labels", "Node parameters tᵢ at the points", 'l', false},
+         {"runge_function", "True function f(x) = 1/(1+25x²)", 'r', true},
+         {"natural_cubic", "Natural cubic spline, for comparison", 'n', false}}};
 }
 
 }  // namespace

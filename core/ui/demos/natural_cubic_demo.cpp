@@ -18,6 +18,7 @@
 #include "ui/demos/spline_curvature.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -38,16 +39,6 @@ int index_of(const T (&options)[N], T value) {
 }
 
 const char* boundary_name(EndCondition c) { return kConditionNames[index_of(kConditions, c)]; }
-
-// 12 -> "₁₂" (U+2080..2089).
-std::string subscript(std::size_t k) {
-    std::string out;
-    for (char d : std::to_string(k)) {
-        out += "\xE2\x82";
-        out += static_cast<char>(0x80 + (d - '0'));
-    }
-    return out;
-}
 
 Result<HermiteSpline2> build(const Scene& s) {
     if (!s.params.empty()) return natural_cubic_spline(s.points, s.params, s.ends);

@@ -238,32 +238,30 @@ std::vector<Preset> nurbs_presets() {
 }
 
 DemoDescriptor describe() {
-    DemoDescriptor d;
-    d.id = "nurbs";
-    d.title = "NURBS";
-    d.summary = "Weights, the rational basis and exact circles and ellipses";
-    d.order = 70;
-    d.overlays = {{"polygon", "Control polygon", 'o', true},
-                  {"weights", "Weights next to the points", 'w', true},
-                  {"unweighted", "The same points with all weights 1", 'u', false},
-                  {"reference", "True circle / ellipse and the error", 'r', true},
-                  {"point", "Point at u", 'c', true}};
-    d.formulas = {R"(C(u) = \frac{\sum_i N_{i,p}(u)\,w_i\,P_i}{\sum_i N_{i,p}(u)\,w_i} = \sum_i R_{i,p}(u)\,P_i)",
-                  R"((w_i P_i,\ w_i)\ \text{is an ordinary B-spline in homogeneous coordinates})",
-                  R"(\text{quarter circle: } P = (1,0),\,(1,1),\,(0,1),\quad w = 1,\ \tfrac{\sqrt{2}}{2},\ 1)"};
-    d.explanation = "A NURBS curve gives every control point a weight wᵢ > 0 and divides by the weighted sum:\n"
-        "C(u) = Σ Nᵢ,ₚ(u) wᵢ Pᵢ / Σ Nᵢ,ₚ(u) wᵢ = Σ Rᵢ,ₚ(u) Pᵢ.\n"
-        "Raising a weight pulls the curve towards its point, lowering it pushes the curve away; with "
-        "all weights equal it is the ordinary B-spline. The rational functions Rᵢ,ₚ still add up to 1 "
-        "and keep local support, so convex hull and local control survive.\n\n"
-        "The same curve is a B-spline of the points (wᵢPᵢ, wᵢ) one dimension up, projected back "
-        "onto w = 1. Because of that projection, NURBS reproduce conics exactly: a quadratic arc whose "
-        "middle weight is cos(θ/2) is a circular arc of angle θ. Four 90° arcs (weights 1 and √2/2) "
-        "give the 9-point circle, three 120° arcs (weights 1 and 1/2) the 7-point one. The dashed "
-        "conic is the true circle or ellipse; the error is rounding error only. A single quadratic "
-        "arc is an ellipse for w < 1, a parabola for w = 1 and a hyperbola for w > 1.";
-    d.presets = nurbs_presets();
-    return d;
+    return {"nurbs",
+            "NURBS",
+            "Weights, the rational basis and exact circles and ellipses",
+            70,
+            "A NURBS curve gives every control point a weight wᵢ > 0 and divides by the weighted sum:\n"
+            "C(u) = Σ Nᵢ,ₚ(u) wᵢ Pᵢ / Σ Nᵢ,ₚ(u) wᵢ = Σ Rᵢ,ₚ(u) Pᵢ.\n"
+            "Raising a weight pulls the curve towards its point, lowering it pushes the curve away; with "
+            "all weights equal it is the ordinary B-spline. The rational functions Rᵢ,ₚ still add up to 1 "
+            "and keep local support, so convex hull and local control survive.\n\n"
+            "The same curve is a B-spline of the points (wᵢPᵢ, wᵢ) one dimension up, projected back "
+            "onto w = 1. Because of that projection, NURBS reproduce conics exactly: a quadratic arc whose "
+            "middle weight is cos(θ/2) is a circular arc of angle θ. Four 90° arcs (weights 1 and √2/2) "
+            "give the 9-point circle, three 120° arcs (weights 1 and 1/2) the 7-point one. The dashed "
+            "conic is the true circle or ellipse; the error is rounding error only. A single quadratic "
+            "arc is an ellipse for w < 1, a parabola for w = 1 and a hyperbola for w > 1.",
+            {R"(C(u) = \frac{\sum_i N_{i,p}(u)\,w_i\,P_i}{\sum_i N_{i,p}(u)\,w_i} = \sum_i R_{i,p}(u)\,P_i)",
+             R"((w_i P_i,\ w_i)\ \text{is an ordinary B-spline in homogeneous coordinates})",
+             R"(\text{quarter circle: } P = (1,0),\,(1,1),\,(0,1),\quad w = 1,\ \tfrac{\sqrt{2}}{2},\ 1)"},
+            nurbs_presets(),
+            {{"polygon", "Control polygon", 'o', true},
+             {"weights", "Weights next to the points", 'w', true},
+             {"unweighted", "The same points with all weights 1", 'u', false},
+             {"reference", "True circle / ellipse and the error", 'r', true},
+             {"point", "Point at u", 'c', true}}};
 }
 
 }  // namespace

@@ -218,47 +218,48 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"subdivision", "Subdivision curves",
-                     "Chaikin, the cubic B-spline rule, four-point and Lane-Riesenfeld, level by level", 80, {}, {}, {}, {}};
-    d.overlays = {{"polygon", "Control polygon (level 0)", 'p', true},
-                  {"levels", "Earlier levels, fading", 'l', true},
-                  {"points", "Edge and vertex points", 'e', true},
-                  {"limit", "Limit curve", 'c', true},
-                  {"legend", "Legend on the canvas", 'k', true}};
-    d.formulas = {R"(\text{Chaikin: } Q_{2i} = \tfrac{3}{4} P_i + \tfrac{1}{4} P_{i+1},\qquad Q_{2i+1} = \tfrac{1}{4} P_i + \tfrac{3}{4} P_{i+1})",
-                  R"(\text{cubic: } E_i = \tfrac{1}{2} (P_i + P_{i+1}),\qquad V_i = \tfrac{1}{8} (P_{i-1} + 6 P_i + P_{i+1}))",
-                  R"(\text{four-point: } Q_{2i+1} = \left(\tfrac{1}{2} + w\right)(P_i + P_{i+1}) - w\,(P_{i-1} + P_{i+2}),\qquad w = \tfrac{1}{16})"};
-    d.explanation =
-        "Subdivision defines a smooth curve by a rule instead of a formula: refine the control polygon, "
-           "refine the result again, and the polygons converge. Each level doubles the points. Edge points are "
-           "new points made from an edge; vertex points are old points moved to a new place.\n\n"
-           "Chaikin cuts every corner: each edge pᵢpᵢ₊₁ gives ¾pᵢ + ¼pᵢ₊₁ and ¼pᵢ + ¾pᵢ₊₁. The limit is the "
-           "quadratic B-spline of the polygon.\n"
-           "Cubic B-spline rule: edge point eᵢ = ½(pᵢ + pᵢ₊₁), vertex point vᵢ = (pᵢ₋₁ + 6pᵢ + pᵢ₊₁)/8; the "
-           "limit is the uniform cubic B-spline (C²).\n"
-           "Four-point: old points stay, and eᵢ = (½ + w)(pᵢ + pᵢ₊₁) − w(pᵢ₋₁ + pᵢ₊₂). The curve passes "
-           "through every control point; w = 1/16 is the classic choice, w = 0 keeps the polygon. Its limit "
-           "has no closed formula.\n"
-           "Lane-Riesenfeld of degree d: double every point, then average neighbours d times; the limit is "
-           "the uniform B-spline of degree d (d = 2 is Chaikin, d = 3 the cubic rule).\n\n"
-           "Open polygons keep their two end points at every level.";
     const state::Json square = {{-2, -2}, {-2, 2}, {2, 2}, {2, -2}};
     const state::Json zigzag = {{-3.5, -1}, {-2, 1.5}, {-0.5, -1}, {1, 1.5}, {2.5, -1}, {3.5, 1}};
-    const state::Json star = {{0, 3}, {0.8, 0.9}, {2.9, 0.9}, {1.2, -0.4}, {1.8, -2.4},
-                                   {0, -1.2}, {-1.8, -2.4}, {-1.2, -0.4}, {-2.9, 0.9}, {-0.8, 0.9}};
-    d.presets = {{"Chaikin: cutting the corners of a square",
-                  {{"points", square}, {"scheme", "chaikin"}, {"levels", 3}, {"closed", true}}},
-                 {"Cubic B-spline rule: open zigzag",
-                  {{"points", zigzag}, {"scheme", "cubic-bspline"}, {"levels", 2}, {"closed", false}}},
-                 {"Four-point: a star through its points",
-                  {{"points", star}, {"scheme", "four-point"}, {"tension", 0.0625}, {"levels", 4}, {"closed", true}}},
-                 {"Four-point, w = 0: the polygon itself",
-                  {{"points", star}, {"scheme", "four-point"}, {"tension", 0.0}, {"levels", 3}, {"closed", true}}},
-                 {"Lane-Riesenfeld d = 5: very smooth, far from the points",
-                  {{"points", star}, {"scheme", "lane-riesenfeld"}, {"degree", 5}, {"levels", 4}, {"closed", true}}},
-                 {"Lane-Riesenfeld d = 1: midpoints only",
-                  {{"points", square}, {"scheme", "lane-riesenfeld"}, {"degree", 1}, {"levels", 2}, {"closed", true}}}};
-    return d;
+    const state::Json star = {{0, 3},    {0.8, 0.9},   {2.9, 0.9},   {1.2, -0.4}, {1.8, -2.4},
+                              {0, -1.2}, {-1.8, -2.4}, {-1.2, -0.4}, {-2.9, 0.9}, {-0.8, 0.9}};
+    return {
+        "subdivision",
+        "Subdivision curves",
+        "Chaikin, the cubic B-spline rule, four-point and Lane-Riesenfeld, level by level",
+        80,
+        "Subdivision defines a smooth curve by a rule instead of a formula: refine the control polygon, "
+        "refine the result again, and the polygons converge. Each level doubles the points. Edge points are "
+        "new points made from an edge; vertex points are old points moved to a new place.\n\n"
+        "Chaikin cuts every corner: each edge pᵢpᵢ₊₁ gives ¾pᵢ + ¼pᵢ₊₁ and ¼pᵢ + ¾pᵢ₊₁. The limit is the "
+        "quadratic B-spline of the polygon.\n"
+        "Cubic B-spline rule: edge point eᵢ = ½(pᵢ + pᵢ₊₁), vertex point vᵢ = (pᵢ₋₁ + 6pᵢ + pᵢ₊₁)/8; the "
+        "limit is the uniform cubic B-spline (C²).\n"
+        "Four-point: old points stay, and eᵢ = (½ + w)(pᵢ + pᵢ₊₁) − w(pᵢ₋₁ + pᵢ₊₂). The curve passes "
+        "through every control point; w = 1/16 is the classic choice, w = 0 keeps the polygon. Its limit "
+        "has no closed formula.\n"
+        "Lane-Riesenfeld of degree d: double every point, then average neighbours d times; the limit is "
+        "the uniform B-spline of degree d (d = 2 is Chaikin, d = 3 the cubic rule).\n\n"
+        "Open polygons keep their two end points at every level.",
+        {R"(\text{Chaikin: } Q_{2i} = \tfrac{3}{4} P_i + \tfrac{1}{4} P_{i+1},\qquad Q_{2i+1} = \tfrac{1}{4} P_i + \tfrac{3}{4} P_{i+1})",
+         R"(\text{cubic: } E_i = \tfrac{1}{2} (P_i + P_{i+1}),\qquad V_i = \tfrac{1}{8} (P_{i-1} + 6 P_i + P_{i+1}))",
+         R"(\text{four-point: } Q_{2i+1} = \left(\tfrac{1}{2} + w\right)(P_i + P_{i+1}) - w\,(P_{i-1} + P_{i+2}),\qquad w = \tfrac{1}{16})"},
+        {{"Chaikin: cutting the corners of a square",
+          {{"points", square}, {"scheme", "chaikin"}, {"levels", 3}, {"closed", true}}},
+         {"Cubic B-spline rule: open zigzag",
+          {{"points", zigzag}, {"scheme", "cubic-bspline"}, {"levels", 2}, {"closed", false}}},
+         {"Four-point: a star through its points",
+          {{"points", star}, {"scheme", "four-point"}, {"tension", 0.0625}, {"levels", 4}, {"closed", true}}},
+         {"Four-point, w = 0: the polygon itself",
+          {{"points", star}, {"scheme", "four-point"}, {"tension", 0.0}, {"levels", 3}, {"closed", true}}},
+         {"Lane-Riesenfeld d = 5: very smooth, far from the points",
+          {{"points", star}, {"scheme", "lane-riesenfeld"}, {"degree", 5}, {"levels", 4}, {"closed", true}}},
+         {"Lane-Riesenfeld d = 1: midpoints only",
+          {{"points", square}, {"scheme", "lane-riesenfeld"}, {"degree", 1}, {"levels", 2}, {"closed", true}}}},
+        {{"polygon", "Control polygon (level 0)", 'p', true},
+         {"levels", "Earlier levels, fading", 'l', true},
+         {"points", "Edge and vertex points", 'e', true},
+         {"limit", "Limit curve", 'c', true},
+         {"legend", "Legend on the canvas", 'k', true}}};
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 
 #include <imgui.h>
 
-#include "surface_scene.hpp"
+#include "state/scenes/surface.hpp"
 #include "surface_view.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
@@ -21,8 +21,10 @@
 namespace splinelab::ui {
 namespace {
 
-// The scene (surface_scene.hpp) and its 3D drawing (surface_view.hpp).
+// The scene (state/scenes/surface.hpp) and its 3D drawing (surface_view.hpp).
 using namespace surface;
+using namespace state::surface;
+namespace limits = state::limits;
 
 enum Overlay : std::size_t { net, iso, normals, axes };
 enum class DragAxis { ViewPlane, X, Y, Z };
@@ -49,14 +51,15 @@ std::string point_name(int index) {
 class SurfaceDemo final : public SceneDemo<SurfaceDoc> {
 public:
     SurfaceDemo() {
-        doc_.net = surface::bump_net();
+        doc_.net = bump_net();
         doc_.camera.yaw = -55.0;
         doc_.camera.pitch = 28.0;
         doc_.camera.distance = 8.0;
         add_control({"mode", "Render", ControlKind::choice, 0, 1, 1, {"Wireframe", "Shaded"},
                      "Iso lines, or flat-shaded triangles painted back to front.", 'm'},
                     [this] { return double(doc_.mode); }, [this](double v) { doc_.mode = Mode(int(v)); });
-        bind({"lines", "iso lines", ControlKind::integer, 2, 24, 1, {}, "Iso lines per direction in the wireframe."},
+        bind({"lines", "iso lines", ControlKind::integer, limits::kMinIsoLines, limits::kMaxIsoLines, 1, {},
+              "Iso lines per direction in the wireframe."},
              &SurfaceDoc::lines);
         for (auto [name, field] : {std::pair{"u", &SurfaceDoc::u}, std::pair{"v", &SurfaceDoc::v}})
             bind({name, name, ControlKind::slider, 0, 1, 0.01, {},
@@ -66,7 +69,7 @@ public:
                     [this] { return double(drag_axis_); }, [this](double v) { drag_axis_ = DragAxis(int(v)); });
         for (int k = 0; k < 3; ++k)
             add_control({std::string(1, "xyz"[k]), std::string(1, "xyz"[k]), ControlKind::number,
-                         -surface::kMaxCoordinate, surface::kMaxCoordinate, 0.01, {},
+                         -limits::kMaxSurfaceCoordinate, limits::kMaxSurfaceCoordinate, 0.01, {},
                          "A coordinate of the selected control point.", 0, "%.2f"},
                         [this, k] { return selected() ? (*selected())[k] : 0.0; },
                         [this, k](double v) { (*selected())[k] = v; })
@@ -75,12 +78,13 @@ public:
             add_control(std::move(spec), [this, field] { return doc_.camera.*field; },
                         [this, field](double v) { doc_.camera.*field = v; });
         };
-        camera({"yaw", "yaw", ControlKind::slider, -180, 180, 1, {}, "The camera's turn about the z axis.", 0, "%.0f°"},
+        camera({"yaw", "yaw", ControlKind::slider, -limits::kMaxCameraYaw, limits::kMaxCameraYaw, 1, {},
+                "The camera's turn about the z axis.", 0, "%.0f°"},
                &OrbitCamera::yaw);
-        camera({"pitch", "pitch", ControlKind::slider, -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch, 1, {},
+        camera({"pitch", "pitch", ControlKind::slider, -limits::kMaxCameraPitch, limits::kMaxCameraPitch, 1, {},
                 "The camera's height angle above the xy plane.", 0, "%.0f°"}, &OrbitCamera::pitch);
-        camera({"distance", "distance", ControlKind::slider, OrbitCamera::kMinDistance, OrbitCamera::kMaxDistance, 0.5,
-                {}, "The camera's distance from its target.", 0, "%.1f"}, &OrbitCamera::distance);
+        camera({"distance", "distance", ControlKind::slider, limits::kMinCameraDistance,
+                limits::kMaxCameraDistance, 0.5, {}, "The camera's distance from its target.", 0, "%.1f"}, &OrbitCamera::distance);
         add_control({"look", "Look at the patch", ControlKind::button, 0, 1, 1, {},
                      "Aims the camera at the net's centre.", 'l'},
                     [] { return 0.0; }, [this](double) {
@@ -150,8 +154,8 @@ public:
     }
 
 private:
-    Result<SurfaceDoc> read(const state::Json& f) const override { return surface::read_surface(f, doc_.camera); }
-    state::Json write(const SurfaceDoc& doc) const override { return surface::write_surface(doc); }
+    Result<SurfaceDoc> read(const state::Json& f) const override { return read_surface(f, doc_.camera); }
+    state::Json write(const SurfaceDoc& doc) const override { return write_surface(doc); }
     void loaded() override { editor_.select(-1); }
 
     glm::dvec3& point(int index) { return doc_.net[std::size_t(index / 4)][std::size_t(index % 4)]; }
@@ -185,7 +189,8 @@ private:
             glm::dvec3 moved = drag_axis_ == DragAxis::ViewPlane
                                    ? camera.unproject(target, p)
                                    : camera.closest_on_line(target, p, axes3[int(drag_axis_)]);
-            moved = glm::clamp(moved, glm::dvec3(-surface::kMaxCoordinate), glm::dvec3(surface::kMaxCoordinate));
+            const glm::dvec3 bound(limits::kMaxSurfaceCoordinate);
+            moved = glm::clamp(moved, -bound, bound);
             const bool finite = std::isfinite(moved.x) && std::isfinite(moved.y) && std::isfinite(moved.z);
             if (finite && camera.project(moved).visible) p = moved;
         }
@@ -240,7 +245,7 @@ private:
     }
 
     std::string degenerate_note() const {
-        const char* edge = surface::collapsed_edge(doc_.net);
+        const char* edge = collapsed_edge(doc_.net);
         for (const auto& row : doc_.net)
             for (const auto& p : row)
                 if (!doc_.camera.project(p).visible)
@@ -257,38 +262,36 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"surface", "Bezier surfaces",
-                     "A bicubic patch in 3D: drag its 4×4 control net, orbit, wireframe and shaded views", 120,
-                     {}, {}, {}, {}};
-    d.overlays = {{"net", "Control net", 'c', true},
-                  {"iso", "Iso-curves at u, v with S(u,v) and its tangents", 'i', true},
-                  {"normals", "Normals", 'n', false},
-                  {"axes", "Axes", 'x', true}};
-    d.formulas = {R"(S(u, v) = \sum_{i=0}^{3} \sum_{j=0}^{3} B_i^3(u)\,B_j^3(v)\,P_{ij})",
-                  R"(n(u, v) = \frac{S_u \times S_v}{\lVert S_u \times S_v \rVert})"};
-    d.explanation =
-        "A bicubic Bezier patch is the tensor product of two Bezier curves: "
-        "S(u,v) = Σᵢ Σₖ Bᵢ³(u) Bₖ³(v) Pᵢₖ over a 4×4 net of control points. Fix u and the rows "
-        "of the net blend into the four control points of a cubic in v: that isoparametric curve is "
-        "what the wireframe draws, N times in each direction. The four corners lie on the surface, the "
-        "edge rows of the net are the boundary curves, and the patch stays in the convex hull of its 16 "
-        "points.\n\n"
-        "Shading needs the normal n = (∂S/∂u × ∂S/∂v) / |∂S/∂u × ∂S/∂v|. Each triangle of the "
-        "tessellation gets the Lambert brightness max(0, n·l) for a light l beside the eye, and the "
-        "triangles are painted from the farthest to the nearest. Where an edge of the net collapses "
-        "to a point one tangent vanishes and the cross product is zero; the normal there is the limit "
-        "taken from inside the patch.";
     const auto preset = [](const char* name, const Net& n) {
         SurfaceDoc doc;
         doc.net = n;
         doc.camera.yaw = -55.0;
         doc.camera.pitch = 28.0;
-        return Preset{name, surface::write_surface(doc)};
+        return Preset{name, write_surface(doc)};
     };
-    d.presets = {preset("Bump", surface::bump_net()), preset("Flat", surface::flat_net()),
-                 preset("Saddle", surface::saddle_net()), preset("Wave", surface::wave_net()),
-                 preset("Collapsed edge (degenerate)", surface::collapsed_net())};
-    return d;
+    return {"surface",
+            "Bezier surfaces",
+            "A bicubic patch in 3D: drag its 4×4 control net, orbit, wireframe and shaded views",
+            120,
+            "A bicubic Bezier patch is the tensor product of two Bezier curves: "
+            "S(u,v) = Σᵢ Σₖ Bᵢ³(u) Bₖ³(v) Pᵢₖ over a 4×4 net of control points. Fix u and the rows "
+            "of the net blend into the four control points of a cubic in v: that isoparametric curve is "
+            "what the wireframe draws, N times in each direction. The four corners lie on the surface, the "
+            "edge rows of the net are the boundary curves, and the patch stays in the convex hull of its 16 "
+            "points.\n\n"
+            "Shading needs the normal n = (∂S/∂u × ∂S/∂v) / |∂S/∂u × ∂S/∂v|. Each triangle of the "
+            "tessellation gets the Lambert brightness max(0, n·l) for a light l beside the eye, and the "
+            "triangles are painted from the farthest to the nearest. Where an edge of the net collapses "
+            "to a point one tangent vanishes and the cross product is zero; the normal there is the limit "
+            "taken from inside the patch.",
+            {R"(S(u, v) = \sum_{i=0}^{3} \sum_{j=0}^{3} B_i^3(u)\,B_j^3(v)\,P_{ij})",
+             R"(n(u, v) = \frac{S_u \times S_v}{\lVert S_u \times S_v \rVert})"},
+            {preset("Bump", bump_net()), preset("Flat", flat_net()), preset("Saddle", saddle_net()),
+             preset("Wave", wave_net()), preset("Collapsed edge (degenerate)", collapsed_net())},
+            {{"net", "Control net", 'c', true},
+             {"iso", "Iso-curves at u, v with S(u,v) and its tangents", 'i', true},
+             {"normals", "Normals", 'n', false},
+             {"axes", "Axes", 'x', true}}};
 }
 
 }  // namespace

@@ -9,18 +9,16 @@
 
 #include <glm/glm.hpp>
 
-#include "animation_timing.hpp"
+#include "math/keyframe_motion.hpp"
 #include "state/json_fields.hpp"
+#include "state/limits.hpp"
 
-namespace splinelab::ui::anim {
-
-// The state format's bounds for "duration", in seconds.
-constexpr double kMinDuration = 0.5, kMaxDuration = 60.0;
+namespace splinelab::state {
 
 struct AnimationScene {
     std::vector<glm::dvec2> keys;
-    Interpolation interpolation = Interpolation::CatmullRom;
-    Timing timing = Timing::Uniform;
+    anim::Interpolation interpolation = anim::Interpolation::CatmullRom;
+    anim::Timing timing = anim::Timing::Uniform;
     double duration = 6.0;
 };
 
@@ -32,7 +30,7 @@ struct AnimationDoc {
     double time = 0.0;  // seconds, 0 .. duration
 };
 
-Result<AnimationDoc> read_animation(const state::Json& fields);
-state::Json write_animation(const AnimationDoc& doc);
+Result<AnimationDoc> read_animation(const Json& fields);
+Json write_animation(const AnimationDoc& doc);
 
-}  // namespace splinelab::ui::anim
+}  // namespace splinelab::state

@@ -11,7 +11,7 @@
 #include "math/result.hpp"
 #include "state/json_fields.hpp"
 
-namespace splinelab::ui::compare {
+namespace splinelab::state::compare {
 
 struct CompareScene {
     std::vector<glm::dvec2> points;
@@ -27,4 +27,4 @@ CompareScene default_scene();
 Result<CompareScene> read_scene(const state::Json& fields);
 state::Json write_scene(const CompareScene& scene);
 
-}  // namespace splinelab::ui::compare
+}  // namespace splinelab::state::compare

@@ -13,16 +13,13 @@
 #include "math/bezier_surface.hpp"
 #include "math/result.hpp"
 #include "state/json_fields.hpp"
-#include "ui/orbit_camera.hpp"
+#include "math/orbit_camera.hpp"
 
-namespace splinelab::ui::surface {
+namespace splinelab::state::surface {
 
 using Net = std::array<std::array<glm::dvec3, 4>, 4>;  // net[i][j]: row i (u), column j (v)
 
 enum class Mode { Wireframe, Shaded };
-
-// The state format's bound for every coordinate of the net and the target.
-constexpr double kMaxCoordinate = 100.0;
 
 struct SurfaceDoc {
     Net net{};
@@ -61,4 +58,4 @@ Net wave_net();
 // so ∂S/∂v vanishes along it and the patch becomes a curved triangle.
 Net collapsed_net();
 
-}  // namespace splinelab::ui::surface
+}  // namespace splinelab::state::surface

@@ -1,11 +1,11 @@
-#include "compare_scene.hpp"
+#include "compare.hpp"
 
 #include <string>
 
 #include "compare_measure.hpp"
 #include "state/curve_scene.hpp"
 
-namespace splinelab::ui::compare {
+namespace splinelab::state::compare {
 namespace {
 
 std::vector<bool> default_families() { return {true, true, false, true, true, true}; }
@@ -51,7 +51,7 @@ Result<CompareScene> read_scene(const state::Json& fields) {
     known.insert(known.end(), state::kCommonFields.begin(), state::kCommonFields.end());
     if (auto ok = state::check_known_fields(fields, known); !ok) return ok.failure();
     // "t" is a common field; the demo has no parameter but still checks it.
-    if (auto t = state::read_number(fields, "t", 0.0, -1e9, 1e9); !t) return t.failure();
+    if (auto t = read_number(fields, "t", 0.0, -limits::kMaxParameter, limits::kMaxParameter); !t) return t.failure();
     auto points = state::read_points<glm::dvec2>(fields, "points");
     if (!points) return points.failure();
     if (points->empty()) return make_error(ErrorCode::too_few_points, "\"points\" must hold at least 1 point", "points");
@@ -67,4 +67,4 @@ state::Json write_scene(const CompareScene& scene) {
     return {{"points", state::write_points(scene.points)}, {"families", families}};
 }
 
-}  // namespace splinelab::ui::compare
+}  // namespace splinelab::state::compare

@@ -1,4 +1,4 @@
-#include "surface_scene.hpp"
+#include "surface.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,13 @@
 
 #include "state/curve_scene.hpp"
 
-namespace splinelab::ui::surface {
+namespace splinelab::state::surface {
 namespace {
 
 const std::vector<std::pair<const char*, Mode>> kModes = {{"wireframe", Mode::Wireframe}, {"shaded", Mode::Shaded}};
+
+// "100", for messages that quote the bound.
+const std::string bound = std::to_string(int(limits::kMaxSurfaceCoordinate));
 
 Net height_field(const std::function<double(int, int)>& z) {
     Net net;
@@ -37,8 +40,8 @@ Result<Net> read_net(const state::Json& doc) {
             if (!ok) return fail(where + " must be three numbers [x, y, z]");
             for (std::size_t k = 0; k < 3; ++k) {
                 const double c = p[k].get<double>();
-                if (!std::isfinite(c) || std::abs(c) > kMaxCoordinate)
-                    return make_error(ErrorCode::out_of_range, where + " must have coordinates from -100 to 100", "net");
+                if (!std::isfinite(c) || std::abs(c) > limits::kMaxSurfaceCoordinate)
+                    return make_error(ErrorCode::out_of_range, where + " must have coordinates from -" + bound + " to " + bound, "net");
                 net[i][j][int(k)] = c;
             }
         }
@@ -51,20 +54,20 @@ Result<OrbitCamera> read_camera(const state::Json& doc, OrbitCamera camera) {
     const state::Json& cam = doc["camera"];
     const auto fail = [](const Error& e) { return make_error(e.code, "\"camera\": " + e.message, "camera"); };
     if (auto ok = state::check_known_fields(cam, {"yaw", "pitch", "distance", "target"}); !ok) return fail(ok.failure());
-    auto yaw = state::read_number(cam, "yaw", camera.yaw, -180.0, 180.0);
+    auto yaw = state::read_number(cam, "yaw", camera.yaw, -limits::kMaxCameraYaw, limits::kMaxCameraYaw);
     if (!yaw) return fail(yaw.failure());
-    auto pitch = state::read_number(cam, "pitch", camera.pitch, -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch);
+    auto pitch = state::read_number(cam, "pitch", camera.pitch, -limits::kMaxCameraPitch, limits::kMaxCameraPitch);
     if (!pitch) return fail(pitch.failure());
     auto distance =
-        state::read_number(cam, "distance", camera.distance, OrbitCamera::kMinDistance, OrbitCamera::kMaxDistance);
+        state::read_number(cam, "distance", camera.distance, limits::kMinCameraDistance, limits::kMaxCameraDistance);
     if (!distance) return fail(distance.failure());
     if (cam.contains("target")) {
         const state::Json& t = cam["target"];
         bool ok = t.is_array() && t.size() == 3;
         for (std::size_t k = 0; ok && k < 3; ++k)
-            ok = t[k].is_number() && std::isfinite(t[k].get<double>()) && std::abs(t[k].get<double>()) <= kMaxCoordinate;
+            ok = t[k].is_number() && std::isfinite(t[k].get<double>()) && std::abs(t[k].get<double>()) <= limits::kMaxSurfaceCoordinate;
         if (!ok)
-            return fail(make_error(ErrorCode::invalid, "\"target\" must be three numbers [x, y, z] from -100 to 100"));
+            return fail(make_error(ErrorCode::invalid, "\"target\" must be three numbers [x, y, z] from -" + bound + " to " + bound));
         camera.target = {t[0].get<double>(), t[1].get<double>(), t[2].get<double>()};
     }
     camera.yaw = yaw.value();
@@ -89,7 +92,7 @@ Result<SurfaceDoc> read_surface(const state::Json& fields, const OrbitCamera& cu
     if (!u) return u.failure();
     auto v = state::read_number(fields, "v", 0.6, 0.0, 1.0);
     if (!v) return v.failure();
-    auto lines = state::read_int(fields, "lines", 7, 2, 24);
+    auto lines = state::read_int(fields, "lines", 7, limits::kMinIsoLines, limits::kMaxIsoLines);
     if (!lines) return lines.failure();
     return SurfaceDoc{net.value(), camera.value(), mode.value(), u.value(), v.value(), lines.value()};
 }
@@ -162,4 +165,4 @@ Net collapsed_net() {
     return net;
 }
 
-}  // namespace splinelab::ui::surface
+}  // namespace splinelab::state::surface

@@ -20,8 +20,9 @@
 
 #include "math/piecewise_curve.hpp"
 #include "math/result.hpp"
+#include "state/limits.hpp"
 
-namespace splinelab::ui::compare {
+namespace splinelab::state::compare {
 
 enum class Family { lagrange, catmull_rom, centripetal, natural, bspline, bezier };
 
@@ -39,15 +40,9 @@ const std::vector<FamilyInfo>& all_families();
 const FamilyInfo& family_info(Family family);
 std::optional<Family> family_from_id(const std::string& id);
 
-// One polynomial through many points is slow to evaluate (Lagrange O(n),
-// de Casteljau O(n²) per sample) and says nothing new (Lagrange oscillates
-// wildly, Bezier shrinks to the centroid): these families are built only up
-// to this many points.
-constexpr std::size_t max_lagrange_points = 25;
-constexpr std::size_t max_bezier_points = 40;
-// The interpolation error costs O(n) closest-point searches over O(n) pieces;
-// above this many points the table does not measure it.
-constexpr std::size_t max_measured_points = 500;
+// Lagrange and Bezier are built up to limits::kMaxCompareLagrangePoints and
+// kMaxCompareBezierPoints points, the interpolation error is measured up to
+// limits::kMaxMeasuredPoints (core/state/limits.hpp).
 
 // The family's curve through (or controlled by) the points, as the common
 // piecewise view: Lagrange on equispaced nodes, Catmull-Rom (uniform, and
@@ -92,7 +87,7 @@ Result<PieceChanges> measure_locality(Family family, const std::vector<glm::dvec
 struct FamilyMeasure {
     Family family = Family::lagrange;
     std::string error;                  // the curve could not be built (then nothing else is set)
-    bool interpolation_measured = false;  // false above max_measured_points
+    bool interpolation_measured = false;  // false above limits::kMaxMeasuredPoints
     double interpolation_error = 0.0;
     bool interpolates = false;          // error <= 1e-9 * picture scale
     ContinuitySummary continuity;
@@ -101,4 +96,4 @@ struct FamilyMeasure {
 // The virtual move is 5% of the picture scale, diagonally.
 FamilyMeasure measure_family(Family family, const std::vector<glm::dvec2>& points, std::size_t moved_index);
 
-}  // namespace splinelab::ui::compare
+}  // namespace splinelab::state::compare

@@ -7,7 +7,7 @@
 #include "math/closest_point.hpp"
 #include "state/curve_scene.hpp"
 
-namespace splinelab::ui::compare {
+namespace splinelab::state::compare {
 namespace {
 
 using P = glm::dvec2;
@@ -94,11 +94,11 @@ std::optional<Family> family_from_id(const std::string& id) {
 
 Result<PiecewiseCurve<P>> build_family(Family family, const std::vector<P>& points) {
     if (points.size() < 2) return make_error("need at least 2 points, got " + std::to_string(points.size()));
-    if (family == Family::lagrange && points.size() > max_lagrange_points)
-        return make_error("Lagrange is shown up to " + std::to_string(max_lagrange_points) +
-                          " points (degree " + std::to_string(max_lagrange_points - 1) + ")");
-    if (family == Family::bezier && points.size() > max_bezier_points)
-        return make_error("one Bezier curve is shown up to " + std::to_string(max_bezier_points) + " points");
+    if (family == Family::lagrange && points.size() > limits::kMaxCompareLagrangePoints)
+        return make_error("Lagrange is shown up to " + std::to_string(limits::kMaxCompareLagrangePoints) +
+                          " points (degree " + std::to_string(limits::kMaxCompareLagrangePoints - 1) + ")");
+    if (family == Family::bezier && points.size() > limits::kMaxCompareBezierPoints)
+        return make_error("one Bezier curve is shown up to " + std::to_string(limits::kMaxCompareBezierPoints) + " points");
     return state::build_curve<P>(scene_for(family, points));
 }
 
@@ -185,7 +185,7 @@ FamilyMeasure measure_family(Family family, const std::vector<P>& points, std::s
         return m;
     }
     const double scale = picture_scale(points);
-    if (points.size() <= max_measured_points) {
+    if (points.size() <= limits::kMaxMeasuredPoints) {
         m.interpolation_measured = true;
         m.interpolation_error = interpolation_error(curve.value(), points);
         m.interpolates = m.interpolation_error <= 1e-9 * scale;
@@ -198,4 +198,4 @@ FamilyMeasure measure_family(Family family, const std::vector<P>& points, std::s
     return m;
 }
 
-}  // namespace splinelab::ui::compare
+}  // namespace splinelab::state::compare

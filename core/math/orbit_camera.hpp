@@ -11,7 +11,7 @@
 
 #include <glm/glm.hpp>
 
-namespace splinelab::ui {
+namespace splinelab {
 
 struct OrbitCamera {
     double yaw = 0.0;       // degrees about +z, from the +x axis
@@ -59,4 +59,4 @@ struct OrbitCamera {
     glm::dvec3 closest_on_line(glm::dvec2 image, glm::dvec3 origin, glm::dvec3 direction) const;
 };
 
-}  // namespace splinelab::ui
+}  // namespace splinelab

@@ -25,7 +25,7 @@
 #include "math/piecewise_curve.hpp"
 #include "math/result.hpp"
 
-namespace splinelab::ui::anim {
+namespace splinelab::anim {
 
 enum class Interpolation { Linear, CatmullRom, Natural };
 enum class Timing { Uniform, ArcLength, Ease };
@@ -104,4 +104,4 @@ struct MotionTable {
 
 MotionTable tabulate_motion(const KeyframeMotion& motion, int count);
 
-}  // namespace splinelab::ui::anim
+}  // namespace splinelab::anim

@@ -1,4 +1,4 @@
-#include "animation_timing.hpp"
+#include "keyframe_motion.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "math/cardinal.hpp"
 #include "math/natural_cubic.hpp"
 
-namespace splinelab::ui::anim {
+namespace splinelab::anim {
 
 double ease_in_out(double x) {
     x = std::clamp(x, 0.0, 1.0);
@@ -157,4 +157,4 @@ MotionTable tabulate_motion(const KeyframeMotion& motion, int count) {
     return table;
 }
 
-}  // namespace splinelab::ui::anim
+}  // namespace splinelab::anim

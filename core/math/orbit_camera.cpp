@@ -5,7 +5,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-namespace splinelab::ui {
+namespace splinelab {
 
 glm::dvec3 OrbitCamera::eye() const {
     const double y = glm::radians(yaw), p = glm::radians(pitch);
@@ -70,4 +70,4 @@ glm::dvec3 OrbitCamera::closest_on_line(glm::dvec2 image, glm::dvec3 origin, glm
     return origin + s * d;
 }
 
-}  // namespace splinelab::ui
+}  // namespace splinelab
