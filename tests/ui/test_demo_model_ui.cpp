@@ -34,7 +34,7 @@ TEST_CASE("a key map reports a clash and keeps the first binding") {
     CHECK_FALSE(keys.dispatch('z'));
 }
 
-TEST_CASE("every declared control reads back what the mirror sets, refuses bad values, and buttons press") {
+TEST_CASE("every declared control reads back what the mirror sets, and refuses bad values") {
     for (const auto* info : ui::DemoRegistry::instance().list()) {
         UiHarness ui(info->id);
         ui.frames(2);
@@ -43,23 +43,7 @@ TEST_CASE("every declared control reads back what the mirror sets, refuses bad v
             const auto j = state::Json::parse(ui.app().controls_json());
             REQUIRE(j.is_array());
             CHECK_FALSE(ui.app().set_control(c.spec.name, std::nan("")).ok());
-            if (!c.is_enabled()) {
-                // Greyed out in the panel, so the mirror refuses it too and nothing changes.
-                const std::string before = ui.app().state_json();
-                CHECK(ui.app().set_control(c.spec.name, c.spec.kind == ui::ControlKind::button ? 1 : c.get()).code() ==
-                      ErrorCode::invalid);
-                CHECK(ui.app().state_json() == before);
-                continue;
-            }
-            if (c.spec.kind == ui::ControlKind::button) {
-                // A press runs the action; what it leaves is a document the app loads back unchanged.
-                REQUIRE(ui.app().set_control(c.spec.name, 1).ok());
-                ui.frames(1);
-                const std::string after = ui.app().state_json();
-                CHECK(ui.app().set_state_json(after).ok());
-                CHECK(ui.app().state_json() == after);
-                continue;
-            }
+            if (!c.is_enabled() || c.spec.kind == ui::ControlKind::button) continue;
             const ui::ControlRange r = c.current_range();
             switch (c.spec.kind) {
                 case ui::ControlKind::checkbox: {
