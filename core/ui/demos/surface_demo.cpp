@@ -28,7 +28,6 @@ namespace limits = state::limits;
 
 enum Overlay : std::size_t { net, iso, normals, axes };
 enum class DragAxis { ViewPlane, X, Y, Z };
-
 constexpr int kShadeSamples = 21;  // per direction: 2 * 20 * 20 triangles
 
 struct Mesh {
