@@ -40,6 +40,9 @@ void App::adopt(std::unique_ptr<Demo> demo, const DemoInfo& info, Overlays overl
     fit_pending_ = true;
     reveal_ = -1;
     ++revision_;
+    selected_ = editor_selected_ = -1;
+    edits_ = HandleEditChannel{};
+    joint_labels_ = current_joint_labels();
 }
 
 bool App::select_demo(const std::string& id) {
@@ -117,6 +120,7 @@ void App::restore(const std::string& state) {
     if (doc && demo_) {
         if (auto overlays = read_overlays(doc->body, info_->overlays, overlays_)) overlays_ = std::move(overlays).value();
         demo_->load(doc->body);
+        joint_labels_ = current_joint_labels();
     }
     ++revision_;
 }
@@ -206,6 +210,7 @@ KeyMap App::key_map() {
     keys.add('-', "smaller UI", "shell", [this] { set_ui_scale(ui_scale_ - 0.25f); });
     keys.add(' ', "step-by-step reveal: next overlay", "shell", [this] { reveal_step(+1); });
     keys.add('b', "step-by-step reveal: back", "shell", [this] { reveal_step(-1); });
+    add_access_keys(keys);
     if (!demo_) return keys;
     for (std::size_t i = 0; i < info_->overlays.size(); ++i) {
         const OverlaySpec& o = info_->overlays[i];
@@ -226,7 +231,7 @@ void App::handle_shortcuts() {
     const bool y = ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Y));
     if ((io.KeyCtrl || io.KeySuper) && z) io.KeyShift ? redo() : undo();
     if ((io.KeyCtrl || io.KeySuper) && y) redo();
-    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) show_help_ = false;
+    keyboard_commands();
     if (io.KeyCtrl || io.KeyAlt || io.KeySuper || io.InputQueueCharacters.Size == 0) return;
     const KeyMap keys = key_map();
     for (int i = 0; i < io.InputQueueCharacters.Size; ++i) {
@@ -264,7 +269,10 @@ void App::frame(double dt) {
     ImGui::End();
     if (show_help_) help_window();
     record_history_if_edit_ended();
+    if (history_pending_ && history_.record(state_json())) ++revision_;
+    history_pending_ = false;
     notice_time_left_ -= dt;
+    clock_ += dt;
 }
 
 // [SECTION] panel
@@ -314,6 +322,9 @@ void App::demo_sections(Canvas& panel_canvas) {
     }
     if (ImGui::CollapsingHeader("Explanation", ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushTextWrapPos(0.0f);
+        // The scene now, in words (what a screen reader hears on the page).
+        ImGui::TextUnformatted(describe().c_str());
+        ImGui::Separator();
         ImGui::TextUnformatted(info_->explanation.c_str());
         ImGui::PopTextWrapPos();
     }
@@ -427,7 +438,11 @@ void App::canvas_area(float width, float height) {
     SvgRecorder recorder(origin, size);
     if (record_svg_) canvas.set_recorder(&recorder);
     if (demo_) {
+        canvas.set_handle_edits(&edits_);
         demo_->draw(canvas, overlays_);
+        canvas.set_handle_edits(nullptr);
+        after_canvas_edits();
+        draw_focus_ring(canvas);
         if (show_joint_marks_)
             if (auto curve = demo_->inspected_curve()) continuity_marks(canvas, *curve);
     }
@@ -506,6 +521,7 @@ void App::help_window() {
         row("click again", "pick the next of overlapping points");
         row("wheel", "zoom about the mouse");
         row("Ctrl+Z / Ctrl+Shift+Z", "undo / redo");
+        for (const auto& [key, what] : canvas_keys()) row(key.c_str(), what.c_str());
         const KeyMap keys = key_map();
         for (const KeyBinding& k : keys.bindings()) row(key_name(k.key).c_str(), k.label.c_str());
         ImGui::EndTable();

@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
+#include "announcer.hpp"
 #include "app_options.hpp"
 #include "demo.hpp"
+#include "handle_edit.hpp"
 #include "key_map.hpp"
 #include "theme.hpp"
 #include "undo_history.hpp"
@@ -27,6 +29,22 @@ struct FileExport {
     std::string bytes;
 };
 
+// Sound for the platform to play: interleaved stereo samples (L, R, L, R...)
+// in [-1, 1] at `sample_rate` frames per second.
+struct AudioClip {
+    int sample_rate = 0;
+    std::vector<float> stereo;
+};
+
+// A draggable point as the keyboard and the accessible mirror see it.
+struct HandleInfo {
+    std::size_t index;
+    std::string name;  // "P2"
+    std::string role;  // "control point"
+    glm::dvec2 world;
+    bool selected;
+};
+
 // What the shell asks the platform to do; taken (and cleared) once per frame.
 struct PlatformRequests {
     std::vector<FileExport> files;  // download (web) or write to the working folder (native)
@@ -34,6 +52,10 @@ struct PlatformRequests {
     bool import_state = false;      // open a file picker; deliver the text to set_state_json
     bool capture_png = false;       // read the canvas rectangle back after rendering
     std::string png_filename;
+    // Escape on the canvas with nothing to cancel: move the keyboard focus
+    // out of the demo to the page (web); nothing natively.
+    bool release_focus = false;
+    AudioClip audio;                // the curve as sound ("hear the curve"), empty if none
     float canvas_x = 0, canvas_y = 0, canvas_w = 0, canvas_h = 0;  // ImGui pixels
 };
 
@@ -74,6 +96,31 @@ public:
     // the keys bound twice.
     KeyMap key_map();
 
+    // [SECTION] keyboard and screen reader access (app_access.cpp)
+    // Handles are those of demo().handles(overlays), in that order.
+    std::vector<HandleInfo> handle_infos() const;
+    int selected_handle() const { return selected_; }
+    // Selects handle i (-1: none); false if there is no such handle.
+    bool select_handle(int i);
+    // Edits through the demo's point editor, as the mouse would make them,
+    // applied in the next frame (one per frame, in order): one undo step and
+    // an announcement each. Errors (checked now): no such handle, a
+    // coordinate that is not finite or beyond the state format's bound.
+    Result<void> move_handle(std::size_t i, glm::dvec2 world);
+    Result<void> add_handle(glm::dvec2 world);
+    Result<void> delete_handle(std::size_t i);
+    // The current scene in a few sentences (also in the explanation panel).
+    std::string describe() const;
+    // The newest announcement since the last call ("" if none): what the last
+    // edit did ("P2 moved to (1.50, 2.00). Joint 1 is now C1."), at most about
+    // two a second while dragging, and one when the drag ends.
+    std::string take_announcement() { return announcer_.take(); }
+    // The curve as sound, also put in PlatformRequests::audio by its key.
+    AudioClip hear_curve() const;
+    // The non-character keys of the canvas (arrows, Delete...) for the help
+    // overlay and the docs; the character keys are in key_map().
+    static const std::vector<std::pair<std::string, std::string>>& canvas_keys();
+
     void set_ui_scale(float scale);
     float ui_scale() const { return ui_scale_; }
     void set_dark(bool dark);
@@ -103,6 +150,18 @@ private:
     void demo_controls(Canvas& panel_canvas);
     void reveal_step(int direction);
     void request_file(const std::string& ext, const std::string& mime, std::string bytes);
+    // app_access.cpp
+    void keyboard_commands();
+    void add_access_keys(KeyMap& keys);
+    void move_selected(glm::dvec2 direction_px, bool fine);
+    void cycle_selection(int direction);
+    void cycle_overlapping();
+    void step_parameter(int direction);
+    void escape_pressed();
+    void after_canvas_edits();
+    void draw_focus_ring(Canvas& canvas) const;
+    void announce(const std::string& what, bool dragging);
+    std::vector<std::string> current_joint_labels() const;
 
     std::unique_ptr<Demo> demo_;
     const DemoInfo* info_ = nullptr;  // the registry's entry, stable for the program's life
@@ -129,6 +188,16 @@ private:
     unsigned revision_ = 0;
     PlatformRequests requests_;
     float canvas_rect_[4] = {0, 0, 0, 0};
+    HandleEditChannel edits_;
+    Announcer announcer_;
+    int selected_ = -1;
+    int editor_selected_ = -1;  // the editor's selection last frame, to follow mouse picks
+    bool history_pending_ = false;  // a queued edit was applied: record one undo step
+    double clock_ = 0.0;            // seconds since start, for rate limits
+    std::vector<std::string> joint_labels_;  // the joints' classes at the last announcement
+    mutable std::string description_;
+    mutable unsigned description_revision_ = ~0u;
+    mutable double description_time_ = -1.0;
 };
 
 }  // namespace splinelab::ui

@@ -15,6 +15,8 @@
 
 namespace splinelab::ui {
 
+struct HandleEditChannel;
+
 class Canvas {
 public:
     Canvas(View2D& view, const Theme& theme, float ui_scale, ImDrawList* draw_list, bool hovered)
@@ -23,6 +25,9 @@ public:
     // Grid snapping for edits (0 = off), set by the App's "Snap to grid".
     void set_snap(double step) { snap_ = step; }
     double snap() const { return snap_; }
+    // Keyboard and mirror edits for the demo's point editor (handle_edit.hpp).
+    void set_handle_edits(HandleEditChannel* channel) { edits_ = channel; }
+    HandleEditChannel* handle_edits() const { return edits_; }
     // While set, every drawing helper is also recorded as SVG.
     void set_recorder(SvgRecorder* recorder) { svg_ = recorder; }
 
@@ -62,6 +67,7 @@ private:
     bool hovered_;
     double snap_ = 0.0;
     SvgRecorder* svg_ = nullptr;
+    HandleEditChannel* edits_ = nullptr;
     float notice_bottom_ = 0.0f;  // pixels below the first notice's top taken by notices so far
 };
 

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -55,6 +56,16 @@ struct KeyCommand {
     std::function<void()> run;
 };
 
+// Names and roles of the draggable points, as data: handles(overlays) lists
+// the groups in order, `count` points each ("P0, P1, ..." control points,
+// then "m0, m1, ..." tangent handles). The last group takes whatever is
+// left, so a demo with one kind of point declares one group without a count.
+struct HandleGroup {
+    std::string prefix;  // "P": names P0, P1, ...
+    std::string role;    // "control point", "tangent handle", "keyframe"
+    std::function<std::size_t(const Overlays&)> count;  // empty: the rest
+};
+
 class Demo {
 public:
     Demo() = default;
@@ -87,6 +98,28 @@ public:
     // panel shows them after panel(), the page mirrors them as HTML tables.
     virtual std::vector<ResultTable> tables() const { return {}; }
 
+    // The name ("P2") and role ("control point") of handles(overlays)[i],
+    // from the declared handle groups (default: P0, P1, ... control points).
+    virtual std::string handle_name(std::size_t i, const Overlays& overlays) const;
+    virtual std::string handle_role(std::size_t i, const Overlays& overlays) const;
+
+    // A few sentences about the scene now, computed from the state and the
+    // math (interactive description: the explanation panel, the page's live
+    // text). The default names the demo, its points, the curve's joints and
+    // the parameter; a demo adds what its idea needs (describe_scene).
+    virtual std::string describe(const Overlays& overlays) const;
+
+    // The curve played as sound by the audio trace; default: the inspected curve.
+    virtual std::optional<PiecewiseCurve<glm::dvec2>> traced_curve() const { return inspected_curve(); }
+
+    // The curve parameter control (t or u) declared by the demo, or null.
+    const Control* parameter_control() const {
+        return parameter_control_ < controls_.size() ? &controls_[parameter_control_] : nullptr;
+    }
+    Control* parameter_control() {
+        return parameter_control_ < controls_.size() ? &controls_[parameter_control_] : nullptr;
+    }
+
     Controls& controls() { return controls_; }
     const Controls& controls() const { return controls_; }
     const std::vector<KeyCommand>& commands() const { return commands_; }
@@ -99,10 +132,21 @@ protected:
     void add_command(char key, std::string label, std::function<void()> run) {
         commands_.push_back({key, std::move(label), std::move(run)});
     }
+    void declare_handles(std::vector<HandleGroup> groups) { handle_groups_ = std::move(groups); }
+    // The control just added is the curve parameter (SceneDemo::declare_parameter).
+    void mark_parameter_control() { parameter_control_ = controls_.size() - 1; }
+    // What the demo adds to the generic description (its idea: degree,
+    // convex hull, interpolation...), as whole sentences; "" for nothing.
+    virtual std::string describe_scene(const Overlays& /*overlays*/) const { return {}; }
 
 private:
+    // The group of handle i and the index inside it.
+    std::pair<const HandleGroup*, std::size_t> handle_group(std::size_t i, const Overlays& overlays) const;
+
     Controls controls_;
     std::vector<KeyCommand> commands_;
+    std::vector<HandleGroup> handle_groups_;
+    std::size_t parameter_control_ = std::size_t(-1);
 };
 
 struct DemoInfo : DemoDescriptor {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "handle_edit.hpp"
+
 namespace splinelab::ui {
 namespace {
 
@@ -57,6 +59,12 @@ EditEvents PointEditor::update(Canvas& canvas, std::vector<glm::dvec2>& points, 
     const double snap = options.snap > 0 ? options.snap : canvas.snap();
     const glm::dvec2 mouse = mouse_screen();
     if (selected_ >= static_cast<int>(points.size())) selected_ = -1;
+    if (keyboard_moved_) {  // a keyboard move ends like a drag, and never continues as one
+        keyboard_moved_ = false;
+        active_ = -1;
+        dragged_ = false;
+        ev.drag_finished = true;
+    }
 
     // ---- continue a drag or pan
     if (active_ >= 0 && active_ < static_cast<int>(points.size())) {
@@ -127,9 +135,72 @@ EditEvents PointEditor::update(Canvas& canvas, std::vector<glm::dvec2>& points, 
     if (canvas.hovered() && io.MouseWheel != 0.0f)
         canvas.view().zoom_at(mouse, std::pow(1.15, static_cast<double>(io.MouseWheel)));
 
-    if (active_ >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+    apply_queued_edit(canvas, points, options, ev);
+    report(canvas, ev);
+    if (active_ >= 0 && !keyboard_moved_) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
     else if (hovered_ >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
     return ev;
+}
+
+void PointEditor::apply_queued_edit(Canvas& canvas, std::vector<glm::dvec2>& points, const EditorOptions& options,
+                                    EditEvents& ev) {
+    HandleEditChannel* channel = canvas.handle_edits();
+    if (!channel) return;
+    channel->refused = false;
+    channel->applied_edit = false;
+    if (channel->queue.empty()) return;
+    const HandleEdit edit = channel->queue.front();
+    channel->queue.pop_front();
+    channel->applied_edit = true;
+    channel->last = edit;
+    const int n = static_cast<int>(points.size());
+    const bool valid = edit.index >= 0 && edit.index < n;
+    switch (edit.kind) {
+        case HandleEdit::Kind::select:
+            selected_ = valid ? edit.index : -1;
+            break;
+        case HandleEdit::Kind::move:
+            if (!valid || active_ >= 0) { channel->refused = true; break; }
+            points[std::size_t(edit.index)] = edit.world;
+            ev.moved = true;
+            active_ = selected_ = edit.index;
+            keyboard_moved_ = true;
+            break;
+        case HandleEdit::Kind::add: {
+            if (!options.allow_add || active_ >= 0) { channel->refused = true; break; }
+            const std::size_t at = insertion_index(canvas, points, edit.world, options.closed);
+            points.insert(points.begin() + static_cast<std::ptrdiff_t>(at), edit.world);
+            ev.added = static_cast<int>(at);
+            selected_ = ev.added;
+            break;
+        }
+        case HandleEdit::Kind::remove:
+            if (!valid || !options.allow_delete || points.size() <= options.min_points || active_ >= 0) {
+                channel->refused = true;
+                break;
+            }
+            points.erase(points.begin() + edit.index);
+            ev.deleted = edit.index;
+            hovered_ = selected_ = -1;
+            break;
+        case HandleEdit::Kind::cancel_drag:
+            // The App restores the state from before the drag; the held
+            // button does nothing more until it is released.
+            active_ = -1;
+            dragged_ = false;
+            panning_ = false;
+            break;
+    }
+}
+
+void PointEditor::report(Canvas& canvas, const EditEvents& ev) const {
+    HandleEditChannel* channel = canvas.handle_edits();
+    if (!channel) return;
+    channel->served = true;
+    channel->events = ev;
+    channel->active = active_;
+    channel->selected = selected_;
+    channel->dragging = active_ >= 0 && !keyboard_moved_;
 }
 
 }  // namespace splinelab::ui

@@ -49,11 +49,17 @@ public:
                                        glm::dvec2 world, bool closed);
 
 private:
+    // The oldest queued keyboard / mirror edit of the canvas's channel.
+    void apply_queued_edit(Canvas& canvas, std::vector<glm::dvec2>& points, const EditorOptions& options,
+                           EditEvents& ev);
+    void report(Canvas& canvas, const EditEvents& ev) const;
+
     int hovered_ = -1;
     int active_ = -1;
     int selected_ = -1;
     bool panning_ = false;
     bool dragged_ = false;
+    bool keyboard_moved_ = false;  // active_ was set by a queued move, for one update
     glm::dvec2 grab_offset_{0, 0};
     glm::dvec2 last_click_{-1e9, -1e9};
     std::vector<int> last_candidates_;

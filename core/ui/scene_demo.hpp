@@ -97,6 +97,7 @@ protected:
         speed_ = speed;
         const std::string what = spec.label;
         bind(std::move(spec), field).range = std::move(range);
+        mark_parameter_control();
         add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs " + what + " along the curve, looping.", 'p'},
                     [this] { return playing_ ? 1.0 : 0.0; }, [this](double v) { playing_ = v != 0.0; });
     }

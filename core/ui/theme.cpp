@@ -27,6 +27,7 @@ Theme make_theme(bool dark) {
         t.marker = IM_COL32(255, 80, 80, 255);
         t.notice_fill = IM_COL32(90, 30, 30, 235);
         t.notice_text = IM_COL32(255, 255, 255, 255);
+        t.focus_ring = IM_COL32(255, 110, 255, 255);
         t.series = {IM_COL32(230, 159, 0, 255),   IM_COL32(86, 180, 233, 255), IM_COL32(0, 200, 140, 255),
                     IM_COL32(240, 228, 66, 255),  IM_COL32(60, 140, 255, 255), IM_COL32(255, 110, 40, 255),
                     IM_COL32(220, 130, 190, 255), IM_COL32(200, 200, 200, 255)};
@@ -48,6 +49,7 @@ Theme make_theme(bool dark) {
         t.marker = IM_COL32(210, 0, 60, 255);
         t.notice_fill = IM_COL32(255, 236, 200, 245);
         t.notice_text = IM_COL32(60, 20, 0, 255);
+        t.focus_ring = IM_COL32(150, 0, 150, 255);
         t.series = {IM_COL32(213, 94, 0, 255),   IM_COL32(0, 114, 178, 255), IM_COL32(0, 158, 115, 255),
                     IM_COL32(204, 121, 167, 255), IM_COL32(230, 159, 0, 255), IM_COL32(86, 180, 233, 255),
                     IM_COL32(120, 120, 120, 255), IM_COL32(0, 0, 0, 255)};

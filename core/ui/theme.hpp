@@ -16,6 +16,7 @@ struct Theme {
     ImU32 curve, polygon, hull_fill, hull_edge;
     ImU32 point, point_outline, point_hover, point_active;
     ImU32 tangent, marker, notice_fill, notice_text;
+    ImU32 focus_ring;  // the keyboard's selected point: unlike every other colour here
     // De Casteljau levels, basis functions, segments: distinguishable in both
     // themes and for the common colour-vision deficiencies (Okabe-Ito based).
     std::array<ImU32, 8> series;

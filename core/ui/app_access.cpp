@@ -1,0 +1,313 @@
+// [SECTION] keyboard and screen reader access: the App's half of issue 9.
+// Everything the mouse does to the points, the keyboard does too, through
+// the demo's own point editor (handle_edit.hpp), so no demo needs code for
+// it; every edit, whatever its source, is announced.
+#include <algorithm>
+#include <cmath>
+
+#include <imgui.h>
+
+#include "app.hpp"
+#include "audio_trace.hpp"
+#include "continuity_panel.hpp"
+#include "description.hpp"
+#include "state/limits.hpp"
+
+namespace splinelab::ui {
+namespace {
+
+constexpr int kAudioSampleRate = 22050;
+
+bool pressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); }
+
+Result<void> check_world(glm::dvec2 world) {
+    if (!std::isfinite(world.x) || !std::isfinite(world.y))
+        return make_error(ErrorCode::not_finite, "a point's coordinates must be finite numbers", "points");
+    if (std::abs(world.x) > state::limits::kMaxCoordinate || std::abs(world.y) > state::limits::kMaxCoordinate)
+        return make_error(ErrorCode::out_of_range, "a coordinate must lie within ±1e6", "points");
+    return {};
+}
+
+}  // namespace
+
+const std::vector<std::pair<std::string, std::string>>& App::canvas_keys() {
+    static const std::vector<std::pair<std::string, std::string>> keys = {
+        {"arrows", "move the selected point (none selected: pan)"},
+        {"Shift+arrows", "move the selected point in fine steps"},
+        {"Ctrl+arrows", "pan the view"},
+        {"Page Up / Page Down", "zoom in / out"},
+        {"Insert / Enter", "add a point after the selected one"},
+        {"Delete / Backspace", "delete the selected point"},
+        {"Escape", "cancel a drag, close this help, else leave the canvas"},
+    };
+    return keys;
+}
+
+void App::add_access_keys(KeyMap& keys) {
+    keys.add('[', "select the previous point", "canvas", [this] { cycle_selection(-1); });
+    keys.add(']', "select the next point", "canvas", [this] { cycle_selection(+1); });
+    keys.add('\\', "select the next point under the selected one", "canvas", [this] { cycle_overlapping(); });
+    if (demo_ && demo_->parameter_control()) {
+        const std::string t = demo_->parameter_control()->spec.label;
+        keys.add('<', "step " + t + " back", "canvas", [this] { step_parameter(-1); });
+        keys.add('>', "step " + t + " forward", "canvas", [this] { step_parameter(+1); });
+    }
+    keys.add('y', "hear the curve (pitch: height, left-right: x)", "canvas", [this] {
+        requests_.audio = hear_curve();
+        announcer_.say(requests_.audio.stereo.empty() ? "No curve to play in this configuration."
+                                                      : "Playing the curve from its start to its end.",
+                       clock_);
+    });
+}
+
+std::vector<HandleInfo> App::handle_infos() const {
+    std::vector<HandleInfo> out;
+    if (!demo_) return out;
+    const std::vector<glm::dvec2> h = demo_->handles(overlays_);
+    for (std::size_t i = 0; i < h.size(); ++i)
+        out.push_back({i, demo_->handle_name(i, overlays_), demo_->handle_role(i, overlays_), h[i],
+                       static_cast<int>(i) == selected_});
+    return out;
+}
+
+bool App::select_handle(int i) {
+    if (!demo_) return false;
+    const int n = static_cast<int>(demo_->handles(overlays_).size());
+    if (i < -1 || i >= n) return false;
+    selected_ = i;
+    edits_.queue.push_back({HandleEdit::Kind::select, i, {}});
+    return true;
+}
+
+Result<void> App::move_handle(std::size_t i, glm::dvec2 world) {
+    if (!demo_ || i >= demo_->handles(overlays_).size())
+        return make_error(ErrorCode::out_of_range, "no point " + std::to_string(i) + " in this scene", "points");
+    if (Result<void> ok = check_world(world); !ok) return ok;
+    edits_.queue.push_back({HandleEdit::Kind::move, static_cast<int>(i), world});
+    return {};
+}
+
+Result<void> App::add_handle(glm::dvec2 world) {
+    if (Result<void> ok = check_world(world); !ok) return ok;
+    edits_.queue.push_back({HandleEdit::Kind::add, -1, world});
+    return {};
+}
+
+Result<void> App::delete_handle(std::size_t i) {
+    if (!demo_ || i >= demo_->handles(overlays_).size())
+        return make_error(ErrorCode::out_of_range, "no point " + std::to_string(i) + " in this scene", "points");
+    edits_.queue.push_back({HandleEdit::Kind::remove, static_cast<int>(i), {}});
+    return {};
+}
+
+std::string App::describe() const {
+    if (!demo_) return {};
+    // Rebuilt after an edit or twice a second (drags do not bump the revision).
+    if (description_revision_ != revision_ || clock_ - description_time_ >= 0.5) {
+        description_ = demo_title_ + ". " + demo_->describe(overlays_);
+        description_revision_ = revision_;
+        description_time_ = clock_;
+    }
+    return description_;
+}
+
+AudioClip App::hear_curve() const {
+    AudioClip clip;
+    if (!demo_) return clip;
+    const auto curve = demo_->traced_curve();
+    if (!curve) return clip;
+    clip.sample_rate = kAudioSampleRate;
+    clip.stereo = render_audio_trace(make_audio_trace(*curve), kAudioSampleRate);
+    return clip;
+}
+
+// [SECTION] keys
+
+void App::keyboard_commands() {
+    if (!demo_) return;
+    const ImGuiIO& io = ImGui::GetIO();
+    if (pressed(ImGuiKey_Escape)) escape_pressed();
+    const glm::dvec2 dirs[4] = {{-1, 0}, {1, 0}, {0, 1}, {0, -1}};
+    const ImGuiKey arrows[4] = {ImGuiKey_LeftArrow, ImGuiKey_RightArrow, ImGuiKey_UpArrow, ImGuiKey_DownArrow};
+    for (int k = 0; k < 4; ++k) {
+        if (!pressed(arrows[k])) continue;
+        const glm::dvec2 d = dirs[k];
+        if (io.KeyCtrl || selected_ < 0) view_.pan_pixels(glm::dvec2(-d.x, d.y) * double((io.KeyShift ? 8 : 40) * ui_scale_));
+        else move_selected(d, io.KeyShift);
+    }
+    const glm::dvec2 centre{canvas_rect_[0] + 0.5 * canvas_rect_[2], canvas_rect_[1] + 0.5 * canvas_rect_[3]};
+    if (pressed(ImGuiKey_PageUp)) view_.zoom_at(centre, 1.25);
+    if (pressed(ImGuiKey_PageDown)) view_.zoom_at(centre, 1.0 / 1.25);
+    if (pressed(ImGuiKey_Delete) || pressed(ImGuiKey_Backspace)) {
+        if (selected_ >= 0) delete_handle(std::size_t(selected_));
+        else announcer_.say("No point selected: press ] to select one.", clock_);
+    }
+    if (pressed(ImGuiKey_Insert) || pressed(ImGuiKey_Enter) || pressed(ImGuiKey_KeyPadEnter)) {
+        // After the selected point: on the edge to the next one (the editor
+        // inserts on the nearest edge), or beyond the last.
+        const std::vector<glm::dvec2> h = demo_->handles(overlays_);
+        if (h.empty()) {
+            add_handle(view_.to_world(centre));
+        } else {
+            const std::size_t i = selected_ >= 0 ? std::size_t(selected_) : h.size() - 1;
+            const std::string role = demo_->handle_role(i, overlays_);
+            const bool next_same = i + 1 < h.size() && demo_->handle_role(i + 1, overlays_) == role;
+            const bool prev_same = i > 0 && demo_->handle_role(i - 1, overlays_) == role;
+            const glm::dvec2 step = 60.0 * ui_scale_ / view_.pixels_per_unit() * glm::dvec2(1, 0);
+            add_handle(next_same   ? 0.5 * (h[i] + h[i + 1])
+                       : prev_same ? h[i] + (h[i] - h[i - 1])
+                                   : h[i] + step);
+        }
+    }
+}
+
+void App::move_selected(glm::dvec2 direction, bool fine) {
+    const std::vector<glm::dvec2> h = demo_->handles(overlays_);
+    if (selected_ < 0 || std::size_t(selected_) >= h.size()) return;
+    const Canvas probe(view_, theme_, ui_scale_, nullptr, false);
+    const double snap = probe.grid_step() / 4.0;
+    // A normal step is one snap cell; a fine one a tenth of it, unless snapping
+    // is on, which no step may leave.
+    glm::dvec2 target = h[std::size_t(selected_)] + direction * (fine && !snap_ ? snap / 10.0 : snap);
+    if (snap_) target = glm::round(target / snap) * snap;
+    move_handle(std::size_t(selected_), target);
+}
+
+void App::cycle_selection(int direction) {
+    const auto infos = handle_infos();
+    const int n = static_cast<int>(infos.size());
+    if (n == 0) {
+        announcer_.say("No points in this scene.", clock_);
+        return;
+    }
+    // -1 (nothing selected: the arrows pan) is part of the cycle.
+    const int next = (selected_ + 1 + direction + (n + 1)) % (n + 1) - 1;
+    select_handle(next);
+    if (next < 0) {
+        announcer_.say("No point selected; the arrow keys pan the view.", clock_);
+        return;
+    }
+    const HandleInfo& h = infos[std::size_t(next)];
+    announcer_.say(h.name + ", " + h.role + ", at " + spoken_point(h.world) + ". " + std::to_string(next + 1) +
+                       " of " + std::to_string(n) + ".",
+                   clock_);
+}
+
+void App::cycle_overlapping() {
+    const std::vector<glm::dvec2> h = demo_ ? demo_->handles(overlays_) : std::vector<glm::dvec2>{};
+    if (selected_ < 0 || std::size_t(selected_) >= h.size()) return cycle_selection(+1);
+    const Canvas probe(view_, theme_, ui_scale_, nullptr, false);
+    const glm::dvec2 at = view_.to_screen(h[std::size_t(selected_)]);
+    std::vector<int> under;
+    for (std::size_t i = 0; i < h.size(); ++i)
+        if (glm::length(view_.to_screen(h[i]) - at) <= probe.pick_radius()) under.push_back(static_cast<int>(i));
+    const auto self = std::find(under.begin(), under.end(), selected_);
+    const std::size_t k = std::size_t(self - under.begin());
+    if (under.size() < 2) {
+        announcer_.say("No other point under " + demo_->handle_name(std::size_t(selected_), overlays_) + ".", clock_);
+        return;
+    }
+    const int next = under[(k + 1) % under.size()];
+    select_handle(next);
+    announcer_.say(demo_->handle_name(std::size_t(next), overlays_) + ", " + demo_->handle_role(std::size_t(next), overlays_) +
+                       ", under the previous point.",
+                   clock_);
+}
+
+void App::step_parameter(int direction) {
+    Control* t = demo_ ? demo_->parameter_control() : nullptr;
+    if (!t) return;
+    const ControlRange r = t->current_range();
+    const double step = (t->spec.step > 0 ? t->spec.step : (r.max - r.min) / 100.0) *
+                        (ImGui::GetIO().KeyShift ? 0.1 : 1.0);
+    const double v = std::clamp(t->get() + direction * step, r.min, r.max);
+    if (set_control(t->spec.name, v)) announcer_.say(t->spec.label + " = " + spoken_number(v) + ".", clock_);
+}
+
+void App::escape_pressed() {
+    if (edits_.dragging) {
+        edits_.queue.push_front({HandleEdit::Kind::cancel_drag, -1, {}});
+        return;
+    }
+    if (show_help_) {
+        show_help_ = false;
+        return;
+    }
+    requests_.release_focus = true;
+}
+
+// [SECTION] after the demo drew: follow, record and announce its edits
+
+void App::after_canvas_edits() {
+    if (!demo_) return;
+    HandleEditChannel& ch = edits_;
+    if (!ch.served) {
+        if (!ch.queue.empty()) announcer_.say("The points cannot be edited in this view.", clock_);
+        ch.queue.clear();
+        return;
+    }
+    ch.served = false;
+    if (ch.selected != editor_selected_) selected_ = editor_selected_ = ch.selected;
+    if (ch.applied_edit && ch.last.kind == HandleEdit::Kind::cancel_drag) {
+        restore(history_.current());
+        announcer_.release_held();
+        announcer_.say("Drag cancelled.", clock_);
+        ch.dragging = false;
+        return;
+    }
+    if (ch.applied_edit && ch.last.kind != HandleEdit::Kind::select) {
+        history_pending_ = true;
+        if (ch.refused) {
+            const char* what = ch.last.kind == HandleEdit::Kind::add      ? "This demo cannot add a point here."
+                               : ch.last.kind == HandleEdit::Kind::remove ? "That point cannot be deleted: the scene needs it."
+                                                                          : "That point cannot be moved now.";
+            announcer_.say(what, clock_);
+        }
+    }
+    const EditEvents& ev = ch.events;
+    if (!ev.changed() && !(ev.drag_finished && announcer_.has_held())) return;
+    const std::vector<glm::dvec2> h = demo_->handles(overlays_);
+    const auto name = [&](int i) { return demo_->handle_name(std::size_t(i), overlays_); };
+    if (ev.added >= 0 && std::size_t(ev.added) < h.size()) {
+        announce("Added " + name(ev.added) + " at " + spoken_point(h[std::size_t(ev.added)]) + ".", false);
+    } else if (ev.deleted >= 0) {
+        announce("Deleted a point; " + counted(h.size(), "point") + " left.", false);
+        if (!h.empty()) select_handle(std::min(ev.deleted, static_cast<int>(h.size()) - 1));
+    } else if (ev.moved && ch.active >= 0 && std::size_t(ch.active) < h.size()) {
+        announce(name(ch.active) + " moved to " + spoken_point(h[std::size_t(ch.active)]) + ".", ch.dragging);
+    }
+    if (ev.drag_finished && announcer_.has_held()) announce(announcer_.release_held(), false);
+}
+
+std::vector<std::string> App::current_joint_labels() const {
+    std::vector<std::string> labels;
+    if (demo_)
+        if (auto curve = demo_->inspected_curve())
+            for (const auto& j : curve->joints()) labels.push_back(continuity_label(j.continuity));
+    return labels;
+}
+
+void App::announce(const std::string& what, bool dragging) {
+    if (dragging && !announcer_.due(clock_)) {
+        announcer_.hold(what);
+        return;
+    }
+    std::vector<std::string> labels = current_joint_labels();
+    const std::string joints = joint_change_sentence(joint_labels_, labels);
+    joint_labels_ = std::move(labels);
+    announcer_.say(joints.empty() ? what : what + " " + joints, clock_);
+}
+
+void App::draw_focus_ring(Canvas& canvas) const {
+    if (!demo_ || selected_ < 0) return;
+    const std::vector<glm::dvec2> h = demo_->handles(overlays_);
+    if (std::size_t(selected_) >= h.size()) return;
+    const ImVec2 c = canvas.screen(h[std::size_t(selected_)]);
+    const float r = canvas.handle_radius() * 2.0f, s = ui_scale_;
+    // A ring in the focus colour on a ring of the background, so it shows on
+    // any curve or fill beneath it.
+    canvas.draw_list()->AddCircle(c, r, theme_.background, 32, 5.0f * s);
+    canvas.draw_list()->AddCircle(c, r, theme_.focus_ring, 32, 2.5f * s);
+}
+
+}  // namespace splinelab::ui

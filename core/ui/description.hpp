@@ -1,0 +1,27 @@
+// Interactive description, the static part: numbers and points as a screen
+// reader should say them, and the generic sentences every demo starts from
+// (what it is, its points, the joints of its curve, the point at t).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "math/piecewise_curve.hpp"
+
+namespace splinelab::ui {
+
+// "-1.50" with a real minus sign (read as "minus"), no "-0.00".
+std::string spoken_number(double v, int decimals = 2);
+// "(-1.50, 2.00)"
+std::string spoken_point(glm::dvec2 p, int decimals = 2);
+// "1 control point", "4 control points"
+std::string counted(std::size_t n, const std::string& noun);
+
+// "3 joints: 2 C2, 1 C0." or "One polynomial piece, no joints." for the
+// inspected curve of a demo.
+std::string joints_sentence(const PiecewiseCurve<glm::dvec2>& curve);
+
+}  // namespace splinelab::ui
