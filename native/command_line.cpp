@@ -7,7 +7,7 @@ namespace splinelab::native {
 
 const char* usage() {
     return "usage: splinelab-app [--demo ID] [--scale 1..3] [--theme light|dark] [--embed]\n"
-           "                     [--state FILE.json] [--size WxH]\n"
+           "                     [--state FILE.json] [--size WxH] [--select POINT]\n"
            "                     [--screenshot OUT.png [--frames N]] [--list-demos]\n";
 }
 
@@ -28,6 +28,7 @@ CommandLine parse_command_line(int argc, char** argv) {
         else if (arg == "--scale") cl.options.emplace_back("scale", value("--scale"));
         else if (arg == "--theme") cl.options.emplace_back("theme", value("--theme"));
         else if (arg == "--embed") cl.options.emplace_back("embed", "1");
+        else if (arg == "--select") cl.options.emplace_back("select", value("--select"));
         else if (arg == "--state") cl.state_file = value("--state");
         else if (arg == "--screenshot") cl.screenshot = value("--screenshot");
         else if (arg == "--frames") cl.frames = std::atoi(value("--frames").c_str());

@@ -11,6 +11,7 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
 
+#include "audio_out.hpp"
 #include "command_line.hpp"
 #include "png_writer.hpp"
 #include "ui/app.hpp"
@@ -25,7 +26,8 @@ bool write_file(const std::string& path, const std::string& bytes) {
 
 // What the shared shell asks of the platform, served the desktop way: files go
 // to the working folder, PNGs are read back from the framebuffer.
-void serve_requests(splinelab::ui::App& app, SDL_Window* window, float pixel_ratio, int framebuffer_height) {
+void serve_requests(splinelab::ui::App& app, SDL_Window* window, float pixel_ratio, int framebuffer_height,
+                    splinelab::native::AudioOut& audio) {
     using namespace splinelab;
     ui::PlatformRequests r = app.take_requests();
     for (const auto& f : r.files)
@@ -34,6 +36,7 @@ void serve_requests(splinelab::ui::App& app, SDL_Window* window, float pixel_rat
         const bool full = (SDL_GetWindowFlags(window) & SDL_WINDOW_FULLSCREEN_DESKTOP) != 0;
         SDL_SetWindowFullscreen(window, full ? 0 : SDL_WINDOW_FULLSCREEN_DESKTOP);
     }
+    if (const std::string failed = audio.play(r.audio); !failed.empty()) app.show_notice(failed);
     if (r.import_state) app.show_notice("Drop a state .json file onto the window to import it.");
     if (r.capture_png) {
         const bool ok = native::write_framebuffer_region_png(
@@ -103,6 +106,7 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_Init("#version 150");
     {
         ui::App app(options);
+        native::AudioOut audio;
         bool running = true;
         int frame = 0;
         Uint64 last = SDL_GetPerformanceCounter();
@@ -137,7 +141,7 @@ int main(int argc, char** argv) {
             glClearColor(0, 0, 0, 1);
             glClear(GL_COLOR_BUFFER_BIT);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-            serve_requests(app, window, ww > 0 ? float(fw) / float(ww) : 1.0f, fh);
+            serve_requests(app, window, ww > 0 ? float(fw) / float(ww) : 1.0f, fh, audio);
 
             if (!cl.screenshot.empty() && ++frame >= cl.frames) {
                 const bool ok = native::write_framebuffer_png(cl.screenshot, fw, fh);

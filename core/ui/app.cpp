@@ -23,6 +23,7 @@ App::App(const AppOptions& options)
         show_notice("Unknown demo \"" + options.demo + "\"; showing " + demo_title_ + " instead.");
     }
     if (!options.notice.empty()) show_notice(options.notice);
+    if (options.select >= 0) select_handle(options.select);
     if (!options.state_json.empty()) {
         const Result<void> loaded = set_state_json(options.state_json);
         if (!loaded)
@@ -40,7 +41,7 @@ void App::adopt(std::unique_ptr<Demo> demo, const DemoInfo& info, Overlays overl
     fit_pending_ = true;
     reveal_ = -1;
     ++revision_;
-    selected_ = editor_selected_ = -1;
+    selected_ = editor_selected_ = dragged_handle_ = -1;
     edits_ = HandleEditChannel{};
     joint_labels_ = current_joint_labels();
 }
@@ -108,6 +109,7 @@ Result<void> App::set_control(const std::string& name, double value) {
         for (Control& c : demo_->controls())
             if (c.spec.name == name) {
                 Result<void> set = set_control_value(c, value);
+                if (set) joint_labels_ = current_joint_labels();
                 if (set && history_.record(state_json())) ++revision_;
                 return set;
             }

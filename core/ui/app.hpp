@@ -191,7 +191,8 @@ private:
     HandleEditChannel edits_;
     Announcer announcer_;
     int selected_ = -1;
-    int editor_selected_ = -1;  // the editor's selection last frame, to follow mouse picks
+    int editor_selected_ = -1;
+    int dragged_handle_ = -1;       // the handle a mouse drag moves, for its final announcement  // the editor's selection last frame, to follow mouse picks
     bool history_pending_ = false;  // a queued edit was applied: record one undo step
     double clock_ = 0.0;            // seconds since start, for rate limits
     std::vector<std::string> joint_labels_;  // the joints' classes at the last announcement

@@ -83,12 +83,14 @@ Result<void> App::move_handle(std::size_t i, glm::dvec2 world) {
     if (!demo_ || i >= demo_->handles(overlays_).size())
         return make_error(ErrorCode::out_of_range, "no point " + std::to_string(i) + " in this scene", "points");
     if (Result<void> ok = check_world(world); !ok) return ok;
+    if (edits_.queue.empty()) joint_labels_ = current_joint_labels();  // what the announcement compares with
     edits_.queue.push_back({HandleEdit::Kind::move, static_cast<int>(i), world});
     return {};
 }
 
 Result<void> App::add_handle(glm::dvec2 world) {
     if (Result<void> ok = check_world(world); !ok) return ok;
+    if (edits_.queue.empty()) joint_labels_ = current_joint_labels();
     edits_.queue.push_back({HandleEdit::Kind::add, -1, world});
     return {};
 }
@@ -96,6 +98,7 @@ Result<void> App::add_handle(glm::dvec2 world) {
 Result<void> App::delete_handle(std::size_t i) {
     if (!demo_ || i >= demo_->handles(overlays_).size())
         return make_error(ErrorCode::out_of_range, "no point " + std::to_string(i) + " in this scene", "points");
+    if (edits_.queue.empty()) joint_labels_ = current_joint_labels();
     edits_.queue.push_back({HandleEdit::Kind::remove, static_cast<int>(i), {}});
     return {};
 }
@@ -251,6 +254,7 @@ void App::after_canvas_edits() {
     if (ch.applied_edit && ch.last.kind == HandleEdit::Kind::cancel_drag) {
         restore(history_.current());
         announcer_.release_held();
+        dragged_handle_ = -1;
         announcer_.say("Drag cancelled.", clock_);
         ch.dragging = false;
         return;
@@ -265,7 +269,10 @@ void App::after_canvas_edits() {
         }
     }
     const EditEvents& ev = ch.events;
-    if (!ev.changed() && !(ev.drag_finished && announcer_.has_held())) return;
+    // A mouse drag starts with a grab that moves nothing: the joints then are
+    // what its announcements compare with.
+    if (ch.dragging && !ev.moved && dragged_handle_ < 0) joint_labels_ = current_joint_labels();
+    if (!ev.changed() && !(ev.drag_finished && dragged_handle_ >= 0)) return;
     const std::vector<glm::dvec2> h = demo_->handles(overlays_);
     const auto name = [&](int i) { return demo_->handle_name(std::size_t(i), overlays_); };
     if (ev.added >= 0 && std::size_t(ev.added) < h.size()) {
@@ -275,8 +282,15 @@ void App::after_canvas_edits() {
         if (!h.empty()) select_handle(std::min(ev.deleted, static_cast<int>(h.size()) - 1));
     } else if (ev.moved && ch.active >= 0 && std::size_t(ch.active) < h.size()) {
         announce(name(ch.active) + " moved to " + spoken_point(h[std::size_t(ch.active)]) + ".", ch.dragging);
+        if (ch.dragging) dragged_handle_ = ch.active;
     }
-    if (ev.drag_finished && announcer_.has_held()) announce(announcer_.release_held(), false);
+    // The drag's last word: where the point ended up.
+    if (ev.drag_finished && dragged_handle_ >= 0) {
+        announcer_.release_held();
+        if (std::size_t(dragged_handle_) < h.size())
+            announce(name(dragged_handle_) + " moved to " + spoken_point(h[std::size_t(dragged_handle_)]) + ".", false);
+        dragged_handle_ = -1;
+    }
 }
 
 std::vector<std::string> App::current_joint_labels() const {

@@ -25,6 +25,13 @@ AppOptions parse_app_options(const KeyValues& pairs, std::vector<std::string>& w
             o.embed = value.empty() || value == "1" || value == "true";
         } else if (key == "notice") {
             o.notice = value.substr(0, 300);
+        } else if (key == "select") {
+            char* end = nullptr;
+            const long i = std::strtol(value.c_str(), &end, 10);
+            if (end == value.c_str() || *end != '\0' || i < 0 || i > 100000)
+                warnings.push_back("select must be a point index from 0, got \"" + value + "\"");
+            else
+                o.select = static_cast<int>(i);
         } else if (key == "state") {
             o.state_json = value;
         } else {

@@ -40,10 +40,10 @@ Theme make_theme(bool dark) {
         t.curve = IM_COL32(0, 0, 0, 255);
         t.polygon = IM_COL32(110, 118, 130, 255);
         t.hull_fill = IM_COL32(40, 90, 220, 30);
-        t.hull_edge = IM_COL32(40, 90, 220, 130);
+        t.hull_edge = IM_COL32(40, 90, 220, 200);  // 3.8:1 on white (WCAG 1.4.11)
         t.point = IM_COL32(0, 90, 200, 255);
         t.point_outline = IM_COL32(255, 255, 255, 255);
-        t.point_hover = IM_COL32(255, 140, 0, 255);
+        t.point_hover = IM_COL32(215, 100, 0, 255);
         t.point_active = IM_COL32(210, 40, 40, 255);
         t.tangent = IM_COL32(0, 150, 90, 255);
         t.marker = IM_COL32(210, 0, 60, 255);
@@ -51,7 +51,7 @@ Theme make_theme(bool dark) {
         t.notice_text = IM_COL32(60, 20, 0, 255);
         t.focus_ring = IM_COL32(150, 0, 150, 255);
         t.series = {IM_COL32(213, 94, 0, 255),   IM_COL32(0, 114, 178, 255), IM_COL32(0, 158, 115, 255),
-                    IM_COL32(204, 121, 167, 255), IM_COL32(230, 159, 0, 255), IM_COL32(86, 180, 233, 255),
+                    IM_COL32(204, 121, 167, 255), IM_COL32(180, 120, 0, 255), IM_COL32(130, 90, 210, 255),
                     IM_COL32(120, 120, 120, 255), IM_COL32(0, 0, 0, 255)};
     }
     return t;

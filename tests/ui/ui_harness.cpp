@@ -12,6 +12,8 @@ UiHarness::UiHarness(const std::string& demo, glm::dvec2 size, const std::string
     io.KeyMap[ImGuiKey_Z] = 'Z';
     io.KeyMap[ImGuiKey_Y] = 'Y';
     io.KeyMap[ImGuiKey_Escape] = 27;
+    for (int k = 0; k < ImGuiKey_COUNT; ++k)  // arrows, Delete, Page Up...: any free index
+        if (io.KeyMap[k] < 0) io.KeyMap[k] = 300 + k;
     ui::AppOptions options;
     options.demo = demo;
     options.state_json = state;
@@ -90,6 +92,17 @@ void UiHarness::ctrl_key(ImGuiKey key, bool shift) {
     frames(1);
     io.KeysDown[index] = false;
     io.KeyCtrl = false;
+    io.KeyShift = false;
+    frames(1);
+}
+
+void UiHarness::key(ImGuiKey key, bool shift) {
+    ImGuiIO& io = ImGui::GetIO();
+    const int index = io.KeyMap[key];
+    io.KeyShift = shift;
+    io.KeysDown[index] = true;
+    frames(1);
+    io.KeysDown[index] = false;
     io.KeyShift = false;
     frames(1);
 }

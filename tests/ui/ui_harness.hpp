@@ -36,6 +36,7 @@ public:
     void drag(glm::dvec2 from, glm::dvec2 to, int steps = 6);
     void type(const std::string& text);      // characters, as SDL_TEXTINPUT delivers them
     void ctrl_key(ImGuiKey key, bool shift = false);  // e.g. Ctrl+Z
+    void key(ImGuiKey key, bool shift = false);       // e.g. an arrow, Delete, Escape
     void wheel(glm::dvec2 at, float clicks);
 
     std::vector<glm::dvec2> handles();       // screen positions

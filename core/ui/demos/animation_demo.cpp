@@ -74,6 +74,7 @@ class AnimationDemo final : public SceneDemo<AnimationDoc> {
 public:
     AnimationDemo() {
         doc_ = {{{{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}}}, 3.0};
+        declare_handles({{"K", "keyframe", {}}});
         add_control({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1,
                      {"Linear", "Catmull-Rom", "Natural"}, "How the path runs through the keys.", 'i'},
                     [this] { return double(doc_.scene.interpolation); },

@@ -12,6 +12,7 @@
 #include "math/bezier.hpp"
 #include "math/closest_point.hpp"
 #include "ui/curve_demo.hpp"
+#include "ui/description.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
@@ -74,6 +75,7 @@ public:
         bind({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, "The parameter (u on a path) of the marked point."},
              &Doc::t)
             .range = [this] { return ControlRange{0.0, end()}; };
+        mark_parameter_control();
         // Not declare_parameter: its key p is the polygon overlay's here.
         add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs t along the curve, looping."},
                     [this] { return playing_ ? 1.0 : 0.0; }, [this](double v) { playing_ = v != 0.0; });
@@ -170,6 +172,23 @@ public:
     }
 
     std::vector<glm::dvec2> handles(const Overlays&) const override { return scene().points; }
+
+    std::string describe_scene(const Overlays&) const override {
+        const auto& p = scene().points;
+        if (doc_.spline_mode) {
+            static const char* kinds[] = {"corner", "aligned", "smooth"};
+            std::string joints;
+            for (JointType j : doc_.spline.joints) joints += (joints.empty() ? "" : ", ") + std::string(kinds[int(j)]);
+            return "A path of " + counted(p.size() / 3, "cubic segment") + "; anchor types: " + joints + ".";
+        }
+        static const char* names[] = {"Constant", "Linear", "Quadratic", "Cubic", "Quartic", "Quintic"};
+        const int n = degree();
+        if (n < 1) return "";
+        const std::string name = n <= 5 ? names[n] : "Degree " + std::to_string(n);
+        return name + " Bezier curve: it leaves P0 towards P1 and arrives at P" + std::to_string(n) + " from P" +
+               std::to_string(n - 1) + ". It stays inside the convex hull of its control points, a polygon with " +
+               std::to_string(convex_hull(p).size()) + " corners.";
+    }
 
 private:
     // [SECTION] canvas

@@ -64,6 +64,7 @@ public:
     CatmullRomDemo() {
         // Steep end segments keep the reflected phantoms inside the fitted view.
         doc_.points = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
+        declare_handles({{"P", "data point", {}}});
         CardinalOptions& o = doc_.options;
         add_control({"tension", "tension s", ControlKind::slider, -0.5, 1.5, 0.01, {},
                      "Scales every tangent: ½ is Catmull-Rom, 0 gives corners.", 0, "%.2f"},

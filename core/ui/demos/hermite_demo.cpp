@@ -58,6 +58,8 @@ public:
         doc_.scene.tangents = {{1.5, 4.5}, {3.0, 0.0}, {1.5, -3.0}};
         declare_parameter({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, "The curve parameter of the marked point."},
                           &Doc::t, [this] { return domain(); });
+        declare_handles({{"P", "control point", [this](const Overlays&) { return doc_.scene.points.size(); }},
+                         {"m", "tangent handle", {}}});
     }
 
     void panel(Canvas& canvas, const Overlays&) override {

@@ -88,6 +88,7 @@ class LagrangeDemo final : public SceneDemo<Doc> {
 public:
     LagrangeDemo() {
         doc_.scene.points = {{-3.0, -1.0}, {-1.5, 1.2}, {0.0, 0.2}, {1.5, 1.5}, {3.0, -0.5}};
+        declare_handles({{"P", "data point", {}}});
         add_control({"nodes", "nodes tᵢ", ControlKind::menu, 0, 0, 0, {"Equispaced", "Chebyshev", "Chord length"},
                      "Where the parameters tᵢ of the points lie.", 'o'},
                     [this] {
@@ -176,6 +177,11 @@ public:
     }
 
     std::vector<glm::dvec2> handles(const Overlays&) const override { return doc_.scene.points; }
+    std::string describe_scene(const Overlays&) const override {
+        const std::size_t n = doc_.scene.points.size();
+        return n < 2 ? "" : "One polynomial of degree " + std::to_string(n - 1) + " passes through all " +
+                                std::to_string(n) + " points.";
+    }
 
 private:
     Result<Doc> read(const state::Json& fields) const override {

@@ -63,6 +63,8 @@ public:
         doc_.points = StartsClosed ? std::vector<P>{{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}
                                    : std::vector<P>{{-4, -1}, {-2.5, 1.5}, {-0.5, 0.5}, {1, 2}, {2.5, -0.5}, {4, 1}};
         if (StartsClosed) doc_.ends.condition = EndCondition::Closed;
+        declare_handles({{"P", "data point", [this](const Overlays&) { return doc_.points.size(); }},
+                         {"m", "end tangent handle", {}}});
         add_control({"boundary", "Boundary condition", ControlKind::choice, 0, 1, 0,
                      {std::begin(kConditionNames), std::end(kConditionNames)},
                      "The two conditions a spline through the points still needs.", 'n'},

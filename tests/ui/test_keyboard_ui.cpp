@@ -1,0 +1,246 @@
+// Everything the mouse does to the points, done with the keyboard alone
+// (issue 9): choose a point, move it (fine steps, snap), add and delete
+// points, cycle through stacked points, step t, leave the canvas with
+// Escape, hear the curve; and the announcements that follow each edit.
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "ui/announcer.hpp"
+#include "ui_harness.hpp"
+
+using namespace splinelab;
+using splinelab::test::point;
+using splinelab::test::scene_doc;
+using splinelab::test::UiHarness;
+
+namespace {
+
+std::size_t point_count(UiHarness& ui) { return ui.state()["points"].size(); }
+
+// Every announcement the next `frames` frames make.
+std::vector<std::string> announcements(UiHarness& ui, int frames) {
+    std::vector<std::string> out;
+    for (int i = 0; i < frames; ++i) {
+        ui.frames(1);
+        if (std::string a = ui.app().take_announcement(); !a.empty()) out.push_back(a);
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("keyboard: ] selects a point, the arrows move it, Shift moves a tenth as far, undo restores") {
+    for (const char* id : {"bezier", "lagrange", "catmull-rom", "bspline", "subdivision"}) {
+        INFO(id);
+        UiHarness ui(id);
+        const glm::dvec2 p0 = point(ui.state(), 0);
+        ui.type("]");
+        CHECK(ui.app().selected_handle() == 0);
+        CHECK(ui.app().take_announcement().find("P0") != std::string::npos);
+        ui.key(ImGuiKey_RightArrow);
+        const glm::dvec2 p1 = point(ui.state(), 0);
+        const double step = p1.x - p0.x;
+        CHECK(step > 0);
+        CHECK(p1.y == doctest::Approx(p0.y));
+        CHECK(ui.app().take_announcement().find("P0 moved to") != std::string::npos);
+        ui.key(ImGuiKey_UpArrow, true);
+        const glm::dvec2 p2 = point(ui.state(), 0);
+        CHECK(p2.y - p1.y == doctest::Approx(step / 10));  // world y is up
+        CHECK(p2.x == doctest::Approx(p1.x));
+        ui.ctrl_key(ImGuiKey_Z);
+        ui.ctrl_key(ImGuiKey_Z);
+        CHECK(point(ui.state(), 0).x == doctest::Approx(p0.x));
+        CHECK(point(ui.state(), 0).y == doctest::Approx(p0.y));
+    }
+}
+
+TEST_CASE("keyboard: with snap to grid on, every step lands on the grid, fine steps too") {
+    UiHarness ui("bezier");
+    ui.type("]");
+    const double x0 = point(ui.state(), 0).x;
+    ui.key(ImGuiKey_RightArrow);
+    const double cell = point(ui.state(), 0).x - x0;
+    REQUIRE(cell > 0);
+    ui.type("g");  // snap on
+    for (bool fine : {true, false}) {
+        ui.key(ImGuiKey_LeftArrow, fine);
+        const glm::dvec2 p = point(ui.state(), 0);
+        CHECK(std::abs(p.x / cell - std::round(p.x / cell)) < 1e-9);
+        CHECK(std::abs(p.y / cell - std::round(p.y / cell)) < 1e-9);
+    }
+}
+
+TEST_CASE("keyboard: arrows pan the view when no point is selected, Page Up zooms") {
+    UiHarness ui("bezier");
+    const auto state = ui.state();
+    const glm::dvec2 before = ui.handles()[0];
+    ui.key(ImGuiKey_RightArrow);
+    CHECK(ui.handles()[0].x < before.x);  // the view moved right: the scene shifts left
+    CHECK(ui.state() == state);
+    const glm::dvec2 a = ui.handles()[0], b = ui.handles()[3];
+    ui.key(ImGuiKey_PageUp);
+    CHECK(glm::length(ui.handles()[3] - ui.handles()[0]) > 1.2 * glm::length(b - a));
+}
+
+TEST_CASE("keyboard: Insert adds a point after the selected one, Delete removes it, where the demo allows") {
+    for (const char* id : {"bezier", "hermite", "catmull-rom", "nurbs"}) {
+        INFO(id);
+        UiHarness ui(id);
+        const std::size_t n = point_count(ui);
+        ui.type("]");
+        ui.key(ImGuiKey_Insert);
+        CHECK(point_count(ui) == n + 1);
+        CHECK(ui.app().take_announcement().find("Added P1") != std::string::npos);
+        CHECK(ui.app().selected_handle() == 1);
+        const glm::dvec2 added = point(ui.state(), 1);
+        const glm::dvec2 mid = 0.5 * (point(ui.state(), 0) + point(ui.state(), 2));
+        CHECK(glm::length(added - mid) < 1e-9);  // on the edge to the next point
+        ui.key(ImGuiKey_Delete);
+        CHECK(point_count(ui) == n);
+        CHECK(ui.app().take_announcement().find("Deleted") != std::string::npos);
+    }
+}
+
+TEST_CASE("keyboard: deleting stops at the demo's minimum and says so") {
+    UiHarness ui("catmull-rom");
+    REQUIRE(ui.set_state(scene_doc("catmull-rom", {{"points", {{0, 0}, {1, 1}}}})) == "");
+    ui.type("]");
+    ui.key(ImGuiKey_Delete);
+    CHECK(point_count(ui) == 2);
+    CHECK(ui.app().take_announcement().find("cannot be deleted") != std::string::npos);
+}
+
+TEST_CASE("keyboard: \\ cycles through points that lie on top of each other") {
+    UiHarness ui("bezier");
+    REQUIRE(ui.set_state(scene_doc("bezier", {{"points", {{0, 0}, {2, 2}, {2, 2}, {4, 0}}}})) == "");
+    ui.frames(2);
+    REQUIRE(ui.app().select_handle(1));
+    ui.type("\\");
+    CHECK(ui.app().selected_handle() == 2);
+    ui.type("\\");
+    CHECK(ui.app().selected_handle() == 1);
+    ui.key(ImGuiKey_DownArrow);  // the selected one moves, its twin stays
+    CHECK(point(ui.state(), 1).y < 2);
+    CHECK(point(ui.state(), 2).y == 2);
+}
+
+TEST_CASE("keyboard: < and > step the curve parameter where the demo declares one") {
+    UiHarness ui("hermite");
+    const double t = ui.state()["t"];
+    ui.type(">");
+    CHECK(double(ui.state()["t"]) == doctest::Approx(t + 0.01));
+    ui.type("<<");
+    CHECK(double(ui.state()["t"]) == doctest::Approx(t - 0.01));
+    CHECK(ui.app().take_announcement() == "t = " + std::to_string(t - 0.01).substr(0, 4) + ".");
+}
+
+TEST_CASE("keyboard: Escape closes the help first, then asks the platform to release the focus") {
+    UiHarness ui("bezier");
+    ui.type("?");
+    ui.key(ImGuiKey_Escape);
+    CHECK_FALSE(ui.app().take_requests().release_focus);
+    ui.key(ImGuiKey_Escape);
+    CHECK(ui.app().take_requests().release_focus);
+}
+
+TEST_CASE("keyboard: Escape during a mouse drag puts the point back and does not release the focus") {
+    UiHarness ui("bezier");
+    const auto before = ui.state();
+    const glm::dvec2 h = ui.handles()[1];
+    ui.move_to(h);
+    ui.press();
+    for (int i = 1; i <= 5; ++i) ui.move_to(h + glm::dvec2(12.0 * i, 6.0 * i));
+    REQUIRE(ui.state() != before);
+    ui.key(ImGuiKey_Escape);
+    CHECK(ui.state() == before);
+    CHECK_FALSE(ui.app().take_requests().release_focus);
+    ui.move_to(h + glm::dvec2(90, 40));  // the held button no longer drags
+    ui.release();
+    CHECK(ui.state() == before);
+}
+
+TEST_CASE("the mirror's edit API: checked now, applied through the editor in the next frame, one undo step") {
+    UiHarness ui("hermite");
+    CHECK(ui.app().move_handle(0, {std::nan(""), 0}).code() == ErrorCode::not_finite);
+    CHECK(ui.app().move_handle(0, {2e6, 0}).code() == ErrorCode::out_of_range);
+    CHECK(ui.app().move_handle(99, {0, 0}).code() == ErrorCode::out_of_range);
+    CHECK(ui.app().delete_handle(99).code() == ErrorCode::out_of_range);
+    const auto infos = ui.app().handle_infos();
+    REQUIRE(infos.size() == 6);  // 3 points and their 3 tangent handles
+    CHECK(infos[0].name == "P0");
+    CHECK(infos[0].role == "control point");
+    CHECK(infos[4].name == "m1");
+    CHECK(infos[4].role == "tangent handle");
+    // A tangent handle moved by the API changes the tangent, as a drag would.
+    const glm::dvec2 m1 = splinelab::test::vec2(ui.state()["tangents"][1]);
+    REQUIRE(ui.app().move_handle(4, infos[1].world + glm::dvec2(1, 1)).ok());
+    ui.frames(1);
+    CHECK(splinelab::test::vec2(ui.state()["tangents"][1]).x == doctest::Approx(3.0));
+    CHECK(splinelab::test::vec2(ui.state()["tangents"][1]) != m1);
+    CHECK(ui.app().take_announcement().find("m1 moved to (") != std::string::npos);
+    ui.ctrl_key(ImGuiKey_Z);
+    CHECK(splinelab::test::vec2(ui.state()["tangents"][1]) == m1);
+}
+
+TEST_CASE("announcements name the joint whose continuity an edit changed") {
+    UiHarness ui("bezier");
+    REQUIRE(ui.app().set_control("mode", 1).ok());  // the spline path: its 4th joint type is a corner at P9
+    ui.frames(2);
+    const auto h = ui.app().handle_infos();
+    REQUIRE(h.size() == 13);
+    // P10 mirrored through P9 from P8 makes the corner's tangents equal: C1.
+    REQUIRE(ui.app().move_handle(10, 2.0 * h[9].world - h[8].world).ok());
+    ui.frames(1);
+    const std::string said = ui.app().take_announcement();
+    CHECK(said.find("P10 moved to (2.40, 2.40).") == 0);
+    CHECK(said.find("Joint 3 is now C1") != std::string::npos);
+}
+
+TEST_CASE("announcements while dragging: at most about two a second, and one when the drag ends") {
+    UiHarness ui("lagrange");
+    const glm::dvec2 h = ui.handles()[1];
+    ui.move_to(h);
+    ui.press();
+    std::vector<std::string> said;
+    for (int i = 1; i <= 60; ++i) {  // one second at 60 frames a second
+        ui.move_to(h + glm::dvec2(i, 0.5 * i));
+        if (std::string a = ui.app().take_announcement(); !a.empty()) said.push_back(a);
+    }
+    CHECK(said.size() >= 1);
+    CHECK(said.size() <= 3);
+    ui.release();
+    const auto after = announcements(ui, 2);
+    REQUIRE(after.size() == 1);
+    CHECK(after[0].find("P1 moved to") == 0);
+}
+
+TEST_CASE("joint_change_sentence: changed classes by joint number, or the new count") {
+    CHECK(ui::joint_change_sentence({"C2", "C0"}, {"C2", "C1"}) == "Joint 2 is now C1.");
+    CHECK(ui::joint_change_sentence({"C2"}, {"C2", "C2"}) == "The curve now has 2 joints.");
+    CHECK(ui::joint_change_sentence({"C1"}, {"C1"}).empty());
+}
+
+TEST_CASE("y plays the curve: a stereo clip for the platform") {
+    UiHarness ui("catmull-rom");
+    ui.type("y");
+    const ui::PlatformRequests r = ui.app().take_requests();
+    CHECK(r.audio.sample_rate > 0);
+    CHECK(r.audio.stereo.size() > 1000);
+    CHECK(r.audio.stereo.size() % 2 == 0);
+}
+
+TEST_CASE("every demo describes its scene from the state, and the description follows an edit") {
+    for (const auto* info : ui::DemoRegistry::instance().list()) {
+        INFO(info->id);
+        UiHarness ui(info->id);
+        const std::string before = ui.app().describe();
+        CHECK(before.find(info->title) == 0);
+        const auto h = ui.app().handle_infos();
+        if (h.empty()) continue;
+        CHECK(before.find(h[0].name) != std::string::npos);
+        REQUIRE(ui.app().move_handle(0, h[0].world + glm::dvec2(0.5, 0.25)).ok());
+        ui.frames(40);  // the description is rebuilt at least twice a second
+        CHECK(ui.app().describe() != before);
+    }
+}
