@@ -522,7 +522,6 @@ void App::help_window() {
         row("right-click", "delete a point");
         row("click again", "pick the next of overlapping points");
         row("wheel", "zoom about the mouse");
-        row("Ctrl+Z / Ctrl+Shift+Z", "undo / redo");
         for (const auto& [key, what] : canvas_keys()) row(key.c_str(), what.c_str());
         const KeyMap keys = key_map();
         for (const KeyBinding& k : keys.bindings()) row(key_name(k.key).c_str(), k.label.c_str());

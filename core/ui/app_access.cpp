@@ -39,6 +39,7 @@ const std::vector<std::pair<std::string, std::string>>& App::canvas_keys() {
         {"Insert / Enter", "add a point after the selected one"},
         {"Delete / Backspace", "delete the selected point"},
         {"Escape", "cancel a drag, close this help, else leave the canvas"},
+        {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo"},
     };
     return keys;
 }

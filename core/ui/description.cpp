@@ -27,6 +27,7 @@ std::string counted(std::size_t n, const std::string& noun) {
 std::string joints_sentence(const PiecewiseCurve<glm::dvec2>& curve) {
     const auto joints = curve.joints();
     if (joints.empty()) return "One polynomial piece, no joints.";
+    if (joints.size() == 1) return std::string("One joint, ") + continuity_label(joints[0].continuity) + ".";
     // Classes in the order of the first joint that has them.
     std::vector<std::pair<std::string, std::size_t>> classes;
     for (const auto& j : joints) {

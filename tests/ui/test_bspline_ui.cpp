@@ -210,7 +210,7 @@ TEST_CASE("bspline: the knot editor's keys select, nudge and stack knots; the ta
     UiHarness ui("bspline");
     const auto knots = [&] { return ui.state()["knots"]; };
     CHECK(knots() == "open-uniform");
-    ui.type("]]]]]");  // t0..t3 are the clamped start, t4 = 0.25 the first interior knot
+    ui.type("}}}}}");  // t0..t3 are the clamped start, t4 = 0.25 the first interior knot
     ui.type(".");  // nudging makes the knots custom
     REQUIRE(knots().is_array());
     std::vector<double> k = knots().get<std::vector<double>>();

@@ -120,7 +120,7 @@ protected:
         basis_plot(spec, th, s, 130.0f * s);
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(closed ? "Knots (uniform while closed)"
-                                   : "Knots: drag a marker; stacked = multiple. Keys [ ] select, , . nudge");
+                                   : "Knots: drag a marker; stacked = multiple. Keys { } select, , . nudge");
         ImGui::PopTextWrapPos();
         std::vector<double> values = kv->values();
         if (knot_editor_.update(values, doc_.scene.degree, kv->control_count(), current_u(), spec.window, !closed, th,
@@ -251,8 +251,8 @@ private:
                [this] { change_multiplicity(&KnotEditor::raise_multiplicity); }, selected, 'm');
         button("lower", "Lower", "Moves one copy of the selected knot halfway to the next knot.",
                [this] { change_multiplicity(&KnotEditor::lower_multiplicity); }, selected, 'n');
-        this->add_command('[', "select the previous knot", [this] { select_knot(-1); });
-        this->add_command(']', "select the next knot", [this] { select_knot(+1); });
+        this->add_command('{', "select the previous knot", [this] { select_knot(-1); });
+        this->add_command('}', "select the next knot", [this] { select_knot(+1); });
         this->add_command(',', "move the selected knot left", [this] { nudge_knot(-1.0); });
         this->add_command('.', "move the selected knot right", [this] { nudge_knot(+1.0); });
     }
