@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "continuity_panel.hpp"
+#include "math/bounds.hpp"
 
 namespace splinelab::ui {
 
@@ -22,6 +23,23 @@ std::string spoken_point(glm::dvec2 p, int decimals) {
 
 std::string counted(std::size_t n, const std::string& noun) {
     return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string bezier_curve_sentence(const std::vector<glm::dvec2>& p) {
+    static const char* names[] = {"Constant", "Linear", "Quadratic", "Cubic", "Quartic", "Quintic"};
+    if (p.size() < 2) return {};
+    const std::size_t n = p.size() - 1;
+    const std::string name = n <= 5 ? names[n] : "Degree " + std::to_string(n);
+    return name + " Bezier curve: it leaves P0 towards P1 and arrives at P" + std::to_string(n) + " from P" +
+           std::to_string(n - 1) + ". It stays inside the convex hull of its control points, a polygon with " +
+           std::to_string(convex_hull(p).size()) + " corners.";
+}
+
+std::string bezier_path_sentence(std::size_t point_count, const std::vector<JointType>& anchor_types) {
+    static const char* kinds[] = {"corner", "aligned", "smooth"};
+    std::string types;
+    for (JointType j : anchor_types) types += (types.empty() ? "" : ", ") + std::string(kinds[int(j)]);
+    return "A path of " + counted(point_count / 3, "cubic segment") + "; anchor types: " + types + ".";
 }
 
 std::string joints_sentence(const PiecewiseCurve<glm::dvec2>& curve) {

@@ -20,6 +20,11 @@ std::string spoken_point(glm::dvec2 p, int decimals = 2);
 // "1 control point", "4 control points"
 std::string counted(std::size_t n, const std::string& noun);
 
+// The Bezier demo's idea in words: the degree, how the curve leaves and
+// reaches its end points, its convex hull; a path's segments and anchor types.
+std::string bezier_curve_sentence(const std::vector<glm::dvec2>& control_points);
+std::string bezier_path_sentence(std::size_t point_count, const std::vector<JointType>& anchor_types);
+
 // "3 joints: 2 C2, 1 C0." or "One polynomial piece, no joints." for the
 // inspected curve of a demo.
 std::string joints_sentence(const PiecewiseCurve<glm::dvec2>& curve);

@@ -3,6 +3,7 @@
 // points, cycle through stacked points, step t, leave the canvas with
 // Escape, hear the curve; and the announcements that follow each edit.
 #include <cmath>
+#include <cstdio>
 
 #include <doctest/doctest.h>
 
@@ -243,4 +244,24 @@ TEST_CASE("every demo describes its scene from the state, and the description fo
         ui.frames(40);  // the description is rebuilt at least twice a second
         CHECK(ui.app().describe() != before);
     }
+}
+
+TEST_CASE("the Bezier description: degree, ends, hull, and the point at t by the Bernstein form") {
+    UiHarness ui("bezier");
+    const auto s = ui.state();
+    const double t = s["t"];
+    glm::dvec2 p(0.0);
+    const double b[4] = {std::pow(1 - t, 3), 3 * std::pow(1 - t, 2) * t, 3 * (1 - t) * t * t, t * t * t};
+    for (std::size_t i = 0; i < 4; ++i) p += b[i] * point(s, i);
+    const auto spoken = [](double v) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.2f", std::abs(v));
+        return (v < 0 ? std::string("\u2212") : std::string()) + buf;
+    };
+    const std::string text = ui.app().describe();
+    INFO(text);
+    CHECK(text.find("4 control points, from P0") != std::string::npos);
+    CHECK(text.find("Cubic Bezier curve: it leaves P0 towards P1 and arrives at P3 from P2.") != std::string::npos);
+    CHECK(text.find("convex hull of its control points, a polygon with 4 corners") != std::string::npos);
+    CHECK(text.find("At t = 0.40 the point is (" + spoken(p.x) + ", " + spoken(p.y) + ").") != std::string::npos);
 }

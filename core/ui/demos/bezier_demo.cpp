@@ -174,20 +174,8 @@ public:
     std::vector<glm::dvec2> handles(const Overlays&) const override { return scene().points; }
 
     std::string describe_scene(const Overlays&) const override {
-        const auto& p = scene().points;
-        if (doc_.spline_mode) {
-            static const char* kinds[] = {"corner", "aligned", "smooth"};
-            std::string joints;
-            for (JointType j : doc_.spline.joints) joints += (joints.empty() ? "" : ", ") + std::string(kinds[int(j)]);
-            return "A path of " + counted(p.size() / 3, "cubic segment") + "; anchor types: " + joints + ".";
-        }
-        static const char* names[] = {"Constant", "Linear", "Quadratic", "Cubic", "Quartic", "Quintic"};
-        const int n = degree();
-        if (n < 1) return "";
-        const std::string name = n <= 5 ? names[n] : "Degree " + std::to_string(n);
-        return name + " Bezier curve: it leaves P0 towards P1 and arrives at P" + std::to_string(n) + " from P" +
-               std::to_string(n - 1) + ". It stays inside the convex hull of its control points, a polygon with " +
-               std::to_string(convex_hull(p).size()) + " corners.";
+        return doc_.spline_mode ? bezier_path_sentence(doc_.spline.points.size(), doc_.spline.joints)
+                                : bezier_curve_sentence(doc_.curve.points);
     }
 
 private:

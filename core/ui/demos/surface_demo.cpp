@@ -144,7 +144,6 @@ public:
 
     std::string handle_name(std::size_t i, const Overlays&) const override { return point_name(int(i)); }
     std::string handle_role(std::size_t, const Overlays&) const override { return "control point (projected)"; }
-
     std::vector<glm::dvec2> handles(const Overlays&) const override {
         std::vector<glm::dvec2> out;
         for (const auto& row : doc_.net)
