@@ -10,6 +10,7 @@
 #include "bezier_spline_edit.hpp"
 #include "math/bezier.hpp"
 #include "ui/curve_demo.hpp"
+#include "ui/description.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
@@ -119,6 +120,11 @@ public:
     }
 
     std::vector<glm::dvec2> handles(const Overlays&) const override { return scene().points; }
+
+    std::string describe_scene(const Overlays&) const override {
+        return doc_.spline_mode ? bezier_path_sentence(doc_.spline.points.size(), doc_.spline.joints)
+                                : bezier_curve_sentence(doc_.curve.points);
+    }
 
 private:
     // [SECTION] canvas
