@@ -45,7 +45,7 @@ const formulas = (list) => (list || []).length === 0 ? '' : '    <div class="for
 // scripts deferred so nothing blocks the first paint. Offline: one file with
 // everything inside, and a CSP that allows only what the file itself carries.
 const moduleDir = path.dirname(modulePath);
-const pageScripts = ['url-state.js', 'embed-bridge.js', 'share-panel.js', 'splinelab-page.js'];
+const pageScripts = ['url-state.js', 'embed-bridge.js', 'share-panel.js', 'a11y-mirror.js', 'splinelab-page.js'];
 const read = (dir, f) => fs.readFileSync(path.join(dir, f), 'utf8');
 const shareLinks = '  <label>Link to this scene <input id="share-link" type="text" readonly></label>\n' +
   '  <button type="button" data-copy="#share-link">Copy</button>\n' +

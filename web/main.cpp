@@ -15,6 +15,7 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
 
+#include "ui/accessibility_model.hpp"
 #include "ui/app.hpp"
 #include "ui/thumbnail.hpp"
 
@@ -188,6 +189,16 @@ EMSCRIPTEN_KEEPALIVE double splinelab_frame_ms() {
 EMSCRIPTEN_KEEPALIVE double splinelab_heap_bytes() { return double(__builtin_wasm_memory_size(0)) * 65536.0; }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_notice() {
     reply_buffer() = g.app ? g.app->visible_notice() : "";
+    return reply_buffer().c_str();
+}
+// The accessible mirror (web/site/a11y-mirror.js): the scene as data, its
+// commands, and the newest announcement for the live region.
+EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y() {
+    reply_buffer() = g.app ? splinelab::ui::accessibility_json(*g.app) : "{}";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y_command(const char* json) {
+    reply_buffer() = g.app ? splinelab::ui::run_accessibility_command(*g.app, json ? json : "") : "not started";
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }

@@ -77,6 +77,15 @@
   if (embedded) args.push('embed=1');
   // Focus for keyboard shortcuts, without scrolling the page under the finger.
   canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
+  // No keyboard trap (WCAG 2.1.2): SDL cancels Tab on the canvas; it never
+  // sees it, so Tab and Shift+Tab move on to the mirror and the page.
+  window.addEventListener('keydown', (e) => { if (e.key === 'Tab' && e.target === canvas) e.stopImmediatePropagation(); }, true);
+  // Escape with nothing to cancel (the module decides): out of the canvas.
+  page.releaseFocus = () => {
+    const next = document.getElementById('explanation');
+    if (next && !embedded) next.focus();
+    else canvas.blur();
+  };
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   const bridge = globalThis.SplineLabEmbed ? SplineLabEmbed.install(page, query) : null;
 
@@ -140,6 +149,8 @@
     if (!status.classList.contains('error')) status.hidden = true;
     page.ready = true;
     if (globalThis.SplineLabShare) SplineLabShare.install(page);
+    // A fault in the mirror must not take the demo down with it.
+    try { if (globalThis.SplineLabMirror) SplineLabMirror.install(page); } catch (e) { console.error('accessible mirror: ' + e.message); }
     followEdits();
     if (bridge) bridge.ready(demo);
   }).catch((err) => fail('The demo could not start: ' + (err && err.message ? err.message : err)));

@@ -1,0 +1,254 @@
+// Accessibility (issue 9) in headless chromium, for every demo page in the
+// registry (demos.json) and its embed view inside a host page. One page load
+// per page and one per embed view carries every check:
+//   - axe-core with the WCAG 2.0/2.1 A and AA rules: no violation
+//   - keyboard only, from the top of the page, no mouse event: Tab reaches the
+//     canvas, then the mirror's points (arrow keys move one, the module's state
+//     changes, the live region speaks), a panel control changes through its
+//     HTML mirror, and Tab leaves the demo; Shift+Tab and Escape leave the
+//     canvas too; every focused element shows a focus indicator
+//   - the points table: a typed coordinate moves the point, a bad one gets the
+//     app's notice and leaves the scene as it was
+//   - prefers-reduced-motion: nothing moves by itself
+//   - the page reflows at 320 CSS px (= 1280 px at 400% zoom)
+//   - sync (a few embeds): random edits by mouse, keyboard, mirror and
+//     postMessage, then the mirror's names and values equal the module's
+//   node tests/browser/a11y.mjs --site build/wasm/site --out /tmp/a11y-shots [--only id,id] [--sync id,id]
+import assert from 'node:assert/strict';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import AxeBuilderModule from '@axe-core/playwright';
+import { launchBrowser, serveSite, watchPage, waitFrames, runTests, option, readDemos, getState } from './harness.mjs';
+
+const AxeBuilder = AxeBuilderModule.default || AxeBuilderModule;
+const here = path.dirname(fileURLToPath(import.meta.url));
+const site = path.resolve(option('--site', 'build/wasm/site'));
+const out = path.resolve(option('--out', 'build/screenshots/a11y'));
+const only = option('--only', '');
+const demos = readDemos(site).filter((d) => !only || only.split(',').includes(d.id));
+const syncIds = option('--sync', 'bezier,hermite,bspline').split(',');
+const WCAG = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
+
+const server = await serveSite(site);
+const host = await serveSite(path.join(here, 'host'));
+const browser = await launchBrowser();
+// Every context prefers reduced motion: the demos must start still.
+const newContext = (viewport) => browser.newContext({ viewport, deviceScaleFactor: 1, reducedMotion: 'reduce' });
+
+async function axeClean(page, what) {
+  const result = await new AxeBuilder({ page }).withTags(WCAG).analyze();
+  const found = result.violations.map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`);
+  assert.deepEqual(found, [], `${what}: axe found violations`);
+}
+
+// What has the focus in `frame` (a Page or a Frame): id, role, whether it sits
+// in the demo's stage, and whether a focus indicator is drawn for it.
+const focusInfo = (frame) => frame.evaluate(() => {
+  const e = document.activeElement;
+  if (!e || e === document.body) return { id: '', inStage: false, visible: false };
+  const style = getComputedStyle(e);
+  const ring = document.getElementById('a11y-ring');
+  const outlined = style.outlineStyle !== 'none' && parseFloat(style.outlineWidth) >= 2;
+  const slider = e.getAttribute('role') === 'slider';
+  const stage = document.getElementById('stage');
+  return {
+    id: e.id, tag: e.tagName, type: e.type || '', role: e.getAttribute('role') || '',
+    inStage: !!stage && stage.contains(e), inControls: !!e.closest('#a11y-controls'),
+    visible: outlined || (slider && ring && !ring.hidden) || (e.tagName === 'IFRAME'),
+  };
+});
+
+// Module truth, straight from the wasm exports (not the page's DOM).
+const moduleModel = (frame) => frame.evaluate(() => JSON.parse(globalThis.splinelabPage.module.ccall('splinelab_a11y', 'string', [], [])));
+
+// Tabs (or Shift+Tabs) until `until(info)` holds; every stop must show focus.
+async function tabUntil(page, frame, until, what, max = 80, key = 'Tab') {
+  for (let i = 0; i < max; ++i) {
+    await page.keyboard.press(key);
+    const info = await focusInfo(frame);
+    if (info.id || info.tag) assert.ok(info.visible, `${what}: no visible focus on ${JSON.stringify(info)}`);
+    if (await until(info)) return info;
+  }
+  throw new Error(`${what}: not reached after ${max} presses of ${key}`);
+}
+
+// Changes the focused mirror control with keys only; returns the key used.
+async function operateControl(page, info) {
+  if (info.type === 'checkbox') await page.keyboard.press('Space');
+  else if (info.type === 'radio' || info.type === 'range' || info.tag === 'SELECT') await page.keyboard.press('ArrowRight');
+  else if (info.type === 'number') { await page.keyboard.press('ArrowUp'); await page.keyboard.press('Enter'); }
+  else if (info.tag === 'BUTTON') await page.keyboard.press('Enter');
+  if (info.tag === 'SELECT') await page.keyboard.press('ArrowDown');
+}
+
+const controlValues = (model) => JSON.stringify(model.controls.map((c) => [c.name, c.value]));
+
+// The keyboard walk shared by the page and its embed: from a start, through
+// the canvas, a point, a control, and out. `frame` is where the demo lives.
+async function keyboardWalk(page, frame, what, leftDemo) {
+  await tabUntil(page, frame, (i) => i.id === 'canvas', `${what}: Tab to the canvas`, 12);
+  const stateBefore = await getState(frame);
+  const point = await tabUntil(page, frame, (i) => i.role === 'slider', `${what}: Tab to a point`, 3);
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('Shift+ArrowUp');
+  await waitFrames(frame, 2);
+  assert.notDeepEqual(await getState(frame), stateBefore, `${what}: arrow keys on ${point.id} did not change the state`);
+  await frame.waitForFunction(() => document.getElementById('a11y-live').textContent.trim().length > 0, null, { timeout: 3000 })
+    .catch(() => { throw new Error(`${what}: no announcement in the live region`); });
+  // A control through its mirror; Play is left alone (reduced motion).
+  const usable = (i) => i.inControls && !/play/.test(i.id) && i.tag !== 'BUTTON';
+  const hasUsable = await frame.evaluate(() => [...document.querySelectorAll('#a11y-controls input, #a11y-controls select')]
+    .some((e) => !e.disabled && !/play/.test(e.id)));
+  if (hasUsable) {
+    const control = await tabUntil(page, frame, usable, `${what}: Tab to a control`);
+    const before = controlValues(await moduleModel(frame));
+    await operateControl(page, control);
+    await waitFrames(frame, 2);
+    assert.notEqual(controlValues(await moduleModel(frame)), before, `${what}: keys on ${control.id} changed no control`);
+  }
+  await tabUntil(page, frame, leftDemo, `${what}: Tab out of the demo`, 400);
+}
+
+const tests = [];
+for (const demo of demos) {
+  const url = `${server.url}${demo.id}.html`;
+  tests.push([`${demo.id}: axe clean, keyboard only in and out, points table, reduced motion, 320 px reflow`, async () => {
+    const context = await newContext({ width: 1000, height: 700 });
+    const page = await context.newPage();
+    const problems = watchPage(page, server.url);
+    await page.goto(url);
+    await waitFrames(page, 3);
+    await page.waitForSelector('#a11y-points [role=slider]', { state: 'attached' });
+    assert.ok(await page.locator('#status').isHidden(), await page.locator('#status').textContent());
+    // Reduced motion: no frame changes the scene by itself, nothing plays.
+    const still = await getState(page);
+    await waitFrames(page, 20);
+    assert.deepEqual(await getState(page), still, 'the scene moved by itself');
+    assert.ok((await moduleModel(page)).controls.every((c) => c.name !== 'play' || c.value === 0), 'Play is on at start');
+    await axeClean(page, demo.id);
+
+    // Keyboard only, from the top of the page.
+    await page.evaluate(() => { document.activeElement && document.activeElement.blur(); window.scrollTo(0, 0); });
+    await keyboardWalk(page, page, demo.id, (i) => !i.inStage && i.id !== 'canvas');
+    await page.locator('#canvas').focus();
+    await page.keyboard.press('Shift+Tab');
+    assert.notEqual((await focusInfo(page)).id, 'canvas', 'Shift+Tab stayed on the canvas');
+    await page.locator('#canvas').focus();
+    await page.keyboard.press('Escape');
+    await waitFrames(page, 2);
+    assert.notEqual((await focusInfo(page)).id, 'canvas', 'Escape stayed on the canvas');
+    await axeClean(page, `${demo.id} after editing`);
+
+    // The points table: a typed value moves the point, a bad one is refused.
+    const cell = page.locator('#a11y-cell-0-x');
+    await cell.focus();
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('0.75');
+    await page.keyboard.press('Enter');
+    await waitFrames(page, 2);
+    assert.equal((await moduleModel(page)).points[0].x, 0.75, 'typing x = 0.75 did not move P0');
+    await page.screenshot({ path: path.join(out, `${demo.id}-points-table.png`) });
+    const kept = await getState(page);
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('1e999');
+    await page.keyboard.press('Enter');
+    await waitFrames(page, 2);
+    assert.deepEqual(await getState(page), kept, 'a bad coordinate changed the scene');
+    assert.ok((await page.evaluate(() => globalThis.splinelabPage.notice())).length > 5, 'a bad coordinate gave no notice');
+    assert.match(await page.locator('#a11y-live').textContent(), /Not changed/);
+    assert.equal(await cell.inputValue(), '0.75', 'the refused cell does not show the point again');
+
+    // Reflow at 320 CSS px, with the mirror open.
+    await page.setViewportSize({ width: 320, height: 640 });
+    await waitFrames(page, 3);
+    await page.locator('#a11y-point-0').focus();
+    const width = await page.evaluate(() => document.documentElement.scrollWidth);
+    assert.ok(width <= 320, `the page is ${width} px wide at 320 px`);
+    await page.screenshot({ path: path.join(out, `${demo.id}-320.png`), fullPage: true });
+    assert.deepEqual(problems, []);
+    await context.close();
+  }]);
+
+  tests.push([`${demo.id}: embed view in a host page: axe clean, keyboard in and out${syncIds.includes(demo.id) ? ', mirror in sync' : ''}`, async () => {
+    const context = await newContext({ width: 800, height: 600 });
+    const page = await context.newPage();
+    const problems = watchPage(page, 'http://127.0.0.1');
+    await page.goto(`${host.url}a11y.html?src=${encodeURIComponent(url + '?embed=1')}`);
+    await page.waitForFunction(() => window.host.events.some((e) => e && e.type === 'splinelab:ready'), null, { timeout: 30000 });
+    const frame = page.frame({ url: (u) => u.pathname.endsWith(`${demo.id}.html`) });
+    await waitFrames(frame, 3);
+    await frame.waitForSelector('#a11y-points [role=slider]', { state: 'attached' });
+    await axeClean(page, `${demo.id} embed`);
+    await page.locator('#before').focus();
+    // Leaving the frame is seen from the host: the focus is on #after.
+    await keyboardWalk(page, frame, `${demo.id} embed`, async () => (await page.evaluate(() => document.activeElement.id)) === 'after');
+    assert.equal(await page.evaluate(() => document.activeElement.id), 'after', 'Tab did not leave the embed');
+    await frame.locator('#canvas').focus();
+    await page.keyboard.press('Escape');
+    await waitFrames(frame, 2);
+    assert.notEqual((await focusInfo(frame)).id, 'canvas', 'Escape stayed on the canvas in the embed');
+    await page.screenshot({ path: path.join(out, `${demo.id}-embed.png`) });
+    if (syncIds.includes(demo.id)) await syncCheck(page, frame, demo.id);
+    assert.deepEqual(problems, []);
+    await context.close();
+  }]);
+}
+
+// Random edits through four doors, then the mirror must equal the module.
+async function syncCheck(page, frame, id) {
+  let seed = 9;
+  const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+  const iframe = await page.locator('#demo').boundingBox();
+  for (let step = 0; step < 8; ++step) {
+    const door = step % 4;
+    const n = (await moduleModel(frame)).points.length;
+    const i = Math.floor(random() * n);
+    if (door === 0) {          // the mouse
+      const [hx, hy] = (await frame.evaluate(() => globalThis.splinelabPage.handles()))[i];
+      await page.mouse.move(iframe.x + hx, iframe.y + hy);
+      await waitFrames(frame, 1);
+      await page.mouse.down();
+      await page.mouse.move(iframe.x + hx + 20 * (random() - 0.5), iframe.y + hy + 20 * (random() - 0.5), { steps: 4 });
+      await page.mouse.up();
+    } else if (door === 1) {   // the keyboard on a mirror point
+      await frame.locator(`#a11y-point-${i}`).focus();
+      await page.keyboard.press(random() < 0.5 ? 'ArrowLeft' : 'ArrowDown');
+    } else if (door === 2) {   // a mirror table cell
+      await frame.locator(`#a11y-cell-${i}-y`).fill(String((random() * 2 - 1).toFixed(2)));
+      await frame.locator(`#a11y-cell-${i}-y`).press('Enter');
+    } else {                   // the host's postMessage
+      const state = (await page.evaluate(() => window.host.request({ type: 'splinelab:get-state' }))).state;
+      if (Array.isArray(state.points) && Array.isArray(state.points[i])) state.points[i][0] += 0.5;
+      const reply = await page.evaluate((s) => window.host.request({ type: 'splinelab:set-state', state: s }), state);
+      assert.equal(reply.ok, true, JSON.stringify(reply));
+    }
+    await waitFrames(frame, 2);
+  }
+  await frame.waitForTimeout(600);  // two polls of the mirror
+  const model = await moduleModel(frame);
+  const dom = await frame.evaluate(() => ({
+    points: [...document.querySelectorAll('#a11y-points [role=slider]')].map((e) => [e.getAttribute('aria-label'), e.getAttribute('aria-valuetext')]),
+    controls: [...document.querySelectorAll('#a11y-controls [id^=a11y-control-]')].map((e) => [e.id.slice(13),
+      e.tagName === 'FIELDSET' ? [...e.querySelectorAll('input')].findIndex((r) => r.checked)
+        : e.type === 'checkbox' ? (e.checked ? 1 : 0) : e.tagName === 'BUTTON' ? null : Number(e.value)]),
+  }));
+  assert.deepEqual(dom.points, model.points.map((p) => [`${p.name}, ${p.role}`, p.value]), `${id}: mirror points differ from the module`);
+  for (const c of model.controls.filter((k) => k.kind !== 'button')) {
+    const seen = dom.controls.find(([n]) => n === c.name);
+    assert.ok(seen, `${id}: control ${c.name} missing from the mirror`);
+    // A range input shows its value on its own step grid.
+    const tolerance = c.kind === 'slider' ? c.step / 2 + 1e-9 : 1e-9;
+    assert.ok(Math.abs(seen[1] - c.value) <= tolerance, `${id}: ${c.name} is ${seen[1]} in the mirror, ${c.value} in the module`);
+  }
+  // Where the handles are the state's points, the values match the document too.
+  const state = await getState(frame);
+  if (id === 'bezier') {
+    const fmt = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
+    assert.deepEqual(dom.points.map(([, v]) => v), state.points.map(([x, y]) => `x ${fmt(x)}, y ${fmt(y)}`));
+  }
+}
+
+const ok = await runTests(tests);
+await browser.close();
+await Promise.all([server.close(), host.close()]);
+process.exit(ok ? 0 : 1);

@@ -1,0 +1,242 @@
+// The accessible mirror of the demo (PhET's parallel DOM idea, our own code):
+// a layer beside the canvas, visually hidden until it has the keyboard focus,
+// made from the module's declarations (web/main.cpp: splinelab_a11y). Each
+// point is a focusable slider whose arrow keys move it, each declared control
+// a native HTML control, the points table has numeric cells, the result
+// tables are HTML tables, and a live region speaks the module's
+// announcements. Text only: nothing from the module is inserted as HTML.
+(function () {
+  'use strict';
+  const POLL_MS = 250;
+
+  function el(tag, attrs, text) {
+    const e = document.createElement(tag);
+    for (const [k, v] of Object.entries(attrs || {})) e.setAttribute(k, v);
+    if (text !== undefined) e.textContent = text;
+    return e;
+  }
+
+  // Rebuilds `box`'s children only when their shape changed, keeping the focus.
+  function rebuild(box, shape, make) {
+    if (box.dataset.shape === shape) return false;
+    const focused = box.contains(document.activeElement) ? document.activeElement.id : '';
+    box.replaceChildren(...make());
+    box.dataset.shape = shape;
+    if (focused && document.getElementById(focused)) document.getElementById(focused).focus({ preventScroll: true });
+    return true;
+  }
+
+  function install(page) {
+    const stage = document.getElementById('stage');
+    const canvas = document.getElementById('canvas');
+    const layer = el('section', { id: 'a11y', class: 'a11y', 'aria-label': 'Accessible view of the demo' });
+    const live = el('div', { id: 'a11y-live', class: 'a11y-live', role: 'status', 'aria-live': 'polite' });
+    const description = el('p', { id: 'a11y-description' });
+    const points = el('div', { id: 'a11y-points', role: 'group', 'aria-label': 'Points: arrow keys move, Shift for fine steps' });
+    const controls = el('div', { id: 'a11y-controls', role: 'group', 'aria-label': 'Controls' });
+    const pointsTable = el('div', { id: 'a11y-points-table' });
+    const tables = el('div', { id: 'a11y-tables' });
+    const ring = el('div', { id: 'a11y-ring', class: 'a11y-ring', hidden: '' });
+    layer.append(description, points, controls, pointsTable, tables);
+    canvas.after(layer);
+    stage.append(ring, live);
+    canvas.setAttribute('aria-describedby', 'a11y-description');
+
+    const call = (name, ...args) => page.module.ccall(name, 'string', args.map(() => 'string'), args);
+    let model = null;
+    const say = (text) => { if (text) live.textContent = text; };
+    // Runs a command; a refusal is spoken (the canvas shows the same notice).
+    const command = (cmd) => {
+      const error = call('splinelab_a11y_command', JSON.stringify(cmd));
+      say(error ? 'Not changed: ' + error : '');
+      refresh(true);
+      return error;
+    };
+
+    function showPoints(list, count) {
+      rebuild(points, String(list.length), () => list.map((p) => {
+        const e = el('div', { id: 'a11y-point-' + p.index, role: 'slider', tabindex: '0', 'data-index': p.index });
+        e.addEventListener('keydown', (ev) => pointKey(ev, p.index));
+        e.addEventListener('focus', () => { command({ cmd: 'select', index: p.index }); placeRing(); });
+        e.addEventListener('blur', () => { ring.hidden = true; });
+        return e;
+      }));
+      for (const p of list) {
+        const e = points.children[p.index];
+        e.setAttribute('aria-label', `${p.name}, ${p.role}`);
+        e.setAttribute('aria-valuetext', p.value);
+        e.setAttribute('aria-valuenow', String(Math.round(p.x * 100) / 100));
+        e.textContent = `${p.name}, ${p.role}: ${p.value}`;
+      }
+      if (count > list.length) points.setAttribute('aria-label', `Points (the first ${list.length} of ${count})`);
+    }
+
+    function pointKey(ev, index) {
+      const arrows = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      if (arrows[ev.key]) {
+        const [dx, dy] = arrows[ev.key];
+        command({ cmd: 'nudge', index, dx, dy, fine: ev.shiftKey });
+      } else if (ev.key === 'Delete' || ev.key === 'Backspace') {
+        command({ cmd: 'delete', index });
+      } else {
+        return;
+      }
+      ev.preventDefault();
+    }
+
+    function placeRing() {
+      const focused = document.activeElement;
+      if (!focused || focused.parentElement !== points) { ring.hidden = true; return; }
+      const at = page.handles()[Number(focused.dataset.index)];
+      if (!at) { ring.hidden = true; return; }
+      ring.style.left = at[0] + 'px';
+      ring.style.top = at[1] + 'px';
+      ring.hidden = false;
+    }
+
+    // One native control per declaration: range, number, checkbox, radio group, select, button.
+    function makeControl(c) {
+      const id = 'a11y-control-' + c.name;
+      const wrap = el('div', { class: 'a11y-control' });
+      const set = (value) => command({ cmd: 'control', name: c.name, value });
+      const help = c.help ? el('span', { id: id + '-help', class: 'a11y-help' }, c.help) : null;
+      let input;
+      if (c.kind === 'choice' || c.kind === 'menu') {
+        if (c.kind === 'choice') {
+          input = el('fieldset', { id });
+          input.append(el('legend', {}, c.label));
+          c.choices.forEach((label, i) => {
+            const radio = el('input', { type: 'radio', name: id, id: `${id}-${i}`, value: String(i) });
+            radio.addEventListener('change', () => set(i));
+            const l = el('label', { for: `${id}-${i}` }, label);
+            input.append(radio, l);
+          });
+          wrap.append(input);
+        } else {
+          input = el('select', { id });
+          c.choices.forEach((label, i) => input.append(el('option', { value: String(i) }, label)));
+          input.addEventListener('change', () => set(Number(input.value)));
+          wrap.append(el('label', { for: id }, c.label), input);
+        }
+      } else if (c.kind === 'button') {
+        input = el('button', { type: 'button', id }, c.label);
+        input.addEventListener('click', () => set(1));
+        wrap.append(input);
+      } else {
+        const checkbox = c.kind === 'checkbox';
+        input = el('input', { id, type: checkbox ? 'checkbox' : c.kind === 'slider' ? 'range' : 'number' });
+        if (!checkbox) for (const k of ['min', 'max', 'step']) input.setAttribute(k, String(c[k]));
+        input.addEventListener('change', () => set(checkbox ? (input.checked ? 1 : 0) : Number(input.value)));
+        wrap.append(el('label', { for: id }, c.label), input);
+      }
+      if (help) { wrap.append(help); input.setAttribute('aria-describedby', help.id); }
+      return wrap;
+    }
+
+    function showControls(list) {
+      const shape = JSON.stringify(list.map((c) => [c.name, c.kind, c.label, c.choices, c.min, c.max, c.step]));
+      rebuild(controls, shape, () => list.map(makeControl));
+      for (const c of list) {
+        const input = document.getElementById('a11y-control-' + c.name);
+        if (!input) continue;
+        if (input.tagName === 'FIELDSET') {
+          input.querySelectorAll('input').forEach((r, i) => { r.checked = i === c.value; r.disabled = !c.enabled; });
+          continue;
+        }
+        input.disabled = !c.enabled;
+        if (c.value === undefined) continue;
+        if (input.type === 'checkbox') input.checked = c.value !== 0;
+        else if (input !== document.activeElement || input.type === 'range') input.value = String(c.value);
+      }
+    }
+
+    // The non-visual way to edit: one row per point, x and y as text cells
+    // (a bad value reaches the module, which refuses it with its own message).
+    function showPointsTable(list) {
+      rebuild(pointsTable, String(list.length), () => {
+        const table = el('table');
+        table.append(el('caption', {}, 'Points: edit a coordinate and press Enter'));
+        const head = el('tr');
+        for (const h of ['point', 'x', 'y']) head.append(el('th', { scope: 'col' }, h));
+        table.append(el('thead'));
+        table.tHead.append(head);
+        const body = el('tbody');
+        for (const p of list) {
+          const row = el('tr');
+          row.append(el('th', { scope: 'row' }));
+          for (const axis of ['x', 'y']) {
+            const cell = el('input', { type: 'text', inputmode: 'decimal', id: `a11y-cell-${p.index}-${axis}`, size: '7' });
+            cell.addEventListener('change', () => {
+              const other = axis === 'x' ? 'y' : 'x';
+              const xy = { [axis]: cell.value, [other]: model.points[p.index][other] };
+              if (command({ cmd: 'move', index: p.index, ...xy })) cell.value = model.points[p.index][axis].toFixed(2);
+            });
+            const td = el('td');
+            td.append(cell);
+            row.append(td);
+          }
+          body.append(row);
+        }
+        table.append(body);
+        return [table];
+      });
+      const rows = pointsTable.querySelectorAll('tbody tr');
+      list.forEach((p, i) => {
+        rows[i].firstChild.textContent = p.name;
+        for (const axis of ['x', 'y']) {
+          const cell = document.getElementById(`a11y-cell-${p.index}-${axis}`);
+          cell.setAttribute('aria-label', `${p.name} ${axis}`);
+          if (cell !== document.activeElement) cell.value = p[axis].toFixed(2);
+        }
+      });
+    }
+
+    function showTables(list) {
+      tables.replaceChildren(...list.map((t) => {
+        const table = el('table', { 'data-id': t.id });
+        table.append(el('caption', {}, t.caption));
+        if (t.columns.length) {
+          const head = el('tr');
+          for (const c of t.columns) head.append(el('th', { scope: 'col' }, c));
+          table.append(el('thead'));
+          table.tHead.append(head);
+        }
+        const body = el('tbody');
+        for (const r of t.rows) {
+          const row = el('tr');
+          r.forEach((cell, i) => row.append(el(i === 0 ? 'th' : 'td', i === 0 ? { scope: 'row' } : {}, cell)));
+          body.append(row);
+        }
+        table.append(body);
+        return table;
+      }));
+    }
+
+    let seen = -1;
+    let dragging = false;
+    canvas.addEventListener('pointerdown', () => { dragging = true; });
+    window.addEventListener('pointerup', () => { dragging = false; seen = -1; });
+    function refresh(force) {
+      const revision = page.stateRevision();
+      if (force || revision !== seen || dragging) {
+        seen = revision;
+        model = JSON.parse(call('splinelab_a11y'));
+        description.textContent = model.description;
+        showPoints(model.points, model.point_count);
+        showControls(model.controls);
+        showPointsTable(model.points);
+        showTables(model.tables);
+      }
+      if (!ring.hidden || points.contains(document.activeElement)) placeRing();
+    }
+    refresh(true);
+    setInterval(() => {
+      refresh(false);
+      say(page.takeAnnouncement ? page.takeAnnouncement() : '');
+    }, POLL_MS);
+    page.mirror = () => model;
+    page.say = say;
+  }
+
+  globalThis.SplineLabMirror = { install };
+})();
