@@ -94,8 +94,20 @@ EM_JS(void, page_save_png, (const char* name, const unsigned char* rgba, int w, 
     if (globalThis.splinelabPage) globalThis.splinelabPage.savePng(UTF8ToString(name), HEAPU8.slice(rgba, rgba + w * h * 4), w, h);
 });
 
+EM_JS(void, page_release_focus, (), {
+    if (globalThis.splinelabPage && globalThis.splinelabPage.releaseFocus) globalThis.splinelabPage.releaseFocus();
+});
+// "Hear the curve": interleaved stereo samples, played with Web Audio.
+EM_JS(void, page_play_audio, (int sample_rate, const float* stereo, int frames), {
+    if (globalThis.splinelabPage && globalThis.splinelabPage.playAudio)
+        globalThis.splinelabPage.playAudio(sample_rate, HEAPF32.slice(stereo >> 2, (stereo >> 2) + frames * 2));
+});
+
 void serve_requests(float pixel_ratio, int framebuffer_height) {
     splinelab::ui::PlatformRequests r = g.app->take_requests();
+    if (r.release_focus) page_release_focus();
+    if (r.audio.sample_rate > 0 && r.audio.stereo.size() >= 2)
+        page_play_audio(r.audio.sample_rate, r.audio.stereo.data(), static_cast<int>(r.audio.stereo.size() / 2));
     for (const auto& f : r.files)
         page_download(f.filename.c_str(), f.mime.c_str(), f.bytes.data(), static_cast<int>(f.bytes.size()));
     if (r.toggle_fullscreen) page_toggle_fullscreen();
@@ -199,6 +211,10 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y() {
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y_command(const char* json) {
     reply_buffer() = g.app ? splinelab::ui::run_accessibility_command(*g.app, json ? json : "") : "not started";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_take_announcement() {
+    reply_buffer() = g.app ? g.app->take_announcement() : "";
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }

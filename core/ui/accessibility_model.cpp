@@ -48,35 +48,24 @@ double number_from(const state::Json& v) {
     return text.empty() || !end || *end != '\0' ? std::numeric_limits<double>::quiet_NaN() : d;
 }
 
-// ---- TEMPORARY until a11y-core's API is merged (Demo::handle_name/role,
-// App::select_handle/move_handle/add_handle/delete_handle/describe).
-std::string handle_name(const Demo&, std::size_t i) { return "P" + std::to_string(i); }
-std::string handle_role(const Demo&, std::size_t) { return "point"; }
-int selected_handle(const App&) { return -1; }
-void select_handle(App&, int) {}
-std::string describe(App& app) { return app.demo_info().summary; }
-Result<void> move_handle(App&, std::size_t, glm::dvec2) { return make_error("moving a point needs the core's move_handle"); }
-Result<void> add_handle(App&, glm::dvec2) { return make_error("adding a point needs the core's add_handle"); }
-Result<void> delete_handle(App&, std::size_t) { return make_error("deleting a point needs the core's delete_handle"); }
-
 }  // namespace
 
 std::string accessibility_json(App& app) {
     Demo& demo = app.demo();
-    const auto handles = demo.handles(app.overlay_values());
+    const std::vector<HandleInfo> handles = app.handle_infos();
     state::Json points = state::Json::array();
     for (std::size_t i = 0; i < handles.size() && i < kMirrorMaxRows; ++i) {
-        const glm::dvec2 p = handles[i];
-        points.push_back({{"index", i}, {"name", handle_name(demo, i)}, {"role", handle_role(demo, i)},
-                          {"x", p.x}, {"y", p.y}, {"value", "x " + two_decimals(p.x) + ", y " + two_decimals(p.y)},
-                          {"selected", selected_handle(app) == static_cast<int>(i)}});
+        const HandleInfo& h = handles[i];
+        const glm::dvec2 p = h.world;
+        points.push_back({{"index", h.index}, {"name", h.name}, {"role", h.role}, {"x", p.x}, {"y", p.y},
+                          {"value", "x " + two_decimals(p.x) + ", y " + two_decimals(p.y)}, {"selected", h.selected}});
     }
     state::Json tables = state::Json::array();
     for (const ResultTable& t : demo.tables()) tables.push_back(result_table_json(t));
     if (auto joints = joints_table(demo)) tables.push_back(result_table_json(*joints));
     state::Json keys = state::Json::array();
     for (const KeyBinding& k : app.key_map().bindings()) keys.push_back({{"key", key_name(k.key)}, {"label", k.label}});
-    const state::Json out = {{"title", app.demo_info().title}, {"description", describe(app)},
+    const state::Json out = {{"title", app.demo_info().title}, {"description", app.describe()},
                              {"revision", app.state_revision()}, {"points", std::move(points)},
                              {"point_count", handles.size()}, {"controls", state::Json::parse(app.controls_json())},
                              {"tables", std::move(tables)}, {"keys", std::move(keys)}};
@@ -100,26 +89,28 @@ std::string run_accessibility_command(App& app, const std::string& json) {
     const auto ui = static_cast<std::size_t>(i);
     Result<void> done;
     if (what == "select") {
-        select_handle(app, static_cast<int>(i));
+        app.select_handle(static_cast<int>(i));
     } else if (what == "move") {
-        done = move_handle(app, ui, {field("x"), field("y")});
+        done = app.move_handle(ui, {field("x"), field("y")});
     } else if (what == "nudge") {
         // World steps for the mirror's arrow keys (the canvas's own arrow
         // keys are the core's, which follow the grid).
         const double step = cmd.value("fine", false) ? 0.01 : 0.1;
-        select_handle(app, static_cast<int>(i));
-        done = move_handle(app, ui, handles[ui] + step * glm::dvec2(field("dx"), field("dy")));
+        app.select_handle(static_cast<int>(i));
+        done = app.move_handle(ui, handles[ui] + step * glm::dvec2(field("dx"), field("dy")));
     } else if (what == "add") {
-        done = add_handle(app, {field("x"), field("y")});
+        done = app.add_handle({field("x"), field("y")});
     } else if (what == "delete") {
-        done = delete_handle(app, ui);
+        done = app.delete_handle(ui);
     } else if (what == "control") {
         if (!cmd.contains("name") || !cmd["name"].is_string()) return "a control command needs a \"name\"";
         done = app.set_control(cmd["name"].get<std::string>(), field("value"));
     } else {
         return "unknown mirror command \"" + what.substr(0, 40) + "\"";
     }
-    return done ? std::string() : done.error();
+    if (done) return {};
+    app.show_notice("Not changed: " + done.error() + ".");  // the canvas says what the live region says
+    return done.error();
 }
 
 }  // namespace splinelab::ui

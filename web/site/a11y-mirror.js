@@ -48,7 +48,7 @@
     // Runs a command; a refusal is spoken (the canvas shows the same notice).
     const command = (cmd) => {
       const error = call('splinelab_a11y_command', JSON.stringify(cmd));
-      say(error ? 'Not changed: ' + error : '');
+      say(error ? 'Not changed: ' + error + '.' : '');
       refresh(true);
       return error;
     };

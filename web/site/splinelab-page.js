@@ -62,6 +62,23 @@
     c.toBlob((blob) => blob && page.download(name, 'image/png', blob), 'image/png');
   };
 
+  // "Hear the curve": the module's samples (interleaved L/R) through Web Audio.
+  let audio = null;
+  page.playAudio = (rate, stereo) => {
+    const Context = globalThis.AudioContext || globalThis.webkitAudioContext;
+    if (!Context) return;
+    audio = audio || new Context();
+    const frames = stereo.length >> 1;
+    const buffer = audio.createBuffer(2, frames, rate);
+    const left = buffer.getChannelData(0), right = buffer.getChannelData(1);
+    for (let i = 0; i < frames; ++i) { left[i] = stereo[2 * i]; right[i] = stereo[2 * i + 1]; }
+    const source = audio.createBufferSource();
+    source.buffer = buffer;
+    source.connect(audio.destination);
+    audio.resume().then(() => source.start()).catch(() => {});
+    page.lastAudio = { rate, frames };  // for the tests
+  };
+
   const probe = document.createElement('canvas');
   if (!probe.getContext('webgl2')) {
     fail('Spline Lab needs WebGL 2, which this browser does not provide (or has turned off).');
@@ -135,6 +152,7 @@
     page.frameCount = () => mod.ccall('splinelab_frame_count', 'number', [], []);
     page.stateRevision = () => mod.ccall('splinelab_state_revision', 'number', [], []);
     page.notice = () => call('splinelab_notice');
+    page.takeAnnouncement = () => call('splinelab_take_announcement');
     page.frameMs = () => mod.ccall('splinelab_frame_ms', 'number', [], []);
     page.heapBytes = () => mod.ccall('splinelab_heap_bytes', 'number', [], []);
     // Milestones since navigation start, for the budget test's report.
