@@ -1,6 +1,7 @@
 // Spline Lab in the browser: SDL2 + WebGL 2 through Emscripten, running the
 // shared UI layer. The page's JS (web/splinelab-page.js) creates the module and
 // calls main with key=value options taken from the URL.
+#include <algorithm>
 #include <cfloat>
 #include <cstdio>
 #include <memory>
@@ -60,6 +61,28 @@ struct TouchMouse {
     }
 };
 
+// ImGui 1.86 samples each key as held or not once per frame, so a key that
+// goes down and up between two frames (a quick tap on a busy machine) would
+// never be seen pressed: its key-up is held back to the next frame.
+struct KeyTaps {
+    std::vector<SDL_Event> held_ups;
+    std::vector<SDL_Scancode> down_this_frame;
+
+    void begin_frame() {
+        for (SDL_Event& e : held_ups) ImGui_ImplSDL2_ProcessEvent(&e);
+        held_ups.clear();
+        down_this_frame.clear();
+    }
+    // True if the event is held back for the next frame.
+    bool hold(const SDL_Event& ev) {
+        if (ev.type == SDL_KEYDOWN) down_this_frame.push_back(ev.key.keysym.scancode);
+        if (ev.type != SDL_KEYUP) return false;
+        const bool tapped = std::find(down_this_frame.begin(), down_this_frame.end(), ev.key.keysym.scancode) != down_this_frame.end();
+        if (tapped) held_ups.push_back(ev);
+        return tapped;
+    }
+};
+
 struct WebApp {
     SDL_Window* window = nullptr;
     std::unique_ptr<splinelab::ui::App> app;
@@ -67,6 +90,7 @@ struct WebApp {
     int css_width = 0, css_height = 0;
     unsigned frames = 0;
     TouchMouse touch;
+    KeyTaps taps;
     // CPU time of the frame's own work (update, tessellation, ImGui), over the
     // last 120 frames: the budget the browser tests and BENCHMARKS.md report.
     double frame_ms[120] = {};
@@ -139,7 +163,9 @@ void frame() {
     int ww = 0, wh = 0, fw = 0, fh = 0;
     SDL_GetWindowSize(g.window, &ww, &wh);
     SDL_Event ev;
+    g.taps.begin_frame();
     while (SDL_PollEvent(&ev)) {
+        if (g.taps.hold(ev)) continue;
         ImGui_ImplSDL2_ProcessEvent(&ev);
         g.touch.handle(ev, ww, wh);
     }
