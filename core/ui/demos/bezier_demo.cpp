@@ -12,6 +12,7 @@
 #include "math/bezier.hpp"
 #include "math/closest_point.hpp"
 #include "ui/curve_demo.hpp"
+#include "ui/description.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
@@ -74,6 +75,7 @@ public:
         bind({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, "The parameter (u on a path) of the marked point."},
              &Doc::t)
             .range = [this] { return ControlRange{0.0, end()}; };
+        mark_parameter_control();
         // Not declare_parameter: its key p is the polygon overlay's here.
         add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs t along the curve, looping."},
                     [this] { return playing_ ? 1.0 : 0.0; }, [this](double v) { playing_ = v != 0.0; });
@@ -170,6 +172,11 @@ public:
     }
 
     std::vector<glm::dvec2> handles(const Overlays&) const override { return scene().points; }
+
+    std::string describe_scene(const Overlays&) const override {
+        return doc_.spline_mode ? bezier_path_sentence(doc_.spline.points.size(), doc_.spline.joints)
+                                : bezier_curve_sentence(doc_.curve.points);
+    }
 
 private:
     // [SECTION] canvas
