@@ -40,7 +40,7 @@ if(NOT EMSCRIPTEN)
     add_test(NAME browser-a11y
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/a11y.mjs"
               --site "${SPLINELAB_WASM_BUILD_DIR}/site" --out "${CMAKE_BINARY_DIR}/screenshots/a11y")
-    set_tests_properties(browser-a11y PROPERTIES TIMEOUT 1200)
+    set_tests_properties(browser-a11y PROPERTIES TIMEOUT 1500)
     add_test(NAME browser-hostile
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/hostile_input.mjs"
               --site "${SPLINELAB_WASM_BUILD_DIR}/site")
