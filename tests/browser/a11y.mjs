@@ -94,8 +94,9 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
   await page.keyboard.press('Shift+ArrowUp');
   await waitFrames(frame, 2);
   assert.notDeepEqual(await getState(frame), stateBefore, `${what}: arrow keys on ${point.id} did not change the state`);
-  await frame.waitForFunction(() => document.getElementById('a11y-live').textContent.trim().length > 0, null, { timeout: 3000 })
-    .catch(() => { throw new Error(`${what}: no announcement in the live region`); });
+  // The live region speaks the core's announcement of this move (not an older refusal).
+  await frame.waitForFunction(() => /moved|P\d/.test(document.getElementById('a11y-live').textContent), null, { timeout: 10000 })
+    .catch(async () => { throw new Error(`${what}: no announcement in the live region: "${await frame.locator('#a11y-live').textContent()}"`); });
   // A control through its mirror; Play is left alone (reduced motion).
   const usable = (i) => i.inControls && !/play/.test(i.id) && i.tag !== 'BUTTON';
   const hasUsable = await frame.evaluate(() => [...document.querySelectorAll('#a11y-controls input, #a11y-controls select')]
