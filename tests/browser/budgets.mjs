@@ -42,8 +42,10 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
-const FIRST_VISIT_KIB = 640;  // 622 KiB measured with the declarative demo model (issue 11's goal is 450)
-const MODULE_KIB = 575;  // 560 KiB measured with the declarative demo model (issue 11's goal is 400)
+// 642 / 575 KiB measured with issue 9's accessibility (core keyboard and description code in the
+// module; the page's mirror script and styles, 5 KiB gzip); 622 / 560 before it. Issue 11's goals are 450 / 400.
+const FIRST_VISIT_KIB = 650;
+const MODULE_KIB = 585;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
