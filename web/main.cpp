@@ -1,6 +1,7 @@
 // Spline Lab in the browser: SDL2 + WebGL 2 through Emscripten, running the
 // shared UI layer. The page's JS (web/splinelab-page.js) creates the module and
 // calls main with key=value options taken from the URL.
+#include <algorithm>
 #include <cfloat>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <imgui_impl_opengl3.h>
 #include <imgui_impl_sdl.h>
 
+#include "ui/accessibility_model.hpp"
 #include "ui/app.hpp"
 #include "ui/draw_fingerprint.hpp"
 #include "ui/thumbnail.hpp"
@@ -61,6 +63,28 @@ struct TouchMouse {
     }
 };
 
+// ImGui 1.86 samples each key as held or not once per frame, so a key that
+// goes down and up between two frames (a quick tap on a busy machine) would
+// never be seen pressed: its key-up is held back to the next frame.
+struct KeyTaps {
+    std::vector<SDL_Event> held_ups;
+    std::vector<SDL_Scancode> down_this_frame;
+
+    void begin_frame() {
+        for (SDL_Event& e : held_ups) ImGui_ImplSDL2_ProcessEvent(&e);
+        held_ups.clear();
+        down_this_frame.clear();
+    }
+    // True if the event is held back for the next frame.
+    bool hold(const SDL_Event& ev) {
+        if (ev.type == SDL_KEYDOWN) down_this_frame.push_back(ev.key.keysym.scancode);
+        if (ev.type != SDL_KEYUP) return false;
+        const bool tapped = std::find(down_this_frame.begin(), down_this_frame.end(), ev.key.keysym.scancode) != down_this_frame.end();
+        if (tapped) held_ups.push_back(ev);
+        return tapped;
+    }
+};
+
 struct WebApp {
     SDL_Window* window = nullptr;
     std::unique_ptr<splinelab::ui::App> app;
@@ -68,6 +92,7 @@ struct WebApp {
     int css_width = 0, css_height = 0;
     unsigned frames = 0;
     TouchMouse touch;
+    KeyTaps taps;
     // CPU time of the frame's own work (update, tessellation, ImGui), over the
     // last 120 frames: the budget the browser tests and BENCHMARKS.md report.
     double frame_ms[120] = {};
@@ -99,7 +124,19 @@ EM_JS(void, page_save_png, (const char* name, const unsigned char* rgba, int w, 
     if (globalThis.splinelabPage) globalThis.splinelabPage.savePng(UTF8ToString(name), HEAPU8.slice(rgba, rgba + w * h * 4), w, h);
 });
 
+EM_JS(void, page_release_focus, (), {
+    if (globalThis.splinelabPage && globalThis.splinelabPage.releaseFocus) globalThis.splinelabPage.releaseFocus();
+});
+// "Hear the curve": interleaved stereo samples, played with Web Audio.
+EM_JS(void, page_play_audio, (int sample_rate, const float* stereo, int frames), {
+    if (globalThis.splinelabPage && globalThis.splinelabPage.playAudio)
+        globalThis.splinelabPage.playAudio(sample_rate, HEAPF32.slice(stereo >> 2, (stereo >> 2) + frames * 2));
+});
+
 void serve_requests(const splinelab::ui::PlatformRequests& r, float pixel_ratio, int framebuffer_height) {
+    if (r.release_focus) page_release_focus();
+    if (r.audio.sample_rate > 0 && r.audio.stereo.size() >= 2)
+        page_play_audio(r.audio.sample_rate, r.audio.stereo.data(), static_cast<int>(r.audio.stereo.size() / 2));
     for (const auto& f : r.files)
         page_download(f.filename.c_str(), f.mime.c_str(), f.bytes.data(), static_cast<int>(f.bytes.size()));
     if (r.toggle_fullscreen) page_toggle_fullscreen();
@@ -131,7 +168,9 @@ void frame() {
     int ww = 0, wh = 0, fw = 0, fh = 0;
     SDL_GetWindowSize(g.window, &ww, &wh);
     SDL_Event ev;
+    g.taps.begin_frame();
     while (SDL_PollEvent(&ev)) {
+        if (g.taps.hold(ev)) continue;
         ImGui_ImplSDL2_ProcessEvent(&ev);
         g.touch.handle(ev, ww, wh);
     }
@@ -201,6 +240,20 @@ EMSCRIPTEN_KEEPALIVE double splinelab_frame_ms() {
 EMSCRIPTEN_KEEPALIVE double splinelab_heap_bytes() { return double(__builtin_wasm_memory_size(0)) * 65536.0; }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_notice() {
     reply_buffer() = g.app ? g.app->visible_notice() : "";
+    return reply_buffer().c_str();
+}
+// The accessible mirror (web/site/a11y-mirror.js): the scene as data, its
+// commands, and the newest announcement for the live region.
+EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y() {
+    reply_buffer() = g.app ? splinelab::ui::accessibility_json(*g.app) : "{}";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y_command(const char* json) {
+    reply_buffer() = g.app ? splinelab::ui::run_accessibility_command(*g.app, json ? json : "") : "not started";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_take_announcement() {
+    reply_buffer() = g.app ? g.app->take_announcement() : "";
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }

@@ -62,6 +62,23 @@
     c.toBlob((blob) => blob && page.download(name, 'image/png', blob), 'image/png');
   };
 
+  // "Hear the curve": the module's samples (interleaved L/R) through Web Audio.
+  let audio = null;
+  page.playAudio = (rate, stereo) => {
+    const Context = globalThis.AudioContext || globalThis.webkitAudioContext;
+    if (!Context) return;
+    audio = audio || new Context();
+    const frames = stereo.length >> 1;
+    const buffer = audio.createBuffer(2, frames, rate);
+    const left = buffer.getChannelData(0), right = buffer.getChannelData(1);
+    for (let i = 0; i < frames; ++i) { left[i] = stereo[2 * i]; right[i] = stereo[2 * i + 1]; }
+    const source = audio.createBufferSource();
+    source.buffer = buffer;
+    source.connect(audio.destination);
+    audio.resume().then(() => source.start()).catch(() => {});
+    page.lastAudio = { rate, frames };  // for the tests
+  };
+
   const probe = document.createElement('canvas');
   if (!probe.getContext('webgl2')) {
     fail('Spline Lab needs WebGL 2, which this browser does not provide (or has turned off).');
@@ -77,6 +94,15 @@
   if (embedded) args.push('embed=1');
   // Focus for keyboard shortcuts, without scrolling the page under the finger.
   canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
+  // No keyboard trap (WCAG 2.1.2): SDL cancels Tab on the canvas; it never
+  // sees it, so Tab and Shift+Tab move on to the mirror and the page.
+  window.addEventListener('keydown', (e) => { if (e.key === 'Tab' && e.target === canvas) e.stopImmediatePropagation(); }, true);
+  // Escape with nothing to cancel (the module decides): out of the canvas.
+  page.releaseFocus = () => {
+    const next = document.getElementById('explanation');
+    if (next && !embedded) next.focus();
+    else canvas.blur();
+  };
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   const bridge = globalThis.SplineLabEmbed ? SplineLabEmbed.install(page, query) : null;
 
@@ -126,6 +152,7 @@
     page.frameCount = () => mod.ccall('splinelab_frame_count', 'number', [], []);
     page.stateRevision = () => mod.ccall('splinelab_state_revision', 'number', [], []);
     page.notice = () => call('splinelab_notice');
+    page.takeAnnouncement = () => call('splinelab_take_announcement');
     page.frameMs = () => mod.ccall('splinelab_frame_ms', 'number', [], []);
     page.heapBytes = () => mod.ccall('splinelab_heap_bytes', 'number', [], []);
     // Milestones since navigation start, for the budget test's report.
@@ -140,6 +167,8 @@
     if (!status.classList.contains('error')) status.hidden = true;
     page.ready = true;
     if (globalThis.SplineLabShare) SplineLabShare.install(page);
+    // A fault in the mirror must not take the demo down with it.
+    try { if (globalThis.SplineLabMirror) SplineLabMirror.install(page); } catch (e) { console.error('accessible mirror: ' + e.message); }
     followEdits();
     if (bridge) bridge.ready(demo);
   }).catch((err) => fail('The demo could not start: ' + (err && err.message ? err.message : err)));

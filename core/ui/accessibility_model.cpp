@@ -1,0 +1,116 @@
+#include "accessibility_model.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+
+#include "continuity_panel.hpp"
+
+namespace splinelab::ui {
+
+namespace {
+
+std::string two_decimals(double v) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.2f", std::abs(v) < 0.005 ? 0.0 : v);  // no "-0.00"
+    return buf;
+}
+
+// The continuity inspector's joints as a result table, so the page shows the
+// same verdicts the panel does.
+std::optional<ResultTable> joints_table(const Demo& demo) {
+    const auto curve = demo.inspected_curve();
+    if (!curve) return std::nullopt;
+    ResultTable t{"joints", "Continuity at the joints", {"joint", "u", "class", "C0", "C1", "C2", "G1", "G2", "angle"}, {}};
+    const auto joints = curve->joints();
+    if (joints.empty()) t.caption += ": none, the curve is one polynomial piece";
+    for (std::size_t j = 0; j < joints.size() && j < kMirrorMaxRows; ++j) {
+        const ContinuityReport& c = joints[j].continuity;
+        std::vector<std::string> row{"Joint " + std::to_string(j + 1), format_cell(joints[j].u, "%.3g"), continuity_label(c)};
+        for (bool v : {c.c0, c.c1, c.c2, c.g1, c.g2}) row.emplace_back(v ? "yes" : "no");
+        row.push_back(format_cell(c.tangent_angle * 57.29577951308232, "%.2f°"));
+        t.rows.push_back(std::move(row));
+    }
+    return t;
+}
+
+// A number from the mirror: a JSON number, or the text of a table cell
+// (anything but a whole finite number becomes NaN, which move_handle refuses
+// with the state reader's message).
+double number_from(const state::Json& v) {
+    if (v.is_number()) return v.get<double>();
+    if (!v.is_string()) return std::numeric_limits<double>::quiet_NaN();
+    const std::string text = v.get<std::string>();
+    char* end = nullptr;
+    const double d = std::strtod(text.c_str(), &end);
+    while (end && (*end == ' ' || *end == '\t')) ++end;
+    return text.empty() || !end || *end != '\0' ? std::numeric_limits<double>::quiet_NaN() : d;
+}
+
+}  // namespace
+
+std::string accessibility_json(App& app) {
+    Demo& demo = app.demo();
+    const std::vector<HandleInfo> handles = app.handle_infos();
+    state::Json points = state::Json::array();
+    for (std::size_t i = 0; i < handles.size() && i < kMirrorMaxRows; ++i) {
+        const HandleInfo& h = handles[i];
+        const glm::dvec2 p = h.world;
+        points.push_back({{"index", h.index}, {"name", h.name}, {"role", h.role}, {"x", p.x}, {"y", p.y},
+                          {"value", "x " + two_decimals(p.x) + ", y " + two_decimals(p.y)}, {"selected", h.selected}});
+    }
+    state::Json tables = state::Json::array();
+    for (const ResultTable& t : demo.tables()) tables.push_back(result_table_json(t));
+    if (auto joints = joints_table(demo)) tables.push_back(result_table_json(*joints));
+    state::Json keys = state::Json::array();
+    for (const KeyBinding& k : app.key_map().bindings()) keys.push_back({{"key", key_name(k.key)}, {"label", k.label}});
+    const state::Json out = {{"title", app.demo_info().title}, {"description", app.describe()},
+                             {"revision", app.state_revision()}, {"points", std::move(points)},
+                             {"point_count", handles.size()}, {"controls", state::Json::parse(app.controls_json())},
+                             {"tables", std::move(tables)}, {"keys", std::move(keys)}};
+    return out.dump();
+}
+
+std::string run_accessibility_command(App& app, const std::string& json) {
+    const state::Json cmd = state::Json::parse(json, nullptr, false);
+    if (!cmd.is_object() || !cmd.contains("cmd") || !cmd["cmd"].is_string()) return "a mirror command must be an object with \"cmd\"";
+    const std::string what = cmd["cmd"].get<std::string>();
+    const auto index = [&]() -> long {
+        const auto it = cmd.find("index");
+        return it != cmd.end() && it->is_number_integer() ? it->get<long>() : -1;
+    };
+    const auto field = [&](const char* key) { return cmd.contains(key) ? number_from(cmd[key]) : std::numeric_limits<double>::quiet_NaN(); };
+    const long i = index();
+    const auto handles = app.demo().handles(app.overlay_values());
+    const std::size_t count = handles.size();
+    const bool needs_index = what == "select" || what == "move" || what == "nudge" || what == "delete";
+    if (needs_index && (i < 0 || static_cast<std::size_t>(i) >= count)) return "no point " + std::to_string(i) + " in this scene";
+    const auto ui = static_cast<std::size_t>(i);
+    Result<void> done;
+    if (what == "select") {
+        app.select_handle(static_cast<int>(i));
+    } else if (what == "move") {
+        done = app.move_handle(ui, {field("x"), field("y")});
+    } else if (what == "nudge") {
+        // World steps for the mirror's arrow keys (the canvas's own arrow
+        // keys are the core's, which follow the grid).
+        const double step = cmd.value("fine", false) ? 0.01 : 0.1;
+        app.select_handle(static_cast<int>(i));
+        done = app.move_handle(ui, handles[ui] + step * glm::dvec2(field("dx"), field("dy")));
+    } else if (what == "add") {
+        done = app.add_handle({field("x"), field("y")});
+    } else if (what == "delete") {
+        done = app.delete_handle(ui);
+    } else if (what == "control") {
+        if (!cmd.contains("name") || !cmd["name"].is_string()) return "a control command needs a \"name\"";
+        done = app.set_control(cmd["name"].get<std::string>(), field("value"));
+    } else {
+        return "unknown mirror command \"" + what.substr(0, 40) + "\"";
+    }
+    if (done) return {};
+    app.show_notice("Not changed: " + done.error() + ".");  // the canvas says what the live region says
+    return done.error();
+}
+
+}  // namespace splinelab::ui
