@@ -67,4 +67,38 @@ inline constexpr double kMaxCardinalTension = 4.0;
 // Cardinal knot exponent alpha: 0 uniform, 0.5 centripetal, 1 chordal.
 inline constexpr double kMaxAlpha = 1.0;
 
+// [SECTION] The animation lecture's 2D scenes (inverse-kinematics,
+// blend-shapes, skinning: core/state/scenes/).
+// Seconds of an animated scene; "time" runs from 0 to its "duration".
+inline constexpr double kMinAnimationDuration = 0.5;
+inline constexpr double kMaxAnimationDuration = 60.0;
+// Keys of one keyed curve or keyed poses: each evaluation searches them.
+inline constexpr std::size_t kMaxAnimationKeys = 64;
+// Joint and bone angles in degrees, relative to the previous link; limits
+// spanning all 360 degrees make a free joint.
+inline constexpr double kMaxJointAngle = 180.0;
+// Links of a kinematic chain, and their lengths.
+inline constexpr std::size_t kMinChainLinks = 2;
+inline constexpr std::size_t kMaxChainLinks = 6;
+inline constexpr double kMinLinkLength = 0.01;
+inline constexpr double kMaxLinkLength = 1000.0;
+// IK iterations per solve (a frame solves once), and the damping lambda of
+// damped least squares (a length: 0 is the plain pseudo-inverse).
+inline constexpr int kMaxIkIterations = 1000;
+inline constexpr double kMaxIkDamping = 10.0;
+// Blend shapes: targets, points per shape, strokes, and the weights keyed
+// (beyond [0, 1] a target exaggerates or inverts).
+inline constexpr std::size_t kMaxBlendTargets = 4;
+inline constexpr std::size_t kMaxShapePoints = 2000;
+inline constexpr std::size_t kMaxShapeStrokes = 64;
+inline constexpr double kMinBlendWeight = -2.0;
+inline constexpr double kMaxBlendWeight = 3.0;
+// Skinning: bones of the arm, vertex rows along the strip, and the falloff
+// (a blend half-width at each joint, as a fraction of the shorter bone).
+inline constexpr std::size_t kMinSkinBones = 2;
+inline constexpr std::size_t kMaxSkinBones = 3;
+inline constexpr int kMinSkinRows = 4;
+inline constexpr int kMaxSkinRows = 400;
+inline constexpr double kMaxSkinFalloff = 0.5;
+
 }  // namespace splinelab::state::limits

@@ -44,7 +44,27 @@ const std::map<std::string, double>& limit_values() {
         {"kMaxSubdivisionLevels", limits::kMaxSubdivisionLevels},
         {"kMaxFourPointTension", limits::kMaxFourPointTension},
         {"kMaxCardinalTension", limits::kMaxCardinalTension},
-        {"kMaxAlpha", limits::kMaxAlpha}};
+        {"kMaxAlpha", limits::kMaxAlpha},
+        {"kMinAnimationDuration", limits::kMinAnimationDuration},
+        {"kMaxAnimationDuration", limits::kMaxAnimationDuration},
+        {"kMaxAnimationKeys", double(limits::kMaxAnimationKeys)},
+        {"kMaxJointAngle", limits::kMaxJointAngle},
+        {"kMinChainLinks", double(limits::kMinChainLinks)},
+        {"kMaxChainLinks", double(limits::kMaxChainLinks)},
+        {"kMinLinkLength", limits::kMinLinkLength},
+        {"kMaxLinkLength", limits::kMaxLinkLength},
+        {"kMaxIkIterations", limits::kMaxIkIterations},
+        {"kMaxIkDamping", limits::kMaxIkDamping},
+        {"kMaxBlendTargets", double(limits::kMaxBlendTargets)},
+        {"kMaxShapePoints", double(limits::kMaxShapePoints)},
+        {"kMaxShapeStrokes", double(limits::kMaxShapeStrokes)},
+        {"kMinBlendWeight", limits::kMinBlendWeight},
+        {"kMaxBlendWeight", limits::kMaxBlendWeight},
+        {"kMinSkinBones", double(limits::kMinSkinBones)},
+        {"kMaxSkinBones", double(limits::kMaxSkinBones)},
+        {"kMinSkinRows", limits::kMinSkinRows},
+        {"kMaxSkinRows", limits::kMaxSkinRows},
+        {"kMaxSkinFalloff", limits::kMaxSkinFalloff}};
     return values;
 }
 

@@ -1,0 +1,62 @@
+#include "skinning.hpp"
+
+namespace splinelab::state {
+namespace {
+
+const std::vector<std::pair<const char*, SkinningMethod>> kMethods = {
+    {"linear", SkinningMethod::LinearBlend}, {"dual-quaternion", SkinningMethod::DualQuaternion}};
+
+}  // namespace
+
+Result<SkinningDoc> read_skinning(const Json& fields) {
+    if (auto ok = check_known_fields(fields, known_fields({"lengths", "width", "rows", "falloff", "method", "keys",
+                                                           "duration"}));
+        !ok)
+        return ok.failure();
+    SkinningDoc doc;
+    SkinningScene& s = doc.scene;
+    auto lengths = read_numbers(fields, "lengths", limits::kMinLinkLength, limits::kMaxLinkLength, limits::kMaxSkinBones);
+    if (!lengths) return lengths.failure();
+    if (lengths->size() < limits::kMinSkinBones)
+        return make_error(ErrorCode::too_few_points,
+                          "\"lengths\" needs " + std::to_string(limits::kMinSkinBones) + " or " +
+                              std::to_string(limits::kMaxSkinBones) + " bones, got " + std::to_string(lengths->size()),
+                          "lengths");
+    s.lengths = lengths.value();
+    auto width = read_number(fields, "width", 0.5, limits::kMinLinkLength, limits::kMaxLinkLength);
+    if (!width) return width.failure();
+    auto rows = read_int(fields, "rows", 41, limits::kMinSkinRows, limits::kMaxSkinRows);
+    if (!rows) return rows.failure();
+    auto falloff = read_number(fields, "falloff", 0.3, 0.0, limits::kMaxSkinFalloff);
+    if (!falloff) return falloff.failure();
+    auto method = read_choice(fields, "method", SkinningMethod::LinearBlend, kMethods);
+    if (!method) return method.failure();
+    s.width = width.value();
+    s.rows = rows.value();
+    s.falloff = falloff.value();
+    s.method = method.value();
+    auto clock = read_clock(fields, 4.0);
+    if (!clock) return clock.failure();
+    doc.duration = clock->duration;
+    doc.time = clock->time;
+    if (!fields.contains("keys")) return make_error(ErrorCode::invalid, "missing field \"keys\"", "keys");
+    auto keys = read_keyed_poses(fields, "keys", s.lengths.size(), -limits::kMaxJointAngle, limits::kMaxJointAngle,
+                                 doc.duration);
+    if (!keys) return keys.failure();
+    s.keys = keys.value();
+    return doc;
+}
+
+Json write_skinning(const SkinningDoc& doc) {
+    const SkinningScene& s = doc.scene;
+    Json fields = {{"lengths", s.lengths},
+                   {"width", s.width},
+                   {"rows", s.rows},
+                   {"falloff", s.falloff},
+                   {"method", choice_name(s.method, kMethods)},
+                   {"keys", write_keyed_poses(s.keys)}};
+    write_clock(fields, {doc.duration, doc.time});
+    return fields;
+}
+
+}  // namespace splinelab::state

@@ -1,0 +1,250 @@
+// Inverse kinematics: a planar chain with joint limits reaches for a
+// draggable goal, by cyclic coordinate descent or damped least squares, one
+// iteration at a time or to convergence. Animated either by keyed joint
+// angles (forward kinematics between the keys) or by a goal that moves along
+// a spline, with IK solving every frame.
+#include <algorithm>
+#include <cmath>
+
+#include "animation_timing.hpp"
+#include "chain_drawing.hpp"
+#include "state/scenes/inverse_kinematics.hpp"
+#include "ui/function_plot.hpp"
+#include "ui/handles.hpp"
+#include "ui/scene_demo.hpp"
+#include "ui/tessellate.hpp"
+
+namespace splinelab::ui {
+namespace {
+
+using state::IkAnimation;
+using Doc = state::InverseKinematicsDoc;
+using PathKey = std::pair<std::vector<glm::dvec2>, double>;  // the goal path's keys and duration
+
+enum Overlay : std::size_t { reach, limits, jacobian, path };
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kShownDamping = 2.0;  // the slider's range; the state format allows up to kMaxIkDamping
+
+// The goal's motion: a Catmull-Rom path through the keys at constant speed (the keyframe demo's timing).
+std::optional<anim::KeyframeMotion> goal_motion(const PathKey& key) {
+    auto m = anim::KeyframeMotion::build(key.first, anim::Interpolation::CatmullRom, anim::Timing::ArcLength, key.second);
+    return m ? std::optional<anim::KeyframeMotion>(std::move(m).value()) : std::nullopt;
+}
+
+class InverseKinematicsDemo final : public SceneDemo<Doc> {
+public:
+    InverseKinematicsDemo() {
+        doc_.scene.links = {{2.0, -180, 180}, {1.6, -150, 150}, {1.2, -150, 150}};
+        doc_.scene.angles = {30, 40, 30};
+        doc_.scene.goal = {1.5, 2.5};
+        add_control({"method", "Method", ControlKind::choice, 0, 1, 1, {"CCD", "Damped least squares"},
+                     "Cyclic coordinate descent turns one joint at a time; DLS moves all joints along the Jacobian.", 'm'},
+                    [this] { return double(doc_.scene.method); },
+                    [this](double v) { doc_.scene.method = IkMethod(int(v)); });
+        ControlSpec damping{"damping", "damping λ", ControlKind::slider, 0, kShownDamping, 0.05, {},
+                            "Damping of least squares: 0 is the pseudo-inverse, which jumps near a straight chain."};
+        add_control(damping, [this] { return doc_.scene.damping; }, [this](double v) { doc_.scene.damping = v; })
+            .enabled = [this] { return doc_.scene.method == IkMethod::DampedLeastSquares; };
+        add_control({"iterations", "Iterations per solve", ControlKind::integer, 1, 200, 1, {},
+                     "The budget of one solve (a drag or a frame solves once)."},
+                    [this] { return double(doc_.scene.iterations); },
+                    [this](double v) { doc_.scene.iterations = int(v); });
+        add_control({"links", "Links", ControlKind::integer, double(state::limits::kMinChainLinks),
+                     double(state::limits::kMaxChainLinks), 1, {}, "How many links the chain has."},
+                    [this] { return double(doc_.scene.links.size()); }, [this](double v) { set_links(std::size_t(v)); });
+        add_control({"follow", "Solve while the goal moves", ControlKind::checkbox, 0, 1, 1, {},
+                     "Off: the goal moves alone, and Step runs one iteration.", 'c'},
+                    [this] { return doc_.scene.follow ? 1.0 : 0.0; }, [this](double v) { doc_.scene.follow = v != 0; });
+        add_button("step", "Step", "Runs one iteration of the method.", 'n', {}, [this] { run(1); });
+        add_button("solve", "Solve", "Iterates until the goal is reached or the budget is spent.", 's', {},
+                   [this] { run(doc_.scene.iterations); });
+        add_button("straighten", "Straighten", "Sets every joint angle to 0 (within its limits).", 'r', {}, [this] {
+            doc_.scene.angles = state::to_degrees(clamp_to_limits(chain(), std::vector<double>(doc_.scene.links.size())));
+        });
+        add_control({"animation", "Animation", ControlKind::choice, 0, 2, 1,
+                     {"Off", "Keyed joint angles", "Goal on a spline"},
+                     "Keyed angles: forward kinematics between poses. Goal on a spline: IK every frame.", 'a'},
+                    [this] { return double(doc_.scene.animation); },
+                    [this](double v) { set_animation(IkAnimation(int(v))); });
+        add_button("key", "Key this pose", "Stores the pose as a key at the current time.", 'k', {}, [this] { key_pose(); });
+        ControlSpec time{"time", "time", ControlKind::slider, 0, 60, 0.05, {}, "Seconds into the animation."};
+        time.format = "%.2f s";
+        declare_parameter(time, &Doc::time, [this] { return ControlRange{0.0, doc_.duration}; }, 1.0);
+    }
+
+    void panel(Canvas& canvas, const Overlays&) override {
+        const auto& r = last_.residuals;
+        PlotSpec spec{"log₁₀ residual per iteration (last solve)", 0, double(std::max<std::size_t>(r.size(), 2) - 1),
+                      -12, 1, 1, std::max(2, int(r.size()) - 1), -1, false, -1};
+        function_plot(spec, [&](int, double x) {
+            if (r.empty()) return -12.0;
+            return std::log10(std::max(r[std::min(r.size() - 1, std::size_t(std::lround(x)))], 1e-12));
+        }, canvas.theme(), canvas.ui_scale(), 100.0f * canvas.ui_scale());
+    }
+
+    std::vector<ResultTable> tables() const override {
+        ResultTable solve{"solve", "The last solve", {"", "value"}, {}};
+        solve.rows = {{"method", doc_.scene.method == IkMethod::DampedLeastSquares ? "damped least squares" : "CCD"},
+                      {"iterations", std::to_string(last_.iterations)},
+                      {"residual |g − e|", format_cell(residual(), "%.3g")},
+                      {"goal", shortfall() > 0 ? "out of reach by " + format_cell(shortfall(), "%.2f") : "within reach"}};
+        ResultTable joints{"joints", "Joint angles (degrees)", {"Joint", "angle", "min", "max"}, {}};
+        for (std::size_t i = 0; i < doc_.scene.links.size(); ++i)
+            joints.rows.push_back({"J" + std::to_string(i), format_cell(doc_.scene.angles[i], "%.1f"),
+                                   format_cell(doc_.scene.links[i].min_degrees, "%.0f"),
+                                   format_cell(doc_.scene.links[i].max_degrees, "%.0f")});
+        return {solve, joints};
+    }
+
+    void draw(Canvas& canvas, const Overlays& ov) override {
+        auto& s = doc_.scene;
+        std::vector<glm::dvec2> pts = handles({});
+        EditorOptions opts;
+        opts.allow_add = opts.allow_delete = false;
+        const bool moved = editor_.update(canvas, pts, opts).moved;
+        s.goal = pts[0];
+        std::copy(pts.begin() + 1, pts.end(), s.path.begin());
+        clamp_parameter();
+        const auto& motion = motion_.get({s.path, doc_.duration}, goal_motion);
+        if (s.animation == IkAnimation::goal_path && motion) s.goal = motion->position(doc_.time);
+        if (s.animation == IkAnimation::keyed_angles)
+            s.angles = state::to_degrees(clamp_to_limits(chain(), state::to_radians(evaluate_keyed_poses(s.poses, doc_.time))));
+        else if (s.follow && (moved || s.animation == IkAnimation::goal_path || s.goal != solved_for_)) run(s.iterations);
+
+        const Theme& th = canvas.theme();
+        const float px = canvas.ui_scale();
+        const KinematicChain c = chain();
+        const auto joints = forward_kinematics(c, state::to_radians(s.angles));
+        if (ov[reach]) canvas.dashed_polyline(arc_points(s.base, chain_reach(c), 0, 2 * kPi), th.polygon, 1.5f * px, 6.0f * px);
+        if (ov[path] && s.animation == IkAnimation::goal_path && motion)
+            canvas.polyline(sample_curve([&](double u) { return motion->path().position(u); }, motion->path().begin(),
+                                         motion->path().end(), 400), th.series_color(2), 2.0f * px);
+        if (ov[path] && s.animation == IkAnimation::keyed_angles) draw_keyed_poses(canvas, c, s.poses, doc_.duration);
+        const std::vector<double> rad = state::to_radians(s.angles);
+        if (ov[limits]) draw_joint_limits(canvas, c, rad, joints);
+        draw_chain(canvas, joints, th.curve, 6.0f * px);
+        if (ov[jacobian])
+            for (const auto& col : chain_jacobian(c, rad))
+                canvas.arrow(joints.back(), joints.back() + 0.25 * col, th.tangent, 1.5f * px);
+        if (s.animation == IkAnimation::keyed_angles) return;
+        if (residual() > 1e-6) canvas.dashed_polyline({joints.back(), s.goal}, th.marker, 1.5f * px, 5.0f * px);
+        draw_handle(canvas, s.goal, handle_state(editor_, 0), shortfall() > 0 ? "goal: out of reach" : "goal");
+        if (s.animation == IkAnimation::goal_path)
+            draw_handles(canvas, s.path, editor_, {"K", 1, 40, {8, -8}});
+    }
+
+    // The goal, then the path's keys while the goal follows them.
+    std::vector<glm::dvec2> handles(const Overlays&) const override {
+        std::vector<glm::dvec2> pts{doc_.scene.goal};
+        if (doc_.scene.animation == IkAnimation::goal_path) pts.insert(pts.end(), doc_.scene.path.begin(), doc_.scene.path.end());
+        return pts;
+    }
+
+private:
+    Result<Doc> read(const state::Json& fields) const override { return state::read_inverse_kinematics(fields); }
+    state::Json write(const Doc& doc) const override { return state::write_inverse_kinematics(doc); }
+    void loaded() override {
+        editor_.select(-1);
+        last_ = {};
+        solved_for_ = doc_.scene.goal;
+    }
+
+    KinematicChain chain() const { return state::make_chain(doc_.scene); }
+    // How far the goal lies beyond the reach (0 within it): the least residual any pose can leave.
+    double shortfall() const {
+        return std::max(0.0, glm::length(doc_.scene.goal - doc_.scene.base) - chain_reach(chain()));
+    }
+    double residual() const {
+        return glm::length(doc_.scene.goal - end_effector(chain(), state::to_radians(doc_.scene.angles)));
+    }
+
+    // `budget` iterations at most, from the current pose.
+    void run(int budget) {
+        auto& s = doc_.scene;
+        const IkOptions opt{s.method, s.damping, budget, 1e-10};
+        last_ = solve_ik(chain(), state::to_radians(s.angles), s.goal, opt);
+        s.angles = state::to_degrees(last_.angles);
+        solved_for_ = s.goal;
+    }
+
+    void set_links(std::size_t n) {
+        auto& s = doc_.scene;
+        s.links.resize(n, {1.0, -150.0, 150.0});
+        s.angles.resize(n, 0.0);
+        s.poses.clear();
+        if (s.animation == IkAnimation::keyed_angles) s.animation = IkAnimation::off;
+    }
+
+    void set_animation(IkAnimation a) {
+        auto& s = doc_.scene;
+        if (a == IkAnimation::keyed_angles && s.poses.empty()) key_pose();
+        if (a == IkAnimation::goal_path && s.path.size() < 2)
+            for (int k = 0; k < 5; ++k)
+                s.path.push_back(s.goal + 1.2 * glm::dvec2(std::cos(1.3 * k) - 1.0, std::sin(1.3 * k)));
+        s.animation = a;
+    }
+
+    // The pose at the current time becomes a key (replacing one at that time).
+    void key_pose() {
+        doc_.scene.poses = with_pose_key(doc_.scene.poses, {doc_.time, doc_.scene.angles}, state::limits::kMaxAnimationKeys);
+    }
+
+    PointEditor editor_;
+    IkResult last_;
+    glm::dvec2 solved_for_{0.0};
+    mutable Cached<PathKey, std::optional<anim::KeyframeMotion>> motion_;
+};
+
+DemoDescriptor describe() {
+    DemoDescriptor d{"inverse-kinematics", "Inverse kinematics",
+                     "A joint chain reaches for a goal: CCD or damped least squares, keyed angles or a goal on a spline",
+                     102, {}, {}, {}, {}};
+    d.overlays = {{"reach", "Reach circle", 'e', true},
+                  {"limits", "Joint limits", 'l', true},
+                  {"jacobian", "Jacobian columns ∂e/∂aᵢ", 'j', false},
+                  {"path", "Animation path", 't', true}};
+    d.formulas = {
+        R"(p_{i+1} = p_i + l_i\,(\cos\varphi_i, \sin\varphi_i),\qquad \varphi_i = a_0 + \dots + a_i)",
+        R"(\frac{\partial e}{\partial a_i} = (e - p_i)^{\perp},\qquad (x, y)^{\perp} = (-y, x))",
+        R"(\Delta a = J^{\mathsf T}\,(J J^{\mathsf T} + \lambda^2 I)^{-1}\,(g - e))"};
+    d.explanation =
+        "A character's limb is a chain of transformations: each joint turns everything after it. Forward "
+        "kinematics adds up the joint angles down the chain and walks the links to the tip e. Animating by "
+        "keying those angles is direct but tedious: to put a hand on a cup you must find every angle yourself.\n\n"
+        "Inverse kinematics turns the question around: you place the goal g and a numerical method searches "
+        "angles that bring e onto it. Cyclic coordinate descent visits the joints from the tip to the base and "
+        "turns each one so that its joint, the tip and the goal line up, then clamps it to its limits. Damped "
+        "least squares linearises instead: turning joint i moves the tip perpendicular to e − pᵢ, which gives "
+        "the Jacobian J, and one step solves J·Δa ≈ g − e in the least-squares sense. The damping λ keeps the "
+        "step small where J loses rank, as when the chain is straight.\n\n"
+        "A goal beyond the reach has no solution: the best the chain can do is point at it. Animate with keyed "
+        "angles (each angle a spline over time, so the tip wanders between the keys) or move the goal along a "
+        "spline and solve every frame (the tip follows the path exactly, wherever it is reachable).";
+    // A preset: links of `lengths` limited to +-limit degrees, and its own fields.
+    const auto preset = [](const char* name, std::initializer_list<double> lengths, double limit, state::Json f) {
+        f["links"] = state::Json::array();
+        for (double l : lengths) f["links"].push_back({{"length", l}, {"min", -limit}, {"max", limit}});
+        return Preset{name, f};
+    };
+    const state::Json poses = {{{"time", 0}, {"angles", {20, 30, 30}}}, {{"time", 2}, {"angles", {80, -60, 40}}},
+                               {{"time", 4}, {"angles", {20, 30, 30}}}};
+    d.presets = {
+        preset("Three links, damped least squares", {2, 1.6, 1.2}, 150, {{"angles", {30, 40, 30}}, {"goal", {1.5, 2.5}}}),
+        preset("Cyclic coordinate descent, tight limits", {1.5, 1.5, 1.2, 1.0}, 60, {{"goal", {1.0, 3.0}}, {"method", "ccd"}}),
+        preset("Unreachable goal, small damping", {2, 1.6, 1.2}, 150,
+               {{"angles", {10, 0, 0}}, {"goal", {6.5, 3.0}}, {"damping", 0.05}}),
+        preset("Step by step", {1.5, 1.2, 1.0, 0.8, 0.6}, 180,
+               {{"angles", {90, 0, 0, 0, 0}}, {"goal", {3.0, -1.0}}, {"follow", false}, {"iterations", 40}}),
+        preset("Keyed joint angles", {2, 1.6, 1.2}, 150, {{"animation", "keyed-angles"}, {"time", 1.0}, {"poses", poses}}),
+        preset("Goal on a spline, IK every frame", {2, 1.6, 1.2}, 150,
+               {{"animation", "goal-path"}, {"duration", 6}, {"time", 0.5}, {"angles", {30, 40, 30}},
+                {"path", {{2.5, 0.5}, {3.0, 2.5}, {0.5, 3.5}, {-2.0, 2.0}, {-1.0, 0.5}}}})};
+    return d;
+}
+
+}  // namespace
+
+SPLINELAB_REGISTER_DEMO(InverseKinematicsDemo, describe);
+
+}  // namespace splinelab::ui
