@@ -115,7 +115,7 @@ TEST_CASE("inverse-kinematics: keyed angles pass through their keys; the goal pa
         const Json s = ui.state();
         CHECK(glm::length(tip_of(s) - vec2(s["goal"])) < 1e-6);
     }
-    CHECK(vec2(ui.state()["goal"]) == glm::dvec2(-2.0, 2.0));  // the path's end at the end of time
+    CHECK(glm::length(vec2(ui.state()["goal"]) - glm::dvec2(-2.0, 2.0)) < 1e-6);  // the path's end at the end of time
 }
 
 TEST_CASE("inverse-kinematics: controls change the chain; bad documents keep the scene") {

@@ -1,6 +1,7 @@
 #include "animation_fields.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "state/curve_scene.hpp"
@@ -9,6 +10,13 @@ namespace splinelab::state {
 namespace {
 
 std::string quoted(const char* field) { return "\"" + std::string(field) + "\""; }
+
+// A number as messages write it: 4, 0.5, -2, 1e+06.
+std::string number_text(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
 
 // An error inside entry `index` of `field`: the entry's place first.
 Error inside(const char* field, std::size_t index, const Error& e) {
@@ -19,13 +27,13 @@ Error inside(const char* field, std::size_t index, const Error& e) {
 Result<bool> check_key_time(const char* field, std::size_t index, double time, double previous, double duration) {
     if (!std::isfinite(time) || time < 0.0 || time > duration)
         return make_error(ErrorCode::out_of_range,
-                          quoted(field) + "[" + std::to_string(index) + "] has time " + describe(Json(time)) +
-                              ", outside 0 to the duration " + describe(Json(duration)),
+                          quoted(field) + "[" + std::to_string(index) + "] has time " + number_text(time) +
+                              ", outside 0 to the duration " + number_text(duration),
                           field);
     if (index > 0 && !(time - previous >= limits::kMinParameterGap))
         return make_error(ErrorCode::bad_knots,
                           quoted(field) + " times must increase: entry " + std::to_string(index) + " is at " +
-                              describe(Json(time)) + ", not after " + describe(Json(previous)),
+                              number_text(time) + ", not after " + number_text(previous),
                           field);
     return true;
 }
@@ -49,7 +57,7 @@ Result<glm::dvec2> read_point(const Json& doc, const char* field, glm::dvec2 fal
     const Json wrapped = {{"p", Json::array({doc[field]})}};
     auto p = read_points<glm::dvec2>(wrapped, "p");
     if (!p) return make_error(p.code(), quoted(field) + " must be a point [x, y] of finite numbers within " +
-                                            describe(Json(limits::kMaxCoordinate)) + ", got " + describe(doc[field]),
+                                            number_text(limits::kMaxCoordinate) + ", got " + describe(doc[field]),
                               field);
     return p->front();
 }
@@ -117,7 +125,7 @@ Result<std::vector<CurveKey>> read_curve_keys(const Json& doc, const char* field
         if (!std::isfinite(v) || v < lo || v > hi)
             return make_error(ErrorCode::out_of_range,
                               quoted(field) + "[" + std::to_string(i) + "] has value " + describe(k[1]) +
-                                  ", outside " + describe(Json(lo)) + " to " + describe(Json(hi)),
+                                  ", outside " + number_text(lo) + " to " + number_text(hi),
                               field);
         keys.push_back({t, v});
     }

@@ -110,8 +110,8 @@ public:
         std::vector<glm::dvec2> tips(joints.begin() + 1, joints.end());
         EditorOptions opts;
         opts.allow_add = opts.allow_delete = false;
-        const int dragged = editor_.active();
-        if (editor_.update(canvas, tips, opts).moved && dragged >= 0) pose_bone(std::size_t(dragged), tips, joints);
+        if (editor_.update(canvas, tips, opts).moved && editor_.active() >= 0)
+            pose_bone(std::size_t(editor_.active()), tips, joints);
         const Mesh& m = mesh();
         const auto motions = bone_motions(s.lengths, state::to_radians(pose()));
         const auto posed = skin_vertices(m.strip.rest, m.weights, motions, s.method);
@@ -131,7 +131,7 @@ public:
         }
         joints = posed_joints(s.lengths, state::to_radians(pose()));
         if (ov[bones]) draw_chain(canvas, joints, with_alpha(th.text, 0.6f), 3.0f * px);
-        draw_handles(canvas, {joints.begin() + 1, joints.end()}, editor_, {"J", 1, 10, {8, -8}});
+        draw_handles(canvas, {joints.begin() + 1, joints.end()}, editor_, {"J", 0, 10, {8, -8}});
     }
 
     std::vector<glm::dvec2> handles(const Overlays&) const override {
