@@ -97,6 +97,14 @@ double chain_reach(const KinematicChain& chain) {
     return sum;
 }
 
+double aim_link(const KinematicChain& chain, const std::vector<double>& angles, std::size_t i, glm::dvec2 target) {
+    const glm::dvec2 d = target - forward_kinematics(chain, angles)[i];
+    double before = 0.0;
+    for (std::size_t k = 0; k < i; ++k) before += angles[k];
+    if (!(glm::dot(d, d) > 1e-300)) return angles[i];
+    return limit_angle(chain.links[i], std::remainder(std::atan2(d.y, d.x) - before, kTwoPi));
+}
+
 std::vector<double> ik_iteration(const KinematicChain& chain, const std::vector<double>& angles, glm::dvec2 goal,
                                  const IkOptions& options) {
     auto start = clamp_to_limits(chain, angles);

@@ -63,6 +63,10 @@ std::vector<double> clamp_to_limits(const KinematicChain& chain, std::vector<dou
 
 double chain_reach(const KinematicChain& chain);
 
+// The angle of link i (within its limits) that points it at `target`, the
+// links before it kept: forward kinematics by dragging a joint.
+double aim_link(const KinematicChain& chain, const std::vector<double>& angles, std::size_t i, glm::dvec2 target);
+
 // One iteration of the method (the result within the limits).
 std::vector<double> ik_iteration(const KinematicChain& chain, const std::vector<double>& angles, glm::dvec2 goal,
                                  const IkOptions& options);

@@ -49,7 +49,7 @@ TEST_CASE("inverse-kinematics: dragging the goal solves, and FK of the saved ang
     const Json before = ui.state();
     CHECK(glm::length(tip_of(before) - vec2(before["goal"])) < 1e-6);
     const auto h = ui.handles();
-    REQUIRE(h.size() == 1);
+    REQUIRE(h.size() == 5);  // the goal, the base and the three joints after it
     ui.drag(h[0], h[0] + glm::dvec2(-60, 40));
     ui.frames(1);
     const Json s = ui.state();
@@ -108,7 +108,7 @@ TEST_CASE("inverse-kinematics: keyed angles pass through their keys; the goal pa
 
     REQUIRE(ui.set_state(doc({{"links", kLinks}, {"animation", "goal-path"}, {"duration", 6},
                               {"path", {{2.5, 0.5}, {3.0, 2.5}, {0.5, 3.5}, {-2.0, 2.0}}}})) == "");
-    CHECK(ui.handles().size() == 5);  // the goal and the path's keys
+    CHECK(ui.handles().size() == 9);  // the goal, the base, three joints and the path's four keys
     for (double t : {0.0, 1.7, 3.1, 6.0}) {
         REQUIRE(ui.app().set_control("time", t).ok());
         ui.frames(1);

@@ -154,6 +154,7 @@ std::vector<double> to_degrees(const std::vector<double>& radians) {
 
 std::vector<std::string> known_fields(std::vector<std::string> own) {
     own.insert(own.end(), kCommonFields.begin(), kCommonFields.end());
+    own.insert(own.end(), {"duration", "time"});
     return own;
 }
 

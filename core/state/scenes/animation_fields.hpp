@@ -51,7 +51,7 @@ Json write_curve_keys(const std::vector<CurveKey>& keys);
 std::vector<double> to_radians(const std::vector<double>& degrees);
 std::vector<double> to_degrees(const std::vector<double>& radians);
 
-// The fields every document may carry, plus `own`.
+// The fields every document may carry, the clock's, and `own`.
 std::vector<std::string> known_fields(std::vector<std::string> own);
 
 }  // namespace splinelab::state

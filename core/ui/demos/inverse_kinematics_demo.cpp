@@ -1,8 +1,6 @@
-// Inverse kinematics: a planar chain with joint limits reaches for a
-// draggable goal, by cyclic coordinate descent or damped least squares, one
-// iteration at a time or to convergence. Animated either by keyed joint
-// angles (forward kinematics between the keys) or by a goal that moves along
-// a spline, with IK solving every frame.
+// Inverse kinematics: a planar chain with joint limits reaches for a draggable goal, by cyclic
+// coordinate descent or damped least squares, one iteration at a time or to convergence. Animated by
+// keyed joint angles (forward kinematics between keys) or by a goal on a spline (IK every frame).
 #include <algorithm>
 #include <cmath>
 
@@ -40,16 +38,14 @@ public:
         doc_.scene.goal = {1.5, 2.5};
         add_control({"method", "Method", ControlKind::choice, 0, 1, 1, {"CCD", "Damped least squares"},
                      "Cyclic coordinate descent turns one joint at a time; DLS moves all joints along the Jacobian.", 'm'},
-                    [this] { return double(doc_.scene.method); },
-                    [this](double v) { doc_.scene.method = IkMethod(int(v)); });
+                    [this] { return double(doc_.scene.method); }, [this](double v) { doc_.scene.method = IkMethod(int(v)); });
         ControlSpec damping{"damping", "damping λ", ControlKind::slider, 0, kShownDamping, 0.05, {},
                             "Damping of least squares: 0 is the pseudo-inverse, which jumps near a straight chain."};
         add_control(damping, [this] { return doc_.scene.damping; }, [this](double v) { doc_.scene.damping = v; })
             .enabled = [this] { return doc_.scene.method == IkMethod::DampedLeastSquares; };
         add_control({"iterations", "Iterations per solve", ControlKind::integer, 1, 200, 1, {},
                      "The budget of one solve (a drag or a frame solves once)."},
-                    [this] { return double(doc_.scene.iterations); },
-                    [this](double v) { doc_.scene.iterations = int(v); });
+                    [this] { return double(doc_.scene.iterations); }, [this](double v) { doc_.scene.iterations = int(v); });
         add_control({"links", "Links", ControlKind::integer, double(state::limits::kMinChainLinks),
                      double(state::limits::kMaxChainLinks), 1, {}, "How many links the chain has."},
                     [this] { return double(doc_.scene.links.size()); }, [this](double v) { set_links(std::size_t(v)); });
@@ -59,11 +55,7 @@ public:
         add_button("step", "Step", "Runs one iteration of the method.", 'n', {}, [this] { run(1); });
         add_button("solve", "Solve", "Iterates until the goal is reached or the budget is spent.", 's', {},
                    [this] { run(doc_.scene.iterations); });
-        add_button("straighten", "Straighten", "Sets every joint angle to 0 (within its limits).", 'r', {}, [this] {
-            doc_.scene.angles = state::to_degrees(clamp_to_limits(chain(), std::vector<double>(doc_.scene.links.size())));
-        });
-        add_control({"animation", "Animation", ControlKind::choice, 0, 2, 1,
-                     {"Off", "Keyed joint angles", "Goal on a spline"},
+        add_control({"animation", "Animation", ControlKind::choice, 0, 2, 1, {"Off", "Keyed joint angles", "Goal on a spline"},
                      "Keyed angles: forward kinematics between poses. Goal on a spline: IK every frame.", 'a'},
                     [this] { return double(doc_.scene.animation); },
                     [this](double v) { set_animation(IkAnimation(int(v))); });
@@ -78,8 +70,7 @@ public:
         PlotSpec spec{"log₁₀ residual per iteration (last solve)", 0, double(std::max<std::size_t>(r.size(), 2) - 1),
                       -12, 1, 1, std::max(2, int(r.size()) - 1), -1, false, -1};
         function_plot(spec, [&](int, double x) {
-            if (r.empty()) return -12.0;
-            return std::log10(std::max(r[std::min(r.size() - 1, std::size_t(std::lround(x)))], 1e-12));
+            return r.empty() ? -12.0 : std::log10(std::max(r[std::min(r.size() - 1, std::size_t(std::lround(x)))], 1e-12));
         }, canvas.theme(), canvas.ui_scale(), 100.0f * canvas.ui_scale());
     }
 
@@ -92,8 +83,7 @@ public:
         ResultTable joints{"joints", "Joint angles (degrees)", {"Joint", "angle", "min", "max"}, {}};
         for (std::size_t i = 0; i < doc_.scene.links.size(); ++i)
             joints.rows.push_back({"J" + std::to_string(i), format_cell(doc_.scene.angles[i], "%.1f"),
-                                   format_cell(doc_.scene.links[i].min_degrees, "%.0f"),
-                                   format_cell(doc_.scene.links[i].max_degrees, "%.0f")});
+                                   format_cell(doc_.scene.links[i].min_degrees, "%.0f"), format_cell(doc_.scene.links[i].max_degrees, "%.0f")});
         return {solve, joints};
     }
 
@@ -102,15 +92,17 @@ public:
         std::vector<glm::dvec2> pts = handles({});
         EditorOptions opts;
         opts.allow_add = opts.allow_delete = false;
-        const bool moved = editor_.update(canvas, pts, opts).moved;
+        const std::size_t n = s.links.size(), active = std::size_t(editor_.update(canvas, pts, opts).moved ? editor_.active() : -1);
+        if (active == 1) s.base = pts[1];
+        if (active >= 2 && active < n + 2) turn_link(active - 2, pts[active]);
         s.goal = pts[0];
-        std::copy(pts.begin() + 1, pts.end(), s.path.begin());
+        std::copy(pts.begin() + std::ptrdiff_t(n + 2), pts.end(), s.path.begin());
         clamp_parameter();
         const auto& motion = motion_.get({s.path, doc_.duration}, goal_motion);
         if (s.animation == IkAnimation::goal_path && motion) s.goal = motion->position(doc_.time);
         if (s.animation == IkAnimation::keyed_angles)
             s.angles = state::to_degrees(clamp_to_limits(chain(), state::to_radians(evaluate_keyed_poses(s.poses, doc_.time))));
-        else if (s.follow && (moved || s.animation == IkAnimation::goal_path || s.goal != solved_for_)) run(s.iterations);
+        else if (s.follow && (s.animation == IkAnimation::goal_path || !solved_for_ || s.goal != *solved_for_)) run(s.iterations);
 
         const Theme& th = canvas.theme();
         const float px = canvas.ui_scale();
@@ -130,31 +122,29 @@ public:
         if (s.animation == IkAnimation::keyed_angles) return;
         if (residual() > 1e-6) canvas.dashed_polyline({joints.back(), s.goal}, th.marker, 1.5f * px, 5.0f * px);
         draw_handle(canvas, s.goal, handle_state(editor_, 0), shortfall() > 0 ? "goal: out of reach" : "goal");
+        draw_handles(canvas, {joints.begin() + 1, joints.end()}, editor_, {"J", 2, 0, {8, -8}});
+        draw_handle(canvas, s.base, handle_state(editor_, 1), "base");
         if (s.animation == IkAnimation::goal_path)
-            draw_handles(canvas, s.path, editor_, {"K", 1, 40, {8, -8}});
+            draw_handles(canvas, s.path, editor_, {"K", int(joints.size()) + 1, 40, {8, -8}});
     }
 
-    // The goal, then the path's keys while the goal follows them.
+    // The goal, the base, the joints after it (drag: forward kinematics), then the path's keys.
     std::vector<glm::dvec2> handles(const Overlays&) const override {
-        std::vector<glm::dvec2> pts{doc_.scene.goal};
-        if (doc_.scene.animation == IkAnimation::goal_path) pts.insert(pts.end(), doc_.scene.path.begin(), doc_.scene.path.end());
+        const auto& s = doc_.scene;
+        std::vector<glm::dvec2> pts = forward_kinematics(chain(), state::to_radians(s.angles));
+        pts.insert(pts.begin(), s.goal);
+        if (s.animation == IkAnimation::goal_path) pts.insert(pts.end(), s.path.begin(), s.path.end());
         return pts;
     }
 
 private:
     Result<Doc> read(const state::Json& fields) const override { return state::read_inverse_kinematics(fields); }
     state::Json write(const Doc& doc) const override { return state::write_inverse_kinematics(doc); }
-    void loaded() override {
-        editor_.select(-1);
-        last_ = {};
-        solved_for_ = doc_.scene.goal;
-    }
+    void loaded() override { editor_.select(-1); last_ = {}; solved_for_.reset(); }
 
     KinematicChain chain() const { return state::make_chain(doc_.scene); }
     // How far the goal lies beyond the reach (0 within it): the least residual any pose can leave.
-    double shortfall() const {
-        return std::max(0.0, glm::length(doc_.scene.goal - doc_.scene.base) - chain_reach(chain()));
-    }
+    double shortfall() const { return std::max(0.0, glm::length(doc_.scene.goal - doc_.scene.base) - chain_reach(chain())); }
     double residual() const {
         return glm::length(doc_.scene.goal - end_effector(chain(), state::to_radians(doc_.scene.angles)));
     }
@@ -166,6 +156,14 @@ private:
         last_ = solve_ik(chain(), state::to_radians(s.angles), s.goal, opt);
         s.angles = state::to_degrees(last_.angles);
         solved_for_ = s.goal;
+    }
+
+    // Forward kinematics by hand: link i turns to point at `target`; no solve until the goal moves.
+    void turn_link(std::size_t i, glm::dvec2 target) {
+        auto rad = state::to_radians(doc_.scene.angles);
+        rad[i] = aim_link(chain(), rad, i, target);
+        doc_.scene.angles = state::to_degrees(rad);
+        solved_for_ = doc_.scene.goal;
     }
 
     void set_links(std::size_t n) {
@@ -192,7 +190,7 @@ private:
 
     PointEditor editor_;
     IkResult last_;
-    glm::dvec2 solved_for_{0.0};
+    std::optional<glm::dvec2> solved_for_;  // the goal of the last solve; none after a load
     mutable Cached<PathKey, std::optional<anim::KeyframeMotion>> motion_;
 };
 

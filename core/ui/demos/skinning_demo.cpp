@@ -4,6 +4,7 @@
 // area each keeps; the bone angles are keyed over time.
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <tuple>
 
 #include <imgui.h>
@@ -23,7 +24,7 @@ namespace limits = state::limits;
 
 enum Overlay : std::size_t { weight_colours, other_method, rest_pose, bones };
 
-constexpr double kDegreesPerRadian = 180.0 / 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
 
 struct Mesh {
     StripMesh strip;
@@ -31,11 +32,7 @@ struct Mesh {
     double rest_area = 0.0;
 };
 
-double total(const std::vector<double>& v) {
-    double s = 0.0;
-    for (double x : v) s += x;
-    return s;
-}
+double total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 
 Mesh build_mesh(const MeshKey& k) {
     const auto& [lengths, width, rows, falloff] = k;
@@ -111,7 +108,7 @@ public:
         EditorOptions opts;
         opts.allow_add = opts.allow_delete = false;
         if (editor_.update(canvas, tips, opts).moved && editor_.active() >= 0)
-            pose_bone(std::size_t(editor_.active()), tips, joints);
+            pose_bone(std::size_t(editor_.active()), tips[std::size_t(editor_.active())]);
         const Mesh& m = mesh();
         const auto motions = bone_motions(s.lengths, state::to_radians(pose()));
         const auto posed = skin_vertices(m.strip.rest, m.weights, motions, s.method);
@@ -154,16 +151,13 @@ private:
         doc_.scene.keys = with_pose_key(doc_.scene.keys, {doc_.time, std::move(angles)}, limits::kMaxAnimationKeys);
     }
 
-    // Bone j turns so that its tip follows the dragged handle.
-    void pose_bone(std::size_t j, const std::vector<glm::dvec2>& tips, const std::vector<glm::dvec2>& joints) {
-        auto angles = pose();
-        double before = 0.0;
-        for (std::size_t i = 0; i < j; ++i) before += angles[i];
-        const glm::dvec2 d = tips[j] - joints[j];
-        if (glm::dot(d, d) < 1e-18) return;
-        const double turn = std::atan2(d.y, d.x) * kDegreesPerRadian - before;
-        angles[j] = std::remainder(turn, 360.0);
-        set_key(angles);
+    // Bone j turns so that its tip follows the dragged handle (free joints, base at the origin).
+    void pose_bone(std::size_t j, glm::dvec2 target) {
+        KinematicChain arm{{0, 0}, {}};
+        for (double l : doc_.scene.lengths) arm.links.push_back({l, -kPi, kPi});
+        auto rad = state::to_radians(pose());
+        rad[j] = aim_link(arm, rad, j, target);
+        set_key(state::to_degrees(rad));
     }
 
     void delete_key() {
