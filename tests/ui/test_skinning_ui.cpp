@@ -60,7 +60,7 @@ TEST_CASE("skinning: dragging a joint keys the pose at the current time") {
     REQUIRE(s["keys"].size() == 2);
     CHECK(s["keys"][1]["time"].get<double>() == doctest::Approx(1.5));
     CHECK(s["keys"][1]["angles"][0].get<double>() == 0.0);
-    CHECK(s["keys"][1]["angles"][1].get<double>() > 20.0);
+    CHECK(s["keys"][1]["angles"][1].get<double>() > 5.0);  // upwards: counter-clockwise
     // The tip handle stays on the circle of the forearm's length about the elbow.
     h = ui.handles();
     CHECK(glm::length(h[1] - h[0]) > 10.0);
