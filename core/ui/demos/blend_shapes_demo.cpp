@@ -58,6 +58,7 @@ public:
                          "Seconds into the animation."};
         time.format = "%.2f s";
         declare_parameter(time, &Doc::time, [this] { return ControlRange{0.0, doc_.duration}; }, 1.0);
+        declare_handles({{"P", "shape point", {}}});
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
@@ -114,6 +115,13 @@ public:
     }
 
 private:
+    std::string describe_scene(const Overlays&) const override {
+        std::string out = "Weights now:";
+        const auto w = weights();
+        for (std::size_t i = 0; i < w.size(); ++i) out += (i ? ", " : " ") + targets()[i].name + " " + format_cell(w[i], "%.2f");
+        return out + ".";
+    }
+
     Result<Doc> read(const state::Json& fields) const override { return state::read_blend_shapes(fields); }
     state::Json write(const Doc& doc) const override { return state::write_blend_shapes(doc); }
     void loaded() override {

@@ -1,8 +1,10 @@
 #include "chain_drawing.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "state/scenes/animation_fields.hpp"
+#include "ui/function_plot.hpp"
 #include "ui/theme.hpp"
 
 namespace splinelab::ui {
@@ -56,6 +58,15 @@ void draw_keyed_poses(Canvas& canvas, const KinematicChain& chain, const std::ve
         trail.push_back(end_effector(chain, clamp_to_limits(chain, state::to_radians(pose))));
     }
     canvas.polyline(trail, canvas.theme().series_color(2), 2.0f * canvas.ui_scale());
+}
+
+void plot_residuals(const Canvas& canvas, const std::vector<double>& residuals) {
+    const auto& r = residuals;
+    PlotSpec spec{"log₁₀ residual per iteration (last solve)", 0, double(std::max<std::size_t>(r.size(), 2) - 1),
+                  -12, 1, 1, std::max(2, int(r.size()) - 1), -1, false, -1};
+    function_plot(spec, [&](int, double x) {
+        return r.empty() ? -12.0 : std::log10(std::max(r[std::min(r.size() - 1, std::size_t(std::lround(x)))], 1e-12));
+    }, canvas.theme(), canvas.ui_scale(), 100.0f * canvas.ui_scale());
 }
 
 }  // namespace splinelab::ui

@@ -1,6 +1,7 @@
 // Drawing of joint chains for the inverse-kinematics and skinning demos: the
 // links as thick segments with their joints, each limited joint's allowed
-// turn as a wedge, and keyed poses as faint ghosts with the tip's path.
+// turn as a wedge, keyed poses as faint ghosts with the tip's path, and
+// the residuals of a solve.
 #pragma once
 
 #include <vector>
@@ -28,5 +29,8 @@ void draw_joint_limits(Canvas& canvas, const KinematicChain& chain, const std::v
 // over [0, duration].
 void draw_keyed_poses(Canvas& canvas, const KinematicChain& chain, const std::vector<KeyedPose>& poses,
                       double duration);
+
+// The panel plot of log10 |g - e| per iteration of the last IK solve.
+void plot_residuals(const Canvas& canvas, const std::vector<double>& residuals);
 
 }  // namespace splinelab::ui

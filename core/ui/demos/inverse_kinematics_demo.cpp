@@ -7,7 +7,6 @@
 #include "animation_timing.hpp"
 #include "chain_drawing.hpp"
 #include "state/scenes/inverse_kinematics.hpp"
-#include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
@@ -63,23 +62,18 @@ public:
         ControlSpec time{"time", "time", ControlKind::slider, 0, 60, 0.05, {}, "Seconds into the animation."};
         time.format = "%.2f s";
         declare_parameter(time, &Doc::time, [this] { return ControlRange{0.0, doc_.duration}; }, 1.0);
+        declare_handles({{"goal", "goal", [](const Overlays&) { return std::size_t(1); }}, {"base", "base", [](const Overlays&) { return std::size_t(1); }},
+                         {"J", "joint", [this](const Overlays&) { return doc_.scene.links.size(); }}, {"K", "path key", {}}});
     }
 
-    void panel(Canvas& canvas, const Overlays&) override {
-        const auto& r = last_.residuals;
-        PlotSpec spec{"log₁₀ residual per iteration (last solve)", 0, double(std::max<std::size_t>(r.size(), 2) - 1),
-                      -12, 1, 1, std::max(2, int(r.size()) - 1), -1, false, -1};
-        function_plot(spec, [&](int, double x) {
-            return r.empty() ? -12.0 : std::log10(std::max(r[std::min(r.size() - 1, std::size_t(std::lround(x)))], 1e-12));
-        }, canvas.theme(), canvas.ui_scale(), 100.0f * canvas.ui_scale());
-    }
+    void panel(Canvas& canvas, const Overlays&) override { plot_residuals(canvas, last_.residuals); }
 
     std::vector<ResultTable> tables() const override {
         ResultTable solve{"solve", "The last solve", {"", "value"}, {}};
         solve.rows = {{"method", doc_.scene.method == IkMethod::DampedLeastSquares ? "damped least squares" : "CCD"},
                       {"iterations", std::to_string(last_.iterations)},
                       {"residual |g − e|", format_cell(residual(), "%.3g")},
-                      {"goal", shortfall() > 0 ? "out of reach by " + format_cell(shortfall(), "%.2f") : "within reach"}};
+                      {"goal", reach_text()}};
         ResultTable joints{"joints", "Joint angles (degrees)", {"Joint", "angle", "min", "max"}, {}};
         for (std::size_t i = 0; i < doc_.scene.links.size(); ++i)
             joints.rows.push_back({"J" + std::to_string(i), format_cell(doc_.scene.angles[i], "%.1f"),
@@ -138,6 +132,10 @@ public:
     }
 
 private:
+    std::string describe_scene(const Overlays&) const override {
+        return std::to_string(doc_.scene.links.size()) + " links; the goal is " + reach_text() + ". The last solve took " +
+               std::to_string(last_.iterations) + " iterations, residual " + format_cell(residual(), "%.3g") + ".";
+    }
     Result<Doc> read(const state::Json& fields) const override { return state::read_inverse_kinematics(fields); }
     state::Json write(const Doc& doc) const override { return state::write_inverse_kinematics(doc); }
     void loaded() override { editor_.select(-1); last_ = {}; solved_for_.reset(); }
@@ -145,6 +143,9 @@ private:
     KinematicChain chain() const { return state::make_chain(doc_.scene); }
     // How far the goal lies beyond the reach (0 within it): the least residual any pose can leave.
     double shortfall() const { return std::max(0.0, glm::length(doc_.scene.goal - doc_.scene.base) - chain_reach(chain())); }
+    std::string reach_text() const {
+        return shortfall() > 0 ? "out of reach by " + format_cell(shortfall(), "%.2f") : "within reach";
+    }
     double residual() const {
         return glm::length(doc_.scene.goal - end_effector(chain(), state::to_radians(doc_.scene.angles)));
     }

@@ -70,6 +70,7 @@ public:
                          "Seconds into the animation."};
         time.format = "%.2f s";
         declare_parameter(time, &Doc::time, [this] { return ControlRange{0.0, doc_.duration}; }, 1.0);
+        declare_handles({{"J", "joint", {}}});
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
@@ -137,6 +138,11 @@ public:
     }
 
 private:
+    std::string describe_scene(const Overlays&) const override {  // the area table: rest, linear blend, dual quaternion
+        const auto t = tables().front().rows;
+        return "Area kept: linear blend " + t[1][2] + ", dual quaternions " + t[2][2] + " of the rest area.";
+    }
+
     Result<Doc> read(const state::Json& fields) const override { return state::read_skinning(fields); }
     state::Json write(const Doc& doc) const override { return state::write_skinning(doc); }
     void loaded() override { editor_.select(-1); }
