@@ -61,7 +61,27 @@ const std::map<std::string, double>& limit_values() {
         {"kMaxForwardSteps", limits::kMaxForwardSteps},
         {"kMaxCompareLagrangePoints", double(limits::kMaxCompareLagrangePoints)},
         {"kMaxCompareBezierPoints", double(limits::kMaxCompareBezierPoints)},
-        {"kMaxMeasuredPoints", double(limits::kMaxMeasuredPoints)}};
+        {"kMaxMeasuredPoints", double(limits::kMaxMeasuredPoints)},
+        {"kMinAnimationDuration", limits::kMinAnimationDuration},
+        {"kMaxAnimationDuration", limits::kMaxAnimationDuration},
+        {"kMaxAnimationKeys", double(limits::kMaxAnimationKeys)},
+        {"kMaxJointAngle", limits::kMaxJointAngle},
+        {"kMinChainLinks", double(limits::kMinChainLinks)},
+        {"kMaxChainLinks", double(limits::kMaxChainLinks)},
+        {"kMinLinkLength", limits::kMinLinkLength},
+        {"kMaxLinkLength", limits::kMaxLinkLength},
+        {"kMaxIkIterations", limits::kMaxIkIterations},
+        {"kMaxIkDamping", limits::kMaxIkDamping},
+        {"kMaxBlendTargets", double(limits::kMaxBlendTargets)},
+        {"kMaxShapePoints", double(limits::kMaxShapePoints)},
+        {"kMaxShapeStrokes", double(limits::kMaxShapeStrokes)},
+        {"kMinBlendWeight", limits::kMinBlendWeight},
+        {"kMaxBlendWeight", limits::kMaxBlendWeight},
+        {"kMinSkinBones", double(limits::kMinSkinBones)},
+        {"kMaxSkinBones", double(limits::kMaxSkinBones)},
+        {"kMinSkinRows", limits::kMinSkinRows},
+        {"kMaxSkinRows", limits::kMaxSkinRows},
+        {"kMaxSkinFalloff", limits::kMaxSkinFalloff}};
     return values;
 }
 
