@@ -9,7 +9,8 @@ target_include_directories(splinelab_math PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(splinelab_math PUBLIC splinelab_headers PRIVATE splinelab_warnings)
 
 # ---- the versioned JSON state format (nlohmann-json, header-only)
-file(GLOB state_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp")
+file(GLOB state_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/state/*.cpp"
+  "${CMAKE_CURRENT_SOURCE_DIR}/state/scenes/*.cpp")
 add_library(splinelab_state STATIC ${state_sources})
 add_library(splinelab::state ALIAS splinelab_state)
 target_link_libraries(splinelab_state PUBLIC splinelab_math PRIVATE splinelab_warnings)

@@ -66,5 +66,11 @@ static_assert(kMaxFourPointTension < splinelab::max_four_point_tension, "the mat
 inline constexpr double kMaxCardinalTension = 4.0;
 // Cardinal knot exponent alpha: 0 uniform, 0.5 centripetal, 1 chordal.
 inline constexpr double kMaxAlpha = 1.0;
+// Keys of a camera path: its rotation-minimizing frame is rebuilt from 64
+// samples per segment whenever a key moves, in the frame of a drag.
+inline constexpr std::size_t kMaxCameraKeys = 1000;
+// Yaw, pitch and roll of a keyed camera orientation, in degrees (absolute
+// value): a turn each way, so angles may be written unwrapped.
+inline constexpr double kMaxAngleDegrees = 360.0;
 
 }  // namespace splinelab::state::limits

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "state/curve_scene.hpp"
+#include "state/scenes/camera_path.hpp"
 #include "state/scene_document.hpp"
 #include "svg_figure.hpp"
 
@@ -19,13 +20,16 @@ using state::SubdivisionScene;
 const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, natural-cubic, natural-cubic-closed, "
                                 "bspline, nurbs, subdivision";
 
+Result<state::SceneDocument> parse_local_document(const std::string& text) {
+    return state::parse_scene_document(text, state::kMaxLocalFileBytes);
+}
+
 // The envelope, then the demo: only the curve demos have one curve to show.
-Result<state::SceneDocument> read_curve_document(const std::string& text) {
-    auto doc = state::parse_scene_document(text, state::kMaxLocalFileBytes);
+Result<state::SceneDocument> read_curve_document(Result<state::SceneDocument> doc) {
     if (!doc) return make_error(doc.error());
     const std::string& id = doc->demo;
     if (state::is_curve_demo(id)) return doc;
-    for (const char* other : {"compare", "animation", "forward-differencing", "surface"})
+    for (const char* other : {"compare", "animation", "forward-differencing", "surface", "camera-path"})
         if (id == other)
             return make_error("demo \"" + id + "\" has no single curve to work on; splinelab reads the curve demos: " +
                               kCurveDemos);
@@ -37,8 +41,8 @@ Result<state::SceneDocument> read_curve_document(const std::string& text) {
 // fields are accepted (a document exported from the app reads as is) and
 // do not change the curve.
 template <class Fn>
-Result<bool> with_scene(const std::string& text, Fn&& fn) {
-    auto doc = read_curve_document(text);
+Result<bool> with_scene(Result<state::SceneDocument> parsed, Fn&& fn) {
+    auto doc = read_curve_document(std::move(parsed));
     if (!doc) return make_error(doc.error());
     if (state::point_dimension(doc->body) == 3) {
         auto scene = state::parse_curve_scene<glm::dvec3>(doc.value());
@@ -192,16 +196,40 @@ Result<std::string> scene_svg(const state::SceneDocument& doc, const CurveScene<
     return render_svg(figure);
 }
 
+// camera-path: the camera's position and its orientation (by the
+// document's "orientation" rule) as a unit quaternion, at n parameters
+// spread uniformly over the path's segments.
+Result<bool> sample_camera_path(const state::SceneDocument& doc, long long samples, std::FILE* out) {
+    auto read = state::read_camera_path(doc.body);
+    if (!read) return make_error(read.error());
+    auto path = state::build_camera_path(read->scene);
+    if (!path) return make_error(path.error());
+    const double a = path->begin(), b = path->end();
+    std::fprintf(out, "u,x,y,z,qw,qx,qy,qz\n");
+    for (long long i = 0; i < samples; ++i) {
+        const double s = static_cast<double>(i) / static_cast<double>(samples - 1);
+        const double u = i + 1 == samples ? b : a + (b - a) * s;
+        const CameraPose pose = path->pose(u, read->scene.orientation);
+        const Quat& q = pose.orientation;
+        std::fprintf(out, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", u, pose.position.x, pose.position.y,
+                     pose.position.z, q.w, q.x, q.y, q.z);
+    }
+    return true;
+}
+
 }  // namespace
 
 Result<bool> run_sample(const std::string& state_text, long long samples, std::FILE* out) {
-    return with_scene(state_text, [&](const state::SceneDocument&, const auto& scene) {
+    auto doc = parse_local_document(state_text);
+    if (doc && doc->demo == "camera-path") return sample_camera_path(doc.value(), samples, out);
+    return with_scene(std::move(doc), [&](const state::SceneDocument&, const auto& scene) {
         return sample_scene(scene, samples, out);
     });
 }
 
 Result<bool> run_info(const std::string& state_text, std::FILE* out) {
-    return with_scene(state_text, [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+    return with_scene(parse_local_document(state_text),
+                      [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         auto info = curve_info(doc, scene);
         if (!info) return make_error(info.error());
         const std::string text = info->dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
@@ -211,7 +239,8 @@ Result<bool> run_info(const std::string& state_text, std::FILE* out) {
 }
 
 Result<bool> run_svg(const std::string& state_text, const SvgOptions& options, std::FILE* out) {
-    return with_scene(state_text, [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+    return with_scene(parse_local_document(state_text),
+                      [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         auto svg = scene_svg(doc, scene, options);
         if (!svg) return make_error(svg.error());
         std::fputs(svg->c_str(), out);

@@ -33,6 +33,8 @@ const char* const kUsage =
     "                                    uniformly over the whole domain, endpoints\n"
     "                                    included (default 101, 2..10000000).\n"
     "                                    subdivision: the refined polygon as i,x,y\n"
+    "                                    camera-path: u,x,y,z,qw,qx,qy,qz, the camera's\n"
+    "                                    position and orientation quaternion\n"
     "  info STATE.json                   JSON: domain, parameters, segments, and the\n"
     "                                    continuity (C0 C1 C2 G1 G2) at every joint\n"
     "  svg STATE.json [--polygon] [--width W] [--height H]\n"

@@ -74,6 +74,38 @@ sys.exit(0 if rows[0][1:] == [0, 0] and max(abs(rows[-1][1] - 4), abs(rows[-1][2
 run sample --samples=2 "$fx/lagrange.json"
 check "--samples=2 before the path" test "$(($(wc -l <"$tmp/out") - 1))" -eq 2
 
+# camera-path: the camera's position and orientation quaternion per row
+run sample "$fx/camera-path.json" --samples 41
+check "camera-path sample exits 0" test $rc -eq 0
+check "camera-path header u,x,y,z,qw,qx,qy,qz" test "$(head -n1 "$tmp/out")" = "u,x,y,z,qw,qx,qy,qz"
+check "camera-path: 41 rows over u in [0, 4], through the first and last key, unit quaternions" py '
+rows = [list(map(float, l.split(","))) for l in sys.stdin.read().split()[1:]]
+ok = len(rows) == 41 and rows[0][0] == 0 and rows[-1][0] == 4
+ok = ok and rows[0][1:4] == [-4, 0, 0] and max(abs(a - b) for a, b in zip(rows[-1][1:4], [4, 0, 0])) < 1e-12
+ok = ok and all(abs(math.sqrt(sum(c * c for c in r[4:])) - 1) < 1e-12 for r in rows)
+# squad passes through the keys: at u = 1 the camera looks along yaw 30, pitch 10
+w, x, y, z = rows[10][4:]
+fwd = (1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y))
+want = (math.cos(math.radians(30)) * math.cos(math.radians(10)), math.sin(math.radians(30)) * math.cos(math.radians(10)), math.sin(math.radians(10)))
+ok = ok and rows[10][0] == 1 and max(abs(a - b) for a, b in zip(fwd, want)) < 1e-9
+sys.exit(0 if ok else 1)'
+sed 's/"squad"/"rotation-minimizing"/' "$fx/camera-path.json" >"$tmp/rmf.json"
+run sample "$tmp/rmf.json" --samples 201
+check "camera-path rotation-minimizing: the camera looks along the path (forward = chord direction)" py '
+rows = [list(map(float, l.split(","))) for l in sys.stdin.read().split()[1:]]
+ok = len(rows) == 201
+for a, b in zip(rows[50:150], rows[51:151]):
+    w, x, y, z = a[4:]
+    fwd = (1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y))
+    chord = [q - p for p, q in zip(a[1:4], b[1:4])]
+    n = math.sqrt(sum(c * c for c in chord))
+    ok = ok and sum(f * c / n for f, c in zip(fwd, chord)) > 0.99
+sys.exit(0 if ok else 1)'
+printf '{"version": 1, "demo": "camera-path", "points": [[0, 0, 0], [1, 0, 0]], "orientations": [[0, 0, 0]]}' >"$tmp/cam-bad.json"
+expect_error "camera-path: one orientation per point" sample "$tmp/cam-bad.json"
+stderr_mentions "camera-path orientations" '"orientations" must have one [yaw, pitch, roll] per point (2), got 1'
+expect_error "camera-path has no curve for info" info "$fx/camera-path.json"
+
 run sample "$fx/line.json" --samples 1001
 check "a line through 2 points samples exactly collinear values" py '
 rows = [list(map(float, l.split(","))) for l in sys.stdin.read().split()[1:]]

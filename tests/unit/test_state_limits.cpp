@@ -44,7 +44,9 @@ const std::map<std::string, double>& limit_values() {
         {"kMaxSubdivisionLevels", limits::kMaxSubdivisionLevels},
         {"kMaxFourPointTension", limits::kMaxFourPointTension},
         {"kMaxCardinalTension", limits::kMaxCardinalTension},
-        {"kMaxAlpha", limits::kMaxAlpha}};
+        {"kMaxAlpha", limits::kMaxAlpha},
+        {"kMaxCameraKeys", double(limits::kMaxCameraKeys)},
+        {"kMaxAngleDegrees", limits::kMaxAngleDegrees}};
     return values;
 }
 
