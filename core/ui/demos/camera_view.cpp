@@ -1,0 +1,164 @@
+#include "camera_view.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <imgui.h>
+
+#include "surface_view.hpp"
+#include "ui/theme.hpp"
+
+namespace splinelab::ui::camera {
+namespace {
+
+constexpr double kInsetFocal = 1.4281480067421144;  // cot 35°: a 70° horizontal field of view
+constexpr double kInsetNear = 0.02;
+
+// A point in the camera's coordinates: (right, up, depth along forward).
+glm::dvec3 to_view(const CameraPose& pose, const glm::dvec3& p) {
+    const glm::dvec3 d = p - pose.position;
+    return {glm::dot(d, pose.right), glm::dot(d, pose.up), glm::dot(d, pose.forward)};
+}
+
+glm::dvec2 image_of(const glm::dvec3& v) { return kInsetFocal * glm::dvec2(v.x, v.y) / v.z; }
+
+// A 3D polyline through the pose's pinhole, clipped at the near plane so
+// lines passing beside the camera (the ground grid) are drawn up to it.
+void polyline_through(Canvas& canvas, const CameraPose& pose, const std::vector<glm::dvec3>& points, ImU32 color,
+                      float width) {
+    std::vector<glm::dvec2> run;
+    const auto flush = [&] {
+        if (run.size() >= 2) canvas.polyline(run, color, width);
+        run.clear();
+    };
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        glm::dvec3 a = to_view(pose, points[i]), b = to_view(pose, points[i + 1]);
+        if (a.z < kInsetNear && b.z < kInsetNear) {
+            flush();
+            continue;
+        }
+        const bool cut_a = a.z < kInsetNear, cut_b = b.z < kInsetNear;
+        if (cut_a) a = a + (b - a) * ((kInsetNear - a.z) / (b.z - a.z));
+        if (cut_b) b = b + (a - b) * ((kInsetNear - b.z) / (a.z - b.z));
+        if (run.empty() || cut_a) {
+            flush();
+            run.push_back(image_of(a));
+        }
+        run.push_back(image_of(b));
+        if (cut_b) flush();
+    }
+    flush();
+}
+
+// Calls line(from, to) for every line of the ground grid and every post.
+template <class Line>
+void for_each_ground_line(const World& w, Line&& line) {
+    for (double x = w.ground_lo.x; x <= w.ground_hi.x + 1e-9; x += 1.0)
+        line(glm::dvec3(x, w.ground_lo.y, w.ground_z), glm::dvec3(x, w.ground_hi.y, w.ground_z), false);
+    for (double y = w.ground_lo.y; y <= w.ground_hi.y + 1e-9; y += 1.0)
+        line(glm::dvec3(w.ground_lo.x, y, w.ground_z), glm::dvec3(w.ground_hi.x, y, w.ground_z), false);
+    for (const glm::dvec3& k : w.keys) line(glm::dvec3(k.x, k.y, w.ground_z), k, true);
+}
+
+}  // namespace
+
+World make_world(std::vector<glm::dvec3> path, std::vector<glm::dvec3> keys) {
+    World w;
+    glm::dvec3 lo(0.0), hi(0.0);
+    if (!path.empty()) lo = hi = path.front();
+    for (const auto& p : path) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    // Whole units with a margin of two, at most 80 lines each way for a huge path.
+    w.ground_lo = glm::floor(glm::dvec2(lo)) - 2.0;
+    w.ground_hi = glm::min(glm::ceil(glm::dvec2(hi)) + 2.0, w.ground_lo + 80.0);
+    w.ground_z = std::floor(lo.z) - 1.0;
+    w.path = std::move(path);
+    w.keys = std::move(keys);
+    return w;
+}
+
+void draw_ground(Canvas& canvas, const OrbitCamera& view, const World& world) {
+    const Theme& th = canvas.theme();
+    const float s = canvas.ui_scale();
+    for_each_ground_line(world, [&](glm::dvec3 a, glm::dvec3 b, bool post) {
+        surface::polyline3(canvas, view, {a, b}, post ? th.polygon : th.grid, (post ? 1.2f : 1.0f) * s, post);
+    });
+}
+
+void draw_frame(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose, double length, bool labels) {
+    const Theme& th = canvas.theme();
+    const float s = canvas.ui_scale();
+    const glm::dvec3 p = pose.position;
+    const struct {
+        glm::dvec3 axis;
+        ImU32 color;
+        const char* name;
+    } axes[] = {{pose.forward, th.tangent, "forward"}, {pose.up, th.series_color(2), "up"},
+                {pose.right, th.series_color(0), "right"}};
+    for (const auto& a : axes) {
+        const ImU32 color = pose.defined ? a.color : th.muted_text;
+        if (labels && pose.defined) {
+            surface::arrow3(canvas, view, p, p + length * a.axis, color, a.name);
+        } else {
+            surface::polyline3(canvas, view, {p, p + length * a.axis}, color, (pose.defined ? 2.0f : 1.5f) * s,
+                               !pose.defined);
+        }
+    }
+    if (labels && !pose.defined) {
+        const auto q = view.project(p + length * pose.up);
+        if (q.visible) canvas.label(q.image, "up: undefined", th.muted_text);
+    }
+}
+
+void draw_camera(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose, double size) {
+    const Theme& th = canvas.theme();
+    const glm::dvec3 p = pose.position, c = p + size * pose.forward;
+    const glm::dvec3 r = 0.45 * size * pose.right, u = 0.34 * size * pose.up;
+    const std::vector<glm::dvec3> rim = {c - r - u, c + r - u, c + r + u, c - r + u, c - r - u};
+    const float w = 1.6f * canvas.ui_scale();
+    surface::polyline3(canvas, view, rim, th.marker, w);
+    for (std::size_t k = 0; k < 4; ++k) surface::polyline3(canvas, view, {p, rim[k]}, th.marker, w);
+    // The tick on the up side tells an upright camera from one upside down.
+    surface::polyline3(canvas, view, {c - 0.5 * r + u, c + 1.6 * u, c + 0.5 * r + u}, th.marker, w);
+    const auto q = view.project(p);
+    if (q.visible) canvas.point(q.image, 5.0f * canvas.ui_scale(), th.marker, th.point_outline);
+}
+
+std::pair<glm::dvec2, glm::dvec2> draw_inset(Canvas& canvas, const CameraPose& pose, const World& world,
+                                             const std::string& title) {
+    const View2D& main = canvas.view();
+    const float s = canvas.ui_scale();
+    const double width = std::clamp(0.34 * main.viewport_size().x, 160.0 * s, 440.0 * s);
+    const glm::dvec2 size(width, 0.72 * width), margin(12.0 * s);
+    const glm::dvec2 lo = main.viewport_origin() + main.viewport_size() - size - margin, hi = lo + size;
+    // The inset's own world coordinates are the camera's image plane, x in [-1, 1].
+    View2D view;
+    view.set_viewport(lo, size);
+    const double half_h = size.y / size.x;
+    view.fit({{-1.0, -half_h}, {1.0, half_h}}, 0.0);
+    Canvas inset(view, canvas.theme(), s, canvas.draw_list(), false);
+    const Theme& th = canvas.theme();
+    ImDrawList* dl = canvas.draw_list();
+    dl->PushClipRect(ImVec2(float(lo.x), float(lo.y)), ImVec2(float(hi.x), float(hi.y)), true);
+    const std::vector<glm::dvec2> box = {{-1, -half_h}, {1, -half_h}, {1, half_h}, {-1, half_h}};
+    inset.filled_convex(box, th.background);
+    for_each_ground_line(world, [&](glm::dvec3 a, glm::dvec3 b, bool post) {
+        polyline_through(inset, pose, {a, b}, post ? th.polygon : th.axis, (post ? 1.5f : 1.0f) * s);
+    });
+    polyline_through(inset, pose, world.path, th.curve, 3.0f * s);
+    for (const glm::dvec3& k : world.keys) {
+        const glm::dvec3 v = to_view(pose, k);
+        if (v.z > kInsetNear) inset.point(image_of(v), 4.0f * s, th.point, th.point_outline);
+    }
+    // A cross at the image centre: where the camera looks.
+    inset.polyline({{-0.04, 0}, {0.04, 0}}, th.marker, 1.5f * s);
+    inset.polyline({{0, -0.04}, {0, 0.04}}, th.marker, 1.5f * s);
+    dl->PopClipRect();
+    inset.polyline(box, th.text, 1.5f * s, true);
+    inset.label({-1.0, half_h}, title, th.text, {6, 22});
+    return {lo, hi};
+}
+
+}  // namespace splinelab::ui::camera
