@@ -16,6 +16,7 @@
 #include "surface_scene.hpp"
 #include "surface_view.hpp"
 #include "ui/handles.hpp"
+#include "ui/orbit_drag.hpp"
 #include "ui/scene_demo.hpp"
 
 namespace splinelab::ui {
@@ -160,48 +161,16 @@ private:
         return sel >= 0 && sel < 16 ? &point(sel) : nullptr;
     }
 
-    // [SECTION] interaction: drag points in 3D, orbit, zoom
+    // [SECTION] interaction: drag points in 3D, orbit, zoom (orbit_drag.hpp)
 
     void interact(Canvas& canvas) {
-        std::vector<glm::dvec2> image = handles({});
-        // The editor picks and drags the projected points. Its pan and zoom of
-        // the 2D view are undone: here empty drags orbit and the wheel dollies.
-        const View2D view = canvas.view();
-        const double snap = canvas.snap();
-        canvas.set_snap(0.0);
-        EditorOptions opts;
-        opts.allow_add = false;
-        opts.allow_delete = false;
-        const EditEvents ev = editor_.update(canvas, image, opts);
-        canvas.set_snap(snap);
-        canvas.view() = view;
-
-        OrbitCamera& camera = doc_.camera;
-        const int active = editor_.active();
-        if (ev.moved && active >= 0 && active < 16) {
-            glm::dvec3& p = point(active);
-            const glm::dvec2 target = image[std::size_t(active)];
-            const glm::dvec3 axes3[] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
-            glm::dvec3 moved = drag_axis_ == DragAxis::ViewPlane
-                                   ? camera.unproject(target, p)
-                                   : camera.closest_on_line(target, p, axes3[int(drag_axis_)]);
-            moved = glm::clamp(moved, glm::dvec3(-surface::kMaxCoordinate), glm::dvec3(surface::kMaxCoordinate));
-            const bool finite = std::isfinite(moved.x) && std::isfinite(moved.y) && std::isfinite(moved.z);
-            if (finite && camera.project(moved).visible) p = moved;
-        }
-
-        const ImGuiIO& io = ImGui::GetIO();
-        if (orbiting_) {
-            if (ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
-                camera.orbit(-0.4 * double(io.MouseDelta.x), 0.4 * double(io.MouseDelta.y));
-                ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
-            } else {
-                orbiting_ = false;
-            }
-        }
-        if (canvas.hovered() && active < 0 && editor_.hovered() < 0 && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
-            orbiting_ = true;
-        if (canvas.hovered() && io.MouseWheel != 0.0f) camera.zoom(std::pow(1.15, -double(io.MouseWheel)));
+        std::vector<glm::dvec3> points;
+        for (const auto& row : doc_.net) points.insert(points.end(), row.begin(), row.end());
+        const glm::dvec3 axes3[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+        const auto axis = drag_axis_ == DragAxis::ViewPlane ? std::nullopt
+                                                            : std::optional<glm::dvec3>(axes3[int(drag_axis_) - 1]);
+        if (drag_.update(canvas, doc_.camera, points, surface::kMaxCoordinate, axis).moved)
+            for (int k = 0; k < 16; ++k) point(k) = points[std::size_t(k)];
     }
 
     // [SECTION] drawing
@@ -251,8 +220,8 @@ private:
     }
 
     DragAxis drag_axis_ = DragAxis::ViewPlane;  // transient, like the selection
-    bool orbiting_ = false;
-    PointEditor editor_;
+    OrbitDrag drag_;
+    PointEditor& editor_ = drag_.editor();
     Cached<Net, Mesh> mesh_;
 };
 
