@@ -136,8 +136,8 @@ public:
         const CameraPose p = pose();
         ImGui::Text("u = %.3f of %d segments, path length %.2f", u(), int(b.flight->path().segments()),
                     b.flight->length());
-        ImGui::Text("forward (%.2f, %.2f, %.2f)  up (%.2f, %.2f, %.2f)", p.forward.x, p.forward.y, p.forward.z, p.up.x,
-                    p.up.y, p.up.z);
+        ImGui::Text("forward (%.2f, %.2f, %.2f)", p.forward.x, p.forward.y, p.forward.z);
+        ImGui::Text("up (%.2f, %.2f, %.2f)%s", p.up.x, p.up.y, p.up.z, p.defined ? "" : ": undefined");
         camera::plot_turn_rates(*b.flight, u(), doc_.scene.orientation, canvas);
     }
 
@@ -229,7 +229,7 @@ private:
             hi = glm::max(hi, k);
         }
         view_.target = 0.5 * (lo + hi);
-        view_.distance = std::clamp(1.7 * glm::length(hi - lo), 6.0, OrbitCamera::kMaxDistance);
+        view_.distance = std::clamp(1.6 * glm::length(hi - lo), 6.0, OrbitCamera::kMaxDistance);
     }
 
     void add_key() {
@@ -276,7 +276,8 @@ DemoDescriptor describe() {
         "Frenet: look along the tangent T = p'/|p'| and take the binormal B = p' × p'' / |p' × p''| as up. "
         "Where the path is straight p'' is parallel to p', the cross product vanishes and no frame exists; "
         "where a planar path changes from turning left to turning right, B jumps to the other side and the "
-        "camera rolls upside down in one step.\n\n"
+        "camera rolls upside down in one step. The frame also needs p'' to be continuous: a Catmull-Rom "
+        "path is only C¹, so B jumps a little at every key (the spikes in the plot).\n\n"
         "Rotation-minimizing: start with the world's up and carry it along by two reflections per step "
         "(Wang et al., 2008): mirror in the plane halfway between two samples, then in the plane that sends "
         "the mirrored tangent onto the next tangent. The camera never spins about its view direction more "

@@ -50,6 +50,22 @@ void polyline_through(Canvas& canvas, const CameraPose& pose, const std::vector<
     flush();
 }
 
+// The ground rectangle seen from the pose: clipped to the near plane
+// (Sutherland-Hodgman against one plane), then projected.
+std::vector<glm::dvec2> ground_image(const CameraPose& pose, const World& w) {
+    const glm::dvec2 lo = w.ground_lo, hi = w.ground_hi;
+    const glm::dvec3 corners[] = {{lo.x, lo.y, w.ground_z}, {hi.x, lo.y, w.ground_z}, {hi.x, hi.y, w.ground_z},
+                                  {lo.x, hi.y, w.ground_z}};
+    std::vector<glm::dvec2> out;
+    for (std::size_t i = 0; i < 4; ++i) {
+        const glm::dvec3 a = to_view(pose, corners[i]), b = to_view(pose, corners[(i + 1) % 4]);
+        if (a.z >= kInsetNear) out.push_back(image_of(a));
+        if ((a.z >= kInsetNear) != (b.z >= kInsetNear))
+            out.push_back(image_of(a + (b - a) * ((kInsetNear - a.z) / (b.z - a.z))));
+    }
+    return out;
+}
+
 // Calls line(from, to) for every line of the ground grid and every post.
 template <class Line>
 void for_each_ground_line(const World& w, Line&& line) {
@@ -70,9 +86,10 @@ World make_world(std::vector<glm::dvec3> path, std::vector<glm::dvec3> keys) {
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }
-    // Whole units with a margin of two, at most 80 lines each way for a huge path.
-    w.ground_lo = glm::floor(glm::dvec2(lo)) - 2.0;
-    w.ground_hi = glm::min(glm::ceil(glm::dvec2(hi)) + 2.0, w.ground_lo + 80.0);
+    // Whole units with a wide margin, so the ground reaches towards the horizon
+    // in the inset, and at most 80 lines each way for a huge path.
+    w.ground_lo = glm::floor(glm::dvec2(lo)) - 12.0;
+    w.ground_hi = glm::min(glm::ceil(glm::dvec2(hi)) + 12.0, w.ground_lo + 80.0);
     w.ground_z = std::floor(lo.z) - 1.0;
     w.path = std::move(path);
     w.keys = std::move(keys);
@@ -95,7 +112,7 @@ void draw_frame(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose,
         glm::dvec3 axis;
         ImU32 color;
         const char* name;
-    } axes[] = {{pose.forward, th.tangent, "forward"}, {pose.up, th.series_color(2), "up"},
+    } axes[] = {{pose.forward, th.tangent, "forward"}, {pose.up, th.series_color(1), "up"},
                 {pose.right, th.series_color(0), "right"}};
     for (const auto& a : axes) {
         const ImU32 color = pose.defined ? a.color : th.muted_text;
@@ -144,6 +161,8 @@ std::pair<glm::dvec2, glm::dvec2> draw_inset(Canvas& canvas, const CameraPose& p
     dl->PushClipRect(ImVec2(float(lo.x), float(lo.y)), ImVec2(float(hi.x), float(hi.y)), true);
     const std::vector<glm::dvec2> box = {{-1, -half_h}, {1, -half_h}, {1, half_h}, {-1, half_h}};
     inset.filled_convex(box, th.background);
+    // The ground, filled: where it lies in the picture shows pitch and roll at a glance.
+    if (const auto ground = ground_image(pose, world); ground.size() >= 3) inset.filled_convex(ground, th.hull_fill);
     for_each_ground_line(world, [&](glm::dvec3 a, glm::dvec3 b, bool post) {
         polyline_through(inset, pose, {a, b}, post ? th.polygon : th.axis, (post ? 1.5f : 1.0f) * s);
     });
