@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "animation_timing.hpp"
 #include "ui/function_plot.hpp"
@@ -57,6 +58,22 @@ double Flight::u_at(double t, state::FlightTiming timing) const {
 std::vector<double> Flight::stations(std::size_t count) const {
     if (!(length_ > 0.0)) return {};
     return evenly_spaced_parameters(curve(), *table_, count);
+}
+
+std::string describe_flight(const Flight& flight, const state::CameraPathScene& scene, double u) {
+    const CameraPose p = flight.path().pose(u, scene.orientation);
+    char buf[320];
+    std::snprintf(buf, sizeof buf,
+                  "The camera flies through %zu keys (path length %.1f) by the %s rule, at u = %.2f. It looks "
+                  "towards (%.2f, %.2f, %.2f) with up (%.2f, %.2f, %.2f).",
+                  scene.points.size(), flight.length(), kModeNames[int(scene.orientation)], u, p.forward.x,
+                  p.forward.y, p.forward.z, p.up.x, p.up.y, p.up.z);
+    std::string text = buf;
+    if (scene.orientation == OrientationMode::Frenet && !p.defined)
+        text += " The path is straight here, so the Frenet frame is undefined and the world's up stands in.";
+    if (scene.orientation == OrientationMode::EulerAngles && gimbal_margin(flight.path().euler_at(u)) < 0.2)
+        text += " The pitch is near 90 degrees: gimbal lock, yaw and roll turn about almost the same axis.";
+    return text;
 }
 
 ResultTable rules_table(const Flight& flight) {

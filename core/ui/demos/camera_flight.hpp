@@ -7,6 +7,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "math/arc_length.hpp"
@@ -58,5 +59,9 @@ private:
 ResultTable rules_table(const Flight& flight);
 // The turn rate of every rule along the path, the current rule thicker, u marked.
 void plot_turn_rates(const Flight& flight, double u, OrientationMode current, const Canvas& canvas);
+
+// What the camera does at u, in words: the rule, where it looks, and why a
+// rule misbehaves there (no Frenet frame, gimbal lock).
+std::string describe_flight(const Flight& flight, const state::CameraPathScene& scene, double u);
 
 }  // namespace splinelab::ui::camera

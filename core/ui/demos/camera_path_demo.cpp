@@ -89,6 +89,7 @@ class CameraPathDemo final : public SceneDemo<CameraPathDoc> {
 public:
     CameraPathDemo() {
         (void)load(presets().front().fields);
+        declare_handles({{"K", "camera key", {}}});
         add_control({"orientation", "Orientation", ControlKind::choice, 0, 4, 1,
                      {kModeNames[0], kModeNames[1], kModeNames[2], kModeNames[3], kModeNames[4]},
                      "The rule that turns the camera as it flies.", 'o'},
@@ -195,6 +196,11 @@ public:
         if (!(b.flight->length() > 0.0)) canvas.notice("All keys sit at one spot: the camera has nowhere to go.");
     }
 
+    std::string describe_scene(const Overlays&) const override {
+        const Built& b = built();
+        return b.flight ? camera::describe_flight(*b.flight, doc_.scene, u()) : "";
+    }
+
     std::vector<glm::dvec2> handles(const Overlays&) const override {
         std::vector<glm::dvec2> out;
         for (const auto& k : doc_.scene.points) out.push_back(view_.project(k).image);
@@ -206,7 +212,7 @@ private:
     state::Json write(const CameraPathDoc& doc) const override { return state::write_camera_path(doc); }
     void loaded() override {
         editor_.select(-1);
-        aim_view();
+        camera::aim_at(view_, doc_.scene.points);
     }
 
     const Built& built() const { return built_.get(doc_.scene, build); }
@@ -219,17 +225,6 @@ private:
     double& key_value(int k) {
         const auto i = std::size_t(editor_.selected());
         return k < 3 ? doc_.scene.points[i][k] : doc_.scene.orientations[i][k - 3];
-    }
-
-    // The orbit view looks at the middle of the keys from far enough to see them all.
-    void aim_view() {
-        glm::dvec3 lo = doc_.scene.points.front(), hi = lo;
-        for (const auto& k : doc_.scene.points) {
-            lo = glm::min(lo, k);
-            hi = glm::max(hi, k);
-        }
-        view_.target = 0.5 * (lo + hi);
-        view_.distance = std::clamp(1.6 * glm::length(hi - lo), 6.0, OrbitCamera::kMaxDistance);
     }
 
     void add_key() {

@@ -78,6 +78,17 @@ void for_each_ground_line(const World& w, Line&& line) {
 
 }  // namespace
 
+void aim_at(OrbitCamera& view, const std::vector<glm::dvec3>& points) {
+    if (points.empty()) return;
+    glm::dvec3 lo = points.front(), hi = lo;
+    for (const auto& k : points) {
+        lo = glm::min(lo, k);
+        hi = glm::max(hi, k);
+    }
+    view.target = 0.5 * (lo + hi);
+    view.distance = std::clamp(1.6 * glm::length(hi - lo), 6.0, OrbitCamera::kMaxDistance);
+}
+
 World make_world(std::vector<glm::dvec3> path, std::vector<glm::dvec3> keys) {
     World w;
     glm::dvec3 lo(0.0), hi(0.0);

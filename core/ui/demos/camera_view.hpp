@@ -24,6 +24,9 @@ struct World {
     glm::dvec2 ground_lo{0.0}, ground_hi{0.0};  // the grid's x-y extent, at whole units
 };
 
+// Aims the orbit view at the middle of the points, from far enough to see them all.
+void aim_at(OrbitCamera& view, const std::vector<glm::dvec3>& points);
+
 World make_world(std::vector<glm::dvec3> path, std::vector<glm::dvec3> keys);
 
 // The ground grid and the posts, faint, in the orbit view.
