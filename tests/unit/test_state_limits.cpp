@@ -81,7 +81,9 @@ const std::map<std::string, double>& limit_values() {
         {"kMaxSkinBones", double(limits::kMaxSkinBones)},
         {"kMinSkinRows", limits::kMinSkinRows},
         {"kMaxSkinRows", limits::kMaxSkinRows},
-        {"kMaxSkinFalloff", limits::kMaxSkinFalloff}};
+        {"kMaxSkinFalloff", limits::kMaxSkinFalloff},
+        {"kMaxCameraKeys", double(limits::kMaxCameraKeys)},
+        {"kMaxAngleDegrees", limits::kMaxAngleDegrees}};
     return values;
 }
 
