@@ -142,7 +142,9 @@ for (const demo of demos) {
     await page.keyboard.type('0.75');
     await page.keyboard.press('Enter');
     await waitFrames(page, 2);
-    assert.equal((await moduleModel(page)).points[0].x, 0.75, 'typing x = 0.75 did not move P0');
+    // (A 3D demo's handle is a projection: equal to rounding.)
+    const movedX = (await moduleModel(page)).points[0].x;
+    assert.ok(Math.abs(movedX - 0.75) < 1e-9, `typing x = 0.75 did not move P0: x is ${movedX}`);
     await page.screenshot({ path: path.join(out, `${demo.id}-points-table.png`) });
     const kept = await getState(page);
     await page.keyboard.press('Control+A');
