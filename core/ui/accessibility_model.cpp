@@ -64,7 +64,8 @@ std::string accessibility_json(App& app) {
     for (const ResultTable& t : demo.tables()) tables.push_back(result_table_json(t));
     if (auto joints = joints_table(demo)) tables.push_back(result_table_json(*joints));
     state::Json keys = state::Json::array();
-    for (const KeyBinding& k : app.key_map().bindings()) keys.push_back({{"key", key_name(k.key)}, {"label", k.label}});
+    const KeyMap key_map = app.key_map();  // a value: iterate a named copy, not a temporary's member
+    for (const KeyBinding& k : key_map.bindings()) keys.push_back({{"key", key_name(k.key)}, {"label", k.label}});
     const state::Json out = {{"title", app.demo_info().title}, {"description", app.describe()},
                              {"revision", app.state_revision()}, {"points", std::move(points)},
                              {"point_count", handles.size()}, {"controls", state::Json::parse(app.controls_json())},

@@ -11,7 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "canvas.hpp"
-#include "orbit_camera.hpp"
+#include "math/orbit_camera.hpp"
 #include "point_editor.hpp"
 
 namespace splinelab::ui {

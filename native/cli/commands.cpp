@@ -239,7 +239,7 @@ Result<bool> run_info(const std::string& state_text, std::FILE* out) {
 }
 
 Result<bool> run_state(const std::string& state_text, std::FILE* out) {
-    return with_scene(state_text, [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+    return with_scene(parse_local_document(state_text), [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         state::Json j = state::curve_scene_fields(scene);
         j["version"] = state::kStateVersion;
         j["demo"] = doc.demo;

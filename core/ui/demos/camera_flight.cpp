@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "animation_timing.hpp"
+#include "math/keyframe_motion.hpp"
 #include "ui/function_plot.hpp"
 
 namespace splinelab::ui::camera {

@@ -1,5 +1,5 @@
 // The camera-path demo's flight: the camera path of a scene timed like the
-// keyframe demo (uniform, arc length or eased arc length, animation_timing.hpp),
+// keyframe demo (uniform, arc length or eased arc length, math/keyframe_motion.hpp),
 // and measurements of every orientation rule along it for the panel's plot
 // and table: how far the camera turns, how much of that is roll about the
 // view direction, and the largest turn in one step (a flip).

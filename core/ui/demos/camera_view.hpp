@@ -11,7 +11,7 @@
 
 #include "math/camera_path.hpp"
 #include "ui/canvas.hpp"
-#include "ui/orbit_camera.hpp"
+#include "math/orbit_camera.hpp"
 
 namespace splinelab::ui::camera {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "animation_timing.hpp"
+#include "math/keyframe_motion.hpp"
 #include "chain_drawing.hpp"
 #include "state/scenes/inverse_kinematics.hpp"
 #include "ui/handles.hpp"
