@@ -24,6 +24,11 @@ std::string counted(std::size_t n, const std::string& noun);
 // reaches its end points, its convex hull; a path's segments and anchor types.
 std::string bezier_curve_sentence(const std::vector<glm::dvec2>& control_points);
 std::string bezier_path_sentence(std::size_t point_count, const std::vector<JointType>& anchor_types);
+// The one for `scene`, as a curve or (path) as a spline path.
+template <class Scene>
+std::string bezier_sentence(const Scene& scene, bool path) {
+    return path ? bezier_path_sentence(scene.points.size(), scene.joints) : bezier_curve_sentence(scene.points);
+}
 
 // "3 joints: 2 C2, 1 C0." or "One polynomial piece, no joints." for the
 // inspected curve of a demo.

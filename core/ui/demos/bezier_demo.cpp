@@ -121,10 +121,7 @@ public:
 
     std::vector<glm::dvec2> handles(const Overlays&) const override { return scene().points; }
 
-    std::string describe_scene(const Overlays&) const override {
-        return doc_.spline_mode ? bezier_path_sentence(doc_.spline.points.size(), doc_.spline.joints)
-                                : bezier_curve_sentence(doc_.curve.points);
-    }
+    std::string describe_scene(const Overlays&) const override { return bezier_sentence(scene(), doc_.spline_mode); }
 
 private:
     // [SECTION] canvas
@@ -169,9 +166,7 @@ private:
     // [SECTION] state
 
     Result<Doc> read(const state::Json& fields) const override {
-        auto parsed = read_curve_fields<Scene>("bezier", fields);
-        if (!parsed) return parsed.failure();
-        Scene bez = std::move(parsed).value();
+        SPLINELAB_TRY(bez, read_curve_fields<Scene>("bezier", fields));
         double t_end = 1.0;
         if (bez.spline) {
             auto spline = state::make_bezier_spline(bez);
@@ -185,12 +180,11 @@ private:
                 return make_error(ErrorCode::invalid, "\"joints\" and \"closed\" belong to spline mode (\"spline\": true)",
                                   "joints");
         }
-        auto t = state::read_number(fields, "t", bez.spline ? 0.5 : 0.4, 0.0, t_end);
-        if (!t) return t.failure();
+        SPLINELAB_TRY(t, state::read_number(fields, "t", bez.spline ? 0.5 : 0.4, 0.0, t_end));
         Doc d = doc_;  // the other mode's scene stays
         d.spline_mode = bez.spline;
         (d.spline_mode ? d.spline : d.curve) = std::move(bez);
-        d.t = t.value();
+        d.t = t;
         return d;
     }
 
@@ -200,9 +194,7 @@ private:
         return j;
     }
 
-    void loaded() override {
-        if (doc_.spline_mode != shown_mode_) editor_.select(-1);
-    }
+    void loaded() override { if (doc_.spline_mode != shown_mode_) editor_.select(-1); }
 
     // [SECTION] edits
 

@@ -167,11 +167,8 @@ public:
 
 private:
     Result<Doc> read(const state::Json& fields) const override {
-        auto parsed = read_curve_fields<Scene>("lagrange", fields);
-        if (!parsed) return parsed.failure();
-        Scene scene = std::move(parsed).value();
-        auto runge = state::read_runge(fields, scene);
-        if (!runge) return runge.failure();
+        SPLINELAB_TRY(scene, read_curve_fields<Scene>("lagrange", fields));
+        SPLINELAB_TRY(runge, state::read_runge(fields, scene));
         // Degenerate scenes (one point, coincident points with chord length)
         // load, so undo can return to them; the canvas then explains.
         if (scene.points.empty())
@@ -183,9 +180,8 @@ private:
                               "params");
         std::optional<ControlRange> domain;
         if (const Result<Curve> c = build_curve(scene)) domain = ControlRange{c->domain_start(), c->domain_end()};
-        auto t = read_parameter(fields, "t", domain);
-        if (!t) return t.failure();
-        return Doc{scene, t.value(), runge.value()};
+        SPLINELAB_TRY(t, read_parameter(fields, "t", domain));
+        return Doc{scene, t, runge};
     }
 
     state::Json write(const Doc& d) const override {
