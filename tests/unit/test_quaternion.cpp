@@ -76,7 +76,9 @@ TEST_CASE("quaternion: matrix round trips, also at half turns (every branch of S
     const std::vector<std::pair<glm::dvec3, double>> rotations = {
         {{1, 0, 0}, kPi}, {{0, 1, 0}, kPi}, {{0, 0, 1}, kPi}, {{1, 1, 0}, kPi}, {{0.2, -0.5, 0.9}, 2.0},
         {{1, 0, 0}, 1e-9}, {{0, 0, 1}, 0.0}, {{-0.3, 0.8, 0.1}, 3.1}, {{1, 2, 3}, -1.0}};
-    for (const auto& [axis, angle] : rotations) {
+    for (const auto& rotation : rotations) {
+        const glm::dvec3 axis = rotation.first;
+        const double angle = rotation.second;  // a plain variable: CAPTURE's lambda cannot take a binding (clang)
         CAPTURE(angle);
         const glm::dmat3 r = rodrigues(axis, angle);
         const Quat q = quat_from_matrix(r);
