@@ -92,7 +92,9 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
   const point = await tabUntil(page, frame, (i) => i.role === 'slider', `${what}: Tab to a point`, 3);
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('Shift+ArrowUp');
-  await waitFrames(frame, 2);
+  // The core applies a move in its next frame; a busy machine may take a few.
+  await frame.waitForFunction((before) => JSON.stringify(globalThis.splinelabPage.getState()) !== before,
+                              JSON.stringify(stateBefore), { timeout: 5000 }).catch(() => {});
   assert.notDeepEqual(await getState(frame), stateBefore, `${what}: arrow keys on ${point.id} did not change the state`);
   // The live region speaks the core's announcement of this move (not an older refusal).
   await frame.waitForFunction(() => /moved|P\d/.test(document.getElementById('a11y-live').textContent), null, { timeout: 10000 })
@@ -136,15 +138,21 @@ for (const demo of demos) {
     fs.writeFileSync(path.join(out, `${demo.id}-mirror.json`), JSON.stringify(await moduleModel(page), null, 1));
 
     // The points table: a typed value moves the point, a bad one is refused.
-    const cell = page.locator('#a11y-cell-0-x');
+    // A free point lands on the typed value; a point held by the scene (a
+    // joint at the end of a rigid bone) moves as near to it as it can.
+    const p0 = (await moduleModel(page)).points[0];
+    const wantY = Math.round((p0.y + 0.75) * 100) / 100;
+    const cell = page.locator('#a11y-cell-0-y');
     await cell.focus();
     await page.keyboard.press('Control+A');
-    await page.keyboard.type('0.75');
+    await page.keyboard.type(String(wantY));
     await page.keyboard.press('Enter');
     await waitFrames(page, 2);
     // (A 3D demo's handle is a projection: equal to rounding.)
-    const movedX = (await moduleModel(page)).points[0].x;
-    assert.ok(Math.abs(movedX - 0.75) < 1e-9, `typing x = 0.75 did not move P0: x is ${movedX}`);
+    const moved = (await moduleModel(page)).points[0];
+    const exact = Math.abs(moved.y - wantY) < 1e-9 && Math.abs(moved.x - p0.x) < 1e-9;
+    const nearer = Math.hypot(moved.x - p0.x, moved.y - wantY) < Math.abs(p0.y - wantY) - 1e-3;
+    assert.ok(exact || nearer, `typing y = ${wantY} did not move P0 from ${JSON.stringify(p0)}: now ${JSON.stringify(moved)}`);
     await page.screenshot({ path: path.join(out, `${demo.id}-points-table.png`) });
     const kept = await getState(page);
     await page.keyboard.press('Control+A');
@@ -154,7 +162,8 @@ for (const demo of demos) {
     assert.deepEqual(await getState(page), kept, 'a bad coordinate changed the scene');
     assert.ok((await page.evaluate(() => globalThis.splinelabPage.notice())).length > 5, 'a bad coordinate gave no notice');
     assert.match(await page.locator('#a11y-live').textContent(), /Not changed/);
-    assert.equal(await cell.inputValue(), '0.75', 'the refused cell does not show the point again');
+    const shown = Number(await cell.inputValue());
+    assert.ok(Math.abs(shown - (await moduleModel(page)).points[0].y) < 0.01, `the refused cell shows ${shown}, not the point`);
 
     // Keyboard only, from the top of the page.
     // (Chrome resumes Tab from where the focus last was: start it at the header.)
