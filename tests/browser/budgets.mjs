@@ -42,10 +42,12 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
-// 642 / 575 KiB measured with issue 9's accessibility (core keyboard and description code in the
-// module; the page's mirror script and styles, 5 KiB gzip); 622 / 560 before it. Issue 11's goals are 450 / 400.
-const FIRST_VISIT_KIB = 650;
-const MODULE_KIB = 585;
+// 702 / 638 KiB measured with the four animation demos of issue 10 (their
+// math, scenes and demos) on top of issue 9's accessibility (642 / 575 KiB
+// before them, 622 / 560 before that). Issue 11's goals are 450 / 400 and are
+// reported as missed until the module is cut.
+const FIRST_VISIT_KIB = 710;
+const MODULE_KIB = 645;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
