@@ -5,16 +5,11 @@
 #include <cstdio>
 #include <optional>
 
+#include "math/number_text.hpp"
+
 namespace splinelab::state {
 namespace {
 std::string quoted(const char* field) { return "\"" + std::string(field) + "\""; }
-
-// "%g" of a bound: 1e+06, 1e-09, 100000.
-std::string bound_text(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 std::string too_many(const char* field, std::size_t count, std::size_t max_count) {
     return quoted(field) + " has " + std::to_string(count) + " entries, more than the limit of " +
@@ -92,8 +87,8 @@ Result<std::vector<P>> read_points(const Json& doc, const char* field, double bo
         for (int k = 0; k < dim; ++k) {
             if (!std::isfinite(v[k])) return make_error(ErrorCode::not_finite, where + " is not finite", field);
             if (std::abs(v[k]) > bound)
-                return make_error(ErrorCode::out_of_range, where + "[" + std::to_string(k) + "] is " + bound_text(v[k]) +
-                                  ", outside the limit of " + bound_text(bound) + " in absolute value", field);
+                return make_error(ErrorCode::out_of_range, where + "[" + std::to_string(k) + "] is " + number_text(v[k]) +
+                                  ", outside the limit of " + number_text(bound) + " in absolute value", field);
         }
         points.push_back(v);
     }
@@ -160,8 +155,8 @@ Result<std::vector<double>> read_numbers(const Json& doc, const char* field, dou
             return make_error(ErrorCode::not_finite, where + " must be a finite number", field);
         const double d = arr[i].get<double>();
         if (d < lo || d > hi)
-            return make_error(ErrorCode::out_of_range, where + " is " + bound_text(d) + ", outside the limits " + bound_text(lo) + " to " +
-                              bound_text(hi), field);
+            return make_error(ErrorCode::out_of_range, where + " is " + number_text(d) + ", outside the limits " + number_text(lo) + " to " +
+                              number_text(hi), field);
         out.push_back(d);
     }
     return out;

@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "math/number_text.hpp"
 #include "widgets.hpp"
 
 namespace splinelab::ui {
@@ -22,12 +23,6 @@ void help_tooltip(const ControlSpec& s) {
 }
 
 int option_count(const ControlSpec& s) { return static_cast<int>(s.choices.size()); }
-
-std::string format_number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 }  // namespace
 
@@ -138,8 +133,8 @@ Result<void> set_control_value(Control& c, double value) {
             const ControlRange r = c.current_range();
             if (value < r.min || value > r.max)
                 return make_error(ErrorCode::out_of_range,
-                                  "\"" + s.name + "\" must be between " + format_number(r.min) + " and " +
-                                      format_number(r.max),
+                                  "\"" + s.name + "\" must be between " + number_text(r.min) + " and " +
+                                      number_text(r.max),
                                   s.name);
             if (s.kind == ControlKind::integer) value = std::round(value);
             break;

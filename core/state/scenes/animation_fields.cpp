@@ -4,19 +4,13 @@
 #include <cstdio>
 #include <string>
 
+#include "math/number_text.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state {
 namespace {
 
 std::string quoted(const char* field) { return "\"" + std::string(field) + "\""; }
-
-// A number as messages write it: 4, 0.5, -2, 1e+06.
-std::string number_text(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 // An error inside entry `index` of `field`: the entry's place first.
 Error inside(const char* field, std::size_t index, const Error& e) {
