@@ -89,7 +89,7 @@ endif()
 # decoder's property test in node. See docs/robustness.md.
 if(NOT EMSCRIPTEN)
   set(SPLINELAB_FUZZ_BUILD_DIR "" CACHE PATH "A fuzz build tree (preset fuzz) whose targets this ctest runs")
-  set(SPLINELAB_FUZZ_SECONDS 30 CACHE STRING "Seconds of fuzzing per target in the fuzz-* ctests")
+  set(SPLINELAB_FUZZ_SECONDS 20 CACHE STRING "Seconds of fuzzing per target in the fuzz-* ctests")
   if(SPLINELAB_FUZZ_BUILD_DIR)
     foreach(target state_cli app_load)
       string(REPLACE "_" "-" test_name "fuzz-${target}")

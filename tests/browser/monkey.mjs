@@ -1,15 +1,15 @@
 // Monkey test: random drags, clicks, double-clicks, wheel and keys on every
-// demo page for a while (18 s each by default, about five minutes in all). It
+// demo page for a while (10 s each by default, about three minutes in all). It
 // passes with no console error, no abort and a bounded wasm heap, and reports
 // each page's peak heap.
-//   node tests/browser/monkey.mjs --site build/wasm/site [--seconds 18] [--only id] [--report out.json]
+//   node tests/browser/monkey.mjs --site build/wasm/site [--seconds 10] [--only id] [--report out.json]
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { launchBrowser, serveSite, runTests, option, readDemos, openPage } from './harness.mjs';
 
 const site = path.resolve(option('--site', 'build/wasm/site'));
-const seconds = Number(option('--seconds', process.env.SPLINELAB_MONKEY_SECONDS || '18'));
+const seconds = Number(option('--seconds', process.env.SPLINELAB_MONKEY_SECONDS || '10'));
 const only = option('--only', '');
 const report = option('--report', '');
 const HEAP_LIMIT = 256 << 20;

@@ -1,11 +1,18 @@
 // libFuzzer target: the app's load path, headless. One ImGui context and one
 // ui::App live for the whole run, as in a page that receives link after link
 // and message after message: every input goes through set_state_json (the
-// function behind URL state, file import and postMessage), then three frames
-// are built (the demo rebuilds, lays out and draws into ImGui's draw lists).
-// A crash, a sanitizer report or a hang is a finding; a refused document
-// leaves the previous scene, which the next frames keep drawing.
+// function behind URL state, file import and postMessage). An accepted
+// document is then drawn for three frames (the demo rebuilds, lays out and
+// draws into ImGui's draw lists). A refused one must leave the state exactly
+// as it was (docs/state-format.md: "a failed load keeps the previous scene"),
+// which is checked, and gets one frame, the one that shows its notice: the
+// frames of an unchanged scene would only repeat what the last accepted
+// document already covered, at a few milliseconds each.
+// A crash, a sanitizer report, a hang or a refused document that changed the
+// state is a finding.
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <imgui.h>
@@ -26,8 +33,17 @@ public:
         frames(2);
     }
     void load(const std::string& text) {
-        app_->set_state_json(text);
-        frames(3);
+        const std::string before = app_->state_json();
+        if (app_->set_state_json(text)) {
+            frames(3);
+            return;
+        }
+        if (app_->state_json() != before) {
+            std::fprintf(stderr, "fuzz_app_load: a refused document changed the state\nbefore: %s\nafter:  %s\n",
+                         before.c_str(), app_->state_json().c_str());
+            std::abort();
+        }
+        frames(1);
     }
 
 private:
