@@ -104,16 +104,20 @@ std::string App::controls_json() const {
     return arr.dump();
 }
 
-Result<void> App::set_control(const std::string& name, double value) {
+Control* App::control(const std::string& name) {
     if (demo_)
         for (Control& c : demo_->controls())
-            if (c.spec.name == name) {
-                Result<void> set = set_control_value(c, value);
-                if (set) joint_labels_ = current_joint_labels();
-                if (set && history_.record(state_json())) ++revision_;
-                return set;
-            }
-    return make_error(ErrorCode::unknown_field, "no control \"" + name + "\" in this demo", name);
+            if (c.spec.name == name) return &c;
+    return nullptr;
+}
+
+Result<void> App::set_control(const std::string& name, double value) {
+    Control* c = control(name);
+    if (!c) return make_error(ErrorCode::unknown_field, "no control \"" + name + "\" in this demo", name);
+    Result<void> set = set_control_value(*c, value);
+    if (set) joint_labels_ = current_joint_labels();
+    if (set && history_.record(state_json())) ++revision_;
+    return set;
 }
 
 void App::restore(const std::string& state) {
@@ -218,10 +222,12 @@ KeyMap App::key_map() {
         const OverlaySpec& o = info_->overlays[i];
         keys.add(o.shortcut, o.label, "overlay", [this, i] { overlays_.set(i, !overlays_[i]); });
     }
-    for (Control& c : demo_->controls()) {
-        Control* control = &c;
-        keys.add(c.spec.key, c.spec.label, "control", [control] { apply_control_key(*control); });
-    }
+    // By name, not by address: a key typed after one that loaded a document
+    // must reach the new instance's control.
+    for (const Control& c : demo_->controls())
+        keys.add(c.spec.key, c.spec.label, "control", [this, name = c.spec.name] {
+            if (Control* now = control(name)) apply_control_key(*now);
+        });
     for (const KeyCommand& k : demo_->commands()) keys.add(k.key, k.label, "demo", k.run);
     return keys;
 }

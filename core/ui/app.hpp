@@ -90,6 +90,9 @@ public:
     const Overlays& overlay_values() const { return overlays_; }
     // The declared controls with their current values ([control_json...]).
     std::string controls_json() const;
+    // The current demo's control `name`, or null. Looked up on every call:
+    // a load swaps the demo instance, and with it every control.
+    Control* control(const std::string& name);
     // Sets a declared control by name, as the panel would (one undo step).
     Result<void> set_control(const std::string& name, double value);
     // Every key of the current demo (shell, overlays, controls, commands), and
