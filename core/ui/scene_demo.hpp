@@ -9,9 +9,11 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "demo.hpp"
+#include "state/limits.hpp"
 
 namespace splinelab::ui {
 
@@ -64,18 +66,25 @@ protected:
     // After a successful load: clear a selection, clamp a parameter.
     virtual void loaded() {}
 
-    // Declarations bound to a number or a switch of the document.
-    Control& bind(ControlSpec spec, double Doc::*field) {
-        return add_control(std::move(spec), [this, field] { return doc_.*field; },
-                           [this, field](double v) { doc_.*field = v; });
+    // A declaration bound to a number, switch or choice (an enum) that lives
+    // as long as the demo: a field of doc_ at any depth (a load assigns doc_,
+    // it never moves it) or of the demo itself.
+    template <class T, class = std::enable_if_t<std::is_arithmetic_v<T> || std::is_enum_v<T>>>
+    Control& bind(ControlSpec spec, T& field) {
+        T* f = &field;
+        const auto get = [f] {
+            if constexpr (std::is_enum_v<T>) return double(static_cast<int>(*f));
+            else return double(*f);
+        };
+        return add_control(std::move(spec), get, [f](double v) {
+            if constexpr (std::is_same_v<T, bool>) *f = v != 0.0;
+            else if constexpr (std::is_enum_v<T>) *f = T(static_cast<int>(v));
+            else *f = static_cast<T>(v);
+        });
     }
-    Control& bind(ControlSpec spec, bool Doc::*field) {
-        return add_control(std::move(spec), [this, field] { return doc_.*field ? 1.0 : 0.0; },
-                           [this, field](double v) { doc_.*field = v != 0.0; });
-    }
-    Control& bind(ControlSpec spec, int Doc::*field) {
-        return add_control(std::move(spec), [this, field] { return double(doc_.*field); },
-                           [this, field](double v) { doc_.*field = static_cast<int>(v); });
+    template <class T>
+    Control& bind(ControlSpec spec, T Doc::*field) {
+        return bind(std::move(spec), doc_.*field);
     }
 
     // A button `name` (pressed by `key`, if any) that runs `press`; greyed out,
@@ -104,9 +113,16 @@ protected:
         const std::string what = spec.label;
         bind(std::move(spec), field).range = std::move(range);
         mark_parameter_control();
-        add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs " + what + " along the curve, looping.",
-                     play_key},
-                    [this] { return playing_ ? 1.0 : 0.0; }, [this](double v) { playing_ = v != 0.0; });
+        bind({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs " + what + " along the curve, looping.", play_key},
+             playing_);
+    }
+    // The clock of an animated document: a time slider over [0, duration]
+    // in seconds, with Play at one second per second.
+    void declare_clock(double Doc::*time, double Doc::*duration) {
+        ControlSpec spec{"time", "time", ControlKind::slider, 0, state::limits::kMaxAnimationDuration, 0.05, {},
+                         "Seconds into the animation."};
+        spec.format = "%.2f s";
+        declare_parameter(spec, time, [this, duration] { return ControlRange{0.0, doc_.*duration}; }, 1.0);
     }
     // Keeps the parameter inside its range after an edit changed the range.
     void clamp_parameter() {

@@ -27,17 +27,15 @@ class BlendShapesDemo final : public SceneDemo<Doc> {
 public:
     BlendShapesDemo() {
         doc_.scene = blend::face_scene(doc_.duration);
-        add_control({"shape", "Drag the points of", ControlKind::integer, 0, double(limits::kMaxBlendTargets), 1, {},
-                     "0: the neutral shape; i: target i."},
-                    [this] { return double(shape_); }, [this](double v) { shape_ = std::size_t(v); })
+        bind({"shape", "Drag the points of", ControlKind::integer, 0, double(limits::kMaxBlendTargets), 1, {},
+              "0: the neutral shape; i: target i."}, shape_)
             .range = [this] { return ControlRange{0, double(targets().size())}; };
         add_control({"curve", "Weight curve", ControlKind::integer, 1, double(limits::kMaxBlendTargets), 1, {},
                      "The target whose weight keys you edit."},
                     [this] { return double(curve_ + 1); }, [this](double v) { select_curve(std::size_t(v) - 1); })
             .range = [this] { return ControlRange{1, double(targets().size())}; };
-        add_control({"key", "Key", ControlKind::integer, 0, double(limits::kMaxAnimationKeys - 1), 1, {},
-                     "The key of that curve you edit."},
-                    [this] { return double(key_); }, [this](double v) { key_ = std::size_t(v); })
+        bind({"key", "Key", ControlKind::integer, 0, double(limits::kMaxAnimationKeys - 1), 1, {},
+              "The key of that curve you edit."}, key_)
             .range = [this] { return ControlRange{0, double(keys().size() - 1)}; };
         ControlSpec key_time{"key_time", "key time", ControlKind::slider, 0, limits::kMaxAnimationDuration, 0.05, {},
                              "When the key is, between its neighbours."};
@@ -54,10 +52,7 @@ public:
                        keys().erase(keys().begin() + std::ptrdiff_t(key_));
                        key_ = std::min(key_, keys().size() - 1);
                    });
-        ControlSpec time{"time", "time", ControlKind::slider, 0, limits::kMaxAnimationDuration, 0.05, {},
-                         "Seconds into the animation."};
-        time.format = "%.2f s";
-        declare_parameter(time, &Doc::time, [this] { return ControlRange{0.0, doc_.duration}; }, 1.0);
+        declare_clock(&Doc::time, &Doc::duration);
         declare_handles({{"P", "shape point", {}}});
     }
 

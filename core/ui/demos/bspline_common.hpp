@@ -145,9 +145,7 @@ protected:
 
     template <class Run, class Enabled>
     void button(const char* name, const char* label, const char* help, Run run, Enabled enabled, char key = 0) {
-        this->add_control({name, label, ControlKind::button, 0, 1, 1, {}, help, key}, [] { return 0.0; },
-                          [run](double) { run(); })
-            .enabled = enabled;
+        this->add_button(name, label, help, key, enabled, run);
     }
 
     int hovered_point() const { return editor_.hovered() >= 0 ? editor_.hovered() : editor_.active(); }

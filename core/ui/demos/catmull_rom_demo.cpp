@@ -66,11 +66,9 @@ public:
         doc_.points = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
         declare_handles({{"P", "data point", {}}});
         CardinalOptions& o = doc_.options;
-        add_control({"tension", "tension s", ControlKind::slider, -0.5, 1.5, 0.01, {},
-                     "Scales every tangent: ½ is Catmull-Rom, 0 gives corners.", 0, "%.2f"},
-                    [&o] { return o.tension; }, [&o](double v) { o.tension = v; });
-        add_control({"catmull-rom", "s = ½", ControlKind::button, 0, 1, 0, {}, "Back to Catmull-Rom.", 0},
-                    [] { return 0.0; }, [&o](double) { o.tension = 0.5; });
+        bind({"tension", "tension s", ControlKind::slider, -0.5, 1.5, 0.01, {},
+              "Scales every tangent: ½ is Catmull-Rom, 0 gives corners.", 0, "%.2f"}, o.tension);
+        add_button("catmull-rom", "s = ½", "Back to Catmull-Rom.", 0, {}, [&o] { o.tension = 0.5; });
         add_control({"spacing", "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α", ControlKind::choice, 0, 1, 0,
                      {"uniform", "centripetal", "chordal"}, "α = 0, ½ or 1.", 'k'},
                     [&o] {  // -1: an α between the named ones
@@ -78,18 +76,15 @@ public:
                         return at == std::end(kAlphas) ? -1.0 : double(at - std::begin(kAlphas));
                     },
                     [&o](double v) { o.alpha = kAlphas[static_cast<int>(v)]; });
-        add_control({"alpha", "α", ControlKind::slider, 0, 1, 0.01, {}, "The knot spacing's exponent.", 0, "%.2f"},
-                    [&o] { return o.alpha; }, [&o](double v) { o.alpha = v; });
+        bind({"alpha", "α", ControlKind::slider, 0, 1, 0.01, {}, "The knot spacing's exponent.", 0, "%.2f"}, o.alpha);
         add_control({"tangent_rule", "tangent rule", ControlKind::menu, 0, 1, 0, {"chord difference", "Barry-Goldman"},
                      "How a tangent uses non-uniform knots; with uniform knots both agree.", 'r'},
                     [&o] { return o.tangent_rule == TangentRule::BarryGoldman ? 1.0 : 0.0; },
                     [&o](double v) { o.tangent_rule = v != 0.0 ? TangentRule::BarryGoldman : TangentRule::ChordDifference; });
-        add_control({"closed", "closed curve", ControlKind::checkbox, 0, 1, 0, {}, "Joins the last point to the first.", 'o'},
-                    [&o] { return o.closed ? 1.0 : 0.0; }, [&o](double v) { o.closed = v != 0.0; });
-        add_control({"end", "ends", ControlKind::menu, 0, 1, 0, {"tangent guides", "duplicate ends", "reflect ends"},
-                     "What stands in for the missing neighbour of an end point.", 'n'},
-                    [&o] { return double(static_cast<int>(o.end_mode)); },
-                    [&o](double v) { o.end_mode = static_cast<EndMode>(static_cast<int>(v)); })
+        bind({"closed", "closed curve", ControlKind::checkbox, 0, 1, 0, {}, "Joins the last point to the first.", 'o'},
+             o.closed);
+        bind({"end", "ends", ControlKind::menu, 0, 1, 0, {"tangent guides", "duplicate ends", "reflect ends"},
+              "What stands in for the missing neighbour of an end point.", 'n'}, o.end_mode)
             .enabled = [&o] { return !o.closed; };
     }
 

@@ -82,15 +82,12 @@ public:
         doc_.points = {glm::dvec2{-3.0, -1.5}, glm::dvec2{-2.0, 1.5}, glm::dvec2{1.0, 2.0}, glm::dvec2{3.0, -1.0}};
         add_control({"steps", "Steps N", ControlKind::integer, 1, kMaxSteps, 1, {}, "The number of steps, h = 1/N."},
                     [this] { return double(doc_.steps); }, [this](double v) { set_steps(int(std::lround(v))); });
-        add_control({"precision", "Additions in", ControlKind::choice, 0, 1, 0, {"double", "float (single)"},
-                     "The floating-point type the walk adds in."},
-                    [this] { return doc_.precision == Precision::Float ? 1.0 : 0.0; },
-                    [this](double v) { doc_.precision = v != 0.0 ? Precision::Float : Precision::Double; });
+        bind({"precision", "Additions in", ControlKind::choice, 0, 1, 0, {"double", "float (single)"},
+              "The floating-point type the walk adds in."}, doc_.precision);
         const auto running = [this] { return doc_.step < doc_.steps; };
         add_button("step", "Step", "One more point: three additions.", 'n', running,
                    [this] { doc_.step = std::min(doc_.step + 1, doc_.steps); });
-        add_control({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Walks to the end in about four seconds.", 'a'},
-                    [this] { return playing_ ? 1.0 : 0.0; }, [this](double v) { playing_ = v != 0.0; })
+        bind({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Walks to the end in about four seconds.", 'a'}, playing_)
             .enabled = running;
         add_button("run_to_end", "Run to end", "Every step at once.", 0, running,
                    [this] { doc_.step = doc_.steps; });

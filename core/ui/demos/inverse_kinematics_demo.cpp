@@ -35,22 +35,19 @@ public:
         doc_.scene.links = {{2.0, -180, 180}, {1.6, -150, 150}, {1.2, -150, 150}};
         doc_.scene.angles = {30, 40, 30};
         doc_.scene.goal = {1.5, 2.5};
-        add_control({"method", "Method", ControlKind::choice, 0, 1, 1, {"CCD", "Damped least squares"},
-                     "Cyclic coordinate descent turns one joint at a time; DLS moves all joints along the Jacobian.", 'm'},
-                    [this] { return double(doc_.scene.method); }, [this](double v) { doc_.scene.method = IkMethod(int(v)); });
-        ControlSpec damping{"damping", "damping λ", ControlKind::slider, 0, kShownDamping, 0.05, {},
-                            "Damping of least squares: 0 is the pseudo-inverse, which jumps near a straight chain."};
-        add_control(damping, [this] { return doc_.scene.damping; }, [this](double v) { doc_.scene.damping = v; })
+        bind({"method", "Method", ControlKind::choice, 0, 1, 1, {"CCD", "Damped least squares"},
+              "Cyclic coordinate descent turns one joint at a time; DLS moves all joints along the Jacobian.", 'm'},
+             doc_.scene.method);
+        bind({"damping", "damping λ", ControlKind::slider, 0, kShownDamping, 0.05, {},
+              "Damping of least squares: 0 is the pseudo-inverse, which jumps near a straight chain."}, doc_.scene.damping)
             .enabled = [this] { return doc_.scene.method == IkMethod::DampedLeastSquares; };
-        add_control({"iterations", "Iterations per solve", ControlKind::integer, 1, 200, 1, {},
-                     "The budget of one solve (a drag or a frame solves once)."},
-                    [this] { return double(doc_.scene.iterations); }, [this](double v) { doc_.scene.iterations = int(v); });
+        bind({"iterations", "Iterations per solve", ControlKind::integer, 1, 200, 1, {},
+              "The budget of one solve (a drag or a frame solves once)."}, doc_.scene.iterations);
         add_control({"links", "Links", ControlKind::integer, double(state::limits::kMinChainLinks),
                      double(state::limits::kMaxChainLinks), 1, {}, "How many links the chain has."},
                     [this] { return double(doc_.scene.links.size()); }, [this](double v) { set_links(std::size_t(v)); });
-        add_control({"follow", "Solve while the goal moves", ControlKind::checkbox, 0, 1, 1, {},
-                     "Off: the goal moves alone, and Step runs one iteration.", 'c'},
-                    [this] { return doc_.scene.follow ? 1.0 : 0.0; }, [this](double v) { doc_.scene.follow = v != 0; });
+        bind({"follow", "Solve while the goal moves", ControlKind::checkbox, 0, 1, 1, {},
+              "Off: the goal moves alone, and Step runs one iteration.", 'c'}, doc_.scene.follow);
         add_button("step", "Step", "Runs one iteration of the method.", 'n', {}, [this] { run(1); });
         add_button("solve", "Solve", "Iterates until the goal is reached or the budget is spent.", 's', {},
                    [this] { run(doc_.scene.iterations); });
@@ -59,9 +56,7 @@ public:
                     [this] { return double(doc_.scene.animation); },
                     [this](double v) { set_animation(IkAnimation(int(v))); });
         add_button("key", "Key this pose", "Stores the pose as a key at the current time.", 'k', {}, [this] { key_pose(); });
-        ControlSpec time{"time", "time", ControlKind::slider, 0, 60, 0.05, {}, "Seconds into the animation."};
-        time.format = "%.2f s";
-        declare_parameter(time, &Doc::time, [this] { return ControlRange{0.0, doc_.duration}; }, 1.0);
+        declare_clock(&Doc::time, &Doc::duration);
         declare_handles({{"goal", "goal", [](const Overlays&) { return std::size_t(1); }}, {"base", "base", [](const Overlays&) { return std::size_t(1); }},
                          {"J", "joint", [this](const Overlays&) { return doc_.scene.links.size(); }}, {"K", "path key", {}}});
     }

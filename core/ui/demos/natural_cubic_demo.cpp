@@ -70,10 +70,8 @@ public:
                         doc_.parameterization = kParameterizations[static_cast<int>(v)];
                         doc_.params.clear();
                     });
-        add_control({"computed_params", "Use uniform/chord length instead", ControlKind::button, 0, 1, 0, {},
-                     "Drops the explicit parameters of the state.", 0},
-                    [] { return 0.0; }, [this](double) { doc_.params.clear(); })
-            .enabled = [this] { return !doc_.params.empty(); };
+        add_button("computed_params", "Use uniform/chord length instead", "Drops the explicit parameters of the state.", 0,
+                   [this] { return !doc_.params.empty(); }, [this] { doc_.params.clear(); });
     }
 
     void panel(Canvas& canvas, const Overlays&) override {

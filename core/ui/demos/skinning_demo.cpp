@@ -47,18 +47,15 @@ public:
     SkinningDemo() {
         doc_.scene.keys = {{0, {0, 0}}, {2, {0, 130}}, {4, {0, 0}}};
         doc_.time = 2.0;
-        add_control({"method", "Blending", ControlKind::choice, 0, 1, 1, {"Linear blend (LBS)", "Dual quaternion"},
-                     "Average the moved points (LBS) or the rigid motions (dual quaternions).", 'm'},
-                    [this] { return double(doc_.scene.method); },
-                    [this](double v) { doc_.scene.method = SkinningMethod(int(v)); });
-        add_control({"falloff", "Weight falloff", ControlKind::slider, 0, limits::kMaxSkinFalloff, 0.01, {},
-                     "Half-width of the blend at a joint, as a fraction of the shorter bone; 0 is a hard split."},
-                    [this] { return doc_.scene.falloff; }, [this](double v) { doc_.scene.falloff = v; });
-        add_control({"width", "Arm half-width", ControlKind::slider, 0.1, 1.5, 0.05, {}, "How thick the strip is."},
-                    [this] { return doc_.scene.width; }, [this](double v) { doc_.scene.width = v; });
-        add_control({"rows", "Vertex rows", ControlKind::integer, double(limits::kMinSkinRows), 120, 1, {},
-                     "Rows of three vertices along the strip."},
-                    [this] { return double(doc_.scene.rows); }, [this](double v) { doc_.scene.rows = int(v); });
+        bind({"method", "Blending", ControlKind::choice, 0, 1, 1, {"Linear blend (LBS)", "Dual quaternion"},
+              "Average the moved points (LBS) or the rigid motions (dual quaternions).", 'm'}, doc_.scene.method);
+        bind({"falloff", "Weight falloff", ControlKind::slider, 0, limits::kMaxSkinFalloff, 0.01, {},
+              "Half-width of the blend at a joint, as a fraction of the shorter bone; 0 is a hard split."},
+             doc_.scene.falloff);
+        bind({"width", "Arm half-width", ControlKind::slider, 0.1, 1.5, 0.05, {}, "How thick the strip is."},
+             doc_.scene.width);
+        bind({"rows", "Vertex rows", ControlKind::integer, double(limits::kMinSkinRows), 120, 1, {},
+              "Rows of three vertices along the strip."}, doc_.scene.rows);
         add_control({"bones", "Bones", ControlKind::integer, double(limits::kMinSkinBones), double(limits::kMaxSkinBones),
                      1, {}, "Two or three bones; the arm keeps its length."},
                     [this] { return double(doc_.scene.lengths.size()); }, [this](double v) { set_bones(std::size_t(v)); });
@@ -66,10 +63,7 @@ public:
                    [this] { set_key(pose()); });
         add_button("delete_key", "Delete key", "Deletes the key nearest to the current time (one stays).", 'x',
                    [this] { return doc_.scene.keys.size() > 1; }, [this] { delete_key(); });
-        ControlSpec time{"time", "time", ControlKind::slider, 0, limits::kMaxAnimationDuration, 0.05, {},
-                         "Seconds into the animation."};
-        time.format = "%.2f s";
-        declare_parameter(time, &Doc::time, [this] { return ControlRange{0.0, doc_.duration}; }, 1.0);
+        declare_clock(&Doc::time, &Doc::duration);
         declare_handles({{"J", "joint", {}}});
     }
 

@@ -62,25 +62,20 @@ public:
                         if (r.scheme == SubdivisionScheme::lane_riesenfeld) r.degree = 3;
                         normalize_rule(r);
                     });
-        add_control({"degree", "degree d", ControlKind::integer, min_lane_riesenfeld_degree,
-                     max_lane_riesenfeld_degree, 1, {}, "Lane-Riesenfeld: how often neighbours are averaged."},
-                    [&r] { return double(r.degree); }, [&r](double v) { r.degree = static_cast<int>(v); })
+        bind({"degree", "degree d", ControlKind::integer, min_lane_riesenfeld_degree, max_lane_riesenfeld_degree, 1, {},
+              "Lane-Riesenfeld: how often neighbours are averaged."}, r.degree)
             .enabled = scheme_is(SubdivisionScheme::lane_riesenfeld);
-        add_control({"tension", "tension w", ControlKind::slider, 0, max_four_point_tension - 1e-4, 0.001, {},
-                     "Four-point: 0 keeps the polygon, 1/16 is the classic choice.", 0, "%.4f"},
-                    [&r] { return r.tension; }, [&r](double v) { r.tension = v; })
+        bind({"tension", "tension w", ControlKind::slider, 0, max_four_point_tension - 1e-4, 0.001, {},
+              "Four-point: 0 keeps the polygon, 1/16 is the classic choice.", 0, "%.4f"}, r.tension)
             .enabled = scheme_is(SubdivisionScheme::four_point);
-        add_control({"tension_classic", "w = 1/16", ControlKind::button, 0, 1, 0, {}, "The classic four-point tension."},
-                    [] { return 0.0; }, [&r](double) { r.tension = 1.0 / 16.0; })
-            .enabled = scheme_is(SubdivisionScheme::four_point);
+        add_button("tension_classic", "w = 1/16", "The classic four-point tension.", 0,
+                   scheme_is(SubdivisionScheme::four_point), [&r] { r.tension = 1.0 / 16.0; });
         bind({"closed", "Closed polygon", ControlKind::checkbox, 0, 1, 0, {}, "Joins the last point to the first."},
              &Scene::closed);
-        add_control({"level_back", "One level back", ControlKind::button, 0, 1, 0, {}, "Shows the previous level.", ','},
-                    [] { return 0.0; }, [this](double) { level_step(-1); })
-            .enabled = [this] { return doc_.levels > 0; };
-        add_control({"level_deeper", "One level deeper", ControlKind::button, 0, 1, 0, {}, "Refines once more.", '.'},
-                    [] { return 0.0; }, [this](double) { level_step(+1); })
-            .enabled = [this] { return doc_.levels < kMaxSubdivisionLevel; };
+        add_button("level_back", "One level back", "Shows the previous level.", ',', [this] { return doc_.levels > 0; },
+                   [this] { level_step(-1); });
+        add_button("level_deeper", "One level deeper", "Refines once more.", '.',
+                   [this] { return doc_.levels < kMaxSubdivisionLevel; }, [this] { level_step(+1); });
         add_control({"step", "Step through the levels", ControlKind::checkbox, 0, 1, 0, {},
                      "One level deeper every 0.9 s, starting over after the deepest.", 's'},
                     [this] { return playing_ ? 1.0 : 0.0; },
