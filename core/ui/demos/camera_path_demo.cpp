@@ -12,11 +12,11 @@
 #include "camera_flight.hpp"
 #include "camera_view.hpp"
 #include "state/scenes/camera_path.hpp"
-#include "surface_view.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/orbit_drag.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/view3d.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -90,15 +90,11 @@ public:
     CameraPathDemo() {
         (void)load(presets().front().fields);
         declare_handles({{"K", "camera key", {}}});
-        add_control({"orientation", "Orientation", ControlKind::choice, 0, 4, 1,
-                     {kModeNames[0], kModeNames[1], kModeNames[2], kModeNames[3], kModeNames[4]},
-                     "The rule that turns the camera as it flies.", 'o'},
-                    [this] { return double(doc_.scene.orientation); },
-                    [this](double v) { doc_.scene.orientation = OrientationMode(int(v)); });
-        add_control({"timing", "Timing", ControlKind::choice, 0, 2, 1, {"Uniform u", "Arc length", "Ease"},
-                     "When the camera is where on the path (as in the keyframe demo).", 'm'},
-                    [this] { return double(doc_.scene.timing); },
-                    [this](double v) { doc_.scene.timing = state::FlightTiming(int(v)); });
+        bind({"orientation", "Orientation", ControlKind::choice, 0, 4, 1,
+              {kModeNames[0], kModeNames[1], kModeNames[2], kModeNames[3], kModeNames[4]},
+              "The rule that turns the camera as it flies.", 'o'}, doc_.scene.orientation);
+        bind({"timing", "Timing", ControlKind::choice, 0, 2, 1, {"Uniform u", "Arc length", "Ease"},
+              "When the camera is where on the path (as in the keyframe demo).", 'm'}, doc_.scene.timing);
         declare_parameter({"t", "flight", ControlKind::slider, 0, 1, 0.01, {}, "The fraction of the flight's time."},
                           &CameraPathDoc::t, [] { return ControlRange{0.0, 1.0}; }, 0.08);
         const char* names[] = {"x", "y", "z", "yaw", "pitch", "roll"};
@@ -116,18 +112,13 @@ public:
                    [this] { return doc_.scene.points.size() < state::limits::kMaxCameraKeys; }, [this] { add_key(); });
         add_button("delete_key", "Delete key", "Deletes the selected (else the last) key.", 'x',
                    [this] { return doc_.scene.points.size() > 2; }, [this] { delete_key(); });
-        const auto view = [this](ControlSpec spec, double OrbitCamera::*field) {
-            add_control(std::move(spec), [this, field] { return view_.*field; },
-                        [this, field](double v) { view_.*field = v; });
-        };
-        view({"view_yaw", "view yaw", ControlKind::slider, -180, 180, 1, {}, "The orbit view's turn about z.", 0,
-              "%.0f°"},
-             &OrbitCamera::yaw);
-        view({"view_pitch", "view pitch", ControlKind::slider, -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch, 1, {},
-              "The orbit view's height angle.", 0, "%.0f°"}, &OrbitCamera::pitch);
-        view({"view_distance", "view distance", ControlKind::slider, OrbitCamera::kMinDistance,
+        bind({"view_yaw", "view yaw", ControlKind::slider, -180, 180, 1, {}, "The orbit view's turn about z.", 0, "%.0f°"},
+             view_.yaw);
+        bind({"view_pitch", "view pitch", ControlKind::slider, -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch, 1, {},
+              "The orbit view's height angle.", 0, "%.0f°"}, view_.pitch);
+        bind({"view_distance", "view distance", ControlKind::slider, OrbitCamera::kMinDistance,
               OrbitCamera::kMaxDistance, 0.5, {}, "The orbit view's distance from the path.", 0, "%.1f"},
-             &OrbitCamera::distance);
+             view_.distance);
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
@@ -170,7 +161,7 @@ public:
         const CameraPath& path = b.flight->path();
         const OrientationMode mode = doc_.scene.orientation;
         camera::draw_ground(canvas, view_, b.world);
-        surface::polyline3(canvas, view_, b.world.path, th.curve, 3.0f * s);
+        view3d::polyline3(canvas, view_, b.world.path, th.curve, 3.0f * s);
         if (ov[frames])
             for (double su : b.flight->stations(29))
                 camera::draw_frame(canvas, view_, path.pose(su, mode), 0.9 * b.scale, false);
@@ -181,7 +172,7 @@ public:
         camera::draw_camera(canvas, view_, p, 1.4 * b.scale);
         camera::draw_frame(canvas, view_, p, 2.4 * b.scale, true);
         for (int m = 0; ov[compare] && m < kOrientationModeCount; ++m)
-            surface::arrow3(canvas, view_, p.position,
+            view3d::arrow3(canvas, view_, p.position,
                             p.position + 1.8 * b.scale * path.pose(u(), OrientationMode(m)).up,
                             th.series_color(m + 3), kModeShort[m]);
         draw_handles(canvas, handles({}), editor_, {"K"});
@@ -202,9 +193,7 @@ public:
     }
 
     std::vector<glm::dvec2> handles(const Overlays&) const override {
-        std::vector<glm::dvec2> out;
-        for (const auto& k : doc_.scene.points) out.push_back(view_.project(k).image);
-        return out;
+        return view3d::projected(view_, doc_.scene.points);
     }
 
 private:

@@ -5,8 +5,8 @@
 
 #include <imgui.h>
 
-#include "surface_view.hpp"
 #include "ui/theme.hpp"
+#include "ui/view3d.hpp"
 
 namespace splinelab::ui::camera {
 namespace {
@@ -111,7 +111,7 @@ void draw_ground(Canvas& canvas, const OrbitCamera& view, const World& world) {
     const Theme& th = canvas.theme();
     const float s = canvas.ui_scale();
     for_each_ground_line(world, [&](glm::dvec3 a, glm::dvec3 b, bool post) {
-        surface::polyline3(canvas, view, {a, b}, post ? th.polygon : th.grid, (post ? 1.2f : 1.0f) * s, post);
+        view3d::polyline3(canvas, view, {a, b}, post ? th.polygon : th.grid, (post ? 1.2f : 1.0f) * s, post);
     });
 }
 
@@ -128,9 +128,9 @@ void draw_frame(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose,
     for (const auto& a : axes) {
         const ImU32 color = pose.defined ? a.color : th.muted_text;
         if (labels && pose.defined) {
-            surface::arrow3(canvas, view, p, p + length * a.axis, color, a.name);
+            view3d::arrow3(canvas, view, p, p + length * a.axis, color, a.name);
         } else {
-            surface::polyline3(canvas, view, {p, p + length * a.axis}, color, (pose.defined ? 2.0f : 1.5f) * s,
+            view3d::polyline3(canvas, view, {p, p + length * a.axis}, color, (pose.defined ? 2.0f : 1.5f) * s,
                                !pose.defined);
         }
     }
@@ -146,10 +146,10 @@ void draw_camera(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose
     const glm::dvec3 r = 0.45 * size * pose.right, u = 0.34 * size * pose.up;
     const std::vector<glm::dvec3> rim = {c - r - u, c + r - u, c + r + u, c - r + u, c - r - u};
     const float w = 1.6f * canvas.ui_scale();
-    surface::polyline3(canvas, view, rim, th.marker, w);
-    for (std::size_t k = 0; k < 4; ++k) surface::polyline3(canvas, view, {p, rim[k]}, th.marker, w);
+    view3d::polyline3(canvas, view, rim, th.marker, w);
+    for (std::size_t k = 0; k < 4; ++k) view3d::polyline3(canvas, view, {p, rim[k]}, th.marker, w);
     // The tick on the up side tells an upright camera from one upside down.
-    surface::polyline3(canvas, view, {c - 0.5 * r + u, c + 1.6 * u, c + 0.5 * r + u}, th.marker, w);
+    view3d::polyline3(canvas, view, {c - 0.5 * r + u, c + 1.6 * u, c + 0.5 * r + u}, th.marker, w);
     const auto q = view.project(p);
     if (q.visible) canvas.point(q.image, 5.0f * canvas.ui_scale(), th.marker, th.point_outline);
 }

@@ -14,16 +14,16 @@
 #include <imgui.h>
 
 #include "state/scenes/surface.hpp"
-#include "surface_view.hpp"
 #include "ui/handles.hpp"
 #include "ui/orbit_drag.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/view3d.hpp"
 
 namespace splinelab::ui {
 namespace {
 
-// The scene (state/scenes/surface.hpp) and its 3D drawing (surface_view.hpp).
-using namespace surface;
+// The scene (state/scenes/surface.hpp) and its 3D drawing (ui/view3d.hpp).
+using view3d::sample3;
 using namespace state::surface;
 namespace limits = state::limits;
 
@@ -55,18 +55,16 @@ public:
         doc_.camera.yaw = -55.0;
         doc_.camera.pitch = 28.0;
         doc_.camera.distance = 8.0;
-        add_control({"mode", "Render", ControlKind::choice, 0, 1, 1, {"Wireframe", "Shaded"},
-                     "Iso lines, or flat-shaded triangles painted back to front.", 'm'},
-                    [this] { return double(doc_.mode); }, [this](double v) { doc_.mode = Mode(int(v)); });
+        bind({"mode", "Render", ControlKind::choice, 0, 1, 1, {"Wireframe", "Shaded"},
+              "Iso lines, or flat-shaded triangles painted back to front.", 'm'}, &SurfaceDoc::mode);
         bind({"lines", "iso lines", ControlKind::integer, limits::kMinIsoLines, limits::kMaxIsoLines, 1, {},
               "Iso lines per direction in the wireframe."},
              &SurfaceDoc::lines);
         for (auto [name, field] : {std::pair{"u", &SurfaceDoc::u}, std::pair{"v", &SurfaceDoc::v}})
             bind({name, name, ControlKind::slider, 0, 1, 0.01, {},
                   std::string("The parameter ") + name + " of the marked point S(u, v)."}, field);
-        add_control({"axis", "Drag control points", ControlKind::choice, 0, 3, 1, {"in view plane", "x", "y", "z"},
-                     "The plane or axis a dragged control point moves along.", 'a'},
-                    [this] { return double(drag_axis_); }, [this](double v) { drag_axis_ = DragAxis(int(v)); });
+        bind({"axis", "Drag control points", ControlKind::choice, 0, 3, 1, {"in view plane", "x", "y", "z"},
+              "The plane or axis a dragged control point moves along.", 'a'}, drag_axis_);
         for (int k = 0; k < 3; ++k)
             add_control({std::string(1, "xyz"[k]), std::string(1, "xyz"[k]), ControlKind::number,
                          -limits::kMaxSurfaceCoordinate, limits::kMaxSurfaceCoordinate, 0.01, {},
@@ -74,23 +72,16 @@ public:
                         [this, k] { return selected() ? (*selected())[k] : 0.0; },
                         [this, k](double v) { (*selected())[k] = v; })
                 .enabled = [this] { return selected() != nullptr; };
-        const auto camera = [this](ControlSpec spec, double OrbitCamera::*field) {
-            add_control(std::move(spec), [this, field] { return doc_.camera.*field; },
-                        [this, field](double v) { doc_.camera.*field = v; });
-        };
-        camera({"yaw", "yaw", ControlKind::slider, -limits::kMaxCameraYaw, limits::kMaxCameraYaw, 1, {},
-                "The camera's turn about the z axis.", 0, "%.0f°"},
-               &OrbitCamera::yaw);
-        camera({"pitch", "pitch", ControlKind::slider, -limits::kMaxCameraPitch, limits::kMaxCameraPitch, 1, {},
-                "The camera's height angle above the xy plane.", 0, "%.0f°"}, &OrbitCamera::pitch);
-        camera({"distance", "distance", ControlKind::slider, limits::kMinCameraDistance,
-                limits::kMaxCameraDistance, 0.5, {}, "The camera's distance from its target.", 0, "%.1f"}, &OrbitCamera::distance);
-        add_control({"look", "Look at the patch", ControlKind::button, 0, 1, 1, {},
-                     "Aims the camera at the net's centre.", 'l'},
-                    [] { return 0.0; }, [this](double) {
-                        const auto [lo, hi] = net_box(doc_.net);
-                        doc_.camera.target = 0.5 * (lo + hi);
-                    });
+        bind({"yaw", "yaw", ControlKind::slider, -limits::kMaxCameraYaw, limits::kMaxCameraYaw, 1, {},
+              "The camera's turn about the z axis.", 0, "%.0f°"}, doc_.camera.yaw);
+        bind({"pitch", "pitch", ControlKind::slider, -limits::kMaxCameraPitch, limits::kMaxCameraPitch, 1, {},
+              "The camera's height angle above the xy plane.", 0, "%.0f°"}, doc_.camera.pitch);
+        bind({"distance", "distance", ControlKind::slider, limits::kMinCameraDistance, limits::kMaxCameraDistance, 0.5,
+              {}, "The camera's distance from its target.", 0, "%.1f"}, doc_.camera.distance);
+        add_button("look", "Look at the patch", "Aims the camera at the net's centre.", 'l', {}, [this] {
+            const auto [lo, hi] = net_box(doc_.net);
+            doc_.camera.target = 0.5 * (lo + hi);
+        });
     }
 
     void panel(Canvas&, const Overlays&) override {
@@ -112,12 +103,12 @@ public:
         const OrbitCamera& cam = doc_.camera;
         const Mesh& mesh = mesh_.get(doc_.net, tessellate);
         if (doc_.mode == Mode::Shaded) {
-            surface::draw_shaded_mesh(canvas, cam, mesh.tessellation, mesh.triangles);
+            view3d::draw_shaded_mesh(canvas, cam, mesh.tessellation, mesh.triangles);
         } else {
             for (int k = 0; k < doc_.lines; ++k) {
                 const double t = double(k) / (doc_.lines - 1);
-                surface::polyline3(canvas, cam, sample3(s->isoparametric_u(t), 48), th.series_color(1), 1.8f * w);
-                surface::polyline3(canvas, cam, sample3(s->isoparametric_v(t), 48), th.series_color(0), 1.8f * w);
+                view3d::polyline3(canvas, cam, sample3(s->isoparametric_u(t), 48), th.series_color(1), 1.8f * w);
+                view3d::polyline3(canvas, cam, sample3(s->isoparametric_v(t), 48), th.series_color(0), 1.8f * w);
             }
         }
         const double size = net_size(doc_.net);
@@ -127,12 +118,12 @@ public:
                 const std::size_t k = std::size_t(a * kShadeSamples + b);
                 const glm::dvec3 p = mesh.tessellation.positions[k];
                 const glm::dvec3 tip = p + 0.08 * size * mesh.tessellation.normals[k];
-                surface::polyline3(canvas, cam, {p, tip}, th.tangent, 1.5f * w);
+                view3d::polyline3(canvas, cam, {p, tip}, th.tangent, 1.5f * w);
             }
         for (std::size_t i = 0; ov[net] && i < 4; ++i) {
             const Net& n = doc_.net;
-            surface::polyline3(canvas, cam, {n[i][0], n[i][1], n[i][2], n[i][3]}, th.polygon, 1.5f * w, true);
-            surface::polyline3(canvas, cam, {n[0][i], n[1][i], n[2][i], n[3][i]}, th.polygon, 1.5f * w, true);
+            view3d::polyline3(canvas, cam, {n[i][0], n[i][1], n[i][2], n[i][3]}, th.polygon, 1.5f * w, true);
+            view3d::polyline3(canvas, cam, {n[0][i], n[1][i], n[2][i], n[3][i]}, th.polygon, 1.5f * w, true);
         }
         if (ov[iso]) draw_iso(canvas, *s);
         // A small triad at the corner of the net's bounding box, out of the way.
@@ -140,7 +131,7 @@ public:
             glm::dvec3 e(0.0);
             e[k] = 0.18 * size;
             const glm::dvec3 lo = net_box(doc_.net).first;
-            surface::arrow3(canvas, cam, lo, lo + e, th.text, k == 0 ? "x" : k == 1 ? "y" : "z");
+            view3d::arrow3(canvas, cam, lo, lo + e, th.text, k == 0 ? "x" : k == 1 ? "y" : "z");
         }
         draw_points(canvas);
         if (const std::string note = degenerate_note(); !note.empty()) canvas.notice(note);
@@ -148,18 +139,18 @@ public:
 
     std::string handle_name(std::size_t i, const Overlays&) const override { return point_name(int(i)); }
     std::string handle_role(std::size_t, const Overlays&) const override { return "control point (projected)"; }
-    std::vector<glm::dvec2> handles(const Overlays&) const override {
-        std::vector<glm::dvec2> out;
-        for (const auto& row : doc_.net)
-            for (const auto& p : row) out.push_back(doc_.camera.project(p).image);
-        return out;
-    }
+    std::vector<glm::dvec2> handles(const Overlays&) const override { return view3d::projected(doc_.camera, points()); }
 
 private:
     Result<SurfaceDoc> read(const state::Json& f) const override { return read_surface(f, doc_.camera); }
     state::Json write(const SurfaceDoc& doc) const override { return write_surface(doc); }
     void loaded() override { editor_.select(-1); }
 
+    std::vector<glm::dvec3> points() const {  // row by row: handle i is P(i/4, i%4)
+        std::vector<glm::dvec3> out;
+        for (const auto& row : doc_.net) out.insert(out.end(), row.begin(), row.end());
+        return out;
+    }
     glm::dvec3& point(int index) { return doc_.net[std::size_t(index / 4)][std::size_t(index % 4)]; }
     glm::dvec3* selected() {
         const int sel = editor_.selected();
@@ -169,8 +160,7 @@ private:
     // [SECTION] interaction: drag points in 3D, orbit, zoom (orbit_drag.hpp)
 
     void interact(Canvas& canvas) {
-        std::vector<glm::dvec3> points;
-        for (const auto& row : doc_.net) points.insert(points.end(), row.begin(), row.end());
+        std::vector<glm::dvec3> points = this->points();
         const glm::dvec3 axes3[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
         const auto axis = drag_axis_ == DragAxis::ViewPlane ? std::nullopt
                                                             : std::optional<glm::dvec3>(axes3[int(drag_axis_) - 1]);
@@ -184,13 +174,13 @@ private:
         const Theme& th = canvas.theme();
         const OrbitCamera& cam = doc_.camera;
         const double u = doc_.u, v = doc_.v;
-        surface::polyline3(canvas, cam, sample3(s.isoparametric_u(u), 64), th.series_color(4), 3.0f * canvas.ui_scale());
-        surface::polyline3(canvas, cam, sample3(s.isoparametric_v(v), 64), th.series_color(3), 3.0f * canvas.ui_scale());
+        view3d::polyline3(canvas, cam, sample3(s.isoparametric_u(u), 64), th.series_color(4), 3.0f * canvas.ui_scale());
+        view3d::polyline3(canvas, cam, sample3(s.isoparametric_v(v), 64), th.series_color(3), 3.0f * canvas.ui_scale());
         const glm::dvec3 p = s.evaluate(u, v);
         // Tangents drawn at a third of their length, like a cubic's Bezier handles.
-        surface::arrow3(canvas, cam, p, p + s.derivative_u(u, v) / 3.0, th.series_color(3), "∂S/∂u");
-        surface::arrow3(canvas, cam, p, p + s.derivative_v(u, v) / 3.0, th.series_color(4), "∂S/∂v");
-        surface::arrow3(canvas, cam, p, p + 0.25 * net_size(doc_.net) * s.normal(u, v), th.tangent, "n");
+        view3d::arrow3(canvas, cam, p, p + s.derivative_u(u, v) / 3.0, th.series_color(3), "∂S/∂u");
+        view3d::arrow3(canvas, cam, p, p + s.derivative_v(u, v) / 3.0, th.series_color(4), "∂S/∂v");
+        view3d::arrow3(canvas, cam, p, p + 0.25 * net_size(doc_.net) * s.normal(u, v), th.tangent, "n");
         const auto q = cam.project(p);
         if (!q.visible) return;
         canvas.point(q.image, 5.5f * canvas.ui_scale(), th.marker, th.point_outline);

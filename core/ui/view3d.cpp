@@ -1,10 +1,10 @@
-#include "surface_view.hpp"
+#include "view3d.hpp"
 
 #include <algorithm>
 
 #include <imgui.h>
 
-namespace splinelab::ui::surface {
+namespace splinelab::ui::view3d {
 namespace {
 
 // A surface colour: the series colour softened towards the background (a
@@ -17,6 +17,13 @@ ImU32 shade(ImU32 color, ImU32 background, double intensity) {
 }
 
 }  // namespace
+
+std::vector<glm::dvec2> projected(const OrbitCamera& camera, const std::vector<glm::dvec3>& points) {
+    std::vector<glm::dvec2> out;
+    out.reserve(points.size());
+    for (const auto& p : points) out.push_back(camera.project(p).image);
+    return out;
+}
 
 void polyline3(Canvas& canvas, const OrbitCamera& camera, const std::vector<glm::dvec3>& points, ImU32 color,
                float width, bool dashed) {
@@ -88,4 +95,4 @@ void draw_shaded_mesh(Canvas& canvas, const OrbitCamera& camera, const SurfaceTe
     }
 }
 
-}  // namespace splinelab::ui::surface
+}  // namespace splinelab::ui::view3d

@@ -10,10 +10,10 @@
 #include <glm/glm.hpp>
 
 #include "math/bezier_surface.hpp"
-#include "ui/canvas.hpp"
+#include "canvas.hpp"
 #include "math/orbit_camera.hpp"
 
-namespace splinelab::ui::surface {
+namespace splinelab::ui::view3d {
 
 // Samples of a curve in space (an iso line) on [0, 1].
 template <class Curve>
@@ -22,6 +22,10 @@ std::vector<glm::dvec3> sample3(const Curve& curve, int samples) {
     for (int s = 0; s <= samples; ++s) out.push_back(curve.evaluate(double(s) / samples));
     return out;
 }
+
+// The points as the canvas draws them: their projections on the image plane
+// (behind the eye too, so the indices stay those of `points`).
+std::vector<glm::dvec2> projected(const OrbitCamera& camera, const std::vector<glm::dvec3>& points);
 
 // A 3D polyline, projected; segments with an end behind the eye are dropped.
 void polyline3(Canvas& canvas, const OrbitCamera& camera, const std::vector<glm::dvec3>& points, ImU32 color,
@@ -33,4 +37,4 @@ void arrow3(Canvas& canvas, const OrbitCamera& camera, glm::dvec3 from, glm::dve
 void draw_shaded_mesh(Canvas& canvas, const OrbitCamera& camera, const SurfaceTessellation& mesh,
                       const std::vector<std::uint32_t>& triangles);
 
-}  // namespace splinelab::ui::surface
+}  // namespace splinelab::ui::view3d
