@@ -38,6 +38,20 @@ std::optional<PiecewiseCurve<glm::dvec2>> inspect_curve(const Scene& scene, std:
     return std::move(built).value();
 }
 
+// The parameter range of a built curve, or [0, 1] when there is none (a
+// scene too small or degenerate for a curve).
+template <class Curve>
+ControlRange domain_of(const Result<Curve>& curve) {
+    return curve ? ControlRange{curve->domain_start(), curve->domain_end()} : ControlRange{0.0, 1.0};
+}
+
+// The canvas notice for a curve that could not be built: too few points
+// speaks for itself (it says what to do); anything else follows `what`
+// ("No Hermite curve: ...").
+inline std::string curve_notice(const Error& error, const std::string& what) {
+    return error.code == ErrorCode::too_few_points ? error.message : what + ": " + error.message + ".";
+}
+
 // An optional parameter field within `domain` (absent: its midpoint); with
 // no domain (a scene too small for a curve) any value within the format's
 // bound is kept.

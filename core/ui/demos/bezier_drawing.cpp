@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "ui/curve_marks.hpp"
 #include "ui/function_plot.hpp"
 
 namespace splinelab::ui {
@@ -27,16 +28,7 @@ void draw_bezier_figure(Canvas& canvas, const BezierCurve<glm::dvec2>& curve, do
                     BezierFigure shown) {
     const Theme& th = canvas.theme();
     const float s = canvas.ui_scale();
-    if (shown.construction) {
-        // Level k of the triangle holds the points after k rounds of
-        // linear interpolation; each level gets its own colour.
-        const auto levels = curve.de_casteljau_levels(t);
-        for (std::size_t k = 1; k < levels.size(); ++k) {
-            const ImU32 c = th.series_color(static_cast<int>(k) - 1);
-            canvas.polyline(levels[k], c, 1.5f * s);
-            for (const auto& p : levels[k]) canvas.point(p, 3.5f * s, c, th.point_outline);
-        }
-    }
+    if (shown.construction) draw_construction_levels(canvas, curve.de_casteljau_levels(t));
     if (shown.split && t > 0.0 && t < 1.0) {
         // The halves' control points are the outer edges of the de Casteljau
         // triangle: drawn over the construction, they trace its two sides.
@@ -55,8 +47,7 @@ void draw_bezier_figure(Canvas& canvas, const BezierCurve<glm::dvec2>& curve, do
         // matches the last de Casteljau segment.
         const glm::dvec2 d = curve.tangent(t) / std::max(1.0, double(curve.degree()));
         canvas.arrow(p, p + d, th.tangent, 2.5f * s);
-        canvas.point(p, 5.0f * s, th.marker, th.point_outline);
-        canvas.label(p, label, th.marker);
+        draw_curve_point(canvas, p, label, {8, -8});
     }
 }
 

@@ -1,7 +1,8 @@
 #include "bspline_common.hpp"
 
 #include <algorithm>
-#include <cstdio>
+
+#include "ui/curve_marks.hpp"
 
 namespace splinelab::ui {
 
@@ -56,11 +57,7 @@ Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
 // [SECTION] canvas
 
 void draw_point_at_u(Canvas& canvas, glm::dvec2 c, double u) {
-    const Theme& th = canvas.theme();
-    canvas.point(c, 5.0f * canvas.ui_scale(), th.marker, th.point_outline);
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "C(%.2f)", u);
-    canvas.label(c, buf, th.marker);
+    draw_curve_point(canvas, c, format_cell(u, "C(%.2f)"), {8, -8});
 }
 
 }  // namespace splinelab::ui

@@ -13,6 +13,7 @@
 #include "math/bspline.hpp"
 #include "math/bspline_refine.hpp"
 #include "math/bspline_sampling.hpp"
+#include "ui/curve_marks.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -168,12 +169,7 @@ public:
             }
         }
         if (ov[construction]) {
-            const auto tri = c->de_boor_triangle(u);
-            for (std::size_t k = 1; k < tri.levels.size(); ++k) {
-                const ImU32 col = th.series_color(static_cast<int>(k) - 1);
-                canvas.polyline(tri.levels[k], col, 1.5f * s);
-                for (const auto& q : tri.levels[k]) canvas.point(q, 3.5f * s, col, th.point_outline);
-            }
+            draw_construction_levels(canvas, c->de_boor_triangle(u).levels);
             draw_point_at_u(canvas, poly.evaluate(u), u);
         }
         draw_bspline_points(canvas, doc_.scene.points, editor_);

@@ -3,17 +3,17 @@
 // share a point and its tangent join with C1 continuity.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <imgui.h>
 
 #include "math/hermite.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
+#include "ui/curve_marks.hpp"
+#include "ui/demos/interpolating_spline.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
-#include "ui/tessellate.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -67,7 +67,7 @@ public:
         ImGui::Text("%d points, %d segment%s, C1 at every joint", n, std::max(0, n - 1), n == 2 ? "" : "s");
         ImGui::TextWrapped("Tangent handles are drawn at Pᵢ + mᵢ/3; drag one to change mᵢ, right-click it to take "
                            "the tangent from the neighbours.");
-        const Result<Spline>& spline = curve();
+        const Result<Spline>& spline = built().spline;
         if (!spline) return;
         const SegmentLocation loc = spline->locate(doc_.t);
         ImGui::Text("Segment %d, local t = %.3f", static_cast<int>(loc.index), loc.t);
@@ -99,29 +99,20 @@ public:
         edit(canvas, ov);
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        const Result<Spline>& spline = curve();
-        if (!spline) canvas.notice(spline.code() == ErrorCode::too_few_points ? spline.error()
-                                                                              : "No Hermite curve: " + spline.error() + ".");
-        const auto pieces = spline ? spline->to_bezier_segments() : decltype(spline->to_bezier_segments()){};
-        for (std::size_t i = 0; i < pieces.size(); ++i) {
-            const auto& b = pieces[i];
-            const std::vector<glm::dvec2> ctrl(b.begin(), b.end());
-            if (ov[bezier]) {
-                canvas.dashed_polyline(ctrl, th.polygon, 1.2f * s, 4.0f * s);
-                for (std::size_t k : {1u, 2u}) canvas.point(b[k], 3.5f * s, th.hull_edge, th.point_outline);
-            }
-            const CubicHermite<glm::dvec2> seg = spline->segment(i);
-            canvas.polyline(sample_curve([&](double u) { return seg.evaluate(u); }, 0.0, 1.0,
-                                         samples_for_polygon(canvas.view(), ctrl)),
-                            ov[segments] ? series_colour_avoiding(th, i, {th.tangent, th.marker}) : th.curve, 2.5f * s);
+        const BuiltSpline& b = built();
+        const Result<Spline>& spline = b.spline;
+        if (!spline) canvas.notice(curve_notice(spline.failure(), "No Hermite curve"));
+        for (const auto& q : ov[bezier] ? b.bezier : decltype(b.bezier){}) {
+            canvas.dashed_polyline({q.begin(), q.end()}, th.polygon, 1.2f * s, 4.0f * s);
+            for (std::size_t k : {1u, 2u}) canvas.point(q[k], 3.5f * s, th.hull_edge, th.point_outline);
         }
+        draw_spline_segments(canvas, b, [&](std::size_t i) {
+            return SegmentStyle{ov[segments] ? series_colour_avoiding(th, i, {th.tangent, th.marker}) : th.curve, 2.5f};
+        });
         if (spline && ov[point_at_t]) {
             const glm::dvec2 p = spline->evaluate(doc_.t);
             canvas.arrow(p, p + spline->derivative(doc_.t) * kHandleScale, th.marker, 2.0f * s);
-            canvas.point(p, 5.0f * s, th.marker, th.point_outline);
-            char buf[40];
-            std::snprintf(buf, sizeof buf, "p(%.2f), p'/3", doc_.t);
-            canvas.label(p, buf, th.marker, {8, 22});
+            draw_curve_point(canvas, p, format_cell(doc_.t, "p(%.2f), p'/3"));
         }
         const std::size_t n = doc_.scene.points.size();
         for (std::size_t i = 0; ov[tangents] && i < n; ++i) {
@@ -143,20 +134,17 @@ public:
 
 private:
     Result<Doc> read(const state::Json& fields) const override {
-        auto scene = read_curve_fields<Scene>("hermite", fields);
-        if (!scene) return scene.failure();
+        SPLINELAB_TRY(scene, read_curve_fields<Scene>("hermite", fields));
         // One point is a degenerate scene the editor can reach (and undo to).
-        if (scene->points.empty())
+        if (scene.points.empty())
             return make_error(ErrorCode::too_few_points, "\"points\" needs at least 1 point", "points");
         std::optional<ControlRange> domain;
-        if (scene->points.size() >= 2) {
-            const Result<Spline> spline = build(*scene);
-            if (!spline) return spline.failure();
-            domain = ControlRange{spline->domain_start(), spline->domain_end()};
+        if (scene.points.size() >= 2) {
+            SPLINELAB_TRY(spline, build(scene));
+            domain = ControlRange{spline.domain_start(), spline.domain_end()};
         }
-        auto t = read_parameter(fields, "t", domain);
-        if (!t) return t.failure();
-        return Doc{scene.value(), t.value()};
+        SPLINELAB_TRY(t, read_parameter(fields, "t", domain));
+        return Doc{scene, t};
     }
 
     state::Json write(const Doc& d) const override {
@@ -167,11 +155,8 @@ private:
 
     void loaded() override { editor_.select(-1); }
 
-    const Result<Spline>& curve() { return spline_.get(doc_.scene, build); }
-    ControlRange domain() {
-        const Result<Spline>& s = curve();
-        return s ? ControlRange{s->domain_start(), s->domain_end()} : ControlRange{0.0, 1.0};
-    }
+    const BuiltSpline& built() { return spline_.get(doc_.scene, [](const Scene& s) { return built_spline(build(s)); }); }
+    ControlRange domain() { return domain_of(built().spline); }
     glm::dvec2 tangent_handle(std::size_t i) const {
         return doc_.scene.points[i] + doc_.scene.tangents[i] * kHandleScale;
     }
@@ -242,7 +227,7 @@ private:
     }
 
     PointEditor editor_;
-    Cached<Scene, Result<Spline>> spline_;
+    Cached<Scene, BuiltSpline> spline_;
 };
 
 DemoDescriptor describe() {

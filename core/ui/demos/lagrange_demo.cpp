@@ -11,6 +11,7 @@
 #include "math/natural_cubic.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
+#include "ui/curve_marks.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/parameter_axis.hpp"
@@ -88,10 +89,8 @@ public:
                         editor_.select(-1);
                     })
             .enabled = [this] { return doc_.runge; };
-        add_control({"sample_runge", "Sample Runge's function", ControlKind::button, 0, 1, 0, {},
-                     "Replaces the points by 11 samples of f(x) = 1/(1+25x²)."},
-                    [] { return 0.0; }, [this](double) { start_runge(11); })
-            .enabled = [this] { return !doc_.runge; };
+        add_button("sample_runge", "Sample Runge's function", "Replaces the points by 11 samples of f(x) = 1/(1+25x²).",
+                   0, [this] { return !doc_.runge; }, [this] { start_runge(11); });
         declare_parameter({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, "The curve parameter of the marked point."},
                           &Doc::t, [this] { return domain(); });
     }
@@ -141,8 +140,7 @@ public:
             // points; frame the curve too (once, so undo never moves the view).
             if (fit_pending_) canvas.view().fit(framing_box(doc_.scene.points, samples), 48.0 * canvas.ui_scale());
         } else {
-            canvas.notice(b.curve.code() == ErrorCode::too_few_points ? b.curve.error()
-                                                                       : "No interpolating polynomial: " + b.curve.error() + ".");
+            canvas.notice(curve_notice(b.curve.failure(), "No interpolating polynomial"));
         }
         fit_pending_ = false;
 
@@ -152,9 +150,7 @@ public:
             draw_handle(canvas, doc_.scene.points[i], handle_state(editor_, static_cast<int>(i)), name);
         }
         if (ov[point_at_t] && b.curve) {
-            const glm::dvec2 p = b.curve->evaluate(doc_.t);
-            canvas.point(p, 5.0f * s, th.marker, th.point_outline);
-            canvas.label(p, format_cell(doc_.t, "p(%.2f)"), th.marker, {8, 22});
+            draw_curve_point(canvas, b.curve->evaluate(doc_.t), format_cell(doc_.t, "p(%.2f)"));
         }
     }
 
@@ -179,7 +175,7 @@ private:
                                   "), got " + std::to_string(scene.params.size()),
                               "params");
         std::optional<ControlRange> domain;
-        if (const Result<Curve> c = build_curve(scene)) domain = ControlRange{c->domain_start(), c->domain_end()};
+        if (const Result<Curve> c = build_curve(scene)) domain = domain_of(c);
         SPLINELAB_TRY(t, read_parameter(fields, "t", domain));
         return Doc{scene, t, runge};
     }
@@ -194,10 +190,7 @@ private:
     void loaded() override { editor_.select(-1); }
 
     const Built& built() { return built_.get(doc_.scene, build); }
-    ControlRange domain() {
-        const Built& b = built();
-        return b.curve ? ControlRange{b.curve->domain_start(), b.curve->domain_end()} : ControlRange{0.0, 1.0};
-    }
+    ControlRange domain() { return domain_of(built().curve); }
     void set_spacing(NodeSpacing spacing) {
         doc_.scene.nodes = spacing;
         doc_.scene.params.clear();
