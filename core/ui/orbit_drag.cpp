@@ -4,12 +4,13 @@
 
 #include <imgui.h>
 
+#include "view3d.hpp"
+
 namespace splinelab::ui {
 
-EditEvents OrbitDrag::update(Canvas& canvas, OrbitCamera& camera, std::vector<glm::dvec3>& points, double bound,
-                             std::optional<glm::dvec3> axis) {
-    std::vector<glm::dvec2> image;
-    for (const auto& p : points) image.push_back(camera.project(p).image);
+EditEvents OrbitDrag::update(Canvas& canvas, PointEditor& editor, OrbitCamera& camera, std::vector<glm::dvec3>& points,
+                             double bound, std::optional<glm::dvec3> axis) {
+    std::vector<glm::dvec2> image = view3d::projected(camera, points);
     // The editor's own pan and zoom of the 2D view are undone, and snapping is off.
     const View2D view = canvas.view();
     const double snap = canvas.snap();
@@ -17,11 +18,11 @@ EditEvents OrbitDrag::update(Canvas& canvas, OrbitCamera& camera, std::vector<gl
     EditorOptions opts;
     opts.allow_add = false;
     opts.allow_delete = false;
-    const EditEvents ev = editor_.update(canvas, image, opts);
+    const EditEvents ev = editor.update(canvas, image, opts);
     canvas.set_snap(snap);
     canvas.view() = view;
 
-    const int active = editor_.active();
+    const int active = editor.active();
     if (ev.moved && active >= 0 && std::size_t(active) < points.size()) {
         glm::dvec3& p = points[std::size_t(active)];
         const glm::dvec2 to = image[std::size_t(active)];
@@ -36,7 +37,7 @@ EditEvents OrbitDrag::update(Canvas& canvas, OrbitCamera& camera, std::vector<gl
         camera.orbit(-0.4 * double(io.MouseDelta.x), 0.4 * double(io.MouseDelta.y));
         ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
     }
-    if (canvas.hovered() && active < 0 && editor_.hovered() < 0 && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
+    if (canvas.hovered() && active < 0 && editor.hovered() < 0 && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
         orbiting_ = true;
     if (canvas.hovered() && io.MouseWheel != 0.0f) camera.zoom(std::pow(1.15, -double(io.MouseWheel)));
     return ev;

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "demo.hpp"
+#include "point_editor.hpp"
 #include "state/limits.hpp"
 
 namespace splinelab::ui {
@@ -63,8 +64,9 @@ protected:
     // The document from its fields (validated by core/state), or an error.
     virtual Result<Doc> read(const state::Json& fields) const = 0;
     virtual state::Json write(const Doc& doc) const = 0;
-    // After a successful load: clear a selection, clamp a parameter.
-    virtual void loaded() {}
+    // After a successful load (a document, undo, redo): the points may
+    // renumber, so the selection drops; a demo adds what it caches.
+    virtual void loaded() { editor_.select(-1); }
 
     // A declaration bound to a number, switch or choice (an enum) that lives
     // as long as the demo: a field of doc_ at any depth (a load assigns doc_,
@@ -132,6 +134,7 @@ protected:
     }
 
     Doc doc_;
+    PointEditor editor_;  // the draggable points: handles(overlays), in that order
     bool playing_ = false;  // transient: never saved, and off at start (reduced motion)
 
 private:

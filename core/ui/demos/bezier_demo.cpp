@@ -236,7 +236,6 @@ private:
         }
     }
 
-    PointEditor editor_;
     bool shown_mode_ = false;  // the mode of the last frame: a load into the other one drops the selection
 };
 

@@ -120,7 +120,7 @@ private:
     Result<Doc> read(const state::Json& fields) const override { return state::read_blend_shapes(fields); }
     state::Json write(const Doc& doc) const override { return state::write_blend_shapes(doc); }
     void loaded() override {
-        editor_.select(-1);
+        SceneDemo::loaded();
         clamp_selection();
     }
 
@@ -177,7 +177,6 @@ private:
         }
     }
 
-    PointEditor editor_;
     std::size_t shape_ = 0, curve_ = 0, key_ = 0;
 };
 

@@ -81,6 +81,7 @@ public:
 
 protected:
     using SceneDemo<Doc>::doc_;
+    using SceneDemo<Doc>::editor_;
 
     void declare_knot_controls() {
         KnotScene& sc = doc_.scene;
@@ -180,7 +181,6 @@ protected:
     }
 
     TimedNotice notice_;
-    PointEditor editor_;
     KnotEditor knot_editor_;
 
 private:

@@ -150,7 +150,7 @@ public:
     }
 
     void draw(Canvas& canvas, const Overlays& ov) override {
-        drag_.update(canvas, view_, doc_.scene.points, state::limits::kMaxCoordinate);
+        drag_.update(canvas, editor_, view_, doc_.scene.points, state::limits::kMaxCoordinate);
         const Built& b = built();
         if (!b.flight) {  // the state reader validated the scene, so only a bug gets here
             canvas.notice("This path cannot be built: " + b.error);
@@ -200,7 +200,7 @@ private:
     Result<CameraPathDoc> read(const state::Json& f) const override { return state::read_camera_path(f); }
     state::Json write(const CameraPathDoc& doc) const override { return state::write_camera_path(doc); }
     void loaded() override {
-        editor_.select(-1);
+        SceneDemo::loaded();
         camera::aim_at(view_, doc_.scene.points);
     }
 
@@ -236,7 +236,6 @@ private:
 
     OrbitCamera view_{-62.0, 32.0, 16.0, glm::dvec3(0.0)};  // transient, like the selection
     OrbitDrag drag_;
-    PointEditor& editor_ = drag_.editor();
     mutable Cached<CameraPathScene, Built> built_;
 };
 

@@ -148,7 +148,6 @@ private:
         return scene;
     }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
-    void loaded() override { editor_.select(-1); }
 
     const Built& built() { return cache_.get(doc_, build); }
 
@@ -229,7 +228,6 @@ private:
         }
     }
 
-    PointEditor editor_;
     Cached<Scene, Built> cache_;
 };
 

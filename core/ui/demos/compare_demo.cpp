@@ -193,7 +193,6 @@ public:
 private:
     Result<CompareScene> read(const state::Json& fields) const override { return compare::read_scene(fields); }
     state::Json write(const CompareScene& scene) const override { return compare::write_scene(scene); }
-    void loaded() override { editor_.select(-1); }
 
     const Curves& curves() const { return curves_.get(doc_, build_all); }
 
@@ -239,7 +238,6 @@ private:
         ui::draw_legend(canvas, rows);
     }
 
-    PointEditor editor_;
     mutable Cached<CompareScene, Curves> curves_;
     Cached<CompareScene, Curves> base_curves_;
     CompareScene drag_base_;

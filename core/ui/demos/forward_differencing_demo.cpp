@@ -248,7 +248,6 @@ private:
     }
 
     double play_carry_ = 0.0;
-    PointEditor editor_;
     mutable Cached<WalkInput, Walk> walk_;  // a cache of what the document determines
 };
 

@@ -153,7 +153,6 @@ private:
         return j;
     }
 
-    void loaded() override { editor_.select(-1); }
 
     const BuiltSpline& built() { return spline_.get(doc_.scene, [](const Scene& s) { return built_spline(build(s)); }); }
     ControlRange domain() { return domain_of(built().spline); }
@@ -226,7 +225,6 @@ private:
         editor_.select(static_cast<int>(at));
     }
 
-    PointEditor editor_;
     Cached<Scene, BuiltSpline> spline_;
 };
 

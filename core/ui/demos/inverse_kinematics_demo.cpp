@@ -133,7 +133,7 @@ private:
     }
     Result<Doc> read(const state::Json& fields) const override { return state::read_inverse_kinematics(fields); }
     state::Json write(const Doc& doc) const override { return state::write_inverse_kinematics(doc); }
-    void loaded() override { editor_.select(-1); last_ = {}; solved_for_.reset(); }
+    void loaded() override { SceneDemo::loaded(); last_ = {}; solved_for_.reset(); }
 
     KinematicChain chain() const { return state::make_chain(doc_.scene); }
     // How far the goal lies beyond the reach (0 within it): the least residual any pose can leave.
@@ -184,7 +184,6 @@ private:
         doc_.scene.poses = with_pose_key(doc_.scene.poses, {doc_.time, doc_.scene.angles}, state::limits::kMaxAnimationKeys);
     }
 
-    PointEditor editor_;
     IkResult last_;
     std::optional<glm::dvec2> solved_for_;  // the goal of the last solve; none after a load
     mutable Cached<PathKey, std::optional<anim::KeyframeMotion>> motion_;

@@ -187,7 +187,6 @@ private:
         return j;
     }
 
-    void loaded() override { editor_.select(-1); }
 
     const Built& built() { return built_.get(doc_.scene, build); }
     ControlRange domain() { return domain_of(built().curve); }
@@ -239,7 +238,6 @@ private:
                                spec.y_max);
     }
 
-    PointEditor editor_;
     bool fit_pending_ = true;
     Cached<Scene, Built> built_;
 };

@@ -128,7 +128,7 @@ private:
         return scene;
     }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
-    void loaded() override { editor_.select(-1); change_.clear(); }
+    void loaded() override { SceneDemo::loaded(); change_.clear(); }
 
     bool closed() const { return doc_.ends.condition == EndCondition::Closed; }
 
@@ -228,7 +228,6 @@ private:
         }
     }
 
-    PointEditor editor_;
     mutable Cached<Scene, BuiltSpline> cache_;
     mutable std::pair<std::size_t, EndCondition> shape_{0, EndCondition::Natural};  // of the last build
     mutable SplineChange change_;

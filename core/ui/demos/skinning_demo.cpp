@@ -139,7 +139,6 @@ private:
 
     Result<Doc> read(const state::Json& fields) const override { return state::read_skinning(fields); }
     state::Json write(const Doc& doc) const override { return state::write_skinning(doc); }
-    void loaded() override { editor_.select(-1); }
 
     const Mesh& mesh() const {
         const auto& s = doc_.scene;
@@ -188,7 +187,6 @@ private:
         return ImGui::ColorConvertFloat4ToU32(c);
     }
 
-    PointEditor editor_;
     mutable Cached<MeshKey, Mesh> mesh_;
 };
 

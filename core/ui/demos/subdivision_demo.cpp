@@ -149,7 +149,6 @@ private:
         return scene;
     }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
-    void loaded() override { editor_.select(-1); }
 
     void level_step(int direction) { doc_.levels = std::clamp(doc_.levels + direction, 0, kMaxSubdivisionLevel); }
 
@@ -205,7 +204,6 @@ private:
         ui::draw_legend(canvas, rows);  // the shared card, not this member
     }
 
-    PointEditor editor_;
     Cached<Scene, SubdivisionLevels> levels_;
     Cached<int, SubdivisionLimit> limit_;
     int per_span_ = 16;  // limit samples per span, from the canvas (see draw)

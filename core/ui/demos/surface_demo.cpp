@@ -144,7 +144,6 @@ public:
 private:
     Result<SurfaceDoc> read(const state::Json& f) const override { return read_surface(f, doc_.camera); }
     state::Json write(const SurfaceDoc& doc) const override { return write_surface(doc); }
-    void loaded() override { editor_.select(-1); }
 
     std::vector<glm::dvec3> points() const {  // row by row: handle i is P(i/4, i%4)
         std::vector<glm::dvec3> out;
@@ -164,7 +163,7 @@ private:
         const glm::dvec3 axes3[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
         const auto axis = drag_axis_ == DragAxis::ViewPlane ? std::nullopt
                                                             : std::optional<glm::dvec3>(axes3[int(drag_axis_) - 1]);
-        if (drag_.update(canvas, doc_.camera, points, limits::kMaxSurfaceCoordinate, axis).moved)
+        if (drag_.update(canvas, editor_, doc_.camera, points, limits::kMaxSurfaceCoordinate, axis).moved)
             for (int k = 0; k < 16; ++k) point(k) = points[std::size_t(k)];
     }
 
@@ -216,7 +215,6 @@ private:
 
     DragAxis drag_axis_ = DragAxis::ViewPlane;  // transient, like the selection
     OrbitDrag drag_;
-    PointEditor& editor_ = drag_.editor();
     Cached<Net, Mesh> mesh_;
 };
 
