@@ -26,6 +26,12 @@ void Canvas::polyline(const std::vector<glm::dvec2>& world, ImU32 color, float t
     if (svg_) svg_->polyline(pts, color, thickness, closed);
 }
 
+void Canvas::control_polygon(const std::vector<glm::dvec2>& points, bool closed, float width) {
+    std::vector<glm::dvec2> poly = points;
+    if (closed && poly.size() > 2) poly.push_back(poly.front());
+    dashed_polyline(poly, theme_.polygon, width * scale_, 5.0f * scale_);
+}
+
 void Canvas::dashed_polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, float dash_px) {
     if (svg_) {
         std::vector<ImVec2> pts;

@@ -48,6 +48,10 @@ public:
     ImVec2 screen(glm::dvec2 world) const;
     void polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, bool closed = false);
     void dashed_polyline(const std::vector<glm::dvec2>& world, ImU32 color, float thickness, float dash_px);
+    // A control (or data) polygon: dashed in the polygon colour, closed back
+    // to the first point when `closed` and it has three or more; `width` in
+    // unscaled pixels.
+    void control_polygon(const std::vector<glm::dvec2>& points, bool closed = false, float width = 1.2f);
     void filled_convex(const std::vector<glm::dvec2>& world, ImU32 fill);
     // The convex hull of the points, filled and outlined in the theme's hull colours.
     void convex_hull(const std::vector<glm::dvec2>& world);

@@ -136,7 +136,7 @@ private:
         const auto curve = Curve::from_points(points);
         if (!curve) return canvas.notice(curve.error());
         if (ov[hull]) canvas.convex_hull(points);
-        if (ov[polygon]) canvas.dashed_polyline(points, th.polygon, 1.5f * s, 5.0f * s);
+        if (ov[polygon]) canvas.control_polygon(points, false, 1.5f);
         canvas.polyline(sample_curve([&](double u) { return curve->evaluate(u); }, 0.0, 1.0,
                                      samples_for_polygon(canvas.view(), points)),
                         th.curve, 2.5f * s);

@@ -120,10 +120,8 @@ public:
         if (editor_.active() >= 0 && was_active < 0 && c) drag_base_ = Poly::from_bspline(*c);
         if (editor_.active() < 0) drag_base_.reset();
 
-        std::vector<glm::dvec2> poly_line = doc_.scene.points;
-        if (doc_.scene.closed && poly_line.size() > 2) poly_line.push_back(poly_line.front());
         if (!c) {
-            canvas.dashed_polyline(poly_line, th.polygon, 1.5f * s, 5.0f * s);
+            canvas.control_polygon(doc_.scene.points, doc_.scene.closed, 1.5f);
             draw_bspline_points(canvas, doc_.scene.points, editor_);
             canvas.notice(degenerate_message(c.error()));
             return;
@@ -143,7 +141,7 @@ public:
             canvas.polyline(h, th.hull_edge, 1.0f * s, true);
         }
         if (ov[bezier] && doc_.scene.points.size() <= kMaxBezierSteps) draw_bezier_conversion(canvas, *c, doc_.bezier_step);
-        if (ov[polygon]) canvas.dashed_polyline(poly_line, th.polygon, 1.5f * s, 5.0f * s);
+        if (ov[polygon]) canvas.control_polygon(doc_.scene.points, doc_.scene.closed, 1.5f);
 
         const auto spans = sample_spans(canvas.view(), c->knots(), c->control(),
                                         [&poly](double x) { return poly.evaluate(x); });

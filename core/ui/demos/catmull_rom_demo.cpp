@@ -110,7 +110,7 @@ public:
         editor_.update(canvas, doc_.points, {true, true, 2, doc_.options.closed, 0.0});
         const Theme& th = canvas.theme();
         const float sc = canvas.ui_scale();
-        if (ov[polygon]) draw_data_polygon(canvas, doc_.points, doc_.options.closed);
+        if (ov[polygon]) canvas.control_polygon(doc_.points, doc_.options.closed);
         const Built& b = built();
         if (!b.curve.spline) {
             canvas.notice(notice(b.curve.spline.failure()));

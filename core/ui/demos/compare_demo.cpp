@@ -144,7 +144,7 @@ public:
 
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        if (ov[polygon]) canvas.dashed_polyline(doc_.points, th.polygon, 1.2f * s, 5.0f * s);
+        if (ov[polygon]) canvas.control_polygon(doc_.points);
         if (doc_.points.size() < 2)
             canvas.notice("Every family needs at least 2 points. Double-click to add one.");
         else if (std::none_of(doc_.enabled.begin(), doc_.enabled.end(), [](bool b) { return b; }))

@@ -172,7 +172,7 @@ public:
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         const Walk& w = walk();
-        if (ov[polygon]) canvas.dashed_polyline(pts, th.polygon, 1.5f * s, 5.0f * s);
+        if (ov[polygon]) canvas.control_polygon(pts, false, 1.5f);
         if (w.samples.empty()) {
             canvas.notice(w.error);
             draw_handles(canvas, pts, editor_);

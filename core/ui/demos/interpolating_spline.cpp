@@ -12,13 +12,6 @@ BuiltSpline built_spline(Result<HermiteSpline2> spline) {
     return built;
 }
 
-void draw_data_polygon(Canvas& canvas, const std::vector<glm::dvec2>& points, bool closed, float width) {
-    std::vector<glm::dvec2> poly = points;
-    if (closed && poly.size() > 2) poly.push_back(poly.front());
-    const float s = canvas.ui_scale();
-    canvas.dashed_polyline(poly, canvas.theme().polygon, width * s, 5.0f * s);
-}
-
 void draw_spline_segments(Canvas& canvas, const BuiltSpline& built,
                           const std::function<SegmentStyle(std::size_t)>& style) {
     if (!built.spline) return;

@@ -1,8 +1,7 @@
-// What the demos of interpolating Hermite splines (Catmull-Rom and the
-// natural cubic) share: the built spline with its exact Bezier form, the
-// data polygon (subdivision draws its control polygon with it too), the
-// curve drawn segment by segment, and the notice for a configuration that
-// has no curve.
+// What the demos of Hermite splines (Hermite, Catmull-Rom and the natural
+// cubic) share: the built spline with its exact Bezier form, the curve
+// drawn segment by segment, and the notice for a configuration that has no
+// curve.
 #pragma once
 
 #include <array>
@@ -24,10 +23,6 @@ struct BuiltSpline {
     std::vector<std::array<glm::dvec2, 4>> bezier;  // empty without a curve
 };
 BuiltSpline built_spline(Result<HermiteSpline2> spline);
-
-// The data (or control) points as a dashed polygon, closed back to the
-// first point; `width` in unscaled pixels.
-void draw_data_polygon(Canvas& canvas, const std::vector<glm::dvec2>& points, bool closed, float width = 1.2f);
 
 struct SegmentStyle {
     ImU32 colour;

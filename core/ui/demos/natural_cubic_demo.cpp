@@ -90,7 +90,7 @@ public:
         const bool clamped = doc_.ends.condition == EndCondition::Clamped && doc_.points.size() >= 2;
         edit(canvas, clamped);
         const BuiltSpline& b = built();
-        if (ov[polygon]) draw_data_polygon(canvas, doc_.points, closed());
+        if (ov[polygon]) canvas.control_polygon(doc_.points, closed());
         if (!b.spline) {
             canvas.notice(notice(b.spline.failure()));
             draw_points(canvas, false);

@@ -15,7 +15,6 @@
 #include "ui/handles.hpp"
 #include "ui/legend.hpp"
 #include "ui/scene_demo.hpp"
-#include "ui/demos/interpolating_spline.hpp"
 #include "ui/demos/subdivision_levels.hpp"
 #include "ui/tessellate.hpp"
 
@@ -123,7 +122,7 @@ public:
         const int spans = static_cast<int>(std::max<std::size_t>(1, doc_.points.size()));
         per_span_ = std::clamp(samples_for_polygon(canvas.view(), doc_.points, 3.0, 8, 1 << 20) / spans + 1, 4, 128);
         const SubdivisionLevels& d = built();
-        if (ov[polygon] || !d.error.empty()) draw_data_polygon(canvas, doc_.points, doc_.closed, 1.5f);
+        if (ov[polygon] || !d.error.empty()) canvas.control_polygon(doc_.points, doc_.closed, 1.5f);
         if (!d.error.empty()) {
             canvas.notice(d.error);
         } else {
