@@ -23,9 +23,12 @@ Result<Scene> read_curve_fields(const char* demo, const state::Json& fields,
     return *scene;
 }
 
+// The scene's fields plus the demo's presentation fields `extra` ({"t", t}).
 template <class Scene>
-state::Json write_curve_fields(const Scene& scene) {
-    return state::curve_scene_fields<glm::dvec2>(state::CurveScene<glm::dvec2>{scene});
+state::Json write_curve_fields(const Scene& scene, const state::Json& extra = state::Json::object()) {
+    state::Json j = state::curve_scene_fields<glm::dvec2>(state::CurveScene<glm::dvec2>{scene});
+    for (const auto& [key, value] : extra.items()) j[key] = value;
+    return j;
 }
 
 // The scene's curve as the inspector measures it; nothing below

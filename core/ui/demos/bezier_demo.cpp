@@ -189,9 +189,7 @@ private:
     }
 
     state::Json write(const Doc& d) const override {
-        state::Json j = write_curve_fields(d.spline_mode ? d.spline : d.curve);
-        j["t"] = d.t;
-        return j;
+        return write_curve_fields(d.spline_mode ? d.spline : d.curve, {{"t", d.t}});
     }
 
     void loaded() override { if (doc_.spline_mode != shown_mode_) editor_.select(-1); }
@@ -239,11 +237,7 @@ private:
     bool shown_mode_ = false;  // the mode of the last frame: a load into the other one drops the selection
 };
 
-state::Json spline_preset(const Scene& s, double u) {
-    state::Json j = write_curve_fields(s);
-    j["t"] = u;
-    return j;
-}
+state::Json spline_preset(const Scene& s, double u) { return write_curve_fields(s, {{"t", u}}); }
 
 DemoDescriptor describe() {
     return {

@@ -194,8 +194,7 @@ private:
     }
 
     state::Json write(const Doc& d) const override {
-        state::Json j = write_curve_fields(d.scene);
-        j["t"] = d.t;
+        state::Json j = write_curve_fields(d.scene, {{"t", d.t}});
         if (d.bezier_step > 0) j["bezier_step"] = d.bezier_step;
         return j;
     }

@@ -147,11 +147,7 @@ private:
         return Doc{scene, t};
     }
 
-    state::Json write(const Doc& d) const override {
-        state::Json j = write_curve_fields(d.scene);
-        j["t"] = d.t;
-        return j;
-    }
+    state::Json write(const Doc& d) const override { return write_curve_fields(d.scene, {{"t", d.t}}); }
 
 
     const BuiltSpline& built() { return spline_.get(doc_.scene, [](const Scene& s) { return built_spline(build(s)); }); }

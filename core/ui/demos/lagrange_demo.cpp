@@ -181,8 +181,7 @@ private:
     }
 
     state::Json write(const Doc& d) const override {
-        state::Json j = write_curve_fields(d.scene);
-        j["t"] = d.t;
+        state::Json j = write_curve_fields(d.scene, {{"t", d.t}});
         if (d.runge) j["runge"] = true;
         return j;
     }
@@ -246,10 +245,7 @@ state::Json runge_preset(std::size_t count, NodeSpacing spacing) {
     Scene sc;
     sc.points = state::runge_samples(count, spacing);
     sc.nodes = spacing;
-    state::Json j = write_curve_fields(sc);
-    j["runge"] = true;
-    j["t"] = 0.95;
-    return j;
+    return write_curve_fields(sc, {{"runge", true}, {"t", 0.95}});
 }
 
 DemoDescriptor describe() {
