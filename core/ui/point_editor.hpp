@@ -22,6 +22,9 @@ struct EditorOptions {
     std::size_t min_points = 1;  // deleting stops here
     bool closed = false;         // the polygon wraps, for inserting on the closing edge
     double snap = 0.0;           // grid step in world units; 0 = the canvas's (App setting)
+
+    // Points that can be dragged but never added or deleted (a chain, a face).
+    static EditorOptions drag_only() { return {false, false, 1, false, 0.0}; }
 };
 
 struct EditEvents {

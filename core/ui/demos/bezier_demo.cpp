@@ -128,9 +128,7 @@ private:
 
     void draw_curve(Canvas& canvas, const Overlays& ov) {
         auto& points = doc_.curve.points;
-        EditorOptions opts;
-        opts.min_points = 1;
-        editor_.update(canvas, points, opts);
+        editor_.update(canvas, points);
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         const auto curve = Curve::from_points(points);
@@ -148,10 +146,7 @@ private:
     void draw_spline(Canvas& canvas, const Overlays& ov) {
         Scene& sc = doc_.spline;
         std::vector<glm::dvec2> points = sc.points;
-        EditorOptions opts;
-        opts.min_points = 0;
-        opts.closed = sc.closed;
-        edit::apply_events(sc, canvas, editor_, editor_.update(canvas, points, opts), points);
+        edit::apply_events(sc, canvas, editor_, editor_.update(canvas, points, {true, true, 0, sc.closed, 0.0}), points);
         const auto spline = state::make_bezier_spline(sc);
         if (!spline) return canvas.notice(spline.error());
         clamp_parameter();

@@ -86,9 +86,7 @@ public:
         clamp_selection();
         auto& s = doc_.scene;
         std::vector<glm::dvec2>& edited = shape_ == 0 ? s.neutral : s.targets[shape_ - 1].points;
-        EditorOptions opts;
-        opts.allow_add = opts.allow_delete = false;
-        editor_.update(canvas, edited, opts);
+        editor_.update(canvas, edited, EditorOptions::drag_only());
         clamp_parameter();
         const Theme& th = canvas.theme();
         const float px = canvas.ui_scale();

@@ -107,11 +107,8 @@ public:
     void draw(Canvas& canvas, const Overlays& ov) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        EditorOptions opts;
-        opts.min_points = 2;
-        opts.closed = doc_.scene.closed;
         const int was_active = editor_.active();
-        const EditEvents ev = editor_.update(canvas, doc_.scene.points, opts);
+        const EditEvents ev = editor_.update(canvas, doc_.scene.points, {true, true, 2, doc_.scene.closed, 0.0});
         if (ev.added >= 0 || ev.deleted >= 0) {
             insert_preview_ = false;
             point_count_changed();
@@ -184,13 +181,11 @@ public:
 
 private:
     Result<Doc> read(const state::Json& fields) const override {
-        auto scene = read_knot_scene("bspline", fields, {"bezier_step"});
-        if (!scene) return scene.failure();
+        SPLINELAB_TRY(scene, read_knot_scene("bspline", fields, {"bezier_step"}));
         auto t = state::read_number(fields, "t", 0.3, 0.0, 1.0);
         if (!t) return make_error(ErrorCode::out_of_range, t.error(), "t");
-        auto step = state::read_int(fields, "bezier_step", 0, 0, 1 << 20);
-        if (!step) return make_error(ErrorCode::out_of_range, step.error(), "bezier_step");
-        return Doc{scene.value(), t.value(), step.value()};
+        SPLINELAB_TRY(step, state::read_int(fields, "bezier_step", 0, 0, 1 << 20));  // its errors are out_of_range
+        return Doc{scene, t.value(), step};
     }
 
     state::Json write(const Doc& d) const override {

@@ -134,9 +134,7 @@ public:
 
     void draw(Canvas& canvas, const Overlays& ov) override {
         if (editor_.active() < 0) drag_base_ = doc_;
-        EditorOptions opts;
-        opts.min_points = 1;
-        editor_.update(canvas, doc_.points, opts);
+        editor_.update(canvas, doc_.points);
         const Curves& built = curves();
         // The curves as they were when the drag started.
         const Curves* base = editor_.active() >= 0 ? &base_curves_.get(drag_base_, build_all) : nullptr;

@@ -162,11 +162,8 @@ public:
     // [SECTION] canvas
 
     void draw(Canvas& canvas, const Overlays& ov) override {
-        EditorOptions opts;
-        opts.allow_add = false;
-        opts.allow_delete = false;
         std::vector<glm::dvec2> pts(doc_.points.begin(), doc_.points.end());
-        editor_.update(canvas, pts, opts);
+        editor_.update(canvas, pts, EditorOptions::drag_only());
         std::copy(pts.begin(), pts.end(), doc_.points.begin());
 
         const Theme& th = canvas.theme();

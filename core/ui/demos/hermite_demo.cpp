@@ -179,9 +179,7 @@ private:
         Scene& sc = doc_.scene;
         std::vector<glm::dvec2> h = handle_positions(ov[tangents]);
         const std::size_t n = sc.points.size();
-        EditorOptions opts;
-        opts.min_points = 1;
-        const EditEvents ev = editor_.update(canvas, h, opts);
+        const EditEvents ev = editor_.update(canvas, h);
         if (ev.moved && editor_.active() >= 0) {
             const auto i = static_cast<std::size_t>(editor_.active());
             if (i < n) sc.points[i] = h[i];

@@ -79,9 +79,8 @@ public:
     void draw(Canvas& canvas, const Overlays& ov) override {
         auto& s = doc_.scene;
         std::vector<glm::dvec2> pts = handles({});
-        EditorOptions opts;
-        opts.allow_add = opts.allow_delete = false;
-        const std::size_t n = s.links.size(), active = std::size_t(editor_.update(canvas, pts, opts).moved ? editor_.active() : -1);
+        const std::size_t n = s.links.size();
+        const auto active = std::size_t(editor_.update(canvas, pts, EditorOptions::drag_only()).moved ? editor_.active() : -1);
         if (active == 1) s.base = pts[1];
         if (active >= 2 && active < n + 2) turn_link(active - 2, pts[active]);
         s.goal = pts[0];

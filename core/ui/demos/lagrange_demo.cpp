@@ -113,9 +113,7 @@ public:
     }
 
     void draw(Canvas& canvas, const Overlays& ov) override {
-        EditorOptions opts;
-        opts.min_points = 1;
-        const EditEvents ev = editor_.update(canvas, doc_.scene.points, opts);
+        const EditEvents ev = editor_.update(canvas, doc_.scene.points);
         if (ev.changed()) doc_.runge = false;
         if (ev.added >= 0 || ev.deleted >= 0) doc_.scene.params.clear();
         clamp_parameter();

@@ -100,9 +100,7 @@ public:
         const auto& s = doc_.scene;
         std::vector<glm::dvec2> joints = posed_joints(s.lengths, state::to_radians(pose()));
         std::vector<glm::dvec2> tips(joints.begin() + 1, joints.end());
-        EditorOptions opts;
-        opts.allow_add = opts.allow_delete = false;
-        if (editor_.update(canvas, tips, opts).moved && editor_.active() >= 0)
+        if (editor_.update(canvas, tips, EditorOptions::drag_only()).moved && editor_.active() >= 0)
             pose_bone(std::size_t(editor_.active()), tips[std::size_t(editor_.active())]);
         const Mesh& m = mesh();
         const auto motions = bone_motions(s.lengths, state::to_radians(pose()));
