@@ -23,9 +23,12 @@ Result<Scene> read_curve_fields(const char* demo, const state::Json& fields,
     return *scene;
 }
 
+// The scene's fields plus the demo's presentation fields `extra` ({"t", t}).
 template <class Scene>
-state::Json write_curve_fields(const Scene& scene) {
-    return state::curve_scene_fields<glm::dvec2>(state::CurveScene<glm::dvec2>{scene});
+state::Json write_curve_fields(const Scene& scene, const state::Json& extra = state::Json::object()) {
+    state::Json j = state::curve_scene_fields<glm::dvec2>(state::CurveScene<glm::dvec2>{scene});
+    for (const auto& [key, value] : extra.items()) j[key] = value;
+    return j;
 }
 
 // The scene's curve as the inspector measures it; nothing below
@@ -36,6 +39,20 @@ std::optional<PiecewiseCurve<glm::dvec2>> inspect_curve(const Scene& scene, std:
     auto built = state::build_curve<glm::dvec2>(state::CurveScene<glm::dvec2>{scene});
     if (!built) return std::nullopt;
     return std::move(built).value();
+}
+
+// The parameter range of a built curve, or [0, 1] when there is none (a
+// scene too small or degenerate for a curve).
+template <class Curve>
+ControlRange domain_of(const Result<Curve>& curve) {
+    return curve ? ControlRange{curve->domain_start(), curve->domain_end()} : ControlRange{0.0, 1.0};
+}
+
+// The canvas notice for a curve that could not be built: too few points
+// speaks for itself (it says what to do); anything else follows `what`
+// ("No Hermite curve: ...").
+inline std::string curve_notice(const Error& error, const std::string& what) {
+    return error.code == ErrorCode::too_few_points ? error.message : what + ": " + error.message + ".";
 }
 
 // An optional parameter field within `domain` (absent: its midpoint); with

@@ -128,15 +128,13 @@ private:
 
     void draw_curve(Canvas& canvas, const Overlays& ov) {
         auto& points = doc_.curve.points;
-        EditorOptions opts;
-        opts.min_points = 1;
-        editor_.update(canvas, points, opts);
+        editor_.update(canvas, points);
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         const auto curve = Curve::from_points(points);
         if (!curve) return canvas.notice(curve.error());
         if (ov[hull]) canvas.convex_hull(points);
-        if (ov[polygon]) canvas.dashed_polyline(points, th.polygon, 1.5f * s, 5.0f * s);
+        if (ov[polygon]) canvas.control_polygon(points, false, 1.5f);
         canvas.polyline(sample_curve([&](double u) { return curve->evaluate(u); }, 0.0, 1.0,
                                      samples_for_polygon(canvas.view(), points)),
                         th.curve, 2.5f * s);
@@ -148,10 +146,7 @@ private:
     void draw_spline(Canvas& canvas, const Overlays& ov) {
         Scene& sc = doc_.spline;
         std::vector<glm::dvec2> points = sc.points;
-        EditorOptions opts;
-        opts.min_points = 0;
-        opts.closed = sc.closed;
-        edit::apply_events(sc, canvas, editor_, editor_.update(canvas, points, opts), points);
+        edit::apply_events(sc, canvas, editor_, editor_.update(canvas, points, {true, true, 0, sc.closed, 0.0}), points);
         const auto spline = state::make_bezier_spline(sc);
         if (!spline) return canvas.notice(spline.error());
         clamp_parameter();
@@ -189,9 +184,7 @@ private:
     }
 
     state::Json write(const Doc& d) const override {
-        state::Json j = write_curve_fields(d.spline_mode ? d.spline : d.curve);
-        j["t"] = d.t;
-        return j;
+        return write_curve_fields(d.spline_mode ? d.spline : d.curve, {{"t", d.t}});
     }
 
     void loaded() override { if (doc_.spline_mode != shown_mode_) editor_.select(-1); }
@@ -236,15 +229,10 @@ private:
         }
     }
 
-    PointEditor editor_;
     bool shown_mode_ = false;  // the mode of the last frame: a load into the other one drops the selection
 };
 
-state::Json spline_preset(const Scene& s, double u) {
-    state::Json j = write_curve_fields(s);
-    j["t"] = u;
-    return j;
-}
+state::Json spline_preset(const Scene& s, double u) { return write_curve_fields(s, {{"t", u}}); }
 
 DemoDescriptor describe() {
     return {

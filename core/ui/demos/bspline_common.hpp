@@ -81,6 +81,7 @@ public:
 
 protected:
     using SceneDemo<Doc>::doc_;
+    using SceneDemo<Doc>::editor_;
 
     void declare_knot_controls() {
         KnotScene& sc = doc_.scene;
@@ -145,9 +146,7 @@ protected:
 
     template <class Run, class Enabled>
     void button(const char* name, const char* label, const char* help, Run run, Enabled enabled, char key = 0) {
-        this->add_control({name, label, ControlKind::button, 0, 1, 1, {}, help, key}, [] { return 0.0; },
-                          [run](double) { run(); })
-            .enabled = enabled;
+        this->add_button(name, label, help, key, enabled, run);
     }
 
     int hovered_point() const { return editor_.hovered() >= 0 ? editor_.hovered() : editor_.active(); }
@@ -182,7 +181,6 @@ protected:
     }
 
     TimedNotice notice_;
-    PointEditor editor_;
     KnotEditor knot_editor_;
 
 private:

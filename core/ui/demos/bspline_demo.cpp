@@ -13,6 +13,7 @@
 #include "math/bspline.hpp"
 #include "math/bspline_refine.hpp"
 #include "math/bspline_sampling.hpp"
+#include "ui/curve_marks.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -106,11 +107,8 @@ public:
     void draw(Canvas& canvas, const Overlays& ov) override {
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        EditorOptions opts;
-        opts.min_points = 2;
-        opts.closed = doc_.scene.closed;
         const int was_active = editor_.active();
-        const EditEvents ev = editor_.update(canvas, doc_.scene.points, opts);
+        const EditEvents ev = editor_.update(canvas, doc_.scene.points, {true, true, 2, doc_.scene.closed, 0.0});
         if (ev.added >= 0 || ev.deleted >= 0) {
             insert_preview_ = false;
             point_count_changed();
@@ -119,10 +117,8 @@ public:
         if (editor_.active() >= 0 && was_active < 0 && c) drag_base_ = Poly::from_bspline(*c);
         if (editor_.active() < 0) drag_base_.reset();
 
-        std::vector<glm::dvec2> poly_line = doc_.scene.points;
-        if (doc_.scene.closed && poly_line.size() > 2) poly_line.push_back(poly_line.front());
         if (!c) {
-            canvas.dashed_polyline(poly_line, th.polygon, 1.5f * s, 5.0f * s);
+            canvas.control_polygon(doc_.scene.points, doc_.scene.closed, 1.5f);
             draw_bspline_points(canvas, doc_.scene.points, editor_);
             canvas.notice(degenerate_message(c.error()));
             return;
@@ -142,7 +138,7 @@ public:
             canvas.polyline(h, th.hull_edge, 1.0f * s, true);
         }
         if (ov[bezier] && doc_.scene.points.size() <= kMaxBezierSteps) draw_bezier_conversion(canvas, *c, doc_.bezier_step);
-        if (ov[polygon]) canvas.dashed_polyline(poly_line, th.polygon, 1.5f * s, 5.0f * s);
+        if (ov[polygon]) canvas.control_polygon(doc_.scene.points, doc_.scene.closed, 1.5f);
 
         const auto spans = sample_spans(canvas.view(), c->knots(), c->control(),
                                         [&poly](double x) { return poly.evaluate(x); });
@@ -168,12 +164,7 @@ public:
             }
         }
         if (ov[construction]) {
-            const auto tri = c->de_boor_triangle(u);
-            for (std::size_t k = 1; k < tri.levels.size(); ++k) {
-                const ImU32 col = th.series_color(static_cast<int>(k) - 1);
-                canvas.polyline(tri.levels[k], col, 1.5f * s);
-                for (const auto& q : tri.levels[k]) canvas.point(q, 3.5f * s, col, th.point_outline);
-            }
+            draw_construction_levels(canvas, c->de_boor_triangle(u).levels);
             draw_point_at_u(canvas, poly.evaluate(u), u);
         }
         draw_bspline_points(canvas, doc_.scene.points, editor_);
@@ -190,18 +181,15 @@ public:
 
 private:
     Result<Doc> read(const state::Json& fields) const override {
-        auto scene = read_knot_scene("bspline", fields, {"bezier_step"});
-        if (!scene) return scene.failure();
+        SPLINELAB_TRY(scene, read_knot_scene("bspline", fields, {"bezier_step"}));
         auto t = state::read_number(fields, "t", 0.3, 0.0, 1.0);
         if (!t) return make_error(ErrorCode::out_of_range, t.error(), "t");
-        auto step = state::read_int(fields, "bezier_step", 0, 0, 1 << 20);
-        if (!step) return make_error(ErrorCode::out_of_range, step.error(), "bezier_step");
-        return Doc{scene.value(), t.value(), step.value()};
+        SPLINELAB_TRY(step, state::read_int(fields, "bezier_step", 0, 0, 1 << 20));  // its errors are out_of_range
+        return Doc{scene, t.value(), step};
     }
 
     state::Json write(const Doc& d) const override {
-        state::Json j = write_curve_fields(d.scene);
-        j["t"] = d.t;
+        state::Json j = write_curve_fields(d.scene, {{"t", d.t}});
         if (d.bezier_step > 0) j["bezier_step"] = d.bezier_step;
         return j;
     }

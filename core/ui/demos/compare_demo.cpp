@@ -134,9 +134,7 @@ public:
 
     void draw(Canvas& canvas, const Overlays& ov) override {
         if (editor_.active() < 0) drag_base_ = doc_;
-        EditorOptions opts;
-        opts.min_points = 1;
-        editor_.update(canvas, doc_.points, opts);
+        editor_.update(canvas, doc_.points);
         const Curves& built = curves();
         // The curves as they were when the drag started.
         const Curves* base = editor_.active() >= 0 ? &base_curves_.get(drag_base_, build_all) : nullptr;
@@ -144,7 +142,7 @@ public:
 
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
-        if (ov[polygon]) canvas.dashed_polyline(doc_.points, th.polygon, 1.2f * s, 5.0f * s);
+        if (ov[polygon]) canvas.control_polygon(doc_.points);
         if (doc_.points.size() < 2)
             canvas.notice("Every family needs at least 2 points. Double-click to add one.");
         else if (std::none_of(doc_.enabled.begin(), doc_.enabled.end(), [](bool b) { return b; }))
@@ -193,7 +191,6 @@ public:
 private:
     Result<CompareScene> read(const state::Json& fields) const override { return compare::read_scene(fields); }
     state::Json write(const CompareScene& scene) const override { return compare::write_scene(scene); }
-    void loaded() override { editor_.select(-1); }
 
     const Curves& curves() const { return curves_.get(doc_, build_all); }
 
@@ -239,7 +236,6 @@ private:
         ui::draw_legend(canvas, rows);
     }
 
-    PointEditor editor_;
     mutable Cached<CompareScene, Curves> curves_;
     Cached<CompareScene, Curves> base_curves_;
     CompareScene drag_base_;

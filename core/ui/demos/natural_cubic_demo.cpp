@@ -70,10 +70,8 @@ public:
                         doc_.parameterization = kParameterizations[static_cast<int>(v)];
                         doc_.params.clear();
                     });
-        add_control({"computed_params", "Use uniform/chord length instead", ControlKind::button, 0, 1, 0, {},
-                     "Drops the explicit parameters of the state.", 0},
-                    [] { return 0.0; }, [this](double) { doc_.params.clear(); })
-            .enabled = [this] { return !doc_.params.empty(); };
+        add_button("computed_params", "Use uniform/chord length instead", "Drops the explicit parameters of the state.", 0,
+                   [this] { return !doc_.params.empty(); }, [this] { doc_.params.clear(); });
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
@@ -92,7 +90,7 @@ public:
         const bool clamped = doc_.ends.condition == EndCondition::Clamped && doc_.points.size() >= 2;
         edit(canvas, clamped);
         const BuiltSpline& b = built();
-        if (ov[polygon]) draw_data_polygon(canvas, doc_.points, closed());
+        if (ov[polygon]) canvas.control_polygon(doc_.points, closed());
         if (!b.spline) {
             canvas.notice(notice(b.spline.failure()));
             draw_points(canvas, false);
@@ -130,7 +128,7 @@ private:
         return scene;
     }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
-    void loaded() override { editor_.select(-1); change_.clear(); }
+    void loaded() override { SceneDemo::loaded(); change_.clear(); }
 
     bool closed() const { return doc_.ends.condition == EndCondition::Closed; }
 
@@ -230,7 +228,6 @@ private:
         }
     }
 
-    PointEditor editor_;
     mutable Cached<Scene, BuiltSpline> cache_;
     mutable std::pair<std::size_t, EndCondition> shape_{0, EndCondition::Natural};  // of the last build
     mutable SplineChange change_;
