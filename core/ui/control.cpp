@@ -150,6 +150,8 @@ Result<void> set_control_value(Control& c, double value) {
             break;
         case ControlKind::button: value = 1.0; break;
     }
+    if (c.check)
+        if (Result<void> ok = c.check(value); !ok) return ok;
     if (c.set) c.set(value);
     return {};
 }

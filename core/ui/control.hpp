@@ -43,6 +43,10 @@ struct Control {
     std::function<ControlRange()> range;
     // Optional: greyed out (and skipped by keys) when false.
     std::function<bool()> enabled;
+    // Optional: refuses a value in range that the scene cannot take (a knot
+    // past its neighbour), with the message the app shows for it; asked by
+    // set_control_value before `set`, so the mirror's bad value changes nothing.
+    std::function<Result<void>(double)> check;
 
     ControlRange current_range() const { return range ? range() : ControlRange{spec.min, spec.max}; }
     bool is_enabled() const { return !enabled || enabled(); }
@@ -57,7 +61,7 @@ bool draw_control(Control& control);
 bool draw_controls(Controls& controls);
 
 // Sets a control from outside the panel (the mirror, a key, a test): checks
-// the kind, the range and the option count, then calls the binding.
+// the kind, the range, the option count and `check`, then calls the binding.
 Result<void> set_control_value(Control& control, double value);
 // The key's action: toggle, next option or press. False if the key does
 // nothing for this kind.

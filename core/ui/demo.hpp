@@ -126,7 +126,7 @@ public:
 
 protected:
     Control& add_control(ControlSpec spec, std::function<double()> get, std::function<void(double)> set) {
-        controls_.push_back(Control{std::move(spec), std::move(get), std::move(set), {}, {}});
+        controls_.push_back(Control{std::move(spec), std::move(get), std::move(set), {}, {}, {}});
         return controls_.back();
     }
     void add_command(char key, std::string label, std::function<void()> run) {

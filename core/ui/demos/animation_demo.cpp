@@ -53,14 +53,8 @@ Built build(const AnimationScene& s) {
 void plot_over_time(const char* title, const MotionTable& table, double T, double now, double y_max,
                     glm::dvec2 anim::MotionSample::*field, const Canvas& canvas) {
     const int count = static_cast<int>(table.samples.size()) - 1;
-    PlotSpec spec;
-    spec.title = title;
-    spec.x_max = T;
-    spec.y_max = y_max;
-    spec.function_count = 1;
-    spec.samples = count;
-    spec.marker = now;
-    spec.show_marker_values = false;
+    // x over [0, T], y over [0, y_max], one function, the marker at `now` without its values.
+    const PlotSpec spec{title, 0.0, T, 0.0, y_max, 1, count, now, false, -1};
     function_plot(
         spec,
         [&](int, double x) {
@@ -95,10 +89,13 @@ public:
                         doc_.scene.duration = std::clamp(v, state::limits::kMinDuration, state::limits::kMaxDuration);
                         doc_.time = fraction * doc_.scene.duration;
                     });
-        add_control({"delete", "Delete key", ControlKind::button, 0, 1, 1, {},
-                     "Deletes the selected (else the last) key."},
-                    [] { return 0.0; }, [this](double) { delete_key(); })
-            .enabled = [this] { return doc_.scene.keys.size() > 2; };
+        add_button("delete", "Delete key", "Deletes the selected (else the last) key.", 'x',
+                   [this] { return doc_.scene.keys.size() > 2; }, [this] { delete_key(); });
+        const auto timed = [this] { return built().motion.has_value(); };
+        add_button("previous_key", "Previous key", "Selects the key passed last before now and goes to its time.", '{',
+                   timed, [this] { go_to_key(-1); });
+        add_button("next_key", "Next key", "Selects the key passed next after now and goes to its time.", '}', timed,
+                   [this] { go_to_key(+1); });
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
@@ -197,11 +194,22 @@ private:
     const Built& built() const { return built_.get(doc_.scene, build); }
 
     void delete_key() {
-        auto& keys = doc_.scene.keys;
-        if (keys.size() <= 2) return;
+        auto& keys = doc_.scene.keys;  // more than 2: the button is enabled
         const int sel = editor_.selected();
         keys.erase(keys.begin() + (sel >= 0 ? sel : static_cast<int>(keys.size()) - 1));
         editor_.select(-1);
+    }
+
+    // The timeline's keys in time order: the nearest one before (after) the time now.
+    void go_to_key(int direction) {
+        const auto& m = built().motion;
+        const int n = static_cast<int>(doc_.scene.keys.size());
+        for (int k = direction > 0 ? 0 : n - 1; m && k >= 0 && k < n; k += direction)
+            if (direction * (m->key_time(std::size_t(k)) - doc_.time) > 1e-9) {
+                editor_.select(k);
+                doc_.time = m->key_time(std::size_t(k));
+                return;
+            }
     }
 
     // The keys as handles, each named with the time the particle passes it.

@@ -120,7 +120,7 @@ protected:
         basis_plot(spec, th, s, 130.0f * s);
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled(closed ? "Knots (uniform while closed)"
-                                   : "Knots: drag a marker; stacked = multiple. Keys { } select, , . nudge");
+                                   : "Knots: drag a marker; stacked = multiple. Keys { } select, , . move, ( ) fine, i insert at u");
         ImGui::PopTextWrapPos();
         std::vector<double> values = kv->values();
         if (knot_editor_.update(values, doc_.scene.degree, kv->control_count(), current_u(), spec.window, !closed, th,
@@ -181,6 +181,17 @@ protected:
         return "These knots cannot make a curve: " + err + ".";
     }
 
+    // Boehm's insertion at u made the scene (the key i, the B-spline's Apply).
+    void insert_knot_at_u() {
+        auto refined = insert_scene_knot(doc_.scene, current_u());
+        if (!refined) return notice_.show("Cannot insert a knot here: " + refined.error() + ".");
+        doc_.scene = std::move(refined).value();
+        clear_selection();
+        knot_inserted();
+        notice_.show("One more control point, the same curve.");
+    }
+    virtual void knot_inserted() {}
+
     TimedNotice notice_;
     PointEditor editor_;
     KnotEditor knot_editor_;
@@ -222,11 +233,31 @@ private:
         });
     }
 
-    void nudge_knot(double direction) {
+    // A step is a hundredth of the domain, a fine one a thousandth.
+    void nudge_knot(double steps) {
         const ControlRange d = domain();
         edit_knots("move the knot", [&](std::vector<double>& v, std::size_t n) {
-            return knot_editor_.nudge(v, direction * 0.01 * (d.max - d.min), doc_.scene.degree, n);
+            return knot_editor_.nudge(v, steps * 0.01 * (d.max - d.min), doc_.scene.degree, n);
         });
+    }
+
+    // The selected knot's neighbours: a knot keeps its place in the vector.
+    ControlRange knot_value_range() const {
+        const auto kv = knots();
+        const auto k = static_cast<std::size_t>(knot_editor_.selected());
+        if (!kv || k >= kv->values().size()) return {-state::limits::kMaxParameter, state::limits::kMaxParameter};
+        const std::vector<double>& t = kv->values();
+        return {k > 0 ? t[k - 1] : -state::limits::kMaxParameter,
+                k + 1 < t.size() ? t[k + 1] : state::limits::kMaxParameter};
+    }
+
+    Result<void> check_knot_value(double value) const {
+        const auto kv = knots();
+        const int k = knot_editor_.selected();
+        if (!kv || k < 0 || k >= static_cast<int>(kv->values().size())) return make_error("select a knot first");
+        std::vector<double> values = kv->values();
+        values[std::size_t(k)] = value;
+        return check_knots(values, doc_.scene.degree, kv->control_count());
     }
 
     // The knot editor's accessible equivalent: the knot table plus these.
@@ -253,8 +284,29 @@ private:
                [this] { change_multiplicity(&KnotEditor::lower_multiplicity); }, selected, 'n');
         this->add_command('{', "select the previous knot", [this] { select_knot(-1); });
         this->add_command('}', "select the next knot", [this] { select_knot(+1); });
+        Control& value = this->add_control(
+            {"knot_value", "value of tᵢ", ControlKind::number, -state::limits::kMaxParameter,
+             state::limits::kMaxParameter, 0.01, {}, "The selected knot, from one neighbour to the other (equal to one: stacked).", 0,
+             "%.4g"},
+            [this] {
+                const auto kv = knots();
+                const int k = knot_editor_.selected();
+                return kv && k >= 0 && k < static_cast<int>(kv->values().size()) ? kv->values()[std::size_t(k)] : 0.0;
+            },
+            [this](double v) {
+                edit_knots("move the knot", [&](std::vector<double>& values, std::size_t n) {
+                    return knot_editor_.set_value(values, v, doc_.scene.degree, n);
+                });
+            });
+        value.enabled = selected;
+        value.range = [this] { return knot_value_range(); };
+        value.check = [this](double v) { return check_knot_value(v); };
         this->add_command(',', "move the selected knot left", [this] { nudge_knot(-1.0); });
         this->add_command('.', "move the selected knot right", [this] { nudge_knot(+1.0); });
+        this->add_command('(', "move the selected knot left, fine", [this] { nudge_knot(-0.1); });
+        this->add_command(')', "move the selected knot right, fine", [this] { nudge_knot(+0.1); });
+        button("insert_knot", "Insert knot at u", "Boehm's insertion of a knot at u: one more control point, the same curve.",
+               [this] { insert_knot_at_u(); }, editable, 'i');
     }
 };
 

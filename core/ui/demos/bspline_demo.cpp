@@ -19,7 +19,6 @@ namespace {
 
 using Curve = BSpline<glm::dvec2>;
 using Poly = PiecewisePolynomial<glm::dvec2>;
-using state::KnotMode;
 
 constexpr std::size_t kMaxBezierSteps = 300;  // control points for the step-by-step conversion
 
@@ -52,11 +51,9 @@ public:
                         knot_editor_.select(-1);
                     });
         const auto has_curve = [this] { return curve().ok(); };
-        button("insert", "Insert knot at u", "Previews Boehm's insertion of a knot at u: one more point, the same curve.",
+        button("preview", "Preview insertion", "Shows the polygon Insert knot at u [i] would make, dashed.",
                [this] { insert_preview_ = true; }, has_curve);
-        button("apply", "Apply", "Makes the previewed insertion the scene.", [this] { apply_insertion(); },
-               [this] { return insert_preview_ && !doc_.scene.closed && curve() && insert_knot(*curve(), current_u()); });
-        button("cancel", "Cancel", "Drops the previewed insertion.", [this] { insert_preview_ = false; },
+        button("cancel", "Cancel preview", "Drops the previewed insertion.", [this] { insert_preview_ = false; },
                [this] { return insert_preview_; });
         const auto steps_shown = [this] { return curve() && doc_.scene.points.size() <= kMaxBezierSteps; };
         Control& steps = bind({"bezier_step", "insertions", ControlKind::integer, 0, 1, 1, {},
@@ -215,16 +212,7 @@ private:
     int total_steps() { return curve() ? static_cast<int>(bezier_plan(*curve()).size()) : 0; }
     void step_to(int step) { doc_.bezier_step = std::clamp(step, 0, total_steps()); }
 
-    void apply_insertion() {
-        const auto refined = insert_knot(*curve(), current_u());
-        if (!refined) return;
-        doc_.scene.points = refined->control();
-        doc_.scene.knot_mode = KnotMode::Custom;
-        doc_.scene.knots = refined->knots().values();
-        insert_preview_ = false;
-        editor_.select(-1);
-        notice_.show("One more control point, the same curve.");
-    }
+    void knot_inserted() override { insert_preview_ = false; }
 
     bool insert_preview_ = false;
     std::optional<Poly> drag_base_;

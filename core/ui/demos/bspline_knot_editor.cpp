@@ -7,6 +7,8 @@
 #include <imgui.h>
 
 #include "math/bspline_basis.hpp"
+#include "math/bspline_refine.hpp"
+#include "state/limits.hpp"
 #include "ui/function_plot.hpp"
 
 namespace splinelab::ui {
@@ -54,6 +56,39 @@ Result<KnotVector> scene_knots(const state::BSplineScene<glm::dvec2>& s) {
         case state::KnotMode::Custom: break;
     }
     return KnotVector::from_values(s.knots, s.degree, n);
+}
+
+Result<void> check_knots(const std::vector<double>& knots, int degree, std::size_t control_count) {
+    if (auto read = state::read_parameters(state::Json{{"knots", knots}}, "knots"); !read) return read.failure();
+    if (auto kv = KnotVector::from_values(knots, degree, control_count); !kv) return kv.failure();
+    return {};
+}
+
+Result<state::BSplineScene<glm::dvec2>> insert_scene_knot(const state::BSplineScene<glm::dvec2>& s, double u) {
+    if (s.closed) return make_error("a closed curve keeps its uniform knots; open it first");
+    if (s.points.size() >= state::limits::kMaxPoints) return make_error("the scene has the most points a state may hold");
+    SPLINELAB_TRY(kv, scene_knots(s));
+    state::BSplineScene<glm::dvec2> out = s;
+    out.knot_mode = state::KnotMode::Custom;
+    if (s.weights.size() != s.points.size()) {  // not rational: the plain insertion, exactly
+        SPLINELAB_TRY(curve, BSpline<glm::dvec2>::create(s.points, kv));
+        SPLINELAB_TRY(refined, insert_knot(curve, u));
+        out.points = refined.control();
+        out.knots = refined.knots().values();
+        return out;
+    }
+    std::vector<glm::dvec3> homogeneous;
+    for (std::size_t i = 0; i < s.points.size(); ++i) homogeneous.emplace_back(s.weights[i] * s.points[i], s.weights[i]);
+    SPLINELAB_TRY(curve, BSpline<glm::dvec3>::create(std::move(homogeneous), kv));
+    SPLINELAB_TRY(refined, insert_knot(curve, u));
+    out.points.clear();
+    out.weights.clear();
+    for (const glm::dvec3& q : refined.control()) {
+        out.points.emplace_back(q.x / q.z, q.y / q.z);
+        out.weights.push_back(q.z);
+    }
+    out.knots = refined.knots().values();
+    return out;
 }
 
 std::vector<double> adapt_custom_knots(const std::vector<double>& old, int old_p, int p, std::size_t n) {
@@ -338,7 +373,7 @@ bool KnotEditor::update(std::vector<double>& knots, int degree, std::size_t cont
             const double lo = k > 0 ? knots[k - 1] : -1e300, hi = k + 1 < knots.size() ? knots[k + 1] : 1e300;
             std::vector<double> candidate = knots;
             candidate[k] = std::clamp(x, lo, hi);
-            if (candidate[k] != knots[k] && KnotVector::from_values(candidate, degree, control_count)) {
+            if (candidate[k] != knots[k] && check_knots(candidate, degree, control_count)) {
                 knots = std::move(candidate);
                 changed = true;
             }
@@ -415,13 +450,32 @@ std::string KnotEditor::raise_multiplicity(std::vector<double>& knots, int degre
 
 std::string KnotEditor::nudge(std::vector<double>& knots, double delta, int degree, std::size_t control_count) {
     if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return "select a knot first";
-    const auto k = static_cast<std::size_t>(selected_);
+    const auto [lo, hi] = knot_group(knots, static_cast<std::size_t>(selected_));
+    const std::size_t k = delta > 0 ? hi : lo;
+    // The order never changes and distinct knots keep the state format's
+    // minimum gap: stacking is m's job, so a nudge stops short of the neighbour.
+    const double gap = state::limits::kMinParameterGap, side = delta > 0 ? 1.0 : -1.0;
+    double v = knots[k] + delta;
+    if (const std::size_t n = delta > 0 ? k + 1 : k - 1; n < knots.size()) {
+        const double neighbour = knots[n];
+        if (side * (neighbour - v) < gap) v = neighbour - side * gap;
+        while (side * (neighbour - v) < gap) v = std::nextafter(v, -side * HUGE_VAL);  // rounding
+    }
+    if (!(delta > 0 ? v > knots[k] : v < knots[k]))
+        return "t" + std::to_string(k) + " is against its neighbour (m stacks them)";
     std::vector<double> candidate = knots;
-    // Between its neighbours, like a drag: the order of the knots never changes.
-    candidate[k] = std::clamp(knots[k] + delta, k > 0 ? knots[k - 1] : -1e300,
-                              k + 1 < knots.size() ? knots[k + 1] : 1e300);
-    if (candidate[k] == knots[k]) return "this knot is against its neighbour";
-    if (auto valid = KnotVector::from_values(candidate, degree, control_count); !valid) return valid.error();
+    candidate[k] = v;
+    if (auto ok = check_knots(candidate, degree, control_count); !ok) return ok.error();
+    knots = std::move(candidate);
+    select(static_cast<int>(k));
+    return "";
+}
+
+std::string KnotEditor::set_value(std::vector<double>& knots, double v, int degree, std::size_t control_count) {
+    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return "select a knot first";
+    std::vector<double> candidate = knots;
+    candidate[static_cast<std::size_t>(selected_)] = v;
+    if (auto ok = check_knots(candidate, degree, control_count); !ok) return ok.error();
     knots = std::move(candidate);
     return "";
 }

@@ -25,6 +25,16 @@ namespace splinelab::ui {
 // uniform knots of the wrapped points), or the reason there are none.
 Result<KnotVector> scene_knots(const state::BSplineScene<glm::dvec2>& scene);
 
+// Whether `knots` can be the scene's custom knots, with the message loading
+// them from a state document would give: within the parameter bound,
+// distinct neighbours at least kMinParameterGap apart, a valid vector.
+Result<void> check_knots(const std::vector<double>& knots, int degree, std::size_t control_count);
+
+// Boehm insertion of u: one more control point (and weight), the same curve.
+// A NURBS scene inserts in homogeneous coordinates (w P, w), where it is a
+// plain B-spline. The result has custom knots; closed scenes are refused.
+Result<state::BSplineScene<glm::dvec2>> insert_scene_knot(const state::BSplineScene<glm::dvec2>& scene, double u);
+
 // Knots for n points of degree p that keep what they can of `old` (a valid
 // vector of degree old_p): the same domain, the interior knots (multiplicity
 // capped at p), clamped ends; interior knots are added in the middle of the
@@ -88,8 +98,11 @@ public:
     // halfway to the next distinct knot. Return "" or why not.
     std::string raise_multiplicity(std::vector<double>& knots, int degree, std::size_t control_count);
     std::string lower_multiplicity(std::vector<double>& knots, int degree, std::size_t control_count);
-    // Moves the selected knot by delta, kept between its neighbours: "" or why not.
+    // Moves the selected knot by delta, never past nor onto its neighbour (a
+    // stacked copy peels off as in a drag, and becomes the selection): "" or why not.
     std::string nudge(std::vector<double>& knots, double delta, int degree, std::size_t control_count);
+    // Gives the selected knot the value v (check_knots decides): "" or why not.
+    std::string set_value(std::vector<double>& knots, double v, int degree, std::size_t control_count);
 
 private:
     PointEditor editor_;

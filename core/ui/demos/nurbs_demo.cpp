@@ -65,6 +65,8 @@ public:
                         if (selected_point()) doc_.scene.weights[std::size_t(editor_.selected())] = v;
                     })
             .enabled = [this] { return selected_point(); };
+        add_command('*', "raise the selected point's weight (×1.25)", [this] { scale_weight(1.25); });
+        add_command('/', "lower the selected point's weight (÷1.25)", [this] { scale_weight(1.0 / 1.25); });
         (void)load(nurbs_presets().front().fields);
     }
 
@@ -72,8 +74,8 @@ public:
         ImGui::TextWrapped("%d control points, degree p = %d", static_cast<int>(doc_.scene.points.size()),
                            doc_.scene.degree);
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled(selected_point() ? "Shift+drag a point up or down to change its weight."
-                                             : "Click a point to set its weight; Shift+drag changes it too.");
+        ImGui::TextDisabled(selected_point() ? "Shift+drag a point up or down, or press * and /, to change its weight."
+                                             : "Click a point (or [ ]) to set its weight; Shift+drag changes it too.");
         ImGui::PopTextWrapPos();
         if (!curve()) return;
         knot_panel(canvas, "Rational basis Rᵢ,ₚ(u) = Nᵢ,ₚ wᵢ / Σ Nₖ,ₚ wₖ", &doc_.scene.weights,
@@ -157,6 +159,15 @@ private:
     const Result<Curve>& curve() { return curve_.get(doc_.scene, build); }
     bool selected_point() const {
         return editor_.selected() >= 0 && editor_.selected() < static_cast<int>(doc_.scene.weights.size());
+    }
+
+    // The keys' weight edit, within the state format's bounds.
+    void scale_weight(double factor) {
+        if (!selected_point()) return notice_.show("Select a point first ([ and ] choose one).");
+        double& w = doc_.scene.weights[std::size_t(editor_.selected())];
+        const double next = std::clamp(w * factor, kMinWeight, kMaxWeight);
+        if (next == w) return notice_.show("This weight is at its limit.");
+        w = next;
     }
 
     void edit(Canvas& canvas) {
