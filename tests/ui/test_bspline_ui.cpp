@@ -7,7 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ui/demos/bspline_knot_editor.hpp"
+#include "ui/demos/knot_scene.hpp"
+#include "ui/knot_editor.hpp"
 #include "math/knots.hpp"
 #include "state/scene_document.hpp"
 #include "ui/demo.hpp"

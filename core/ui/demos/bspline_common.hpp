@@ -15,7 +15,8 @@
 #include <imgui.h>
 
 #include "state/limits.hpp"
-#include "bspline_knot_editor.hpp"
+#include "knot_scene.hpp"
+#include "ui/knot_editor.hpp"
 #include "state/curve_scene.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/canvas.hpp"

@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "bspline_knot_editor.hpp"
+#include "knot_scene.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_sampling.hpp"
 #include "ui/canvas.hpp"

@@ -1,4 +1,4 @@
-#include "bspline_knot_editor.hpp"
+#include "knot_editor.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,10 +6,11 @@
 
 #include <imgui.h>
 
+#include "canvas.hpp"
+#include "function_plot.hpp"
 #include "math/bspline_basis.hpp"
-#include "math/bspline_refine.hpp"
+#include "state/json_fields.hpp"
 #include "state/limits.hpp"
-#include "ui/function_plot.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -44,89 +45,10 @@ BasisValues active_basis(const KnotVector& kv, std::size_t span, double u, const
 
 // [SECTION] knot vectors
 
-Result<KnotVector> scene_knots(const state::BSplineScene<glm::dvec2>& s) {
-    const std::size_t n = s.points.size();
-    if (s.closed) {
-        if (n < 3) return make_error("a closed curve needs at least 3 control points");
-        return KnotVector::uniform(s.degree, n + static_cast<std::size_t>(s.degree));
-    }
-    switch (s.knot_mode) {
-        case state::KnotMode::Uniform: return KnotVector::uniform(s.degree, n);
-        case state::KnotMode::OpenUniform: return KnotVector::open_uniform(s.degree, n);
-        case state::KnotMode::Custom: break;
-    }
-    return KnotVector::from_values(s.knots, s.degree, n);
-}
-
 Result<void> check_knots(const std::vector<double>& knots, int degree, std::size_t control_count) {
     if (auto read = state::read_parameters(state::Json{{"knots", knots}}, "knots"); !read) return read.failure();
     if (auto kv = KnotVector::from_values(knots, degree, control_count); !kv) return kv.failure();
     return {};
-}
-
-Result<state::BSplineScene<glm::dvec2>> insert_scene_knot(const state::BSplineScene<glm::dvec2>& s, double u) {
-    if (s.closed) return make_error("a closed curve keeps its uniform knots; open it first");
-    if (s.points.size() >= state::limits::kMaxPoints) return make_error("the scene has the most points a state may hold");
-    SPLINELAB_TRY(kv, scene_knots(s));
-    state::BSplineScene<glm::dvec2> out = s;
-    out.knot_mode = state::KnotMode::Custom;
-    if (s.weights.size() != s.points.size()) {  // not rational: the plain insertion, exactly
-        SPLINELAB_TRY(curve, BSpline<glm::dvec2>::create(s.points, kv));
-        SPLINELAB_TRY(refined, insert_knot(curve, u));
-        out.points = refined.control();
-        out.knots = refined.knots().values();
-        return out;
-    }
-    std::vector<glm::dvec3> homogeneous;
-    for (std::size_t i = 0; i < s.points.size(); ++i) homogeneous.emplace_back(s.weights[i] * s.points[i], s.weights[i]);
-    SPLINELAB_TRY(curve, BSpline<glm::dvec3>::create(std::move(homogeneous), kv));
-    SPLINELAB_TRY(refined, insert_knot(curve, u));
-    out.points.clear();
-    out.weights.clear();
-    for (const glm::dvec3& q : refined.control()) {
-        out.points.emplace_back(q.x / q.z, q.y / q.z);
-        out.weights.push_back(q.z);
-    }
-    out.knots = refined.knots().values();
-    return out;
-}
-
-std::vector<double> adapt_custom_knots(const std::vector<double>& old, int old_p, int p, std::size_t n) {
-    const auto pu = static_cast<std::size_t>(p);
-    if (n < pu + 1 || old.size() < 2 * static_cast<std::size_t>(old_p) + 2) return {};
-    const double a = old[static_cast<std::size_t>(old_p)];
-    const double b = old[old.size() - 1 - static_cast<std::size_t>(old_p)];
-    std::vector<double> interior;
-    for (double t : old) {
-        if (!(t > a && t < b)) continue;
-        const auto same = std::count(interior.begin(), interior.end(), t);
-        if (same < p) interior.push_back(t);
-    }
-    const std::size_t need = n - pu - 1;
-    while (interior.size() > need) {
-        // Drop the knot with the closest neighbours: the densest place.
-        std::size_t drop = 0;
-        double best = 1e300;
-        for (std::size_t i = 0; i < interior.size(); ++i) {
-            const double lo = i > 0 ? interior[i - 1] : a, hi = i + 1 < interior.size() ? interior[i + 1] : b;
-            if (hi - lo < best) { best = hi - lo; drop = i; }
-        }
-        interior.erase(interior.begin() + static_cast<std::ptrdiff_t>(drop));
-    }
-    while (interior.size() < need) {
-        // Split the longest span in the middle.
-        std::size_t at = 0;
-        double best = -1.0, lo_best = a;
-        for (std::size_t i = 0; i <= interior.size(); ++i) {
-            const double lo = i > 0 ? interior[i - 1] : a, hi = i < interior.size() ? interior[i] : b;
-            if (hi - lo > best) { best = hi - lo; at = i; lo_best = lo; }
-        }
-        interior.insert(interior.begin() + static_cast<std::ptrdiff_t>(at), lo_best + 0.5 * best);
-    }
-    std::vector<double> out(pu + 1, a);
-    out.insert(out.end(), interior.begin(), interior.end());
-    out.insert(out.end(), pu + 1, b);
-    return out;
 }
 
 KnotWindow knot_window(const KnotVector& knots, double u) {
@@ -136,35 +58,6 @@ KnotWindow knot_window(const KnotVector& knots, double u) {
     const std::size_t lo = s >= 16 ? s - 16 : 0;
     const std::size_t hi = std::min(t.size() - 1, s + 17);
     return {t[lo], t[hi]};
-}
-
-std::vector<std::string> point_names(const View2D& view, const std::vector<glm::dvec2>& points) {
-    std::vector<std::string> names(points.size());
-    std::vector<std::size_t> shown_as(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        shown_as[i] = i;
-        names[i] = "P" + std::to_string(i);
-        const glm::dvec2 s = view.to_screen(points[i]);
-        for (std::size_t j : {i - 1, std::size_t(0)}) {
-            if (i == 0 || glm::length(view.to_screen(points[j]) - s) >= 3.0) continue;
-            shown_as[i] = shown_as[j];
-            names[shown_as[i]] += " = P" + std::to_string(i);
-            names[i].clear();
-            break;
-        }
-    }
-    return names;
-}
-
-void point_label(Canvas& canvas, glm::dvec2 at, const std::string& text, ImU32 color, float radius_px) {
-    const double s = canvas.ui_scale();
-    const double gap = 4.0 + double(radius_px) / s;  // in unscaled pixels, as Canvas::label takes them
-    const double width = double(ImGui::CalcTextSize(text.c_str()).x);
-    const double right = canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
-    const bool flip = canvas.view().to_screen(at).x + gap * s + width > right - 4.0;
-    // Flipped labels go below the point, clear of the labels of points on its row.
-    const double below = gap + double(ImGui::GetFontSize()) / s;
-    canvas.label(at, text, color, flip ? glm::dvec2{-gap - width / s, below} : glm::dvec2{gap, -gap});
 }
 
 // [SECTION] basis plot
@@ -498,54 +391,6 @@ std::string KnotEditor::lower_multiplicity(std::vector<double>& knots, int degre
         }
     }
     return "there is no room to move a copy of this knot";
-}
-
-// [SECTION] sampling
-
-std::vector<SpanSamples> sample_spans(const View2D& view, const KnotVector& knots,
-                                      const std::vector<glm::dvec2>& control,
-                                      const std::function<glm::dvec2(double)>& eval) {
-    std::vector<SpanSamples> out;
-    const std::vector<double>& t = knots.values();
-    const auto p = static_cast<std::size_t>(knots.degree());
-    const std::size_t n = std::min(control.size(), knots.control_count());
-    const glm::dvec2 v0 = view.viewport_origin() - glm::dvec2(8.0), v1 = v0 + view.viewport_size() + glm::dvec2(16.0);
-    std::size_t piece = 0;
-    for (std::size_t i = p; i < n; ++i) {
-        if (!(t[i] < t[i + 1])) continue;
-        glm::dvec2 lo(1e300), hi(-1e300), prev{};
-        double len = 0;
-        for (std::size_t j = i - p; j <= i; ++j) {
-            const glm::dvec2 s = view.to_screen(control[j]);
-            lo = glm::min(lo, s);
-            hi = glm::max(hi, s);
-            if (j > i - p) len += glm::length(s - prev);
-            prev = s;
-        }
-        const bool visible = hi.x >= v0.x && lo.x <= v1.x && hi.y >= v0.y && lo.y <= v1.y;
-        if (visible && std::isfinite(len)) {
-            const int count = std::clamp(static_cast<int>(len / 3.0), 2, 256);
-            SpanSamples s{i, piece, {}};
-            s.points.reserve(static_cast<std::size_t>(count) + 1);
-            for (int k = 0; k <= count; ++k) s.points.push_back(eval(t[i] + (t[i + 1] - t[i]) * k / count));
-            out.push_back(std::move(s));
-        }
-        ++piece;
-    }
-    return out;
-}
-
-void draw_span_samples(Canvas& canvas, const std::vector<SpanSamples>& spans, ImU32 color, float thickness) {
-    std::vector<glm::dvec2> run;
-    for (std::size_t k = 0; k < spans.size(); ++k) {
-        const bool joins = k > 0 && spans[k].piece == spans[k - 1].piece + 1;
-        if (!joins) {
-            canvas.polyline(run, color, thickness);
-            run.clear();
-        }
-        run.insert(run.end(), spans[k].points.begin() + (joins ? 1 : 0), spans[k].points.end());
-    }
-    canvas.polyline(run, color, thickness);
 }
 
 }  // namespace splinelab::ui
