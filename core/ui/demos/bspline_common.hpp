@@ -182,7 +182,7 @@ protected:
         return "These knots cannot make a curve: " + err + ".";
     }
 
-    // Boehm's insertion at u made the scene (the key i, the B-spline's Apply).
+    // Boehm's insertion at u made the scene (the button Insert knot at u, key i).
     void insert_knot_at_u() {
         auto refined = insert_scene_knot(doc_.scene, current_u());
         if (!refined) return notice_.show("Cannot insert a knot here: " + refined.error() + ".");
