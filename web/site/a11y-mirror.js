@@ -98,7 +98,13 @@
     function makeControl(c) {
       const id = 'a11y-control-' + c.name;
       const wrap = el('div', { class: 'a11y-control' });
-      const set = (value) => command({ cmd: 'control', name: c.name, value });
+      const set = (value) => {
+        const error = command({ cmd: 'control', name: c.name, value });
+        // A refused value leaves the module as it was, and so the input (even with the focus).
+        const now = error && model.controls.find((k) => k.name === c.name);
+        if (now && input.tagName === 'INPUT' && input.type !== 'checkbox') input.value = String(now.value);
+        return error;
+      };
       const help = c.help ? el('span', { id: id + '-help', class: 'a11y-help' }, c.help) : null;
       let input;
       if (c.kind === 'choice' || c.kind === 'menu') {
