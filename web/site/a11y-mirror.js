@@ -57,7 +57,11 @@
       rebuild(points, String(list.length), () => list.map((p) => {
         const e = el('div', { id: 'a11y-point-' + p.index, role: 'slider', tabindex: '0', 'data-index': p.index });
         e.addEventListener('keydown', (ev) => pointKey(ev, p.index));
-        e.addEventListener('focus', () => { command({ cmd: 'select', index: p.index }); placeRing(); });
+        e.addEventListener('focus', () => {
+          command({ cmd: 'select', index: p.index });
+          seen = -1;  // the core selects in its next frame: read again then (what is enabled may follow it)
+          placeRing();
+        });
         e.addEventListener('blur', () => { ring.hidden = true; });
         return e;
       }));
