@@ -1,5 +1,9 @@
 #include "announcer.hpp"
 
+#include <cmath>
+
+#include "description.hpp"
+
 namespace splinelab::ui {
 
 void Announcer::say(std::string text, double now) {
@@ -22,6 +26,49 @@ std::string joint_change_sentence(const std::vector<std::string>& before, const 
             out += "Joint " + std::to_string(i + 1) + " is now " + after[i] + ".";
         }
     return out;
+}
+
+namespace {
+
+// "Tension s", "Closed curve"; a one-letter name ("t", "u") stays as it is.
+std::string sentence_start(std::string label) {
+    const bool word = label.size() > 1 && label[1] != ' ';
+    if (word && label[0] >= 'a' && label[0] <= 'z') label[0] = char(label[0] - 'a' + 'A');
+    return label;
+}
+
+// As many decimals as the control's step shows (at least two for a slider).
+int decimals_of(const Control& c) {
+    if (c.spec.kind == ControlKind::integer) return 0;
+    const ControlRange r = c.current_range();
+    const double step = c.spec.step > 0 ? c.spec.step : (r.max - r.min) / 100.0;
+    if (step >= 1.0) return 0;
+    int d = 2;
+    while (d < 6 && step > 0 && step < std::pow(10.0, -d) * 0.999) ++d;
+    return d;
+}
+
+}  // namespace
+
+std::string control_change_sentence(const Control& c, bool is_parameter) {
+    const ControlSpec& s = c.spec;
+    const std::string name = sentence_start(s.label);
+    const double v = c.get ? c.get() : 0.0;
+    switch (s.kind) {
+        case ControlKind::button: return name + ".";
+        case ControlKind::checkbox: return name + (v != 0.0 ? " on." : " off.");
+        case ControlKind::choice:
+        case ControlKind::menu: {
+            const long i = std::lround(v);
+            const bool valid = i >= 0 && static_cast<std::size_t>(i) < s.choices.size();
+            return name + ": " + (valid ? s.choices[static_cast<std::size_t>(i)] : std::string("none")) + ".";
+        }
+        default: break;
+    }
+    if (s.kind == ControlKind::integer && s.none && std::lround(v) == std::lround(c.current_range().min))
+        return name + ": " + s.none + ".";
+    const std::string value = spoken_number(v, decimals_of(c));
+    return is_parameter ? s.label + " = " + value + "." : name + " set to " + value + ".";
 }
 
 }  // namespace splinelab::ui

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "control.hpp"
+
 namespace splinelab::ui {
 
 class Announcer {
@@ -36,5 +38,11 @@ private:
 // and `after` (labels as continuity_label gives them, joints numbered from 1);
 // "The curve now has 3 joints." when the count changed; "" when nothing did.
 std::string joint_change_sentence(const std::vector<std::string>& before, const std::vector<std::string>& after);
+
+// What a declared control says after it was operated (the panel, its key or
+// the mirror), from its declaration and its value now: "Degree p set to 4.",
+// "Closed curve on.", "Knots: open uniform.", "Elevate degree." The curve
+// parameter speaks as a formula: "t = 0.49."
+std::string control_change_sentence(const Control& control, bool is_parameter);
 
 }  // namespace splinelab::ui

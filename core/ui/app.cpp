@@ -108,8 +108,9 @@ Result<void> App::set_control(const std::string& name, double value) {
     if (demo_)
         for (Control& c : demo_->controls())
             if (c.spec.name == name) {
+                const std::size_t points = demo_->handles(overlays_).size();
                 Result<void> set = set_control_value(c, value);
-                if (set) joint_labels_ = current_joint_labels();
+                if (set) control_operated(c, points, false);
                 if (set && history_.record(state_json())) ++revision_;
                 return set;
             }
@@ -220,7 +221,7 @@ KeyMap App::key_map() {
     }
     for (Control& c : demo_->controls()) {
         Control* control = &c;
-        keys.add(c.spec.key, c.spec.label, "control", [control] { apply_control_key(*control); });
+        keys.add(c.spec.key, c.spec.label, "control", [this, control] { control_key(*control); });
     }
     for (const KeyCommand& k : demo_->commands()) keys.add(k.key, k.label, "demo", k.run);
     return keys;
@@ -343,7 +344,9 @@ void App::demo_sections(Canvas& panel_canvas) {
 }
 
 void App::demo_controls(Canvas& panel_canvas) {
-    draw_controls(demo_->controls());
+    const std::size_t points = demo_->handles(overlays_).size();
+    if (Control* changed = nullptr; draw_controls(demo_->controls(), &changed) && changed)
+        control_operated(*changed, points, ImGui::IsAnyItemActive());
     demo_->panel(panel_canvas, overlays_);
     for (const ResultTable& table : demo_->tables()) {
         ImGui::Spacing();

@@ -161,6 +161,12 @@ private:
     void after_canvas_edits();
     void draw_focus_ring(Canvas& canvas) const;
     void announce(const std::string& what, bool dragging);
+    // A declared control was operated (panel, key or mirror): announce its
+    // new value, and the points and joints it changed; while a panel slider
+    // is dragged, at most one per interval (flush_held_announcement).
+    void control_operated(const Control& control, std::size_t points_before, bool continuous);
+    void control_key(Control& control);
+    void flush_held_announcement();
     std::vector<std::string> current_joint_labels() const;
 
     std::unique_ptr<Demo> demo_;

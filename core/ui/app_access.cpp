@@ -108,7 +108,7 @@ std::string App::describe() const {
     if (!demo_) return {};
     // Rebuilt after an edit or twice a second (drags do not bump the revision).
     if (description_revision_ != revision_ || clock_ - description_time_ >= 0.5) {
-        description_ = demo_title_ + ". " + demo_->describe(overlays_);
+        description_ = demo_title_ + ". " + demo_->describe(overlays_, demo_id_);
         description_revision_ = revision_;
         description_time_ = clock_;
     }
@@ -224,8 +224,7 @@ void App::step_parameter(int direction) {
     const ControlRange r = t->current_range();
     const double step = (t->spec.step > 0 ? t->spec.step : (r.max - r.min) / 100.0) *
                         (ImGui::GetIO().KeyShift ? 0.1 : 1.0);
-    const double v = std::clamp(t->get() + direction * step, r.min, r.max);
-    if (set_control(t->spec.name, v)) announcer_.say(t->spec.label + " = " + spoken_number(v) + ".", clock_);
+    set_control(t->spec.name, std::clamp(t->get() + direction * step, r.min, r.max));  // announced as "t = 0.42."
 }
 
 void App::escape_pressed() {
@@ -244,6 +243,7 @@ void App::escape_pressed() {
 
 void App::after_canvas_edits() {
     if (!demo_) return;
+    flush_held_announcement();
     HandleEditChannel& ch = edits_;
     if (!ch.served) {
         if (!ch.queue.empty()) announcer_.say("The points cannot be edited in this view.", clock_);
@@ -311,6 +311,27 @@ void App::announce(const std::string& what, bool dragging) {
     const std::string joints = joint_change_sentence(joint_labels_, labels);
     joint_labels_ = std::move(labels);
     announcer_.say(joints.empty() ? what : what + " " + joints, clock_);
+}
+
+// [SECTION] control changes, announced like point edits
+
+void App::control_key(Control& control) {
+    const std::size_t points = demo_->handles(overlays_).size();
+    if (apply_control_key(control)) control_operated(control, points, false);
+}
+
+void App::control_operated(const Control& control, std::size_t points_before, bool continuous) {
+    std::string what = control_change_sentence(control, &control == demo_->parameter_control());
+    if (const std::size_t n = demo_->handles(overlays_).size(); n != points_before)
+        what += " Now " + counted(n, "point") + ".";
+    announce(what, continuous);
+}
+
+void App::flush_held_announcement() {
+    // A panel slider's last value, once the drag on it ends (a point drag
+    // says its own last word in after_canvas_edits).
+    if (announcer_.has_held() && !edits_.dragging && !ImGui::IsAnyItemActive())
+        announce(announcer_.release_held(), false);
 }
 
 void App::draw_focus_ring(Canvas& canvas) const {

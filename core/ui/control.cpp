@@ -107,14 +107,17 @@ bool draw_control(Control& c) {
     return changed;
 }
 
-bool draw_controls(Controls& controls) {
+bool draw_controls(Controls& controls, Control** changed_control) {
     bool changed = false;
     bool previous_was_button = false;
     for (Control& c : controls) {
         const bool button = c.spec.kind == ControlKind::button;
         if (button && previous_was_button) same_line_if_fits(widget_label(c.spec).c_str());
         ImGui::BeginDisabled(!c.is_enabled());
-        changed = draw_control(c) || changed;
+        if (draw_control(c)) {
+            changed = true;
+            if (changed_control) *changed_control = &c;
+        }
         ImGui::EndDisabled();
         previous_was_button = button;
     }

@@ -53,8 +53,9 @@ using Controls = std::vector<Control>;
 // Draws one control as its ImGui widget; true when the user changed it.
 bool draw_control(Control& control);
 // Every enabled control, in order, with radios and buttons kept on one row
-// while they fit. True when any changed.
-bool draw_controls(Controls& controls);
+// while they fit. True when any changed; `changed` (if given) is then the
+// one the user operated, for its announcement.
+bool draw_controls(Controls& controls, Control** changed = nullptr);
 
 // Sets a control from outside the panel (the mirror, a key, a test): checks
 // the kind, the range and the option count, then calls the binding.

@@ -105,9 +105,13 @@ public:
 
     // A few sentences about the scene now, computed from the state and the
     // math (interactive description: the explanation panel, the page's live
-    // text). The default names the demo, its points, the curve's joints and
-    // the parameter; a demo adds what its idea needs (describe_scene).
-    virtual std::string describe(const Overlays& overlays) const;
+    // text): its points, scene_sentences, the point at the parameter and the
+    // curve's joints. `demo_id` is the id the demo is registered under.
+    std::string describe(const Overlays& overlays, const std::string& demo_id) const;
+    // What the demo's idea adds (degree, knots, convex hull...): its own
+    // describe_scene, else what core/ui/scene_description.hpp computes for
+    // its id from the saved state and the math.
+    std::string scene_sentences(const Overlays& overlays, const std::string& demo_id) const;
 
     // The curve played as sound by the audio trace; default: the inspected curve.
     virtual std::optional<PiecewiseCurve<glm::dvec2>> traced_curve() const { return inspected_curve(); }

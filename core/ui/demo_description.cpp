@@ -4,6 +4,7 @@
 
 #include "demo.hpp"
 #include "description.hpp"
+#include "scene_description.hpp"
 
 namespace splinelab::ui {
 
@@ -30,7 +31,12 @@ std::string Demo::handle_role(std::size_t i, const Overlays& overlays) const {
     return group ? group->role : std::string("control point");
 }
 
-std::string Demo::describe(const Overlays& overlays) const {
+std::string Demo::scene_sentences(const Overlays& overlays, const std::string& demo_id) const {
+    std::string own = describe_scene(overlays);
+    return own.empty() ? family_description(demo_id, *this, overlays) : own;
+}
+
+std::string Demo::describe(const Overlays& overlays, const std::string& demo_id) const {
     const std::vector<glm::dvec2> points = handles(overlays);
     std::string out;
     // "4 control points and 4 tangent handles, from P0 (..) to P3 (..)."
@@ -48,7 +54,7 @@ std::string Demo::describe(const Overlays& overlays) const {
     else
         out = counts + ", from " + handle_name(0, overlays) + " " + spoken_point(points[0]) + " to " +
               handle_name(first_group_size - 1, overlays) + " " + spoken_point(points[first_group_size - 1]) + ".";
-    if (const std::string scene = describe_scene(overlays); !scene.empty()) out += " " + scene;
+    if (const std::string scene = scene_sentences(overlays, demo_id); !scene.empty()) out += " " + scene;
     if (const Control* t = parameter_control()) {
         const double v = t->get();
         const std::string name = t->spec.label;

@@ -17,7 +17,7 @@ namespace splinelab::ui {
 std::string spoken_number(double v, int decimals = 2);
 // "(-1.50, 2.00)"
 std::string spoken_point(glm::dvec2 p, int decimals = 2);
-// "1 control point", "4 control points"
+// "1 control point", "4 control points", "2 families", "16 control points (projected)"
 std::string counted(std::size_t n, const std::string& noun);
 
 // The Bezier demo's idea in words: the degree, how the curve leaves and

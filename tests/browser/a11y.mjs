@@ -11,7 +11,7 @@
 //     app's notice and leaves the scene as it was
 //   - prefers-reduced-motion: nothing moves by itself
 //   - the page reflows at 320 CSS px (= 1280 px at 400% zoom)
-//   - sync (a few embeds): random edits by mouse, keyboard, mirror and
+//   - sync (every embed): random edits by mouse, keyboard, mirror and
 //     postMessage, then the mirror's names and values equal the module's
 //   node tests/browser/a11y.mjs --site build/wasm/site --out /tmp/a11y-shots [--only id,id] [--sync id,id]
 import assert from 'node:assert/strict';
@@ -27,7 +27,9 @@ const site = path.resolve(option('--site', 'build/wasm/site'));
 const out = path.resolve(option('--out', 'build/screenshots/a11y'));
 const only = option('--only', '');
 const demos = readDemos(site).filter((d) => !only || only.split(',').includes(d.id));
-const syncIds = option('--sync', 'bezier,hermite,bspline').split(',');
+// The sync test runs on every embed view unless --sync names a few.
+const syncOption = option('--sync', '');
+const syncs = (id) => !syncOption || syncOption.split(',').includes(id);
 const WCAG = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
 
 const server = await serveSite(site);
@@ -108,7 +110,13 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
     const before = controlValues(await moduleModel(frame));
     await operateControl(page, control);
     await waitFrames(frame, 2);
-    assert.notEqual(controlValues(await moduleModel(frame)), before, `${what}: keys on ${control.id} changed no control`);
+    const after = await moduleModel(frame);
+    assert.notEqual(controlValues(after), before, `${what}: keys on ${control.id} changed no control`);
+    // The core announces the change with the control's label ("Degree p set to 4.", "Closed curve on.").
+    const declared = after.controls.find((c) => control.id === `a11y-control-${c.name}` || control.id.startsWith(`a11y-control-${c.name}-`));
+    await frame.waitForFunction((label) => document.getElementById('a11y-live').textContent.toLowerCase().includes(label),
+                                declared.label.toLowerCase(), { timeout: 10000 })
+      .catch(async () => { throw new Error(`${what}: no announcement of ${declared.label}: "${await frame.locator('#a11y-live').textContent()}"`); });
   }
   // The rest of the points table is more of the same: from its last cell
   // (focused by script, not by a mouse), Tab leaves the demo.
@@ -188,7 +196,7 @@ for (const demo of demos) {
     await context.close();
   }]);
 
-  tests.push([`${demo.id}: embed view in a host page: axe clean, keyboard in and out${syncIds.includes(demo.id) ? ', mirror in sync' : ''}`, async () => {
+  tests.push([`${demo.id}: embed view in a host page: axe clean, keyboard in and out${syncs(demo.id) ? ', mirror in sync' : ''}`, async () => {
     const context = await newContext({ width: 800, height: 600 });
     const page = await context.newPage();
     const problems = watchPage(page, 'http://127.0.0.1');
@@ -209,35 +217,66 @@ for (const demo of demos) {
     await waitFrames(frame, 2);
     assert.notEqual((await focusInfo(frame)).id, 'canvas', 'Escape stayed on the canvas in the embed');
     await page.screenshot({ path: path.join(out, `${demo.id}-embed.png`) });
-    if (syncIds.includes(demo.id)) await syncCheck(page, frame, demo.id);
+    if (syncs(demo.id)) await syncCheck(page, frame, demo.id);
     assert.deepEqual(problems, []);
     await context.close();
   }]);
 }
 
-// Random edits through four doors, then the mirror must equal the module.
+// What the mirror's DOM shows: each point's name and value text, each
+// control's value (a radio group: the checked index; a button: null).
+function mirrorDom() {
+  return {
+    points: [...document.querySelectorAll('#a11y-points [role=slider]')].map((e) => [e.getAttribute('aria-label'), e.getAttribute('aria-valuetext')]),
+    controls: [...document.querySelectorAll('#a11y-controls [id^=a11y-control-]')].filter((e) => !e.closest('fieldset') || e.tagName === 'FIELDSET')
+      .map((e) => [e.id.slice(13), e.tagName === 'FIELDSET' ? [...e.querySelectorAll('input')].findIndex((r) => r.checked)
+        : e.type === 'checkbox' ? (e.checked ? 1 : 0) : e.tagName === 'BUTTON' ? null : Number(e.value)]),
+  };
+}
+
+// Where the DOM differs from the module's model (names, value texts, control
+// values; a range input shows its value on its own step grid, which need not
+// end at its max): a list of messages, empty when in sync.
+function mirrorDifferences(model, dom) {
+  const found = [];
+  const want = model.points.map((p) => [`${p.name}, ${p.role}`, p.value]);
+  if (JSON.stringify(dom.points) !== JSON.stringify(want)) found.push(`points: mirror ${JSON.stringify(dom.points)}, module ${JSON.stringify(want)}`);
+  for (const c of model.controls.filter((k) => k.kind !== 'button' && k.value !== undefined)) {
+    const seen = dom.controls.find(([n]) => n === c.name);
+    const tolerance = c.kind === 'slider' ? c.step + 1e-9 : 1e-9;
+    if (!seen) found.push(`control ${c.name} missing from the mirror`);
+    else if (!(Math.abs(seen[1] - c.value) <= tolerance)) found.push(`${c.name} is ${seen[1]} in the mirror, ${c.value} in the module`);
+  }
+  return found;
+}
+
+// Random edits through four doors (the mouse, the keyboard on a mirror point,
+// a points-table cell, the host's postMessage), then the mirror must equal the
+// module: it may take the mirror a poll or two to catch up, so wait for it.
 async function syncCheck(page, frame, id) {
   let seed = 9;
+  for (const ch of id) seed = (seed * 31 + ch.charCodeAt(0)) % 2147483648;
   const random = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
   const iframe = await page.locator('#demo').boundingBox();
   for (let step = 0; step < 8; ++step) {
     const door = step % 4;
     const n = (await moduleModel(frame)).points.length;
+    if (n === 0) break;
     const i = Math.floor(random() * n);
-    if (door === 0) {          // the mouse
+    if (door === 0) {
       const [hx, hy] = (await frame.evaluate(() => globalThis.splinelabPage.handles()))[i];
       await page.mouse.move(iframe.x + hx, iframe.y + hy);
       await waitFrames(frame, 1);
       await page.mouse.down();
       await page.mouse.move(iframe.x + hx + 20 * (random() - 0.5), iframe.y + hy + 20 * (random() - 0.5), { steps: 4 });
       await page.mouse.up();
-    } else if (door === 1) {   // the keyboard on a mirror point
+    } else if (door === 1) {
       await frame.locator(`#a11y-point-${i}`).focus();
       await page.keyboard.press(random() < 0.5 ? 'ArrowLeft' : 'ArrowDown');
-    } else if (door === 2) {   // a mirror table cell
+    } else if (door === 2) {
       await frame.locator(`#a11y-cell-${i}-y`).fill(String((random() * 2 - 1).toFixed(2)));
       await frame.locator(`#a11y-cell-${i}-y`).press('Enter');
-    } else {                   // the host's postMessage
+    } else {
       const state = (await page.evaluate(() => window.host.request({ type: 'splinelab:get-state' }))).state;
       if (Array.isArray(state.points) && Array.isArray(state.points[i])) state.points[i][0] += 0.5;
       const reply = await page.evaluate((s) => window.host.request({ type: 'splinelab:set-state', state: s }), state);
@@ -245,27 +284,22 @@ async function syncCheck(page, frame, id) {
     }
     await waitFrames(frame, 2);
   }
-  await frame.waitForTimeout(600);  // two polls of the mirror
-  const model = await moduleModel(frame);
-  const dom = await frame.evaluate(() => ({
-    points: [...document.querySelectorAll('#a11y-points [role=slider]')].map((e) => [e.getAttribute('aria-label'), e.getAttribute('aria-valuetext')]),
-    controls: [...document.querySelectorAll('#a11y-controls [id^=a11y-control-]')].map((e) => [e.id.slice(13),
-      e.tagName === 'FIELDSET' ? [...e.querySelectorAll('input')].findIndex((r) => r.checked)
-        : e.type === 'checkbox' ? (e.checked ? 1 : 0) : e.tagName === 'BUTTON' ? null : Number(e.value)]),
-  }));
-  assert.deepEqual(dom.points, model.points.map((p) => [`${p.name}, ${p.role}`, p.value]), `${id}: mirror points differ from the module`);
-  for (const c of model.controls.filter((k) => k.kind !== 'button')) {
-    const seen = dom.controls.find(([n]) => n === c.name);
-    assert.ok(seen, `${id}: control ${c.name} missing from the mirror`);
-    // A range input shows its value on its own step grid.
-    const tolerance = c.kind === 'slider' ? c.step / 2 + 1e-9 : 1e-9;
-    assert.ok(Math.abs(seen[1] - c.value) <= tolerance, `${id}: ${c.name} is ${seen[1]} in the mirror, ${c.value} in the module`);
+  await frame.evaluate(() => document.activeElement && document.activeElement.blur());  // a focused input keeps its typed text
+  // One expression string (not eval inside the page, which its CSP may refuse).
+  const differences = `(${mirrorDifferences})(JSON.parse(globalThis.splinelabPage.module.ccall('splinelab_a11y', 'string', [], [])), (${mirrorDom})())`;
+  let found = await frame.evaluate(differences);
+  for (let poll = 0; poll < 40 && found.length; ++poll) {  // the mirror polls every 250 ms
+    await waitFrames(frame, 3);
+    found = await frame.evaluate(differences);
   }
-  // Where the handles are the state's points, the values match the document too.
+  assert.deepEqual(found, [], `${id}: the mirror differs from the module`);
+  // Where the first group of handles is the state's 2D points, the value texts match the document too.
+  const model = await moduleModel(frame);
   const state = await getState(frame);
-  if (id === 'bezier') {
+  const first = model.points.filter((p) => p.role === model.points[0].role);
+  if (Array.isArray(state.points) && state.points.length === first.length && state.points.every((q) => Array.isArray(q) && q.length === 2)) {
     const fmt = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
-    assert.deepEqual(dom.points.map(([, v]) => v), state.points.map(([x, y]) => `x ${fmt(x)}, y ${fmt(y)}`));
+    assert.deepEqual(first.map((p) => p.value), state.points.map(([x, y]) => `x ${fmt(x)}, y ${fmt(y)}`), `${id}: point values differ from the state document`);
   }
 }
 

@@ -3,13 +3,11 @@
 // commands): this test regenerates it and compares. To update the doc after
 // changing a key, run the UI tests with SPLINELAB_WRITE_KEYBOARD_MAP=1.
 #include <algorithm>
-#include <cstdlib>
-#include <fstream>
-#include <set>
 #include <sstream>
 
 #include <doctest/doctest.h>
 
+#include "generated_doc_section.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab;
@@ -65,44 +63,9 @@ std::string keyboard_map_section() {
     return out.str();
 }
 
-// The section from its heading to the next "## " heading (or the end).
-std::string section_of(const std::string& doc, const std::string& heading, std::size_t* begin, std::size_t* end) {
-    *begin = doc.find(heading);
-    if (*begin == std::string::npos) {
-        *begin = *end = doc.size();
-        return {};
-    }
-    *end = doc.find("\n## ", *begin + heading.size());
-    *end = *end == std::string::npos ? doc.size() : *end + 1;
-    return doc.substr(*begin, *end - *begin);
-}
-
 }  // namespace
 
 TEST_CASE("docs/accessibility.md: the keyboard map is the one the declarations make") {
-    const std::string expected = keyboard_map_section();
-    std::string doc;
-    {
-        std::ifstream in(SPLINELAB_ACCESSIBILITY_DOC, std::ios::binary);
-        std::ostringstream s;
-        s << in.rdbuf();
-        doc = s.str();
-    }
-    std::size_t begin = 0, end = 0;
-    const std::string actual = section_of(doc, "## Keyboard map\n", &begin, &end);
-    if (std::getenv("SPLINELAB_WRITE_KEYBOARD_MAP")) {
-        if (doc.empty()) doc = "# Accessibility\n\n";
-        const std::string before = doc.substr(0, begin), after = doc.substr(end);
-        std::ofstream(SPLINELAB_ACCESSIBILITY_DOC, std::ios::binary)
-            << before << (before.empty() || before.back() == '\n' ? "" : "\n") << expected
-            << (after.empty() ? "" : "\n") << after;
-        MESSAGE("rewrote the keyboard map in " SPLINELAB_ACCESSIBILITY_DOC);
-        return;
-    }
-    const auto trimmed = [](std::string s) {
-        while (!s.empty() && s.back() == '\n') s.pop_back();
-        return s;
-    };
-    INFO("regenerate with SPLINELAB_WRITE_KEYBOARD_MAP=1; expected:\n" << expected);
-    CHECK(trimmed(actual) == trimmed(expected));
+    test::check_generated_section(SPLINELAB_ACCESSIBILITY_DOC, "## Keyboard map\n", keyboard_map_section(),
+                                  "SPLINELAB_WRITE_KEYBOARD_MAP");
 }

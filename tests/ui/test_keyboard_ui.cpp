@@ -19,16 +19,6 @@ namespace {
 
 std::size_t point_count(UiHarness& ui) { return ui.state()["points"].size(); }
 
-// Every announcement the next `frames` frames make.
-std::vector<std::string> announcements(UiHarness& ui, int frames) {
-    std::vector<std::string> out;
-    for (int i = 0; i < frames; ++i) {
-        ui.frames(1);
-        if (std::string a = ui.app().take_announcement(); !a.empty()) out.push_back(a);
-    }
-    return out;
-}
-
 }  // namespace
 
 TEST_CASE("keyboard: ] selects a point, the arrows move it, Shift moves a tenth as far, undo restores") {
@@ -211,7 +201,7 @@ TEST_CASE("announcements while dragging: at most about two a second, and one whe
     CHECK(said.size() >= 1);
     CHECK(said.size() <= 3);
     ui.release();
-    const auto after = announcements(ui, 2);
+    const auto after = ui.announcements(2);
     REQUIRE(after.size() == 1);
     CHECK(after[0].find("P1 moved to") == 0);
 }

@@ -135,6 +135,15 @@ glm::dvec2 UiHarness::empty_canvas_point(double clearance) {
     return {0, 0};
 }
 
+std::vector<std::string> UiHarness::announcements(int frames_to_run) {
+    std::vector<std::string> out;
+    for (int i = 0; i < frames_to_run; ++i) {
+        frames(1);
+        if (std::string a = app_->take_announcement(); !a.empty()) out.push_back(a);
+    }
+    return out;
+}
+
 std::string UiHarness::export_svg() {
     app_->take_requests();
     app_->export_svg();

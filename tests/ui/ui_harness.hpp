@@ -48,6 +48,8 @@ public:
     glm::dvec2 empty_canvas_point(double clearance = 60.0);
     // Exports the canvas as SVG and returns the one file's text.
     std::string export_svg();
+    // Every announcement the next `frames` frames make (App::take_announcement).
+    std::vector<std::string> announcements(int frames);
 
 private:
     ImGuiContext* context_;
