@@ -30,12 +30,13 @@ std::string point_range(std::size_t first, std::size_t count, std::size_t n) {
 // [SECTION] B-splines and NURBS
 
 // The distinct interior knots grouped by the continuity their multiplicity
-// gives (C^(p-k)): "C2 at every interior knot", or "C2 at 3 knots, C0 at
-// u = 0.5 (multiplicity 3)".
+// guarantees (C^(p-k); a rational curve or special points can be smoother):
+// "the knots guarantee C2 at every interior knot (multiplicity 1)", or
+// "... C2 at 4 knots (multiplicity 1), C0 at u = 0.5 (multiplicity 3)".
 std::string interior_knots_sentence(const KnotVector& kv) {
     const std::vector<double> breaks = kv.interior_breakpoints();
     const int p = kv.degree();
-    if (breaks.empty()) return "no interior knot, so one polynomial piece";
+    if (breaks.empty()) return "there is no interior knot";
     std::vector<std::pair<int, std::vector<double>>> by_multiplicity;  // in order of first appearance
     for (double u : breaks) {
         const int k = kv.multiplicity(u);
@@ -43,12 +44,14 @@ std::string interior_knots_sentence(const KnotVector& kv) {
         if (it == by_multiplicity.end()) by_multiplicity.push_back({k, {u}});
         else it->second.push_back(u);
     }
-    if (by_multiplicity.size() == 1)
-        return knot_continuity(p, by_multiplicity[0].first) + " at every interior knot (multiplicity " +
-               std::to_string(by_multiplicity[0].first) + ")";
-    std::string out;
+    if (by_multiplicity.size() == 1) {
+        const int k = by_multiplicity[0].first;
+        return "the knots guarantee " + knot_continuity(p, k) + " at every interior knot (multiplicity " +
+               std::to_string(k) + ")";
+    }
+    std::string out = "the knots guarantee ";
     for (const auto& [k, values] : by_multiplicity) {
-        out += out.empty() ? "" : ", ";
+        if (&values != &by_multiplicity.front().second) out += ", ";
         out += knot_continuity(p, k) + " at ";
         if (values.size() > 3) out += counted(values.size(), "knot");
         else
@@ -72,8 +75,8 @@ std::string describe_family(const state::BSplineScene<P>& s, const Demo& demo) {
                       std::to_string(p) + (s.closed ? ", closed," : "") + " on " + (mode[0] == 'o' ? "an " : "a ") +
                       mode + " knot vector of " + counted(kv.size(), "knot") + ", domain [" +
                       spoken_number(kv.domain_begin()) + ", " + spoken_number(kv.domain_end()) + "]: " +
-                      counted(kv.interior_breakpoints().size() + 1, "polynomial segment") + ", " +
-                      interior_knots_sentence(kv) + ".";
+                      counted(kv.interior_breakpoints().size() + 1, "polynomial segment") +
+                      "; " + interior_knots_sentence(kv) + ".";
     if (!s.closed && s.knot_mode != state::KnotMode::Uniform && kv.multiplicity(kv.domain_begin()) == p + 1 &&
         kv.multiplicity(kv.domain_end()) == p + 1)
         out += " It starts at P0 and ends at P" + std::to_string(n - 1) + ".";
@@ -118,7 +121,7 @@ std::string describe_family(const state::CardinalScene<P>& s, const Demo&) {
     out += " The tangent at Pᵢ is " +
            std::string(o.tension == 0     ? "zero (s = 0), so the curve stops at every point"
                        : barry_goldman ? "the Barry-Goldman tangent over the knots, scaled by the tension"
-                                       : "the chord from Pᵢ₋₁ to Pᵢ₊₁ over its knot interval, scaled by the tension") +
+                                       : "the chord Pᵢ₋₁ to Pᵢ₊₁ over its knot interval, scaled by the tension") +
            ".";
     if (a > 0 && s.points.size() >= 2) {
         const std::vector<double> t = cardinal_knots(s.points, a, o.closed);
@@ -158,7 +161,8 @@ std::string describe_family(const state::HermiteScene<P>& s, const Demo& demo) {
     const std::size_t shown = std::min<std::size_t>(s.tangents.size(), 4);
     if (shown > 0) {
         out += " Tangents";
-        for (std::size_t i = 0; i < shown; ++i) out += std::string(i ? ", m" : " m") + std::to_string(i) + " " + spoken_point(s.tangents[i]);
+        for (std::size_t i = 0; i < shown; ++i)
+            out += std::string(i ? ", m" : " m") + std::to_string(i) + " " + spoken_point(s.tangents[i]);
         out += shown < s.tangents.size() ? ", and more." : ".";
     }
     double t = 0.0;

@@ -26,7 +26,8 @@ std::string counted(std::size_t n, const std::string& noun) {
     // The plural of the noun before any remark: "control points (projected)", "families".
     const std::size_t end = std::min(noun.find(" ("), noun.size());
     std::string word = noun.substr(0, end);
-    const bool consonant_y = word.size() > 1 && word.back() == 'y' && std::string("aeiou").find(word[word.size() - 2]) == std::string::npos;
+    const bool consonant_y =
+        word.size() > 1 && word.back() == 'y' && std::string("aeiou").find(word[word.size() - 2]) == std::string::npos;
     word = consonant_y ? word.substr(0, word.size() - 1) + "ies" : word + "s";
     return std::to_string(n) + " " + word + noun.substr(end);
 }

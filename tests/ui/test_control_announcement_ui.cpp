@@ -19,7 +19,6 @@ using splinelab::test::UiHarness;
 
 namespace {
 
-
 // Where the panel draws the control whose widget label is `label` (as
 // draw_control makes it: "label  [k]##name"): found by hovering down the
 // panel until ImGui reports that widget's id under the mouse.

@@ -71,7 +71,7 @@ TEST_CASE("B-spline: degree, knots, segments, the continuity each multiplicity g
     // Open uniform, degree 3: n + p + 1 knots, n - p segments, C2 at the simple interior knots.
     CHECK(has(text, "Cubic B-spline of degree 3 on an open-uniform (clamped) knot vector of " +
                         std::to_string(n + 4) + " knots"));
-    CHECK(has(text, std::to_string(n - 3) + " polynomial segments, C2 at every interior knot (multiplicity 1)."));
+    CHECK(has(text, std::to_string(n - 3) + " polynomial segments; the knots guarantee C2 at every interior knot (multiplicity 1)."));
     CHECK(has(text, "It starts at P0 and ends at P" + std::to_string(n - 1) + "."));
     // u = 0.3 lies in [1/4, 1/2): the span of P1..P4.
     CHECK(has(text, "Near u = 0.30 only P1 to P4 act (p + 1 = 4 points)."));
