@@ -114,6 +114,7 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
     assert.notEqual(controlValues(after), before, `${what}: keys on ${control.id} changed no control`);
     // The core announces the change with the control's label ("Degree p set to 4.", "Closed curve on.").
     const declared = after.controls.find((c) => control.id === `a11y-control-${c.name}` || control.id.startsWith(`a11y-control-${c.name}-`));
+    assert.ok(declared, `${what}: ${control.id} is no declared control`);
     await frame.waitForFunction((label) => document.getElementById('a11y-live').textContent.toLowerCase().includes(label),
                                 declared.label.toLowerCase(), { timeout: 10000 })
       .catch(async () => { throw new Error(`${what}: no announcement of ${declared.label}: "${await frame.locator('#a11y-live').textContent()}"`); });
