@@ -114,8 +114,9 @@ Control* App::control(const std::string& name) {
 Result<void> App::set_control(const std::string& name, double value) {
     Control* c = control(name);
     if (!c) return make_error(ErrorCode::unknown_field, "no control \"" + name + "\" in this demo", name);
+    const std::size_t points = demo_->handles(overlays_).size();
     Result<void> set = set_control_value(*c, value);
-    if (set) joint_labels_ = current_joint_labels();
+    if (set) control_operated(*c, points, false);
     if (set && history_.record(state_json())) ++revision_;
     return set;
 }
@@ -226,7 +227,7 @@ KeyMap App::key_map() {
     // must reach the new instance's control.
     for (const Control& c : demo_->controls())
         keys.add(c.spec.key, c.spec.label, "control", [this, name = c.spec.name] {
-            if (Control* now = control(name)) apply_control_key(*now);
+            if (Control* now = control(name)) control_key(*now);
         });
     for (const KeyCommand& k : demo_->commands()) keys.add(k.key, k.label, "demo", k.run);
     return keys;
@@ -349,7 +350,9 @@ void App::demo_sections(Canvas& panel_canvas) {
 }
 
 void App::demo_controls(Canvas& panel_canvas) {
-    draw_controls(demo_->controls());
+    const std::size_t points = demo_->handles(overlays_).size();
+    if (Control* changed = nullptr; draw_controls(demo_->controls(), &changed) && changed)
+        control_operated(*changed, points, ImGui::IsAnyItemActive());
     demo_->panel(panel_canvas, overlays_);
     for (const ResultTable& table : demo_->tables()) {
         ImGui::Spacing();
