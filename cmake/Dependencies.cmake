@@ -4,7 +4,9 @@
 # never see -I/usr/include (it would pull in host headers), so for wasm the
 # few header-only libraries we use are staged into the build tree.
 set(SPLINELAB_IMGUI_DIR "${SPLINELAB_CACHE}/src/imgui-1.86" CACHE PATH "Dear ImGui 1.86 sources (Debian source package)")
-set(SPLINELAB_SDL_WASM_DIR "${SPLINELAB_CACHE}/sdl2-wasm-2.26.5" CACHE PATH "SDL2 built for wasm by scripts/setup.sh")
+# The folder scripts/setup.sh installs SDL2 into (its name says the version and
+# the subsystems built: video, events and timer only).
+set(SPLINELAB_SDL_WASM_PREFIX "${SPLINELAB_CACHE}/sdl2-wasm-2.26.5-video" CACHE PATH "SDL2 built for wasm by scripts/setup.sh")
 
 add_library(splinelab_headers INTERFACE)  # glm, nlohmann-json, doctest, stb
 if(EMSCRIPTEN)
@@ -37,13 +39,13 @@ target_compile_definitions(splinelab_imgui PUBLIC IMGUI_USER_CONFIG="splinelab_i
 
 if(SPLINELAB_APPS)
   if(EMSCRIPTEN)
-    if(NOT EXISTS "${SPLINELAB_SDL_WASM_DIR}/lib/libSDL2.a")
-      message(FATAL_ERROR "SDL2 for wasm not found in ${SPLINELAB_SDL_WASM_DIR}: run scripts/setup.sh")
+    if(NOT EXISTS "${SPLINELAB_SDL_WASM_PREFIX}/lib/libSDL2.a")
+      message(FATAL_ERROR "SDL2 for wasm not found in ${SPLINELAB_SDL_WASM_PREFIX}: run scripts/setup.sh")
     endif()
     add_library(splinelab_sdl2 STATIC IMPORTED)
     set_target_properties(splinelab_sdl2 PROPERTIES
-      IMPORTED_LOCATION "${SPLINELAB_SDL_WASM_DIR}/lib/libSDL2.a"
-      INTERFACE_INCLUDE_DIRECTORIES "${SPLINELAB_SDL_WASM_DIR}/include/SDL2")
+      IMPORTED_LOCATION "${SPLINELAB_SDL_WASM_PREFIX}/lib/libSDL2.a"
+      INTERFACE_INCLUDE_DIRECTORIES "${SPLINELAB_SDL_WASM_PREFIX}/include/SDL2")
     set(gl_libs "")
   else()
     find_package(SDL2 REQUIRED)

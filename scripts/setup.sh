@@ -70,14 +70,21 @@ SRC
 fi
 
 # ---------------------------------------------------------------- 3. SDL2 for wasm
-sdl_wasm="$cache/sdl2-wasm-$sdl_version"
+# The page uses SDL's window, GL context, events and timer only. Every other
+# subsystem off and MinSizeRel take 18 KiB off the gzipped module and 2 KiB
+# off its JS (issue 11); the folder's suffix names this configuration, and
+# cmake/Dependencies.cmake (SPLINELAB_SDL_WASM_PREFIX) expects the same name.
+sdl_wasm="$cache/sdl2-wasm-$sdl_version-video"
 if [ ! -f "$sdl_wasm/lib/libSDL2.a" ]; then
   log "building SDL2 $sdl_version for WebAssembly (a few minutes, cached in $sdl_wasm)"
   export NODE_PATH=${NODE_PATH:-/usr/share/nodejs}
-  b="$cache/build/sdl2-wasm-$sdl_version"
+  b="$cache/build/sdl2-wasm-$sdl_version-video"
   rm -rf "$b"
-  emcmake cmake -S "$sdl_dir" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DSDL_STATIC=ON -DSDL_SHARED=OFF -DSDL_TEST=OFF -DCMAKE_INSTALL_PREFIX="$sdl_wasm" >"$cache/sdl2-wasm.log" 2>&1
+  emcmake cmake -S "$sdl_dir" -B "$b" -G Ninja -DCMAKE_BUILD_TYPE=MinSizeRel \
+    -DSDL_STATIC=ON -DSDL_SHARED=OFF -DSDL_TEST=OFF \
+    -DSDL_AUDIO=OFF -DSDL_JOYSTICK=OFF -DSDL_HAPTIC=OFF -DSDL_HIDAPI=OFF -DSDL_POWER=OFF -DSDL_SENSOR=OFF \
+    -DSDL_LOCALE=OFF -DSDL_MISC=OFF -DSDL_FILESYSTEM=OFF -DSDL_RENDER=OFF \
+    -DCMAKE_INSTALL_PREFIX="$sdl_wasm" >"$cache/sdl2-wasm.log" 2>&1
   cmake --build "$b" -j"$(nproc)" >>"$cache/sdl2-wasm.log" 2>&1
   cmake --install "$b" >>"$cache/sdl2-wasm.log" 2>&1
   rm -rf "$b"
