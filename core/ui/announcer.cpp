@@ -13,6 +13,12 @@ void Announcer::say(std::string text, double now) {
     last_ = now;
 }
 
+void Announcer::add(const std::string& text, double now) {
+    if (text.empty()) return;
+    ready_ = ready_.empty() ? text : ready_ + " " + text;
+    last_ = now;
+}
+
 std::string joint_change_sentence(const std::vector<std::string>& before, const std::vector<std::string>& after) {
     if (before.size() != after.size()) {
         const std::size_t n = after.size();
@@ -28,14 +34,13 @@ std::string joint_change_sentence(const std::vector<std::string>& before, const 
     return out;
 }
 
-namespace {
-
-// "Tension s", "Closed curve"; a one-letter name ("t", "u") stays as it is.
 std::string sentence_start(std::string label) {
     const bool word = label.size() > 1 && label[1] != ' ';
     if (word && label[0] >= 'a' && label[0] <= 'z') label[0] = char(label[0] - 'a' + 'A');
     return label;
 }
+
+namespace {
 
 // As many decimals as the control's step shows (at least two for a slider).
 int decimals_of(const Control& c) {

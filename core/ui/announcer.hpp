@@ -21,6 +21,9 @@ public:
     bool due(double now) const { return now - last_ >= interval_; }
     // Replaces the pending announcement now.
     void say(std::string text, double now);
+    // Adds to the pending announcement: a notice that appears with an edit
+    // is said after the edit's own words, not instead of them.
+    void add(const std::string& text, double now);
     // Keeps `text` for when the drag ends (release_held).
     void hold(std::string text) { held_ = std::move(text); }
     bool has_held() const { return !held_.empty(); }
@@ -38,6 +41,10 @@ private:
 // and `after` (labels as continuity_label gives them, joints numbered from 1);
 // "The curve now has 3 joints." when the count changed; "" when nothing did.
 std::string joint_change_sentence(const std::vector<std::string>& before, const std::vector<std::string>& after);
+
+// A control's label as the start of a sentence: "Tension s", "Closed curve";
+// a one-letter name ("t", "u") stays as it is.
+std::string sentence_start(std::string label);
 
 // What a declared control says after it was operated (the panel, its key or
 // the mirror), from its declaration and its value now: "Degree p set to 4.",

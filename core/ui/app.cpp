@@ -229,7 +229,7 @@ KeyMap App::key_map() {
         keys.add(c.spec.key, c.spec.label, "control", [this, name = c.spec.name] {
             if (Control* now = control(name)) control_key(*now);
         });
-    for (const KeyCommand& k : demo_->commands()) keys.add(k.key, k.label, "demo", k.run);
+    for (const KeyCommand& k : demo_->commands()) keys.add(k.key, k.label, "demo", [this, k] { demo_command(k); });
     return keys;
 }
 
@@ -472,6 +472,7 @@ void App::canvas_area(float width, float height) {
                     step.c_str());
     }
     if (notice_time_left_ > 0 && !notice_.empty()) canvas.notice(notice_);
+    speak_new_notices(canvas.notices());
     dl->PopClipRect();
 
     if (embed_) {

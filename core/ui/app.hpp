@@ -169,6 +169,11 @@ private:
     // is dragged, at most one per interval (flush_held_announcement).
     void control_operated(const Control& control, std::size_t points_before, bool continuous);
     void control_key(Control& control);
+    // A demo's own key command, said by what it changed: the declared
+    // controls whose value moved, else the command's label.
+    void demo_command(const KeyCommand& command);
+    // Says each canvas notice of this frame that the last frame did not show.
+    void speak_new_notices(const std::vector<std::string>& notices);
     void flush_held_announcement();
     std::vector<std::string> current_joint_labels() const;
 
@@ -205,6 +210,7 @@ private:
     bool history_pending_ = false;  // a queued edit was applied: record one undo step
     double clock_ = 0.0;            // seconds since start, for rate limits
     std::vector<std::string> joint_labels_;  // the joints' classes at the last announcement
+    std::vector<std::string> notices_said_;  // the canvas notices of the last frame
     mutable std::string description_;
     mutable unsigned description_revision_ = ~0u;
     mutable double description_time_ = -1.0;

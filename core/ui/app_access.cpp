@@ -327,6 +327,33 @@ void App::control_operated(const Control& control, std::size_t points_before, bo
     announce(what, continuous);
 }
 
+void App::demo_command(const KeyCommand& command) {
+    std::vector<std::pair<std::string, double>> before;
+    for (const Control& c : demo_->controls())
+        if (c.get) before.emplace_back(c.spec.name, c.get());
+    const std::size_t points = demo_->handles(overlays_).size();
+    command.run();
+    // Looked up again: a command may have replaced what the controls read.
+    std::string what;
+    for (const Control& c : demo_->controls()) {
+        if (!c.get || c.spec.kind == ControlKind::button) continue;
+        const auto old = std::find_if(before.begin(), before.end(), [&](const auto& b) { return b.first == c.spec.name; });
+        if (old != before.end() && old->second == c.get()) continue;
+        what += (what.empty() ? "" : " ") + control_change_sentence(c, &c == demo_->parameter_control());
+    }
+    if (what.empty()) what = sentence_start(command.label) + ".";
+    if (const std::size_t n = demo_->handles(overlays_).size(); n != points) what += " Now " + counted(n, "point") + ".";
+    // Held keys repeat: spoken at most once per interval, like a drag.
+    announce(what, true);
+}
+
+void App::speak_new_notices(const std::vector<std::string>& notices) {
+    for (const std::string& text : notices)
+        if (std::find(notices_said_.begin(), notices_said_.end(), text) == notices_said_.end())
+            announcer_.add(text, clock_);
+    notices_said_ = notices;
+}
+
 void App::flush_held_announcement() {
     // A panel slider's last value, once the drag on it ends (a point drag
     // says its own last word in after_canvas_edits).

@@ -118,6 +118,7 @@ void Canvas::grid() {
 }
 
 void Canvas::notice(const std::string& text) {
+    notices_.push_back(text);
     const glm::dvec2 o = view_.viewport_origin(), s = view_.viewport_size();
     const float wrap = std::min(float(s.x) - 40 * scale_, 520 * scale_);
     const ImVec2 ts = ImGui::CalcTextSize(text.c_str(), nullptr, false, wrap);

@@ -64,6 +64,9 @@ public:
     // A friendly message in the canvas, for degenerate input. Several in one
     // frame stack below each other.
     void notice(const std::string& text);
+    // The notices of this frame, in order: the App speaks each new one, so a
+    // refusal shown on the canvas is heard too.
+    const std::vector<std::string>& notices() const { return notices_; }
 
 private:
     View2D& view_;
@@ -75,6 +78,7 @@ private:
     SvgRecorder* svg_ = nullptr;
     HandleEditChannel* edits_ = nullptr;
     float notice_bottom_ = 0.0f;  // pixels below the first notice's top taken by notices so far
+    std::vector<std::string> notices_;
 };
 
 }  // namespace splinelab::ui

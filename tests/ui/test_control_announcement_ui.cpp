@@ -125,3 +125,25 @@ TEST_CASE("the panel: a checkbox click is announced; a dragged slider at most tw
     const std::string tension = ui::spoken_number(ui.state()["tension"].get<double>());
     CHECK(during.back() == "Tension s set to " + tension + ".");
 }
+
+TEST_CASE("a demo's own key command says the controls it changed, and a canvas notice is said once") {
+    // The knot editor's keys are the B-spline demo's commands: "." moves the
+    // selected knot, and the "value of tᵢ" control it changed is what is said.
+    UiHarness ui("bspline");  // open uniform: t4 = 0.25
+    ui.type("}}}}}");
+    ui.announcements(40);
+    ui.type(".");
+    const auto said = ui.announcements(3);
+    REQUIRE(said.size() == 1);
+    CHECK(said[0].find("set to 0.26.") != std::string::npos);
+
+    // One Hermite point draws the "needs two end points" notice every frame;
+    // it is announced when it appears, not again while it stays.
+    UiHarness hermite("hermite");
+    REQUIRE(hermite.set_state(test::scene_doc("hermite", {{"points", {{0, 0}}}, {"tangents", {{1, 0}}}})) == "");
+    const auto notices = hermite.announcements(5);
+    int heard = 0;
+    for (const auto& a : notices) heard += a.find("two end points") != std::string::npos;
+    CHECK(heard == 1);
+    CHECK(hermite.announcements(5).empty());
+}
