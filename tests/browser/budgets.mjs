@@ -42,12 +42,13 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
-// 702 / 638 KiB measured with the four animation demos of issue 10 (their
-// math, scenes and demos) on top of issue 9's accessibility (642 / 575 KiB
-// before them, 622 / 560 before that). Issue 11's goals are 450 / 400 and are
-// reported as missed until the module is cut.
-const FIRST_VISIT_KIB = 710;
-const MODULE_KIB = 645;
+// 694 / 631 KiB measured with SDL2 built for video, events and timer only
+// (702 / 638 with all of SDL and the four animation demos of issue 10; 642 /
+// 575 before them, 622 / 560 before that). Enforced just above the build, so
+// a regression shows; issue 11's goals are 450 / 400 and are reported as
+// missed until the module is cut.
+const FIRST_VISIT_KIB = 700;
+const MODULE_KIB = 637;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
