@@ -320,11 +320,19 @@ void App::control_key(Control& control) {
     if (apply_control_key(control)) control_operated(control, points, false);
 }
 
+namespace {
+
+// " Now 5 points." after an edit that added or removed points, else "".
+std::string point_count_change(std::size_t before, std::size_t after) {
+    return after == before ? std::string() : " Now " + counted(after, "point") + ".";
+}
+
+}  // namespace
+
 void App::control_operated(const Control& control, std::size_t points_before, bool continuous) {
-    std::string what = control_change_sentence(control, &control == demo_->parameter_control());
-    if (const std::size_t n = demo_->handles(overlays_).size(); n != points_before)
-        what += " Now " + counted(n, "point") + ".";
-    announce(what, continuous);
+    announce(control_change_sentence(control, &control == demo_->parameter_control()) +
+                 point_count_change(points_before, demo_->handles(overlays_).size()),
+             continuous);
 }
 
 void App::demo_command(const KeyCommand& command) {
@@ -342,9 +350,8 @@ void App::demo_command(const KeyCommand& command) {
         what += (what.empty() ? "" : " ") + control_change_sentence(c, &c == demo_->parameter_control());
     }
     if (what.empty()) what = sentence_start(command.label) + ".";
-    if (const std::size_t n = demo_->handles(overlays_).size(); n != points) what += " Now " + counted(n, "point") + ".";
     // Held keys repeat: spoken at most once per interval, like a drag.
-    announce(what, true);
+    announce(what + point_count_change(points, demo_->handles(overlays_).size()), true);
 }
 
 void App::speak_new_notices(const std::vector<std::string>& notices) {
