@@ -1,12 +1,9 @@
-# Header-only libraries, Dear ImGui and SDL2.
+# Header-only libraries, Dear ImGui, and (natively) SDL2.
 #
 # Natively the headers come from Debian's packages in /usr/include. em++ must
 # never see -I/usr/include (it would pull in host headers), so for wasm the
 # few header-only libraries we use are staged into the build tree.
 set(SPLINELAB_IMGUI_DIR "${SPLINELAB_CACHE}/src/imgui-1.86" CACHE PATH "Dear ImGui 1.86 sources (Debian source package)")
-# The folder scripts/setup.sh installs SDL2 into (its name says the version and
-# the subsystems built: video, events and timer only).
-set(SPLINELAB_SDL_WASM_PREFIX "${SPLINELAB_CACHE}/sdl2-wasm-2.26.5-video" CACHE PATH "SDL2 built for wasm by scripts/setup.sh")
 
 add_library(splinelab_headers INTERFACE)  # glm, nlohmann-json, doctest, stb
 if(EMSCRIPTEN)
@@ -38,30 +35,19 @@ target_include_directories(splinelab_imgui SYSTEM PUBLIC
 target_compile_definitions(splinelab_imgui PUBLIC IMGUI_USER_CONFIG="splinelab_imconfig.h")
 
 if(SPLINELAB_APPS)
+  # ImGui's OpenGL 3 renderer, shared by web/ and native/ (WebGL 2 = GLES 3 on
+  # the web, which has 32-bit indices without an extension). The platform half
+  # is SDL2's natively; on the web it is our own web/html5_input.cpp, so the
+  # page carries no SDL (issue 11).
+  add_library(splinelab_imgui_backends STATIC "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp")
+  target_include_directories(splinelab_imgui_backends SYSTEM PUBLIC "${SPLINELAB_IMGUI_DIR}/backends")
+  target_link_libraries(splinelab_imgui_backends PUBLIC splinelab_imgui)
   if(EMSCRIPTEN)
-    if(NOT EXISTS "${SPLINELAB_SDL_WASM_PREFIX}/lib/libSDL2.a")
-      message(FATAL_ERROR "SDL2 for wasm not found in ${SPLINELAB_SDL_WASM_PREFIX}: run scripts/setup.sh")
-    endif()
-    add_library(splinelab_sdl2 STATIC IMPORTED)
-    set_target_properties(splinelab_sdl2 PROPERTIES
-      IMPORTED_LOCATION "${SPLINELAB_SDL_WASM_PREFIX}/lib/libSDL2.a"
-      INTERFACE_INCLUDE_DIRECTORIES "${SPLINELAB_SDL_WASM_PREFIX}/include/SDL2")
-    set(gl_libs "")
+    target_compile_definitions(splinelab_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_ES3)
   else()
     find_package(SDL2 REQUIRED)
     find_package(OpenGL REQUIRED)
-    add_library(splinelab_sdl2 INTERFACE)
-    target_link_libraries(splinelab_sdl2 INTERFACE SDL2::SDL2)
-    set(gl_libs OpenGL::GL ${CMAKE_DL_LIBS})
-  endif()
-  # The SDL2 + OpenGL3 backends, shared by web/ and native/.
-  add_library(splinelab_imgui_backends STATIC
-    "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_sdl.cpp"
-    "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp")
-  target_include_directories(splinelab_imgui_backends SYSTEM PUBLIC "${SPLINELAB_IMGUI_DIR}/backends")
-  target_link_libraries(splinelab_imgui_backends PUBLIC splinelab_imgui splinelab_sdl2 ${gl_libs})
-  if(EMSCRIPTEN)
-    # WebGL 2 = GLES 3, which has 32-bit indices without an extension.
-    target_compile_definitions(splinelab_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_ES3)
+    target_sources(splinelab_imgui_backends PRIVATE "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_sdl.cpp")
+    target_link_libraries(splinelab_imgui_backends PUBLIC SDL2::SDL2 OpenGL::GL ${CMAKE_DL_LIBS})
   endif()
 endif()

@@ -1,8 +1,9 @@
-// Generates the static site from the demo registry: the wasm module is loaded
-// under node (main is not run) and asked for its demos, then one page per demo
-// and the gallery are filled from the templates in web/site/.
+// Generates the static site from the demo registry: the build-time module
+// (web/site_data.cpp) is loaded under node and asked for the demos and their
+// thumbnails, then one page per demo and the gallery are filled from the
+// templates in web/site/, and the page's module (--module) is copied beside them.
 //   node --no-experimental-fetch scripts/make_site.mjs --module build/wasm/web/splinelab.js \
-//        --templates web/site --out build/wasm/site
+//        --site-data build/wasm/web/splinelab_site_data.js --templates web/site --out build/wasm/site
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -15,6 +16,7 @@ function arg(name) {
   return path.resolve(process.argv[i + 1]);
 }
 const modulePath = arg('--module');
+const siteDataPath = arg('--site-data');
 const templates = arg('--templates');
 const out = arg('--out');
 
@@ -25,8 +27,8 @@ const fill = (template, values) => template.replace(/\{\{(\w+)\}\}/g, (_, k) => 
 });
 
 const require = createRequire(import.meta.url);
-const createSplineLab = require(modulePath);
-const mod = await createSplineLab({ print: () => {}, printErr: () => {} });
+const createSplineLabSiteData = require(siteDataPath);
+const mod = await createSplineLabSiteData({ print: () => {}, printErr: () => {} });
 const demos = JSON.parse(mod.ccall('splinelab_demos', 'string', [], []));
 if (!demos.length) throw new Error('the registry has no demos');
 

@@ -94,9 +94,8 @@
   if (embedded) args.push('embed=1');
   // Focus for keyboard shortcuts, without scrolling the page under the finger.
   canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
-  // No keyboard trap (WCAG 2.1.2): SDL cancels Tab on the canvas; it never
-  // sees it, so Tab and Shift+Tab move on to the mirror and the page.
-  window.addEventListener('keydown', (e) => { if (e.key === 'Tab' && e.target === canvas) e.stopImmediatePropagation(); }, true);
+  // No keyboard trap (WCAG 2.1.2): the module never takes Tab
+  // (web/html5_input.cpp), so Tab and Shift+Tab move on to the mirror and the page.
   // Escape with nothing to cancel (the module decides): out of the canvas.
   page.releaseFocus = () => {
     const next = document.getElementById('explanation');
