@@ -182,7 +182,7 @@ out.push('');
 if (fs.existsSync(budgets)) out.push(fs.readFileSync(budgets, 'utf8').trim());
 else out.push('(not measured yet: run scripts/test.sh, then scripts/bench.sh)');
 out.push('');
-out.push('One wasm module serves every demo page. Per-demo modules would each carry Dear ImGui, SDL2 and');
+out.push('One wasm module serves every demo page. Per-demo modules would each carry Dear ImGui, the runtime and');
 out.push('the shell, which are most of the module, so a second page would download them again: several');
 out.push('hundred KiB instead of a few, against the 100 KiB budget. The single module is the choice.');
 if (fs.existsSync(monkey)) {

@@ -10,6 +10,9 @@ target_link_options(splinelab_web PRIVATE
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432
   -sMODULARIZE=1 -sEXPORT_NAME=createSplineLab -sINVOKE_RUN=0 -sEXIT_RUNTIME=0
   -sENVIRONMENT=web -sDYNAMIC_EXECUTION=0
+  # No file system: the page reads nothing from files (the font is compiled in,
+  # scenes come through the page script); emmalloc is the smaller allocator.
+  -sFILESYSTEM=0 -sMALLOC=emmalloc
   "-sEXPORTED_RUNTIME_METHODS=['callMain','ccall','UTF8ToString']"
   "-sEXPORTED_FUNCTIONS=['_main']")
 # Emscripten 3.1.6 without the closure compiler keeps every local name of its

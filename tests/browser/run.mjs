@@ -9,7 +9,7 @@ import { chromium } from 'playwright-core';
 import { PNG } from 'pngjs';
 import {
   chromiumArgs, launchBrowser, serveSite, watchPage, waitFrames, canvasShot, colourStats, runTests, option,
-  readDemos, openPage, getState, pickHandle, dragHandle,
+  readDemos, openPage, getState, getHandles, pickHandle, dragHandle,
 } from './harness.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -177,6 +177,36 @@ tests.push(['without WebGL the page says so instead of showing a blank canvas', 
   assert.equal(await status.getAttribute('class'), 'error');
   await page.screenshot({ path: path.join(out, 'no-webgl.png') });
   await noGl.close();
+}]);
+
+tests.push(['the cursor follows what is under the pointer, and the wheel zooms about it', async () => {
+  const { page, context, problems } = await openPage(browser, `${server.url}${demos[0].id}.html`);
+  const box = await page.locator('#canvas').boundingBox();
+  const cursor = () => page.evaluate(() => document.getElementById('canvas').style.cursor);
+  const index = await pickHandle(page);
+  const [hx, hy] = (await getHandles(page))[index];
+  await page.mouse.move(box.x + hx, box.y + hy);
+  await waitFrames(page, 3);
+  assert.equal(await cursor(), 'pointer', 'no hand over a point');
+  await page.mouse.down();
+  await waitFrames(page, 2);  // pressed on the point, then moved (ImGui samples once a frame)
+  await page.mouse.move(box.x + hx + 20, box.y + hy + 10);
+  await waitFrames(page, 3);
+  assert.equal(await cursor(), 'move', 'no move cursor while dragging a point');
+  await page.mouse.up();
+  // Zoom in about an empty spot of the canvas: every point moves away from it.
+  const spot = [box.width - 40, box.height - 40];
+  await page.mouse.move(box.x + spot[0], box.y + spot[1]);
+  await waitFrames(page, 3);
+  assert.equal(await cursor(), 'default');
+  const before = await getHandles(page);
+  await page.mouse.wheel(0, -100);
+  await waitFrames(page, 3);
+  const after = await getHandles(page);
+  const far = (h) => Math.hypot(h[0] - spot[0], h[1] - spot[1]);
+  assert.ok(after.every((h, i) => far(h) > far(before[i])), `wheel: ${JSON.stringify(before)} -> ${JSON.stringify(after)}`);
+  assert.deepEqual(problems, []);
+  await context.close();
 }]);
 
 tests.push(['the canvas is sharp on high-DPI screens and follows resizes', async () => {
