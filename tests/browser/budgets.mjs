@@ -42,13 +42,14 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
-// 694 / 631 KiB measured with SDL2 built for video, events and timer only
-// (702 / 638 with all of SDL and the four animation demos of issue 10; 642 /
-// 575 before them, 622 / 560 before that). Enforced just above the build, so
-// a regression shows; issue 11's goals are 450 / 400 and are reported as
-// missed until the module is cut.
-const FIRST_VISIT_KIB = 700;
-const MODULE_KIB = 637;
+// 560 / 529 KiB measured without SDL2 (web/html5_input.cpp), with RTTI and
+// the file system off (694 / 631 with the trimmed SDL2; 702 / 638 with all of
+// SDL and the four animation demos of issue 10; 642 / 575 before them, 622 /
+// 560 before that). Enforced just above the build, so a regression shows;
+// issue 11's goals are 450 / 400 and are reported as missed until the module
+// is cut further (BENCHMARKS.md, "Web module bytes by part").
+const FIRST_VISIT_KIB = 566;
+const MODULE_KIB = 535;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
