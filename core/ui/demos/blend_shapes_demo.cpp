@@ -162,7 +162,9 @@ private:
         const auto at = std::lower_bound(ks.begin(), ks.end(), t, [](const CurveKey& k, double x) { return k.time < x; });
         if (at != ks.end() && at->time - t < kMinKeyGap) return;
         if (at != ks.begin() && t - std::prev(at)->time < kMinKeyGap) return;
-        key_ = std::size_t(ks.insert(at, {t, w}) - ks.begin());
+        // Two statements: in one, begin() may be read before insert() reallocates.
+        const auto inserted = ks.insert(at, {t, w});
+        key_ = std::size_t(inserted - ks.begin());
     }
 
     void draw_shape(Canvas& canvas, const std::vector<glm::dvec2>& pts, ImU32 color, float width, bool dashed) {
