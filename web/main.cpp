@@ -257,6 +257,7 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_take_announcement() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }
+EMSCRIPTEN_KEEPALIVE unsigned splinelab_mirror_revision() { return g.app ? g.app->mirror_revision() : 0; }
 // Build time only (scripts/make_site.mjs): the gallery thumbnail of a demo.
 EMSCRIPTEN_KEEPALIVE const char* splinelab_thumbnail_svg(const char* id) {
     reply_buffer() = splinelab::ui::render_demo_svg(id ? id : "", 480, 300);

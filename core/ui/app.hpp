@@ -83,6 +83,13 @@ public:
     // Bumped whenever the state may have changed (edits, undo, loads), so the
     // web page can update the URL and notify an embedding host cheaply.
     unsigned state_revision() const { return revision_; }
+    // Bumped whenever anything the accessible mirror shows may have changed:
+    // the state (state_revision), the selected point, a control's value,
+    // range or enabled state, the description and the demo's result tables.
+    // Selecting a point or a knot by its key edits no state, yet changes the
+    // controls that follow the selection. Compared when asked (the page's
+    // mirror polls a few times a second), so a frame pays nothing for it.
+    unsigned mirror_revision();
 
     // The current demo's descriptor, controls and overlay values.
     const DemoInfo& demo_info() const { return *info_; }
@@ -211,6 +218,8 @@ private:
     double clock_ = 0.0;            // seconds since start, for rate limits
     std::vector<std::string> joint_labels_;  // the joints' classes at the last announcement
     std::vector<std::string> notices_said_;  // the canvas notices of the last frame
+    std::string mirror_fingerprint_;  // what mirror_revision() last saw
+    unsigned mirror_revision_ = 0;
     mutable std::string description_;
     mutable unsigned description_revision_ = ~0u;
     mutable double description_time_ = -1.0;

@@ -11,6 +11,7 @@
 #include "audio_trace.hpp"
 #include "continuity_panel.hpp"
 #include "description.hpp"
+#include "result_table.hpp"
 #include "state/limits.hpp"
 
 namespace splinelab::ui {
@@ -113,6 +114,22 @@ std::string App::describe() const {
         description_time_ = clock_;
     }
     return description_;
+}
+
+unsigned App::mirror_revision() {
+    // Everything accessibility_json shows but the points' positions, which
+    // change only with the state or while dragged (the mirror follows a
+    // drag on its own); the description and tables are cached or cheap.
+    std::string print = std::to_string(revision_) + ' ' + std::to_string(selected_) + '\n' + describe();
+    if (demo_) {
+        for (const Control& c : demo_->controls()) print += control_json(c).dump();
+        for (const ResultTable& t : demo_->tables()) print += result_table_json(t).dump();
+    }
+    if (print != mirror_fingerprint_) {
+        mirror_fingerprint_ = std::move(print);
+        ++mirror_revision_;
+    }
+    return mirror_revision_;
 }
 
 AudioClip App::hear_curve() const {

@@ -59,7 +59,6 @@
         e.addEventListener('keydown', (ev) => pointKey(ev, p.index));
         e.addEventListener('focus', () => {
           command({ cmd: 'select', index: p.index });
-          seen = -1;  // the core selects in its next frame: read again then (what is enabled may follow it)
           placeRing();
         });
         e.addEventListener('blur', () => { ring.hidden = true; });
@@ -222,12 +221,15 @@
       }));
     }
 
+    // The module's mirror revision counts every change of what the mirror
+    // shows (a selection by a canvas key too) but a drag's positions: while
+    // the pointer is down the mirror reads on every poll.
     let seen = -1;
     let dragging = false;
     canvas.addEventListener('pointerdown', () => { dragging = true; });
     window.addEventListener('pointerup', () => { dragging = false; seen = -1; });
     function refresh(force) {
-      const revision = page.stateRevision();
+      const revision = page.mirrorRevision();
       if (force || revision !== seen || dragging) {
         seen = revision;
         model = JSON.parse(call('splinelab_a11y'));

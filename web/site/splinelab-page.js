@@ -151,6 +151,7 @@
     page.handles = () => JSON.parse(call('splinelab_handles'));
     page.frameCount = () => mod.ccall('splinelab_frame_count', 'number', [], []);
     page.stateRevision = () => mod.ccall('splinelab_state_revision', 'number', [], []);
+    page.mirrorRevision = () => mod.ccall('splinelab_mirror_revision', 'number', [], []);
     page.notice = () => call('splinelab_notice');
     page.takeAnnouncement = () => call('splinelab_take_announcement');
     page.frameMs = () => mod.ccall('splinelab_frame_ms', 'number', [], []);
