@@ -350,10 +350,21 @@ void App::demo_sections(Canvas& panel_canvas) {
 }
 
 void App::demo_controls(Canvas& panel_canvas) {
-    const std::size_t points = demo_->handles(overlays_).size();
-    if (Control* changed = nullptr; draw_controls(demo_->controls(), &changed) && changed)
-        control_operated(*changed, points, ImGui::IsAnyItemActive());
+    const auto apply = [this](const std::optional<ControlChange>& change) {
+        if (!change) return;
+        // Counted only now, not every frame: handles() copies every point.
+        const std::size_t points = demo_->handles(overlays_).size();
+        if (change->control->set) change->control->set(change->value);
+        control_operated(*change->control, points, ImGui::IsAnyItemActive());
+    };
+    // The controls, with the demo's own widgets where it placed them (the
+    // B-spline basis plot and knot line before the knot editor's controls).
+    Controls& controls = demo_->controls();
+    const LabelColumn column = label_column(controls);
+    const std::size_t split = std::min(demo_->panel_position(), controls.size());
+    apply(draw_controls(controls, 0, split, column));
     demo_->panel(panel_canvas, overlays_);
+    apply(draw_controls(demo_->controls(), split, demo_->controls().size(), column));
     for (const ResultTable& table : demo_->tables()) {
         ImGui::Spacing();
         draw_result_table(table);

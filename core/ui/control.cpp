@@ -1,6 +1,7 @@
 #include "control.hpp"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 
@@ -12,10 +13,19 @@
 namespace splinelab::ui {
 namespace {
 
-std::string widget_label(const ControlSpec& s) {
+// What the panel shows as the label: the declared label and the key.
+std::string visible_label(const ControlSpec& s) {
     std::string label = s.label;
     if (s.key) label += std::string("  [") + s.key + "]";
-    return label + "##" + s.name;
+    return label;
+}
+
+std::string widget_label(const ControlSpec& s) { return visible_label(s) + "##" + s.name; }
+
+// The kinds whose label ImGui draws to the right of the widget.
+bool label_beside(ControlKind kind) {
+    return kind == ControlKind::slider || kind == ControlKind::integer || kind == ControlKind::number ||
+           kind == ControlKind::menu;
 }
 
 void help_tooltip(const ControlSpec& s) {
@@ -26,9 +36,32 @@ int option_count(const ControlSpec& s) { return static_cast<int>(s.choices.size(
 
 }  // namespace
 
-bool draw_control(Control& c) {
+LabelColumn label_column(const Controls& controls) {
+    const float row = ImGui::GetContentRegionAvail().x;
+    LabelColumn column;
+    for (const Control& c : controls) {
+        if (!label_beside(c.spec.kind)) continue;
+        const float width = ImGui::CalcTextSize(visible_label(c.spec).c_str()).x;
+        if (width <= 0.5f * row) column.label_width = std::max(column.label_width, width);
+    }
+    column.widget_width = std::max(1.0f, row - column.label_width - ImGui::GetStyle().ItemInnerSpacing.x);
+    return column;
+}
+
+std::optional<double> draw_control(const Control& c, const LabelColumn& column) {
     const ControlSpec& s = c.spec;
-    const std::string label = widget_label(s);
+    std::string label = widget_label(s);
+    if (label_beside(s.kind)) {
+        const std::string shown = visible_label(s);
+        if (ImGui::CalcTextSize(shown.c_str()).x > column.label_width + 0.5f) {
+            // Too long for the column: the label above, the widget the whole row.
+            ImGui::TextUnformatted(shown.c_str());
+            ImGui::SetNextItemWidth(-FLT_MIN);
+            label = "##" + s.name;
+        } else {
+            ImGui::SetNextItemWidth(column.widget_width);
+        }
+    }
     const ControlRange r = c.current_range();
     bool changed = false;
     double value = c.get ? c.get() : 0.0;
@@ -103,25 +136,24 @@ bool draw_control(Control& c) {
             break;
     }
     if (s.kind != ControlKind::choice) help_tooltip(s);
-    if (changed && c.set) c.set(value);
-    return changed;
+    if (!changed) return std::nullopt;
+    return value;
 }
 
-bool draw_controls(Controls& controls, Control** changed_control) {
-    bool changed = false;
+std::optional<ControlChange> draw_controls(Controls& controls, std::size_t first, std::size_t last,
+                                           const LabelColumn& column) {
+    std::optional<ControlChange> change;
     bool previous_was_button = false;
-    for (Control& c : controls) {
+    for (std::size_t i = first; i < last && i < controls.size(); ++i) {
+        Control& c = controls[i];
         const bool button = c.spec.kind == ControlKind::button;
         if (button && previous_was_button) same_line_if_fits(widget_label(c.spec).c_str());
         ImGui::BeginDisabled(!c.is_enabled());
-        if (draw_control(c)) {
-            changed = true;
-            if (changed_control) *changed_control = &c;
-        }
+        if (const std::optional<double> value = draw_control(c, column)) change = ControlChange{&c, *value};
         ImGui::EndDisabled();
         previous_was_button = button;
     }
-    return changed;
+    return change;
 }
 
 Result<void> set_control_value(Control& c, double value) {

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,12 +55,31 @@ struct Control {
 
 using Controls = std::vector<Control>;
 
-// Draws one control as its ImGui widget; true when the user changed it.
-bool draw_control(Control& control);
-// Every enabled control, in order, with radios and buttons kept on one row
-// while they fit. True when any changed; `changed` (if given) is then the
-// one the user operated, for its announcement.
-bool draw_controls(Controls& controls, Control** changed = nullptr);
+// A control the user operated in the panel and the value asked for. The
+// caller applies it (Control::set), so it can look at the scene just before:
+// the app counts the points then, for the announcement, and only then.
+struct ControlChange {
+    Control* control = nullptr;
+    double value = 0.0;
+};
+
+// The panel's label column: sliders, numbers and menus have their label to
+// the right of the widget, and every widget is as wide as the longest such
+// label leaves of the row, so no label is cut off at the panel's edge. A
+// label longer than half the row goes above its widget instead.
+struct LabelColumn {
+    float label_width = 0.0f;   // the widest label beside its widget
+    float widget_width = 0.0f;  // what is left of the row for the widget
+};
+LabelColumn label_column(const Controls& controls);
+
+// Draws one control as its ImGui widget; the value asked for when the user
+// changed it (not yet applied).
+std::optional<double> draw_control(const Control& control, const LabelColumn& column);
+// Controls [first, last), in order, with radios and buttons kept on one row
+// while they fit; the one the user operated, if any.
+std::optional<ControlChange> draw_controls(Controls& controls, std::size_t first, std::size_t last,
+                                           const LabelColumn& column);
 
 // Sets a control from outside the panel (the mirror, a key, a test): checks
 // the kind, the range, the option count and `check`, then calls the binding.

@@ -126,6 +126,8 @@ public:
 
     Controls& controls() { return controls_; }
     const Controls& controls() const { return controls_; }
+    // How many controls the panel draws before the demo's own panel (all by default).
+    std::size_t panel_position() const { return panel_position_; }
     const std::vector<KeyCommand>& commands() const { return commands_; }
 
 protected:
@@ -139,6 +141,8 @@ protected:
     void declare_handles(std::vector<HandleGroup> groups) { handle_groups_ = std::move(groups); }
     // The control just added is the curve parameter (SceneDemo::declare_parameter).
     void mark_parameter_control() { parameter_control_ = controls_.size() - 1; }
+    // The demo's own panel comes after the controls declared so far, before the rest.
+    void place_panel_here() { panel_position_ = controls_.size(); }
     // What the demo adds to the generic description (its idea: degree,
     // convex hull, interpolation...), as whole sentences; "" for nothing.
     virtual std::string describe_scene(const Overlays& /*overlays*/) const { return {}; }
@@ -146,11 +150,14 @@ protected:
 private:
     // The group of handle i and the index inside it.
     std::pair<const HandleGroup*, std::size_t> handle_group(std::size_t i, const Overlays& overlays) const;
+    // describe()'s first sentence: how many points of each role, and where.
+    std::string points_sentence(const std::vector<glm::dvec2>& points, const Overlays& overlays) const;
 
     Controls controls_;
     std::vector<KeyCommand> commands_;
     std::vector<HandleGroup> handle_groups_;
     std::size_t parameter_control_ = std::size_t(-1);
+    std::size_t panel_position_ = std::size_t(-1);
 };
 
 struct DemoInfo : DemoDescriptor {

@@ -22,6 +22,7 @@
 #include "ui/canvas.hpp"
 #include "ui/curve_demo.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/timed_notice.hpp"
 
 namespace splinelab::ui {
 
@@ -46,24 +47,6 @@ Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
                                   const std::vector<std::string>& extra_fields);
 
 // [SECTION] canvas
-
-// A message over the canvas that fades after a few seconds.
-class TimedNotice {
-public:
-    void show(std::string text) {  // "" keeps the current notice
-        if (text.empty()) return;
-        text_ = std::move(text);
-        time_left_ = 5.0;
-    }
-    void advance(double dt) { time_left_ -= dt; }
-    void draw(Canvas& canvas) const {
-        if (time_left_ > 0 && !text_.empty()) canvas.notice(text_);
-    }
-
-private:
-    std::string text_;
-    double time_left_ = 0.0;
-};
 
 // The point C(u), labelled with u.
 void draw_point_at_u(Canvas& canvas, glm::dvec2 c, double u);
@@ -107,6 +90,8 @@ protected:
             doc_.t = d.max > d.min ? std::clamp((v - d.min) / (d.max - d.min), 0.0, 1.0) : 0.0;
         };
         u.range = [this] { return domain(); };
+        // The basis plot and the knot line, then the controls that edit the knots.
+        this->place_panel_here();
         declare_knot_editor_controls();
     }
 
