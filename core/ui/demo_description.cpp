@@ -1,5 +1,7 @@
 // The generic parts of a demo's accessible description: handle names and
 // roles from the declared groups, and the sentences every demo starts from.
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "demo.hpp"
@@ -36,24 +38,58 @@ std::string Demo::scene_sentences(const Overlays& overlays, const std::string& d
     return own.empty() ? family_description(demo_id, *this, overlays) : own;
 }
 
+namespace {
+
+// "A goal", "an end point".
+std::string with_article(const std::string& noun) {
+    const bool vowel = !noun.empty() && std::string("aeiouAEIOU").find(noun[0]) != std::string::npos;
+    return (vowel ? "an " : "a ") + noun;
+}
+
+// "a, b and c"
+std::string listed(const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i)
+        out += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+    return out;
+}
+
+}  // namespace
+
+// "4 control points and 4 tangent handles, from P0 (..) to P3 (..).", or
+// where a role has one point, that point in place: "A goal (goal0) at (..),
+// a base (base0) at (..) and 3 joints."
+std::string Demo::points_sentence(const std::vector<glm::dvec2>& points, const Overlays& overlays) const {
+    if (points.empty()) return "No points yet.";
+    struct Group {
+        std::string role;
+        std::size_t first, count;
+    };
+    std::vector<Group> groups;
+    for (std::size_t i = 0; i < points.size();) {
+        Group g{handle_role(i, overlays), i, 0};
+        while (i < points.size() && handle_role(i, overlays) == g.role) ++i, ++g.count;
+        groups.push_back(std::move(g));
+    }
+    const bool singles = std::any_of(groups.begin(), groups.end(), [](const Group& g) { return g.count == 1; });
+    std::vector<std::string> items;
+    for (const Group& g : groups)
+        items.push_back(singles && g.count == 1 ? with_article(g.role) + " (" + handle_name(g.first, overlays) +
+                                                      ") at " + spoken_point(points[g.first])
+                                                : counted(g.count, g.role));
+    std::string out = listed(items);
+    if (singles) {
+        out[0] = char(std::toupper(static_cast<unsigned char>(out[0])));
+        return out + ".";
+    }
+    const std::size_t last = groups[0].count - 1;
+    return out + ", from " + handle_name(0, overlays) + " " + spoken_point(points[0]) + " to " + handle_name(last, overlays) +
+           " " + spoken_point(points[last]) + ".";
+}
+
 std::string Demo::describe(const Overlays& overlays, const std::string& demo_id) const {
     const std::vector<glm::dvec2> points = handles(overlays);
-    std::string out;
-    // "4 control points and 4 tangent handles, from P0 (..) to P3 (..)."
-    std::size_t first_group_size = 0;
-    std::string counts;
-    for (std::size_t i = 0; i < points.size();) {
-        const std::string role = handle_role(i, overlays);
-        std::size_t n = 0;
-        while (i < points.size() && handle_role(i, overlays) == role) ++i, ++n;
-        if (first_group_size == 0) first_group_size = n;
-        counts += (counts.empty() ? "" : " and ") + counted(n, role);
-    }
-    if (points.empty()) out = "No points yet.";
-    else if (first_group_size == 1) out = counts + ", " + handle_name(0, overlays) + " at " + spoken_point(points[0]) + ".";
-    else
-        out = counts + ", from " + handle_name(0, overlays) + " " + spoken_point(points[0]) + " to " +
-              handle_name(first_group_size - 1, overlays) + " " + spoken_point(points[first_group_size - 1]) + ".";
+    std::string out = points_sentence(points, overlays);
     if (const std::string scene = scene_sentences(overlays, demo_id); !scene.empty()) out += " " + scene;
     if (const Control* t = parameter_control()) {
         const double v = t->get();

@@ -21,6 +21,10 @@ std::string spoken_point(glm::dvec2 p, int decimals) {
     return "(" + spoken_number(p.x, decimals) + ", " + spoken_number(p.y, decimals) + ")";
 }
 
+std::string spoken_point(glm::dvec3 p, int decimals) {
+    return "(" + spoken_number(p.x, decimals) + ", " + spoken_number(p.y, decimals) + ", " + spoken_number(p.z, decimals) + ")";
+}
+
 std::string counted(std::size_t n, const std::string& noun) {
     if (n == 1) return "1 " + noun;
     // The plural of the noun before any remark: "control points (projected)", "families".

@@ -15,8 +15,9 @@ namespace splinelab::ui {
 
 // "-1.50" with a real minus sign (read as "minus"), no "-0.00".
 std::string spoken_number(double v, int decimals = 2);
-// "(-1.50, 2.00)"
+// "(-1.50, 2.00)", "(0.96, -0.26, 0.00)"
 std::string spoken_point(glm::dvec2 p, int decimals = 2);
+std::string spoken_point(glm::dvec3 p, int decimals = 2);
 // "1 control point", "4 control points", "2 families", "16 control points (projected)"
 std::string counted(std::size_t n, const std::string& noun);
 

@@ -18,10 +18,6 @@
 namespace splinelab::ui {
 namespace {
 
-std::string spoken_point3(glm::dvec3 p) {
-    return "(" + spoken_number(p.x) + ", " + spoken_number(p.y) + ", " + spoken_number(p.z) + ")";
-}
-
 std::string lower_label(std::string s) {
     s.erase(std::remove(s.begin(), s.end(), '?'), s.end());
     if (!s.empty() && s[0] >= 'A' && s[0] <= 'Z') s[0] = char(s[0] - 'A' + 'a');
@@ -34,11 +30,11 @@ std::string describe_animation(const Demo& demo) {
     const auto doc = state::read_animation(demo.save());
     if (!doc) return {};
     const state::AnimationScene& s = doc->scene;
-    const auto motion = anim::KeyframeMotion::build(s.keys, s.interpolation, s.timing, s.duration);
+    const auto motion = anim::KeyframeMotion::build(s.keys, s.interpolation, s.timing, s.duration, s.key_times);
     if (!motion) return {};
     static const char* paths[] = {"a polyline (linear)", "a Catmull-Rom path", "a natural cubic path"};
     static const char* timings[] = {"equal time per segment (uniform u)", "constant speed (arc length)",
-                                    "ease in and out"};
+                                    "ease in and out", "a time of its own at each key"};
     std::string out = "Keyframe animation: " + counted(s.keys.size(), "key") + " joined by " +
                       paths[int(s.interpolation)] + " of " + counted(motion->segments(), "segment") + ", length " +
                       spoken_number(motion->length()) + ", timed with " + timings[int(motion->timing())] +
@@ -104,8 +100,8 @@ std::string describe_surface(const Demo& demo) {
                       std::string(doc->mode == sf::Mode::Shaded ? "shaded" : "as a wireframe") + " with " +
                       std::to_string(doc->lines) + " iso lines each way. At (u, v) = (" + spoken_number(doc->u) +
                       ", " + spoken_number(doc->v) + ") the surface point is " +
-                      spoken_point3(patch->evaluate(doc->u, doc->v)) + ", normal " +
-                      spoken_point3(patch->normal(doc->u, doc->v)) + ".";
+                      spoken_point(patch->evaluate(doc->u, doc->v)) + ", normal " +
+                      spoken_point(patch->normal(doc->u, doc->v)) + ".";
     if (const char* edge = sf::collapsed_edge(doc->net))
         out += " The boundary " + std::string(edge) + " is collapsed to one point: a curved triangle.";
     return out + " Seen from yaw " + spoken_number(doc->camera.yaw, 0) + "°, pitch " +

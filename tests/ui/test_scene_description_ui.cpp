@@ -49,7 +49,9 @@ TEST_CASE("every demo's description counts its points, and follows a moved point
         std::size_t first_group = 0;
         while (first_group < h.size() && h[first_group].role == h[0].role) ++first_group;
         const std::string before = ui.app().describe();
-        CHECK(has(before, ui::counted(first_group, h[0].role)));
+        // One point of a role is named in place: "A goal (goal0) at (1.50, 2.50), a base ...".
+        if (first_group == 1) CHECK((has(before, "A " + h[0].role + " (") || has(before, "An " + h[0].role + " (")));
+        else CHECK(has(before, ui::counted(first_group, h[0].role)));
         REQUIRE(ui.app().move_handle(0, h[0].world + glm::dvec2(0.5, 0.25)).ok());
         ui.frames(40);  // the description is rebuilt at least twice a second
         CHECK(ui.app().describe() != before);

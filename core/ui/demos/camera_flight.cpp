@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "math/keyframe_motion.hpp"
+#include "ui/description.hpp"
 #include "ui/function_plot.hpp"
 
 namespace splinelab::ui::camera {
@@ -62,13 +63,11 @@ std::vector<double> Flight::stations(std::size_t count) const {
 
 std::string describe_flight(const Flight& flight, const state::CameraPathScene& scene, double u) {
     const CameraPose p = flight.path().pose(u, scene.orientation);
-    char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "The camera flies through %zu keys (path length %.1f) by the %s rule, at u = %.2f. It looks "
-                  "towards (%.2f, %.2f, %.2f) with up (%.2f, %.2f, %.2f).",
-                  scene.points.size(), flight.length(), kModeNames[int(scene.orientation)], u, p.forward.x,
-                  p.forward.y, p.forward.z, p.up.x, p.up.y, p.up.z);
-    std::string text = buf;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "The camera flies through %zu keys (path length %.1f) by the %s rule, at u = %.2f.",
+                  scene.points.size(), flight.length(), kModeNames[int(scene.orientation)], u);
+    // Spoken numbers: a real minus sign, read as "minus".
+    std::string text = std::string(buf) + " It looks towards " + spoken_point(p.forward) + " with up " + spoken_point(p.up) + ".";
     if (scene.orientation == OrientationMode::Frenet && !p.defined)
         text += " The path is straight here, so the Frenet frame is undefined and the world's up stands in.";
     if (scene.orientation == OrientationMode::EulerAngles && gimbal_margin(flight.path().euler_at(u)) < 0.2)
