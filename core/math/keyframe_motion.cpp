@@ -47,18 +47,26 @@ Result<PiecewiseCurve<glm::dvec2>> keyframe_path(const std::vector<glm::dvec2>& 
 }
 
 Result<KeyframeMotion> KeyframeMotion::build(const std::vector<glm::dvec2>& keys, Interpolation interpolation,
-                                             Timing timing, double duration) {
+                                             Timing timing, double duration, std::vector<double> key_times) {
     if (!(duration > 0.0) || !std::isfinite(duration)) return make_error("the duration must be positive");
+    if (timing == Timing::KeyTimes) {
+        if (key_times.size() != keys.size()) return make_error("key times need one time per key");
+        for (std::size_t i = 0; i < key_times.size(); ++i)
+            if (!(key_times[i] >= 0.0 && key_times[i] <= duration) || (i > 0 && !(key_times[i] > key_times[i - 1])))
+                return make_error("key times must increase strictly within the duration");
+    }
     auto path = keyframe_path(keys, interpolation);
     if (!path) return path.failure();
     KeyframeMotion motion(std::move(path).value(), duration);
+    if (timing == Timing::KeyTimes) motion.key_times_ = std::move(key_times);
     std::vector<double> knots(motion.segments() + 1);
     for (std::size_t i = 0; i < knots.size(); ++i) knots[i] = double(i);
     auto table = ArcLengthTable::build(PathCurve{&motion.path_}, knots, motion.subdivisions_, 1e-10);
     if (!table) return table.failure();
     motion.length_ = table->total_length();
     motion.table_ = std::move(table).value();
-    motion.timing_ = motion.length_ > 0.0 ? timing : Timing::Uniform;
+    // Key times say when, whatever the path's length.
+    motion.timing_ = motion.length_ > 0.0 || timing == Timing::KeyTimes ? timing : Timing::Uniform;
     return motion;
 }
 
@@ -69,12 +77,27 @@ double KeyframeMotion::parameter_at(double time) const {
         case Timing::Uniform: return std::isnan(x) ? 0.0 : x * double(segments());
         case Timing::ArcLength: return table_->parameter_at(curve, length_ * x);
         case Timing::Ease: return table_->parameter_at(curve, length_ * ease_in_out(x));
+        case Timing::KeyTimes: {
+            const std::vector<double>& t = key_times_;
+            if (!(time > t.front())) return 0.0;  // NaN too
+            const std::size_t i = keyed_segment(time);
+            if (i == segments()) return double(segments());
+            return double(i) + std::clamp((time - t[i]) / (t[i + 1] - t[i]), 0.0, 1.0);
+        }
     }
     return 0.0;
 }
 
+std::size_t KeyframeMotion::keyed_segment(double time) const {
+    const std::vector<double>& t = key_times_;
+    if (!(time >= t.front() && time <= t.back())) return segments();
+    const auto after = std::upper_bound(t.begin(), t.end(), time);
+    return std::min(std::size_t(after - t.begin()), segments()) - 1;
+}
+
 double KeyframeMotion::key_time(std::size_t i) const {
     i = std::min(i, segments());
+    if (timing_ == Timing::KeyTimes) return key_times_[i];
     const double fraction = timing_ == Timing::Uniform
                                 ? double(i) / double(segments())
                                 : table_->cumulative_lengths()[i * std::size_t(subdivisions_)] / length_;
@@ -86,13 +109,17 @@ double KeyframeMotion::key_time(std::size_t i) const {
 //   |p'| u̇ = σ̇,   (p'·p''/|p'|) u̇² + |p'| ü = σ̈,
 // with σ = L t/T (arc length: σ̇ = L/T, σ̈ = 0) or σ = L e(t/T) (ease:
 // σ̇ = L e'/T, σ̈ = L e''/T², e' = (π/2) sin πx, e'' = (π²/2) cos πx). Uniform
-// timing is u = n t/T: u̇ = n/T, ü = 0. Where p' = 0 (a standstill of the
-// path, which arc-length timing passes in no time) u̇ is unbounded: the
-// sample reports the particle at rest instead.
-MotionSample KeyframeMotion::chain_rule(double time, double u, const JointSide<glm::dvec2>& d) const {
+// timing is u = n t/T: u̇ = n/T, ü = 0; key times give segment i the rate
+// u̇ = 1/(tᵢ₊₁ − tᵢ), ü = 0 (and rest outside [t₀, tₙ]). Where p' = 0 (a
+// standstill of the path, which arc-length timing passes in no time) u̇ is
+// unbounded: the sample reports the particle at rest instead.
+MotionSample KeyframeMotion::chain_rule(double time, double u, const JointSide<glm::dvec2>& d,
+                                        std::size_t segment) const {
     const double x = std::clamp(time / duration_, 0.0, 1.0), T = duration_;
     double du = double(segments()) / T, ddu = 0.0;
-    if (timing_ != Timing::Uniform) {
+    if (timing_ == Timing::KeyTimes) {
+        du = segment < segments() ? 1.0 / (key_times_[segment + 1] - key_times_[segment]) : 0.0;
+    } else if (timing_ != Timing::Uniform) {
         const double pi = glm::pi<double>();
         const bool ease = timing_ == Timing::Ease;
         const double ds = ease ? length_ * 0.5 * pi * std::sin(pi * x) / T : length_ / T;
@@ -112,13 +139,15 @@ MotionSample KeyframeMotion::chain_rule(double time, double u, const JointSide<g
 
 MotionSample KeyframeMotion::exact_at(double time) const {
     const double u = parameter_at(time);
-    return chain_rule(time, u, path_.evaluate(u));
+    const std::size_t segment = timing_ == Timing::KeyTimes ? keyed_segment(time) : 0;
+    return chain_rule(time, u, path_.evaluate(u), segment);
 }
 
 MotionSample KeyframeMotion::at_key(std::size_t i, bool after) const {
-    const CurvePiece<glm::dvec2>& piece = path_.piece(after ? i : i - 1);
+    const std::size_t segment = after ? i : i - 1;
+    const CurvePiece<glm::dvec2>& piece = path_.piece(segment);
     const double u = after ? piece.begin : piece.end;
-    return chain_rule(key_time(i), u, piece.evaluate(u));
+    return chain_rule(key_time(i), u, piece.evaluate(u), segment);
 }
 
 MotionSample KeyframeMotion::sample_at(double time, double h) const {

@@ -5,6 +5,8 @@
 //   uniform:     u(t) = n t / T                      (equal time per segment)
 //   arc length:  u(t) = s⁻¹(L t / T)                 (constant speed L / T)
 //   ease:        u(t) = s⁻¹(L e(t / T)), e(x) = (1 − cos πx) / 2
+//   key times:   u(t) = i + (t − tᵢ) / (tᵢ₊₁ − tᵢ) on [tᵢ, tᵢ₊₁]  (each key
+//                has its own time; linear in between, at rest outside [t₀, tₙ])
 // with s(u) the arc length of the path up to u and L its total length.
 //
 // Velocity and acceleration are exact, by the chain rule through the timing:
@@ -28,7 +30,7 @@
 namespace splinelab::anim {
 
 enum class Interpolation { Linear, CatmullRom, Natural };
-enum class Timing { Uniform, ArcLength, Ease };
+enum class Timing { Uniform, ArcLength, Ease, KeyTimes };
 
 // Sinusoidal ease-in/ease-out on [0, 1] (clamped), and its inverse.
 double ease_in_out(double x);
@@ -51,8 +53,10 @@ class KeyframeMotion {
 public:
     // The keyframe_path, timed over a duration > 0. Its uniform
     // parameterisation makes "uniform" timing mean the same for all three.
+    // Timing::KeyTimes takes `key_times`: one per key, strictly increasing,
+    // within [0, duration] (the state reader also keeps them apart).
     static Result<KeyframeMotion> build(const std::vector<glm::dvec2>& keys, Interpolation interpolation,
-                                        Timing timing, double duration);
+                                        Timing timing, double duration, std::vector<double> key_times = {});
 
     const PiecewiseCurve<glm::dvec2>& path() const { return path_; }
     double duration() const { return duration_; }
@@ -79,14 +83,19 @@ public:
 private:
     struct PathCurve;  // the path as an arc_length.hpp curve
     KeyframeMotion(PiecewiseCurve<glm::dvec2> path, double duration) : path_(std::move(path)), duration_(duration) {}
-    // The chain rule at `time`, from the path's derivatives d at u(time).
-    MotionSample chain_rule(double time, double u, const JointSide<glm::dvec2>& d) const;
+    // The chain rule at `time`, from the path's derivatives d at u(time);
+    // with key times, u̇ is that of `segment`'s time interval.
+    MotionSample chain_rule(double time, double u, const JointSide<glm::dvec2>& d, std::size_t segment) const;
+    // Key times: the segment whose interval holds `time` (the last one at
+    // its end), or segments() before the first key's time or after the last.
+    std::size_t keyed_segment(double time) const;
 
     PiecewiseCurve<glm::dvec2> path_;
     double duration_;
     Timing timing_ = Timing::Uniform;
     double length_ = 0.0;
     std::optional<ArcLengthTable> table_;
+    std::vector<double> key_times_;  // Timing::KeyTimes only
     int subdivisions_ = 4;  // arc-length pieces per segment
 };
 

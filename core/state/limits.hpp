@@ -79,6 +79,9 @@ inline constexpr double kMaxAngleDegrees = 360.0;
 // "animation": the playback "duration" in seconds.
 inline constexpr double kMinDuration = 0.5;
 inline constexpr double kMaxDuration = 60.0;
+// "animation" "key_times": neighbouring keys at least this many seconds
+// apart, so a segment lasts a frame or more and u' = 1/gap stays bounded.
+inline constexpr double kMinKeyTimeGap = 0.01;
 // "surface": |x|, |y|, |z| of the net's points and the camera target (a
 // patch the orbit camera frames from at most kMaxCameraDistance).
 inline constexpr double kMaxSurfaceCoordinate = 100.0;

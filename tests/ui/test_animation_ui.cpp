@@ -303,8 +303,12 @@ TEST_CASE("animation: declared controls (path, timing, duration, delete, play) a
     CHECK(ui.state()["interpolation"] == "natural");
     ui.type("t");
     CHECK(ui.state()["timing"] == "arc-length");
-    ui.type("tt");
+    ui.type("tt");  // ease, then each key at the time it had
+    CHECK(ui.state()["timing"] == "key-times");
+    CHECK(ui.state()["key_times"].size() == 6);
+    ui.type("t");
     CHECK(ui.state()["timing"] == "uniform");
+    CHECK_FALSE(ui.state().contains("key_times"));
     // The duration keeps the time's fraction of the motion.
     const double t0 = ui.state()["time"].get<double>(), d0 = ui.state()["duration"].get<double>();
     REQUIRE(ui.app().set_control("duration", 2 * d0).ok());

@@ -50,6 +50,7 @@ const std::map<std::string, double>& limit_values() {
         {"kMaxAlpha", limits::kMaxAlpha},
         {"kMinDuration", limits::kMinDuration},
         {"kMaxDuration", limits::kMaxDuration},
+        {"kMinKeyTimeGap", limits::kMinKeyTimeGap},
         {"kMaxSurfaceCoordinate", limits::kMaxSurfaceCoordinate},
         {"kMaxCameraYaw", limits::kMaxCameraYaw},
         {"kMaxCameraPitch", limits::kMaxCameraPitch},

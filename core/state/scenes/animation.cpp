@@ -1,7 +1,9 @@
 #include "animation.hpp"
 
+#include <cmath>
 #include <string>
 
+#include "math/number_text.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state {
@@ -13,12 +15,31 @@ using anim::Timing;
 const std::vector<std::pair<const char*, Interpolation>> kInterpolations = {
     {"linear", Interpolation::Linear}, {"catmull-rom", Interpolation::CatmullRom}, {"natural", Interpolation::Natural}};
 const std::vector<std::pair<const char*, Timing>> kTimings = {
-    {"uniform", Timing::Uniform}, {"arc-length", Timing::ArcLength}, {"ease", Timing::Ease}};
+    {"uniform", Timing::Uniform}, {"arc-length", Timing::ArcLength}, {"ease", Timing::Ease}, {"key-times", Timing::KeyTimes}};
 
 }  // namespace
 
+Result<void> check_key_times(const std::vector<double>& t, std::size_t key_count, double duration) {
+    const auto fail = [](ErrorCode code, const std::string& message) { return make_error(code, message, "key_times"); };
+    if (t.size() != key_count)
+        return fail(ErrorCode::invalid, "\"key_times\" has " + std::to_string(t.size()) + " times for " +
+                                            std::to_string(key_count) + " keys: one time per key");
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const std::string where = "\"key_times\"[" + std::to_string(i) + "]";
+        if (!std::isfinite(t[i])) return fail(ErrorCode::not_finite, where + " must be a finite number");
+        if (t[i] < 0.0 || t[i] > duration)
+            return fail(ErrorCode::out_of_range, where + " is " + number_text(t[i]) + ", outside 0 to the duration " +
+                                                     number_text(duration));
+        if (i > 0 && !(t[i] - t[i - 1] >= limits::kMinKeyTimeGap))
+            return fail(ErrorCode::out_of_range, where + " is " + number_text(t[i]) + ", not " +
+                                                     number_text(limits::kMinKeyTimeGap) + " s or more after " +
+                                                     number_text(t[i - 1]) + ": the times must increase");
+    }
+    return {};
+}
+
 Result<AnimationDoc> read_animation(const Json& fields) {
-    std::vector<std::string> known = {"points", "interpolation", "timing", "duration", "time"};
+    std::vector<std::string> known = {"points", "interpolation", "timing", "key_times", "duration", "time"};
     known.insert(known.end(), kCommonFields.begin(), kCommonFields.end());
     if (auto ok = check_known_fields(fields, known); !ok) return ok.failure();
     auto points = read_points<glm::dvec2>(fields, "points");
@@ -34,17 +55,33 @@ Result<AnimationDoc> read_animation(const Json& fields) {
     if (!duration) return duration.failure();
     auto time = read_number(fields, "time", 0.0, 0.0, duration.value());
     if (!time) return time.failure();
+    std::vector<double> key_times;
+    const bool keyed = timing.value() == Timing::KeyTimes;
+    if (fields.contains("key_times") != keyed)
+        return make_error(ErrorCode::invalid,
+                          keyed ? "\"timing\": \"key-times\" needs \"key_times\", one time per key"
+                                : "\"key_times\" is read only with \"timing\": \"key-times\"",
+                          "key_times");
+    if (keyed) {
+        // Finite numbers first; check_key_times then says which bound a time breaks.
+        SPLINELAB_TRY(times, read_numbers(fields, "key_times", -limits::kMaxDuration, limits::kMaxDuration, limits::kMaxPoints));
+        if (Result<void> ok = check_key_times(times, points->size(), duration.value()); !ok) return ok.failure();
+        key_times = std::move(times);
+    }
     if (auto path = anim::keyframe_path(points.value(), interpolation.value()); !path) return path.failure();
-    return AnimationDoc{{points.value(), interpolation.value(), timing.value(), duration.value()}, time.value()};
+    return AnimationDoc{{points.value(), interpolation.value(), timing.value(), duration.value(), std::move(key_times)},
+                        time.value()};
 }
 
 Json write_animation(const AnimationDoc& doc) {
     const AnimationScene& s = doc.scene;
-    return {{"points", write_points(s.keys)},
-            {"interpolation", choice_name(s.interpolation, kInterpolations)},
-            {"timing", choice_name(s.timing, kTimings)},
-            {"duration", s.duration},
-            {"time", doc.time}};
+    Json out = {{"points", write_points(s.keys)},
+                {"interpolation", choice_name(s.interpolation, kInterpolations)},
+                {"timing", choice_name(s.timing, kTimings)},
+                {"duration", s.duration},
+                {"time", doc.time}};
+    if (s.timing == Timing::KeyTimes) out["key_times"] = s.key_times;
+    return out;
 }
 
 }  // namespace splinelab::state

@@ -20,9 +20,14 @@ struct AnimationScene {
     anim::Interpolation interpolation = anim::Interpolation::CatmullRom;
     anim::Timing timing = anim::Timing::Uniform;
     double duration = 6.0;
+    // Timing::KeyTimes: when the particle passes each key ("key_times"),
+    // strictly increasing within [0, duration], kMinKeyTimeGap apart; else empty.
+    std::vector<double> key_times;
 };
 
-inline auto tie_fields(const AnimationScene& s) { return std::tie(s.keys, s.interpolation, s.timing, s.duration); }
+inline auto tie_fields(const AnimationScene& s) {
+    return std::tie(s.keys, s.interpolation, s.timing, s.duration, s.key_times);
+}
 inline bool operator==(const AnimationScene& a, const AnimationScene& b) { return tie_fields(a) == tie_fields(b); }
 
 struct AnimationDoc {
@@ -32,5 +37,8 @@ struct AnimationDoc {
 
 Result<AnimationDoc> read_animation(const Json& fields);
 Json write_animation(const AnimationDoc& doc);
+// Whether `times` can be the key times of `key_count` keys over `duration`,
+// with the reader's message naming "key_times" if not.
+Result<void> check_key_times(const std::vector<double>& times, std::size_t key_count, double duration);
 
 }  // namespace splinelab::state

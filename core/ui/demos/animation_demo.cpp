@@ -1,6 +1,7 @@
 // Keyframe animation: a particle follows a path through draggable keys. The
 // path (linear, Catmull-Rom, natural cubic) says where it goes; the timing
-// (uniform parameter, constant speed by arc length, ease in/out) says when.
+// (uniform parameter, constant speed by arc length, ease in/out, or each
+// key's own time, moved on the timeline) says when.
 // Speed and acceleration over time show what each choice does to the motion.
 #include <algorithm>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/timed_notice.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -25,6 +27,8 @@ using anim::MotionTable;
 enum Overlay : std::size_t { ticks, trail, velocity, acceleration };
 
 constexpr int kPlotSamples = 240;
+constexpr double kKeyTimeStep = 0.05;  // seconds per , or . (the time slider's step)
+using anim::Timing;
 
 // What is built from the scene: the timed motion, its table and the
 // equal-time ticks; or why there is none.
@@ -37,7 +41,7 @@ struct Built {
 
 Built build(const AnimationScene& s) {
     Built b;
-    auto m = KeyframeMotion::build(s.keys, s.interpolation, s.timing, s.duration);
+    auto m = KeyframeMotion::build(s.keys, s.interpolation, s.timing, s.duration, s.key_times);
     if (!m) {
         b.error = m.error();
         return b;
@@ -67,16 +71,18 @@ void plot_over_time(const char* title, const MotionTable& table, double T, doubl
 class AnimationDemo final : public SceneDemo<AnimationDoc> {
 public:
     AnimationDemo() {
-        doc_ = {{{{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}}}, 3.0};
+        doc_.scene.keys = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
+        doc_.time = 3.0;
         declare_handles({{"K", "keyframe", {}}});
         add_control({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1,
                      {"Linear", "Catmull-Rom", "Natural"}, "How the path runs through the keys.", 'i'},
                     [this] { return double(doc_.scene.interpolation); },
                     [this](double v) { doc_.scene.interpolation = anim::Interpolation(int(v)); });
-        add_control({"timing", "Timing u(t)", ControlKind::choice, 0, 2, 1, {"Uniform u", "Arc length", "Ease"},
-                     "When the particle is where on the path.", 't'},
+        add_control({"timing", "Timing u(t)", ControlKind::choice, 0, 3, 1, {"Uniform u", "Arc length", "Ease", "Key times"},
+                     "When the particle is where on the path; key times start from the times in use.", 't'},
                     [this] { return double(doc_.scene.timing); },
-                    [this](double v) { doc_.scene.timing = anim::Timing(int(v)); });
+                    [this](double v) { set_timing(anim::Timing(int(v))); })
+            .check = [this](double v) { return anim::Timing(int(v)) == Timing::KeyTimes ? can_time_keys() : Result<void>{}; };
         ControlSpec time{"time", "time", ControlKind::slider, 0, 6, 0.05, {}, "Seconds since the start."};
         time.format = "%.2f s";
         declare_parameter(time, &AnimationDoc::time, [this] { return ControlRange{0.0, doc_.scene.duration}; }, 1.0);
@@ -84,11 +90,7 @@ public:
                              state::limits::kMaxDuration, 0.5, {}, "Seconds for the whole motion; the time keeps its fraction."};
         duration.format = "%.1f s";
         add_control(duration, [this] { return doc_.scene.duration; },
-                    [this](double v) {
-                        const double fraction = doc_.time / doc_.scene.duration;
-                        doc_.scene.duration = std::clamp(v, state::limits::kMinDuration, state::limits::kMaxDuration);
-                        doc_.time = fraction * doc_.scene.duration;
-                    });
+                    [this](double v) { set_duration(v); });
         add_button("delete", "Delete key", "Deletes the selected (else the last) key.", 'x',
                    [this] { return doc_.scene.keys.size() > 2; }, [this] { delete_key(); });
         const auto timed = [this] { return built().motion.has_value(); };
@@ -96,6 +98,7 @@ public:
                    timed, [this] { go_to_key(-1); });
         add_button("next_key", "Next key", "Selects the key passed next after now and goes to its time.", '}', timed,
                    [this] { go_to_key(+1); });
+        declare_key_time();
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
@@ -116,9 +119,13 @@ public:
         ImGui::Text("|a| = %.3f units/s²", glm::length(now.acceleration));
         if (table.velocity_jumps) {
             ImGui::PushTextWrapPos(0.0f);
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker),
-                               "The velocity jumps at a corner key: there a is an impulse, which no plot can "
-                               "draw. Measured frame by frame, |a| ≈ |Δv|/Δt grows without bound as Δt → 0.");
+            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker), "%s",
+                               m.timing() == Timing::KeyTimes
+                                   ? "Key times give each segment its own rate u̇ = 1/(tᵢ₊₁ − tᵢ), so the velocity "
+                                     "jumps at a key where the rate changes (or at a corner): there a is an impulse, "
+                                     "which no plot can draw."
+                                   : "The velocity jumps at a corner key: there a is an impulse, which no plot can "
+                                     "draw. Measured frame by frame, |a| ≈ |Δv|/Δt grows without bound as Δt → 0.");
             ImGui::PopTextWrapPos();
         }
     }
@@ -138,8 +145,13 @@ public:
         EditorOptions opts;
         opts.min_points = 2;
         const EditEvents ev = editor_.update(canvas, doc_.scene.keys, opts);
-        if (ev.deleted >= 0) editor_.select(-1);
+        if (ev.added >= 0) key_added(std::size_t(ev.added));
+        if (ev.deleted >= 0) {
+            key_deleted(std::size_t(ev.deleted));
+            editor_.select(-1);
+        }
         clamp_parameter();
+        notice_.draw(canvas);
         const Built& b = built();
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
@@ -186,6 +198,11 @@ public:
 
     std::vector<glm::dvec2> handles(const Overlays&) const override { return doc_.scene.keys; }
 
+    void advance(double dt) override {
+        notice_.advance(dt);
+        SceneDemo::advance(dt);
+    }
+
 private:
     Result<AnimationDoc> read(const state::Json& fields) const override { return state::read_animation(fields); }
     state::Json write(const AnimationDoc& doc) const override { return state::write_animation(doc); }
@@ -196,8 +213,113 @@ private:
     void delete_key() {
         auto& keys = doc_.scene.keys;  // more than 2: the button is enabled
         const int sel = editor_.selected();
-        keys.erase(keys.begin() + (sel >= 0 ? sel : static_cast<int>(keys.size()) - 1));
+        const std::size_t k = sel >= 0 ? std::size_t(sel) : keys.size() - 1;
+        keys.erase(keys.begin() + static_cast<std::ptrdiff_t>(k));
+        key_deleted(k);
         editor_.select(-1);
+    }
+
+    // [SECTION] key times: each key's own time, moved on the timeline
+
+    void declare_key_time() {
+        ControlSpec spec{"key_time", "key time", ControlKind::number, 0, state::limits::kMaxDuration, kKeyTimeStep, {},
+                         "When the particle passes the selected key; the keys then keep their own times."};
+        spec.format = "%.2f s";
+        Control& c = add_control(spec, [this] { return selected_key_time(); }, [this](double v) { set_key_time(v); });
+        c.enabled = [this] { return selected_key() >= 0 && built().motion.has_value(); };
+        c.range = [this] { return key_time_range(); };
+        c.check = [this](double v) { return check_key_time(v); };
+        add_command(',', "move the selected key earlier", [this] { nudge_key_time(-kKeyTimeStep); });
+        add_command('.', "move the selected key later", [this] { nudge_key_time(+kKeyTimeStep); });
+    }
+
+    int selected_key() const {
+        const int k = editor_.selected();
+        return k >= 0 && k < static_cast<int>(doc_.scene.keys.size()) ? k : -1;
+    }
+    double selected_key_time() const {
+        const auto& m = built().motion;
+        return m && selected_key() >= 0 ? m->key_time(std::size_t(selected_key())) : 0.0;
+    }
+
+    // The times in use, as the scene's own key times would hold them.
+    std::vector<double> times_in_use() const {
+        std::vector<double> t;
+        if (const auto& m = built().motion)
+            for (std::size_t i = 0; i < doc_.scene.keys.size(); ++i) t.push_back(m->key_time(i));
+        return t;
+    }
+    Result<void> can_time_keys() const {
+        if (!built().motion) return make_error("the path cannot be built, so its keys have no times");
+        return state::check_key_times(times_in_use(), doc_.scene.keys.size(), doc_.scene.duration);
+    }
+    void set_timing(Timing timing) {
+        if (timing == Timing::KeyTimes) {
+            if (doc_.scene.timing != Timing::KeyTimes && can_time_keys()) doc_.scene.key_times = times_in_use();
+            else if (doc_.scene.timing != Timing::KeyTimes) return;
+        } else {
+            doc_.scene.key_times.clear();
+        }
+        doc_.scene.timing = timing;
+    }
+
+    // The selected key's time stays kMinKeyTimeGap from its neighbours' and within the duration.
+    ControlRange key_time_range() const {
+        const std::vector<double> t = times_in_use();
+        const auto k = std::size_t(selected_key());
+        if (selected_key() < 0 || k >= t.size()) return {0.0, doc_.scene.duration};
+        const double gap = state::limits::kMinKeyTimeGap;
+        return {k > 0 ? t[k - 1] + gap : 0.0, k + 1 < t.size() ? t[k + 1] - gap : doc_.scene.duration};
+    }
+    Result<void> check_key_time(double v) const {
+        if (selected_key() < 0) return make_error("select a key first");
+        std::vector<double> t = times_in_use();
+        t[std::size_t(selected_key())] = v;
+        return state::check_key_times(t, doc_.scene.keys.size(), doc_.scene.duration);
+    }
+    void set_key_time(double v) {
+        if (!check_key_time(v)) return;
+        set_timing(Timing::KeyTimes);
+        doc_.scene.key_times[std::size_t(selected_key())] = v;
+    }
+    // A step along the timeline, stopped at the neighbours' times.
+    void nudge_key_time(double step) {
+        if (selected_key() < 0) return notice_.show("Select a key first ([ ] or { }), then , and . move its time.");
+        if (Result<void> ok = can_time_keys(); !ok) return notice_.show("These keys cannot take times of their own: " + ok.error() + ".");
+        const ControlRange r = key_time_range();
+        const double now = selected_key_time();
+        const double to = std::clamp(now + step, r.min, r.max);
+        if (to == now) return notice_.show("K" + std::to_string(selected_key()) + " is as " + (step < 0 ? "early" : "late") +
+                                           " as its neighbours and the duration allow.");
+        set_key_time(to);
+    }
+
+    // A key added at index k gets the time halfway between its neighbours'
+    // (after the last: halfway to the end), if there is room for it.
+    void key_added(std::size_t k) {
+        if (doc_.scene.timing != Timing::KeyTimes) return;
+        std::vector<double>& t = doc_.scene.key_times;
+        const double lo = k > 0 ? t[k - 1] : 0.0, hi = k < t.size() ? t[k] : doc_.scene.duration;
+        t.insert(t.begin() + static_cast<std::ptrdiff_t>(k), 0.5 * (lo + hi));
+        if (state::check_key_times(t, doc_.scene.keys.size(), doc_.scene.duration)) return;
+        set_timing(Timing::Uniform);
+        notice_.show("No room on the timeline for the new key: the keys are timed uniformly again.");
+    }
+    void key_deleted(std::size_t k) {
+        std::vector<double>& t = doc_.scene.key_times;
+        if (doc_.scene.timing == Timing::KeyTimes && k < t.size()) t.erase(t.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+    // The time keeps its fraction of the duration, and so do the key times,
+    // unless that brings two keys closer than the format allows.
+    void set_duration(double v) {
+        const double old = doc_.scene.duration, fraction = doc_.time / old;
+        doc_.scene.duration = std::clamp(v, state::limits::kMinDuration, state::limits::kMaxDuration);
+        doc_.time = fraction * doc_.scene.duration;
+        if (doc_.scene.timing != Timing::KeyTimes) return;
+        for (double& t : doc_.scene.key_times) t = std::min(t / old * doc_.scene.duration, doc_.scene.duration);
+        if (state::check_key_times(doc_.scene.key_times, doc_.scene.keys.size(), doc_.scene.duration)) return;
+        set_timing(Timing::Uniform);
+        notice_.show("At this duration two keys would be closer in time than the format allows: timed uniformly again.");
     }
 
     // The timeline's keys in time order: the nearest one before (after) the time now.
@@ -249,6 +371,7 @@ private:
 
     PointEditor editor_;
     mutable Cached<AnimationScene, Built> built_;
+    TimedNotice notice_;
 };
 
 DemoDescriptor describe() {
