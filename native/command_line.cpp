@@ -8,7 +8,7 @@ namespace splinelab::native {
 const char* usage() {
     return "usage: splinelab-app [--demo ID] [--scale 1..3] [--theme light|dark] [--embed]\n"
            "                     [--state FILE.json] [--size WxH] [--select POINT]\n"
-           "                     [--screenshot OUT.png [--frames N]] [--list-demos]\n";
+           "                     [--screenshot OUT.png [--frames N]] [--hear OUT.wav] [--list-demos]\n";
 }
 
 CommandLine parse_command_line(int argc, char** argv) {
@@ -31,6 +31,7 @@ CommandLine parse_command_line(int argc, char** argv) {
         else if (arg == "--select") cl.options.emplace_back("select", value("--select"));
         else if (arg == "--state") cl.state_file = value("--state");
         else if (arg == "--screenshot") cl.screenshot = value("--screenshot");
+        else if (arg == "--hear") cl.hear = value("--hear");
         else if (arg == "--frames") cl.frames = std::atoi(value("--frames").c_str());
         else if (arg == "--size") {
             const std::string s = value("--size");

@@ -13,6 +13,7 @@ struct CommandLine {
     splinelab::ui::KeyValues options;  // --demo, --scale, --theme, --embed
     std::string state_file;            // --state FILE (read and passed on as state=...)
     std::string screenshot;            // --screenshot out.png
+    std::string hear;                  // --hear out.wav: the audio trace ("y" key) as a file, no window
     int width = 1280, height = 800;    // --size WxH
     int frames = 3;                    // --frames N before the screenshot
     std::string error;                 // non-empty: print usage and exit 2

@@ -1,6 +1,7 @@
 // Spline Lab desktop app: an SDL2 window with an OpenGL 3 context, running the
 // shared UI layer. `--screenshot out.png` renders a few frames without user
-// interaction, writes the PNG and exits (works under Xvfb with Mesa).
+// interaction, writes the PNG and exits (works under Xvfb with Mesa);
+// `--hear out.wav` writes the curve's audio trace and exits, with no window.
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "audio_out.hpp"
 #include "command_line.hpp"
 #include "png_writer.hpp"
+#include "wav_writer.hpp"
 #include "ui/app.hpp"
 
 namespace {
@@ -55,6 +57,29 @@ bool read_file(const std::string& path, std::string& out) {
     return true;
 }
 
+// The sound the "y" key plays, as a WAV file: the App needs an ImGui
+// context, not a window.
+int write_audio_trace(const splinelab::ui::AppOptions& options, const std::string& path) {
+    ImGui::CreateContext();
+    int status = 0;
+    {
+        splinelab::ui::App app(options);
+        const splinelab::ui::AudioClip clip = app.hear_curve();
+        if (clip.stereo.empty()) {
+            std::fprintf(stderr, "splinelab-app: demo %s has no curve to play in this scene\n", app.demo_id().c_str());
+            status = 1;
+        } else if (!splinelab::native::write_stereo_wav(path, clip.stereo, clip.sample_rate)) {
+            std::fprintf(stderr, "splinelab-app: cannot write %s\n", path.c_str());
+            status = 1;
+        } else {
+            std::printf("wrote %s (%.2f s at %d Hz, demo %s)\n", path.c_str(),
+                        double(clip.stereo.size() / 2) / clip.sample_rate, clip.sample_rate, app.demo_id().c_str());
+        }
+    }
+    ImGui::DestroyContext();
+    return status;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,6 +105,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> warnings;
     const ui::AppOptions options = ui::parse_app_options(cl.options, warnings);
     for (const auto& w : warnings) std::fprintf(stderr, "splinelab-app: warning: %s\n", w.c_str());
+    if (!cl.hear.empty()) return write_audio_trace(options, cl.hear);
 
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_TIMER) != 0) {
         std::fprintf(stderr, "splinelab-app: SDL_Init failed: %s\n", SDL_GetError());
