@@ -10,7 +10,9 @@
 //   - the points table: a typed coordinate moves the point, a bad one gets the
 //     app's notice and leaves the scene as it was
 //   - prefers-reduced-motion: nothing moves by itself
-//   - the page reflows at 320 CSS px (= 1280 px at 400% zoom)
+//   - the page reflows at 320 CSS px wide; at 400% zoom (320 x 200 CSS px at a
+//     device pixel ratio of 4) nothing scrolls sideways and a control is
+//     reached, seen whole and operated by keyboard
 //   - sync (every embed): random edits by mouse, keyboard, mirror and
 //     postMessage, then the mirror's names and values equal the module's
 //   node tests/browser/a11y.mjs --site build/wasm/site --out /tmp/a11y-shots [--only id,id] [--sync id,id]
@@ -186,6 +188,16 @@ for (const demo of demos) {
     await waitFrames(page, 2);
     assert.notEqual((await focusInfo(page)).id, 'canvas', 'Escape stayed on the canvas');
 
+    // A canvas key that only selects (a point, a knot) edits no state, yet
+    // the controls that follow the selection change: the mirror follows.
+    const keys = (await moduleModel(page)).keys.map((k) => k.key);
+    await page.locator('#canvas').focus();
+    for (const key of [']', '}'].filter((k) => keys.includes(k))) await page.keyboard.type(key);
+    await waitFrames(page, 2);
+    const knot = (await moduleModel(page)).controls.find((c) => c.name === 'knot');
+    if (knot) assert.equal(knot.value, 0, '} on the canvas did not select the first knot');
+    await mirrorInSync(page, `${demo.id} after canvas keys`);
+
     // Reflow at 320 CSS px, with the mirror open.
     await page.setViewportSize({ width: 320, height: 640 });
     await waitFrames(page, 3);
@@ -193,6 +205,43 @@ for (const demo of demos) {
     const width = await page.evaluate(() => document.documentElement.scrollWidth);
     assert.ok(width <= 320, `the page is ${width} px wide at 320 px`);
     await page.screenshot({ path: path.join(out, `${demo.id}-320.png`), fullPage: true });
+    assert.deepEqual(problems, []);
+    await context.close();
+  }]);
+
+  tests.push([`${demo.id}: 400% zoom (a 1280 px window at 4 device pixels per CSS px): no horizontal scroll, controls reachable`, async () => {
+    // What a browser does at 400% zoom of a 1280 x 800 window: 320 x 200 CSS
+    // px at a device pixel ratio of 4 (the 320 px reflow above keeps ratio 1).
+    const context = await browser.newContext({ viewport: { width: 320, height: 200 }, deviceScaleFactor: 4, reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    const problems = watchPage(page, server.url);
+    await page.goto(url);
+    await waitFrames(page, 3);
+    await page.waitForSelector('#a11y-points [role=slider]', { state: 'attached' });
+    assert.equal(await page.evaluate(() => devicePixelRatio), 4);
+    const noScroll = async (where) => {
+      const width = await page.evaluate(() => document.documentElement.scrollWidth);
+      assert.ok(width <= 320, `${where}: the page is ${width} CSS px wide in a 320 px viewport`);
+    };
+    await noScroll('at 400%');
+    await page.evaluate(() => { const h = document.querySelector('header'); h.tabIndex = -1; h.focus(); h.removeAttribute('tabindex'); });
+    await tabUntil(page, page, (i) => i.id === 'canvas', `${demo.id} at 400%: Tab to the canvas`, 12);
+    const usable = (i) => i.inControls && !/play/.test(i.id) && i.tag !== 'BUTTON';
+    const hasUsable = await page.evaluate(() => [...document.querySelectorAll('#a11y-controls input, #a11y-controls select')]
+      .some((e) => !e.disabled && !/play/.test(e.id)));
+    if (hasUsable) {
+      const control = await tabUntil(page, page, usable, `${demo.id} at 400%: Tab to a control`);
+      // The focused control is on screen, whole, and the keys operate it.
+      const box = await page.evaluate(() => { const r = document.activeElement.getBoundingClientRect(); return [r.left, r.top, r.right, r.bottom]; });
+      assert.ok(box[0] >= 0 && box[2] <= 320 && box[2] > box[0] && box[1] >= 0 && box[3] <= 200,
+        `${control.id} at 400% lies at ${JSON.stringify(box)}, not inside the 320 x 200 viewport`);
+      const before = controlValues(await moduleModel(page));
+      await operateControl(page, control);
+      await waitFrames(page, 2);
+      assert.notEqual(controlValues(await moduleModel(page)), before, `${demo.id} at 400%: keys on ${control.id} changed no control`);
+      await noScroll('at 400% with the mirror open');
+    }
+    await page.screenshot({ path: path.join(out, `${demo.id}-400.png`) });
     assert.deepEqual(problems, []);
     await context.close();
   }]);
@@ -225,13 +274,15 @@ for (const demo of demos) {
 }
 
 // What the mirror's DOM shows: each point's name and value text, each
-// control's value (a radio group: the checked index; a button: null).
+// control's value (a radio group: the checked index; a button: null) and
+// whether it is enabled.
 function mirrorDom() {
   return {
     points: [...document.querySelectorAll('#a11y-points [role=slider]')].map((e) => [e.getAttribute('aria-label'), e.getAttribute('aria-valuetext')]),
     controls: [...document.querySelectorAll('#a11y-controls [id^=a11y-control-]')].filter((e) => !e.closest('fieldset') || e.tagName === 'FIELDSET')
       .map((e) => [e.id.slice(13), e.tagName === 'FIELDSET' ? [...e.querySelectorAll('input')].findIndex((r) => r.checked)
-        : e.type === 'checkbox' ? (e.checked ? 1 : 0) : e.tagName === 'BUTTON' ? null : Number(e.value)]),
+        : e.type === 'checkbox' ? (e.checked ? 1 : 0) : e.tagName === 'BUTTON' ? null : Number(e.value),
+      !(e.tagName === 'FIELDSET' ? e.querySelector('input').disabled : e.disabled)]),
   };
 }
 
@@ -242,13 +293,28 @@ function mirrorDifferences(model, dom) {
   const found = [];
   const want = model.points.map((p) => [`${p.name}, ${p.role}`, p.value]);
   if (JSON.stringify(dom.points) !== JSON.stringify(want)) found.push(`points: mirror ${JSON.stringify(dom.points)}, module ${JSON.stringify(want)}`);
-  for (const c of model.controls.filter((k) => k.kind !== 'button' && k.value !== undefined)) {
+  for (const c of model.controls) {
     const seen = dom.controls.find(([n]) => n === c.name);
     const tolerance = c.kind === 'slider' ? c.step + 1e-9 : 1e-9;
     if (!seen) found.push(`control ${c.name} missing from the mirror`);
-    else if (!(Math.abs(seen[1] - c.value) <= tolerance)) found.push(`${c.name} is ${seen[1]} in the mirror, ${c.value} in the module`);
+    else if (seen[2] !== c.enabled) found.push(`${c.name} is ${seen[2] ? 'enabled' : 'disabled'} in the mirror, not in the module`);
+    else if (c.kind !== 'button' && c.value !== undefined && !(Math.abs(seen[1] - c.value) <= tolerance))
+      found.push(`${c.name} is ${seen[1]} in the mirror, ${c.value} in the module`);
   }
   return found;
+}
+
+// Waits for the mirror's DOM to equal the module's model: it may take the
+// mirror a poll or two to catch up (it polls every 250 ms), never longer.
+async function mirrorInSync(frame, what) {
+  // One expression string (not eval inside the page, which its CSP may refuse).
+  const differences = `(${mirrorDifferences})(JSON.parse(globalThis.splinelabPage.module.ccall('splinelab_a11y', 'string', [], [])), (${mirrorDom})())`;
+  let found = await frame.evaluate(differences);
+  for (let poll = 0; poll < 40 && found.length; ++poll) {
+    await waitFrames(frame, 3);
+    found = await frame.evaluate(differences);
+  }
+  assert.deepEqual(found, [], `${what}: the mirror differs from the module`);
 }
 
 // Random edits through four doors (the mouse, the keyboard on a mirror point,
@@ -286,14 +352,7 @@ async function syncCheck(page, frame, id) {
     await waitFrames(frame, 2);
   }
   await frame.evaluate(() => document.activeElement && document.activeElement.blur());  // a focused input keeps its typed text
-  // One expression string (not eval inside the page, which its CSP may refuse).
-  const differences = `(${mirrorDifferences})(JSON.parse(globalThis.splinelabPage.module.ccall('splinelab_a11y', 'string', [], [])), (${mirrorDom})())`;
-  let found = await frame.evaluate(differences);
-  for (let poll = 0; poll < 40 && found.length; ++poll) {  // the mirror polls every 250 ms
-    await waitFrames(frame, 3);
-    found = await frame.evaluate(differences);
-  }
-  assert.deepEqual(found, [], `${id}: the mirror differs from the module`);
+  await mirrorInSync(frame, id);
   // Where the first group of handles is the state's 2D points, the value texts match the document too.
   const model = await moduleModel(frame);
   const state = await getState(frame);
