@@ -21,7 +21,9 @@ PlotArea reserve_plot_area(float height, const Theme& theme, bool outline) {
 
 void function_plot(const PlotSpec& spec, const std::function<double(int, double)>& value, const Theme& theme,
                    float ui_scale, float height) {
+    ImGui::PushTextWrapPos(0.0f);  // a long title wraps at the panel's edge, never cut off
     ImGui::TextUnformatted(spec.title.c_str());
+    ImGui::PopTextWrapPos();
     const PlotArea area = reserve_plot_area(height, theme, true);
     const ImVec2 p0 = area.p0, p1 = area.p1;
     const float width = area.width;

@@ -122,7 +122,9 @@ public:
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
+        ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("Drag a key; drag empty canvas: orbit; wheel: distance");
+        ImGui::PopTextWrapPos();
         const Built& b = built();
         if (!b.flight) return;
         const CameraPose p = pose();

@@ -74,7 +74,9 @@ public:
                       -1, false, -1};
         function_plot(spec, [&](int j, double x) { return falloff_weights({{x, 0}}, lengths, f)[0][std::size_t(j)]; },
                       canvas.theme(), canvas.ui_scale(), 90.0f * canvas.ui_scale());
+        ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("Drag a joint to pose the arm: it keys the pose at the current time.");
+        ImGui::PopTextWrapPos();
     }
 
     std::vector<ResultTable> tables() const override {
