@@ -144,7 +144,8 @@
 
     function showControls(list) {
       const shape = JSON.stringify(list.map((c) => [c.name, c.kind, c.label, c.choices, c.min, c.max, c.step]));
-      rebuild(controls, shape, () => list.map(makeControl));
+      // A rebuilt input is new, even where it took the focus back: it shows the module's value.
+      const fresh = rebuild(controls, shape, () => list.map(makeControl));
       for (const c of list) {
         const input = document.getElementById('a11y-control-' + c.name);
         if (!input) continue;
@@ -155,14 +156,14 @@
         input.disabled = !c.enabled;
         if (c.value === undefined) continue;
         if (input.type === 'checkbox') input.checked = c.value !== 0;
-        else if (input !== document.activeElement || input.type === 'range') input.value = String(c.value);
+        else if (fresh || input !== document.activeElement || input.type === 'range') input.value = String(c.value);
       }
     }
 
     // The non-visual way to edit: one row per point, x and y as text cells
     // (a bad value reaches the module, which refuses it with its own message).
     function showPointsTable(list) {
-      rebuild(pointsTable, String(list.length), () => {
+      const fresh = rebuild(pointsTable, String(list.length), () => {
         const table = el('table');
         table.append(el('caption', {}, 'Points: edit a coordinate and press Enter'));
         const head = el('tr');
@@ -195,7 +196,7 @@
         for (const axis of ['x', 'y']) {
           const cell = document.getElementById(`a11y-cell-${p.index}-${axis}`);
           cell.setAttribute('aria-label', `${p.name} ${axis}`);
-          if (cell !== document.activeElement) cell.value = p[axis].toFixed(2);
+          if (fresh || cell !== document.activeElement) cell.value = p[axis].toFixed(2);
         }
       });
     }
