@@ -169,6 +169,7 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_take_announcement() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }
+EMSCRIPTEN_KEEPALIVE unsigned splinelab_mirror_revision() { return g.app ? g.app->mirror_revision() : 0; }
 }
 
 int main(int argc, char** argv) {

@@ -59,7 +59,6 @@
         e.addEventListener('keydown', (ev) => pointKey(ev, p.index));
         e.addEventListener('focus', () => {
           command({ cmd: 'select', index: p.index });
-          seen = -1;  // the core selects in its next frame: read again then (what is enabled may follow it)
           placeRing();
         });
         e.addEventListener('blur', () => { ring.hidden = true; });
@@ -145,7 +144,8 @@
 
     function showControls(list) {
       const shape = JSON.stringify(list.map((c) => [c.name, c.kind, c.label, c.choices, c.min, c.max, c.step]));
-      rebuild(controls, shape, () => list.map(makeControl));
+      // A rebuilt input is new, even where it took the focus back: it shows the module's value.
+      const fresh = rebuild(controls, shape, () => list.map(makeControl));
       for (const c of list) {
         const input = document.getElementById('a11y-control-' + c.name);
         if (!input) continue;
@@ -156,14 +156,14 @@
         input.disabled = !c.enabled;
         if (c.value === undefined) continue;
         if (input.type === 'checkbox') input.checked = c.value !== 0;
-        else if (input !== document.activeElement || input.type === 'range') input.value = String(c.value);
+        else if (fresh || input !== document.activeElement || input.type === 'range') input.value = String(c.value);
       }
     }
 
     // The non-visual way to edit: one row per point, x and y as text cells
     // (a bad value reaches the module, which refuses it with its own message).
     function showPointsTable(list) {
-      rebuild(pointsTable, String(list.length), () => {
+      const fresh = rebuild(pointsTable, String(list.length), () => {
         const table = el('table');
         table.append(el('caption', {}, 'Points: edit a coordinate and press Enter'));
         const head = el('tr');
@@ -196,7 +196,7 @@
         for (const axis of ['x', 'y']) {
           const cell = document.getElementById(`a11y-cell-${p.index}-${axis}`);
           cell.setAttribute('aria-label', `${p.name} ${axis}`);
-          if (cell !== document.activeElement) cell.value = p[axis].toFixed(2);
+          if (fresh || cell !== document.activeElement) cell.value = p[axis].toFixed(2);
         }
       });
     }
@@ -222,12 +222,15 @@
       }));
     }
 
+    // The module's mirror revision counts every change of what the mirror
+    // shows (a selection by a canvas key too) but a drag's positions: while
+    // the pointer is down the mirror reads on every poll.
     let seen = -1;
     let dragging = false;
     canvas.addEventListener('pointerdown', () => { dragging = true; });
     window.addEventListener('pointerup', () => { dragging = false; seen = -1; });
     function refresh(force) {
-      const revision = page.stateRevision();
+      const revision = page.mirrorRevision();
       if (force || revision !== seen || dragging) {
         seen = revision;
         model = JSON.parse(call('splinelab_a11y'));
