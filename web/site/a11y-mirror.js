@@ -44,7 +44,17 @@
 
     const call = (name, ...args) => page.module.ccall(name, 'string', args.map(() => 'string'), args);
     let model = null;
-    const say = (text) => { if (text) live.textContent = text; };
+    // An edit and the notice it causes are said in consecutive frames, and a
+    // poll may fall between them: the notice then joins the edit's words
+    // instead of replacing them (once: a drag's words still replace).
+    let said = { at: -Infinity, joined: false };
+    const say = (text) => {
+      if (!text) return;
+      const now = performance.now();
+      const join = now - said.at < 400 && !said.joined && live.textContent;
+      live.textContent = join ? live.textContent + ' ' + text : text;
+      said = { at: now, joined: Boolean(join) };
+    };
     // Runs a command; a refusal is spoken (the canvas shows the same notice).
     const command = (cmd) => {
       const error = call('splinelab_a11y_command', JSON.stringify(cmd));
