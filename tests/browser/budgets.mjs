@@ -42,14 +42,15 @@ async function transferred(page, action) {
   return { bytes, urls };
 }
 
-// 560 / 529 KiB measured without SDL2 (web/html5_input.cpp), with RTTI and
-// the file system off (694 / 631 with the trimmed SDL2; 702 / 638 with all of
+// 565 / 533 KiB measured without SDL2 (web/html5_input.cpp), with RTTI and
+// the file system off, after the per-key keyframe times and the mirror
+// revision of issue 9 (560 / 529 before them; 694 / 631 with the trimmed SDL2; 702 / 638 with all of
 // SDL and the four animation demos of issue 10; 642 / 575 before them, 622 /
 // 560 before that). Enforced just above the build, so a regression shows;
 // issue 11's goals are 450 / 400 and are reported as missed until the module
 // is cut further (BENCHMARKS.md, "Web module bytes by part").
-const FIRST_VISIT_KIB = 566;
-const MODULE_KIB = 535;
+const FIRST_VISIT_KIB = 570;
+const MODULE_KIB = 538;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
