@@ -4,7 +4,7 @@ namespace splinelab::state {
 namespace {
 
 template <class P>
-using Parse = Result<CurveScene<P>> (*)(const Json&);
+using Parse = Result<CurveScene<P>> (*)(const Json&, std::size_t max_points);
 
 // One row per curve demo. `presentation`: settings a demo page keeps beside
 // the curve (docs/state-format.md, "What each demo page adds"); every reader
@@ -26,19 +26,19 @@ Result<CurveScene<P>> as_curve_scene(Result<Scene> scene) {
 template <class P>
 const std::vector<CurveFamily<P>>& curve_families() {
     static const std::vector<CurveFamily<P>> families = {
-        {"bezier", kBezierFields, {}, [](const Json& d) { return as_curve_scene<P>(parse_bezier<P>(d)); }},
-        {"lagrange", kLagrangeFields, {"runge"}, [](const Json& d) { return as_curve_scene<P>(parse_lagrange<P>(d)); }},
-        {"hermite", kHermiteFields, {}, [](const Json& d) { return as_curve_scene<P>(parse_hermite<P>(d)); }},
-        {"catmull-rom", kCardinalFields, {}, [](const Json& d) { return as_curve_scene<P>(parse_cardinal<P>(d)); }},
+        {"bezier", kBezierFields, {}, [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_bezier<P>(d, n)); }},
+        {"lagrange", kLagrangeFields, {"runge"}, [](const Json& d, std::size_t) { return as_curve_scene<P>(parse_lagrange<P>(d)); }},
+        {"hermite", kHermiteFields, {}, [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_hermite<P>(d, n)); }},
+        {"catmull-rom", kCardinalFields, {}, [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_cardinal<P>(d, n)); }},
         {"natural-cubic", kNaturalCubicFields, {},
-         [](const Json& d) { return as_curve_scene<P>(parse_natural_cubic<P>(d, EndCondition::Natural)); }},
+         [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_natural_cubic<P>(d, EndCondition::Natural, n)); }},
         {"natural-cubic-closed", kNaturalCubicFields, {},
-         [](const Json& d) { return as_curve_scene<P>(parse_natural_cubic<P>(d, EndCondition::Closed)); }},
+         [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_natural_cubic<P>(d, EndCondition::Closed, n)); }},
         {"bspline", kBSplineFields, {"bezier_step"},
-         [](const Json& d) { return as_curve_scene<P>(parse_bspline<P>(d, false)); }},
-        {"nurbs", kNurbsFields, {"reference"}, [](const Json& d) { return as_curve_scene<P>(parse_bspline<P>(d, true)); }},
+         [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_bspline<P>(d, false, n)); }},
+        {"nurbs", kNurbsFields, {"reference"}, [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_bspline<P>(d, true, n)); }},
         {"subdivision", kSubdivisionFields, {},
-         [](const Json& d) { return as_curve_scene<P>(parse_subdivision<P>(d)); }},
+         [](const Json& d, std::size_t n) { return as_curve_scene<P>(parse_subdivision<P>(d, n)); }},
     };
     return families;
 }
@@ -73,7 +73,7 @@ Result<CurveScene<P>> parse_curve_scene(const SceneDocument& doc, const std::vec
         return make_error("\"overlays\" must be an object of true/false switches");
     if (auto t = read_number(d, "t", 0.0, -limits::kMaxParameter, limits::kMaxParameter); !t)
         return make_error(t.error());
-    return family->parse(d);
+    return family->parse(d, doc.max_points);
 }
 
 template <class P>

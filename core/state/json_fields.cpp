@@ -36,15 +36,15 @@ std::optional<Error> check_gaps(const std::vector<double>& values, const char* f
 }
 }  // namespace
 
-Result<std::vector<double>> read_parameters(const Json& doc, const char* field) {
-    SPLINELAB_TRY(values, read_numbers(doc, field, -limits::kMaxParameter, limits::kMaxParameter));
+Result<std::vector<double>> read_parameters(const Json& doc, const char* field, std::size_t max_count) {
+    SPLINELAB_TRY(values, read_numbers(doc, field, -limits::kMaxParameter, limits::kMaxParameter, max_count));
     if (auto e = check_gaps(values, field)) return *e;
     return values;
 }
 
-Result<std::vector<double>> optional_parameters(const Json& doc, const char* field) {
+Result<std::vector<double>> optional_parameters(const Json& doc, const char* field, std::size_t max_count) {
     if (!doc.contains(field)) return std::vector<double>{};
-    return read_parameters(doc, field);
+    return read_parameters(doc, field, max_count);
 }
 
 std::string describe(const Json& value) {

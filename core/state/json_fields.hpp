@@ -43,15 +43,22 @@ int point_dimension(const Json& doc, const char* field = "points");
 Result<double> read_number(const Json& doc, const char* field, double fallback, double lo, double hi);
 Result<int> read_int(const Json& doc, const char* field, int fallback, int lo, int hi);
 Result<bool> read_bool(const Json& doc, const char* field, bool fallback);
+// The most entries of a vector that follows "points" (knots, weights,
+// params): one per point, and a degree's worth of knots more.
+constexpr std::size_t following_count(std::size_t max_points) { return max_points + limits::kMaxDegree + 1; }
+
 // Required; at most max_count finite numbers, each from lo to hi.
 Result<std::vector<double>> read_numbers(const Json& doc, const char* field, double lo, double hi,
-                                         std::size_t max_count = limits::kMaxPoints + limits::kMaxDegree + 1);
+                                         std::size_t max_count = following_count(limits::kMaxPoints));
 
-// Parameters or knots ("params", "knots"): at most the points' limit of
-// numbers within +-kMaxParameter, distinct neighbours kMinParameterGap apart.
-Result<std::vector<double>> read_parameters(const Json& doc, const char* field);
+// Parameters or knots ("params", "knots"): at most max_count numbers (the
+// points' limit and a degree's worth of knots) within +-kMaxParameter,
+// distinct neighbours kMinParameterGap apart.
+Result<std::vector<double>> read_parameters(const Json& doc, const char* field,
+                                            std::size_t max_count = following_count(limits::kMaxPoints));
 // The same for an optional field: absent gives none.
-Result<std::vector<double>> optional_parameters(const Json& doc, const char* field);
+Result<std::vector<double>> optional_parameters(const Json& doc, const char* field,
+                                                std::size_t max_count = following_count(limits::kMaxPoints));
 
 // A short description of a value for messages: scalars as written (cut to a
 // few dozen characters), containers by kind and size, never a deep dump.

@@ -44,8 +44,24 @@ inline constexpr double kMinWeight = 1e-6;
 inline constexpr double kMaxWeight = 1e6;
 
 // Points in "points" (the vectors "tangents", "weights", "params" and
-// "knots" follow it): the piecewise families cost O(n) to build and sample.
+// "knots" follow it): the piecewise families cost O(n) to build and sample,
+// and a page must stay responsive whatever a link or a message holds.
 inline constexpr std::size_t kMaxPoints = 100000;
+// A local file the user names (the CLI making a figure) is nobody else's
+// input, so it may be far larger: 256 MiB, and the points a figure of a
+// measured curve might have (10^6 take about 33 MB and seconds to read).
+inline constexpr std::size_t kMaxLocalFileBytes = std::size_t(256) << 20;
+inline constexpr std::size_t kMaxLocalFilePoints = 2000000;
+
+// What one source of documents may send: the byte limit is checked before
+// parsing, the point limit by the readers of the piecewise families.
+struct ReadLimits {
+    std::size_t bytes;
+    std::size_t points;
+};
+// URL state, file import and postMessage: documents from anywhere.
+inline constexpr ReadLimits kSharedDocument{kMaxStateBytes, kMaxPoints};
+inline constexpr ReadLimits kLocalFile{kMaxLocalFileBytes, kMaxLocalFilePoints};
 // A single Bezier curve and a Lagrange polynomial have degree n - 1 and cost
 // O(n^2) to evaluate (de Casteljau) or to build (barycentric weights).
 inline constexpr std::size_t kMaxPolynomialPoints = 100;

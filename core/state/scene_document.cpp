@@ -4,10 +4,10 @@
 
 namespace splinelab::state {
 
-Result<SceneDocument> parse_scene_document(const std::string& text, std::size_t max_bytes) {
-    if (text.size() > max_bytes)
+Result<SceneDocument> parse_scene_document(const std::string& text, const limits::ReadLimits& source) {
+    if (text.size() > source.bytes)
         return make_error("state is too large (" + std::to_string(text.size()) + " bytes, limit " +
-                          std::to_string(max_bytes) + ")");
+                          std::to_string(source.bytes) + ")");
     // allow_exceptions = false: a parse error yields a "discarded" value instead
     // of a throw, which would abort the exception-free wasm build. The
     // callback only measures the nesting.
@@ -28,7 +28,7 @@ Result<SceneDocument> parse_scene_document(const std::string& text, std::size_t 
         return make_error("unsupported state version " + describe(doc["version"]) + " (this build reads version " +
                           std::to_string(kStateVersion) + ")");
     if (!doc.contains("demo") || !doc["demo"].is_string()) return make_error("missing string field \"demo\"");
-    return SceneDocument{doc["demo"].get<std::string>(), std::move(doc)};
+    return SceneDocument{doc["demo"].get<std::string>(), std::move(doc), source.points};
 }
 
 Json make_scene_document(const std::string& demo, Json fields) {

@@ -13,16 +13,18 @@ namespace splinelab::state {
 inline constexpr int kStateVersion = 1;
 // Documents larger than this are refused before parsing (hostile URLs/messages).
 inline constexpr std::size_t kMaxStateBytes = limits::kMaxStateBytes;
-// The limit for a local file the user chose to read (the CLI): 10^6 points fit.
-inline constexpr std::size_t kMaxLocalFileBytes = 256u << 20;
 
 struct SceneDocument {
     std::string demo;
     Json body;  // the whole object, envelope fields included
+    // The source's limit on "points" of a piecewise family (limits::ReadLimits).
+    std::size_t max_points = limits::kMaxPoints;
 };
 
-// Parses and checks the envelope. Never throws, never aborts.
-Result<SceneDocument> parse_scene_document(const std::string& text, std::size_t max_bytes = kMaxStateBytes);
+// Parses and checks the envelope, within the limits of the document's source.
+// Never throws, never aborts.
+Result<SceneDocument> parse_scene_document(const std::string& text,
+                                           const limits::ReadLimits& source = limits::kSharedDocument);
 
 // Adds the envelope to a demo's fields.
 Json make_scene_document(const std::string& demo, Json fields);

@@ -21,7 +21,7 @@ const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, natural
                                 "bspline, nurbs, subdivision";
 
 Result<state::SceneDocument> parse_local_document(const std::string& text) {
-    return state::parse_scene_document(text, state::kMaxLocalFileBytes);
+    return state::parse_scene_document(text, state::limits::kLocalFile);
 }
 
 // The envelope, then the demo: only the curve demos have one curve to show.

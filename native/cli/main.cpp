@@ -65,7 +65,7 @@ bool read_state(const std::string& path, std::string& text, std::string& error) 
         error = "cannot read " + path + ": " + std::strerror(errno);
         return false;
     }
-    const std::size_t cap = splinelab::state::kMaxLocalFileBytes + 1;
+    const std::size_t cap = splinelab::state::limits::kMaxLocalFileBytes + 1;
     std::vector<char> buf(64 * 1024);
     while (text.size() < cap) {
         const std::size_t n = std::fread(buf.data(), 1, std::min(buf.size(), cap - text.size()), f);
@@ -78,8 +78,8 @@ bool read_state(const std::string& path, std::string& text, std::string& error) 
         error = "cannot read " + path;
         return false;
     }
-    if (text.size() > splinelab::state::kMaxLocalFileBytes) {
-        error = path + ": state is too large (limit " + std::to_string(splinelab::state::kMaxLocalFileBytes) + " bytes)";
+    if (text.size() > splinelab::state::limits::kMaxLocalFileBytes) {
+        error = path + ": state is too large (limit " + std::to_string(splinelab::state::limits::kMaxLocalFileBytes) + " bytes)";
         return false;
     }
     return true;

@@ -224,11 +224,12 @@ expect_error "two state paths" info "$fx/line.json" "$fx/line.json"
 printf '[1, 2, 3]' >"$tmp/array.json"
 expect_error "not an object" info "$tmp/array.json"
 python3 -c 'print("{\"version\": 1, \"demo\": \"bezier\", \"points\": [[0, 0], [1, 1]], \"pad\": \"" + " " * (1 << 20) + "\"}")' >"$tmp/huge.json"
-# A local file may be far larger than a link's 1 MiB: the CLI's limit is 256 MiB.
-python3 -c 'import json; print(json.dumps({"version": 1, "demo": "bspline", "degree": 3, "points": [[i * 0.001, (i * 7919 % 1000) * 0.001] for i in range(100000)]}))' >"$tmp/big.json"
+# A local file may be far larger than a link's 1 MiB and 100,000 points: the
+# CLI's limits are 256 MiB and 2,000,000 points (kMaxLocalFileBytes, kMaxLocalFilePoints).
+python3 -c 'import json; print(json.dumps({"version": 1, "demo": "bspline", "degree": 3, "points": [[i * 0.001, (i * 7919 % 1000) * 0.001] for i in range(100001)]}))' >"$tmp/big.json"
 run info "$tmp/big.json"
-check "a local file over 1 MiB is read ($(wc -c <"$tmp/big.json") bytes)" test $rc -eq 0
-check "... with all its points" py 'sys.exit(0 if json.load(sys.stdin)["points"] == 100000 else 1)'
+check "a local file over 1 MiB and 100,000 points is read ($(wc -c <"$tmp/big.json") bytes)" test $rc -eq 0
+check "... with all its points" py 'sys.exit(0 if json.load(sys.stdin)["points"] == 100001 else 1)'
 truncate -s $(((256 << 20) + 1)) "$tmp/over.json"
 expect_error "over 256 MiB" info "$tmp/over.json"
 stderr_mentions "over 256 MiB" "too large (limit 268435456 bytes)"

@@ -45,7 +45,7 @@ TEST_CASE("the fuzz regression corpus is refused with a message or builds a fini
         text << in.rdbuf();
         CAPTURE(entry.path().filename().string());
         ++files;
-        auto doc = state::parse_scene_document(text.str(), state::kMaxLocalFileBytes);
+        auto doc = state::parse_scene_document(text.str(), state::limits::kLocalFile);
         if (!doc) {
             CHECK(!doc.error().empty());
             continue;

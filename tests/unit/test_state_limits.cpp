@@ -41,6 +41,8 @@ const std::map<std::string, double>& limit_values() {
         {"kMinWeight", limits::kMinWeight},
         {"kMaxWeight", limits::kMaxWeight},
         {"kMaxPoints", double(limits::kMaxPoints)},
+        {"kMaxLocalFileBytes", double(limits::kMaxLocalFileBytes)},
+        {"kMaxLocalFilePoints", double(limits::kMaxLocalFilePoints)},
         {"kMaxPolynomialPoints", double(limits::kMaxPolynomialPoints)},
         {"kMinDegree", limits::kMinDegree},
         {"kMaxDegree", limits::kMaxDegree},
@@ -88,8 +90,8 @@ const std::map<std::string, double>& limit_values() {
     return values;
 }
 
-std::string parse_error(const std::string& text) {
-    auto doc = parse_scene_document(text);
+std::string parse_error(const std::string& text, const limits::ReadLimits& source = limits::kSharedDocument) {
+    auto doc = parse_scene_document(text, source);
     if (!doc) return doc.error();
     if (!is_curve_demo(doc->demo)) return "";
     auto scene = parse_curve_scene<glm::dvec2>(doc.value());
@@ -207,6 +209,51 @@ TEST_CASE("counts: kMaxPoints for the piecewise families, kMaxPolynomialPoints f
                    "more than the limit of 100"));
     // A spline path is piecewise: its points count against kMaxPoints.
     CHECK(parse_error(R"({"version": 1, "demo": "bezier", "spline": true, "points": )" + zigzag(3001, 1) + "}") == "");
+}
+
+// The CLI reads a file the user named: kMaxLocalFilePoints instead of
+// kMaxPoints, for the points and for every vector that follows them.
+TEST_CASE("counts: a local file may hold kMaxLocalFilePoints, a link or a message kMaxPoints") {
+    const std::string past = zigzag(limits::kMaxPoints + 1, 1);
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "bspline", "points": )" + past + "}"),
+                   "\"points\" has 100001 entries, more than the limit of 100000"));
+    CHECK(parse_error(R"({"version": 1, "demo": "bspline", "points": )" + past + "}", limits::kLocalFile) == "");
+
+    // The dependent vectors follow the source's limit too, and still must match the points.
+    std::string knots = "[", weights = "[", tangents = "[";
+    for (std::size_t i = 0; i < limits::kMaxPoints + 5; ++i) {  // n + p + 1 knots for degree 3
+        knots += (i ? ", " : "") + std::to_string(i);
+        if (i < limits::kMaxPoints + 1) {
+            weights += i ? ", 1" : "1";
+            tangents += i ? ", [1, 0]" : "[1, 0]";
+        }
+    }
+    knots += "]", weights += "]", tangents += "]";
+    const std::string nurbs = R"({"version": 1, "demo": "nurbs", "degree": 3, "points": )" + past +
+                              R"(, "knots": )" + knots + R"(, "weights": )" + weights + "}";
+    // (Both documents are over 1 MiB: give the shared point limit local bytes.)
+    const limits::ReadLimits shared_points{limits::kMaxLocalFileBytes, limits::kMaxPoints};
+    CHECK(contains(parse_error(nurbs, shared_points), "\"points\" has 100001 entries"));
+    CHECK(parse_error(nurbs, limits::kLocalFile) == "");
+    const std::string hermite = R"({"version": 1, "demo": "hermite", "points": )" + past + R"(, "tangents": )" + tangents + "}";
+    CHECK(contains(parse_error(hermite, shared_points), "\"points\" has 100001 entries"));
+    CHECK(parse_error(hermite, limits::kLocalFile) == "");
+
+    // One polynomial stays at kMaxPolynomialPoints whatever the source.
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "bezier", "points": )" + zigzag(101, 1) + "}", limits::kLocalFile),
+                   "more than the limit of 100"));
+
+    // Past the local limit: "[0, 1]" entries keep the text at about 16 MB.
+    std::string many = "[";
+    for (std::size_t i = 0; i <= limits::kMaxLocalFilePoints; ++i) many += i ? ", [0, 1]" : "[0, 1]";
+    many += "]";
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "catmull-rom", "points": )" + many + "}", limits::kLocalFile),
+                   "\"points\" has 2000001 entries, more than the limit of 2000000"));
+    // A smaller source limit is honoured as given, and the byte limit first.
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "catmull-rom", "points": )" + zigzag(11, 1) + "}", {1 << 20, 10}),
+                   "more than the limit of 10"));
+    CHECK(contains(parse_error(R"({"version": 1, "demo": "catmull-rom", "points": )" + zigzag(11, 1) + "}", {100, 10}),
+                   "state is too large"));
 }
 
 TEST_CASE("nesting deeper than kMaxNestingDepth is refused before any field is read") {

@@ -11,11 +11,11 @@ const std::vector<std::pair<const char*, JointType>> kJoints = {
 }  // namespace
 
 template <class P>
-Result<BezierScene<P>> parse_bezier(const Json& d) {
+Result<BezierScene<P>> parse_bezier(const Json& d, std::size_t max_points) {
     BezierScene<P> s;
     SPLINELAB_TRY(spline, read_bool(d, "spline", false));
     SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate,
-                                         spline ? limits::kMaxPoints : limits::kMaxPolynomialPoints));
+                                         spline ? max_points : limits::kMaxPolynomialPoints));
     SPLINELAB_TRY(closed, read_bool(d, "closed", false));
     s.points = std::move(points);
     s.spline = spline;
@@ -109,7 +109,7 @@ Result<std::vector<double>> parameters_of(const BezierScene<P>& s) {
 }
 
 #define SPLINELAB_INSTANTIATE(P)                                                                             \
-    template Result<BezierScene<P>> parse_bezier(const Json&);                                               \
+    template Result<BezierScene<P>> parse_bezier(const Json&, std::size_t);                                               \
     template Json write_fields(const BezierScene<P>&);                                                       \
     template Result<BezierSpline<P>> make_bezier_spline(const BezierScene<P>&);                              \
     template BezierScene<P> bezier_scene_from_spline(const BezierSpline<P>&, const std::vector<JointType>&); \

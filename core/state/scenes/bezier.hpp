@@ -23,7 +23,7 @@ struct BezierScene {
 inline const std::vector<std::string> kBezierFields = {"points", "spline", "joints", "closed"};
 
 template <class P>
-Result<BezierScene<P>> parse_bezier(const Json& fields);
+Result<BezierScene<P>> parse_bezier(const Json& fields, std::size_t max_points = limits::kMaxPoints);
 template <class P>
 Json write_fields(const BezierScene<P>& scene);
 

@@ -11,17 +11,17 @@ const std::vector<std::pair<const char*, KnotMode>> kKnotModes = {
 }  // namespace
 
 template <class P>
-Result<BSplineScene<P>> parse_bspline(const Json& d, bool rational) {
+Result<BSplineScene<P>> parse_bspline(const Json& d, bool rational, std::size_t max_points) {
     BSplineScene<P> s;
     s.rational = rational;
-    SPLINELAB_TRY(points, read_points<P>(d, "points"));
+    SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate, max_points));
     SPLINELAB_TRY(degree, read_int(d, "degree", rational ? 2 : 3, limits::kMinDegree, limits::kMaxDegree));
     SPLINELAB_TRY(closed, read_bool(d, "closed", false));
     s.points = std::move(points);
     s.degree = degree;
     s.closed = closed;
     if (d.contains("knots") && d["knots"].is_array()) {
-        SPLINELAB_TRY(knots, read_parameters(d, "knots"));
+        SPLINELAB_TRY(knots, read_parameters(d, "knots", following_count(max_points)));
         s.knot_mode = KnotMode::Custom;
         s.knots = std::move(knots);
     } else {
@@ -30,7 +30,7 @@ Result<BSplineScene<P>> parse_bspline(const Json& d, bool rational) {
     }
     if (rational) {
         if (d.contains("weights")) {
-            SPLINELAB_TRY(w, read_numbers(d, "weights", limits::kMinWeight, limits::kMaxWeight));
+            SPLINELAB_TRY(w, read_numbers(d, "weights", limits::kMinWeight, limits::kMaxWeight, following_count(max_points)));
             s.weights = std::move(w);
         } else {
             s.weights.assign(s.points.size(), 1.0);
@@ -91,7 +91,7 @@ Result<std::vector<double>> parameters_of(const BSplineScene<P>& s) {
 }
 
 #define SPLINELAB_INSTANTIATE(P)                                                 \
-    template Result<BSplineScene<P>> parse_bspline(const Json&, bool);           \
+    template Result<BSplineScene<P>> parse_bspline(const Json&, bool, std::size_t);           \
     template Json write_fields(const BSplineScene<P>&);                          \
     template Result<BSpline<P>> make_bspline(const BSplineScene<P>&);            \
     template Result<PiecewiseCurve<P>> build_piecewise(const BSplineScene<P>&);  \

@@ -30,7 +30,7 @@ inline const std::vector<std::string> kNurbsFields = {"points", "degree", "knots
 
 // `rational`: the "nurbs" family (degree 2 by default, "weights").
 template <class P>
-Result<BSplineScene<P>> parse_bspline(const Json& fields, bool rational);
+Result<BSplineScene<P>> parse_bspline(const Json& fields, bool rational, std::size_t max_points = limits::kMaxPoints);
 template <class P>
 Json write_fields(const BSplineScene<P>& scene);
 

@@ -11,9 +11,9 @@ const std::vector<std::pair<const char*, TangentRule>> kTangentRules = {
 }  // namespace
 
 template <class P>
-Result<CardinalScene<P>> parse_cardinal(const Json& d) {
+Result<CardinalScene<P>> parse_cardinal(const Json& d, std::size_t max_points) {
     CardinalScene<P> s;
-    SPLINELAB_TRY(points, read_points<P>(d, "points"));
+    SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate, max_points));
     SPLINELAB_TRY(tension,
                   read_number(d, "tension", 0.5, -limits::kMaxCardinalTension, limits::kMaxCardinalTension));
     SPLINELAB_TRY(alpha, read_number(d, "alpha", 0.0, 0.0, limits::kMaxAlpha));
@@ -48,7 +48,7 @@ Result<std::vector<double>> parameters_of(const CardinalScene<P>& s) {
 }
 
 #define SPLINELAB_INSTANTIATE(P)                                                  \
-    template Result<CardinalScene<P>> parse_cardinal(const Json&);                \
+    template Result<CardinalScene<P>> parse_cardinal(const Json&, std::size_t);                \
     template Json write_fields(const CardinalScene<P>&);                          \
     template Result<PiecewiseCurve<P>> build_piecewise(const CardinalScene<P>&);  \
     template Result<std::vector<double>> parameters_of(const CardinalScene<P>&);

@@ -21,7 +21,7 @@ struct CardinalScene {
 inline const std::vector<std::string> kCardinalFields = {"points", "tension", "alpha", "end", "tangent_rule", "closed"};
 
 template <class P>
-Result<CardinalScene<P>> parse_cardinal(const Json& fields);
+Result<CardinalScene<P>> parse_cardinal(const Json& fields, std::size_t max_points = limits::kMaxPoints);
 template <class P>
 Json write_fields(const CardinalScene<P>& scene);
 

@@ -3,11 +3,11 @@
 namespace splinelab::state {
 
 template <class P>
-Result<HermiteScene<P>> parse_hermite(const Json& d) {
+Result<HermiteScene<P>> parse_hermite(const Json& d, std::size_t max_points) {
     HermiteScene<P> s;
-    SPLINELAB_TRY(points, read_points<P>(d, "points"));
-    SPLINELAB_TRY(tangents, read_points<P>(d, "tangents", limits::kMaxTangent));
-    SPLINELAB_TRY(params, optional_parameters(d, "params"));
+    SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate, max_points));
+    SPLINELAB_TRY(tangents, read_points<P>(d, "tangents", limits::kMaxTangent, max_points));
+    SPLINELAB_TRY(params, optional_parameters(d, "params", following_count(max_points)));
     if (tangents.size() != points.size())
         return make_error("\"tangents\" must have one entry per point (" + std::to_string(points.size()) + "), got " +
                           std::to_string(tangents.size()));
@@ -43,7 +43,7 @@ Result<std::vector<double>> parameters_of(const HermiteScene<P>& s) {
 }
 
 #define SPLINELAB_INSTANTIATE(P)                                                 \
-    template Result<HermiteScene<P>> parse_hermite(const Json&);                 \
+    template Result<HermiteScene<P>> parse_hermite(const Json&, std::size_t);                 \
     template Json write_fields(const HermiteScene<P>&);                          \
     template Result<HermiteSpline<P>> make_hermite(const HermiteScene<P>&);      \
     template Result<PiecewiseCurve<P>> build_piecewise(const HermiteScene<P>&);  \

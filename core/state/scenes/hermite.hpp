@@ -21,7 +21,7 @@ struct HermiteScene {
 inline const std::vector<std::string> kHermiteFields = {"points", "tangents", "params"};
 
 template <class P>
-Result<HermiteScene<P>> parse_hermite(const Json& fields);
+Result<HermiteScene<P>> parse_hermite(const Json& fields, std::size_t max_points = limits::kMaxPoints);
 template <class P>
 Json write_fields(const HermiteScene<P>& scene);
 

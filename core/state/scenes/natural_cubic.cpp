@@ -12,12 +12,13 @@ const std::vector<std::pair<const char*, Parameterization>> kParameterizations =
 }  // namespace
 
 template <class P>
-Result<NaturalCubicScene<P>> parse_natural_cubic(const Json& d, EndCondition default_boundary) {
+Result<NaturalCubicScene<P>> parse_natural_cubic(const Json& d, EndCondition default_boundary,
+                                                           std::size_t max_points) {
     NaturalCubicScene<P> s;
-    SPLINELAB_TRY(points, read_points<P>(d, "points"));
+    SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate, max_points));
     SPLINELAB_TRY(boundary, read_choice(d, "boundary", default_boundary, kBoundaries));
     SPLINELAB_TRY(param, read_choice(d, "parameterization", Parameterization::Uniform, kParameterizations));
-    SPLINELAB_TRY(params, optional_parameters(d, "params"));
+    SPLINELAB_TRY(params, optional_parameters(d, "params", following_count(max_points)));
     s.points = std::move(points);
     s.ends.condition = boundary;
     s.parameterization = param;
@@ -71,7 +72,7 @@ Result<std::vector<double>> parameters_of(const NaturalCubicScene<P>& s) {
 }
 
 #define SPLINELAB_INSTANTIATE(P)                                                                 \
-    template Result<NaturalCubicScene<P>> parse_natural_cubic(const Json&, EndCondition);        \
+    template Result<NaturalCubicScene<P>> parse_natural_cubic(const Json&, EndCondition, std::size_t);        \
     template Json write_fields(const NaturalCubicScene<P>&);                                     \
     template Result<HermiteSpline<P>> make_natural_cubic(const NaturalCubicScene<P>&);           \
     template Result<PiecewiseCurve<P>> build_piecewise(const NaturalCubicScene<P>&);             \

@@ -25,7 +25,8 @@ inline const std::vector<std::string> kNaturalCubicFields = {"points", "boundary
 
 // `default_boundary`: natural for "natural-cubic", closed for "natural-cubic-closed".
 template <class P>
-Result<NaturalCubicScene<P>> parse_natural_cubic(const Json& fields, EndCondition default_boundary);
+Result<NaturalCubicScene<P>> parse_natural_cubic(const Json& fields, EndCondition default_boundary,
+                                                           std::size_t max_points = limits::kMaxPoints);
 template <class P>
 Json write_fields(const NaturalCubicScene<P>& scene);
 

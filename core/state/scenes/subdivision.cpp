@@ -10,9 +10,9 @@ const std::vector<std::pair<const char*, SubdivisionScheme>> kSchemes = {
 }  // namespace
 
 template <class P>
-Result<SubdivisionScene<P>> parse_subdivision(const Json& d) {
+Result<SubdivisionScene<P>> parse_subdivision(const Json& d, std::size_t max_points) {
     SubdivisionScene<P> s;
-    SPLINELAB_TRY(points, read_points<P>(d, "points"));
+    SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate, max_points));
     SPLINELAB_TRY(scheme, read_choice(d, "scheme", SubdivisionScheme::chaikin, kSchemes));
     SPLINELAB_TRY(degree, read_int(d, "degree", 3, limits::kMinDegree, limits::kMaxDegree));
     SPLINELAB_TRY(tension, read_number(d, "tension", 1.0 / 16.0, 0.0, limits::kMaxFourPointTension));
@@ -50,7 +50,7 @@ Result<PiecewiseCurve<P>> build_piecewise(const SubdivisionScene<P>& s) {
 }
 
 #define SPLINELAB_INSTANTIATE(P)                                                          \
-    template Result<SubdivisionScene<P>> parse_subdivision(const Json&);                  \
+    template Result<SubdivisionScene<P>> parse_subdivision(const Json&, std::size_t);                  \
     template Json write_fields(const SubdivisionScene<P>&);                               \
     template Result<std::vector<P>> refine_subdivision_scene(const SubdivisionScene<P>&); \
     template Result<PiecewiseCurve<P>> build_piecewise(const SubdivisionScene<P>&);

@@ -23,7 +23,7 @@ struct SubdivisionScene {
 inline const std::vector<std::string> kSubdivisionFields = {"points", "scheme", "degree", "tension", "levels", "closed"};
 
 template <class P>
-Result<SubdivisionScene<P>> parse_subdivision(const Json& fields);
+Result<SubdivisionScene<P>> parse_subdivision(const Json& fields, std::size_t max_points = limits::kMaxPoints);
 template <class P>
 Json write_fields(const SubdivisionScene<P>& scene);
 
