@@ -126,13 +126,19 @@ for (const v of ['', '.', '1z.', '1j.', '1z', 'x'.repeat(400001), '1j.' + 'A'.re
   await check(v);
 }
 
+// Fragments are decoded a batch at a time: each decode waits on stream
+// callbacks, so one at a time leaves the process idle between them.
 const started = Date.now();
 let n = 0;
-for (; n < runs && Date.now() - started < seconds * 1000 && failures.length < 20; ++n) {
-  const r = below(10);
-  if (r < 6) await check(mutate(pick(encoded)));
-  else if (r < 8) await check(pick(['1z.', '1j.']) + randomText(below(200), B64));
-  else await check(randomText(below(60), B64 + ODD.join('')));
+while (n < runs && Date.now() - started < seconds * 1000 && failures.length < 20) {
+  const batch = [];
+  for (const end = Math.min(runs, n + 64); n < end; ++n) {
+    const r = below(10);
+    if (r < 6) batch.push(check(mutate(pick(encoded))));
+    else if (r < 8) batch.push(check(pick(['1z.', '1j.']) + randomText(below(200), B64)));
+    else batch.push(check(randomText(below(60), B64 + ODD.join(''))));
+  }
+  await Promise.all(batch);
 }
 await new Promise((done) => setTimeout(done, 50));  // let a stray rejection surface
 if (unhandled) failures.push(`unhandled rejection: ${unhandled && unhandled.message}`);
