@@ -33,6 +33,14 @@ target_include_directories(splinelab_imgui SYSTEM PUBLIC
 # 32-bit indices: a 10,000-point scene easily passes 65,536 vertices in one
 # draw list, and neither WebGL nor GLES has glDrawElementsBaseVertex.
 target_compile_definitions(splinelab_imgui PUBLIC IMGUI_USER_CONFIG="splinelab_imconfig.h")
+# In the fuzzing trees coverage should guide through our code, not ImGui's:
+# its drawing loops made half of the app target's time in the comparison
+# hooks (AddConvexPolyFilled, AddPolyline, RenderText) and most of its
+# features, and decide nothing about a document. ASan and UBSan still check it.
+if(CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
+  target_compile_options(splinelab_imgui PRIVATE
+    "-fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt")
+endif()
 
 if(SPLINELAB_APPS)
   # ImGui's OpenGL 3 renderer, shared by web/ and native/ (WebGL 2 = GLES 3 on

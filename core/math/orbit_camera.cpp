@@ -34,11 +34,13 @@ void OrbitCamera::orbit(double delta_yaw, double delta_pitch) {
 
 void OrbitCamera::zoom(double factor) { distance = std::clamp(distance * factor, kMinDistance, kMaxDistance); }
 
-OrbitCamera::Projected OrbitCamera::project(glm::dvec3 point) const {
-    const glm::dvec4 view = view_matrix() * glm::dvec4(point, 1.0);
-    const glm::dvec4 clip = projection_matrix() * view;
+OrbitCamera::Projected OrbitCamera::project(glm::dvec3 point) const { return projector()(point); }
+
+OrbitCamera::Projected OrbitCamera::Projector::operator()(glm::dvec3 point) const {
+    const glm::dvec4 eye_space = view * glm::dvec4(point, 1.0);
+    const glm::dvec4 clip = perspective * eye_space;
     Projected out;
-    out.depth = -view.z;
+    out.depth = -eye_space.z;
     out.visible = out.depth > kNear;
     // Behind the eye the perspective divide flips and explodes; keep the
     // direction and divide by the near distance instead.

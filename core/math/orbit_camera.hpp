@@ -48,6 +48,14 @@ struct OrbitCamera {
     // A point behind the near plane gets visible = false and an image
     // position pushed far out in its direction (finite, never NaN).
     Projected project(glm::dvec3 point) const;
+    // The same for many points: the view and perspective matrices built once
+    // (eye() costs four trigonometric calls, the perspective a tangent),
+    // the arithmetic per point as in project().
+    struct Projector {
+        glm::dmat4 view, perspective;
+        Projected operator()(glm::dvec3 point) const;
+    };
+    Projector projector() const { return {view_matrix(), projection_matrix()}; }
 
     // The unit direction of the ray from the eye through an image point.
     glm::dvec3 ray(glm::dvec2 image) const;

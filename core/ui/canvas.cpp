@@ -59,6 +59,7 @@ void Canvas::convex_hull(const std::vector<glm::dvec2>& world) {
 void Canvas::filled_convex(const std::vector<glm::dvec2>& world, ImU32 fill) {
     if (world.size() < 3) return;
     std::vector<ImVec2> pts;
+    pts.reserve(world.size());
     for (const auto& p : world) pts.push_back(screen(p));
     dl_->AddConvexPolyFilled(pts.data(), static_cast<int>(pts.size()), fill);
     if (svg_) svg_->polygon_fill(pts, fill);

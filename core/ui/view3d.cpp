@@ -21,7 +21,8 @@ ImU32 shade(ImU32 color, ImU32 background, double intensity) {
 std::vector<glm::dvec2> projected(const OrbitCamera& camera, const std::vector<glm::dvec3>& points) {
     std::vector<glm::dvec2> out;
     out.reserve(points.size());
-    for (const auto& p : points) out.push_back(camera.project(p).image);
+    const auto project = camera.projector();
+    for (const auto& p : points) out.push_back(project(p).image);
     return out;
 }
 
@@ -33,8 +34,9 @@ void polyline3(Canvas& canvas, const OrbitCamera& camera, const std::vector<glm:
         else canvas.polyline(run, color, width);
         run.clear();
     };
+    const auto project = camera.projector();
     for (const auto& p : points) {
-        const auto q = camera.project(p);
+        const auto q = project(p);
         if (!q.visible) {
             flush();
             continue;
@@ -55,7 +57,8 @@ void draw_shaded_mesh(Canvas& canvas, const OrbitCamera& camera, const SurfaceTe
                       const std::vector<std::uint32_t>& triangles) {
     const Theme& th = canvas.theme();
     std::vector<OrbitCamera::Projected> proj(mesh.positions.size());
-    for (std::size_t k = 0; k < proj.size(); ++k) proj[k] = camera.project(mesh.positions[k]);
+    const auto project = camera.projector();
+    for (std::size_t k = 0; k < proj.size(); ++k) proj[k] = project(mesh.positions[k]);
     struct Tri {
         double depth;
         std::uint32_t first;
@@ -72,6 +75,7 @@ void draw_shaded_mesh(Canvas& canvas, const OrbitCamera& camera, const SurfaceTe
     const double grow = 0.5 / canvas.view().pixels_per_unit();
     // Above and to the left of the eye, so curvature shows as a gradient.
     const glm::dvec3 light = glm::normalize(-0.5 * camera.forward() + 0.8 * camera.up() - 0.6 * camera.right());
+    std::vector<glm::dvec2> corners(3);
     for (const Tri& tri : order) {
         const std::uint32_t i0 = triangles[tri.first], i1 = triangles[tri.first + 1], i2 = triangles[tri.first + 2];
         // The surface normals at the corners are unit and never NaN (the
@@ -85,7 +89,7 @@ void draw_shaded_mesh(Canvas& canvas, const OrbitCamera& camera, const SurfaceTe
         const ImU32 fill = shade(front ? th.series_color(0) : th.series_color(1), th.background, 0.3 + 0.7 * lambert);
         // Grown by half a pixel, so anti-aliased edges of neighbours overlap
         // instead of letting the background show through as seams.
-        std::vector<glm::dvec2> corners = {proj[i0].image, proj[i1].image, proj[i2].image};
+        corners = {proj[i0].image, proj[i1].image, proj[i2].image};
         const glm::dvec2 mid = (corners[0] + corners[1] + corners[2]) / 3.0;
         for (auto& q : corners) {
             const double len = glm::length(q - mid);
