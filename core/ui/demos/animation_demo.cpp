@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "state/scenes/animation.hpp"
+#include "state/scenes/key_timeline.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
@@ -74,14 +75,12 @@ public:
         doc_.scene.keys = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
         doc_.time = 3.0;
         declare_handles({{"K", "keyframe", {}}});
-        add_control({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1,
-                     {"Linear", "Catmull-Rom", "Natural"}, "How the path runs through the keys.", 'i'},
-                    [this] { return double(doc_.scene.interpolation); },
-                    [this](double v) { doc_.scene.interpolation = anim::Interpolation(int(v)); });
+        bind({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1, {"Linear", "Catmull-Rom", "Natural"},
+              "How the path runs through the keys.", 'i'}, doc_.scene.interpolation);
         add_control({"timing", "Timing u(t)", ControlKind::choice, 0, 3, 1, {"Uniform u", "Arc length", "Ease", "Key times"},
                      "When the particle is where on the path; key times start from the times in use.", 't'},
                     [this] { return double(doc_.scene.timing); },
-                    [this](double v) { set_timing(anim::Timing(int(v))); })
+                    [this](double v) { state::switch_timing(doc_.scene, Timing(int(v)), times_in_use()); })
             .check = [this](double v) { return anim::Timing(int(v)) == Timing::KeyTimes ? can_time_keys() : Result<void>{}; };
         ControlSpec time{"time", "time", ControlKind::slider, 0, 6, 0.05, {}, "Seconds since the start."};
         time.format = "%.2f s";
@@ -89,8 +88,10 @@ public:
         ControlSpec duration{"duration", "duration", ControlKind::slider, state::limits::kMinDuration,
                              state::limits::kMaxDuration, 0.5, {}, "Seconds for the whole motion; the time keeps its fraction."};
         duration.format = "%.1f s";
-        add_control(duration, [this] { return doc_.scene.duration; },
-                    [this](double v) { set_duration(v); });
+        add_control(duration, [this] { return doc_.scene.duration; }, [this](double v) {
+            if (!state::change_duration(doc_, v))
+                notice_.show("At this duration two keys would be closer in time than the format allows: timed uniformly again.");
+        });
         add_button("delete", "Delete key", "Deletes the selected (else the last) key.", 'x',
                    [this] { return doc_.scene.keys.size() > 2; }, [this] { delete_key(); });
         const auto timed = [this] { return built().motion.has_value(); };
@@ -145,9 +146,10 @@ public:
         EditorOptions opts;
         opts.min_points = 2;
         const EditEvents ev = editor_.update(canvas, doc_.scene.keys, opts);
-        if (ev.added >= 0) key_added(std::size_t(ev.added));
+        if (ev.added >= 0 && !state::key_inserted(doc_.scene, std::size_t(ev.added)))
+            notice_.show("No room on the timeline for the new key: the keys are timed uniformly again.");
         if (ev.deleted >= 0) {
-            key_deleted(std::size_t(ev.deleted));
+            state::key_erased(doc_.scene, std::size_t(ev.deleted));
             editor_.select(-1);
         }
         clamp_parameter();
@@ -206,7 +208,6 @@ public:
 private:
     Result<AnimationDoc> read(const state::Json& fields) const override { return state::read_animation(fields); }
     state::Json write(const AnimationDoc& doc) const override { return state::write_animation(doc); }
-    void loaded() override { editor_.select(-1); }
 
     const Built& built() const { return built_.get(doc_.scene, build); }
 
@@ -215,11 +216,12 @@ private:
         const int sel = editor_.selected();
         const std::size_t k = sel >= 0 ? std::size_t(sel) : keys.size() - 1;
         keys.erase(keys.begin() + static_cast<std::ptrdiff_t>(k));
-        key_deleted(k);
+        state::key_erased(doc_.scene, k);
         editor_.select(-1);
     }
 
     // [SECTION] key times: each key's own time, moved on the timeline
+    // (the rules are values in state/scenes/key_timeline.hpp)
 
     void declare_key_time() {
         ControlSpec spec{"key_time", "key time", ControlKind::number, 0, state::limits::kMaxDuration, kKeyTimeStep, {},
@@ -227,7 +229,10 @@ private:
         spec.format = "%.2f s";
         Control& c = add_control(spec, [this] { return selected_key_time(); }, [this](double v) { set_key_time(v); });
         c.enabled = [this] { return selected_key() >= 0 && built().motion.has_value(); };
-        c.range = [this] { return key_time_range(); };
+        c.range = [this] {
+            const auto r = state::key_time_range(times_in_use(), std::size_t(selected_key()), doc_.scene.duration);
+            return ControlRange{r.min, r.max};
+        };
         c.check = [this](double v) { return check_key_time(v); };
         add_command(',', "move the selected key earlier", [this] { nudge_key_time(-kKeyTimeStep); });
         add_command('.', "move the selected key later", [this] { nudge_key_time(+kKeyTimeStep); });
@@ -238,11 +243,10 @@ private:
         return k >= 0 && k < static_cast<int>(doc_.scene.keys.size()) ? k : -1;
     }
     double selected_key_time() const {
-        const auto& m = built().motion;
-        return m && selected_key() >= 0 ? m->key_time(std::size_t(selected_key())) : 0.0;
+        const std::vector<double> t = times_in_use();
+        return selected_key() >= 0 && !t.empty() ? t[std::size_t(selected_key())] : 0.0;
     }
-
-    // The times in use, as the scene's own key times would hold them.
+    // When the particle passes each key now (nothing without a motion).
     std::vector<double> times_in_use() const {
         std::vector<double> t;
         if (const auto& m = built().motion)
@@ -253,85 +257,30 @@ private:
         if (!built().motion) return make_error("the path cannot be built, so its keys have no times");
         return state::check_key_times(times_in_use(), doc_.scene.keys.size(), doc_.scene.duration);
     }
-    void set_timing(Timing timing) {
-        if (timing == Timing::KeyTimes) {
-            if (doc_.scene.timing != Timing::KeyTimes && can_time_keys()) doc_.scene.key_times = times_in_use();
-            else if (doc_.scene.timing != Timing::KeyTimes) return;
-        } else {
-            doc_.scene.key_times.clear();
-        }
-        doc_.scene.timing = timing;
-    }
-
-    // The selected key's time stays kMinKeyTimeGap from its neighbours' and within the duration.
-    ControlRange key_time_range() const {
-        const std::vector<double> t = times_in_use();
-        const auto k = std::size_t(selected_key());
-        if (selected_key() < 0 || k >= t.size()) return {0.0, doc_.scene.duration};
-        const double gap = state::limits::kMinKeyTimeGap;
-        return {k > 0 ? t[k - 1] + gap : 0.0, k + 1 < t.size() ? t[k + 1] - gap : doc_.scene.duration};
-    }
     Result<void> check_key_time(double v) const {
         if (selected_key() < 0) return make_error("select a key first");
-        std::vector<double> t = times_in_use();
-        t[std::size_t(selected_key())] = v;
-        return state::check_key_times(t, doc_.scene.keys.size(), doc_.scene.duration);
+        return state::check_moved_key(times_in_use(), std::size_t(selected_key()), v, doc_.scene);
     }
     void set_key_time(double v) {
         if (!check_key_time(v)) return;
-        set_timing(Timing::KeyTimes);
-        doc_.scene.key_times[std::size_t(selected_key())] = v;
+        state::switch_timing(doc_.scene, Timing::KeyTimes, times_in_use());
+        if (doc_.scene.timing == Timing::KeyTimes) doc_.scene.key_times[std::size_t(selected_key())] = v;
     }
-    // A step along the timeline, stopped at the neighbours' times.
     void nudge_key_time(double step) {
         if (selected_key() < 0) return notice_.show("Select a key first ([ ] or { }), then , and . move its time.");
         if (Result<void> ok = can_time_keys(); !ok) return notice_.show("These keys cannot take times of their own: " + ok.error() + ".");
-        const ControlRange r = key_time_range();
-        const double now = selected_key_time();
-        const double to = std::clamp(now + step, r.min, r.max);
-        if (to == now) return notice_.show("K" + std::to_string(selected_key()) + " is as " + (step < 0 ? "early" : "late") +
-                                           " as its neighbours and the duration allow.");
+        const double to = state::stepped_key_time(times_in_use(), std::size_t(selected_key()), doc_.scene.duration, step);
+        if (to == selected_key_time())
+            return notice_.show("K" + std::to_string(selected_key()) + " is as " + (step < 0 ? "early" : "late") +
+                                " as its neighbours and the duration allow.");
         set_key_time(to);
     }
-
-    // A key added at index k gets the time halfway between its neighbours'
-    // (after the last: halfway to the end), if there is room for it.
-    void key_added(std::size_t k) {
-        if (doc_.scene.timing != Timing::KeyTimes) return;
-        std::vector<double>& t = doc_.scene.key_times;
-        const double lo = k > 0 ? t[k - 1] : 0.0, hi = k < t.size() ? t[k] : doc_.scene.duration;
-        t.insert(t.begin() + static_cast<std::ptrdiff_t>(k), 0.5 * (lo + hi));
-        if (state::check_key_times(t, doc_.scene.keys.size(), doc_.scene.duration)) return;
-        set_timing(Timing::Uniform);
-        notice_.show("No room on the timeline for the new key: the keys are timed uniformly again.");
-    }
-    void key_deleted(std::size_t k) {
-        std::vector<double>& t = doc_.scene.key_times;
-        if (doc_.scene.timing == Timing::KeyTimes && k < t.size()) t.erase(t.begin() + static_cast<std::ptrdiff_t>(k));
-    }
-    // The time keeps its fraction of the duration, and so do the key times,
-    // unless that brings two keys closer than the format allows.
-    void set_duration(double v) {
-        const double old = doc_.scene.duration, fraction = doc_.time / old;
-        doc_.scene.duration = std::clamp(v, state::limits::kMinDuration, state::limits::kMaxDuration);
-        doc_.time = fraction * doc_.scene.duration;
-        if (doc_.scene.timing != Timing::KeyTimes) return;
-        for (double& t : doc_.scene.key_times) t = std::min(t / old * doc_.scene.duration, doc_.scene.duration);
-        if (state::check_key_times(doc_.scene.key_times, doc_.scene.keys.size(), doc_.scene.duration)) return;
-        set_timing(Timing::Uniform);
-        notice_.show("At this duration two keys would be closer in time than the format allows: timed uniformly again.");
-    }
-
-    // The timeline's keys in time order: the nearest one before (after) the time now.
     void go_to_key(int direction) {
-        const auto& m = built().motion;
-        const int n = static_cast<int>(doc_.scene.keys.size());
-        for (int k = direction > 0 ? 0 : n - 1; m && k >= 0 && k < n; k += direction)
-            if (direction * (m->key_time(std::size_t(k)) - doc_.time) > 1e-9) {
-                editor_.select(k);
-                doc_.time = m->key_time(std::size_t(k));
-                return;
-            }
+        const std::vector<double> t = times_in_use();
+        if (const auto k = state::next_key(t, doc_.time, direction)) {
+            editor_.select(static_cast<int>(*k));
+            doc_.time = t[*k];
+        }
     }
 
     // The keys as handles, each named with the time the particle passes it.
@@ -369,7 +318,6 @@ private:
         }
     }
 
-    PointEditor editor_;
     mutable Cached<AnimationScene, Built> built_;
     TimedNotice notice_;
 };
