@@ -1,6 +1,7 @@
 #include "bspline.hpp"
 
 #include "math/nurbs.hpp"
+#include "state/scenes/knot_edits.hpp"
 
 namespace splinelab::state {
 namespace {
@@ -67,10 +68,7 @@ Result<PiecewiseCurve<P>> build_piecewise(const BSplineScene<P>& s) {
     if (s.rational) {
         if constexpr (P::length() == 2) {
             if (s.closed) return make_error("closed NURBS curves are not supported; use open-uniform or custom knots");
-            SPLINELAB_TRY(kv, s.knot_mode == KnotMode::Custom
-                                  ? KnotVector::from_values(s.knots, s.degree, s.points.size())
-                              : s.knot_mode == KnotMode::Uniform ? KnotVector::uniform(s.degree, s.points.size())
-                                                                 : KnotVector::open_uniform(s.degree, s.points.size()));
+            SPLINELAB_TRY(kv, scene_knots(s));
             SPLINELAB_TRY(curve, NurbsCurve<P>::create(s.points, s.weights, kv));
             return piecewise_from(curve);
         } else {

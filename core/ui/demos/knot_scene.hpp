@@ -1,8 +1,7 @@
-// What the B-spline and NURBS demos compute from a KnotScene beside the knot
-// editor widget (ui/knot_editor.hpp): the knot vectors of the three knot
-// modes, custom knots that follow a new point count or degree, Boehm
-// insertion into the scene, the points' names and labels, and span-by-span
-// screen-adaptive sampling of the curve.
+// What the B-spline and NURBS demos draw from a KnotScene beside the knot
+// editor widget (ui/knot_editor.hpp): the points' names and labels, and
+// span-by-span screen-adaptive sampling of the curve. The knot vectors,
+// Boehm insertion and adapted custom knots are values of the state layer.
 #pragma once
 
 #include <cstddef>
@@ -14,27 +13,15 @@
 
 #include "math/knots.hpp"
 #include "state/curve_scene.hpp"
+#include "state/scenes/knot_edits.hpp"
 #include "ui/canvas.hpp"
 
 namespace splinelab::ui {
 
-// [SECTION] knot vectors
-
-// The knots the scene's mode gives for its points (closed: the periodic
-// uniform knots of the wrapped points), or the reason there are none.
-Result<KnotVector> scene_knots(const state::BSplineScene<glm::dvec2>& scene);
-
-// Boehm insertion of u: one more control point (and weight), the same curve.
-// A NURBS scene inserts in homogeneous coordinates (w P, w), where it is a
-// plain B-spline. The result has custom knots; closed scenes are refused.
-Result<state::BSplineScene<glm::dvec2>> insert_scene_knot(const state::BSplineScene<glm::dvec2>& scene, double u);
-
-// Knots for n points of degree p that keep what they can of `old` (a valid
-// vector of degree old_p): the same domain, the interior knots (multiplicity
-// capped at p), clamped ends; interior knots are added in the middle of the
-// longest span or removed from the densest place until the count fits.
-// Empty when n < p + 1.
-std::vector<double> adapt_custom_knots(const std::vector<double>& old, int old_p, int p, std::size_t n);
+// The knot computations live in the state layer (state/scenes/knot_edits.hpp).
+using state::adapt_custom_knots;
+using state::insert_scene_knot;
+using state::scene_knots;
 
 // [SECTION] points
 
