@@ -4,14 +4,13 @@
 // key's own time, moved on the timeline) says when.
 // Speed and acceleration over time show what each choice does to the motion.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 #include <imgui.h>
 
 #include "state/scenes/animation.hpp"
 #include "state/scenes/key_timeline.hpp"
-#include "ui/function_plot.hpp"
+#include "ui/demos/motion_drawing.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
@@ -31,13 +30,14 @@ constexpr int kPlotSamples = 240;
 constexpr double kKeyTimeStep = 0.05;  // seconds per , or . (the time slider's step)
 using anim::Timing;
 
-// What is built from the scene: the timed motion, its table and the
-// equal-time ticks; or why there is none.
+// What is built from the scene: the timed motion, its table, the
+// equal-time ticks and when the particle passes each key; or why there is none.
 struct Built {
     std::optional<KeyframeMotion> motion;
     std::string error;
     MotionTable table;
     std::vector<glm::dvec2> ticks;
+    std::vector<double> key_times;  // the times in use, as the scene's own key times would hold them
 };
 
 Built build(const AnimationScene& s) {
@@ -51,22 +51,8 @@ Built build(const AnimationScene& s) {
     b.table = anim::tabulate_motion(*b.motion, kPlotSamples);
     const int n = std::clamp(4 * static_cast<int>(b.motion->segments()), 12, 160);
     for (int k = 0; k <= n; ++k) b.ticks.push_back(b.motion->position(s.duration * k / n));
+    for (std::size_t i = 0; i < s.keys.size(); ++i) b.key_times.push_back(b.motion->key_time(i));
     return b;
-}
-
-// One plot of a quantity over the motion's time, from the table's samples.
-void plot_over_time(const char* title, const MotionTable& table, double T, double now, double y_max,
-                    glm::dvec2 anim::MotionSample::*field, const Canvas& canvas) {
-    const int count = static_cast<int>(table.samples.size()) - 1;
-    // x over [0, T], y over [0, y_max], one function, the marker at `now` without its values.
-    const PlotSpec spec{title, 0.0, T, 0.0, y_max, 1, count, now, false, -1};
-    function_plot(
-        spec,
-        [&](int, double x) {
-            const int k = std::clamp(static_cast<int>(std::lround(x / T * count)), 0, count);
-            return glm::length(table.samples[std::size_t(k)].*field);
-        },
-        canvas.theme(), canvas.ui_scale(), 110.0f * canvas.ui_scale());
 }
 
 class AnimationDemo final : public SceneDemo<AnimationDoc> {
@@ -106,39 +92,16 @@ public:
         ImGui::TextDisabled("Double-click: add, right-click: delete");
         const Built& b = built();
         if (!b.motion) return;
-        const KeyframeMotion& m = *b.motion;
-        const MotionTable& table = b.table;
-        const auto now = m.exact_at(doc_.time);
-        ImGui::Text("u = %.3f of %d segments, path length %.2f", now.u, static_cast<int>(m.segments()), m.length());
-        if (m.timing() != doc_.scene.timing) ImGui::TextDisabled("The path has no length: timing falls back to uniform.");
-        const double T = doc_.scene.duration;
-        plot_over_time("Speed |v(t)| over time", table, T, doc_.time, std::max(table.max_speed * 1.2, 1e-9),
-                       &anim::MotionSample::velocity, canvas);
-        ImGui::Text("|v| = %.3f units/s   (0 .. %.3f)", glm::length(now.velocity), table.max_speed);
-        plot_over_time("Acceleration |a(t)|, exact (chain rule)", table, T, doc_.time, table.acceleration_scale * 1.25,
-                       &anim::MotionSample::acceleration, canvas);
-        ImGui::Text("|a| = %.3f units/s²", glm::length(now.acceleration));
-        if (table.velocity_jumps) {
-            ImGui::PushTextWrapPos(0.0f);
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker), "%s",
-                               m.timing() == Timing::KeyTimes
-                                   ? "Key times give each segment its own rate u̇ = 1/(tᵢ₊₁ − tᵢ), so the velocity "
-                                     "jumps at a key where the rate changes (or at a corner): there a is an impulse, "
-                                     "which no plot can draw."
-                                   : "The velocity jumps at a corner key: there a is an impulse, which no plot can "
-                                     "draw. Measured frame by frame, |a| ≈ |Δv|/Δt grows without bound as Δt → 0.");
-            ImGui::PopTextWrapPos();
-        }
+        motion::motion_plots(canvas, *b.motion, b.table, doc_.time, doc_.scene.timing);
     }
 
     // When the particle passes each key.
     std::vector<ResultTable> tables() const override {
         ResultTable t{"keys", "Keys and when the particle passes them", {"Key", "x", "y", "time"}, {}};
-        const auto& motion = built_.get(doc_.scene, build).motion;
+        const std::vector<double>& times = times_in_use();
         for (std::size_t i = 0; i < doc_.scene.keys.size(); ++i)
             t.rows.push_back({"K" + std::to_string(i), format_cell(doc_.scene.keys[i].x, "%.2f"),
-                              format_cell(doc_.scene.keys[i].y, "%.2f"),
-                              motion ? format_cell(motion->key_time(i), "%.2f s") : "–"});
+                              format_cell(doc_.scene.keys[i].y, "%.2f"), times.empty() ? "–" : format_cell(times[i], "%.2f s")});
         return {t};
     }
 
@@ -159,34 +122,21 @@ public:
         const float s = canvas.ui_scale();
         if (!b.motion) {
             canvas.notice("This path cannot be built: " + b.error);
-            draw_keys(canvas, nullptr);
+            draw_keys(canvas);
             return;
         }
         const KeyframeMotion& m = *b.motion;
-        const auto& path = m.path();
         const int samples =
             std::max(samples_for_polygon(canvas.view(), doc_.scene.keys) * 2, 16 * static_cast<int>(m.segments()));
-        canvas.polyline(sample_curve([&](double u) { return path.position(u); }, path.begin(), path.end(),
-                                     std::min(samples, 16384)),
-                        th.curve, 2.5f * s);
+        motion::draw_path(canvas, m, th.curve, 2.5f * s, std::min(samples, 16384));
         if (ov[ticks])
             for (const auto& p : b.ticks) canvas.point(p, 2.5f * s, th.polygon, th.background);
-        if (ov[trail]) draw_trail(canvas, b.table);
-        draw_keys(canvas, &m);
-
+        if (ov[trail]) motion::draw_trail(canvas, b.table, doc_.time, doc_.scene.duration);
+        draw_keys(canvas);
         const auto now = m.exact_at(doc_.time);
-        // Arrows at a fixed scale for the whole motion: the fastest moment
-        // (or the largest acceleration) is 110 pixels long.
-        const double ppu = canvas.view().pixels_per_unit();
-        const auto vector_arrow = [&](glm::dvec2 value, double largest, ImU32 color, const char* name) {
-            if (!(largest > 0.0)) return;
-            const glm::dvec2 d = value * (110.0 * s / ppu / largest);
-            if (!(glm::length(d) * ppu > 2.0)) return;
-            canvas.arrow(now.position, now.position + d, color, 2.5f * s);
-            canvas.label(now.position + d, name, color);
-        };
-        if (ov[velocity]) vector_arrow(now.velocity, b.table.max_speed, th.tangent, "v");
-        if (ov[acceleration]) vector_arrow(now.acceleration, b.table.acceleration_scale, th.series_color(3), "a");
+        if (ov[velocity]) motion::draw_vector(canvas, now.position, now.velocity, b.table.max_speed, th.tangent, "v");
+        if (ov[acceleration])
+            motion::draw_vector(canvas, now.position, now.acceleration, b.table.acceleration_scale, th.series_color(3), "a");
         canvas.point(now.position, 9.0f * s, th.marker, th.point_outline);
         if (m.length() <= 0.0)
             canvas.notice("All keys sit at the same spot, so the particle has nowhere to go. Drag a key away.");
@@ -243,16 +193,10 @@ private:
         return k >= 0 && k < static_cast<int>(doc_.scene.keys.size()) ? k : -1;
     }
     double selected_key_time() const {
-        const std::vector<double> t = times_in_use();
+        const std::vector<double>& t = times_in_use();
         return selected_key() >= 0 && !t.empty() ? t[std::size_t(selected_key())] : 0.0;
     }
-    // When the particle passes each key now (nothing without a motion).
-    std::vector<double> times_in_use() const {
-        std::vector<double> t;
-        if (const auto& m = built().motion)
-            for (std::size_t i = 0; i < doc_.scene.keys.size(); ++i) t.push_back(m->key_time(i));
-        return t;
-    }
+    const std::vector<double>& times_in_use() const { return built().key_times; }
     Result<void> can_time_keys() const {
         if (!built().motion) return make_error("the path cannot be built, so its keys have no times");
         return state::check_key_times(times_in_use(), doc_.scene.keys.size(), doc_.scene.duration);
@@ -276,7 +220,7 @@ private:
         set_key_time(to);
     }
     void go_to_key(int direction) {
-        const std::vector<double> t = times_in_use();
+        const std::vector<double>& t = times_in_use();
         if (const auto k = state::next_key(t, doc_.time, direction)) {
             editor_.select(static_cast<int>(*k));
             doc_.time = t[*k];
@@ -284,11 +228,12 @@ private:
     }
 
     // The keys as handles, each named with the time the particle passes it.
-    void draw_keys(Canvas& canvas, const KeyframeMotion* motion) {
+    void draw_keys(Canvas& canvas) {
         const auto& keys = doc_.scene.keys;
+        const std::vector<double>& times = times_in_use();
         for (std::size_t i = 0; i < keys.size(); ++i) {
             char buf[48];
-            if (motion) std::snprintf(buf, sizeof buf, "K%zu  %.2f s", i, motion->key_time(i));
+            if (!times.empty()) std::snprintf(buf, sizeof buf, "K%zu  %.2f s", i, times[i]);
             else std::snprintf(buf, sizeof buf, "K%zu", i);
             // Near the right edge the label goes to the left of its key.
             const float width = ImGui::CalcTextSize(buf).x / canvas.ui_scale();
@@ -296,25 +241,6 @@ private:
                               canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
             draw_handle(canvas, keys[i], handle_state(editor_, static_cast<int>(i)), buf,
                         {flip ? -8.0 - width : 8.0, -8.0});
-        }
-    }
-
-    // The last fifth of the duration, fading out towards the past.
-    void draw_trail(Canvas& canvas, const MotionTable& table) {
-        const auto& samples = table.samples;
-        const int count = static_cast<int>(samples.size()) - 1;
-        const int now = std::clamp(static_cast<int>(std::floor(doc_.time / doc_.scene.duration * count)), 0, count);
-        const int first = std::max(0, now - count / 5);
-        constexpr int kChunks = 6;
-        const ImVec4 base = ImGui::ColorConvertU32ToFloat4(canvas.theme().marker);
-        const int span = now - first;
-        for (int c = 0; c < kChunks && span > 0; ++c) {
-            const int a = first + span * c / kChunks, b = first + span * (c + 1) / kChunks;
-            std::vector<glm::dvec2> pts;
-            for (int k = a; k <= b; ++k) pts.push_back(samples[std::size_t(k)].position);
-            ImVec4 col = base;
-            col.w = 0.15f + 0.7f * float(c + 1) / float(kChunks);
-            canvas.polyline(pts, ImGui::ColorConvertFloat4ToU32(col), 5.0f * canvas.ui_scale());
         }
     }
 

@@ -9,7 +9,7 @@
 #include "state/scenes/inverse_kinematics.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
-#include "ui/tessellate.hpp"
+#include "ui/demos/motion_drawing.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -98,8 +98,7 @@ public:
         const auto joints = forward_kinematics(c, state::to_radians(s.angles));
         if (ov[reach]) canvas.dashed_polyline(arc_points(s.base, chain_reach(c), 0, 2 * kPi), th.polygon, 1.5f * px, 6.0f * px);
         if (ov[path] && s.animation == IkAnimation::goal_path && motion)
-            canvas.polyline(sample_curve([&](double u) { return motion->path().position(u); }, motion->path().begin(),
-                                         motion->path().end(), 400), th.series_color(2), 2.0f * px);
+            motion::draw_path(canvas, *motion, th.series_color(2), 2.0f * px, 400);
         if (ov[path] && s.animation == IkAnimation::keyed_angles) draw_keyed_poses(canvas, c, s.poses, doc_.duration);
         const std::vector<double> rad = state::to_radians(s.angles);
         if (ov[limits]) draw_joint_limits(canvas, c, rad, joints);
