@@ -1,5 +1,6 @@
 #include "forward_difference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -133,5 +134,26 @@ template Result<std::vector<glm::dvec2>> forward_difference_points(const CubicPo
 template Result<std::vector<glm::dvec3>> forward_difference_points(const CubicPowerBasis<glm::dvec3>&, std::size_t);
 template Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<glm::dvec2>&, std::size_t);
 template Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<glm::dvec3>&, std::size_t);
+
+Result<ForwardDifferenceWalk> record_forward_difference_walk(const CubicPowerBasis<glm::dvec2>& cubic, std::size_t steps,
+                                                             Precision precision) {
+    auto created = PrecisionForwardDifferencer::create(cubic, steps, precision);
+    if (!created) return created.failure();
+    PrecisionForwardDifferencer fd = std::move(created).value();
+    ForwardDifferenceWalk w;
+    w.samples.reserve(steps + 1);
+    for (;;) {
+        ForwardDifferenceSample s{fd.point(), fd.first_difference(), fd.second_difference(), fd.third_difference(),
+                                  cubic.evaluate(fd.t()), 0.0, 0.0};
+        s.error = glm::length(s.point - s.direct);
+        s.horner_error = glm::length(evaluate_horner(cubic, fd.t(), precision) - s.direct);
+        w.max_error = std::max(w.max_error, s.error);
+        w.max_horner_error = std::max(w.max_horner_error, s.horner_error);
+        w.samples.push_back(s);
+        if (fd.done()) break;
+        fd.step();
+    }
+    return w;
+}
 
 }  // namespace splinelab

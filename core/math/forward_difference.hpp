@@ -127,4 +127,20 @@ private:
 // single-precision walk.
 glm::dvec2 evaluate_horner(const CubicPowerBasis<glm::dvec2>& cubic, double t, Precision precision);
 
+// Every step of a walk in the given precision, recorded beside the reference
+// (Horner in double): what the forward-differencing demo steps through and plots.
+struct ForwardDifferenceSample {
+    glm::dvec2 point;       // p_k by forward differences
+    glm::dvec2 d1, d2, d3;  // the differences the next step adds
+    glm::dvec2 direct;      // p(t_k) by Horner in double: the reference
+    double error;           // |p_k - p(t_k)|
+    double horner_error;    // |Horner in the walk's precision - p(t_k)|
+};
+struct ForwardDifferenceWalk {
+    std::vector<ForwardDifferenceSample> samples;  // steps + 1 of them
+    double max_error = 0.0, max_horner_error = 0.0;
+};
+Result<ForwardDifferenceWalk> record_forward_difference_walk(const CubicPowerBasis<glm::dvec2>& cubic, std::size_t steps,
+                                                             Precision precision);
+
 }  // namespace splinelab

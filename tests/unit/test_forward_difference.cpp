@@ -137,3 +137,22 @@ TEST_CASE("single precision drifts far more than double, and more than float Hor
     CHECK(!PrecisionForwardDifferencer::create(huge, 4, Precision::Float));
     CHECK(PrecisionForwardDifferencer::create(huge, 4, Precision::Double));
 }
+
+TEST_CASE("a recorded walk: one sample per step, exact on dyadic steps, drifting more in float") {
+    // Third differences of p(t) = a t^3 + ... are 6 a h^3: constant, as the walk adds them.
+    const CubicPowerBasis<glm::dvec2> cubic{{5, -3}, {7, -2}, {3, 1}, {-1, 4}};
+    const auto exact = record_forward_difference_walk(cubic, 16, Precision::Double).value();
+    REQUIRE(exact.samples.size() == 17);
+    for (std::size_t k = 0; k <= 16; ++k) {
+        CHECK(exact.samples[k].direct == cubic.evaluate(double(k) / 16.0));
+        CHECK(exact.samples[k].error == 0.0);
+    }
+    CHECK(exact.samples[3].d3 == 6.0 * cubic.a / (16.0 * 16.0 * 16.0));
+    CHECK(exact.max_error == 0.0);
+    // With 1000 steps of h = 1/1000 float additions round; double ones (almost) do not.
+    const auto in_double = record_forward_difference_walk(cubic, 1000, Precision::Double).value();
+    const auto in_float = record_forward_difference_walk(cubic, 1000, Precision::Float).value();
+    CHECK(in_float.max_error > 1000.0 * in_double.max_error);
+    CHECK(in_float.max_horner_error > 0.0);
+    CHECK_FALSE(record_forward_difference_walk(cubic, 0, Precision::Double).ok());
+}

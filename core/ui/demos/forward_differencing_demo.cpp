@@ -29,45 +29,17 @@ constexpr int kMaxSteps = state::limits::kMaxForwardSteps;
 
 enum Overlay : std::size_t { polygon, exact, differences, error_vector };
 
-// One recorded step of the walk.
-struct Sample {
-    glm::dvec2 point;          // p_k by forward differences
-    glm::dvec2 d1, d2, d3;     // the differences the next step adds
-    glm::dvec2 direct;         // p(t_k) by Horner in double: the reference
-    double error;              // |p_k - p(t_k)|
-    double horner_error;       // |Horner in the walk's precision - p(t_k)|
-};
-
-struct Walk {
-    std::vector<Sample> samples;
-    std::string error;  // why there is no walk
-    double max_error = 0.0, max_horner_error = 0.0;
+using Sample = ForwardDifferenceSample;
+// The walk the document determines, or (no samples) why there is none.
+struct Walk : ForwardDifferenceWalk {
+    std::string error;
 };
 using WalkInput = std::tuple<ControlPolygon, int, Precision>;
 
 Walk compute_walk(const WalkInput& input) {
     const auto& [control, steps, precision] = input;
-    Walk w;
-    const Cubic cubic = Cubic::from_bezier(control);
-    auto created = PrecisionForwardDifferencer::create(cubic, std::size_t(steps), precision);
-    if (!created) {
-        w.error = created.error();
-        return w;
-    }
-    PrecisionForwardDifferencer fd = std::move(created).value();
-    w.samples.reserve(std::size_t(steps) + 1);
-    for (;;) {
-        Sample s{fd.point(), fd.first_difference(), fd.second_difference(), fd.third_difference(),
-                 cubic.evaluate(fd.t()), 0.0, 0.0};
-        s.error = glm::length(s.point - s.direct);
-        s.horner_error = glm::length(evaluate_horner(cubic, fd.t(), precision) - s.direct);
-        w.max_error = std::max(w.max_error, s.error);
-        w.max_horner_error = std::max(w.max_horner_error, s.horner_error);
-        w.samples.push_back(s);
-        if (fd.done()) break;
-        fd.step();
-    }
-    return w;
+    auto w = record_forward_difference_walk(Cubic::from_bezier(control), std::size_t(steps), precision);
+    return w ? Walk{std::move(w).value(), {}} : Walk{{}, w.error()};
 }
 
 // A power of ten that brings `length` to about `target` (for magnified error vectors).
