@@ -169,6 +169,25 @@ std::vector<std::array<P, 4>> HermiteSpline<P>::to_bezier_segments() const {
     return out;
 }
 
+std::optional<glm::dvec2> segment_self_crossing(const CubicHermite<glm::dvec2>& seg) {
+    using P = glm::dvec2;
+    constexpr int k = 40;
+    P s[k + 1];
+    for (int i = 0; i <= k; ++i) s[i] = seg.evaluate(double(i) / k);
+    const auto cross = [](P x, P y) { return x.x * y.y - x.y * y.x; };
+    // Edges i and j (not neighbours) cross properly where both edge parameters lie in (0, 1).
+    for (int i = 0; i < k; ++i)
+        for (int j = i + 2; j < k; ++j) {
+            const P r = s[i + 1] - s[i], q = s[j + 1] - s[j], w = s[j] - s[i];
+            const double den = cross(r, q);
+            if (std::abs(den) < 1e-300) continue;
+            const double t = cross(w, q) / den, u = cross(w, r) / den;
+            if (t <= 0.0 || t >= 1.0 || u <= 0.0 || u >= 1.0) continue;
+            return s[i] + t * r;
+        }
+    return std::nullopt;
+}
+
 template struct CubicHermite<glm::dvec2>;
 template struct CubicHermite<glm::dvec3>;
 template class HermiteSpline<glm::dvec2>;

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -118,6 +119,11 @@ private:
     std::vector<P> tangents_;
     std::vector<double> params_;
 };
+
+// Where a planar segment crosses itself (two edges of its polyline of 40
+// samples cross properly), if it does: the loop a large tangent ties into a
+// short chord. Sampled densely enough for a teaching figure, not a proof.
+std::optional<glm::dvec2> segment_self_crossing(const CubicHermite<glm::dvec2>& segment);
 
 extern template struct CubicHermite<glm::dvec2>;
 extern template struct CubicHermite<glm::dvec3>;

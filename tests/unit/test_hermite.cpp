@@ -189,3 +189,15 @@ TEST_CASE("invalid Hermite splines are rejected with a message") {
           "parameters must be strictly increasing: parameter[1] is not greater than parameter[0]");
     CHECK(S::from_tangents(two, two, {0.0, 1.0}).ok());
 }
+
+TEST_CASE("a segment's self-crossing: the loop of a Bezier polygon whose inner points swap sides") {
+    // b0 (0,0), b1 (2,1), b2 (-1,1), b3 (1,0): the curve runs right, back left and right again,
+    // crossing itself on the axis of symmetry x = 1/2 (the polygon is symmetric about it).
+    const auto looped = CubicHermite<glm::dvec2>::from_bezier({{{0, 0}, {2, 1}, {-1, 1}, {1, 0}}});
+    const auto at = segment_self_crossing(looped);
+    REQUIRE(at.has_value());
+    CHECK(at->x == doctest::Approx(0.5).epsilon(0.02));
+    // A convex arc and a straight segment do not cross themselves.
+    CHECK_FALSE(segment_self_crossing(CubicHermite<glm::dvec2>::from_bezier({{{0, 0}, {0, 1}, {1, 1}, {1, 0}}})));
+    CHECK_FALSE(segment_self_crossing(CubicHermite<glm::dvec2>{{0, 0}, {3, 0}, {1, 0}, {1, 0}}));
+}

@@ -3,7 +3,6 @@
 // tension s (1/2 is Catmull-Rom), the knot spacing alpha (uniform, centripetal,
 // chordal), the end modes and the exact Bezier form of every segment.
 #include <algorithm>
-#include <cmath>
 #include <iterator>
 
 #include <imgui.h>
@@ -25,27 +24,6 @@ enum Overlay : std::size_t { polygon, tangents, phantoms, bezier, loops };
 
 constexpr double kAlphas[] = {alpha_uniform, alpha_centripetal, alpha_chordal};
 
-// A segment that crosses itself (two edges of its sampled polyline cross
-// properly): the loop a large uniform tangent ties into a short chord.
-// Sampled densely enough for a teaching figure, not a proof.
-bool segment_loop(const CubicHermite<P>& seg, P& at) {
-    constexpr int k = 40;
-    P s[k + 1];
-    for (int i = 0; i <= k; ++i) s[i] = seg.evaluate(double(i) / k);
-    const auto cross = [](P x, P y) { return x.x * y.y - x.y * y.x; };
-    for (int i = 0; i < k; ++i)
-        for (int j = i + 2; j < k; ++j) {
-            const P r = s[i + 1] - s[i], q = s[j + 1] - s[j], w = s[j] - s[i];
-            const double den = cross(r, q);
-            if (std::abs(den) < 1e-300) continue;
-            const double t = cross(w, q) / den, u = cross(w, r) / den;
-            if (t <= 0.0 || t >= 1.0 || u <= 0.0 || u >= 1.0) continue;
-            at = s[i] + t * r;
-            return true;
-        }
-    return false;
-}
-
 struct Built {  // the spline, and where its segments cross themselves
     BuiltSpline curve;
     std::vector<P> loops;
@@ -55,7 +33,7 @@ Built build(const Scene& s) {
     Built b{built_spline(cardinal_spline(s.points, s.options)), {}};
     // A loop check per segment costs ~800 edge tests; skip it for huge inputs.
     for (std::size_t i = 0; b.curve.spline && b.curve.bezier.size() <= 400 && i < b.curve.bezier.size(); ++i)
-        if (P at; segment_loop(b.curve.spline->segment(i), at)) b.loops.push_back(at);
+        if (const auto at = segment_self_crossing(b.curve.spline->segment(i))) b.loops.push_back(*at);
     return b;
 }
 
