@@ -6,6 +6,8 @@
 // or menu the index of its option, a button is pressed by setting 1.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -17,6 +19,15 @@
 namespace splinelab::ui {
 
 enum class ControlKind { slider, integer, checkbox, choice, menu, button, number };
+
+// A choice or menu control's value for `value`: its index among the
+// `options` the control's choices name, or -1 (no option shown) for a value
+// set another way, such as an α between the named ones.
+template <class T, std::size_t N>
+int choice_index(const T (&options)[N], const T& value) {
+    const T* at = std::find(options, options + N, value);
+    return at == options + N ? -1 : static_cast<int>(at - options);
+}
 
 struct ControlSpec {
     std::string name;   // stable id, e.g. "degree": for the mirror, tests and docs

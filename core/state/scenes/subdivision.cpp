@@ -9,6 +9,12 @@ const std::vector<std::pair<const char*, SubdivisionScheme>> kSchemes = {
 
 }  // namespace
 
+void normalize_rule(SubdivisionRule& rule) {
+    if (rule.scheme == SubdivisionScheme::chaikin) rule.degree = 2;
+    else if (rule.scheme != SubdivisionScheme::lane_riesenfeld) rule.degree = 3;
+    if (rule.scheme != SubdivisionScheme::four_point) rule.tension = 1.0 / 16.0;
+}
+
 template <class P>
 Result<SubdivisionScene<P>> parse_subdivision(const Json& d) {
     SubdivisionScene<P> s;

@@ -20,6 +20,10 @@ struct SubdivisionScene {
     bool closed = true;
 };
 
+// Degree and tension only mean something for their own scheme; fixing the
+// others at their defaults keeps save -> load -> save identical.
+void normalize_rule(SubdivisionRule& rule);
+
 inline const std::vector<std::string> kSubdivisionFields = {"points", "scheme", "degree", "tension", "levels", "closed"};
 
 template <class P>

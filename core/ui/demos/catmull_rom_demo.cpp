@@ -2,8 +2,6 @@
 // the neighbours, m_i = 2s (p_(i+1) - p_(i-1)) / (t_(i+1) - t_(i-1)), with the
 // tension s (1/2 is Catmull-Rom), the knot spacing alpha (uniform, centripetal,
 // chordal), the end modes and the exact Bezier form of every segment.
-#include <algorithm>
-#include <iterator>
 
 #include <imgui.h>
 
@@ -49,10 +47,7 @@ public:
         add_button("catmull-rom", "s = ½", "Back to Catmull-Rom.", 0, {}, [&o] { o.tension = 0.5; });
         add_control({"spacing", "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α", ControlKind::choice, 0, 1, 0,
                      {"uniform", "centripetal", "chordal"}, "α = 0, ½ or 1.", 'k'},
-                    [&o] {  // -1: an α between the named ones
-                        const auto at = std::find(std::begin(kAlphas), std::end(kAlphas), o.alpha);
-                        return at == std::end(kAlphas) ? -1.0 : double(at - std::begin(kAlphas));
-                    },
+                    [&o] { return double(choice_index(kAlphas, o.alpha)); },
                     [&o](double v) { o.alpha = kAlphas[static_cast<int>(v)]; });
         bind({"alpha", "α", ControlKind::slider, 0, 1, 0.01, {}, "The knot spacing's exponent.", 0, "%.2f"}, o.alpha);
         add_control({"tangent_rule", "tangent rule", ControlKind::menu, 0, 1, 0, {"chord difference", "Barry-Goldman"},

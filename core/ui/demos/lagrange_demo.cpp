@@ -76,10 +76,7 @@ public:
         declare_handles({{"P", "data point", {}}});
         add_control({"nodes", "nodes tᵢ", ControlKind::menu, 0, 0, 0, {"Equispaced", "Chebyshev", "Chord length"},
                      "Where the parameters tᵢ of the points lie.", 'o'},
-                    [this] {
-                        const auto at = std::find(std::begin(kSpacings), std::end(kSpacings), doc_.scene.nodes);
-                        return doc_.scene.params.empty() ? double(at - std::begin(kSpacings)) : -1.0;
-                    },
+                    [this] { return doc_.scene.params.empty() ? double(choice_index(kSpacings, doc_.scene.nodes)) : -1.0; },
                     [this](double v) { set_spacing(kSpacings[std::size_t(v)]); });
         add_control({"samples", "samples of f", ControlKind::integer, 2, double(state::limits::kMaxRungeSamples), 1,
                      {}, "How many samples of Runge's function the polynomial interpolates."},

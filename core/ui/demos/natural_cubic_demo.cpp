@@ -33,12 +33,7 @@ constexpr EndCondition kConditions[] = {EndCondition::Natural, EndCondition::Cla
 constexpr const char* kConditionNames[] = {"natural", "clamped", "closed", "not-a-knot"};
 constexpr Parameterization kParameterizations[] = {Parameterization::Uniform, Parameterization::ChordLength};
 
-template <class T, std::size_t N>
-int index_of(const T (&options)[N], T value) {
-    return static_cast<int>(std::find(options, options + N, value) - options);
-}
-
-const char* boundary_name(EndCondition c) { return kConditionNames[index_of(kConditions, c)]; }
+const char* boundary_name(EndCondition c) { return kConditionNames[choice_index(kConditions, c)]; }
 
 Result<HermiteSpline2> build(const Scene& s) {
     if (!s.params.empty()) return natural_cubic_spline(s.points, s.params, s.ends);
@@ -59,12 +54,12 @@ public:
         add_control({"boundary", "Boundary condition", ControlKind::choice, 0, 1, 0,
                      {std::begin(kConditionNames), std::end(kConditionNames)},
                      "The two conditions a spline through the points still needs.", 'n'},
-                    [this] { return double(index_of(kConditions, doc_.ends.condition)); },
+                    [this] { return double(choice_index(kConditions, doc_.ends.condition)); },
                     [this](double v) { set_condition(kConditions[static_cast<int>(v)]); });
         add_control({"parameterization", "Parameterisation", ControlKind::choice, 0, 1, 0, {"uniform", "chord length"},
                      "Knot intervals of 1, or as long as the chords.", 'u'},
                     [this] {  // -1: explicit parameters from the state
-                        return doc_.params.empty() ? double(index_of(kParameterizations, doc_.parameterization)) : -1.0;
+                        return doc_.params.empty() ? double(choice_index(kParameterizations, doc_.parameterization)) : -1.0;
                     },
                     [this](double v) {
                         doc_.parameterization = kParameterizations[static_cast<int>(v)];

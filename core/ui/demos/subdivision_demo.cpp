@@ -32,14 +32,6 @@ constexpr double kStepSeconds = 0.9;
 // Edge and vertex points are marked up to this many; beyond, they would merge.
 constexpr std::size_t kMaxMarkedPoints = 4096;
 
-// Degree and tension only mean something for their own scheme; fixing the
-// others keeps save -> load -> save identical.
-void normalize_rule(SubdivisionRule& rule) {
-    if (rule.scheme == SubdivisionScheme::chaikin) rule.degree = 2;
-    else if (rule.scheme != SubdivisionScheme::lane_riesenfeld) rule.degree = 3;
-    if (rule.scheme != SubdivisionScheme::four_point) rule.tension = 1.0 / 16.0;
-}
-
 // Pink in both themes: apart from the control points, the polygons and the
 // edge/vertex colours.
 ImU32 limit_color(const Theme& th) { return th.series_color(th.dark ? 6 : 3); }
@@ -59,7 +51,7 @@ public:
                     [&r](double v) {
                         r.scheme = static_cast<SubdivisionScheme>(static_cast<int>(v));
                         if (r.scheme == SubdivisionScheme::lane_riesenfeld) r.degree = 3;
-                        normalize_rule(r);
+                        state::normalize_rule(r);
                     });
         bind({"degree", "degree d", ControlKind::integer, min_lane_riesenfeld_degree, max_lane_riesenfeld_degree, 1, {},
               "Lane-Riesenfeld: how often neighbours are averaged."}, r.degree)
@@ -144,7 +136,7 @@ private:
         // shows a notice); an empty polygon is not.
         if (scene.points.empty())
             return make_error(ErrorCode::too_few_points, "\"points\" must hold at least 1 point", "points");
-        normalize_rule(scene.rule);
+        state::normalize_rule(scene.rule);
         return scene;
     }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
