@@ -4,13 +4,13 @@
 // key's own time, moved on the timeline) says when.
 // Speed and acceleration over time show what each choice does to the motion.
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 
 #include <imgui.h>
 
 #include "state/scenes/animation.hpp"
-#include "ui/function_plot.hpp"
+#include "state/scenes/key_timeline.hpp"
+#include "ui/demos/motion_drawing.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
@@ -30,13 +30,14 @@ constexpr int kPlotSamples = 240;
 constexpr double kKeyTimeStep = 0.05;  // seconds per , or . (the time slider's step)
 using anim::Timing;
 
-// What is built from the scene: the timed motion, its table and the
-// equal-time ticks; or why there is none.
+// What is built from the scene: the timed motion, its table, the
+// equal-time ticks and when the particle passes each key; or why there is none.
 struct Built {
     std::optional<KeyframeMotion> motion;
     std::string error;
     MotionTable table;
     std::vector<glm::dvec2> ticks;
+    std::vector<double> key_times;  // the times in use, as the scene's own key times would hold them
 };
 
 Built build(const AnimationScene& s) {
@@ -50,22 +51,8 @@ Built build(const AnimationScene& s) {
     b.table = anim::tabulate_motion(*b.motion, kPlotSamples);
     const int n = std::clamp(4 * static_cast<int>(b.motion->segments()), 12, 160);
     for (int k = 0; k <= n; ++k) b.ticks.push_back(b.motion->position(s.duration * k / n));
+    for (std::size_t i = 0; i < s.keys.size(); ++i) b.key_times.push_back(b.motion->key_time(i));
     return b;
-}
-
-// One plot of a quantity over the motion's time, from the table's samples.
-void plot_over_time(const char* title, const MotionTable& table, double T, double now, double y_max,
-                    glm::dvec2 anim::MotionSample::*field, const Canvas& canvas) {
-    const int count = static_cast<int>(table.samples.size()) - 1;
-    // x over [0, T], y over [0, y_max], one function, the marker at `now` without its values.
-    const PlotSpec spec{title, 0.0, T, 0.0, y_max, 1, count, now, false, -1};
-    function_plot(
-        spec,
-        [&](int, double x) {
-            const int k = std::clamp(static_cast<int>(std::lround(x / T * count)), 0, count);
-            return glm::length(table.samples[std::size_t(k)].*field);
-        },
-        canvas.theme(), canvas.ui_scale(), 110.0f * canvas.ui_scale());
 }
 
 class AnimationDemo final : public SceneDemo<AnimationDoc> {
@@ -74,14 +61,12 @@ public:
         doc_.scene.keys = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
         doc_.time = 3.0;
         declare_handles({{"K", "keyframe", {}}});
-        add_control({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1,
-                     {"Linear", "Catmull-Rom", "Natural"}, "How the path runs through the keys.", 'i'},
-                    [this] { return double(doc_.scene.interpolation); },
-                    [this](double v) { doc_.scene.interpolation = anim::Interpolation(int(v)); });
+        bind({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1, {"Linear", "Catmull-Rom", "Natural"},
+              "How the path runs through the keys.", 'i'}, doc_.scene.interpolation);
         add_control({"timing", "Timing u(t)", ControlKind::choice, 0, 3, 1, {"Uniform u", "Arc length", "Ease", "Key times"},
                      "When the particle is where on the path; key times start from the times in use.", 't'},
                     [this] { return double(doc_.scene.timing); },
-                    [this](double v) { set_timing(anim::Timing(int(v))); })
+                    [this](double v) { state::switch_timing(doc_.scene, Timing(int(v)), times_in_use()); })
             .check = [this](double v) { return anim::Timing(int(v)) == Timing::KeyTimes ? can_time_keys() : Result<void>{}; };
         ControlSpec time{"time", "time", ControlKind::slider, 0, 6, 0.05, {}, "Seconds since the start."};
         time.format = "%.2f s";
@@ -89,8 +74,10 @@ public:
         ControlSpec duration{"duration", "duration", ControlKind::slider, state::limits::kMinDuration,
                              state::limits::kMaxDuration, 0.5, {}, "Seconds for the whole motion; the time keeps its fraction."};
         duration.format = "%.1f s";
-        add_control(duration, [this] { return doc_.scene.duration; },
-                    [this](double v) { set_duration(v); });
+        add_control(duration, [this] { return doc_.scene.duration; }, [this](double v) {
+            if (!state::change_duration(doc_, v))
+                notice_.show("At this duration two keys would be closer in time than the format allows: timed uniformly again.");
+        });
         add_button("delete", "Delete key", "Deletes the selected (else the last) key.", 'x',
                    [this] { return doc_.scene.keys.size() > 2; }, [this] { delete_key(); });
         const auto timed = [this] { return built().motion.has_value(); };
@@ -105,39 +92,16 @@ public:
         ImGui::TextDisabled("Double-click: add, right-click: delete");
         const Built& b = built();
         if (!b.motion) return;
-        const KeyframeMotion& m = *b.motion;
-        const MotionTable& table = b.table;
-        const auto now = m.exact_at(doc_.time);
-        ImGui::Text("u = %.3f of %d segments, path length %.2f", now.u, static_cast<int>(m.segments()), m.length());
-        if (m.timing() != doc_.scene.timing) ImGui::TextDisabled("The path has no length: timing falls back to uniform.");
-        const double T = doc_.scene.duration;
-        plot_over_time("Speed |v(t)| over time", table, T, doc_.time, std::max(table.max_speed * 1.2, 1e-9),
-                       &anim::MotionSample::velocity, canvas);
-        ImGui::Text("|v| = %.3f units/s   (0 .. %.3f)", glm::length(now.velocity), table.max_speed);
-        plot_over_time("Acceleration |a(t)|, exact (chain rule)", table, T, doc_.time, table.acceleration_scale * 1.25,
-                       &anim::MotionSample::acceleration, canvas);
-        ImGui::Text("|a| = %.3f units/s²", glm::length(now.acceleration));
-        if (table.velocity_jumps) {
-            ImGui::PushTextWrapPos(0.0f);
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker), "%s",
-                               m.timing() == Timing::KeyTimes
-                                   ? "Key times give each segment its own rate u̇ = 1/(tᵢ₊₁ − tᵢ), so the velocity "
-                                     "jumps at a key where the rate changes (or at a corner): there a is an impulse, "
-                                     "which no plot can draw."
-                                   : "The velocity jumps at a corner key: there a is an impulse, which no plot can "
-                                     "draw. Measured frame by frame, |a| ≈ |Δv|/Δt grows without bound as Δt → 0.");
-            ImGui::PopTextWrapPos();
-        }
+        motion::motion_plots(canvas, *b.motion, b.table, doc_.time, doc_.scene.timing);
     }
 
     // When the particle passes each key.
     std::vector<ResultTable> tables() const override {
         ResultTable t{"keys", "Keys and when the particle passes them", {"Key", "x", "y", "time"}, {}};
-        const auto& motion = built_.get(doc_.scene, build).motion;
+        const std::vector<double>& times = times_in_use();
         for (std::size_t i = 0; i < doc_.scene.keys.size(); ++i)
             t.rows.push_back({"K" + std::to_string(i), format_cell(doc_.scene.keys[i].x, "%.2f"),
-                              format_cell(doc_.scene.keys[i].y, "%.2f"),
-                              motion ? format_cell(motion->key_time(i), "%.2f s") : "–"});
+                              format_cell(doc_.scene.keys[i].y, "%.2f"), times.empty() ? "–" : format_cell(times[i], "%.2f s")});
         return {t};
     }
 
@@ -145,9 +109,10 @@ public:
         EditorOptions opts;
         opts.min_points = 2;
         const EditEvents ev = editor_.update(canvas, doc_.scene.keys, opts);
-        if (ev.added >= 0) key_added(std::size_t(ev.added));
+        if (ev.added >= 0 && !state::key_inserted(doc_.scene, std::size_t(ev.added)))
+            notice_.show("No room on the timeline for the new key: the keys are timed uniformly again.");
         if (ev.deleted >= 0) {
-            key_deleted(std::size_t(ev.deleted));
+            state::key_erased(doc_.scene, std::size_t(ev.deleted));
             editor_.select(-1);
         }
         clamp_parameter();
@@ -157,34 +122,21 @@ public:
         const float s = canvas.ui_scale();
         if (!b.motion) {
             canvas.notice("This path cannot be built: " + b.error);
-            draw_keys(canvas, nullptr);
+            draw_keys(canvas);
             return;
         }
         const KeyframeMotion& m = *b.motion;
-        const auto& path = m.path();
         const int samples =
             std::max(samples_for_polygon(canvas.view(), doc_.scene.keys) * 2, 16 * static_cast<int>(m.segments()));
-        canvas.polyline(sample_curve([&](double u) { return path.position(u); }, path.begin(), path.end(),
-                                     std::min(samples, 16384)),
-                        th.curve, 2.5f * s);
+        motion::draw_path(canvas, m, th.curve, 2.5f * s, std::min(samples, 16384));
         if (ov[ticks])
             for (const auto& p : b.ticks) canvas.point(p, 2.5f * s, th.polygon, th.background);
-        if (ov[trail]) draw_trail(canvas, b.table);
-        draw_keys(canvas, &m);
-
+        if (ov[trail]) motion::draw_trail(canvas, b.table, doc_.time, doc_.scene.duration);
+        draw_keys(canvas);
         const auto now = m.exact_at(doc_.time);
-        // Arrows at a fixed scale for the whole motion: the fastest moment
-        // (or the largest acceleration) is 110 pixels long.
-        const double ppu = canvas.view().pixels_per_unit();
-        const auto vector_arrow = [&](glm::dvec2 value, double largest, ImU32 color, const char* name) {
-            if (!(largest > 0.0)) return;
-            const glm::dvec2 d = value * (110.0 * s / ppu / largest);
-            if (!(glm::length(d) * ppu > 2.0)) return;
-            canvas.arrow(now.position, now.position + d, color, 2.5f * s);
-            canvas.label(now.position + d, name, color);
-        };
-        if (ov[velocity]) vector_arrow(now.velocity, b.table.max_speed, th.tangent, "v");
-        if (ov[acceleration]) vector_arrow(now.acceleration, b.table.acceleration_scale, th.series_color(3), "a");
+        if (ov[velocity]) motion::draw_vector(canvas, now.position, now.velocity, b.table.max_speed, th.tangent, "v");
+        if (ov[acceleration])
+            motion::draw_vector(canvas, now.position, now.acceleration, b.table.acceleration_scale, th.series_color(3), "a");
         canvas.point(now.position, 9.0f * s, th.marker, th.point_outline);
         if (m.length() <= 0.0)
             canvas.notice("All keys sit at the same spot, so the particle has nowhere to go. Drag a key away.");
@@ -206,7 +158,6 @@ public:
 private:
     Result<AnimationDoc> read(const state::Json& fields) const override { return state::read_animation(fields); }
     state::Json write(const AnimationDoc& doc) const override { return state::write_animation(doc); }
-    void loaded() override { editor_.select(-1); }
 
     const Built& built() const { return built_.get(doc_.scene, build); }
 
@@ -215,11 +166,12 @@ private:
         const int sel = editor_.selected();
         const std::size_t k = sel >= 0 ? std::size_t(sel) : keys.size() - 1;
         keys.erase(keys.begin() + static_cast<std::ptrdiff_t>(k));
-        key_deleted(k);
+        state::key_erased(doc_.scene, k);
         editor_.select(-1);
     }
 
     // [SECTION] key times: each key's own time, moved on the timeline
+    // (the rules are values in state/scenes/key_timeline.hpp)
 
     void declare_key_time() {
         ControlSpec spec{"key_time", "key time", ControlKind::number, 0, state::limits::kMaxDuration, kKeyTimeStep, {},
@@ -227,7 +179,10 @@ private:
         spec.format = "%.2f s";
         Control& c = add_control(spec, [this] { return selected_key_time(); }, [this](double v) { set_key_time(v); });
         c.enabled = [this] { return selected_key() >= 0 && built().motion.has_value(); };
-        c.range = [this] { return key_time_range(); };
+        c.range = [this] {
+            const auto r = state::key_time_range(times_in_use(), std::size_t(selected_key()), doc_.scene.duration);
+            return ControlRange{r.min, r.max};
+        };
         c.check = [this](double v) { return check_key_time(v); };
         add_command(',', "move the selected key earlier", [this] { nudge_key_time(-kKeyTimeStep); });
         add_command('.', "move the selected key later", [this] { nudge_key_time(+kKeyTimeStep); });
@@ -238,108 +193,47 @@ private:
         return k >= 0 && k < static_cast<int>(doc_.scene.keys.size()) ? k : -1;
     }
     double selected_key_time() const {
-        const auto& m = built().motion;
-        return m && selected_key() >= 0 ? m->key_time(std::size_t(selected_key())) : 0.0;
+        const std::vector<double>& t = times_in_use();
+        return selected_key() >= 0 && !t.empty() ? t[std::size_t(selected_key())] : 0.0;
     }
-
-    // The times in use, as the scene's own key times would hold them.
-    std::vector<double> times_in_use() const {
-        std::vector<double> t;
-        if (const auto& m = built().motion)
-            for (std::size_t i = 0; i < doc_.scene.keys.size(); ++i) t.push_back(m->key_time(i));
-        return t;
-    }
+    const std::vector<double>& times_in_use() const { return built().key_times; }
     Result<void> can_time_keys() const {
         if (!built().motion) return make_error("the path cannot be built, so its keys have no times");
         return state::check_key_times(times_in_use(), doc_.scene.keys.size(), doc_.scene.duration);
     }
-    void set_timing(Timing timing) {
-        if (timing == Timing::KeyTimes) {
-            if (doc_.scene.timing != Timing::KeyTimes && can_time_keys()) doc_.scene.key_times = times_in_use();
-            else if (doc_.scene.timing != Timing::KeyTimes) return;
-        } else {
-            doc_.scene.key_times.clear();
-        }
-        doc_.scene.timing = timing;
-    }
-
-    // The selected key's time stays kMinKeyTimeGap from its neighbours' and within the duration.
-    ControlRange key_time_range() const {
-        const std::vector<double> t = times_in_use();
-        const auto k = std::size_t(selected_key());
-        if (selected_key() < 0 || k >= t.size()) return {0.0, doc_.scene.duration};
-        const double gap = state::limits::kMinKeyTimeGap;
-        return {k > 0 ? t[k - 1] + gap : 0.0, k + 1 < t.size() ? t[k + 1] - gap : doc_.scene.duration};
-    }
     Result<void> check_key_time(double v) const {
         if (selected_key() < 0) return make_error("select a key first");
-        std::vector<double> t = times_in_use();
-        t[std::size_t(selected_key())] = v;
-        return state::check_key_times(t, doc_.scene.keys.size(), doc_.scene.duration);
+        return state::check_moved_key(times_in_use(), std::size_t(selected_key()), v, doc_.scene);
     }
     void set_key_time(double v) {
         if (!check_key_time(v)) return;
-        set_timing(Timing::KeyTimes);
-        doc_.scene.key_times[std::size_t(selected_key())] = v;
+        state::switch_timing(doc_.scene, Timing::KeyTimes, times_in_use());
+        if (doc_.scene.timing == Timing::KeyTimes) doc_.scene.key_times[std::size_t(selected_key())] = v;
     }
-    // A step along the timeline, stopped at the neighbours' times.
     void nudge_key_time(double step) {
         if (selected_key() < 0) return notice_.show("Select a key first ([ ] or { }), then , and . move its time.");
         if (Result<void> ok = can_time_keys(); !ok) return notice_.show("These keys cannot take times of their own: " + ok.error() + ".");
-        const ControlRange r = key_time_range();
-        const double now = selected_key_time();
-        const double to = std::clamp(now + step, r.min, r.max);
-        if (to == now) return notice_.show("K" + std::to_string(selected_key()) + " is as " + (step < 0 ? "early" : "late") +
-                                           " as its neighbours and the duration allow.");
+        const double to = state::stepped_key_time(times_in_use(), std::size_t(selected_key()), doc_.scene.duration, step);
+        if (to == selected_key_time())
+            return notice_.show("K" + std::to_string(selected_key()) + " is as " + (step < 0 ? "early" : "late") +
+                                " as its neighbours and the duration allow.");
         set_key_time(to);
     }
-
-    // A key added at index k gets the time halfway between its neighbours'
-    // (after the last: halfway to the end), if there is room for it.
-    void key_added(std::size_t k) {
-        if (doc_.scene.timing != Timing::KeyTimes) return;
-        std::vector<double>& t = doc_.scene.key_times;
-        const double lo = k > 0 ? t[k - 1] : 0.0, hi = k < t.size() ? t[k] : doc_.scene.duration;
-        t.insert(t.begin() + static_cast<std::ptrdiff_t>(k), 0.5 * (lo + hi));
-        if (state::check_key_times(t, doc_.scene.keys.size(), doc_.scene.duration)) return;
-        set_timing(Timing::Uniform);
-        notice_.show("No room on the timeline for the new key: the keys are timed uniformly again.");
-    }
-    void key_deleted(std::size_t k) {
-        std::vector<double>& t = doc_.scene.key_times;
-        if (doc_.scene.timing == Timing::KeyTimes && k < t.size()) t.erase(t.begin() + static_cast<std::ptrdiff_t>(k));
-    }
-    // The time keeps its fraction of the duration, and so do the key times,
-    // unless that brings two keys closer than the format allows.
-    void set_duration(double v) {
-        const double old = doc_.scene.duration, fraction = doc_.time / old;
-        doc_.scene.duration = std::clamp(v, state::limits::kMinDuration, state::limits::kMaxDuration);
-        doc_.time = fraction * doc_.scene.duration;
-        if (doc_.scene.timing != Timing::KeyTimes) return;
-        for (double& t : doc_.scene.key_times) t = std::min(t / old * doc_.scene.duration, doc_.scene.duration);
-        if (state::check_key_times(doc_.scene.key_times, doc_.scene.keys.size(), doc_.scene.duration)) return;
-        set_timing(Timing::Uniform);
-        notice_.show("At this duration two keys would be closer in time than the format allows: timed uniformly again.");
-    }
-
-    // The timeline's keys in time order: the nearest one before (after) the time now.
     void go_to_key(int direction) {
-        const auto& m = built().motion;
-        const int n = static_cast<int>(doc_.scene.keys.size());
-        for (int k = direction > 0 ? 0 : n - 1; m && k >= 0 && k < n; k += direction)
-            if (direction * (m->key_time(std::size_t(k)) - doc_.time) > 1e-9) {
-                editor_.select(k);
-                doc_.time = m->key_time(std::size_t(k));
-                return;
-            }
+        const std::vector<double>& t = times_in_use();
+        if (const auto k = state::next_key(t, doc_.time, direction)) {
+            editor_.select(static_cast<int>(*k));
+            doc_.time = t[*k];
+        }
     }
 
     // The keys as handles, each named with the time the particle passes it.
-    void draw_keys(Canvas& canvas, const KeyframeMotion* motion) {
+    void draw_keys(Canvas& canvas) {
         const auto& keys = doc_.scene.keys;
+        const std::vector<double>& times = times_in_use();
         for (std::size_t i = 0; i < keys.size(); ++i) {
             char buf[48];
-            if (motion) std::snprintf(buf, sizeof buf, "K%zu  %.2f s", i, motion->key_time(i));
+            if (!times.empty()) std::snprintf(buf, sizeof buf, "K%zu  %.2f s", i, times[i]);
             else std::snprintf(buf, sizeof buf, "K%zu", i);
             // Near the right edge the label goes to the left of its key.
             const float width = ImGui::CalcTextSize(buf).x / canvas.ui_scale();
@@ -350,26 +244,6 @@ private:
         }
     }
 
-    // The last fifth of the duration, fading out towards the past.
-    void draw_trail(Canvas& canvas, const MotionTable& table) {
-        const auto& samples = table.samples;
-        const int count = static_cast<int>(samples.size()) - 1;
-        const int now = std::clamp(static_cast<int>(std::floor(doc_.time / doc_.scene.duration * count)), 0, count);
-        const int first = std::max(0, now - count / 5);
-        constexpr int kChunks = 6;
-        const ImVec4 base = ImGui::ColorConvertU32ToFloat4(canvas.theme().marker);
-        const int span = now - first;
-        for (int c = 0; c < kChunks && span > 0; ++c) {
-            const int a = first + span * c / kChunks, b = first + span * (c + 1) / kChunks;
-            std::vector<glm::dvec2> pts;
-            for (int k = a; k <= b; ++k) pts.push_back(samples[std::size_t(k)].position);
-            ImVec4 col = base;
-            col.w = 0.15f + 0.7f * float(c + 1) / float(kChunks);
-            canvas.polyline(pts, ImGui::ColorConvertFloat4ToU32(col), 5.0f * canvas.ui_scale());
-        }
-    }
-
-    PointEditor editor_;
     mutable Cached<AnimationScene, Built> built_;
     TimedNotice notice_;
 };
