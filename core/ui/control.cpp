@@ -13,13 +13,6 @@
 namespace splinelab::ui {
 namespace {
 
-// What the panel shows as the label: the declared label and the key.
-std::string visible_label(const ControlSpec& s) {
-    std::string label = s.label;
-    if (s.key) label += std::string("  [") + s.key + "]";
-    return label;
-}
-
 std::string widget_label(const ControlSpec& s) { return visible_label(s) + "##" + s.name; }
 
 // The kinds whose label ImGui draws to the right of the widget.
@@ -35,6 +28,8 @@ void help_tooltip(const ControlSpec& s) {
 int option_count(const ControlSpec& s) { return static_cast<int>(s.choices.size()); }
 
 }  // namespace
+
+std::string visible_label(const ControlSpec& s) { return with_key_hint(s.label, s.key); }
 
 LabelColumn label_column(const Controls& controls) {
     const float row = ImGui::GetContentRegionAvail().x;

@@ -63,6 +63,10 @@ struct ControlChange {
     double value = 0.0;
 };
 
+// What the panel shows as a control's label: the declared label and its key,
+// "closed curve  [o]" (a choice shows only the label above its radios).
+std::string visible_label(const ControlSpec& spec);
+
 // The panel's label column: sliders, numbers and menus have their label to
 // the right of the widget, and every widget is as wide as the longest such
 // label leaves of the row, so no label is cut off at the panel's edge. A

@@ -1,8 +1,10 @@
 #include "overlays.hpp"
 
-#include <cstdio>
+#include <string>
 
 #include <imgui.h>
+
+#include "widgets.hpp"
 
 namespace splinelab::ui {
 
@@ -14,15 +16,15 @@ void Overlays::set(std::size_t i, bool on) {
     if (i < on_.size()) on_[i] = on ? 1 : 0;
 }
 
+std::string overlay_label(const OverlaySpec& o) { return with_key_hint(o.label, o.shortcut); }
+
 bool overlay_checkboxes(const OverlaySpecs& specs, Overlays& values) {
     bool changed = false;
     for (std::size_t i = 0; i < specs.size(); ++i) {
         const OverlaySpec& o = specs[i];
-        char label[112];
-        if (o.shortcut) std::snprintf(label, sizeof label, "%s  [%c]##ov%zu", o.label, o.shortcut, i);
-        else std::snprintf(label, sizeof label, "%s##ov%zu", o.label, i);
+        const std::string label = overlay_label(o) + "##ov" + std::to_string(i);
         bool on = values[i];
-        if (ImGui::Checkbox(label, &on)) {
+        if (ImGui::Checkbox(label.c_str(), &on)) {
             values.set(i, on);
             changed = true;
         }

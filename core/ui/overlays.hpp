@@ -38,6 +38,9 @@ private:
     std::vector<char> on_;
 };
 
+// What an overlay's checkbox says: its label and its shortcut, "Convex hull  [h]".
+std::string overlay_label(const OverlaySpec& spec);
+
 // One checkbox per overlay, with its shortcut in the label. True if one changed.
 bool overlay_checkboxes(const OverlaySpecs& specs, Overlays& values);
 

@@ -19,6 +19,10 @@ void same_line_if_fits(float width) {
 
 void same_line_if_fits(const char* next, float extra) { same_line_if_fits(button_width(next) + extra); }
 
+std::string with_key_hint(const std::string& label, char key) {
+    return key ? label + "  [" + key + "]" : label;
+}
+
 void hint_text(const char* text) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped("%s", text);

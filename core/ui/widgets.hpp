@@ -19,6 +19,9 @@ void same_line_if_fits(float width);
 // The same for a button labelled `next`, plus `extra` px (e.g. a radio box).
 void same_line_if_fits(const char* next, float extra = 0.0f);
 
+// A label with its key as the panel shows it, "Convex hull  [h]"; no key: the label.
+std::string with_key_hint(const std::string& label, char key);
+
 // Muted text that wraps at the panel's edge: a hint on how to use a widget.
 void hint_text(const char* text);
 

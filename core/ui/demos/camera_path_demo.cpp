@@ -245,9 +245,9 @@ DemoDescriptor describe() {
     DemoDescriptor d{"camera-path", "Camera path",
                      "A camera on a spline: Frenet and rotation-minimizing frames, slerp and squad against Euler angles",
                      101, {}, {}, {}, {}};
-    d.overlays = {{"frames", "Frames along the path (forward, up, right)", 'e', true},
+    d.overlays = {{"frames", "Frames: forward, up, right", 'e', true},
                   {"inset", "Inset: the view through the camera", 'i', true},
-                  {"compare", "Up vector of every rule at the camera", 'c', false},
+                  {"compare", "Each rule's up vector at the camera", 'c', false},
                   {"keys", "Keyed orientations at the keys", 'k', true}};
     d.formulas = {R"(T = \frac{p'}{\lVert p' \rVert},\quad B = \frac{p' \times p''}{\lVert p' \times p'' \rVert},\quad N = B \times T)",
                   R"(r_L = r_i - \tfrac{2}{c_1}(v_1 \cdot r_i)\,v_1,\quad r_{i+1} = r_L - \tfrac{2}{c_2}(v_2 \cdot r_L)\,v_2)",

@@ -278,7 +278,7 @@ DemoDescriptor describe() {
             {{"polygon", "Control polygon", 'p', true},
              {"tangents", "Derived tangents (mᵢ/3)", 't', true},
              {"phantoms", "Phantom end points", 'e', true},
-             {"bezier", "Bezier control points of each segment", 'z', false},
+             {"bezier", "Bezier control points per segment", 'z', false},
              {"loops", "Mark looping segments", 'l', true}}};
 }
 

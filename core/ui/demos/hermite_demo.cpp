@@ -255,7 +255,7 @@ DemoDescriptor describe() {
         {{"tangents", "Tangent handles mᵢ (drawn at 1/3)", 'a', true},
          {"point", "Point p(t) and velocity p'(t)/3", 't', true},
          {"segments", "Colour each segment", 's', false},
-         {"bezier", "Bezier control points of each segment", 'c', false}}};
+         {"bezier", "Bezier control points per segment", 'c', false}}};
 }
 
 }  // namespace

@@ -246,7 +246,7 @@ DemoDescriptor describe() {
             {preset("Bump", bump_net()), preset("Flat", flat_net()), preset("Saddle", saddle_net()),
              preset("Wave", wave_net()), preset("Collapsed edge (degenerate)", collapsed_net())},
             {{"net", "Control net", 'c', true},
-             {"iso", "Iso-curves at u, v with S(u,v) and its tangents", 'i', true},
+             {"iso", "Iso-curves at u, v, S(u,v), tangents", 'i', true},
              {"normals", "Normals", 'n', false},
              {"axes", "Axes", 'x', true}}};
 }
