@@ -3,7 +3,8 @@
 // on its straight part, rolls on the helix where the rotation-minimizing
 // frame does not; componentwise Euler angles detour on the loop); keys drag
 // in 3D; the declared controls and keys edit the state; bad documents are
-// refused and the scene is kept.
+// refused and the scene is kept; the panel says its vectors as the
+// description does.
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -163,4 +164,22 @@ TEST_CASE("camera-path: bad documents are refused with a message naming the fiel
     CHECK(ui.set_state(doc) == "");
     ui.frames(2);
     CHECK(ui.state()["orientations"].size() == 3);
+}
+
+TEST_CASE("camera-path: the panel's forward and up are the description's, with real minus signs") {
+    UiHarness ui("camera-path");
+    // The description: "... It looks towards (0.96, −0.26, 0.00) with up (0.00, 0.00, −1.00)."
+    const std::string said = ui.app().describe();
+    const std::size_t towards = said.find("looks towards "), with_up = said.find(" with up ", towards);
+    REQUIRE(towards != std::string::npos);
+    REQUIRE(with_up != std::string::npos);
+    const std::string forward = said.substr(towards + 14, with_up - towards - 14);
+    const std::string up = said.substr(with_up + 9, said.find(')', with_up) + 1 - with_up - 9);
+    CHECK(forward.find("\u2212") != std::string::npos);  // the default scene has a negative component
+    const std::string panel = ui.demo_panel_text();
+    CAPTURE(panel);
+    CHECK(panel.find("forward " + forward) != std::string::npos);
+    CHECK(panel.find("up " + up) != std::string::npos);
+    CHECK(panel.find("-0.") == std::string::npos);
+    CHECK(panel.find("-1.") == std::string::npos);
 }

@@ -1,6 +1,10 @@
 #include "ui_harness.hpp"
 
 #include <doctest/doctest.h>
+#include <imgui_internal.h>
+
+#include "ui/canvas.hpp"
+#include "ui/theme.hpp"
 
 namespace splinelab::test {
 
@@ -133,6 +137,21 @@ glm::dvec2 UiHarness::empty_canvas_point(double clearance) {
         }
     FAIL("no empty canvas point found");
     return {0, 0};
+}
+
+std::string UiHarness::demo_panel_text() {
+    ImGui::NewFrame();
+    ImGui::Begin("##panel probe");
+    ImGui::LogToBuffer();
+    ui::View2D view;
+    const ui::Theme theme = ui::make_theme(false);
+    ui::Canvas canvas(view, theme, 1.0f, ImGui::GetWindowDrawList(), false);
+    app_->demo().panel(canvas, app_->overlay_values());
+    const std::string text = GImGui->LogBuffer.c_str();
+    ImGui::LogFinish();
+    ImGui::End();
+    ImGui::Render();
+    return text;
 }
 
 std::vector<std::string> UiHarness::announcements(int frames_to_run) {

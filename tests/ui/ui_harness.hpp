@@ -48,6 +48,9 @@ public:
     glm::dvec2 empty_canvas_point(double clearance = 60.0);
     // Exports the canvas as SVG and returns the one file's text.
     std::string export_svg();
+    // The text the demo's own panel widgets draw (Demo::panel), one frame's
+    // worth, as ImGui's logging records it.
+    std::string demo_panel_text();
     // Every announcement the next `frames` frames make (App::take_announcement).
     std::vector<std::string> announcements(int frames);
 

@@ -12,6 +12,7 @@
 #include "camera_flight.hpp"
 #include "camera_view.hpp"
 #include "state/scenes/camera_path.hpp"
+#include "ui/description.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/orbit_drag.hpp"
@@ -130,8 +131,8 @@ public:
         const CameraPose p = pose();
         ImGui::Text("u = %.3f of %d segments, path length %.2f", u(), int(b.flight->path().segments()),
                     b.flight->length());
-        ImGui::Text("forward (%.2f, %.2f, %.2f)", p.forward.x, p.forward.y, p.forward.z);
-        ImGui::Text("up (%.2f, %.2f, %.2f)%s", p.up.x, p.up.y, p.up.z, p.defined ? "" : ": undefined");
+        ImGui::Text("forward %s", spoken_point(p.forward).c_str());
+        ImGui::Text("up %s%s", spoken_point(p.up).c_str(), p.defined ? "" : ": undefined");
         camera::plot_turn_rates(*b.flight, u(), doc_.scene.orientation, canvas);
     }
 
