@@ -263,6 +263,7 @@ void App::after_canvas_edits() {
     flush_held_announcement();
     HandleEditChannel& ch = edits_;
     if (!ch.served) {
+        ch.selected_at.reset();  // no editor ran: no point to ring
         if (!ch.queue.empty()) announcer_.say("The points cannot be edited in this view.", clock_);
         ch.queue.clear();
         return;
@@ -386,10 +387,10 @@ void App::flush_held_announcement() {
 }
 
 void App::draw_focus_ring(Canvas& canvas) const {
-    if (!demo_ || selected_ < 0) return;
-    const std::vector<glm::dvec2> h = demo_->handles(overlays_);
-    if (std::size_t(selected_) >= h.size()) return;
-    const ImVec2 c = canvas.screen(h[std::size_t(selected_)]);
+    // The point as the demo's editor reported it this frame: handles() would
+    // copy every point (10^5 in a large scene) to read one.
+    if (!demo_ || selected_ < 0 || edits_.selected != selected_ || !edits_.selected_at) return;
+    const ImVec2 c = canvas.screen(*edits_.selected_at);
     const float r = canvas.handle_radius() * 2.0f, s = ui_scale_;
     // A ring in the focus colour on a ring of the background, so it shows on
     // any curve or fill beneath it.

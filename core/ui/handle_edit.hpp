@@ -7,6 +7,7 @@
 #pragma once
 
 #include <deque>
+#include <optional>
 
 #include <glm/glm.hpp>
 
@@ -31,6 +32,9 @@ struct HandleEditChannel {
     EditEvents events;        // what changed this frame, from any source
     int active = -1;          // the handle moved or dragged this frame
     int selected = -1;        // the editor's selection after the update
+    // Where that handle is, in the canvas's world (handles(overlays)[selected]):
+    // read for the focus ring, so the App never copies every handle to find one.
+    std::optional<glm::dvec2> selected_at;
     bool dragging = false;    // the mouse holds a point
     bool refused = false;     // the edit taken this frame was not allowed (too few points, no adding)
     bool applied_edit = false;  // an edit was taken from the queue this frame

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include "handle_edit.hpp"
 #include "view3d.hpp"
 
 namespace splinelab::ui {
@@ -40,6 +41,13 @@ EditEvents OrbitDrag::update(Canvas& canvas, PointEditor& editor, OrbitCamera& c
     if (canvas.hovered() && active < 0 && editor.hovered() < 0 && ImGui::IsMouseClicked(ImGuiMouseButton_Left))
         orbiting_ = true;
     if (canvas.hovered() && io.MouseWheel != 0.0f) camera.zoom(std::pow(1.15, -double(io.MouseWheel)));
+    // The editor reported the selected handle where the mouse put it, before
+    // the point was held to its plane or axis and before the camera turned:
+    // the handle the demo draws is the projection of the point now.
+    HandleEditChannel* channel = canvas.handle_edits();
+    const int selected = editor.selected();
+    if (channel && selected >= 0 && std::size_t(selected) < points.size())
+        channel->selected_at = camera.project(points[std::size_t(selected)]).image;
     return ev;
 }
 

@@ -136,7 +136,7 @@ EditEvents PointEditor::update(Canvas& canvas, std::vector<glm::dvec2>& points, 
         canvas.view().zoom_at(mouse, std::pow(1.15, static_cast<double>(io.MouseWheel)));
 
     apply_queued_edit(canvas, points, options, ev);
-    report(canvas, ev);
+    report(canvas, ev, points);
     if (active_ >= 0 && !keyboard_moved_) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
     else if (hovered_ >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
     return ev;
@@ -193,13 +193,15 @@ void PointEditor::apply_queued_edit(Canvas& canvas, std::vector<glm::dvec2>& poi
     }
 }
 
-void PointEditor::report(Canvas& canvas, const EditEvents& ev) const {
+void PointEditor::report(Canvas& canvas, const EditEvents& ev, const std::vector<glm::dvec2>& points) const {
     HandleEditChannel* channel = canvas.handle_edits();
     if (!channel) return;
     channel->served = true;
     channel->events = ev;
     channel->active = active_;
     channel->selected = selected_;
+    channel->selected_at.reset();
+    if (selected_ >= 0 && std::size_t(selected_) < points.size()) channel->selected_at = points[std::size_t(selected_)];
     channel->dragging = active_ >= 0 && !keyboard_moved_;
 }
 

@@ -55,7 +55,7 @@ private:
     // The oldest queued keyboard / mirror edit of the canvas's channel.
     void apply_queued_edit(Canvas& canvas, std::vector<glm::dvec2>& points, const EditorOptions& options,
                            EditEvents& ev);
-    void report(Canvas& canvas, const EditEvents& ev) const;
+    void report(Canvas& canvas, const EditEvents& ev, const std::vector<glm::dvec2>& points) const;
 
     int hovered_ = -1;
     int active_ = -1;
