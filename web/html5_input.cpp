@@ -41,6 +41,7 @@ struct Input {
     // then the pointer leaves the canvas, so nothing stays hovered.
     long finger = -1;
     int lift_frames = 0;
+    bool over_canvas = false;  // the mouse pointer is over the canvas (mouseenter / mouseleave)
     ImGuiMouseCursor cursor = ImGuiMouseCursor_Arrow;
 };
 Input in;  // one canvas per page
@@ -61,8 +62,35 @@ void read_modifiers(const Event& e) {
 // DOM button numbers (0 left, 1 middle, 2 right) to ImGui's (0, 2, 1).
 int imgui_button(unsigned short dom) { return dom == 0 ? 0 : dom == 1 ? 2 : dom == 2 ? 1 : -1; }
 
+bool any_button_held() { return in.buttons[0].held || in.buttons[1].held || in.buttons[2].held; }
+
+// The canvas's top-left corner in the page's client (viewport) coordinates.
+EM_JS(double, canvas_client_left, (const char* selector), {
+    const canvas = document.querySelector(UTF8ToString(selector));
+    return canvas ? canvas.getBoundingClientRect().left : 0;
+});
+EM_JS(double, canvas_client_top, (const char* selector), {
+    const canvas = document.querySelector(UTF8ToString(selector));
+    return canvas ? canvas.getBoundingClientRect().top : 0;
+});
+
+const char* g_canvas = "#canvas";
+
 EM_BOOL on_mouse_move(int, const EmscriptenMouseEvent* e, void*) {
+    in.over_canvas = true;
+    in.lift_frames = 0;  // back over the canvas before a release outside it took the pointer away
     in.mouse = ImVec2(float(e->targetX), float(e->targetY));
+    read_modifiers(*e);
+    return EM_FALSE;
+}
+
+// On the document: while a button pressed on the canvas is held, the pointer
+// may leave it and the drag (a point, a pan, an orbit, a slider) follows,
+// in canvas coordinates (negative or past its size outside it).
+EM_BOOL on_document_mouse_move(int, const EmscriptenMouseEvent* e, void*) {
+    if (!any_button_held()) return EM_FALSE;
+    in.mouse = ImVec2(float(double(e->clientX) - canvas_client_left(g_canvas)),
+                      float(double(e->clientY) - canvas_client_top(g_canvas)));
     read_modifiers(*e);
     return EM_FALSE;
 }
@@ -78,16 +106,25 @@ EM_BOOL on_mouse_down(int, const EmscriptenMouseEvent* e, void*) {
     return EM_TRUE;
 }
 
-// On the document, so a drag released outside the canvas ends.
+// On the document, so a drag released outside the canvas ends. Released
+// there, the pointer is kept for one frame (the release lands where it was),
+// then leaves the canvas, as after a finger lifts.
 EM_BOOL on_mouse_up(int, const EmscriptenMouseEvent* e, void*) {
     const int b = imgui_button(e->button);
-    if (b >= 0) in.buttons[b].held = false;
+    if (b < 0 || !in.buttons[b].held) return EM_FALSE;
+    in.buttons[b].held = false;
+    if (!any_button_held() && !in.over_canvas) in.lift_frames = 2;
     return EM_FALSE;
 }
 
 EM_BOOL on_mouse_leave(int, const EmscriptenMouseEvent*, void*) {
-    const bool dragging = in.buttons[0].held || in.buttons[1].held || in.buttons[2].held;
-    if (!dragging) in.mouse = ImVec2(-FLT_MAX, -FLT_MAX);
+    in.over_canvas = false;
+    if (!any_button_held()) in.mouse = ImVec2(-FLT_MAX, -FLT_MAX);
+    return EM_FALSE;
+}
+
+EM_BOOL on_mouse_enter(int, const EmscriptenMouseEvent*, void*) {
+    in.over_canvas = true;
     return EM_FALSE;
 }
 
@@ -182,8 +219,6 @@ EM_JS(void, set_canvas_cursor, (const char* selector, const char* cursor), {
     if (canvas) canvas.style.cursor = UTF8ToString(cursor);
 });
 
-const char* g_canvas = "#canvas";
-
 }  // namespace
 
 void html5_input_init(const char* canvas) {
@@ -209,7 +244,9 @@ void html5_input_init(const char* canvas) {
     emscripten_set_mousemove_callback(canvas, nullptr, EM_FALSE, on_mouse_move);
     emscripten_set_mousedown_callback(canvas, nullptr, EM_FALSE, on_mouse_down);
     emscripten_set_mouseup_callback(EMSCRIPTEN_EVENT_TARGET_DOCUMENT, nullptr, EM_FALSE, on_mouse_up);
+    emscripten_set_mousemove_callback(EMSCRIPTEN_EVENT_TARGET_DOCUMENT, nullptr, EM_FALSE, on_document_mouse_move);
     emscripten_set_mouseleave_callback(canvas, nullptr, EM_FALSE, on_mouse_leave);
+    emscripten_set_mouseenter_callback(canvas, nullptr, EM_FALSE, on_mouse_enter);
     emscripten_set_wheel_callback(canvas, nullptr, EM_FALSE, on_wheel);
     emscripten_set_touchstart_callback(canvas, nullptr, EM_FALSE, on_touch);
     emscripten_set_touchmove_callback(canvas, nullptr, EM_FALSE, on_touch);

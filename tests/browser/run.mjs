@@ -209,6 +209,62 @@ tests.push(['the cursor follows what is under the pointer, and the wheel zooms a
   await context.close();
 }]);
 
+tests.push(['a drag follows the pointer past the canvas edge and ends on release outside it', async () => {
+  const { page, context, problems } = await openPage(browser, `${server.url}${demos[0].id}.html`);
+  const box = await page.locator('#canvas').boundingBox();
+  assert.ok(box.y >= 30, `no page above the canvas to drag into: it starts at y = ${box.y}`);
+  const index = await pickHandle(page);
+  const [hx, hy] = (await getHandles(page))[index];
+  // Straight up from the point, across the canvas's top edge, to 20 px above
+  // it (over the page's bar). The last move inside the canvas is ~40 px below
+  // the edge, so a drag that pauses outside leaves the point inside.
+  const outside = -20, steps = 6;
+  await page.mouse.move(box.x + hx, box.y + hy);
+  await waitFrames(page, 1);
+  await page.mouse.down();
+  await waitFrames(page, 2);
+  for (let k = 1; k <= steps; ++k) {
+    await page.mouse.move(box.x + hx, box.y + hy + ((outside - hy) * k) / steps);
+    await waitFrames(page, 1);
+  }
+  await waitFrames(page, 2);
+  const held = (await getHandles(page))[index];
+  assert.ok(held[1] < 0, `held ${-outside} px above the canvas, the point stayed at y = ${held[1]}: inside the canvas`);
+  assert.ok(Math.abs(held[1] - outside) < 3, `the point is at y = ${held[1]}, the pointer at ${outside}`);
+  await page.mouse.up();
+  await waitFrames(page, 3);
+  // Released outside, the drag is over: back over the canvas, the pointer moves nothing.
+  const released = (await getHandles(page))[index];
+  await page.mouse.move(box.x + hx, box.y + hy);
+  await waitFrames(page, 3);
+  assert.deepEqual((await getHandles(page))[index], released, 'the drag went on after the release outside the canvas');
+  assert.deepEqual(problems, []);
+  await context.close();
+}]);
+
+tests.push(['a touch drag follows the finger past the canvas edge', async () => {
+  const { page, context, problems } = await openPage(browser, `${server.url}${demos[0].id}.html`, { hasTouch: true });
+  const box = await page.locator('#canvas').boundingBox();
+  const index = await pickHandle(page);
+  const [hx, hy] = (await getHandles(page))[index];
+  // A finger's events go to the element it touched first, wherever it moves.
+  const cdp = await page.context().newCDPSession(page);
+  const at = (y) => ({ touchPoints: [{ x: box.x + hx, y: box.y + y }] });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', ...at(hy) });
+  await waitFrames(page, 2);
+  for (let k = 1; k <= 6; ++k) {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', ...at(hy + ((-20 - hy) * k) / 6) });
+    await waitFrames(page, 1);
+  }
+  await waitFrames(page, 2);
+  const held = (await getHandles(page))[index];
+  assert.ok(held[1] < 0, `the finger is 20 px above the canvas, the point at y = ${held[1]}`);
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await waitFrames(page, 3);
+  assert.deepEqual(problems, []);
+  await context.close();
+}]);
+
 tests.push(['the canvas is sharp on high-DPI screens and follows resizes', async () => {
   const { page, context, problems } = await openPage(browser, `${server.url}${demos[0].id}.html`, {
     viewport: { width: 1000, height: 700 }, deviceScaleFactor: 2,
