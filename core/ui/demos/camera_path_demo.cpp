@@ -12,6 +12,7 @@
 #include "camera_flight.hpp"
 #include "camera_view.hpp"
 #include "state/scenes/camera_path.hpp"
+#include "ui/description.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/orbit_drag.hpp"
@@ -130,8 +131,8 @@ public:
         const CameraPose p = pose();
         ImGui::Text("u = %.3f of %d segments, path length %.2f", u(), int(b.flight->path().segments()),
                     b.flight->length());
-        ImGui::Text("forward (%.2f, %.2f, %.2f)", p.forward.x, p.forward.y, p.forward.z);
-        ImGui::Text("up (%.2f, %.2f, %.2f)%s", p.up.x, p.up.y, p.up.z, p.defined ? "" : ": undefined");
+        ImGui::Text("forward %s", spoken_point(p.forward).c_str());
+        ImGui::Text("up %s%s", spoken_point(p.up).c_str(), p.defined ? "" : ": undefined");
         camera::plot_turn_rates(*b.flight, u(), doc_.scene.orientation, canvas);
     }
 
@@ -245,9 +246,9 @@ DemoDescriptor describe() {
     DemoDescriptor d{"camera-path", "Camera path",
                      "A camera on a spline: Frenet and rotation-minimizing frames, slerp and squad against Euler angles",
                      101, {}, {}, {}, {}};
-    d.overlays = {{"frames", "Frames along the path (forward, up, right)", 'e', true},
+    d.overlays = {{"frames", "Frames: forward, up, right", 'e', true},
                   {"inset", "Inset: the view through the camera", 'i', true},
-                  {"compare", "Up vector of every rule at the camera", 'c', false},
+                  {"compare", "Each rule's up vector at the camera", 'c', false},
                   {"keys", "Keyed orientations at the keys", 'k', true}};
     d.formulas = {R"(T = \frac{p'}{\lVert p' \rVert},\quad B = \frac{p' \times p''}{\lVert p' \times p'' \rVert},\quad N = B \times T)",
                   R"(r_L = r_i - \tfrac{2}{c_1}(v_1 \cdot r_i)\,v_1,\quad r_{i+1} = r_L - \tfrac{2}{c_2}(v_2 \cdot r_L)\,v_2)",
