@@ -190,23 +190,25 @@ private:
 
     // The projected control points; the hovered or selected one says where it is.
     void draw_points(Canvas& canvas) {
-        const auto image = handles({});
+        const auto project = doc_.camera.projector();
         for (int idx = 0; idx < 16; ++idx) {
             const glm::dvec3& p = point(idx);
-            if (!doc_.camera.project(p).visible) continue;
+            const auto q = project(p);
+            if (!q.visible) continue;
             const HandleState state = handle_state(editor_, idx);
             char buf[80] = "";
             if (state != HandleState::idle || idx == editor_.selected())
                 std::snprintf(buf, sizeof buf, "%s (%.2f, %.2f, %.2f)", point_name(idx).c_str(), p.x, p.y, p.z);
-            draw_handle(canvas, image[std::size_t(idx)], state, buf);
+            draw_handle(canvas, q.image, state, buf);
         }
     }
 
     std::string degenerate_note() const {
         const char* edge = collapsed_edge(doc_.net);
+        const auto project = doc_.camera.projector();
         for (const auto& row : doc_.net)
             for (const auto& p : row)
-                if (!doc_.camera.project(p).visible)
+                if (!project(p).visible)
                     return "Some control points are behind the camera. Turn the wheel to move the camera back.";
         if (!edge) return "";
         return std::string("The edge ") + edge +
