@@ -40,10 +40,38 @@ add_custom_command(OUTPUT "${font_cpp}"
   DEPENDS "${font_subset}" "${PROJECT_SOURCE_DIR}/cmake/EmbedFile.cmake"
   COMMENT "Embedding the UI font")
 
-# ---- the shared ImGui layer. An OBJECT library, so that every demo's
-# self-registering static object is linked even though nothing names it.
-file(GLOB ui_sources CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/ui/demos/*.cpp")
-add_library(splinelab_ui OBJECT ${ui_sources} "${font_cpp}")
+# ---- the shared ImGui layer, in three parts, so that a browser module can
+# carry one demo (web/CMakeLists.txt; issue 11: a first visit of at most
+# 450 KiB gzip, where the 16 demos together were 530 KiB of module):
+#   splinelab_ui_shell   the App, panel, canvas, mirror and font (OBJECT);
+#   splinelab_demo_parts what demos share (drawing, scene helpers): an archive,
+#                        so a module takes only the members its demo uses;
+#   splinelab_demo_NAME  one per ui/demos/NAME_demo.cpp (OBJECT: a demo
+#                        registers itself from a static object nothing names).
+# splinelab_ui is all of it, for the desktop app, the tests and the site
+# generator. A new NAME_demo.cpp gets its own target and page module here,
+# without touching the platform code.
+file(GLOB shell_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp")
+file(GLOB demo_part_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/demos/*.cpp")
+file(GLOB demo_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/demos/*_demo.cpp")
+list(REMOVE_ITEM demo_part_sources ${demo_sources})
+add_library(splinelab_ui_shell OBJECT ${shell_sources} "${font_cpp}")
+target_link_libraries(splinelab_ui_shell PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+add_library(splinelab_demo_parts STATIC ${demo_part_sources})
+target_link_libraries(splinelab_demo_parts PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+add_library(splinelab_ui INTERFACE)
 add_library(splinelab::ui ALIAS splinelab_ui)
-target_link_libraries(splinelab_ui PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+target_sources(splinelab_ui INTERFACE $<TARGET_OBJECTS:splinelab_ui_shell>)
+set(demo_modules "")
+foreach(source ${demo_sources})
+  get_filename_component(name "${source}" NAME_WE)
+  string(REGEX REPLACE "_demo$" "" name "${name}")
+  add_library(splinelab_demo_${name} OBJECT "${source}")
+  target_link_libraries(splinelab_demo_${name} PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+  # The registry records which page module holds the demo (DemoInfo::module).
+  target_compile_definitions(splinelab_demo_${name} PRIVATE SPLINELAB_DEMO_MODULE="${name}")
+  target_sources(splinelab_ui INTERFACE $<TARGET_OBJECTS:splinelab_demo_${name}>)
+  list(APPEND demo_modules ${name})
+endforeach()
+target_link_libraries(splinelab_ui INTERFACE splinelab_demo_parts splinelab_state splinelab_imgui)
+set_property(GLOBAL PROPERTY SPLINELAB_DEMO_MODULES ${demo_modules})

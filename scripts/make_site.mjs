@@ -1,8 +1,9 @@
 // Generates the static site from the demo registry: the build-time module
 // (web/site_data.cpp) is loaded under node and asked for the demos and their
 // thumbnails, then one page per demo and the gallery are filled from the
-// templates in web/site/, and the page's module (--module) is copied beside them.
-//   node --no-experimental-fetch scripts/make_site.mjs --module build/wasm/web/splinelab.js \
+// templates in web/site/, and each page's own module (splinelab-NAME.js and
+// .wasm from --modules, NAME being the demo's `module`) is copied beside them.
+//   node --no-experimental-fetch scripts/make_site.mjs --modules build/wasm/web \
 //        --site-data build/wasm/web/splinelab_site_data.js --templates web/site --out build/wasm/site
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
@@ -15,7 +16,7 @@ function arg(name) {
   if (i < 0 || i + 1 >= process.argv.length) throw new Error(`missing ${name}`);
   return path.resolve(process.argv[i + 1]);
 }
-const modulePath = arg('--module');
+const moduleDir = arg('--modules');
 const siteDataPath = arg('--site-data');
 const templates = arg('--templates');
 const out = arg('--out');
@@ -31,6 +32,10 @@ const createSplineLabSiteData = require(siteDataPath);
 const mod = await createSplineLabSiteData({ print: () => {}, printErr: () => {} });
 const demos = JSON.parse(mod.ccall('splinelab_demos', 'string', [], []));
 if (!demos.length) throw new Error('the registry has no demos');
+const moduleFiles = (d) => {
+  if (!d.module) throw new Error(`demo ${d.id} names no module`);
+  return { js: `splinelab-${d.module}.js`, wasm: `splinelab-${d.module}.wasm` };
+};
 
 fs.mkdirSync(path.join(out, 'offline'), { recursive: true });
 const pageTemplate = fs.readFileSync(path.join(templates, 'demo.html'), 'utf8');
@@ -46,7 +51,6 @@ const formulas = (list) => (list || []).length === 0 ? '' : '    <div class="for
 // pages, the module fetched early (preload) and compiled while it streams in,
 // scripts deferred so nothing blocks the first paint. Offline: one file with
 // everything inside, and a CSP that allows only what the file itself carries.
-const moduleDir = path.dirname(modulePath);
 const pageScripts = ['url-state.js', 'embed-bridge.js', 'share-panel.js', 'a11y-mirror.js', 'splinelab-page.js'];
 const read = (dir, f) => fs.readFileSync(path.join(dir, f), 'utf8');
 const shareLinks = '  <label>Link to this scene <input id="share-link" type="text" readonly></label>\n' +
@@ -56,11 +60,11 @@ const shareLinks = '  <label>Link to this scene <input id="share-link" type="tex
 const online = (d) => ({
   csp: "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data: blob:; " +
        "connect-src 'self'; base-uri 'none'; form-action 'none'",
-  head_assets: '<link rel="preload" href="splinelab.wasm" as="fetch" type="application/wasm" crossorigin>\n' +
-               '<link rel="preload" href="splinelab.js" as="script">\n<link rel="stylesheet" href="style.css">',
+  head_assets: `<link rel="preload" href="${moduleFiles(d).wasm}" as="fetch" type="application/wasm" crossorigin>\n` +
+               `<link rel="preload" href="${moduleFiles(d).js}" as="script">\n<link rel="stylesheet" href="style.css">`,
   share_links: shareLinks,
   offline_link: `<a class="offline-link" href="offline/${escapeHtml(d.id)}.html" download="spline-lab-${escapeHtml(d.id)}.html">Download for offline use</a>`,
-  body_scripts: ['splinelab.js', ...pageScripts].map((f) => `<script src="${f}" defer></script>`).join('\n'),
+  body_scripts: [moduleFiles(d).js, ...pageScripts].map((f) => `<script src="${f}" defer></script>`).join('\n'),
 });
 const sha256 = (text) => "'sha256-" + crypto.createHash('sha256').update(text, 'utf8').digest('base64') + "'";
 // Inline code must not close its own element early.
@@ -68,23 +72,25 @@ const inlineSafe = (text) => {
   if (/<\/(script|style)/i.test(text)) throw new Error('inline code contains a closing tag');
   return text;
 };
-const offlineScripts = [read(moduleDir, 'splinelab.js'), read(templates, 'offline-module.js'),
-  ...pageScripts.map((f) => read(templates, f))].map(inlineSafe);
 const offlineStyle = inlineSafe(read(templates, 'style.css'));
-const wasmPacked = zlib.gzipSync(fs.readFileSync(path.join(moduleDir, 'splinelab.wasm')), { level: 9 }).toString('base64');
-const offline = () => ({
-  csp: `default-src 'none'; script-src ${offlineScripts.map(sha256).join(' ')} 'wasm-unsafe-eval'; ` +
-       `style-src ${sha256(offlineStyle)}; img-src data: blob:; base-uri 'none'; form-action 'none'`,
-  head_assets: `<style>${offlineStyle}</style>`,
-  share_links: '',
-  offline_link: '',
-  body_scripts: `<script type="application/octet-stream" id="splinelab-wasm">${wasmPacked}</script>\n` +
-                offlineScripts.map((code) => `<script>${code}</script>`).join('\n'),
-});
+const offline = (d) => {
+  const scripts = [read(moduleDir, moduleFiles(d).js), read(templates, 'offline-module.js'),
+    ...pageScripts.map((f) => read(templates, f))].map(inlineSafe);
+  const wasmPacked = zlib.gzipSync(fs.readFileSync(path.join(moduleDir, moduleFiles(d).wasm)), { level: 9 }).toString('base64');
+  return {
+    csp: `default-src 'none'; script-src ${scripts.map(sha256).join(' ')} 'wasm-unsafe-eval'; ` +
+         `style-src ${sha256(offlineStyle)}; img-src data: blob:; base-uri 'none'; form-action 'none'`,
+    head_assets: `<style>${offlineStyle}</style>`,
+    share_links: '',
+    offline_link: '',
+    body_scripts: `<script type="application/octet-stream" id="splinelab-wasm">${wasmPacked}</script>\n` +
+                  scripts.map((code) => `<script>${code}</script>`).join('\n'),
+  };
+};
 for (const d of demos) {
   const values = { id: escapeHtml(d.id), title: escapeHtml(d.title), explanation: paragraphs(d.explanation), formulas: formulas(d.formulas) };
   fs.writeFileSync(path.join(out, `${d.id}.html`), fill(pageTemplate, { ...values, ...online(d) }));
-  fs.writeFileSync(path.join(out, 'offline', `${d.id}.html`), fill(pageTemplate, { ...values, ...offline() }));
+  fs.writeFileSync(path.join(out, 'offline', `${d.id}.html`), fill(pageTemplate, { ...values, ...offline(d) }));
 }
 // Thumbnails: each demo's default scene drawn by the same code as the app,
 // recorded as SVG without a window (core/ui/thumbnail.hpp).
@@ -125,6 +131,6 @@ fs.writeFileSync(path.join(out, 'index.html'), fill(galleryTemplate, {
 }));
 
 for (const f of ['style.css', ...pageScripts]) fs.copyFileSync(path.join(templates, f), path.join(out, f));
-for (const f of ['splinelab.js', 'splinelab.wasm']) fs.copyFileSync(path.join(moduleDir, f), path.join(out, f));
+for (const d of demos) for (const f of Object.values(moduleFiles(d))) fs.copyFileSync(path.join(moduleDir, f), path.join(out, f));
 fs.writeFileSync(path.join(out, 'demos.json'), JSON.stringify(demos, null, 2) + '\n');
 console.log(`site: ${demos.length} demo page(s) + index.html in ${out}, offline copies in ${path.join(out, 'offline')}`);

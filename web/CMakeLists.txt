@@ -1,27 +1,48 @@
-# The browser entry point: splinelab.js + splinelab.wasm, and the static site
+# The browser entry point, as one module per demo file: splinelab-NAME.js +
+# splinelab-NAME.wasm carry the shell and ui/demos/NAME_demo.cpp only, so a
+# page downloads its own demo and not the other fifteen (issue 11: the page's
+# first visit at most 450 KiB gzip, the module 400). Then the static site,
 # generated from the demo registry (scripts/make_site.mjs).
-add_executable(splinelab_web main.cpp canvas_surface.cpp html5_input.cpp)
-set_target_properties(splinelab_web PROPERTIES OUTPUT_NAME splinelab SUFFIX ".js")
-target_link_libraries(splinelab_web PRIVATE splinelab_ui splinelab_imgui_backends splinelab_warnings)
+add_library(splinelab_web_shell OBJECT main.cpp canvas_surface.cpp html5_input.cpp)
+target_link_libraries(splinelab_web_shell PUBLIC splinelab_imgui_backends splinelab_state splinelab_imgui
+  PRIVATE splinelab_warnings)
+get_property(demo_modules GLOBAL PROPERTY SPLINELAB_DEMO_MODULES)
+set(demo_module_targets "")
+foreach(name ${demo_modules})
+  list(APPEND demo_module_targets splinelab_demo_${name})
+endforeach()
 include(WasmSiteSize)
-splinelab_size_optimize(splinelab_web splinelab_ui splinelab_state splinelab_imgui splinelab_imgui_backends)
-target_link_options(splinelab_web PRIVATE
-  -Oz -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432
-  -sMODULARIZE=1 -sEXPORT_NAME=createSplineLab -sINVOKE_RUN=0 -sEXIT_RUNTIME=0
-  -sENVIRONMENT=web -sDYNAMIC_EXECUTION=0
-  # No file system: the page reads nothing from files (the font is compiled in,
-  # scenes come through the page script); emmalloc is the smaller allocator.
-  -sFILESYSTEM=0 -sMALLOC=emmalloc
-  "-sEXPORTED_RUNTIME_METHODS=['callMain','ccall','UTF8ToString']"
-  "-sEXPORTED_FUNCTIONS=['_main']")
-# Emscripten 3.1.6 without the closure compiler keeps every local name of its
-# JS glue; scripts/mangle_js.mjs shortens them with emscripten's own Terser.
-add_custom_command(TARGET splinelab_web POST_BUILD
-  COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
-          node "${PROJECT_SOURCE_DIR}/scripts/mangle_js.mjs"
-          --terser "${EMSCRIPTEN_ROOT_PATH}/third_party/terser/terser.js" "$<TARGET_FILE:splinelab_web>"
-  VERBATIM)
+splinelab_size_optimize(splinelab_web_shell splinelab_ui_shell splinelab_demo_parts ${demo_module_targets}
+  splinelab_state splinelab_imgui splinelab_imgui_backends)
+set(web_modules "")
+foreach(name ${demo_modules})
+  set(target splinelab_web_${name})
+  add_executable(${target})
+  set_target_properties(${target} PROPERTIES OUTPUT_NAME splinelab-${name} SUFFIX ".js")
+  # Object libraries linked directly: their objects go in whole (the demo's
+  # registration included); the archives give only what is used.
+  target_link_libraries(${target} PRIVATE splinelab_web_shell splinelab_ui_shell splinelab_demo_${name}
+    splinelab_demo_parts splinelab_imgui_backends splinelab_warnings)
+  target_link_options(${target} PRIVATE
+    -Oz -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+    -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432
+    -sMODULARIZE=1 -sEXPORT_NAME=createSplineLab -sINVOKE_RUN=0 -sEXIT_RUNTIME=0
+    -sENVIRONMENT=web -sDYNAMIC_EXECUTION=0
+    # No file system: the page reads nothing from files (the font is compiled in,
+    # scenes come through the page script); emmalloc is the smaller allocator.
+    -sFILESYSTEM=0 -sMALLOC=emmalloc
+    "-sEXPORTED_RUNTIME_METHODS=['callMain','ccall','UTF8ToString']"
+    "-sEXPORTED_FUNCTIONS=['_main']")
+  # Emscripten 3.1.6 without the closure compiler keeps every local name of its
+  # JS glue; scripts/mangle_js.mjs shortens them with emscripten's own Terser.
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
+            node "${PROJECT_SOURCE_DIR}/scripts/mangle_js.mjs"
+            --terser "${EMSCRIPTEN_ROOT_PATH}/third_party/terser/terser.js" "$<TARGET_FILE:${target}>"
+    VERBATIM)
+  list(APPEND web_modules ${target})
+endforeach()
+add_custom_target(web_modules DEPENDS ${web_modules})
 
 # Build-time data for the site generator, as a module for node only: the
 # demos' page text and the gallery thumbnails (web/site_data.cpp).
@@ -37,7 +58,7 @@ file(GLOB site_inputs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/site/*")
 add_custom_command(OUTPUT "${site}/index.html"
   COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
           node --no-experimental-fetch "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
-          --module "$<TARGET_FILE:splinelab_web>" --site-data "$<TARGET_FILE:splinelab_site_data>" --templates "${CMAKE_CURRENT_SOURCE_DIR}/site" --out "${site}"
-  DEPENDS splinelab_web splinelab_site_data ${site_inputs} "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
+          --modules "${CMAKE_CURRENT_BINARY_DIR}" --site-data "$<TARGET_FILE:splinelab_site_data>" --templates "${CMAKE_CURRENT_SOURCE_DIR}/site" --out "${site}"
+  DEPENDS ${web_modules} splinelab_site_data ${site_inputs} "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
   COMMENT "Generating the static site in ${site}")
 add_custom_target(site ALL DEPENDS "${site}/index.html")

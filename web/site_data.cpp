@@ -28,7 +28,7 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_demos() {
     splinelab::state::Json list = splinelab::state::Json::array();
     for (const auto* d : splinelab::ui::DemoRegistry::instance().list()) {
         list.push_back({{"id", d->id}, {"title", d->title}, {"summary", d->summary},
-                        {"explanation", d->explanation}, {"formulas", d->formulas}});
+                        {"explanation", d->explanation}, {"formulas", d->formulas}, {"module", d->module}});
     }
     reply_buffer() = list.dump();
     return reply_buffer().c_str();

@@ -73,7 +73,14 @@ Result<void> App::set_state_json(const std::string& text) {
     auto doc = state::parse_scene_document(text);
     if (!doc) return fail(doc.failure());
     const DemoInfo* info = DemoRegistry::instance().find(doc->demo);
-    if (!info) return fail(make_error(ErrorCode::unknown_demo, "unknown demo \"" + doc->demo + "\"", "demo"));
+    if (!info) {
+        // A web page's module carries its own demo only (web/CMakeLists.txt),
+        // so a scene saved on another page lands here: say which demos this one has.
+        std::string here;
+        for (const auto* d : DemoRegistry::instance().list()) here += (here.empty() ? "" : ", ") + d->id;
+        return fail(make_error(ErrorCode::unknown_demo,
+                               "unknown demo \"" + doc->demo + "\" (the demos here: " + here + ")", "demo"));
+    }
     // Load into a fresh instance and swap it in only on success, so a bad
     // document never leaves a half-loaded scene behind.
     auto overlays = read_overlays(doc->body, info->overlays, Overlays(info->overlays));

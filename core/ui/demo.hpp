@@ -162,6 +162,9 @@ private:
 
 struct DemoInfo : DemoDescriptor {
     std::function<std::unique_ptr<Demo>()> make;
+    // The browser module that carries the demo: NAME for ui/demos/NAME_demo.cpp,
+    // whose page loads splinelab-NAME.js (core/CMakeLists.txt).
+    std::string module;
 };
 
 // Demos sorted by `order`, so the gallery follows the lectures. Descriptors
@@ -185,10 +188,11 @@ struct DemoRegistration {
 };
 
 template <class Type>
-DemoInfo make_demo_info(DemoDescriptor descriptor) {
+DemoInfo make_demo_info(DemoDescriptor descriptor, const char* module) {
     DemoInfo info;
     static_cast<DemoDescriptor&>(info) = std::move(descriptor);
     info.make = [] { return std::make_unique<Type>(); };
+    info.module = module;
     return info;
 }
 
@@ -197,7 +201,10 @@ DemoInfo make_demo_info(DemoDescriptor descriptor) {
 #define SPLINELAB_CONCAT_INNER(a, b) a##b
 #define SPLINELAB_CONCAT(a, b) SPLINELAB_CONCAT_INNER(a, b)
 // SPLINELAB_REGISTER_DEMO(DemoClass, describe) where describe() returns the
-// DemoDescriptor.
+// DemoDescriptor. The build names the demo's module (SPLINELAB_DEMO_MODULE).
+#ifndef SPLINELAB_DEMO_MODULE
+#define SPLINELAB_DEMO_MODULE ""
+#endif
 #define SPLINELAB_REGISTER_DEMO(Type, describe)                                                             \
     static const ::splinelab::ui::DemoRegistration SPLINELAB_CONCAT(demo_registration_, __LINE__)(          \
-        [] { return ::splinelab::ui::make_demo_info<Type>(describe()); })
+        [] { return ::splinelab::ui::make_demo_info<Type>(describe(), SPLINELAB_DEMO_MODULE); })

@@ -37,3 +37,16 @@ TEST_CASE("every JSON example in docs/state-format.md loads into its demo") {
     // One example at least for every registered demo.
     for (const auto* info : splinelab::ui::DemoRegistry::instance().list()) CHECK_MESSAGE(demos.count(info->id) == 1, info->id);
 }
+
+// A page's module carries its own demo only (web/CMakeLists.txt), so a scene
+// saved on another page must be refused by name, with the demos that are here.
+TEST_CASE("a scene for a demo that is not here is refused, naming the demos that are") {
+    splinelab::test::UiHarness ui("hermite");
+    const std::string before = ui.app().state_json();
+    const std::string error = ui.set_state(splinelab::state::Json{{"version", 1}, {"demo", "spirograph"}});
+    CHECK(error.find("unknown demo \"spirograph\"") != std::string::npos);
+    CHECK(error.find("the demos here: ") != std::string::npos);
+    for (const auto* info : splinelab::ui::DemoRegistry::instance().list()) CHECK(error.find(info->id) != std::string::npos);
+    CHECK(ui.app().demo_id() == "hermite");
+    CHECK(ui.app().state_json() == before);
+}
