@@ -16,6 +16,13 @@ bool create_webgl2_context(const char* canvas) {
     attributes.depth = EM_FALSE;
     attributes.stencil = EM_FALSE;
     attributes.antialias = EM_FALSE;
+    // WebGL 2 itself has all that ImGui's OpenGL 3 renderer uses (vertex
+    // arrays, 32-bit indices). Turning on every extension the browser offers
+    // cost 280 ms before the first frame in the budget test's chromium
+    // (WEBGL_multi_draw alone 135 ms), for nothing the page draws with.
+    attributes.enableExtensionsByDefault = EM_FALSE;
+    // The page script has already made this canvas's context with the same
+    // attributes (web/site/splinelab-page.js), so this returns that one.
     const EMSCRIPTEN_WEBGL_CONTEXT_HANDLE context = emscripten_webgl_create_context(canvas, &attributes);
     return context > 0 && emscripten_webgl_make_context_current(context) == EMSCRIPTEN_RESULT_SUCCESS;
 }

@@ -79,13 +79,37 @@
     page.lastAudio = { rate, frames };  // for the tests
   };
 
-  const probe = document.createElement('canvas');
-  if (!probe.getContext('webgl2')) {
-    fail('Spline Lab needs WebGL 2, which this browser does not provide (or has turned off).');
-    return;
-  }
   if (typeof createSplineLab !== 'function' || !globalThis.SplineLabUrlState) {
     fail('The demo code could not be loaded.');
+    return;
+  }
+  // Online, emscripten compiles the module while it downloads (streaming,
+  // application/wasm, started early by the page's preload hint); an offline
+  // copy hands it the bytes it carries inside (web/site/offline-module.js).
+  // Started before the WebGL check below, so the compile runs off the main
+  // thread while the check holds it.
+  const offline = globalThis.SplineLabOffline;
+  const moduleOptions = {
+    canvas,
+    print: (text) => console.log(text),
+    printErr: (text) => console.warn(text),
+    onAbort: (what) => fail('The demo stopped unexpectedly (' + what + '). Reload the page to start again.'),
+  };
+  const started = offline
+    ? offline.wasmBinary().then((wasmBinary) => createSplineLab({ ...moduleOptions, wasmBinary }))
+    : createSplineLab(moduleOptions);
+  // The check creates the page's one WebGL context, on the demo's canvas and
+  // with the attributes of web/canvas_surface.cpp, so the module's
+  // emscripten_webgl_create_context gets this context back: the first context
+  // is the slow one (200-400 ms in SwiftShader before the first frame), and a
+  // throwaway probe canvas made the module pay for a second.
+  const context = canvas.getContext('webgl2', {
+    alpha: false, depth: false, stencil: false, antialias: false,
+    premultipliedAlpha: true, preserveDrawingBuffer: false, powerPreference: 'default', failIfMajorPerformanceCaveat: false,
+  });
+  if (!context) {
+    fail('Spline Lab needs WebGL 2, which this browser does not provide (or has turned off).');
+    started.catch(() => {});  // the module is never run, so how its start ends does not matter
     return;
   }
 
@@ -129,19 +153,6 @@
     }, 300);
   }
 
-  // Online, emscripten compiles the module while it downloads (streaming,
-  // application/wasm, started early by the page's preload hint); an offline
-  // copy hands it the bytes it carries inside (web/site/offline-module.js).
-  const offline = globalThis.SplineLabOffline;
-  const moduleOptions = {
-    canvas,
-    print: (text) => console.log(text),
-    printErr: (text) => console.warn(text),
-    onAbort: (what) => fail('The demo stopped unexpectedly (' + what + '). Reload the page to start again.'),
-  };
-  const started = offline
-    ? offline.wasmBinary().then((wasmBinary) => createSplineLab({ ...moduleOptions, wasmBinary }))
-    : createSplineLab(moduleOptions);
   Promise.all([stateFromLink(), started]).then(([, mod]) => {
     const call = (name, ...a) => mod.ccall(name, 'string', a.map(() => 'string'), a);
     page.module = mod;
