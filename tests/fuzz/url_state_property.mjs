@@ -11,6 +11,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import vm from 'node:vm';
+import zlib from 'node:zlib';
+import { Duplex } from 'node:stream';
 import { fileURLToPath } from 'node:url';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -25,6 +27,25 @@ const seconds = option('--seconds', 60);
 let seed = option('--seed', Date.now() % 1e9) >>> 0;
 const firstSeed = seed;
 
+// Node 18 (Debian 12's) has CompressionStream for 'gzip' and 'deflate' only;
+// 'deflate-raw' came in node 21. Where it is missing, the same format from
+// node's zlib stands in, so the decoder's inflate path is fuzzed as a browser
+// runs it (its fallback for such browsers has a case of its own below).
+const nativeDeflateRaw = (() => {
+  try { return !!new CompressionStream('deflate-raw'); } catch { return false; }
+})();
+const NativeCompression = globalThis.CompressionStream;
+const NativeDecompression = globalThis.DecompressionStream;
+if (!nativeDeflateRaw) {
+  const zlibStream = (make) => class {
+    constructor(format) {
+      if (format !== 'deflate-raw') throw new TypeError(`unsupported format ${format}`);
+      return Duplex.toWeb(make());
+    }
+  };
+  globalThis.CompressionStream = zlibStream(() => zlib.createDeflateRaw());
+  globalThis.DecompressionStream = zlibStream(() => zlib.createInflateRaw());
+}
 vm.runInThisContext(fs.readFileSync(path.join(here, '../../web/site/url-state.js'), 'utf8'));
 const { encode, decode } = globalThis.SplineLabUrlState;
 
@@ -36,6 +57,7 @@ const ownMessages = [
   /^the state in the link is not valid text$/,
   /^the link contains characters that are not base64url$/,
   /^the link uses an unknown state format "[^]{0,8}"$/,
+  /^the link is compressed, and this browser cannot unpack it$/,
 ];
 const MAX_JSON = 1 << 20;
 
@@ -124,6 +146,29 @@ for (const text of docs) {
 for (const v of ['', '.', '1z.', '1j.', '1z', 'x'.repeat(400001), '1j.' + 'A'.repeat(400000), '1j.A', '1z.A',
                  await bomb(), '1j.' + Buffer.from('\xff\xfe', 'latin1').toString('base64url')]) {
   await check(v);
+}
+
+// A browser whose streams know 'gzip' and 'deflate' but not 'deflate-raw'
+// (Chrome before 103, Safari before 16.4): links are written uncompressed and
+// still read back, and a compressed link is refused with its own message.
+{
+  const compress = globalThis.CompressionStream, decompress = globalThis.DecompressionStream;
+  const older = (Kind) => class extends Kind {
+    constructor(format) {
+      if (format === 'deflate-raw') throw new TypeError(`Unsupported compression format: '${format}'`);
+      super(format);
+    }
+  };
+  globalThis.CompressionStream = older(NativeCompression);
+  globalThis.DecompressionStream = older(NativeDecompression);
+  const plain = await encode(docs[0]);
+  if (!plain.startsWith('1j.')) failures.push(`without deflate-raw, encode wrote ${plain.slice(0, 3)}, not 1j.`);
+  await check(plain, docs[0]);
+  const refusedBefore = refused;
+  await check(encoded[0]);
+  if (refused === refusedBefore) failures.push('without deflate-raw, a compressed link was not refused');
+  globalThis.CompressionStream = compress;
+  globalThis.DecompressionStream = decompress;
 }
 
 // Fragments are decoded a batch at a time: each decode waits on stream

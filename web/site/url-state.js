@@ -1,6 +1,6 @@
 // The scene in the URL fragment: compact, versioned, never sent to a server.
 //   #s=1z.<base64url(deflate-raw(state JSON))>   (1 = format version, z = deflate)
-//   #s=1j.<base64url(state JSON)>                (where CompressionStream is missing)
+//   #s=1j.<base64url(state JSON)>                (where the browser has no deflate-raw stream)
 // decode() refuses garbage with a message; the module validates the JSON itself.
 (function () {
   'use strict';
@@ -45,11 +45,20 @@
     return out;
   }
 
+  // A stream of the format, or null where the browser lacks it: 'deflate-raw'
+  // came after 'gzip' and 'deflate' (Chrome 103, Safari 16.4; node 21).
+  const stream = (Kind) => {
+    try {
+      return typeof Kind === 'function' ? new Kind('deflate-raw') : null;
+    } catch {
+      return null;
+    }
+  };
+
   async function encode(json) {
     const bytes = new TextEncoder().encode(json);
-    if (typeof CompressionStream === 'function') {
-      return '1z.' + toB64url(await pipe(bytes, new CompressionStream('deflate-raw'), MAX_JSON * 2));
-    }
+    const deflate = stream(globalThis.CompressionStream);
+    if (deflate) return '1z.' + toB64url(await pipe(bytes, deflate, MAX_JSON * 2));
     return '1j.' + toB64url(bytes);
   }
 
@@ -60,8 +69,10 @@
     const body = value.slice(dot + 1);
     let bytes;
     if (kind === '1z') {
+      const inflate = stream(globalThis.DecompressionStream);
+      if (!inflate) throw new Error('the link is compressed, and this browser cannot unpack it');
       try {
-        bytes = await pipe(fromB64url(body), new DecompressionStream('deflate-raw'), MAX_JSON);
+        bytes = await pipe(fromB64url(body), inflate, MAX_JSON);
       } catch (e) {
         throw new Error(/too large/.test(e.message) ? e.message : 'the state in the link is damaged or cut off');
       }
