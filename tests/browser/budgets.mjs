@@ -6,7 +6,8 @@
 //   - a second demo page after the first: its own HTML and module are new,
 //     everything else (scripts, styles) comes from the cache         <= 8 KiB
 //   - one offline copy (offline/<id>.html, on disk)                 <= 1.2 MiB
-//   - navigation to the first drawn frame, empty cache              goal 1.0 s
+//   - navigation to the first drawn frame, empty cache (in a running
+//     browser, see below)                                            goal 1.0 s
 //   - CPU time of a frame's own work (update + tessellation + ImGui), mean
 //     over 120 frames, B-spline demo with all overlays: 1,000 points <= 8 ms,
 //     10,000 points <= 16 ms
@@ -70,6 +71,19 @@ const add = (name, value, unit, goal, enforced) => {
   console.log(`${met ? 'met   ' : 'MISSED'} ${name}: ${value} ${unit} (budget ${goal} ${unit})${enforced ? '' : ' [reported]'}`);
 };
 
+// A student clicks the course link in a browser that is already running: its
+// GPU process is up. A browser launched a moment ago starts it (SwiftShader's
+// too) on the page's first WebGL context, which added 300 to 700 ms to the
+// first frame here. So a throwaway context, sharing no cache with the
+// measured one, makes one WebGL context first; the first visit's HTTP cache
+// is still empty.
+{
+  const warm = await browser.newContext();
+  const blank = await warm.newPage();
+  await blank.setContent('<canvas></canvas>');
+  assert.ok(await blank.evaluate(() => !!document.querySelector('canvas').getContext('webgl2')), 'no WebGL 2 in this browser');
+  await warm.close();
+}
 const context = await browser.newContext({ viewport: { width: 1200, height: 800 } });
 const page = await context.newPage();
 const first = demos.includes('bezier') ? 'bezier' : demos[0];
