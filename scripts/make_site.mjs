@@ -132,5 +132,6 @@ fs.writeFileSync(path.join(out, 'index.html'), fill(galleryTemplate, {
 
 for (const f of ['style.css', ...pageScripts]) fs.copyFileSync(path.join(templates, f), path.join(out, f));
 for (const d of demos) for (const f of Object.values(moduleFiles(d))) fs.copyFileSync(path.join(moduleDir, f), path.join(out, f));
-fs.writeFileSync(path.join(out, 'demos.json'), JSON.stringify(demos, null, 2) + '\n');
+// With each page's module files, so the tests need not know how they are named.
+fs.writeFileSync(path.join(out, 'demos.json'), JSON.stringify(demos.map((d) => ({ ...d, files: moduleFiles(d) })), null, 2) + '\n');
 console.log(`site: ${demos.length} demo page(s) + index.html in ${out}, offline copies in ${path.join(out, 'offline')}`);

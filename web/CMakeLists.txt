@@ -42,7 +42,6 @@ foreach(name ${demo_modules})
     VERBATIM)
   list(APPEND web_modules ${target})
 endforeach()
-add_custom_target(web_modules DEPENDS ${web_modules})
 
 # Build-time data for the site generator, as a module for node only: the
 # demos' page text and the gallery thumbnails (web/site_data.cpp).

@@ -28,7 +28,7 @@ const reportPath = option('--report', '');
 const markdownPath = option('--markdown', '');
 const demoList = readDemos(site);
 const demos = demoList.map((d) => d.id);
-const moduleOf = (id) => `splinelab-${demoList.find((d) => d.id === id).module}`;
+const filesOf = (id) => demoList.find((d) => d.id === id).files;  // the page's module (make_site.mjs)
 const server = await serveSite(site);
 const browser = await launchBrowser();
 
@@ -93,10 +93,9 @@ await waitFrames(page, 3);
 add(`first visit to ${first}.html`, Math.round(visit1.bytes / 1024), 'KiB', FIRST_VISIT_KIB, true);
 add(`first visit to ${first}.html, goal`, Math.round(visit1.bytes / 1024), 'KiB', 450, false);
 // Every page's module, not only the first page's: the largest is the budget.
-const moduleGzip = (id) => zlib.gzipSync(fs.readFileSync(path.join(site, `${moduleOf(id)}.wasm`)), { level: 9 }).length;
+const moduleGzip = (id) => zlib.gzipSync(fs.readFileSync(path.join(site, filesOf(id).wasm)), { level: 9 }).length;
 const sizes = demos.map((id) => [id, moduleGzip(id)]).sort((a, b) => b[1] - a[1]);
 console.log('page modules, gzip KiB:', sizes.map(([id, n]) => `${id} ${(n / 1024).toFixed(1)}`).join(', '));
-add(`wasm module of ${first}.html (gzip)`, Math.round(moduleGzip(first) / 1024), 'KiB', MODULE_KIB, true);
 add(`largest page module, ${sizes[0][0]} (gzip)`, Math.round(sizes[0][1] / 1024), 'KiB', MODULE_KIB, true);
 add('largest page module (gzip), goal', Math.round(sizes[0][1] / 1024), 'KiB', 400, false);
 const offlineBytes = fs.statSync(path.join(site, 'offline', `${first}.html`)).size;
@@ -109,7 +108,7 @@ const timing = await page.evaluate(() => ({ ...globalThis.splinelabPage.timing,
 console.log('first visit milestones (ms since navigation start):', JSON.stringify(timing, (k, v) => (typeof v === 'number' ? Math.round(v) : v)));
 const visit2 = await transferred(page, () => page.goto(`${server.url}${second}.html`));
 await waitFrames(page, 3);
-const ownFiles = [`${second}.html`, `${moduleOf(second)}.js`, `${moduleOf(second)}.wasm`];
+const ownFiles = [`${second}.html`, filesOf(second).js, filesOf(second).wasm];
 const shared = Object.entries(visit2.byPath).filter(([where]) => !ownFiles.includes(where));
 console.log(`then ${second}.html: ${Math.round(visit2.bytes / 1024)} KiB in all; shared files again:`,
   shared.map(([where, n]) => `${where} ${n} B`).join(', ') || 'none');
