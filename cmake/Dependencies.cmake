@@ -42,20 +42,14 @@ if(CMAKE_CXX_FLAGS MATCHES "fuzzer-no-link")
     "-fsanitize-coverage-ignorelist=${CMAKE_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt")
 endif()
 
-if(SPLINELAB_APPS)
-  # ImGui's OpenGL 3 renderer, shared by web/ and native/ (WebGL 2 = GLES 3 on
-  # the web, which has 32-bit indices without an extension). The platform half
-  # is SDL2's natively; on the web it is our own web/html5_input.cpp, so the
-  # page carries no SDL (issue 11).
-  add_library(splinelab_imgui_backends STATIC "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp")
+if(SPLINELAB_APPS AND NOT EMSCRIPTEN)
+  # ImGui's SDL2 and OpenGL 3 backends, for the desktop app. The web shell has
+  # its own of both: web/html5_input.cpp, so the page carries no SDL (issue
+  # 11), and web/webgl2_renderer.cpp, which reads no GL state back.
+  find_package(SDL2 REQUIRED)
+  find_package(OpenGL REQUIRED)
+  add_library(splinelab_imgui_backends STATIC "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_opengl3.cpp"
+    "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_sdl.cpp")
   target_include_directories(splinelab_imgui_backends SYSTEM PUBLIC "${SPLINELAB_IMGUI_DIR}/backends")
-  target_link_libraries(splinelab_imgui_backends PUBLIC splinelab_imgui)
-  if(EMSCRIPTEN)
-    target_compile_definitions(splinelab_imgui_backends PUBLIC IMGUI_IMPL_OPENGL_ES3)
-  else()
-    find_package(SDL2 REQUIRED)
-    find_package(OpenGL REQUIRED)
-    target_sources(splinelab_imgui_backends PRIVATE "${SPLINELAB_IMGUI_DIR}/backends/imgui_impl_sdl.cpp")
-    target_link_libraries(splinelab_imgui_backends PUBLIC SDL2::SDL2 OpenGL::GL ${CMAKE_DL_LIBS})
-  endif()
+  target_link_libraries(splinelab_imgui_backends PUBLIC splinelab_imgui SDL2::SDL2 OpenGL::GL ${CMAKE_DL_LIBS})
 endif()

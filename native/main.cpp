@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
         native::AudioOut audio;
         bool running = true;
         int frame = 0;
+        long frames_drawn = 0;
         Uint64 last = SDL_GetPerformanceCounter();
         while (running) {
             SDL_Event ev;
@@ -150,7 +151,9 @@ int main(int argc, char** argv) {
             int ww = 0, wh = 0, fw = 0, fh = 0;
             SDL_GetWindowSize(window, &ww, &wh);
             SDL_GL_GetDrawableSize(window, &fw, &fh);
-            if (app.prepare_frame(ww > 0 ? float(fw) / float(ww) : 1.0f)) {
+            // The first ImGui_ImplOpenGL3_NewFrame makes the font texture with its
+            // other device objects; making it here too would upload it twice.
+            if (app.prepare_frame(ww > 0 ? float(fw) / float(ww) : 1.0f) && frames_drawn > 0) {
                 ImGui_ImplOpenGL3_DestroyFontsTexture();
                 ImGui_ImplOpenGL3_CreateFontsTexture();
             }
@@ -167,6 +170,7 @@ int main(int argc, char** argv) {
             glClearColor(0, 0, 0, 1);
             glClear(GL_COLOR_BUFFER_BIT);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            ++frames_drawn;
             serve_requests(app, window, ww > 0 ? float(fw) / float(ww) : 1.0f, fh, audio);
 
             if (!cl.screenshot.empty() && ++frame >= cl.frames) {

@@ -15,9 +15,31 @@ const types = {
   '.png': 'image/png', '.svg': 'image/svg+xml', '.woff2': 'font/woff2', '.txt': 'text/plain; charset=utf-8',
 };
 
+// What a request for one file sends, made once per version of the file on
+// disk: in a lecture a room of students asks for the same module at once,
+// and gzip at level 9 of a page module takes tens of ms of this one thread.
+// Entries are promises, so simultaneous first requests share one compression.
+function fileCache() {
+  const entries = new Map();
+  return (file, stat) => {
+    const version = `${stat.size}:${stat.mtimeMs}`;
+    const known = entries.get(file);
+    if (known && known.version === version) return known.body;
+    const body = fs.promises.readFile(file).then(async (data) => ({
+      data,
+      etag: '"' + crypto.createHash('sha1').update(data).digest('base64url').slice(0, 20) + '"',
+      gzip: await new Promise((resolve, reject) => zlib.gzip(data, { level: 9 }, (err, out) => (err ? reject(err) : resolve(out)))),
+    }));
+    entries.set(file, { version, body });
+    body.catch(() => entries.delete(file));
+    return body;
+  };
+}
+
 export function createStaticServer(root) {
   const base = path.resolve(root);
-  return http.createServer((req, res) => {
+  const cached = fileCache();
+  return http.createServer(async (req, res) => {
     let rel;
     try {
       rel = decodeURIComponent(new URL(req.url, 'http://x').pathname);
@@ -31,26 +53,29 @@ export function createStaticServer(root) {
       res.writeHead(403).end('forbidden');
       return;
     }
-    fs.readFile(file, (err, data) => {
-      if (err) {
-        res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
-        return;
-      }
-      // Revalidation with an ETag, as static hosts do: a second page re-uses
-      // the module from the cache after a tiny 304.
-      const etag = '"' + crypto.createHash('sha1').update(data).digest('base64url').slice(0, 20) + '"';
-      const headers = { 'content-type': types[path.extname(file)] || 'application/octet-stream', 'cache-control': 'no-cache', etag };
-      if (req.headers['if-none-match'] === etag) {
-        res.writeHead(304, headers).end();
-        return;
-      }
-      if (/\bgzip\b/.test(req.headers['accept-encoding'] || '')) {
-        headers['content-encoding'] = 'gzip';
-        data = zlib.gzipSync(data, { level: 9 });
-      }
-      headers['content-length'] = data.length;
-      res.writeHead(200, headers).end(req.method === 'HEAD' ? undefined : data);
-    });
+    let body;
+    try {
+      const stat = await fs.promises.stat(file);
+      if (!stat.isFile()) throw new Error('not a file');
+      body = await cached(file, stat);
+    } catch {
+      res.writeHead(404, { 'content-type': 'text/plain' }).end('not found');
+      return;
+    }
+    // Revalidation with an ETag, as static hosts do: a second page re-uses
+    // the module from the cache after a tiny 304.
+    const headers = { 'content-type': types[path.extname(file)] || 'application/octet-stream', 'cache-control': 'no-cache', etag: body.etag };
+    if (req.headers['if-none-match'] === body.etag) {
+      res.writeHead(304, headers).end();
+      return;
+    }
+    let data = body.data;
+    if (/\bgzip\b/.test(req.headers['accept-encoding'] || '')) {
+      headers['content-encoding'] = 'gzip';
+      data = body.gzip;
+    }
+    headers['content-length'] = data.length;
+    res.writeHead(200, headers).end(req.method === 'HEAD' ? undefined : data);
   });
 }
 

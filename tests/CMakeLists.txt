@@ -102,6 +102,7 @@ if(NOT EMSCRIPTEN)
       set_tests_properties(${test_name} PROPERTIES TIMEOUT 600)
     endforeach()
   endif()
+  add_test(NAME static-server COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/static_server.mjs")
   add_test(NAME fuzz-url-state
     COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/url_state_property.mjs"
             "${PROJECT_SOURCE_DIR}/docs/state-format.md" --runs 200000 --seconds ${SPLINELAB_FUZZ_SECONDS})

@@ -3,8 +3,8 @@
 # page downloads its own demo and not the other fifteen (issue 11: the page's
 # first visit at most 450 KiB gzip, the module 400). Then the static site,
 # generated from the demo registry (scripts/make_site.mjs).
-add_library(splinelab_web_shell OBJECT main.cpp canvas_surface.cpp html5_input.cpp)
-target_link_libraries(splinelab_web_shell PUBLIC splinelab_imgui_backends splinelab_state splinelab_imgui
+add_library(splinelab_web_shell OBJECT main.cpp canvas_surface.cpp html5_input.cpp webgl2_renderer.cpp)
+target_link_libraries(splinelab_web_shell PUBLIC splinelab_state splinelab_imgui
   PRIVATE splinelab_warnings)
 get_property(demo_modules GLOBAL PROPERTY SPLINELAB_DEMO_MODULES)
 set(demo_module_targets "")
@@ -13,7 +13,7 @@ foreach(name ${demo_modules})
 endforeach()
 include(WasmSiteSize)
 splinelab_size_optimize(splinelab_web_shell splinelab_ui_shell splinelab_demo_parts ${demo_module_targets}
-  splinelab_state splinelab_imgui splinelab_imgui_backends)
+  splinelab_state splinelab_imgui)
 set(web_modules "")
 foreach(name ${demo_modules})
   set(target splinelab_web_${name})
@@ -22,7 +22,7 @@ foreach(name ${demo_modules})
   # Object libraries linked directly: their objects go in whole (the demo's
   # registration included); the archives give only what is used.
   target_link_libraries(${target} PRIVATE splinelab_web_shell splinelab_ui_shell splinelab_demo_${name}
-    splinelab_demo_parts splinelab_imgui_backends splinelab_warnings)
+    splinelab_demo_parts splinelab_warnings)
   target_link_options(${target} PRIVATE
     -Oz -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
     -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432

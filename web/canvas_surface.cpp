@@ -36,13 +36,19 @@ CanvasSize follow_container(const char* canvas, const char* container) {
     const double ratio = emscripten_get_device_pixel_ratio();
     size.pixel_width = int(size.css_width * ratio);
     size.pixel_height = int(size.css_height * ratio);
-    static CanvasSize applied;  // one canvas per page
-    if (size.css_width != applied.css_width || size.css_height != applied.css_height ||
-        size.pixel_width != applied.pixel_width || size.pixel_height != applied.pixel_height) {
+    // Setting a WebGL canvas's width or height reallocates its drawing buffer
+    // (once for each), which cost 140-370 ms on the first frame in the budget
+    // test's chromium. The page script sizes the canvas before it makes the
+    // context (web/site/splinelab-page.js), so the first frame finds it right.
+    int backing_width = 0, backing_height = 0;
+    emscripten_get_canvas_element_size(canvas, &backing_width, &backing_height);
+    if (backing_width != size.pixel_width || backing_height != size.pixel_height)
         emscripten_set_canvas_element_size(canvas, size.pixel_width, size.pixel_height);
+    static CanvasSize styled;  // one canvas per page
+    if (size.css_width != styled.css_width || size.css_height != styled.css_height) {
         // A canvas's CSS size is its backing store's unless set: scale it back.
         emscripten_set_element_css_size(canvas, size.css_width, size.css_height);
-        applied = size;
+        styled = size;
     }
     return size;
 }

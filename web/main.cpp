@@ -12,13 +12,13 @@
 #include <emscripten.h>
 #include <emscripten/html5.h>
 #include <imgui.h>
-#include <imgui_impl_opengl3.h>
 
 #include "ui/accessibility_model.hpp"
 #include "ui/app.hpp"
 #include "ui/draw_fingerprint.hpp"
 #include "canvas_surface.hpp"
 #include "html5_input.hpp"
+#include "webgl2_renderer.hpp"
 
 namespace {
 
@@ -27,6 +27,7 @@ constexpr const char* kStage = "#stage";  // the canvas fills it (web/site/style
 
 struct WebApp {
     std::unique_ptr<splinelab::ui::App> app;
+    splinelab::web::WebGL2Renderer renderer;
     double last_time = 0.0;
     unsigned frames = 0;
     // CPU time of the frame's own work (update, tessellation, ImGui), over the
@@ -90,16 +91,14 @@ void serve_requests(const splinelab::ui::PlatformRequests& r, float pixel_ratio,
 void frame() {
     const splinelab::web::CanvasSize size = splinelab::web::follow_container(kCanvas, kStage);
     const float ratio = size.pixel_ratio();
-    if (g.app->prepare_frame(ratio)) {
-        ImGui_ImplOpenGL3_DestroyFontsTexture();
-        ImGui_ImplOpenGL3_CreateFontsTexture();
+    if (g.app->prepare_frame(ratio)) {  // the fonts were built for this scale: on the first frame too
+        g.renderer.upload_font_atlas();
         g.redraw = true;
     }
     const double now = emscripten_get_now() / 1000.0;
     const double dt = g.last_time > 0 ? now - g.last_time : 1.0 / 60.0;
     g.last_time = now;
 
-    ImGui_ImplOpenGL3_NewFrame();
     splinelab::web::html5_input_new_frame(ImVec2(float(size.css_width), float(size.css_height)), ratio, float(dt));
     const double work_start = emscripten_get_now();
     ImGui::NewFrame();
@@ -113,12 +112,18 @@ void frame() {
         glViewport(0, 0, size.pixel_width, size.pixel_height);
         glClearColor(0, 0, 0, 1);
         glClear(GL_COLOR_BUFFER_BIT);
-        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        g.renderer.render(*ImGui::GetDrawData(), size.pixel_width, size.pixel_height);
         g.shown = print;
         g.redraw = false;
     }
     serve_requests(requests, ratio, size.pixel_height);
     ++g.frames;
+    // Asked only now, when the first frames are queued: the answer waits for
+    // the GPU process (web/webgl2_renderer.hpp).
+    if (g.frames == 3) {
+        const std::string failure = g.renderer.link_failure();
+        if (!failure.empty()) show_page_error(("Spline Lab cannot draw in this browser: " + failure).c_str());
+    }
 }
 
 std::string& reply_buffer() {
@@ -189,7 +194,7 @@ int main(int argc, char** argv) {
     }
     ImGui::CreateContext();
     web::html5_input_init(kCanvas);
-    ImGui_ImplOpenGL3_Init("#version 300 es");
+    g.renderer.init();
     g.app = std::make_unique<ui::App>(options);
     for (const auto& w : warnings) g.app->show_notice("Link option ignored: " + w);
     emscripten_set_main_loop(frame, 0, false);

@@ -7,7 +7,8 @@
 //     everything else (scripts, styles) comes from the cache         <= 8 KiB
 //   - one offline copy (offline/<id>.html, on disk)                 <= 1.2 MiB
 //   - navigation to the first drawn frame, empty cache (in a running
-//     browser, see below)                                            goal 1.0 s
+//     browser, see below): its commands issued                       goal 1.0 s
+//     and carried out by the GPU, a fence later (the stricter measure) reported
 //   - CPU time of a frame's own work (update + tessellation + ImGui), mean
 //     over 120 frames, B-spline demo with all overlays: 1,000 points <= 8 ms,
 //     10,000 points <= 16 ms
@@ -100,7 +101,11 @@ add(`largest page module, ${sizes[0][0]} (gzip)`, Math.round(sizes[0][1] / 1024)
 add('largest page module (gzip), goal', Math.round(sizes[0][1] / 1024), 'KiB', 400, false);
 const offlineBytes = fs.statSync(path.join(site, 'offline', `${first}.html`)).size;
 add(`offline copy offline/${first}.html (on disk)`, Math.round(offlineBytes / 1024), 'KiB', 1229, true);
+// The first frame's two milestones (web/site/splinelab-page.js): its commands
+// issued, the goal's measure since the test began, and carried out by the GPU.
+await page.waitForFunction(() => globalThis.splinelabPage.firstFrameDrawnMs > 0, null, { timeout: 30000 });
 const firstFrameMs = await page.evaluate(() => globalThis.splinelabPage.firstFrameMs);
+const firstFrameDrawnMs = await page.evaluate(() => globalThis.splinelabPage.firstFrameDrawnMs);
 const timing = await page.evaluate(() => ({ ...globalThis.splinelabPage.timing,
   responseEndMs: performance.getEntriesByType('navigation')[0].responseEnd,
   domContentLoadedMs: performance.getEntriesByType('navigation')[0].domContentLoadedEventEnd,
@@ -114,6 +119,7 @@ console.log(`then ${second}.html: ${Math.round(visit2.bytes / 1024)} KiB in all;
   shared.map(([where, n]) => `${where} ${n} B`).join(', ') || 'none');
 add(`then ${second}.html: shared scripts and styles again`, Math.round(shared.reduce((n, [, b]) => n + b, 0) / 1024), 'KiB', 8, true);
 add('navigation to first drawn frame, empty cache', Math.round(firstFrameMs), 'ms', 1000, false);
+add('navigation to first frame carried out by the GPU (fence)', Math.round(firstFrameDrawnMs), 'ms', 1000, false);
 
 // Frame cost with many points and every overlay on.
 async function frameCost(count) {

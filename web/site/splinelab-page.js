@@ -98,6 +98,15 @@
   const started = offline
     ? offline.wasmBinary().then((wasmBinary) => createSplineLab({ ...moduleOptions, wasmBinary }))
     : createSplineLab(moduleOptions);
+  // The backing store the module's first frame asks for (web/canvas_surface.cpp:
+  // follow_container), set before the context exists: resizing a WebGL canvas
+  // later reallocates its drawing buffer. A mismatch only costs that resize.
+  const stage = canvas.parentElement.getBoundingClientRect();
+  const cssWidth = Math.max(1, Math.trunc(stage.width)), cssHeight = Math.max(1, Math.trunc(stage.height));
+  canvas.width = Math.trunc(cssWidth * (globalThis.devicePixelRatio || 1));
+  canvas.height = Math.trunc(cssHeight * (globalThis.devicePixelRatio || 1));
+  canvas.style.width = cssWidth + 'px';
+  canvas.style.height = cssHeight + 'px';
   // The check creates the page's one WebGL context, on the demo's canvas and
   // with the attributes of web/canvas_surface.cpp, so the module's
   // emscripten_webgl_create_context gets this context back: the first context
@@ -170,9 +179,23 @@
     page.timing = { moduleReadyMs: performance.now() };
     mod.callMain(args);
     page.timing.mainDoneMs = performance.now();
+    // Two milestones of the first frame, since navigation start: its commands
+    // issued (firstFrameMs), and carried out by the GPU (firstFrameDrawnMs), seen
+    // through a fence, whose status the browser updates between tasks.
     const firstFrame = () => {
-      if (page.frameCount() > 0) page.firstFrameMs = performance.now();  // since navigation start
-      else requestAnimationFrame(firstFrame);
+      if (page.frameCount() === 0) {
+        requestAnimationFrame(firstFrame);
+        return;
+      }
+      page.firstFrameMs = performance.now();
+      const fence = context.fenceSync(context.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      context.flush();
+      const poll = () => {
+        if (context.getSyncParameter(fence, context.SYNC_STATUS) !== context.SIGNALED) return setTimeout(poll, 1);
+        page.firstFrameDrawnMs = performance.now();
+        context.deleteSync(fence);
+      };
+      if (fence) poll();
     };
     firstFrame();
     if (!status.classList.contains('error')) status.hidden = true;
