@@ -182,13 +182,13 @@ out.push('');
 if (fs.existsSync(budgets)) out.push(fs.readFileSync(budgets, 'utf8').trim());
 else out.push('(not measured yet: run scripts/test.sh, then scripts/bench.sh)');
 out.push('');
-out.push('One wasm module serves every demo page. Per-demo modules would each carry Dear ImGui, the runtime and');
-out.push('the shell, which are most of the module, so a second page would download them again: several');
-out.push('hundred KiB instead of a few, against the 100 KiB budget. The single module is the choice.');
+out.push('Each demo page loads a module of its own, its demo and the shared shell (web/CMakeLists.txt), so a');
+out.push('second page brings its own page and module, and only those: the shared scripts and styles come from the');
+out.push('cache (the budget row "shared scripts and styles again"). "Web module bytes by part" below has why.');
 if (fs.existsSync(monkey)) {
   const m = JSON.parse(fs.readFileSync(monkey, 'utf8'));
   out.push('');
-  out.push('Monkey test (`browser-monkey`, 30 s of random input per page): peak wasm heap per page.');
+  out.push('Monkey test (`browser-monkey`, 10 s of random input per page unless SPLINELAB_MONKEY_SECONDS says'); out.push('otherwise): peak wasm heap per page.');
   out.push('');
   out.push('| page | actions | peak heap |');
   out.push('|---|---|---|');
