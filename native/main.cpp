@@ -167,7 +167,8 @@ int main(int argc, char** argv) {
             app.frame(cl.screenshot.empty() ? dt : 1.0 / 60.0);
             ImGui::Render();
             glViewport(0, 0, fw, fh);
-            glClearColor(0, 0, 0, 1);
+            const ImVec4 clear = app.clear_colour();
+            glClearColor(clear.x, clear.y, clear.z, clear.w);
             glClear(GL_COLOR_BUFFER_BIT);
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             ++frames_drawn;

@@ -110,7 +110,8 @@ void frame() {
     // A PNG capture reads this frame's pixels back, so it must be drawn.
     if (g.redraw || print != g.shown || requests.capture_png) {
         glViewport(0, 0, size.pixel_width, size.pixel_height);
-        glClearColor(0, 0, 0, 1);
+        const ImVec4 clear = g.app->clear_colour();
+        glClearColor(clear.x, clear.y, clear.z, clear.w);
         glClear(GL_COLOR_BUFFER_BIT);
         g.renderer.render(*ImGui::GetDrawData(), size.pixel_width, size.pixel_height);
         g.shown = print;

@@ -177,6 +177,12 @@ bool App::prepare_frame(float pixel_ratio) {
     return true;
 }
 
+ImVec4 App::clear_colour() const {
+    ImVec4 colour = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    colour.w = 1.0f;  // an opaque canvas
+    return colour;
+}
+
 void App::set_ui_scale(float scale) {
     ui_scale_ = std::clamp(scale, 1.0f, 3.0f);
     style_dirty_ = true;
@@ -262,9 +268,14 @@ void App::frame(double dt) {
     ImGui::SetNextWindowPos(vp->WorkPos);
     ImGui::SetNextWindowSize(vp->WorkSize);
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, {0, 0});
+    // No background: it would cover the whole screen under the canvas's own,
+    // and with a software GPU each blended full-screen fill is milliseconds of
+    // every frame. The platform clears to the window colour instead
+    // (clear_colour in app.hpp).
     ImGui::Begin("##splinelab", nullptr,
                  ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                     ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
+                     ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse |
+                     ImGuiWindowFlags_NoBackground);
     ImGui::PopStyleVar();
     if (demo_) demo_->advance(dt);
 

@@ -4,7 +4,8 @@
 // continuity inspector, and state/figure import and export. The platform code
 // owns the window, GL and the ImGui backends, and calls, once per frame:
 //   if (app.prepare_frame(pixel_ratio)) { re-upload the font texture }
-//   ImGui backends NewFrame; ImGui::NewFrame(); app.frame(dt); ImGui::Render(); draw;
+//   ImGui backends NewFrame; ImGui::NewFrame(); app.frame(dt); ImGui::Render();
+//   clear to app.clear_colour(), draw;
 //   then serves app.take_requests() (files, fullscreen, PNG capture, import).
 #pragma once
 
@@ -67,6 +68,9 @@ public:
 
     // Returns true when the font atlas was rebuilt and must be uploaded again.
     bool prepare_frame(float pixel_ratio);
+    // What the platform clears the framebuffer to before drawing: the window
+    // colour, which the full-screen window does not fill itself (frame()).
+    ImVec4 clear_colour() const;
     void frame(double dt);
     PlatformRequests take_requests();
 
