@@ -80,7 +80,8 @@ if(NOT EMSCRIPTEN)
   target_link_libraries(splinelab_ui_tests PRIVATE splinelab_ui splinelab_warnings)
   target_compile_definitions(splinelab_ui_tests PRIVATE
     SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md"
-    SPLINELAB_ACCESSIBILITY_DOC="${PROJECT_SOURCE_DIR}/docs/accessibility.md")
+    SPLINELAB_ACCESSIBILITY_DOC="${PROJECT_SOURCE_DIR}/docs/accessibility.md"
+    SPLINELAB_UI_SOURCE_DIR="${PROJECT_SOURCE_DIR}/core/ui")
   add_test(NAME ui-headless COMMAND splinelab_ui_tests)
 endif()
 
