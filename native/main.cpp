@@ -134,8 +134,8 @@ int main(int argc, char** argv) {
         ui::App app(options);
         native::AudioOut audio;
         bool running = true;
-        int frame = 0;
         long frames_drawn = 0;
+        bool screenshot_failed = false;
         Uint64 last = SDL_GetPerformanceCounter();
         while (running) {
             SDL_Event ev;
@@ -174,16 +174,16 @@ int main(int argc, char** argv) {
             ++frames_drawn;
             serve_requests(app, window, ww > 0 ? float(fw) / float(ww) : 1.0f, fh, audio);
 
-            if (!cl.screenshot.empty() && ++frame >= cl.frames) {
+            if (!cl.screenshot.empty() && frames_drawn >= cl.frames) {
                 const bool ok = native::write_framebuffer_png(cl.screenshot, fw, fh);
                 if (!ok) std::fprintf(stderr, "splinelab-app: cannot write %s\n", cl.screenshot.c_str());
                 else std::printf("wrote %s (%dx%d, demo %s)\n", cl.screenshot.c_str(), fw, fh, app.demo_id().c_str());
                 running = false;
-                frame = ok ? 0 : -1;
+                screenshot_failed = !ok;
             }
             SDL_GL_SwapWindow(window);
         }
-        if (frame < 0) return 1;
+        if (screenshot_failed) return 1;
     }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplSDL2_Shutdown();

@@ -12,6 +12,7 @@
 
 #include <doctest/doctest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "ui_harness.hpp"
 
@@ -19,26 +20,16 @@ using splinelab::test::UiHarness;
 
 namespace {
 
-// The code points above ASCII in UTF-8 text; a malformed sequence counts as
+// The code points above ASCII in UTF-8 text, read with ImGui's own decoder,
+// the one that turns labels into glyphs; a malformed sequence reads as
 // U+FFFD, which the atlas lacks, so it is reported too.
 std::set<unsigned> non_ascii_code_points(const std::string& text) {
     std::set<unsigned> out;
-    for (std::size_t i = 0; i < text.size();) {
-        const auto b = static_cast<unsigned char>(text[i]);
-        if (b < 0x80) {
-            ++i;
-            continue;
-        }
-        const int extra = b >= 0xF0 ? 3 : b >= 0xE0 ? 2 : b >= 0xC0 ? 1 : -1;
-        if (extra < 0 || i + std::size_t(extra) >= text.size()) {
-            out.insert(0xFFFD);
-            ++i;
-            continue;
-        }
-        unsigned cp = b & (0x3Fu >> extra);
-        for (int k = 1; k <= extra; ++k) cp = (cp << 6) | (static_cast<unsigned char>(text[i + std::size_t(k)]) & 0x3Fu);
-        out.insert(cp);
-        i += std::size_t(extra) + 1;
+    const char* const end = text.data() + text.size();
+    for (const char* p = text.data(); p < end;) {
+        unsigned cp = 0;
+        p += ImTextCharFromUtf8(&cp, p, end);
+        if (cp >= 0x80) out.insert(cp);
     }
     return out;
 }
