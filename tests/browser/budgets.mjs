@@ -87,6 +87,35 @@ const add = (name, value, unit, goal, enforced) => {
 }
 const context = await browser.newContext({ viewport: { width: 1200, height: 800 } });
 const page = await context.newPage();
+
+// A new window of Chromium 156 loads its own omnibox popup, a WebUI page
+// (chrome://omnibox-popup.top-chrome) in a renderer of its own: about 1.6 s
+// of CPU on this two-core machine, and compositor frames on the GPU thread the
+// demo's WebGL waits for. Measured straight after the window opened, the demo
+// shared the machine with it: the first frame took 1062 ms (median of 16
+// fresh browsers, 865 to 1394), and 595 ms (494 to 668) once it had finished.
+// A student's window has long finished that when the link is clicked, so the
+// visit starts once the browser's processes have gone quiet: two windows of
+// IDLE_WINDOW_MS in a row in which they used less than a fifth of one core.
+const IDLE_WINDOW_MS = 250;
+async function browserQuiet(timeoutMs = 10000) {
+  const cdp = await browser.newBrowserCDPSession();
+  const cpuSeconds = async () => (await cdp.send('SystemInfo.getProcessInfo')).processInfo.reduce((sum, p) => sum + p.cpuTime, 0);
+  const start = Date.now();
+  let last = await cpuSeconds();
+  let quietWindows = 0;
+  while (quietWindows < 2 && Date.now() - start < timeoutMs) {
+    await new Promise((resolve) => setTimeout(resolve, IDLE_WINDOW_MS));
+    const now = await cpuSeconds();
+    quietWindows = now - last < 0.2 * IDLE_WINDOW_MS / 1000 ? quietWindows + 1 : 0;
+    last = now;
+  }
+  await cdp.detach();
+  return { waitedMs: Date.now() - start, quiet: quietWindows >= 2 };
+}
+const settled = await browserQuiet();
+console.log(settled.quiet ? `the new window went quiet after ${settled.waitedMs} ms`
+  : `the browser was still busy after ${settled.waitedMs} ms; the first frame below shares the machine with it`);
 const first = demos.includes('bezier') ? 'bezier' : demos[0];
 const second = demos.find((d) => d !== first) || first;
 const visit1 = await transferred(page, () => page.goto(`${server.url}${first}.html`));
@@ -160,11 +189,12 @@ await browser.close();
 await server.close();
 
 const load = fs.readFileSync('/proc/loadavg', 'utf8').split(' ').slice(0, 3).join(' ');
-if (reportPath) fs.writeFileSync(reportPath, JSON.stringify({ load, rows, timing, first_visit: visit1.urls, second_visit: visit2.urls }, null, 2) + '\n');
+if (reportPath) fs.writeFileSync(reportPath, JSON.stringify({ load, rows, timing, settled, first_visit: visit1.urls, second_visit: visit2.urls }, null, 2) + '\n');
 if (markdownPath) {
   const md = ['| budget | measured | limit | status |', '| --- | --- | --- | --- |',
     ...rows.map((r) => `| ${r.name} | ${r.value} ${r.unit} | ${r.goal} ${r.unit} | ${r.met ? 'met' : '**MISSED**'} |`),
-    '', `Load average during the run: ${load}.`, ''].join('\n');
+    '', `Load average during the run: ${load}. The first visit began ${settled.quiet ? `when the new window had gone quiet, ${settled.waitedMs} ms after it opened`
+      : `while the browser was still busy, ${settled.waitedMs} ms after the window opened`}.`, ''].join('\n');
   fs.writeFileSync(markdownPath, md);
 }
 const failed = rows.filter((r) => r.enforced && !r.met);
