@@ -100,6 +100,15 @@ const page = await context.newPage();
 const IDLE_WINDOW_MS = 250;
 async function browserQuiet(timeoutMs = 10000) {
   const cdp = await browser.newBrowserCDPSession();
+  try {
+    return await watchUntilQuiet(cdp, timeoutMs);
+  } catch (e) {  // a browser without SystemInfo.getProcessInfo: measured as it is
+    return { waitedMs: 0, quiet: false, why: e.message.split('\n')[0] };
+  } finally {
+    await cdp.detach();
+  }
+}
+async function watchUntilQuiet(cdp, timeoutMs) {
   const cpuSeconds = async () => (await cdp.send('SystemInfo.getProcessInfo')).processInfo.reduce((sum, p) => sum + p.cpuTime, 0);
   const start = Date.now();
   let last = await cpuSeconds();
@@ -110,12 +119,11 @@ async function browserQuiet(timeoutMs = 10000) {
     quietWindows = now - last < 0.2 * IDLE_WINDOW_MS / 1000 ? quietWindows + 1 : 0;
     last = now;
   }
-  await cdp.detach();
   return { waitedMs: Date.now() - start, quiet: quietWindows >= 2 };
 }
 const settled = await browserQuiet();
 console.log(settled.quiet ? `the new window went quiet after ${settled.waitedMs} ms`
-  : `the browser was still busy after ${settled.waitedMs} ms; the first frame below shares the machine with it`);
+  : `the browser was still busy after ${settled.waitedMs} ms${settled.why ? ` (${settled.why})` : ''}; the first frame below shares the machine with it`);
 const first = demos.includes('bezier') ? 'bezier' : demos[0];
 const second = demos.find((d) => d !== first) || first;
 const visit1 = await transferred(page, () => page.goto(`${server.url}${first}.html`));
