@@ -209,35 +209,61 @@ tests.push(['the cursor follows what is under the pointer, and the wheel zooms a
   await context.close();
 }]);
 
+// Drags a handle of the canvas in `frame` (the page itself, or an iframe in
+// it) straight up or down to canvas y = `toY`, past the canvas's edge, checks
+// that the point follows the pointer out there, releases it outside, and
+// checks that the drag is over: back over the canvas, the pointer moves nothing.
+async function dragPastEdge(page, frame, toY) {
+  const box = await frame.locator('#canvas').boundingBox();
+  const index = await pickHandle(frame);
+  const [hx, hy] = (await getHandles(frame))[index];
+  const steps = 6;
+  await page.mouse.move(box.x + hx, box.y + hy);
+  await waitFrames(frame, 1);
+  await page.mouse.down();
+  await waitFrames(frame, 2);
+  for (let k = 1; k <= steps; ++k) {
+    await page.mouse.move(box.x + hx, box.y + hy + ((toY - hy) * k) / steps);
+    await waitFrames(frame, 1);
+  }
+  await waitFrames(frame, 2);
+  // The last move inside the canvas is ~40 px from the edge, so a drag that
+  // stops at the edge leaves the point inside.
+  const held = (await getHandles(frame))[index];
+  assert.ok(toY < 0 ? held[1] < 0 : held[1] > box.height, `held at canvas y = ${toY}, the point stayed inside, at y = ${held[1]}`);
+  assert.ok(Math.abs(held[1] - toY) < 3, `the point is at y = ${held[1]}, the pointer at ${toY}`);
+  await page.mouse.up();
+  await waitFrames(frame, 3);
+  const released = (await getHandles(frame))[index];
+  await page.mouse.move(box.x + hx, box.y + hy);
+  await waitFrames(frame, 3);
+  assert.deepEqual((await getHandles(frame))[index], released, 'the drag went on after the release outside the canvas');
+}
+
 tests.push(['a drag follows the pointer past the canvas edge and ends on release outside it', async () => {
   const { page, context, problems } = await openPage(browser, `${server.url}${demos[0].id}.html`);
   const box = await page.locator('#canvas').boundingBox();
   assert.ok(box.y >= 30, `no page above the canvas to drag into: it starts at y = ${box.y}`);
-  const index = await pickHandle(page);
-  const [hx, hy] = (await getHandles(page))[index];
-  // Straight up from the point, across the canvas's top edge, to 20 px above
-  // it (over the page's bar). The last move inside the canvas is ~40 px below
-  // the edge, so a drag that pauses outside leaves the point inside.
-  const outside = -20, steps = 6;
-  await page.mouse.move(box.x + hx, box.y + hy);
-  await waitFrames(page, 1);
-  await page.mouse.down();
-  await waitFrames(page, 2);
-  for (let k = 1; k <= steps; ++k) {
-    await page.mouse.move(box.x + hx, box.y + hy + ((outside - hy) * k) / steps);
-    await waitFrames(page, 1);
-  }
-  await waitFrames(page, 2);
-  const held = (await getHandles(page))[index];
-  assert.ok(held[1] < 0, `held ${-outside} px above the canvas, the point stayed at y = ${held[1]}: inside the canvas`);
-  assert.ok(Math.abs(held[1] - outside) < 3, `the point is at y = ${held[1]}, the pointer at ${outside}`);
-  await page.mouse.up();
-  await waitFrames(page, 3);
-  // Released outside, the drag is over: back over the canvas, the pointer moves nothing.
-  const released = (await getHandles(page))[index];
-  await page.mouse.move(box.x + hx, box.y + hy);
-  await waitFrames(page, 3);
-  assert.deepEqual((await getHandles(page))[index], released, 'the drag went on after the release outside the canvas');
+  await dragPastEdge(page, page, -20);  // over the page's bar
+  assert.deepEqual(problems, []);
+  await context.close();
+}]);
+
+// A course page embeds the demo in an iframe: the browser keeps sending a
+// drag's mouse events to the frame it began in, so the module's listeners on
+// its document (web/html5_input.cpp) follow the pointer out over the host page.
+tests.push(['in an embed, a drag follows the pointer out of the iframe and ends on release there', async () => {
+  const context = await browser.newContext({ viewport: { width: 800, height: 600 } });
+  const page = await context.newPage();
+  const problems = watchPage(page, 'http://127.0.0.1');
+  await page.goto(`${hostA.url}index.html?src=${encodeURIComponent(`${server.url}${demos[0].id}.html?embed=1`)}`);
+  const frame = await (await page.locator('#demo').elementHandle()).contentFrame();
+  await waitFrames(frame, 3);
+  const iframe = await page.locator('#demo').boundingBox();
+  const canvas = await frame.locator('#canvas').boundingBox();
+  const below = iframe.y + iframe.height + 30 - canvas.y;  // 30 px below the iframe, over the host page
+  assert.ok(iframe.y + iframe.height + 30 < 600, 'no host page below the iframe to drag into');
+  await dragPastEdge(page, frame, below);
   assert.deepEqual(problems, []);
   await context.close();
 }]);
