@@ -118,15 +118,18 @@ Result<std::size_t> SubdivisionCurve<P>::refine_into(int levels, std::vector<P>&
     for (int k = 1; k < levels; ++k) before_last = refined_count(rule_, closed_, before_last);
     out.reserve(refined_count(rule_, closed_, before_last));
     scratch.reserve(before_last);
-    // Level k is written to `out` when levels - k is even, so the last lands there.
-    std::vector<P>* write = levels % 2 == 1 ? &out : &scratch;
-    std::vector<P>* other = levels % 2 == 1 ? &scratch : &out;
-    detail::refine_once(polygon_, closed_, rule_, *write);
-    for (int k = 2; k <= levels; ++k) {
-        std::swap(write, other);
-        detail::refine_once(*other, closed_, rule_, *write);
+    // Level k is written to `out` when levels - k is even, so the last lands
+    // there. Each level fills the front of its buffer, which keeps its size
+    // between levels and calls (refine_once); `out` is cut to the result last.
+    const P* in = polygon_.data();
+    std::size_t count = polygon_.size();
+    for (int k = 1; k <= levels; ++k) {
+        std::vector<P>& write = (levels - k) % 2 == 0 ? out : scratch;
+        count = detail::refine_once(in, count, closed_, rule_, write);
+        in = write.data();
     }
-    return out.size();
+    out.resize(count);
+    return count;
 }
 
 template <class P>
@@ -146,8 +149,7 @@ Result<std::vector<SubdivisionLevel<P>>> SubdivisionCurve<P>::levels(int levels)
     for (int k = 1; k <= levels; ++k) {
         const std::vector<P>& prev = result.back().points;
         SubdivisionLevel<P> next;
-        next.points.reserve(refined_count(rule_, closed_, prev.size()));
-        detail::refine_once(prev, closed_, rule_, next.points);
+        next.points.resize(detail::refine_once(prev.data(), prev.size(), closed_, rule_, next.points));
         next.is_edge_point = detail::edge_point_flags(rule_, closed_, prev.size());
         result.push_back(std::move(next));
     }

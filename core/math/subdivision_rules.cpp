@@ -16,13 +16,9 @@ bool centred_on_vertex(int degree, std::size_t twice_centre) {
     return degree % 2 == 1 && twice_centre % 4 == 0;
 }
 
-}  // namespace
-
 // Corner cutting: each edge p_i p_(i+1) gives the points at 1/4 and 3/4.
 template <class P>
-void refine_chaikin(const std::vector<P>& in, bool closed, std::vector<P>& out) {
-    const std::size_t m = in.size();
-    out.resize(2 * m);
+void refine_chaikin(const P* in, std::size_t m, bool closed, P* out) {
     if (closed) {
         for (std::size_t i = 0; i + 1 < m; ++i) {
             out[2 * i] = 0.75 * in[i] + 0.25 * in[i + 1];
@@ -42,9 +38,7 @@ void refine_chaikin(const std::vector<P>& in, bool closed, std::vector<P>& out) 
 
 // Vertex points 1/8 (1, 6, 1) at even indices, edge midpoints at odd ones.
 template <class P>
-void refine_cubic_bspline(const std::vector<P>& in, bool closed, std::vector<P>& out) {
-    const std::size_t m = in.size();
-    out.resize(closed ? 2 * m : 2 * m - 1);
+void refine_cubic_bspline(const P* in, std::size_t m, bool closed, P* out) {
     // One pass over the interior; vertex 0 and the wrap-around edge after it.
     out[1] = 0.5 * (in[0] + in[1]);
     for (std::size_t i = 1; i + 1 < m; ++i) {
@@ -65,9 +59,7 @@ void refine_cubic_bspline(const std::vector<P>& in, bool closed, std::vector<P>&
 // neighbours on either side. Open ends reflect p1 through p0 (and p(n-1)
 // through pn) for the missing outer neighbour.
 template <class P>
-void refine_four_point(const std::vector<P>& in, bool closed, double tension, std::vector<P>& out) {
-    const std::size_t m = in.size();
-    out.resize(closed ? 2 * m : 2 * m - 1);
+void refine_four_point(const P* in, std::size_t m, bool closed, double tension, P* out) {
     const double inner = 0.5 + tension;
     auto edge_point = [&](const P& a, const P& b, const P& c, const P& d) {
         return inner * (b + c) - tension * (a + d);
@@ -93,12 +85,10 @@ void refine_four_point(const std::vector<P>& in, bool closed, double tension, st
 // p0) for odd degree. Open polygons average forward only, each round one point
 // shorter, and then put back the kept end points.
 template <class P>
-void refine_lane_riesenfeld(const std::vector<P>& in, bool closed, int degree, std::vector<P>& out) {
-    const std::size_t m = in.size();
+void refine_lane_riesenfeld(const P* in, std::size_t m, bool closed, int degree, P* out) {
     const auto d = static_cast<std::size_t>(degree);
     if (closed) {
         const std::size_t n = 2 * m;
-        out.resize(n);
         for (std::size_t i = 0; i < m; ++i) out[2 * i] = out[2 * i + 1] = in[i];
         const std::size_t forward = d / 2 + 1;
         for (std::size_t r = 0; r < forward; ++r) {
@@ -116,26 +106,36 @@ void refine_lane_riesenfeld(const std::vector<P>& in, bool closed, int degree, s
     // Degree 1 already starts at p0 and ends at pn, the others start inside.
     const std::size_t offset = d == 1 ? 0 : 1;
     std::size_t len = 2 * m;
-    out.resize(offset + len + offset);
     for (std::size_t i = 0; i < m; ++i) out[offset + 2 * i] = out[offset + 2 * i + 1] = in[i];
     for (std::size_t r = 0; r < d; ++r, --len) {
         for (std::size_t j = offset; j + 1 < offset + len; ++j) out[j] = 0.5 * (out[j] + out[j + 1]);
     }
-    out.resize(offset + len + offset);
     if (offset == 1) {
-        out.front() = in.front();
-        out.back() = in.back();
+        out[0] = in[0];
+        out[offset + len] = in[m - 1];
     }
 }
 
+// Lane-Riesenfeld's open rule doubles all m points before its rounds shorten
+// them, so it works in more room than it leaves filled.
+std::size_t working_count(const SubdivisionRule& rule, bool closed, std::size_t count) {
+    if (!closed && rule.scheme == SubdivisionScheme::lane_riesenfeld) return 2 * count + (rule.degree == 1 ? 0 : 2);
+    return refined_count(rule, closed, count);
+}
+
+}  // namespace
+
 template <class P>
-void refine_once(const std::vector<P>& in, bool closed, const SubdivisionRule& rule, std::vector<P>& out) {
+std::size_t refine_once(const P* in, std::size_t count, bool closed, const SubdivisionRule& rule, std::vector<P>& out) {
+    if (const std::size_t room = working_count(rule, closed, count); out.size() < room) out.resize(room);
+    P* const to = out.data();
     switch (rule.scheme) {
-        case SubdivisionScheme::chaikin: refine_chaikin(in, closed, out); return;
-        case SubdivisionScheme::cubic_bspline: refine_cubic_bspline(in, closed, out); return;
-        case SubdivisionScheme::four_point: refine_four_point(in, closed, rule.tension, out); return;
-        case SubdivisionScheme::lane_riesenfeld: refine_lane_riesenfeld(in, closed, rule.degree, out); return;
+        case SubdivisionScheme::chaikin: refine_chaikin(in, count, closed, to); break;
+        case SubdivisionScheme::cubic_bspline: refine_cubic_bspline(in, count, closed, to); break;
+        case SubdivisionScheme::four_point: refine_four_point(in, count, closed, rule.tension, to); break;
+        case SubdivisionScheme::lane_riesenfeld: refine_lane_riesenfeld(in, count, closed, rule.degree, to); break;
     }
+    return refined_count(rule, closed, count);
 }
 
 std::vector<bool> edge_point_flags(const SubdivisionRule& rule, bool closed, std::size_t count) {
@@ -157,7 +157,7 @@ std::vector<bool> edge_point_flags(const SubdivisionRule& rule, bool closed, std
     return edge;
 }
 
-template void refine_once(const std::vector<glm::dvec2>&, bool, const SubdivisionRule&, std::vector<glm::dvec2>&);
-template void refine_once(const std::vector<glm::dvec3>&, bool, const SubdivisionRule&, std::vector<glm::dvec3>&);
+template std::size_t refine_once(const glm::dvec2*, std::size_t, bool, const SubdivisionRule&, std::vector<glm::dvec2>&);
+template std::size_t refine_once(const glm::dvec3*, std::size_t, bool, const SubdivisionRule&, std::vector<glm::dvec3>&);
 
 }  // namespace splinelab::detail

@@ -1,33 +1,24 @@
-// One level of each subdivision rule of subdivision.hpp, on raw point vectors.
+// One level of each subdivision rule of subdivision.hpp, on raw point arrays.
 // Internal to the library: the caller (SubdivisionCurve) has already checked
 // the point count, so every index used here exists.
-//
-// Each function writes the refined polygon into `out` (resized to
-// refined_count; no allocation when `out` already has the capacity) and must
-// not be given `out` aliasing `in`.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "subdivision.hpp"
 
 namespace splinelab::detail {
 
+// Writes the level refined from the `count` points at `in` to the front of
+// `out` and returns how many points that is (refined_count). `out` grows when
+// it is too small for the level (and the room a rule works in), and never
+// shrinks, so a buffer kept across calls is value-initialised once rather than
+// on every level; the rules themselves index raw pointers, which wasm runs
+// markedly faster than vector indexing (BENCHMARKS.md, the subdivision case).
+// `in` must not point into `out`.
 template <class P>
-void refine_chaikin(const std::vector<P>& in, bool closed, std::vector<P>& out);
-
-template <class P>
-void refine_cubic_bspline(const std::vector<P>& in, bool closed, std::vector<P>& out);
-
-template <class P>
-void refine_four_point(const std::vector<P>& in, bool closed, double tension, std::vector<P>& out);
-
-template <class P>
-void refine_lane_riesenfeld(const std::vector<P>& in, bool closed, int degree, std::vector<P>& out);
-
-// Dispatches on rule.scheme.
-template <class P>
-void refine_once(const std::vector<P>& in, bool closed, const SubdivisionRule& rule, std::vector<P>& out);
+std::size_t refine_once(const P* in, std::size_t count, bool closed, const SubdivisionRule& rule, std::vector<P>& out);
 
 // Which points of a level refined from `count` points are edge points, in the
 // order the refine functions write them.

@@ -468,6 +468,31 @@ TEST_CASE("refine_into writes the same points and reuses its buffers") {
     CHECK(out == pts);
 }
 
+// refine_into leaves its buffers at their size and fills their fronts, so a
+// buffer left long by an earlier call holds stale points past the new level:
+// the result must still be exactly the level, for every rule and both kinds of
+// polygon, computed step by step by levels() (which starts from empty vectors).
+TEST_CASE("refine_into from buffers left longer by other rules gives each rule's own levels") {
+    const auto pts = random_points<glm::dvec2>(9, 83);
+    const SubdivisionRule rules[] = {SubdivisionRule::chaikin(), SubdivisionRule::cubic_bspline(),
+                                     SubdivisionRule::four_point(), SubdivisionRule::lane_riesenfeld(1),
+                                     SubdivisionRule::lane_riesenfeld(2), SubdivisionRule::lane_riesenfeld(5)};
+    std::vector<glm::dvec2> out, scratch;
+    REQUIRE(make(pts, true, SubdivisionRule::cubic_bspline()).refine_into(6, out, scratch).ok());  // long and dirty
+    for (bool closed : {true, false})
+        for (const SubdivisionRule& rule : rules)
+            for (int levels : {1, 2, 3}) {
+                CAPTURE(closed);
+                CAPTURE(levels);
+                CAPTURE(int(rule.scheme));
+                const auto curve = make(pts, closed, rule);
+                const auto written = curve.refine_into(levels, out, scratch);
+                REQUIRE(written.ok());
+                CHECK(*written == out.size());
+                CHECK(out == curve.levels(levels).value().back().points);
+            }
+}
+
 // [SECTION] Errors
 
 TEST_CASE("too few points are rejected with the scheme's minimum") {
