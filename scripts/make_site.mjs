@@ -63,6 +63,8 @@ const online = (d) => ({
   head_assets: `<link rel="preload" href="${moduleFiles(d).wasm}" as="fetch" type="application/wasm" crossorigin>\n` +
                `<link rel="preload" href="${moduleFiles(d).js}" as="script">\n<link rel="stylesheet" href="style.css">`,
   share_links: shareLinks,
+  // The pages beside this one, where a scene saved on another page opens (web/site/splinelab-page.js).
+  site_demos: demos.map((other) => escapeHtml(other.id)).join(' '),
   offline_link: `<a class="offline-link" href="offline/${escapeHtml(d.id)}.html" download="spline-lab-${escapeHtml(d.id)}.html">Download for offline use</a>`,
   body_scripts: [moduleFiles(d).js, ...pageScripts].map((f) => `<script src="${f}" defer></script>`).join('\n'),
 });
@@ -82,6 +84,7 @@ const offline = (d) => {
          `style-src ${sha256(offlineStyle)}; img-src data: blob:; base-uri 'none'; form-action 'none'`,
     head_assets: `<style>${offlineStyle}</style>`,
     share_links: '',
+    site_demos: '',  // a single file may have no pages beside it
     offline_link: '',
     body_scripts: `<script type="application/octet-stream" id="splinelab-wasm">${wasmPacked}</script>\n` +
                   scripts.map((code) => `<script>${code}</script>`).join('\n'),

@@ -268,6 +268,44 @@ tests.push(['in an embed, a drag follows the pointer out of the iframe and ends 
   await context.close();
 }]);
 
+// "Open scene…" with a file saved on another demo's page: that page opens
+// with the scene (each page's module has its own demo only). In an embed the
+// page stays, and the module's notice names the scene's demo.
+tests.push(['a scene saved on another demo page opens on that page, and an embed refuses it with a notice', async () => {
+  assert.ok(demos.length >= 2, 'needs two demo pages');
+  const [here, there] = [demos[0].id, demos[1].id];
+  const source = await openPage(browser, `${server.url}${there}.html`);
+  await dragHandle(source.page, await pickHandle(source.page), 30, -25);
+  const scene = await getState(source.page);
+  await source.context.close();
+  const file = { name: `${there}-scene.json`, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene, null, 2)) };
+  const open = async (page) => {
+    const chooser = page.waitForEvent('filechooser');
+    await page.evaluate(() => globalThis.splinelabPage.importState());
+    await (await chooser).setFiles(file);
+  };
+
+  const { page, context, problems } = await openPage(browser, `${server.url}${here}.html?theme=dark`);
+  await open(page);
+  await page.waitForURL((u) => u.pathname.endsWith(`/${there}.html`), { timeout: 10000 });
+  await waitFrames(page, 3);
+  assert.deepEqual(await getState(page), scene, `the scene did not arrive on ${there}.html`);
+  assert.equal(new URL(page.url()).searchParams.get('theme'), 'dark', 'the page options were lost on the way');
+  assert.equal(await page.evaluate(() => globalThis.splinelabPage.notice()), '');
+
+  const embed = await openPage(browser, `${server.url}${here}.html?embed=1`);
+  const before = await getState(embed.page);
+  await open(embed.page);
+  await embed.page.waitForFunction(() => globalThis.splinelabPage.notice().length > 0, null, { timeout: 10000 });
+  const notice = await embed.page.evaluate(() => globalThis.splinelabPage.notice());
+  assert.ok(notice.includes(`"${there}"`), `the notice does not name the scene's demo: ${notice}`);
+  assert.ok(embed.page.url().includes(`/${here}.html`), 'the embed went to another page');
+  assert.deepEqual(await getState(embed.page), before);
+  assert.deepEqual([...problems, ...embed.problems], []);
+  await embed.context.close();
+  await context.close();
+}]);
+
 tests.push(['a touch drag follows the finger past the canvas edge', async () => {
   const { page, context, problems } = await openPage(browser, `${server.url}${demos[0].id}.html`, { hasTouch: true });
   const box = await page.locator('#canvas').boundingBox();

@@ -45,9 +45,25 @@
       const file = input.files && input.files[0];
       // Read at most one byte past the module's limit: it then refuses the file
       // with a "too large" notice without the page holding a huge string.
-      if (file) file.slice(0, (1 << 20) + 1).text().then((text) => page.setState(text));
+      if (file) file.slice(0, (1 << 20) + 1).text().then((text) => page.openScene(text));
     });
     input.click();
+  };
+  // A scene saved on another demo's page opens on that page, with the scene in
+  // its fragment: the module here carries its own demo only. An embed stays the
+  // demo its host chose, and an offline copy may have no pages beside it
+  // (data-site-demos is empty there): in both the module says whose scene it is.
+  const siteDemos = (document.body.dataset.siteDemos || '').split(' ').filter(Boolean);
+  page.openScene = async (text) => {
+    let sceneDemo = null;
+    try { sceneDemo = JSON.parse(text).demo; } catch { /* the module reports what is wrong with it */ }
+    if (typeof sceneDemo === 'string' && sceneDemo !== demo && siteDemos.includes(sceneDemo) && !embedded) {
+      const there = new URL(sceneDemo + '.html' + location.search, location.href);
+      there.hash = 's=' + (await SplineLabUrlState.encode(text));
+      location.assign(there.href);
+      return '';
+    }
+    return page.setState(text);
   };
   page.savePng = (name, rgba, w, h) => {
     // glReadPixels rows run bottom-up; flip them into a 2D canvas.
