@@ -188,7 +188,8 @@ out.push('cache (the budget row "shared scripts and styles again"). "Web module 
 if (fs.existsSync(monkey)) {
   const m = JSON.parse(fs.readFileSync(monkey, 'utf8'));
   out.push('');
-  out.push('Monkey test (`browser-monkey`, 10 s of random input per page unless SPLINELAB_MONKEY_SECONDS says'); out.push('otherwise): peak wasm heap per page.');
+  out.push('Monkey test (`browser-monkey`, 10 s of random input per page unless SPLINELAB_MONKEY_SECONDS says');
+  out.push('otherwise): peak wasm heap per page.');
   out.push('');
   out.push('| page | actions | peak heap |');
   out.push('|---|---|---|');

@@ -268,15 +268,17 @@ tests.push(['in an embed, a drag follows the pointer out of the iframe and ends 
   await context.close();
 }]);
 
-// "Open scene…" with a file saved on another demo's page: that page opens
-// with the scene (each page's module has its own demo only). In an embed the
-// page stays, and the module's notice names the scene's demo.
-tests.push(['a scene saved on another demo page opens on that page, and an embed refuses it with a notice', async () => {
+// "Open scene…" with a file saved on another demo's page, or a link to this
+// page with such a scene: that page opens with the scene (each page's module
+// has its own demo only). In an embed the page stays, and the module's notice
+// names the scene's demo.
+tests.push(['a scene of another demo, from a file or a link, opens on its page, and an embed refuses it with a notice', async () => {
   assert.ok(demos.length >= 2, 'needs two demo pages');
   const [here, there] = [demos[0].id, demos[1].id];
   const source = await openPage(browser, `${server.url}${there}.html`);
   await dragHandle(source.page, await pickHandle(source.page), 30, -25);
   const scene = await getState(source.page);
+  const oneVisit = await source.page.evaluate(() => history.length);  // a visit's entries, before any is added
   await source.context.close();
   const file = { name: `${there}-scene.json`, mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(scene, null, 2)) };
   const open = async (page) => {
@@ -292,6 +294,16 @@ tests.push(['a scene saved on another demo page opens on that page, and an embed
   assert.deepEqual(await getState(page), scene, `the scene did not arrive on ${there}.html`);
   assert.equal(new URL(page.url()).searchParams.get('theme'), 'dark', 'the page options were lost on the way');
   assert.equal(await page.evaluate(() => globalThis.splinelabPage.notice()), '');
+
+  // A link to this page with that scene in its fragment goes on the same way,
+  // in place of its own history entry.
+  const link = `${server.url}${here}.html#s=${await page.evaluate((t) => SplineLabUrlState.encode(t), JSON.stringify(scene))}`;
+  const linked = await openPage(browser, link);
+  assert.ok(linked.page.url().includes(`/${there}.html#s=`), `the link stayed at ${linked.page.url().slice(0, 80)}`);
+  assert.deepEqual(await getState(linked.page), scene, `the linked scene did not arrive on ${there}.html`);
+  assert.equal(await linked.page.evaluate(() => history.length), oneVisit, 'the link left its own page in the history');
+  assert.deepEqual(linked.problems, []);
+  await linked.context.close();
 
   const embed = await openPage(browser, `${server.url}${here}.html?embed=1`);
   const before = await getState(embed.page);

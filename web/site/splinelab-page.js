@@ -49,21 +49,25 @@
     });
     input.click();
   };
-  // A scene saved on another demo's page opens on that page, with the scene in
-  // its fragment: the module here carries its own demo only. An embed stays the
-  // demo its host chose, and an offline copy may have no pages beside it
-  // (data-site-demos is empty there): in both the module says whose scene it is.
+  // A scene of another demo, opened from a file or a link, belongs on that
+  // demo's page: the module here carries its own demo only. The sibling page,
+  // with this page's options, or null where the module is to read the scene
+  // (and say whose it is, if not this demo's): an embed stays the demo its host
+  // chose, and an offline copy may have no pages beside it (data-site-demos is
+  // empty there).
   const siteDemos = (document.body.dataset.siteDemos || '').split(' ').filter(Boolean);
-  page.openScene = async (text) => {
+  function pageForScene(text) {
     let sceneDemo = null;
     try { sceneDemo = JSON.parse(text).demo; } catch { /* the module reports what is wrong with it */ }
-    if (typeof sceneDemo === 'string' && sceneDemo !== demo && siteDemos.includes(sceneDemo) && !embedded) {
-      const there = new URL(sceneDemo + '.html' + location.search, location.href);
-      there.hash = 's=' + (await SplineLabUrlState.encode(text));
-      location.assign(there.href);
-      return '';
-    }
-    return page.setState(text);
+    if (embedded || typeof sceneDemo !== 'string' || sceneDemo === demo || !siteDemos.includes(sceneDemo)) return null;
+    return new URL(sceneDemo + '.html' + location.search, location.href);
+  }
+  page.openScene = async (text) => {
+    const there = pageForScene(text);
+    if (!there) return page.setState(text);
+    there.hash = 's=' + (await SplineLabUrlState.encode(text));
+    location.assign(there.href);
+    return '';
   };
   page.savePng = (name, rgba, w, h) => {
     // glReadPixels rows run bottom-up; flip them into a 2D canvas.
@@ -154,14 +158,27 @@
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   const bridge = globalThis.SplineLabEmbed ? SplineLabEmbed.install(page, query) : null;
 
+  // Resolves true when the link's scene sends the page on to its own demo's
+  // page (replacing this history entry, so Back does not bounce), which then
+  // starts instead of this one.
   async function stateFromLink() {
     const encoded = SplineLabUrlState.fromLocation();
-    if (encoded === null) return;
+    if (encoded === null) return false;
+    let text;
     try {
-      args.push('state=' + (await SplineLabUrlState.decode(encoded)));
+      text = await SplineLabUrlState.decode(encoded);
     } catch (e) {
       args.push('notice=' + e.message.charAt(0).toUpperCase() + e.message.slice(1) + '; showing the default scene.');
+      return false;
     }
+    const there = pageForScene(text);
+    if (!there) {
+      args.push('state=' + text);
+      return false;
+    }
+    there.hash = location.hash;
+    location.replace(there.href);
+    return true;
   }
 
   // Keeps the fragment (and an embedding host) in step with edits, at most
@@ -178,7 +195,8 @@
     }, 300);
   }
 
-  Promise.all([stateFromLink(), started]).then(([, mod]) => {
+  Promise.all([stateFromLink(), started]).then(([leaving, mod]) => {
+    if (leaving) return;
     const call = (name, ...a) => mod.ccall(name, 'string', a.map(() => 'string'), a);
     page.module = mod;
     page.getState = () => JSON.parse(call('splinelab_get_state'));
