@@ -1,5 +1,5 @@
 # core/ is portable: no platform calls. Dependencies point inward:
-#   splinelab_ui -> splinelab_state -> splinelab_math -> GLM
+#   splinelab_ui -> splinelab_exercise -> splinelab_state -> splinelab_math -> GLM
 
 # ---- the spline math library: GLM only
 file(GLOB math_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/math/*.cpp")
@@ -14,6 +14,13 @@ file(GLOB state_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/state/*.c
 add_library(splinelab_state STATIC ${state_sources})
 add_library(splinelab::state ALIAS splinelab_state)
 target_link_libraries(splinelab_state PUBLIC splinelab_math PRIVATE splinelab_warnings)
+
+# ---- exercises: the document format, seeded variants, the vocabulary of
+# checks and grading (docs/exercise-format.md); no UI, so the CLI grades with it
+file(GLOB exercise_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/exercise/*.cpp")
+add_library(splinelab_exercise STATIC ${exercise_sources})
+add_library(splinelab::exercise ALIAS splinelab_exercise)
+target_link_libraries(splinelab_exercise PUBLIC splinelab_state PRIVATE splinelab_warnings)
 
 # ---- the embedded UI font: DejaVu Sans from fonts-dejavu-core, subset to the
 # glyphs the UI can draw: the blocks in ui/font_glyphs.txt (for text that
@@ -56,7 +63,7 @@ file(GLOB demo_part_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/de
 file(GLOB demo_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/demos/*_demo.cpp")
 list(REMOVE_ITEM demo_part_sources ${demo_sources})
 add_library(splinelab_ui_shell OBJECT ${shell_sources} "${font_cpp}")
-target_link_libraries(splinelab_ui_shell PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+target_link_libraries(splinelab_ui_shell PUBLIC splinelab_exercise splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
 add_library(splinelab_demo_parts STATIC ${demo_part_sources})
 target_link_libraries(splinelab_demo_parts PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
 add_library(splinelab_ui INTERFACE)
@@ -73,5 +80,5 @@ foreach(source ${demo_sources})
   target_sources(splinelab_ui INTERFACE $<TARGET_OBJECTS:splinelab_demo_${name}>)
   list(APPEND demo_modules ${name})
 endforeach()
-target_link_libraries(splinelab_ui INTERFACE splinelab_demo_parts splinelab_state splinelab_imgui)
+target_link_libraries(splinelab_ui INTERFACE splinelab_demo_parts splinelab_exercise splinelab_state splinelab_imgui)
 set_property(GLOBAL PROPERTY SPLINELAB_DEMO_MODULES ${demo_modules})

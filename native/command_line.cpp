@@ -7,7 +7,8 @@ namespace splinelab::native {
 
 const char* usage() {
     return "usage: splinelab-app [--demo ID] [--scale 1..3] [--theme light|dark] [--embed]\n"
-           "                     [--state FILE.json] [--size WxH] [--select POINT]\n"
+           "                     [--state FILE.json] [--exercise FILE.json [--seed N]]\n"
+           "                     [--size WxH] [--select POINT]\n"
            "                     [--screenshot OUT.png [--frames N]] [--hear OUT.wav] [--list-demos]\n";
 }
 
@@ -30,6 +31,8 @@ CommandLine parse_command_line(int argc, char** argv) {
         else if (arg == "--embed") cl.options.emplace_back("embed", "1");
         else if (arg == "--select") cl.options.emplace_back("select", value("--select"));
         else if (arg == "--state") cl.state_file = value("--state");
+        else if (arg == "--exercise") cl.exercise_file = value("--exercise");
+        else if (arg == "--seed") cl.seed = value("--seed");
         else if (arg == "--screenshot") cl.screenshot = value("--screenshot");
         else if (arg == "--hear") cl.hear = value("--hear");
         else if (arg == "--frames") cl.frames = std::atoi(value("--frames").c_str());
@@ -42,6 +45,7 @@ CommandLine parse_command_line(int argc, char** argv) {
         if (!cl.error.empty()) break;
     }
     if (cl.frames < 1 || cl.frames > 1000) cl.error = "--frames must be 1..1000";
+    if (!cl.seed.empty() && cl.exercise_file.empty() && cl.error.empty()) cl.error = "--seed needs --exercise";
     return cl;
 }
 

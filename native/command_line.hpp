@@ -12,6 +12,8 @@ namespace splinelab::native {
 struct CommandLine {
     splinelab::ui::KeyValues options;  // --demo, --scale, --theme, --embed
     std::string state_file;            // --state FILE (read and passed on as state=...)
+    std::string exercise_file;         // --exercise FILE: opened as an exercise (App::open_exercise)
+    std::string seed;                  // --seed N or text: the exercise's variant
     std::string screenshot;            // --screenshot out.png
     std::string hear;                  // --hear out.wav: the audio trace ("y" key) as a file, no window
     int width = 1280, height = 800;    // --size WxH

@@ -40,6 +40,7 @@ void serve_requests(splinelab::ui::App& app, SDL_Window* window, float pixel_rat
     }
     if (const std::string failed = audio.play(r.audio); !failed.empty()) app.show_notice(failed);
     if (r.import_state) app.show_notice("Drop a state .json file onto the window to import it.");
+    if (r.import_exercise) app.show_notice("Drop an exercise .json file onto the window to open it.");
     if (r.capture_png) {
         const bool ok = native::write_framebuffer_region_png(
             r.png_filename, int(r.canvas_x * pixel_ratio), int(r.canvas_y * pixel_ratio), int(r.canvas_w * pixel_ratio),
@@ -102,6 +103,11 @@ int main(int argc, char** argv) {
         }
         cl.options.emplace_back("state", text);
     }
+    std::string exercise;
+    if (!cl.exercise_file.empty() && !read_file(cl.exercise_file, exercise)) {
+        std::fprintf(stderr, "splinelab-app: cannot read %s\n", cl.exercise_file.c_str());
+        return 2;
+    }
     std::vector<std::string> warnings;
     const ui::AppOptions options = ui::parse_app_options(cl.options, warnings);
     for (const auto& w : warnings) std::fprintf(stderr, "splinelab-app: warning: %s\n", w.c_str());
@@ -132,6 +138,11 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_Init("#version 150");
     {
         ui::App app(options);
+        if (!exercise.empty())
+            if (Result<void> opened = app.open_exercise(exercise, ui::seed_from_option(cl.seed)); !opened) {
+                std::fprintf(stderr, "splinelab-app: %s: %s\n", cl.exercise_file.c_str(), opened.error().c_str());
+                return 2;
+            }
         native::AudioOut audio;
         bool running = true;
         long frames_drawn = 0;
@@ -144,7 +155,7 @@ int main(int argc, char** argv) {
                 if (ev.type == SDL_QUIT) running = false;
                 if (ev.type == SDL_DROPFILE) {
                     std::string text;
-                    if (read_file(ev.drop.file, text)) app.set_state_json(text);
+                    if (read_file(ev.drop.file, text)) app.import_document(text);  // a state or an exercise
                     SDL_free(ev.drop.file);
                 }
             }

@@ -3,13 +3,18 @@
 // thumbnails, then one page per demo and the gallery are filled from the
 // templates in web/site/, and each page's own module (splinelab-NAME.js and
 // .wasm from --modules, NAME being the demo's `module`) is copied beside them.
+// The shipped exercises (--exercises, default exercises/ of this tree) are
+// copied to exercises/ beside the pages and listed in exercises.html.
 //   node --no-experimental-fetch scripts/make_site.mjs --modules build/wasm/web \
-//        --site-data build/wasm/web/splinelab_site_data.js --templates web/site --out build/wasm/site
+//        --site-data build/wasm/web/splinelab_site_data.js --templates web/site --out build/wasm/site \
+//        [--exercises exercises]
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
 import crypto from 'node:crypto';
 import zlib from 'node:zlib';
+import { fileURLToPath } from 'node:url';
+import { readExercises, copyExercises, exerciseSections } from './exercise_list.mjs';
 
 function arg(name) {
   const i = process.argv.indexOf(name);
@@ -20,6 +25,8 @@ const moduleDir = arg('--modules');
 const siteDataPath = arg('--site-data');
 const templates = arg('--templates');
 const out = arg('--out');
+const exerciseDir = process.argv.includes('--exercises') ? arg('--exercises')
+  : path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', 'exercises');
 
 const escapeHtml = (s) => String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
 const fill = (template, values) => template.replace(/\{\{(\w+)\}\}/g, (_, k) => {
@@ -51,7 +58,8 @@ const formulas = (list) => (list || []).length === 0 ? '' : '    <div class="for
 // pages, the module fetched early (preload) and compiled while it streams in,
 // scripts deferred so nothing blocks the first paint. Offline: one file with
 // everything inside, and a CSP that allows only what the file itself carries.
-const pageScripts = ['url-state.js', 'embed-bridge.js', 'share-panel.js', 'a11y-mirror.js', 'splinelab-page.js'];
+const pageScripts = ['url-state.js', 'embed-bridge.js', 'share-panel.js', 'exercise-page.js', 'exercise-bar.js', 'a11y-exercise.js',
+  'a11y-mirror.js', 'splinelab-page.js'];
 const read = (dir, f) => fs.readFileSync(path.join(dir, f), 'utf8');
 const shareLinks = '  <label>Link to this scene <input id="share-link" type="text" readonly></label>\n' +
   '  <button type="button" data-copy="#share-link">Copy</button>\n' +
@@ -125,16 +133,29 @@ const files = { 'spline-lab/index.html': strToU8(offlineIndex) };
 for (const d of demos) files[`spline-lab/${d.id}.html`] = fs.readFileSync(path.join(out, 'offline', `${d.id}.html`));
 const archive = zipSync(files, { level: 9, mtime: new Date('2026-01-01T00:00:00Z') });
 fs.writeFileSync(path.join(out, archiveName), archive);
+// The exercises: their documents beside the pages, and their list.
+const exerciseList = readExercises(exerciseDir, demos.map((d) => d.id));
+copyExercises(exerciseList, out);
+fs.writeFileSync(path.join(out, 'exercises.html'), fill(fs.readFileSync(path.join(templates, 'exercises.html'), 'utf8'), {
+  csp: "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'",
+  head_assets: '<link rel="stylesheet" href="style.css">',
+  sets: exerciseSections(exerciseList, demos, escapeHtml, katex),
+  body_scripts: ['share-panel.js', 'exercise-list.js'].map((f) => `<script src="${f}" defer></script>`).join('\n'),
+}));
+const exerciseCount = exerciseList.exercises.length;
 fs.writeFileSync(path.join(out, 'index.html'), fill(galleryTemplate, {
   csp: "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'",
   head_assets: '<link rel="stylesheet" href="style.css">',
-  offline_note: `  <p class="offline-all"><a href="${archiveName}" download>Download every demo for offline use</a> ` +
+  offline_note: `  <p class="exercises-link"><a href="exercises.html">Exercises</a>: ${exerciseCount} task${exerciseCount === 1 ? '' : 's'} ` +
+                'that the demos check, with feedback and a score for a course site</p>\n' +
+                `  <p class="offline-all"><a href="${archiveName}" download>Download every demo for offline use</a> ` +
                 `(zip, ${(archive.length / 1048576).toFixed(1)} MB: one HTML file per demo that runs from disk, without a network)</p>`,
   cards: cards(false),
 }));
 
-for (const f of ['style.css', ...pageScripts]) fs.copyFileSync(path.join(templates, f), path.join(out, f));
+for (const f of ['style.css', 'exercise-list.js', ...pageScripts]) fs.copyFileSync(path.join(templates, f), path.join(out, f));
 for (const d of demos) for (const f of Object.values(moduleFiles(d))) fs.copyFileSync(path.join(moduleDir, f), path.join(out, f));
 // With each page's module files, so the tests need not know how they are named.
 fs.writeFileSync(path.join(out, 'demos.json'), JSON.stringify(demos.map((d) => ({ ...d, files: moduleFiles(d) })), null, 2) + '\n');
-console.log(`site: ${demos.length} demo page(s) + index.html in ${out}, offline copies in ${path.join(out, 'offline')}`);
+console.log(`site: ${demos.length} demo page(s) + index.html + exercises.html (${exerciseCount} exercises) in ${out}, ` +
+            `offline copies in ${path.join(out, 'offline')}`);

@@ -1,11 +1,14 @@
 # ---- doctest unit tests: the same sources, natively and as wasm under node
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(splinelab_unit_tests ${unit_sources})
-target_link_libraries(splinelab_unit_tests PRIVATE splinelab_state splinelab_warnings)
+target_link_libraries(splinelab_unit_tests PRIVATE splinelab_exercise splinelab_state splinelab_warnings)
 target_compile_definitions(splinelab_unit_tests PRIVATE
   SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md"
   SPLINELAB_LIMITS_HEADER="${PROJECT_SOURCE_DIR}/core/state/limits.hpp"
-  SPLINELAB_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regression")
+  SPLINELAB_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regression"
+  SPLINELAB_EXERCISES_DIR="${PROJECT_SOURCE_DIR}/exercises"
+  SPLINELAB_EXERCISE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/exercise-format.md"
+  SPLINELAB_EXERCISE_LIMITS_HEADER="${PROJECT_SOURCE_DIR}/core/exercise/exercise_limits.hpp")
 if(EMSCRIPTEN)
   target_compile_options(splinelab_unit_tests PRIVATE -fexceptions)
   target_link_options(splinelab_unit_tests PRIVATE -fexceptions
@@ -45,6 +48,12 @@ if(NOT EMSCRIPTEN)
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/hostile_input.mjs"
               --site "${SPLINELAB_WASM_BUILD_DIR}/site")
     set_tests_properties(browser-hostile PROPERTIES TIMEOUT 900)
+    add_test(NAME browser-exercises
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/exercises.mjs"
+              --site "${SPLINELAB_WASM_BUILD_DIR}/site" --out "${CMAKE_BINARY_DIR}/screenshots/exercises")
+    add_test(NAME browser-scorm
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/scorm.mjs" --site "${SPLINELAB_WASM_BUILD_DIR}/site")
+    set_tests_properties(browser-exercises browser-scorm PROPERTIES TIMEOUT 900)
     set_tests_properties(browser PROPERTIES TIMEOUT 1500)
     set_tests_properties(browser-monkey PROPERTIES TIMEOUT 1200)
     set_tests_properties(web-budgets PROPERTIES TIMEOUT 300)
@@ -81,7 +90,8 @@ if(NOT EMSCRIPTEN)
   target_compile_definitions(splinelab_ui_tests PRIVATE
     SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md"
     SPLINELAB_ACCESSIBILITY_DOC="${PROJECT_SOURCE_DIR}/docs/accessibility.md"
-    SPLINELAB_UI_SOURCE_DIR="${PROJECT_SOURCE_DIR}/core/ui")
+    SPLINELAB_UI_SOURCE_DIR="${PROJECT_SOURCE_DIR}/core/ui"
+    SPLINELAB_UI_EXERCISES_DIR="${PROJECT_SOURCE_DIR}/exercises")
   add_test(NAME ui-headless COMMAND splinelab_ui_tests)
 endif()
 
@@ -92,18 +102,23 @@ if(NOT EMSCRIPTEN)
   set(SPLINELAB_FUZZ_BUILD_DIR "" CACHE PATH "A fuzz build tree (preset fuzz) whose targets this ctest runs")
   set(SPLINELAB_FUZZ_SECONDS 20 CACHE STRING "Seconds of fuzzing per target in the fuzz-* ctests")
   if(SPLINELAB_FUZZ_BUILD_DIR)
-    foreach(target state_cli app_load)
+    foreach(target state_cli app_load exercise)
       string(REPLACE "_" "-" test_name "fuzz-${target}")
+      # Scene documents for the state targets; exercise documents for the exercise one.
+      set(corpus "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/seeds" "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/state.dict")
+      if(target STREQUAL "exercise")
+        set(corpus "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/exercise-seeds" "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/exercise.dict")
+      endif()
       add_test(NAME ${test_name}
         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh"
-                "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/fuzz_${target}"
-                "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/seeds" "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/state.dict"
+                "${SPLINELAB_FUZZ_BUILD_DIR}/tests/fuzz/fuzz_${target}" ${corpus}
                 "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regression/${target}" "${SPLINELAB_FUZZ_SECONDS}"
                 "${CMAKE_BINARY_DIR}/fuzz-artifacts/${target}")
       set_tests_properties(${test_name} PROPERTIES TIMEOUT 600)
     endforeach()
   endif()
   add_test(NAME static-server COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/static_server.mjs")
+  add_test(NAME scorm-runtime COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/scorm_runtime.mjs")
   add_test(NAME fuzz-url-state
     COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/url_state_property.mjs"
             "${PROJECT_SOURCE_DIR}/docs/state-format.md" --runs 200000 --seconds ${SPLINELAB_FUZZ_SECONDS})

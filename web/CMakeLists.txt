@@ -54,10 +54,20 @@ target_link_options(splinelab_site_data PRIVATE
 # ---- the static site: pages from templates + the registry, no server logic
 set(site "${CMAKE_BINARY_DIR}/site")
 file(GLOB site_inputs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/site/*")
+file(GLOB exercise_inputs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/exercises/*.json")
 add_custom_command(OUTPUT "${site}/index.html"
   COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
           node --no-experimental-fetch "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
           --modules "${CMAKE_CURRENT_BINARY_DIR}" --site-data "$<TARGET_FILE:splinelab_site_data>" --templates "${CMAKE_CURRENT_SOURCE_DIR}/site" --out "${site}"
-  DEPENDS ${web_modules} splinelab_site_data ${site_inputs} "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
+  DEPENDS ${web_modules} splinelab_site_data ${site_inputs} ${exercise_inputs} "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
   COMMENT "Generating the static site in ${site}")
-add_custom_target(site ALL DEPENDS "${site}/index.html")
+# SCORM 1.2 packages of the exercise sets, made from the offline copies (scripts/make_scorm.mjs).
+add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/scorm.stamp"
+  COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
+          node --no-experimental-fetch "${PROJECT_SOURCE_DIR}/scripts/make_scorm.mjs"
+          --site "${site}" --exercises "${PROJECT_SOURCE_DIR}/exercises"
+  COMMAND "${CMAKE_COMMAND}" -E touch "${CMAKE_CURRENT_BINARY_DIR}/scorm.stamp"
+  DEPENDS "${site}/index.html" ${exercise_inputs} "${CMAKE_CURRENT_SOURCE_DIR}/site/scorm-runtime.js"
+          "${PROJECT_SOURCE_DIR}/scripts/make_scorm.mjs"
+  COMMENT "Packing the exercise sets as SCORM 1.2 packages in ${site}/scorm")
+add_custom_target(site ALL DEPENDS "${site}/index.html" "${CMAKE_CURRENT_BINARY_DIR}/scorm.stamp")

@@ -16,6 +16,7 @@
 #include "ui/accessibility_model.hpp"
 #include "ui/app.hpp"
 #include "ui/draw_fingerprint.hpp"
+#include "ui/exercise_session.hpp"
 #include "canvas_surface.hpp"
 #include "html5_input.hpp"
 #include "webgl2_renderer.hpp"
@@ -46,7 +47,8 @@ EM_JS(void, show_page_error, (const char* message), {
 });
 
 // Browser side of the shell's requests: downloads, full screen, file import
-// and PNG capture are done by the page script (web/site/splinelab-page.js).
+// and PNG capture are done by the page script (web/site/splinelab-page.js),
+// opening an exercise file by web/site/exercise-page.js.
 EM_JS(void, page_download, (const char* name, const char* mime, const char* bytes, int length), {
     if (globalThis.splinelabPage) globalThis.splinelabPage.download(UTF8ToString(name), UTF8ToString(mime),
                                                                    HEAPU8.slice(bytes, bytes + length));
@@ -56,6 +58,9 @@ EM_JS(void, page_toggle_fullscreen, (), {
 });
 EM_JS(void, page_import_state, (), {
     if (globalThis.splinelabPage) globalThis.splinelabPage.importState();
+});
+EM_JS(void, page_import_exercise, (), {
+    if (globalThis.SplineLabExercises) globalThis.SplineLabExercises.openFile();
 });
 EM_JS(void, page_save_png, (const char* name, const unsigned char* rgba, int w, int h), {
     if (globalThis.splinelabPage) globalThis.splinelabPage.savePng(UTF8ToString(name), HEAPU8.slice(rgba, rgba + w * h * 4), w, h);
@@ -78,6 +83,7 @@ void serve_requests(const splinelab::ui::PlatformRequests& r, float pixel_ratio,
         page_download(f.filename.c_str(), f.mime.c_str(), f.bytes.data(), static_cast<int>(f.bytes.size()));
     if (r.toggle_fullscreen) page_toggle_fullscreen();
     if (r.import_state) page_import_state();
+    if (r.import_exercise) page_import_exercise();
     if (r.capture_png) {
         const int x = int(r.canvas_x * pixel_ratio), y = int(r.canvas_y * pixel_ratio);
         const int w = int(r.canvas_w * pixel_ratio), h = int(r.canvas_h * pixel_ratio);
@@ -160,6 +166,12 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_notice() {
     reply_buffer() = g.app ? g.app->visible_notice() : "";
     return reply_buffer().c_str();
 }
+// A page's own message (a bad exercise link), shown like the module's notices.
+EMSCRIPTEN_KEEPALIVE const char* splinelab_show_notice(const char* text) {
+    if (g.app && text) g.app->show_notice(text);
+    reply_buffer().clear();
+    return reply_buffer().c_str();
+}
 // The accessible mirror (web/site/a11y-mirror.js): the scene as data, its
 // commands, and the newest announcement for the live region.
 EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y() {
@@ -172,6 +184,29 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y_command(const char* json) {
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_take_announcement() {
     reply_buffer() = g.app ? g.app->take_announcement() : "";
+    return reply_buffer().c_str();
+}
+// Exercises (web/site/exercise-page.js): each returns "" or the error message,
+// except the two readers, which return JSON ("null" without an exercise).
+EMSCRIPTEN_KEEPALIVE const char* splinelab_open_exercise(const char* json, const char* seed_text) {
+    reply_buffer() = g.app ? g.app->open_exercise(json ? json : "", splinelab::ui::seed_from_option(seed_text ? seed_text : "")).error() : "not started";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_exercise() {
+    reply_buffer() = g.app && g.app->has_exercise() ? g.app->exercise_json() : "null";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE unsigned splinelab_exercise_revision() { return g.app ? g.app->exercise_revision() : 0; }
+EMSCRIPTEN_KEEPALIVE const char* splinelab_exercise_progress() {
+    reply_buffer() = g.app && g.app->has_exercise() ? g.app->exercise_progress() : "null";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_resume_exercise(const char* json) {
+    reply_buffer() = g.app ? g.app->resume_exercise(json ? json : "").error() : "not started";
+    return reply_buffer().c_str();
+}
+EMSCRIPTEN_KEEPALIVE const char* splinelab_exercise_command(const char* json) {
+    reply_buffer() = g.app ? g.app->exercise_command(json ? json : "").error() : "not started";
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }

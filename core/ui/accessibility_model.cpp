@@ -69,7 +69,8 @@ std::string accessibility_json(App& app) {
     const state::Json out = {{"title", app.demo_info().title}, {"description", app.describe()},
                              {"revision", app.state_revision()}, {"points", std::move(points)},
                              {"point_count", handles.size()}, {"controls", state::Json::parse(app.controls_json())},
-                             {"tables", std::move(tables)}, {"keys", std::move(keys)}};
+                             {"tables", std::move(tables)}, {"keys", std::move(keys)},
+                             {"exercise", state::Json::parse(app.exercise_json(), nullptr, false)}};
     return out.dump();
 }
 
@@ -106,6 +107,9 @@ std::string run_accessibility_command(App& app, const std::string& json) {
     } else if (what == "control") {
         if (!cmd.contains("name") || !cmd["name"].is_string()) return "a control command needs a \"name\"";
         done = app.set_control(cmd["name"].get<std::string>(), field("value"));
+    } else if (what == "exercise") {
+        done = app.exercise_command(json);  // it says its own refusals
+        return done.error();
     } else {
         return "unknown mirror command \"" + what.substr(0, 40) + "\"";
     }

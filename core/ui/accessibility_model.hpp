@@ -15,7 +15,8 @@ namespace splinelab::ui {
 //  "points": [{"index", "name", "role", "x", "y", "value", "selected"}], "point_count",
 //  "controls": [control_json...],
 //  "tables": [{"id", "caption", "columns", "rows"}] (the demo's tables and the
-//            continuity joints), "keys": [{"key", "label"}]}
+//            continuity joints), "keys": [{"key", "label"}],
+//  "exercise": App::exercise_json() (ExerciseSession::to_json), or null when none is open}
 // Long lists are cut at kMirrorMaxRows entries ("point_count" stays the full count).
 std::string accessibility_json(App& app);
 
@@ -25,6 +26,8 @@ std::string accessibility_json(App& app);
 //   {"cmd": "nudge", "index": i, "dx": -1..1, "dy": -1..1, "fine": bool}
 //   {"cmd": "add", "x", "y"}   {"cmd": "delete", "index": i}
 //   {"cmd": "control", "name": "...", "value": number}
+//   {"cmd": "exercise", "action": ..., "id"?, "value"?, "seed"?}: App::exercise_command
+//     ("check", "hint", "solution", "reset", "new-variant", "answer", "close")
 // Returns "" when it worked, else the message (the app also shows it as its
 // notice, and the scene is unchanged).
 std::string run_accessibility_command(App& app, const std::string& json);

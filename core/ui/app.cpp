@@ -49,20 +49,19 @@ void App::adopt(std::unique_ptr<Demo> demo, const DemoInfo& info, Overlays overl
 bool App::select_demo(const std::string& id) {
     const DemoInfo* info = DemoRegistry::instance().find(id);
     if (!info) return false;
+    if (exercise_) close_exercise();
     adopt(info->make(), *info, Overlays(info->overlays));
     history_.reset(state_json());
     return true;
 }
 
 void App::reset_demo() {
-    select_demo(demo_id_);
+    if (exercise_) exercise_command(R"({"action": "reset"})");  // the exercise's start, not the demo's
+    else select_demo(demo_id_);
 }
 
 std::string App::state_json() const {
-    if (!demo_) return "{}";
-    state::Json fields = demo_->save();
-    if (!info_->overlays.empty()) fields["overlays"] = write_overlays(info_->overlays, overlays_);
-    return state::make_scene_document(demo_id_, std::move(fields)).dump();
+    return demo_ ? document_json(*demo_, *info_, overlays_) : "{}";
 }
 
 Result<void> App::set_state_json(const std::string& text) {
@@ -87,6 +86,8 @@ Result<void> App::set_state_json(const std::string& text) {
     if (!overlays) return fail(overlays.failure());
     std::unique_ptr<Demo> candidate = info->make();
     if (Result<void> loaded = candidate->load(doc->body); !loaded) return fail(loaded.failure());
+    if (Result<void> allowed = exercise_allows(document_json(*candidate, *info, *overlays)); !allowed)
+        return fail(allowed.failure());
     const bool same_demo = info->id == demo_id_;
     adopt(std::move(candidate), *info, std::move(overlays).value());
     if (same_demo) history_.record(state_json());
@@ -122,7 +123,9 @@ Result<void> App::set_control(const std::string& name, double value) {
     Control* c = control(name);
     if (!c) return make_error(ErrorCode::unknown_field, "no control \"" + name + "\" in this demo", name);
     const std::size_t points = demo_->handles(overlays_).size();
+    const std::string before = state_json();
     Result<void> set = set_control_value(*c, value);
+    if (set && !(set = exercise_allows(state_json()))) restore(before);  // a locked control
     if (set) control_operated(*c, points, false);
     if (set && history_.record(state_json())) ++revision_;
     return set;
@@ -231,6 +234,7 @@ KeyMap App::key_map() {
     keys.add(' ', "step-by-step reveal: next overlay", "shell", [this] { reveal_step(+1); });
     keys.add('b', "step-by-step reveal: back", "shell", [this] { reveal_step(-1); });
     add_access_keys(keys);
+    if (exercise_) add_exercise_keys(keys);
     if (!demo_) return keys;
     for (std::size_t i = 0; i < info_->overlays.size(); ++i) {
         const OverlaySpec& o = info_->overlays[i];
@@ -294,6 +298,7 @@ void App::frame(double dt) {
         canvas_area(0, h);
     }
     ImGui::End();
+    guard_exercise_locks();  // before an edit that changed a locked value can enter the history
     if (show_help_) help_window();
     record_history_if_edit_ended();
     if (history_pending_ && history_.record(state_json())) ++revision_;
@@ -308,7 +313,9 @@ void App::side_panel(float width, float height) {
     ImGui::BeginChild("##panel", {width, height}, true);
     ImGui::TextUnformatted(demo_title_.c_str());
     if (demo_) {
-        const auto& presets = info_->presets;
+        // An exercise sets its own scene: a preset would replace it.
+        static const std::vector<Preset> none;
+        const auto& presets = exercise_ ? none : info_->presets;
         if (!presets.empty()) {
             ImGui::SetNextItemWidth(std::max(120.0f * ui_scale_, ImGui::GetContentRegionAvail().x * 0.4f));
             if (ImGui::BeginCombo("##presets", "Presets…")) {
@@ -331,6 +338,7 @@ void App::side_panel(float width, float height) {
         if (button("Redo", history_.can_redo(), false)) redo();
     }
     ImGui::Separator();
+    if (exercise_) exercise_section();
     if (demo_) {
         Canvas panel_canvas(view_, theme_, ui_scale_, ImGui::GetWindowDrawList(), false);
         demo_sections(panel_canvas);
@@ -435,6 +443,8 @@ void App::export_section() {
         requests_.png_filename = "splinelab-" + demo_id_ + ".png";
     }
     if (ImGui::Button("Import state…")) requests_.import_state = true;
+    same_line_if_fits("Open exercise…");
+    if (ImGui::Button("Open exercise…")) requests_.import_exercise = true;
 }
 
 // [SECTION] canvas
@@ -483,6 +493,7 @@ void App::canvas_area(float width, float height) {
         canvas.set_handle_edits(nullptr);
         after_canvas_edits();
         draw_focus_ring(canvas);
+        if (exercise_) draw_exercise_locks(canvas);
         if (show_joint_marks_)
             if (auto curve = demo_->inspected_curve()) continuity_marks(canvas, *curve);
     }
@@ -531,6 +542,7 @@ void App::embed_toolbar(float x, float y) {
         ImGui::SetNextWindowPos({x, y + ImGui::GetFrameHeightWithSpacing()}, ImGuiCond_Appearing);
         ImGui::SetNextWindowSizeConstraints({160, 80}, {std::max(160.0f, canvas_rect_[2] - 12), std::max(80.0f, canvas_rect_[3] - 40)});
         if (ImGui::Begin(demo_title_.c_str(), &embed_controls_open_, ImGuiWindowFlags_AlwaysAutoResize)) {
+            if (exercise_) exercise_section();
             Canvas panel_canvas(view_, theme_, ui_scale_, ImGui::GetWindowDrawList(), false);
             demo_controls(panel_canvas);
         }

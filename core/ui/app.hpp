@@ -10,12 +10,14 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "announcer.hpp"
 #include "app_options.hpp"
 #include "demo.hpp"
+#include "exercise_session.hpp"
 #include "handle_edit.hpp"
 #include "key_map.hpp"
 #include "theme.hpp"
@@ -51,6 +53,7 @@ struct PlatformRequests {
     std::vector<FileExport> files;  // download (web) or write to the working folder (native)
     bool toggle_fullscreen = false;
     bool import_state = false;      // open a file picker; deliver the text to set_state_json
+    bool import_exercise = false;   // open a file picker; deliver the text to open_exercise
     bool capture_png = false;       // read the canvas rectangle back after rendering
     std::string png_filename;
     // Escape on the canvas with nothing to cancel: move the keyboard focus
@@ -148,6 +151,31 @@ public:
     // The next frame's canvas is recorded and offered as an SVG file.
     void export_svg() { record_svg_ = true; }
 
+    // [SECTION] exercises (app_exercise.cpp; docs/exercise-format.md)
+    // Opens an exercise on the variant of `seed`: its start replaces the
+    // scene (undo starts there) and from then on every edit, whatever its
+    // route, that changes a locked value is undone with a notice naming it.
+    // On error (a notice too) nothing changes.
+    Result<void> open_exercise(const std::string& exercise_json, std::uint64_t seed);
+    void close_exercise();
+    bool has_exercise() const { return exercise_.has_value(); }
+    const ExerciseSession* exercise_session() const { return exercise_ ? &*exercise_ : nullptr; }
+    // ExerciseSession::to_json() as text, "null" when none is open.
+    std::string exercise_json() const;
+    // Bumped on every check (a new result), and on open, reset, a new variant, resume and close.
+    unsigned exercise_revision() const { return exercise_revision_; }
+    // ExerciseSession::progress_json with the scene now; "null" when none is open.
+    std::string exercise_progress() const;
+    // Restores a progress of the open exercise (any seed): scene, checks, hints, answers.
+    Result<void> resume_exercise(const std::string& progress_json);
+    // {"action": "check" | "hint" | "solution" | "reset" | "new-variant" | "answer" | "close",
+    //  "id" (answer: the question), "value" (answer: a number, an option's index, or null to clear),
+    //  "seed" (new-variant, optional: a number or a text; default the next seed of this one)}
+    Result<void> exercise_command(const std::string& command_json);
+    // A dropped or opened file: an exercise document ("format": "splinelab-exercise")
+    // opens as an exercise on `seed`, anything else loads as a state.
+    Result<void> import_document(const std::string& text, std::uint64_t seed = 0);
+
 private:
     void side_panel(float width, float height);
     void canvas_area(float width, float height);
@@ -187,6 +215,23 @@ private:
     void speak_new_notices(const std::vector<std::string>& notices);
     void flush_held_announcement();
     std::vector<std::string> current_joint_labels() const;
+    // app_exercise.cpp
+    // The document state_json() writes for a demo instance and its overlays.
+    static std::string document_json(const Demo& demo, const DemoInfo& info, const Overlays& overlays);
+    // What state_json() would be once `text` is loaded, without loading it.
+    Result<state::Json> saved_form(const std::string& text) const;
+    // Whether the open exercise's locks allow `document` (always without one).
+    Result<void> exercise_allows(const std::string& document) const;
+    // Once per frame: accepts the scene, or puts the last accepted one back
+    // and says which locked value the edit changed.
+    void guard_exercise_locks();
+    Result<void> start_exercise(ExerciseSession session);
+    // The scene of a session just started or resumed: where undo stops and the locks start from.
+    void exercise_scene_taken();
+    void exercise_section();
+    void draw_exercise_locks(Canvas& canvas) const;
+    void add_exercise_keys(KeyMap& keys);
+    Result<void> run_exercise_action(const state::Json& command);
 
     std::unique_ptr<Demo> demo_;
     const DemoInfo* info_ = nullptr;  // the registry's entry, stable for the program's life
@@ -224,6 +269,10 @@ private:
     std::vector<std::string> notices_said_;  // the canvas notices of the last frame
     std::string mirror_fingerprint_;  // what mirror_revision() last saw
     unsigned mirror_revision_ = 0;
+    std::optional<ExerciseSession> exercise_;
+    std::string exercise_accepted_;  // the last scene the locks allowed
+    unsigned exercise_revision_ = 0;
+    bool drag_cancelled_by_lock_ = false;  // its notice is the drag's last word, not "Drag cancelled."
     mutable std::string description_;
     mutable unsigned description_revision_ = ~0u;
     mutable double description_time_ = -1.0;

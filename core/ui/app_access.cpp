@@ -4,6 +4,7 @@
 // it; every edit, whatever its source, is announced.
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <imgui.h>
 
@@ -125,6 +126,7 @@ unsigned App::mirror_revision() {
         for (const Control& c : demo_->controls()) print += control_json(c).dump();
         for (const ResultTable& t : demo_->tables()) print += result_table_json(t).dump();
     }
+    if (exercise_) print += exercise_json();
     if (print != mirror_fingerprint_) {
         mirror_fingerprint_ = std::move(print);
         ++mirror_revision_;
@@ -274,7 +276,7 @@ void App::after_canvas_edits() {
         restore(history_.current());
         announcer_.release_held();
         dragged_handle_ = -1;
-        announcer_.say("Drag cancelled.", clock_);
+        if (!std::exchange(drag_cancelled_by_lock_, false)) announcer_.say("Drag cancelled.", clock_);
         ch.dragging = false;
         return;
     }

@@ -6,16 +6,11 @@
 
 #include "continuity_panel.hpp"
 #include "math/bounds.hpp"
+#include "math/number_text.hpp"
 
 namespace splinelab::ui {
 
-std::string spoken_number(double v, int decimals) {
-    if (!std::isfinite(v)) return "undefined";
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v));
-    const bool zero = std::string(buf).find_first_not_of("0.") == std::string::npos;
-    return (v < 0 && !zero ? "\u2212" : "") + std::string(buf);
-}
+std::string spoken_number(double v, int decimals) { return decimal_text(v, decimals); }
 
 std::string spoken_point(glm::dvec2 p, int decimals) {
     return "(" + spoken_number(p.x, decimals) + ", " + spoken_number(p.y, decimals) + ")";

@@ -13,11 +13,12 @@ void load_ui_font(float ui_scale, float pixel_ratio) {
     // lacks are skipped by the atlas builder, so they cost nothing. The
     // combining marks (u̇, a time derivative) have no advance of their own in
     // DejaVu Sans, so ImGui draws them over the letter before; 2C60-2C7F has
-    // the subscript j. tests/ui/test_font_coverage_ui.cpp keeps this list
-    // in step with the sources.
-    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0300, 0x036F, 0x0391, 0x03C9, 0x1D00, 0x1DBF, 0x2010, 0x2027,
+    // the subscript j; 2030-205F the primes of p′(0), and 2713/2717 the
+    // exercise panel's tick and cross. tests/ui/test_font_coverage_ui.cpp
+    // keeps this list in step with the sources.
+    static const ImWchar ranges[] = {0x0020, 0x00FF, 0x0300, 0x036F, 0x0391, 0x03C9, 0x1D00, 0x1DBF, 0x2010, 0x205F,
                                      0x2070, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x2300, 0x23FF, 0x25A0, 0x25FF,
-                                     0x2C60, 0x2C7F, 0};
+                                     0x2713, 0x2713, 0x2717, 0x2717, 0x2C60, 0x2C7F, 0};
     ImGuiIO& io = ImGui::GetIO();
     io.Fonts->Clear();
     ImFontConfig config;

@@ -9,6 +9,7 @@
 #include "state/curve_scene.hpp"
 #include "state/scenes/camera_path.hpp"
 #include "state/scene_document.hpp"
+#include "curve_document.hpp"
 #include "svg_figure.hpp"
 
 namespace splinelab::cli {
@@ -16,43 +17,6 @@ namespace {
 
 using state::CurveScene;
 using state::SubdivisionScene;
-
-const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, natural-cubic, natural-cubic-closed, "
-                                "bspline, nurbs, subdivision";
-
-Result<state::SceneDocument> parse_local_document(const std::string& text) {
-    return state::parse_scene_document(text, state::limits::kLocalFile);
-}
-
-// The envelope, then the demo: only the curve demos have one curve to show.
-Result<state::SceneDocument> read_curve_document(Result<state::SceneDocument> doc) {
-    if (!doc) return make_error(doc.error());
-    const std::string& id = doc->demo;
-    if (state::is_curve_demo(id)) return doc;
-    for (const char* other : {"compare", "animation", "forward-differencing", "surface", "camera-path"})
-        if (id == other)
-            return make_error("demo \"" + id + "\" has no single curve to work on; splinelab reads the curve demos: " +
-                              kCurveDemos);
-    return make_error("unknown demo \"" + id + "\"; splinelab reads the curve demos: " + kCurveDemos);
-}
-
-// Parses the scene in the dimension of its points and calls fn(doc, scene)
-// with a CurveScene<dvec2> or CurveScene<dvec3>. A demo's presentation
-// fields are accepted (a document exported from the app reads as is) and
-// do not change the curve.
-template <class Fn>
-Result<bool> with_scene(Result<state::SceneDocument> parsed, Fn&& fn) {
-    auto doc = read_curve_document(std::move(parsed));
-    if (!doc) return make_error(doc.error());
-    if (state::point_dimension(doc->body) == 3) {
-        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value());
-        if (!scene) return make_error(scene.error());
-        return fn(doc.value(), scene.value());
-    }
-    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
-    if (!scene) return make_error(scene.error());
-    return fn(doc.value(), scene.value());
-}
 
 template <class P>
 void print_row(std::FILE* out, double first, const P& p) {
@@ -222,13 +186,13 @@ Result<bool> sample_camera_path(const state::SceneDocument& doc, long long sampl
 Result<bool> run_sample(const std::string& state_text, long long samples, std::FILE* out) {
     auto doc = parse_local_document(state_text);
     if (doc && doc->demo == "camera-path") return sample_camera_path(doc.value(), samples, out);
-    return with_scene(std::move(doc), [&](const state::SceneDocument&, const auto& scene) {
+    return with_curve_scene<bool>(std::move(doc), [&](const state::SceneDocument&, const auto& scene) {
         return sample_scene(scene, samples, out);
     });
 }
 
 Result<bool> run_info(const std::string& state_text, std::FILE* out) {
-    return with_scene(parse_local_document(state_text),
+    return with_curve_scene<bool>(parse_local_document(state_text),
                       [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         auto info = curve_info(doc, scene);
         if (!info) return make_error(info.error());
@@ -239,7 +203,7 @@ Result<bool> run_info(const std::string& state_text, std::FILE* out) {
 }
 
 Result<bool> run_state(const std::string& state_text, std::FILE* out) {
-    return with_scene(parse_local_document(state_text), [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+    return with_curve_scene<bool>(parse_local_document(state_text), [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         state::Json j = state::curve_scene_fields(scene);
         j["version"] = state::kStateVersion;
         j["demo"] = doc.demo;
@@ -249,7 +213,7 @@ Result<bool> run_state(const std::string& state_text, std::FILE* out) {
 }
 
 Result<bool> run_svg(const std::string& state_text, const SvgOptions& options, std::FILE* out) {
-    return with_scene(parse_local_document(state_text),
+    return with_curve_scene<bool>(parse_local_document(state_text),
                       [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         auto svg = scene_svg(doc, scene, options);
         if (!svg) return make_error(svg.error());

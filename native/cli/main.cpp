@@ -1,32 +1,33 @@
-// splinelab: the command-line tool. Reads one state document (the format of
-// docs/state-format.md, the same as the URL and the app's files) and samples
-// the curve, summarises it, or draws it as SVG.
+// splinelab: the command-line tool. Reads state documents (the format of
+// docs/state-format.md, the same as the URL and the app's files) and
+// samples the curve, summarises it or draws it as SVG; grades what students
+// hand in against an exercise (docs/exercise-format.md) or against the
+// exact curve (compare).
 //
-//   splinelab sample STATE.json [--samples N]
-//   splinelab info   STATE.json
-//   splinelab svg    STATE.json [--polygon] [--width W] [--height H]
-//
-// Exit codes: 0 done, 2 bad usage or invalid state (one line on stderr).
+// Exit codes: 0 done (or passed), 1 graded and failed (check, compare),
+// 2 bad usage or an invalid document (one line on stderr).
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "arguments.hpp"
 #include "commands.hpp"
-#include "state/scene_document.hpp"
+#include "compare_samples.hpp"
+#include "exercise_commands.hpp"
+#include "state/limits.hpp"
 
 namespace {
 
 constexpr int kExitUsage = 2;
 
 const char* const kUsage =
-    "usage: splinelab <command> STATE.json [options]\n"
+    "usage: splinelab <command> FILE... [options]\n"
     "\n"
-    "Reads a Spline Lab state document (docs/state-format.md; '-' reads stdin;\n"
-    "at most 256 MiB).\n"
+    "Reads Spline Lab state documents (docs/state-format.md) and exercises\n"
+    "(docs/exercise-format.md); '-' reads stdin; at most 256 MiB a file.\n"
     "\n"
     "commands:\n"
     "  sample STATE.json [--samples N]   CSV u,x,y (3D: u,x,y,z): N parameters spread\n"
@@ -44,10 +45,30 @@ const char* const kUsage =
     "                                    with a margin, y up (default 800x600);\n"
     "                                    --polygon adds the control polygon and points.\n"
     "                                    3D scenes are drawn onto the x-y plane\n"
+    "  check EXERCISE.json ANSWER.json [--seed N]\n"
+    "                                    JSON: the grade of a handed-in scene (a\n"
+    "                                    state document, or an answer document\n"
+    "                                    with the seed and the answers): score,\n"
+    "                                    and per goal pass, measured value and\n"
+    "                                    feedback. Exit 0 all passed, 1 not\n"
+    "  check --validate EXERCISE.json [--seed N]\n"
+    "                                    the exercise itself: its solution passes,\n"
+    "                                    its start and its mistakes fail; on seeds\n"
+    "                                    0..99 when it has 'vary' (else seed 0)\n"
+    "  exercise EXERCISE.json [--seed N] JSON: the variant's starting state\n"
+    "                                    document (default seed 0)\n"
+    "  compare SCENE.json SAMPLES.csv [--tolerance T]\n"
+    "                                    JSON: a student's samples u,x,y[,z] (as\n"
+    "                                    sample writes them; subdivision: i,x,y)\n"
+    "                                    against the exact curve: the worst row,\n"
+    "                                    its distance; pass when every row is\n"
+    "                                    within T scene units (default 1e-6).\n"
+    "                                    Exit 0 passed, 1 failed\n"
     "\n"
     "The curve demos: bezier, lagrange, hermite, catmull-rom, natural-cubic,\n"
     "natural-cubic-closed, bspline, nurbs, subdivision.\n"
-    "Exit status: 0 on success, 2 on bad usage or an invalid state.\n";
+    "Exit status: 0 on success, 1 when check or compare grades a fail,\n"
+    "2 on bad usage or an invalid document.\n";
 
 int fail(const std::string& message) {
     std::string line = message;
@@ -57,9 +78,11 @@ int fail(const std::string& message) {
     return kExitUsage;
 }
 
+std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
+
 // Reads at most one byte more than the local-file limit (256 MiB; links and
 // messages keep 1 MiB), so that an oversized document is refused, not read whole.
-bool read_state(const std::string& path, std::string& text, std::string& error) {
+bool read_document(const std::string& path, std::string& text, std::string& error) {
     std::FILE* f = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
     if (!f) {
         error = "cannot read " + path + ": " + std::strerror(errno);
@@ -79,126 +102,75 @@ bool read_state(const std::string& path, std::string& text, std::string& error) 
         return false;
     }
     if (text.size() > splinelab::state::limits::kMaxLocalFileBytes) {
-        error = path + ": state is too large (limit " + std::to_string(splinelab::state::limits::kMaxLocalFileBytes) + " bytes)";
+        error = display_name(path) + ": the file is too large (limit " +
+                std::to_string(splinelab::state::limits::kMaxLocalFileBytes) + " bytes)";
         return false;
     }
     return true;
 }
 
-bool parse_integer(const std::string& text, long long lo, long long hi, long long& value) {
-    if (text.empty()) return false;
-    char* end = nullptr;
-    errno = 0;
-    const long long v = std::strtoll(text.c_str(), &end, 10);
-    if (errno != 0 || *end != '\0' || v < lo || v > hi) return false;
-    value = v;
-    return true;
-}
-
-struct Options {
-    std::string command;
-    std::string state_path;
-    bool have_state = false;
-    long long samples = splinelab::cli::kDefaultSamples;
-    splinelab::cli::SvgOptions svg;
-    bool help = false;
-};
-
-// Options may come before or after the state path; "--name value" and
-// "--name=value" both work.
-bool parse_arguments(int argc, char** argv, Options& o, std::string& error) {
-    std::vector<std::string> args(argv + 1, argv + argc);
-    for (const auto& a : args)
-        if (a == "--help" || a == "-h") {
-            o.help = true;
-            return true;
-        }
-    if (args.empty()) {
-        error = "missing command (try 'splinelab --help')";
-        return false;
-    }
-    o.command = args[0];
-    if (o.command == "help") {
-        o.help = true;
-        return true;
-    }
-    if (o.command != "sample" && o.command != "info" && o.command != "state" && o.command != "svg") {
-        error = "unknown command \"" + o.command +
-                "\" (the commands are sample, info, state, svg; try 'splinelab --help')";
-        return false;
-    }
-    for (std::size_t i = 1; i < args.size(); ++i) {
-        std::string name = args[i], value;
-        bool inline_value = false;
-        if (name.size() > 2 && name.compare(0, 2, "--") == 0) {
-            const auto eq = name.find('=');
-            if (eq != std::string::npos) {
-                value = name.substr(eq + 1);
-                name = name.substr(0, eq);
-                inline_value = true;
-            }
-        } else {
-            if (o.have_state) {
-                error = "unexpected argument \"" + name + "\" (one state file per call)";
-                return false;
-            }
-            o.state_path = name;
-            o.have_state = true;
-            continue;
-        }
-        auto take_value = [&]() {
-            if (inline_value) return true;
-            if (i + 1 >= args.size()) return false;
-            value = args[++i];
-            return true;
-        };
-        const bool is_svg = o.command == "svg";
-        if (name == "--samples" && o.command == "sample") {
-            if (!take_value() || !parse_integer(value, splinelab::cli::kMinSamples, splinelab::cli::kMaxSamples, o.samples)) {
-                error = "--samples must be a whole number from 2 to 10000000, got \"" + value + "\"";
-                return false;
-            }
-        } else if ((name == "--width" || name == "--height") && is_svg) {
-            long long v = 0;
-            if (!take_value() || !parse_integer(value, 16, 20000, v)) {
-                error = name + " must be a whole number of pixels from 16 to 20000, got \"" + value + "\"";
-                return false;
-            }
-            (name == "--width" ? o.svg.width : o.svg.height) = static_cast<double>(v);
-        } else if (name == "--polygon" && is_svg && !inline_value) {
-            o.svg.polygon = true;
-        } else {
-            error = "unknown option \"" + args[i] + "\" for " + o.command + " (try 'splinelab --help')";
-            return false;
-        }
-    }
-    if (!o.have_state) {
-        error = "missing STATE.json for " + o.command + " ('-' reads stdin)";
-        return false;
-    }
-    return true;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
-    Options o;
-    std::string error;
-    if (!parse_arguments(argc, argv, o, error)) return fail(error);
-    if (o.help) {
-        std::fputs(kUsage, stdout);
-        return 0;
-    }
-    std::string text;
-    if (!read_state(o.state_path, text, error)) return fail(error);
-
+// The state commands: one document in, output on stdout.
+int run_state_command(const splinelab::cli::Arguments& o) {
+    std::string text, error;
+    if (!read_document(o.files[0], text, error)) return fail(error);
     splinelab::Result<bool> done = false;
     if (o.command == "sample") done = splinelab::cli::run_sample(text, o.samples, stdout);
     else if (o.command == "info") done = splinelab::cli::run_info(text, stdout);
     else if (o.command == "state") done = splinelab::cli::run_state(text, stdout);
     else done = splinelab::cli::run_svg(text, o.svg, stdout);
-    const std::string where = o.state_path == "-" ? "<stdin>" : o.state_path;
-    if (!done) return fail(where + ": " + done.error());
-    if (std::fflush(stdout) != 0) return fail("cannot write the output");
+    if (!done) return fail(display_name(o.files[0]) + ": " + done.error());
     return 0;
+}
+
+// The scene is read whole; the samples are streamed from their file.
+int run_compare_command(const splinelab::cli::Arguments& o) {
+    std::string scene, error;
+    if (!read_document(o.files[0], scene, error)) return fail(error);
+    const std::string& path = o.files[1];
+    std::FILE* samples = path == "-" ? stdin : std::fopen(path.c_str(), "rb");
+    if (!samples) return fail("cannot read " + path + ": " + std::strerror(errno));
+    auto graded = splinelab::cli::run_compare(scene, display_name(o.files[0]), samples, display_name(path),
+                                              o.tolerance, stdout);
+    if (samples != stdin) std::fclose(samples);
+    if (!graded) return fail(graded.error());
+    return graded.value();
+}
+
+// The exercise is read first, so that a bad exercise is named before the answer.
+int run_exercise_command(const splinelab::cli::Arguments& o) {
+    splinelab::cli::NamedText exercise{display_name(o.files[0]), {}}, answer;
+    std::string error;
+    if (!read_document(o.files[0], exercise.text, error)) return fail(error);
+    splinelab::Result<int> status = 0;
+    if (o.command == "exercise") {
+        auto done = splinelab::cli::run_exercise(exercise, o.seed, stdout);
+        if (!done) return fail(done.error());
+    } else if (o.validate) {
+        auto done = splinelab::cli::run_validate(exercise, o.seed, stdout);
+        if (!done) return fail(done.error());
+    } else {
+        answer.name = display_name(o.files[1]);
+        if (!read_document(o.files[1], answer.text, error)) return fail(error);
+        status = splinelab::cli::run_check(exercise, answer, o.seed, stdout);
+        if (!status) return fail(status.error());
+    }
+    return status.value();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    auto parsed = splinelab::cli::parse_arguments(std::vector<std::string>(argv + 1, argv + argc));
+    if (!parsed) return fail(parsed.error());
+    const splinelab::cli::Arguments& o = parsed.value();
+    if (o.help) {
+        std::fputs(kUsage, stdout);
+        return 0;
+    }
+    int status = kExitUsage;
+    if (o.command == "compare") status = run_compare_command(o);
+    else if (o.command == "check" || o.command == "exercise") status = run_exercise_command(o);
+    else status = run_state_command(o);
+    if (std::fflush(stdout) != 0) return fail("cannot write the output");
+    return status;
 }

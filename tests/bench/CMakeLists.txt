@@ -5,7 +5,7 @@
 add_executable(splinelab_bench bench_main.cpp
   "${PROJECT_SOURCE_DIR}/native/cli/commands.cpp" "${PROJECT_SOURCE_DIR}/native/cli/svg_figure.cpp")
 target_include_directories(splinelab_bench PRIVATE "${PROJECT_SOURCE_DIR}/native")
-target_link_libraries(splinelab_bench PRIVATE splinelab_state splinelab_warnings)
+target_link_libraries(splinelab_bench PRIVATE splinelab_exercise splinelab_state splinelab_warnings)
 if(EMSCRIPTEN)
   target_compile_options(splinelab_bench PRIVATE -O3)
   target_link_options(splinelab_bench PRIVATE -O3

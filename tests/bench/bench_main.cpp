@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 
 #include "bench_cli_path.hpp"
+#include "bench_exercise_checks.hpp"
 #include "bench_harness.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_sampling.hpp"
@@ -231,6 +232,7 @@ int main(int argc, char** argv) {
                                                        : std::vector<std::size_t>{1'000, 10'000, 100'000, 1'000'000};
         for (std::size_t n : sizes) run(bench_natural_cubic(o, n));
         run(bench_subdivision(o));
+        bench_exercise_grading(o.reps, run);
     }
     if (cli_path) {
         std::vector<std::size_t> cli_sizes;

@@ -15,6 +15,8 @@
 //     reached, seen whole and operated by keyboard
 //   - sync (every embed): random edits by mouse, keyboard, mirror and
 //     postMessage, then the mirror's names and values equal the module's
+//   - an exercise open (the panel's mirror, before and after a check, on a
+//     page and in an embed), the exercise list and the gallery: axe clean
 //   node tests/browser/a11y.mjs --site build/wasm/site --out /tmp/a11y-shots [--only id,id] [--sync id,id]
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -272,6 +274,58 @@ for (const demo of demos) {
     await context.close();
   }]);
 }
+
+// An exercise open on a page and in an embed: the panel's mirror (prompt,
+// goals, a question, the buttons) and its results after a Check, axe clean.
+const exerciseFixture = fs.readFileSync(path.join(here, 'fixtures', 'exercises', 'w1-bezier-keyboard.json'), 'utf8');
+if (demos.some((d) => d.id === 'bezier')) {
+  tests.push(['bezier with an exercise open: axe clean before and after a check, on the page and in an embed', async () => {
+    const context = await newContext({ width: 1000, height: 700 });
+    const encoder = await context.newPage();
+    await encoder.goto(`${server.url}bezier.html`);
+    const hash = await encoder.evaluate((t) => SplineLabUrlState.encode(t), exerciseFixture);
+    await encoder.close();
+    const page = await context.newPage();
+    const problems = watchPage(page, server.url);
+    await page.goto(`${server.url}bezier.html#x=${hash}`);
+    await waitFrames(page, 3);
+    assert.equal(await page.evaluate(() => globalThis.SplineLabExercises.ready), '', await page.evaluate(() => globalThis.splinelabPage.notice()));
+    await page.waitForSelector('#a11y-exercise-check', { state: 'attached' });
+    await page.locator('#a11y-exercise-q0').focus();  // the mirror shows itself while it has the focus
+    await axeClean(page, 'bezier exercise');
+    await page.screenshot({ path: path.join(out, 'bezier-exercise-mirror.png') });
+    await page.locator('#a11y-exercise-check').focus();
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => /Check 1/.test(document.getElementById('a11y-live').textContent), null, { timeout: 10000 });
+    await axeClean(page, 'bezier exercise after a check');
+    await page.screenshot({ path: path.join(out, 'bezier-exercise-checked.png') });
+    assert.deepEqual(problems, []);
+
+    const embed = await context.newPage();
+    const embedProblems = watchPage(embed, 'http://127.0.0.1');
+    await embed.goto(`${host.url}a11y.html?src=${encodeURIComponent(`${server.url}bezier.html?embed=1`)}`);
+    await embed.waitForFunction(() => window.host.events.some((e) => e && e.type === 'splinelab:ready'), null, { timeout: 30000 });
+    const reply = await embed.evaluate((t) => window.host.request({ type: 'splinelab:set-exercise', exercise: t, seed: 2 }, 5000), exerciseFixture);
+    assert.equal(reply.ok, true, JSON.stringify(reply));
+    const frame = embed.frame({ url: (u) => u.pathname.endsWith('bezier.html') });
+    await frame.waitForSelector('#a11y-exercise-check', { state: 'attached' });
+    await axeClean(embed, 'bezier exercise embed');
+    assert.deepEqual(embedProblems, []);
+    await context.close();
+  }]);
+}
+
+tests.push(['exercises.html and the gallery: axe clean', async () => {
+  const context = await newContext({ width: 1000, height: 700 });
+  const page = await context.newPage();
+  const problems = watchPage(page, server.url);
+  await page.goto(`${server.url}exercises.html`);
+  await axeClean(page, 'exercises.html');
+  await page.goto(`${server.url}index.html`);
+  await axeClean(page, 'index.html');
+  assert.deepEqual(problems, []);
+  await context.close();
+}]);
 
 // What the mirror's DOM shows: each point's name and value text, each
 // control's value (a radio group: the checked index; a button: null) and

@@ -41,6 +41,8 @@ expect_error_stdin() {
     if [[ $rc -eq 2 && $lines -eq 1 ]] && grep -q '^splinelab: ' "$tmp/err"; then pass
     else fail "$name: rc=$rc, stderr lines=$lines: $(head -c 300 "$tmp/err")"; fi
 }
+# expect_ok NAME ARGS...: exit 0; else the failure shows stderr.
+expect_ok() { local name=$1; shift; run "$@"; if [[ $rc -eq 0 ]]; then pass; else fail "$name: rc=$rc $(head -c 600 "$tmp/err")"; fi; }
 # stderr_mentions NAME TEXT: the last error message contains TEXT.
 stderr_mentions() { if grep -qF -- "$2" "$tmp/err"; then pass; else fail "$1: stderr lacks '$2': $(cat "$tmp/err")"; fi; }
 
@@ -55,6 +57,7 @@ sys.exit(0 if d["version"] == 1 and d["demo"] == "natural-cubic" and d["boundary
 run --help
 check "--help exits 0" test $rc -eq 0
 check "--help prints usage" grep -q '^usage: splinelab' "$tmp/out"
+check "--help lists the grading commands" grep -q '^  compare SCENE.json SAMPLES.csv' "$tmp/out"
 run sample --help
 check "sample --help exits 0" test $rc -eq 0
 
@@ -280,8 +283,7 @@ no_nonfinite() { if grep -qiE 'nan|inf' "$tmp/out"; then fail "$1: non-finite nu
 at_bounds() {  # at_bounds NAME DOCUMENT
     printf '%s' "$2" >"$tmp/bound.json"
     for cmd in info sample svg; do
-        run "$cmd" "$tmp/bound.json"
-        if [[ $rc -eq 0 ]]; then pass; else fail "$1 ($cmd): rc=$rc $(cat "$tmp/err")"; fi
+        expect_ok "$1 ($cmd)" "$cmd" "$tmp/bound.json"
         no_nonfinite "$1 ($cmd)"
     done
 }
@@ -300,32 +302,407 @@ at_bounds "four-point subdivision at the bounds" \
 at_bounds "cubic subdivision at the bounds" \
     "{\"version\": 1, \"demo\": \"subdivision\", \"scheme\": \"cubic-bspline\", \"levels\": 8, \"points\": $box}"
 
+# ---- compare: a student's samples against the exact curve
+# Every curve family: the output of `sample` passes (the fixtures, and two
+# families the fixtures lack); a row moved by more than the tolerance fails,
+# and the report names that row; a move within the tolerance passes.
+printf '{"version": 1, "demo": "hermite", "points": [[0, 0], [2, 1], [4, 0]], "tangents": [[1, 2], [2, 0], [1, -2]]}' >"$tmp/hermite.json"
+printf '{"version": 1, "demo": "natural-cubic-closed", "points": [[0, 0], [3, 0], [3, 2], [0, 2]]}' >"$tmp/natural-cubic-closed.json"
+printf '{"version": 1, "demo": "bezier", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]}' >"$tmp/bezier-cubic.json"
+families=""
+for scene in "$fx"/*.json "$tmp/hermite.json" "$tmp/natural-cubic-closed.json" "$tmp/bezier-cubic.json"; do
+    run info "$scene"
+    [[ $rc -eq 0 ]] || continue  # not a curve (camera-path, compare) or a bad document: see below
+    demo=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["demo"])' "$scene")
+    families="$families $demo"
+    name=$(basename "$scene" .json)
+    "$bin" sample "$scene" >"$tmp/samples.csv"
+    run compare "$scene" "$tmp/samples.csv"
+    check "compare $name: sample's output passes (exit 0)" test $rc -eq 0
+    check "compare $name: the report" py '
+j = json.load(sys.stdin)
+key = "i" if j["demo"] == "subdivision" else "u"
+ok = j["pass"] is True and j["worst"]["distance"] <= 1e-12 and j["tolerance"] == 1e-6 and j["outside"] == 0
+ok = ok and j["rows"] == (16 if key == "i" else 101) and key in j["worst"] and j["mean_distance"] <= 1e-12
+sys.exit(0 if ok else 1)'
+    # Row 9 moved by 3e-6 (3 tolerances) along x, and row 12 by 2e-6: row 9 is the worst.
+    python3 - "$tmp/samples.csv" "$tmp/moved.csv" 3e-6 2e-6 <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+for row, d in ((9, float(sys.argv[3])), (12, float(sys.argv[4]))):
+    cells = lines[row].split(",")
+    cells[1] = repr(float(cells[1]) + d)
+    lines[row] = ",".join(cells)
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
+PY
+    run compare "$scene" "$tmp/moved.csv"
+    check "compare $name: samples moved by more than the tolerance fail (exit 1)" test $rc -eq 1
+    check "compare $name: the worst row is named (row 9, line 10)" py '
+j = json.load(sys.stdin)
+w = j["worst"]
+ok = j["pass"] is False and j["outside"] == 2 and w["row"] == 9 and w["line"] == 10 and abs(w["distance"] - 3e-6) < 1e-9
+ok = ok and abs(w["got"][0] - w["expected"][0] - 3e-6) < 1e-9 and j["feedback"].startswith("Row 9 (line 10, ")
+sys.exit(0 if ok else 1)'
+    run compare "$scene" "$tmp/moved.csv" --tolerance 5e-6
+    check "compare $name: within --tolerance 5e-6 the moved samples pass" test $rc -eq 0
+    python3 - "$tmp/samples.csv" "$tmp/moved.csv" 5e-7 0 <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+cells = lines[9].split(",")
+cells[2] = repr(float(cells[2]) - float(sys.argv[3]))
+lines[9] = ",".join(cells)
+open(sys.argv[2], "w").write("\r\n".join(lines) + "\r\n")
+PY
+    run compare "$scene" "$tmp/moved.csv"
+    check "compare $name: a move within the tolerance passes (CRLF lines)" test $rc -eq 0
+done
+check "compare covered every curve family (got:$families)" python3 -c '
+import sys
+want = {"bezier", "lagrange", "hermite", "catmull-rom", "natural-cubic", "natural-cubic-closed", "bspline", "nurbs", "subdivision"}
+sys.exit(0 if want <= set(sys.argv[1:]) else 1)' $families
+
+# An independent implementation (Bernstein form, at parameters of its own
+# choosing) passes; one with a wrong coefficient (2 instead of 3) fails.
+student_bezier() {  # student_bezier COEFFICIENT FILE
+    python3 - "$1" "$2" <<'PY'
+import sys
+c, out = float(sys.argv[1]), sys.argv[2]
+P = [(0, 0), (1, 2), (3, 2), (4, 0)]
+with open(out, "w") as f:
+    f.write("u,x,y\n")
+    for k in range(0, 1000):
+        u = (k * 0.6180339887498949) % 1.0
+        b = [(1 - u) ** 3, c * u * (1 - u) ** 2, c * u * u * (1 - u), u ** 3]
+        f.write("%r,%r,%r\n" % (u, sum(w * p[0] for w, p in zip(b, P)), sum(w * p[1] for w, p in zip(b, P))))
+PY
+}
+student_bezier 3 "$tmp/student.csv"
+run compare "$tmp/bezier-cubic.json" "$tmp/student.csv"
+check "compare: an independent Bernstein implementation passes" test $rc -eq 0
+check "... within 1e-12" py 'j = json.load(sys.stdin); sys.exit(0 if j["rows"] == 1000 and j["worst"]["distance"] < 1e-12 else 1)'
+student_bezier 2 "$tmp/student.csv"
+run compare "$tmp/bezier-cubic.json" "$tmp/student.csv"
+check "compare: a wrong Bernstein coefficient fails" test $rc -eq 1
+# The error of coefficient 2 is u(1 - u)((1 - u)P1 + u P2), largest (0.7181) at u = 0.5615.
+check "... its worst row is where the two differ most, by the closed form of the difference" py '
+j = json.load(sys.stdin)
+w, u = j["worst"], j["worst"]["u"]
+d = math.hypot(*[u * (1 - u) * ((1 - u) * a + u * b) for a, b in ((1, 3), (2, 2))])
+ok = abs(u - 0.5615) < 0.005 and abs(w["distance"] - d) < 1e-12 and 0.7175 < d < 0.7182 and j["outside"] > 900
+sys.exit(0 if ok else 1)'
+
+# Many rows, read in chunks (lines cross the reader's 64 KiB buffer), from stdin.
+"$bin" sample "$fx/natural-cubic.json" --samples 20001 >"$tmp/many.csv"
+run_stdin "$tmp/many.csv" compare "$fx/natural-cubic.json" -
+check "compare: 20001 rows from stdin pass" py 'j = json.load(sys.stdin); sys.exit(0 if j["rows"] == 20001 and j["pass"] else 1)'
+{ printf '\xef\xbb\xbf'; printf 'u, x, y\n\n0, 0, 0\n\n4,6,0\n\n'; } >"$tmp/bom.csv"
+run compare "$fx/natural-cubic.json" "$tmp/bom.csv"
+check "compare: a byte order mark, spaces and blank lines are accepted" test $rc -eq 0
+
+# Subdivision: every point of the refined polygon once.
+"$bin" sample "$fx/subdivision.json" | head -n 10 >"$tmp/sub-part.csv"
+run compare "$fx/subdivision.json" "$tmp/sub-part.csv"
+check "compare subdivision: missing points fail" test $rc -eq 1
+check "... and are counted" py 'j = json.load(sys.stdin); sys.exit(0 if j["points"] == 16 and j["missing"] == 7 and "7 of the 16 points" in j["feedback"] else 1)'
+
+# Bad input: exit 2, one line naming the file and the line.
+bad_csv() {  # bad_csv NAME SCENE CONTENT TEXT
+    printf "$3" >"$tmp/bad.csv"
+    expect_error "compare: $1" compare "$2" "$tmp/bad.csv"
+    stderr_mentions "compare: $1" "$tmp/bad.csv: $4"
+}
+bad_csv "a malformed number" "$fx/line.json" 'u,x,y\n0,0,0\n0.5,1,0.5\n0.75,1.5,zero\n' 'line 4: column 3 (y) is not a finite number: "zero"'
+bad_csv "a missing column" "$fx/line.json" 'u,x,y\n0,0,0\n0.5,1\n' 'line 3: expected 3 numbers (u,x,y), got 2'
+bad_csv "an extra column" "$fx/line.json" 'u,x,y\n0,0,0,0\n' 'line 2: expected 3 numbers (u,x,y), got 4'
+bad_csv "nan" "$fx/line.json" 'u,x,y\n0,nan,0\n' 'line 2: column 2 (x) is not a finite number: "nan"'
+bad_csv "an empty field" "$fx/line.json" 'u,x,y\n0,,0\n' 'line 2: column 2 (x) is not a finite number: ""'
+bad_csv "the wrong header" "$fx/line.json" 't,x,y\n0,0,0\n' 'line 1: the header must be "u,x,y" (the scene is 2D), got "t,x,y"'
+bad_csv "no header" "$fx/line.json" '0,0,0\n' 'line 1: the header must be "u,x,y"'
+bad_csv "a 3D header for a 2D scene" "$fx/line.json" 'u,x,y,z\n0,0,0,0\n' 'line 1: the header must be "u,x,y" (the scene is 2D)'
+bad_csv "a 2D header for a 3D scene" "$fx/bspline-3d.json" 'u,x,y\n0,0,0\n' 'line 1: the header must be "u,x,y,z" (the scene is 3D)'
+bad_csv "u outside the domain" "$fx/natural-cubic.json" 'u,x,y\n0,0,0\n4.5,6,0\n' "line 3: u = 4.5 is outside the curve's domain [0, 4]"
+bad_csv "an empty file" "$fx/line.json" '' 'the file is empty: expected the header "u,x,y"'
+bad_csv "only the header" "$fx/line.json" 'u,x,y\n' 'no sample rows after the header "u,x,y"'
+bad_csv "subdivision with u rows" "$fx/subdivision.json" 'u,x,y\n0,0,0\n' 'line 1: the header must be "i,x,y"'
+bad_csv "subdivision index not whole" "$fx/subdivision.json" 'i,x,y\n0.5,0,0\n' 'line 2: i = 0.5 is not a point of the refined polygon (0 to 15)'
+bad_csv "subdivision index too large" "$fx/subdivision.json" 'i,x,y\n16,0,0\n' 'line 2: i = 16 is not a point'
+bad_csv "subdivision point twice" "$fx/subdivision.json" 'i,x,y\n3,0,0\n3,0,0\n' 'line 3: point 3 of the refined polygon is given twice'
+python3 -c 'print("u,x,y\n0,0," + "0" * 5000)' >"$tmp/long.csv"
+expect_error "compare: a line too long" compare "$fx/line.json" "$tmp/long.csv"
+stderr_mentions "compare: a line too long" "line 2 is longer than 4096 bytes"
+expect_error "compare: a bad scene names the scene" compare "$fx/bad-field.json" "$tmp/samples.csv"
+stderr_mentions "compare: a bad scene names the scene" "$fx/bad-field.json: unknown field"
+expect_error "compare: camera-path has no single curve" compare "$fx/camera-path.json" "$tmp/samples.csv"
+expect_error "compare: missing samples file" compare "$fx/line.json" "$tmp/no-such.csv"
+stderr_mentions "compare: missing samples file" "no-such.csv"
+expect_error "compare: one file" compare "$fx/line.json"
+expect_error "compare: both from stdin" compare - -
+expect_error "compare: --tolerance negative" compare "$fx/line.json" "$tmp/samples.csv" --tolerance -1
+expect_error "compare: --tolerance not a number" compare "$fx/line.json" "$tmp/samples.csv" --tolerance=tight
+expect_error "--tolerance is compare's" sample "$fx/line.json" --tolerance 1
+
+# ---- exercises: check, check --validate, exercise (docs/exercise-format.md,
+# "Answers and splinelab check"). Own fixtures in fixtures/exercises: a
+# hermite exercise with questions and no variables, a seeded bezier one.
+ex="$fx/exercises"
+herm="$ex/hermite-start-tangent.json"
+bez="$ex/bezier-end-tangent.json"
+# answer FILE JSON-FIELDS...: an answer document for the hermite exercise,
+# its state the start with the fields given merged over it.
+hermite_answer() {
+    python3 - "$@" <<'PY'
+import json, sys
+out, fields = sys.argv[1], json.loads(sys.argv[2])
+extra = json.loads(sys.argv[3]) if len(sys.argv) > 3 else {}
+state = {"version": 1, "demo": "hermite", "points": [[0, 0], [2, 1], [4, 0]], "tangents": [[1, 0], [2, 0], [1, 0]]}
+state.update(fields)
+doc = {"format": "splinelab-answer", "version": 1, "exercise": "hermite-start-tangent", "state": state}
+doc.update(extra)
+json.dump({k: v for k, v in doc.items() if v is not None}, open(out, "w"))
+PY
+}
+solved='{"tangents": [[3, 3], [2, 0], [1, 0]]}'
+right='{"answers": {"y-at-1": 1, "joint-1": 1}}'
+
+# validate: exit 0 on a good exercise, for seed 0 or seeds 0..99 with "vary"
+run check --validate "$herm"
+check "validate: a good exercise exits 0" test $rc -eq 0
+check "validate: without vary, seed 0 only" py 'j = json.load(sys.stdin); sys.exit(0 if j == {"exercise": "hermite-start-tangent", "valid": True, "seeds": {"from": 0, "to": 0}} else 1)'
+run check --validate "$bez"
+check "validate: a seeded exercise exits 0" test $rc -eq 0
+check "validate: with vary, seeds 0..99" py 'j = json.load(sys.stdin); sys.exit(0 if j["valid"] and j["seeds"] == {"from": 0, "to": 99} else 1)'
+run check "$bez" --validate --seed 12345
+check "validate --seed: that seed only" py 'j = json.load(sys.stdin); sys.exit(0 if j["seeds"] == {"from": 12345, "to": 12345} else 1)'
+# validate: exit 2 naming what is wrong
+broken() {  # broken NAME PYTHON-EDIT-OF-e EXPECTED-MESSAGE
+    python3 -c "import json, sys; e = json.load(open(sys.argv[1])); $2; json.dump(e, open(sys.argv[2], 'w'))" "$herm" "$tmp/broken.json"
+    expect_error "validate: $1" check --validate "$tmp/broken.json"
+    stderr_mentions "validate: $1" "$3"
+}
+broken "a solution that fails" 'e["solution"] = {"tangents": [[1, 0], [2, 0], [1, 0]]}' 'the solution (seed 0) fails "tangent"'
+broken "a start that passes" 'e["start"]["tangents"][0] = [3, 3]; del e["questions"]' 'the start (seed 0) already passes'
+broken "a mistake that passes" 'e["mistakes"][0]["state"] = json.loads(sys.argv[3]) if False else {"tangents": [[3, 3], [2, 0], [1, 0]]}' 'passes goal "tangent", which it should fail'
+broken "a choice without the scene's value" 'e["questions"][1]["options"] = e["questions"][1]["options"][2:]' 'None of the options is the scene'"'"'s value "C1"'
+broken "an unknown check" 'e["goals"][0]["check"] = "tangnet"' 'unknown check "tangnet"'
+stderr_mentions "validate: an unknown check names the goal" 'goals[0]'
+broken "an unknown field" 'e["atempts"] = 3' 'atempts'
+expect_error "validate: not JSON" check --validate "$fx/invalid-json.json"
+expect_error "validate: a state document is not an exercise" check --validate "$fx/line.json"
+stderr_mentions "validate: a state document is not an exercise" "$fx/line.json: "
+expect_error "validate takes one file" check --validate "$herm" "$fx/line.json"
+stderr_mentions "validate takes one file" 'unexpected argument'
+
+# exercise: the variant's start, the same for the same seed, on the step grid
+run exercise "$herm"
+check "exercise: exits 0" test $rc -eq 0
+check "exercise: the start as a full state document" py '
+j = json.load(sys.stdin)
+sys.exit(0 if j["version"] == 1 and j["demo"] == "hermite" and j["tangents"][0] == [1, 0] and list(j)[:2] == ["version", "demo"] else 1)'
+cp "$tmp/out" "$tmp/hermite-start.json"
+run state "$tmp/hermite-start.json"
+check "exercise: its output reads as a state document" test $rc -eq 0
+heights=""
+for seed in 0 1 2 3 4 5 6 7 8 9; do
+    "$bin" exercise "$bez" --seed $seed >"$tmp/a.json"
+    "$bin" exercise "$bez" --seed=$seed >"$tmp/b.json"
+    check "exercise --seed $seed: the same start twice" cmp -s "$tmp/a.json" "$tmp/b.json"
+    heights="$heights $(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["points"][3][1])' "$tmp/a.json")"
+done
+check "exercise: the seeds give starts on the step grid, not all alike (P3.y:$heights)" python3 -c '
+import sys
+h = set(float(x) for x in sys.argv[1:])
+sys.exit(0 if h <= {0.0, 1.5, 3.0} and len(h) >= 2 else 1)' $heights
+expect_error "exercise: --seed not a number" exercise "$bez" --seed many
+expect_error "exercise: --seed too large" exercise "$bez" --seed 9007199254740992
+stderr_mentions "exercise: --seed too large" "--seed must be a whole number from 0 to 9007199254740991"
+expect_error "exercise: --seed is not sample's" sample "$fx/line.json" --seed 1
+
+# check: the start fails (exit 1), the solution passes (exit 0)
+run check "$herm" "$tmp/hermite-start.json"
+check "check: the start exits 1" test $rc -eq 1
+check "check: the report of the start" py '
+j = json.load(sys.stdin)
+g = j["goals"][0]
+ok = list(j)[:7] == ["exercise", "seed", "score", "max", "passed", "locked", "goals"] and j["exercise"] == "hermite-start-tangent"
+ok = ok and j["seed"] == 0 and j["score"] == 0 and j["max"] == 4 and j["passed"] is False and j["locked"] is None
+ok = ok and g["id"] == "tangent" and g["pass"] is False and g["max"] == 2 and abs(g["measured"] - 13 ** 0.5) < 1e-9
+ok = ok and "Drag the tangent handle" in g["feedback"] and [q["id"] for q in j["questions"]] == ["y-at-1", "joint-1"]
+sys.exit(0 if ok else 1)'
+hermite_answer "$tmp/answer.json" "$solved" "$right"
+run check "$herm" "$tmp/answer.json"
+check "check: the solution with the right answers exits 0" test $rc -eq 0
+check "check: full score" py '
+j = json.load(sys.stdin)
+sys.exit(0 if j["score"] == j["max"] == 4 and j["passed"] and all(i["pass"] for i in j["goals"] + j["questions"]) else 1)'
+run_stdin "$tmp/answer.json" check "$herm" -
+check "check: the answer from stdin" test $rc -eq 0
+hermite_answer "$tmp/answer.json" "$solved"
+run check "$herm" "$tmp/answer.json"
+check "check: the solution with the questions unanswered exits 1" test $rc -eq 1
+check "... the goal passes, the questions fail" py '
+j = json.load(sys.stdin)
+sys.exit(0 if j["goals"][0]["pass"] and not any(q["pass"] for q in j["questions"]) and j["score"] == 2 else 1)'
+hermite_answer "$tmp/answer.json" "$solved" '{"answers": {"y-at-1": 1.5, "joint-1": 0}}'
+run check "$herm" "$tmp/answer.json"
+check "check: wrong answers exit 1" test $rc -eq 1
+check "... each wrong answer fails, with the measured value" py '
+j = json.load(sys.stdin)
+q = {x["id"]: x for x in j["questions"]}
+sys.exit(0 if not q["y-at-1"]["pass"] and q["y-at-1"]["measured"] == 1 and not q["joint-1"]["pass"] else 1)'
+
+# The seeded exercise: the variant's target is read from the goal's label
+# (its U+2212 minus included); P1 = target / 3 solves that variant only.
+for seed in 3 4; do
+    "$bin" exercise "$bez" --seed $seed >"$tmp/start.json"
+    "$bin" check "$bez" "$tmp/start.json" --seed $seed >"$tmp/out"
+    python3 - "$tmp/out" "$tmp/start.json" "$tmp/solved-$seed.json" $seed <<'PY'
+import json, re, sys
+label = json.load(open(sys.argv[1]))["goals"][0]["label"].replace("\u2212", "-")
+tx, ty = map(float, re.search(r"\(([-0-9.]+), ([-0-9.]+)\)", label).groups())
+state = json.load(open(sys.argv[2]))
+state["points"][1] = [tx / 3, ty / 3]
+doc = {"format": "splinelab-answer", "version": 1, "exercise": "bezier-end-tangent", "seed": int(sys.argv[4]), "state": state}
+json.dump(doc, open(sys.argv[3], "w"))
+PY
+    run check "$bez" "$tmp/solved-$seed.json"
+    check "check: seed $seed solved from its own target, the answer's seed used" test $rc -eq 0
+done
+run check "$bez" "$tmp/solved-3.json" --seed 4
+check "check: --seed wins over the answer's seed (seed 3's answer fails seed 4's variant)" py '
+j = json.load(sys.stdin); sys.exit(0 if j["seed"] == 4 and not j["passed"] else 1)'
+
+# A moved locked handle: graded, failing, every item "Not checked" (exit 1).
+hermite_answer "$tmp/answer.json" '{"points": [[0, 1], [2, 1], [4, 0]], "tangents": [[3, 3], [2, 0], [1, 0]]}' "$right"
+run check "$herm" "$tmp/answer.json"
+check "check: a moved locked handle exits 1" test $rc -eq 1
+check "... the lock named, nothing measured or scored" py '
+j = json.load(sys.stdin)
+items = j["goals"] + j["questions"]
+ok = j["locked"] == "P0 is fixed in this exercise." and j["score"] == 0 and j["max"] == 4 and j["passed"] is False
+ok = ok and len(items) == 3 and all(not i["pass"] and i["measured"] is None and i["feedback"] == "Not checked: " + j["locked"] for i in items)
+sys.exit(0 if ok else 1)'
+check "... and nothing on stderr" test ! -s "$tmp/err"
+hermite_answer "$tmp/answer.json" '{"tangents": [[3, 3], [2, 0], [1, 1]]}' "$right"
+run check "$herm" "$tmp/answer.json"
+check "check: a locked tangent changed exits 1" test $rc -eq 1
+check "... naming it" py 'j = json.load(sys.stdin); sys.exit(0 if j["locked"] and j["score"] == 0 else 1)'
+
+# Refused, exit 2: the wrong demo, the wrong exercise, bad documents.
+expect_error "check: an answer for another demo" check "$herm" "$fx/line.json"
+stderr_mentions "check: an answer for another demo" "$fx/line.json: the answer is a bezier scene, the exercise is for hermite"
+python3 -c 'import json; print(json.dumps({"format": "splinelab-answer", "version": 1, "exercise": "hermite-start-tangent", "state": json.load(open("'"$fx/line.json"'"))}))' >"$tmp/other-demo.json"
+expect_error "check: an answer document with another demo's scene" check "$herm" "$tmp/other-demo.json"
+stderr_mentions "check: an answer document with another demo's scene" "the answer is a bezier scene, the exercise is for hermite"
+hermite_answer "$tmp/answer.json" "$solved" '{"exercise": "bezier-end-tangent"}'
+expect_error "check: an answer for another exercise" check "$herm" "$tmp/answer.json"
+stderr_mentions "check: an answer for another exercise" 'the answer is for exercise "bezier-end-tangent", not "hermite-start-tangent"'
+bad_answer() {  # bad_answer NAME FIELDS EXTRA MESSAGE
+    hermite_answer "$tmp/answer.json" "$2" "$3"
+    expect_error "check: $1" check "$herm" "$tmp/answer.json"
+    stderr_mentions "check: $1" "$tmp/answer.json: $4"
+}
+bad_answer "an unknown field" "$solved" '{"anwsers": {}}' 'unknown field "anwsers"'
+bad_answer "answer version 2" "$solved" '{"version": 2}' 'unsupported answer version 2'
+bad_answer "a negative seed" "$solved" '{"seed": -1}' '"seed" must be a whole number from 0 to 9007199254740991, got -1'
+bad_answer "a fractional seed" "$solved" '{"seed": 1.5}' '"seed" must be a whole number'
+bad_answer "no state" "$solved" '{"state": null}' 'an answer document needs "state"'
+bad_answer "a state without its demo" "$solved" '{"state": {"version": 1, "points": []}}' '"state" has no string field "demo"'
+bad_answer "an answer that is text" "$solved" '{"answers": {"y-at-1": "one"}}' '"answers"."y-at-1" must be a number'
+bad_answer "an answer to no question" "$solved" '{"answers": {"y-at-2": 1}}' '"answers" has "y-at-2", which is not a question of exercise "hermite-start-tangent" (its questions: "y-at-1", "joint-1")'
+bad_answer "a state with a bad field" '{"tangnets": []}' '{}' '"state": unknown field "tangnets"'
+bad_answer "a state of a bad version" '{"version": 7}' '{}' '"state": unsupported state version 7'
+printf '{"version": 1, "demo": "hermite", "points": [[0, 0], [2, 1], [4, 0]], "tangents": [[3, 3], [2, 0]]}' >"$tmp/short.json"
+expect_error "check: a bad state document" check "$herm" "$tmp/short.json"
+stderr_mentions "check: a bad state document" "$tmp/short.json: "
+check "... names no \"state\" field when there is none" test "$(grep -c '"state"' "$tmp/err")" -eq 0
+expect_error "check: an exercise as the answer" check "$herm" "$herm"
+stderr_mentions "check: an exercise as the answer" "this is an exercise, not an answer"
+expect_error "check: an answer that is not JSON" check "$herm" "$fx/invalid-json.json"
+stderr_mentions "check: an answer that is not JSON" "$fx/invalid-json.json: the answer is not valid JSON"
+printf '{"format": "splinelab-answr"}' >"$tmp/answer.json"
+expect_error "check: an unknown format" check "$herm" "$tmp/answer.json"
+stderr_mentions "check: an unknown format" '"format" must be "splinelab-answer"'
+expect_error "check: a bad exercise is named before the answer" check "$fx/line.json" "$tmp/answer.json"
+stderr_mentions "check: a bad exercise is named before the answer" "$fx/line.json: "
+expect_error "check: a missing answer file" check "$herm" "$tmp/no-such-answer.json"
+stderr_mentions "check: a missing answer file" "no-such-answer.json"
+expect_error "check: no answer given" check "$herm"
+stderr_mentions "check: no answer given" "missing EXERCISE.json ANSWER.json for check"
+expect_error "check: --tolerance is compare's" check "$herm" "$tmp/hermite-start.json" --tolerance 1
+
+# The shipped exercises: each one valid on its seeds, its start printable.
+shipped=0
+for exercise in "$repo"/exercises/*.json; do
+    [[ -e "$exercise" && $(basename "$exercise") != sets.json ]] || continue
+    shipped=$((shipped + 1))
+    expect_ok "shipped $(basename "$exercise"): check --validate" check --validate "$exercise"
+    expect_ok "shipped $(basename "$exercise"): exercise" exercise "$exercise"
+    # The printed start, handed in unchanged: graded (no lock broken, every
+    # demo's document read back), and failing.
+    cp "$tmp/out" "$tmp/shipped-start.json"
+    run check "$exercise" "$tmp/shipped-start.json"
+    if [[ $rc -eq 1 ]] && py 'sys.exit(0 if json.load(sys.stdin)["locked"] is None else 1)'; then pass
+    else fail "shipped $(basename "$exercise"): its start handed in: rc=$rc $(head -c 300 "$tmp/err")"; fi
+done
+echo "checked $shipped shipped exercises"
+
+# json_examples DOC DIR: each ```json block of DOC as DIR/NN-KIND.json, KIND
+# "exercise-ID" for an exercise, "answer-ID" for an answer to exercise ID,
+# a state document's demo, or "invalid" when the block is not a JSON object
+# (kept, so that the command reading a broken example fails the test).
+json_examples() {
+    mkdir -p "$2"
+    python3 - "$1" "$2" <<'PY'
+import json, os, re, sys
+for i, block in enumerate(re.findall(r"```json\n(.*?)```", open(sys.argv[1], encoding="utf-8").read(), re.S)):
+    try:
+        doc = json.loads(block)
+        kind = {"splinelab-exercise": "exercise-%s" % doc.get("id"),
+                "splinelab-answer": "answer-%s" % doc.get("exercise")}.get(doc.get("format"), doc.get("demo"))
+    except (ValueError, AttributeError):
+        kind = "invalid"
+    open(os.path.join(sys.argv[2], "%02d-%s.json" % (i, kind)), "w", encoding="utf-8").write(block)
+PY
+}
+
+# ---- the exercise and answer examples in docs/exercise-format.md: each
+# exercise valid, each answer passing the example exercise it names. (Its
+# other blocks are fragments: the Questions section's question objects.)
+if [[ -f "$repo/docs/exercise-format.md" ]]; then
+    json_examples "$repo/docs/exercise-format.md" "$tmp/exercise-examples"
+    examples=0
+    for example in "$tmp"/exercise-examples/*-exercise-*.json; do
+        [[ -e "$example" ]] || continue
+        examples=$((examples + 1))
+        expect_ok "exercise-format.md example $(basename "$example")" check --validate "$example"
+    done
+    answers=0
+    for example in "$tmp"/exercise-examples/*-answer-*.json; do
+        [[ -e "$example" ]] || continue
+        answers=$((answers + 1))
+        target=${example##*-answer-}
+        expect_ok "exercise-format.md answer $(basename "$example")" check "$tmp"/exercise-examples/*-exercise-"$target" "$example"
+    done
+    check "docs/exercise-format.md: an exercise example ($examples) and an answer example ($answers)" test "$examples" -ge 1 -a "$answers" -ge 1
+else
+    fail "docs/exercise-format.md is missing"
+fi
+
 # ---- every example in docs/state-format.md is valid
 doc="$repo/docs/state-format.md"
 if [[ -f "$doc" ]]; then
-    mkdir -p "$tmp/examples"
-    python3 - "$doc" "$tmp/examples" <<'PY'
-import json, re, sys, os
-text = open(sys.argv[1], encoding="utf-8").read()
-curve = {"bezier", "lagrange", "hermite", "catmull-rom", "natural-cubic", "natural-cubic-closed",
-         "bspline", "nurbs", "subdivision"}
-n = 0
-for i, block in enumerate(re.findall(r"```json\n(.*?)```", text, re.S)):
-    try:
-        demo = json.loads(block).get("demo")
-    except (ValueError, AttributeError):
-        demo = "invalid"  # kept, so that the CLI's rejection fails the test
-    if demo == "invalid" or demo in curve:
-        n += 1
-        with open(os.path.join(sys.argv[2], "example-%02d-%s.json" % (i, demo)), "w", encoding="utf-8") as f:
-            f.write(block)
-PY
+    json_examples "$doc" "$tmp/examples"
+    for example in "$tmp"/examples/*.json; do  # the curve demos' examples, and any broken one
+        case "$(basename "$example" .json | cut -d- -f2-)" in
+            bezier|lagrange|hermite|catmull-rom|natural-cubic|natural-cubic-closed|bspline|nurbs|subdivision|invalid) ;;
+            *) rm "$example" ;;
+        esac
+    done
     count=0
     for example in "$tmp"/examples/*.json; do
         [[ -e "$example" ]] || continue
         count=$((count + 1))
-        run info "$example"
-        if [[ $rc -eq 0 ]]; then pass; else fail "docs example $(basename "$example"): $(cat "$tmp/err")"; fi
+        expect_ok "docs example $(basename "$example")" info "$example"
     done
     check "docs/state-format.md has an example for every curve demo (found $count)" test "$count" -ge 10
 

@@ -10,6 +10,8 @@ seeds=$2 dict=$3 regression=$4 seconds=$5 artifacts=$6
 mkdir -p "$artifacts"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# A target without regressions yet has no folder in the tree (git keeps no empty ones).
+if [[ ! -d "$regression" ]]; then regression="$work-none"; mkdir -p "$regression"; trap 'rm -rf "$work" "$regression"' EXIT; fi
 # The first corpus directory receives new inputs: a fresh one, so that the
 # source tree and the seeds are only read.
 status=0

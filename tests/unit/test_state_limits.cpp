@@ -16,18 +16,13 @@
 #include "state/scenes/animation.hpp"
 #include "state/scenes/forward_differencing.hpp"
 #include "state/scenes/surface.hpp"
+#include "limits_table.hpp"
 
 using namespace splinelab;
 using namespace splinelab::state;
+using splinelab::test::read_text;
 
 namespace {
-
-std::string read_text(const char* path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // The values of limits.hpp by name, as the compiler sees them.
 const std::map<std::string, double>& limit_values() {
@@ -116,30 +111,7 @@ std::string zigzag(std::size_t n, double a) {
 TEST_CASE("docs/state-format.md's limits table lists exactly the constants of limits.hpp, with their values") {
     const std::string doc = read_text(SPLINELAB_STATE_FORMAT_DOC);
     const std::string header = read_text(SPLINELAB_LIMITS_HEADER);
-    REQUIRE(contains(doc, "## Limits"));
-    REQUIRE(!header.empty());
-
-    std::map<std::string, double> in_doc;
-    const std::regex row(R"(\n\| `(k[A-Za-z]+)` \| ([0-9.e+-]+) \|)");
-    for (std::sregex_iterator it(doc.begin(), doc.end(), row), end; it != end; ++it)
-        in_doc[(*it)[1]] = std::stod((*it)[2]);
-    std::map<std::string, bool> in_header;
-    const std::regex constant(R"(inline constexpr [a-z:_ ]+ (k[A-Za-z]+) =)");
-    for (std::sregex_iterator it(header.begin(), header.end(), constant), end; it != end; ++it)
-        in_header[(*it)[1]] = true;
-
-    CHECK(in_header.size() == limit_values().size());
-    CHECK(in_doc.size() == in_header.size());
-    for (const auto& entry : in_header) {
-        const std::string& name = entry.first;  // not a structured binding: CAPTURE is a lambda
-        const bool present = entry.second;
-        CAPTURE(name);
-        CHECK(present);
-        REQUIRE(limit_values().count(name) == 1);
-        REQUIRE(in_doc.count(name) == 1);
-        const double want = limit_values().at(name);
-        CHECK(std::abs(in_doc.at(name) - want) <= 1e-15 * std::abs(want));
-    }
+    test::check_limits_table(doc, header, limit_values());
 }
 
 TEST_CASE("coordinates, tangents, parameters and knots: accepted at the bound, refused past it") {

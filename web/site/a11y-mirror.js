@@ -3,8 +3,9 @@
 // made from the module's declarations (web/main.cpp: splinelab_a11y). Each
 // point is a focusable slider whose arrow keys move it, each declared control
 // a native HTML control, the points table has numeric cells, the result
-// tables are HTML tables, and a live region speaks the module's
-// announcements. Text only: nothing from the module is inserted as HTML.
+// tables are HTML tables, an open exercise has its own part (a11y-exercise.js),
+// and a live region speaks the module's announcements. Text only: nothing
+// from the module is inserted as HTML.
 (function () {
   'use strict';
   const POLL_MS = 250;
@@ -37,7 +38,10 @@
     const pointsTable = el('div', { id: 'a11y-points-table' });
     const tables = el('div', { id: 'a11y-tables' });
     const ring = el('div', { id: 'a11y-ring', class: 'a11y-ring', hidden: '' });
-    layer.append(description, points, controls, pointsTable, tables);
+    // After the points (Tab goes from the canvas to them first), before the controls.
+    const exercise = globalThis.SplineLabMirrorExercise ? SplineLabMirrorExercise.create({ el, rebuild }) : null;
+    layer.append(description, points, ...(exercise ? [exercise.element] : []), controls, pointsTable, tables,
+                 ...(exercise ? [exercise.open] : []));
     canvas.after(layer);
     stage.append(ring, live);
     canvas.setAttribute('aria-describedby', 'a11y-description');
@@ -236,19 +240,25 @@
     // shows (a selection by a canvas key too) but a drag's positions: while
     // the pointer is down the mirror reads on every poll.
     let seen = -1;
+    let seenExercise = -1;
+    const exerciseRevision = () => page.module.ccall('splinelab_exercise_revision', 'number', [], []);
     let dragging = false;
     canvas.addEventListener('pointerdown', () => { dragging = true; });
     window.addEventListener('pointerup', () => { dragging = false; seen = -1; });
     function refresh(force) {
       const revision = page.mirrorRevision();
-      if (force || revision !== seen || dragging) {
+      const exerciseNow = exercise ? exerciseRevision() : -1;
+      if (force || revision !== seen || exerciseNow !== seenExercise || dragging) {
         seen = revision;
+        seenExercise = exerciseNow;
         model = JSON.parse(call('splinelab_a11y'));
         description.textContent = model.description;
         showPoints(model.points, model.point_count);
         showControls(model.controls);
         showPointsTable(model.points);
         showTables(model.tables);
+        // The module's accessibility data carries the exercise; the panel's own data stands in for it.
+        if (exercise) exercise.update('exercise' in model ? model.exercise : globalThis.SplineLabExercises && SplineLabExercises.current(), false);
       }
       if (!ring.hidden || points.contains(document.activeElement)) placeRing();
     }

@@ -1,13 +1,16 @@
 // The host-page API of an embedded demo (docs/embedding.md), over
 // window.postMessage. Every message is validated; with ?origins=a,b only
-// those origins are answered and told about changes.
+// those origins are answered and told about changes and exercise results.
 (function () {
   'use strict';
   const MAX_STATE = 1 << 20;
+  const MAX_SEED = 2 ** 53 - 1;
   // Each request type with the only keys it may carry.
   const TYPES = new Map([
     ['splinelab:get-state', ['type', 'id']],
     ['splinelab:set-state', ['type', 'id', 'state']],
+    ['splinelab:get-result', ['type', 'id']],
+    ['splinelab:set-exercise', ['type', 'id', 'exercise', 'seed']],
   ]);
 
   function parseOrigins(list) {
@@ -36,7 +39,30 @@
         return '"state" must be a state object or its JSON text';
       }
     }
+    if (data.type === 'splinelab:set-exercise') {
+      const x = data.exercise;
+      if (typeof x === 'string') {
+        if (x.length > MAX_STATE) return '"exercise" is too large';
+      } else if (x === null || typeof x !== 'object' || Array.isArray(x)) {
+        return '"exercise" must be an exercise id, an exercise document or its JSON text';
+      }
+      if ('seed' in data && !(Number.isInteger(data.seed) && data.seed >= 0 && data.seed <= MAX_SEED) &&
+          !(typeof data.seed === 'string' && data.seed.length >= 1 && data.seed.length <= 256))
+        return '"seed" must be an integer from 0 to 2^53 − 1 or a text of up to 256 characters';
+    }
     return '';
+  }
+
+  // A request about exercises, answered once the exercise API has it done.
+  async function exerciseRequest(data, id) {
+    const exercises = globalThis.SplineLabExercises;
+    if (!exercises) return { type: 'splinelab:error', id, error: 'this page has no exercises' };
+    if (data.type === 'splinelab:get-result') {
+      const result = exercises.result();
+      return result ? { type: 'splinelab:exercise', id, ...result } : { type: 'splinelab:error', id, error: 'no exercise is open' };
+    }
+    const error = await exercises.open(data.exercise, 'seed' in data ? data.seed : undefined);
+    return error ? { type: 'splinelab:result', id, ok: false, error } : { type: 'splinelab:result', id, ok: true };
   }
 
   function install(page, query) {
@@ -53,7 +79,9 @@
       const id = data && typeof data === 'object' && (typeof data.id === 'number' || typeof data.id === 'string') ? data.id : null;
       if (error) { reply({ type: 'splinelab:error', id, error }); return; }
       if (!page.ready) { reply({ type: 'splinelab:error', id, error: 'the demo is still starting' }); return; }
-      if (data.type === 'splinelab:get-state') {
+      if (data.type === 'splinelab:get-result' || data.type === 'splinelab:set-exercise') {
+        exerciseRequest(data, id).then(reply);
+      } else if (data.type === 'splinelab:get-state') {
         reply({ type: 'splinelab:state', id, state: page.getState() });
       } else {
         let text;
@@ -68,6 +96,11 @@
         reply(err ? { type: 'splinelab:result', id, ok: false, error: err } : { type: 'splinelab:result', id, ok: true });
       }
     });
+
+    // After every Check, wherever it was pressed.
+    if (host && globalThis.SplineLabExercises) {
+      SplineLabExercises.onResult((result) => { for (const t of targets()) host.postMessage({ type: 'splinelab:exercise', ...result }, t); });
+    }
 
     return {
       ready(demo) { if (host) for (const t of targets()) host.postMessage({ type: 'splinelab:ready', demo }, t); },

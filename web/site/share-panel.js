@@ -4,6 +4,11 @@
 // only: nothing from the URL or the state is ever inserted as HTML.
 (function () {
   'use strict';
+  // The <iframe> of an embed (docs/embedding.md), its attributes escaped.
+  function iframeSnippet(src, title) {
+    const esc = (s) => s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+    return `<iframe src="${esc(src)}" width="800" height="500" style="border:0" allow="fullscreen" title="${esc(title)}"></iframe>`;
+  }
   function install(page) {
     const button = document.getElementById('share-button');
     const panel = document.getElementById('share-panel');
@@ -14,16 +19,15 @@
 
     async function refresh() {
       if (!link || !snippet) return;
-      const encoded = await SplineLabUrlState.encode(JSON.stringify(page.getState()));
-      const base = new URL(location.href);
-      base.hash = 's=' + encoded;
+      // An open exercise is shared as the exercise (web/site/exercise-page.js), not as the student's scene.
+      const exercise = globalThis.SplineLabExercises ? await SplineLabExercises.link() : null;
+      const base = new URL(exercise || location.href);
+      if (!exercise) base.hash = 's=' + (await SplineLabUrlState.encode(JSON.stringify(page.getState())));
       base.searchParams.delete('embed');
       link.value = base.href;
       const embed = new URL(base.href);
       embed.searchParams.set('embed', '1');
-      const esc = (s) => s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
-      snippet.value = `<iframe src="${esc(embed.href)}" width="800" height="500" style="border:0" ` +
-                      `allow="fullscreen" title="${esc(title)}"></iframe>`;
+      snippet.value = iframeSnippet(embed.href, title);
     }
     button.addEventListener('click', async () => {
       if (!page.ready) return;
@@ -46,5 +50,5 @@
     panel.querySelector('#share-open').addEventListener('click', () => page.importState());
     panel.querySelector('#share-close').addEventListener('click', () => { panel.hidden = true; });
   }
-  globalThis.SplineLabShare = { install };
+  globalThis.SplineLabShare = { install, iframeSnippet };
 })();

@@ -190,7 +190,9 @@
       if (now === seen) return;
       seen = now;
       const state = page.getState();
-      SplineLabUrlState.writeLocation(await SplineLabUrlState.encode(JSON.stringify(state)));
+      // An exercise keeps its own link (?exercise=, #x=) and saves the scene itself.
+      const exercise = globalThis.SplineLabExercises && SplineLabExercises.active();
+      if (!exercise) SplineLabUrlState.writeLocation(await SplineLabUrlState.encode(JSON.stringify(state)));
       if (bridge) bridge.changed(state);
     }, 300);
   }
@@ -206,6 +208,7 @@
     page.stateRevision = () => mod.ccall('splinelab_state_revision', 'number', [], []);
     page.mirrorRevision = () => mod.ccall('splinelab_mirror_revision', 'number', [], []);
     page.notice = () => call('splinelab_notice');
+    page.showNotice = (text) => call('splinelab_show_notice', text);
     page.takeAnnouncement = () => call('splinelab_take_announcement');
     page.frameMs = () => mod.ccall('splinelab_frame_ms', 'number', [], []);
     page.heapBytes = () => mod.ccall('splinelab_heap_bytes', 'number', [], []);
@@ -237,6 +240,7 @@
     if (globalThis.SplineLabShare) SplineLabShare.install(page);
     // A fault in the mirror must not take the demo down with it.
     try { if (globalThis.SplineLabMirror) SplineLabMirror.install(page); } catch (e) { console.error('accessible mirror: ' + e.message); }
+    if (globalThis.SplineLabExercises) SplineLabExercises.install(page);
     followEdits();
     if (bridge) bridge.ready(demo);
   }).catch((err) => fail('The demo could not start: ' + (err && err.message ? err.message : err)));

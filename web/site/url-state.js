@@ -2,6 +2,8 @@
 //   #s=1z.<base64url(deflate-raw(state JSON))>   (1 = format version, z = deflate)
 //   #s=1j.<base64url(state JSON)>                (where the browser has no deflate-raw stream)
 // decode() refuses garbage with a message; the module validates the JSON itself.
+// An exercise travels the same way in #x= (web/site/exercise-page.js): decode's
+// `what` names it in the messages.
 (function () {
   'use strict';
   const MAX_FRAGMENT = 400000;   // characters of the encoded value
@@ -12,20 +14,20 @@
     for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
     return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
   };
-  const fromB64url = (text) => {
+  const fromB64url = (text, what) => {
     if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('the link contains characters that are not base64url');
     let bin;
     try {
       bin = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
     } catch {  // a length of 4k+1 characters is no base64 (atob throws a DOMException)
-      throw new Error('the state in the link is damaged or cut off');
+      throw new Error(`the ${what} in the link is damaged or cut off`);
     }
     const out = new Uint8Array(bin.length);
     for (let i = 0; i < bin.length; ++i) out[i] = bin.charCodeAt(i);
     return out;
   };
 
-  async function pipe(bytes, transform, limit) {
+  async function pipe(bytes, transform, limit, what = 'state') {
     const reader = new Blob([bytes]).stream().pipeThrough(transform).getReader();
     const chunks = [];
     let total = 0;
@@ -35,7 +37,7 @@
       total += value.length;
       if (total > limit) {
         reader.cancel();
-        throw new Error('the state in the link is too large');
+        throw new Error(`the ${what} in the link is too large`);
       }
       chunks.push(value);
     }
@@ -62,8 +64,8 @@
     return '1j.' + toB64url(bytes);
   }
 
-  async function decode(value) {
-    if (value.length > MAX_FRAGMENT) throw new Error('the state in the link is too long');
+  async function decode(value, what = 'state') {
+    if (value.length > MAX_FRAGMENT) throw new Error(`the ${what} in the link is too long`);
     const dot = value.indexOf('.');
     const kind = dot > 0 ? value.slice(0, dot) : '';
     const body = value.slice(dot + 1);
@@ -72,20 +74,20 @@
       const inflate = stream(globalThis.DecompressionStream);
       if (!inflate) throw new Error('the link is compressed, and this browser cannot unpack it');
       try {
-        bytes = await pipe(fromB64url(body), inflate, MAX_JSON);
+        bytes = await pipe(fromB64url(body, what), inflate, MAX_JSON, what);
       } catch (e) {
-        throw new Error(/too large/.test(e.message) ? e.message : 'the state in the link is damaged or cut off');
+        throw new Error(/too large/.test(e.message) ? e.message : `the ${what} in the link is damaged or cut off`);
       }
     } else if (kind === '1j') {
-      bytes = fromB64url(body);
-      if (bytes.length > MAX_JSON) throw new Error('the state in the link is too large');
+      bytes = fromB64url(body, what);
+      if (bytes.length > MAX_JSON) throw new Error(`the ${what} in the link is too large`);
     } else {
-      throw new Error('the link uses an unknown state format "' + kind.slice(0, 8) + '"');
+      throw new Error(`the link uses an unknown ${what} format "` + kind.slice(0, 8) + '"');
     }
     try {
       return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
     } catch {
-      throw new Error('the state in the link is not valid text');
+      throw new Error(`the ${what} in the link is not valid text`);
     }
   }
 

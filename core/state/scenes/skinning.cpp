@@ -1,5 +1,8 @@
 #include "skinning.hpp"
 
+#include <algorithm>
+#include <numeric>
+
 namespace splinelab::state {
 namespace {
 
@@ -57,6 +60,23 @@ Json write_skinning(const SkinningDoc& doc) {
                    {"keys", write_keyed_poses(s.keys)}};
     write_clock(fields, {doc.duration, doc.time});
     return fields;
+}
+
+SkinnedStrip skinned_strip(const SkinningScene& scene) {
+    const auto& lengths = scene.lengths;
+    SkinnedStrip out;
+    out.strip = make_strip(std::accumulate(lengths.begin(), lengths.end(), 0.0), scene.width, std::size_t(scene.rows));
+    out.weights = falloff_weights(out.strip.rest, lengths, scene.falloff * *std::min_element(lengths.begin(), lengths.end()));
+    out.rest_area = mesh_area(out.strip.rest, out.strip.triangles);
+    return out;
+}
+
+double area_share_at(const SkinningScene& scene, const SkinnedStrip& strip, double time) {
+    std::vector<double> angles = evaluate_keyed_poses(scene.keys, time);
+    angles.resize(scene.lengths.size(), 0.0);  // no keys: the rest pose
+    const auto motions = bone_motions(scene.lengths, to_radians(angles));
+    return mesh_area(skin_vertices(strip.strip.rest, strip.weights, motions, scene.method), strip.strip.triangles) /
+           strip.rest_area;
 }
 
 }  // namespace splinelab::state

@@ -21,6 +21,18 @@ struct SkinningScene {
 
 using SkinningDoc = AnimatedDoc<SkinningScene>;
 
+// The strip the scene skins: its rest mesh over the whole arm, each vertex's
+// bone weights (the falloff is a fraction of the shorter bone) and the rest
+// area, which linear blending loses at a bent joint.
+struct SkinnedStrip {
+    StripMesh strip;
+    std::vector<std::vector<double>> weights;
+    double rest_area = 0.0;
+};
+SkinnedStrip skinned_strip(const SkinningScene& scene);
+// The skinned strip's area over its rest area, in the pose keyed at `time`.
+double area_share_at(const SkinningScene& scene, const SkinnedStrip& strip, double time);
+
 Result<SkinningDoc> read_skinning(const Json& fields);
 Json write_skinning(const SkinningDoc& doc);
 

@@ -26,20 +26,15 @@ enum Overlay : std::size_t { weight_colours, other_method, rest_pose, bones };
 
 constexpr double kPi = 3.14159265358979323846;
 
-struct Mesh {
-    StripMesh strip;
-    std::vector<std::vector<double>> weights;
-    double rest_area = 0.0;
-};
+// The strip as the exercise checks measure it (state::skinned_strip).
+using Mesh = state::SkinnedStrip;
 
 double total(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 
 Mesh build_mesh(const MeshKey& k) {
-    const auto& [lengths, width, rows, falloff] = k;
-    Mesh m{make_strip(total(lengths), width, std::size_t(rows)), {}, 0.0};
-    m.weights = falloff_weights(m.strip.rest, lengths, falloff * *std::min_element(lengths.begin(), lengths.end()));
-    m.rest_area = mesh_area(m.strip.rest, m.strip.triangles);
-    return m;
+    state::SkinningScene scene;
+    std::tie(scene.lengths, scene.width, scene.rows, scene.falloff) = k;
+    return state::skinned_strip(scene);
 }
 
 class SkinningDemo final : public SceneDemo<Doc> {

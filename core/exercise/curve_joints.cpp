@@ -1,0 +1,78 @@
+#include "curve_joints.hpp"
+
+#include "curve_access.hpp"
+
+namespace splinelab::exercise::checks {
+
+template <class P>
+Result<int> read_joint(const Json& check, const PiecewiseCurve<P>& curve) {
+    const std::size_t count = curve.piece_count() - 1 + (curve.closed() ? 1 : 0);
+    if (count == 0 && check.contains("joint"))
+        return make_error(ErrorCode::out_of_range, "\"joint\": the curve is one piece and has no joints", "joint");
+    auto joint = required_index(check, "joint", 1, int(std::min<std::size_t>(count, 1u << 30)));
+    if (!joint && check.contains("joint") && check["joint"].is_number_integer())
+        return make_error(ErrorCode::out_of_range,
+                          "\"joint\" is " + state::describe(check["joint"]) + ", but the curve has " +
+                              std::to_string(count) + (count == 1 ? " joint" : " joints (1 to " + std::to_string(count) + ")"),
+                          "joint");
+    return joint;
+}
+
+template <class P>
+JointSides<P> joint_sides(const PiecewiseCurve<P>& curve, int joint) {
+    const std::size_t i = std::size_t(joint - 1);
+    if (i + 1 < curve.piece_count()) {
+        const double u = curve.piece(i).end;
+        return {u, curve.piece(i).evaluate(u), curve.piece(i + 1).evaluate(u)};
+    }
+    // The seam of a closed curve: its last piece's end meets its first's start.
+    return {curve.end(), curve.piece(curve.piece_count() - 1).evaluate(curve.end()),
+            curve.piece(0).evaluate(curve.begin())};
+}
+
+template <class P>
+JointSide<P> side_at(const PiecewiseCurve<P>& curve, double u, bool left) {
+    const std::size_t n = curve.piece_count();
+    for (std::size_t i = 0; i < n; ++i) {
+        const CurvePiece<P>& p = curve.piece(i);
+        const bool inside = left ? (u > p.begin && u <= p.end) : (u >= p.begin && u < p.end);
+        if (inside) return p.evaluate(u);
+    }
+    // A closed curve goes on past its seam: its first piece follows its last.
+    if (curve.closed() && u >= curve.end() && !left) return curve.piece(0).evaluate(curve.begin());
+    if (curve.closed() && u <= curve.begin() && left) return curve.piece(n - 1).evaluate(curve.end());
+    return u <= curve.begin() ? curve.piece(0).evaluate(curve.begin()) : curve.piece(n - 1).evaluate(curve.end());
+}
+
+template <class P>
+Result<TangentPlace> read_tangent(const Json& check, const PiecewiseCurve<P>& curve) {
+    auto side = optional_string(check, "side", "right", {"left", "right"});
+    if (!side) return side.failure();
+    const bool left = side.value() == "left";
+    if (check.contains("joint") == check.contains("u"))
+        return make_error(ErrorCode::invalid, "the tangent is at a \"u\" or at a \"joint\": give one of them", "u");
+    TangentPlace place;
+    if (check.contains("joint")) {
+        auto joint = read_joint(check, curve);
+        if (!joint) return joint.failure();
+        const JointSides<P> sides = joint_sides(curve, joint.value());
+        place.vector = as_3d(left ? sides.left.first : sides.right.first);
+        place.where = "at joint " + std::to_string(joint.value()) + " (" + side.value() + " side)";
+        return place;
+    }
+    auto u = curve_parameter(check, curve.begin(), curve.end());
+    if (!u) return u.failure();
+    place.vector = as_3d(side_at(curve, u.value(), left).first);
+    place.where = "at u = " + short_number(u.value(), 4);
+    return place;
+}
+
+#define SPLINELAB_INSTANTIATE(P)                                                       \
+    template Result<int> read_joint(const Json&, const PiecewiseCurve<P>&);             \
+    template JointSides<P> joint_sides(const PiecewiseCurve<P>&, int);                   \
+    template JointSide<P> side_at(const PiecewiseCurve<P>&, double, bool);               \
+    template Result<TangentPlace> read_tangent(const Json&, const PiecewiseCurve<P>&);
+SPLINELAB_INSTANTIATE(glm::dvec2)
+SPLINELAB_INSTANTIATE(glm::dvec3)
+
+}  // namespace splinelab::exercise::checks

@@ -1,0 +1,57 @@
+#include "exercise_scenes.hpp"
+
+#include "checks.hpp"
+#include "field_path.hpp"
+#include "scene_model.hpp"
+#include "variant.hpp"
+
+namespace splinelab::exercise {
+namespace {
+
+// A scene's or check's error, placed under the exercise's field.
+Error inside(const std::string& where, const Error& e) {
+    const std::string field = e.field.empty() ? where
+                              : e.field.rfind(where, 0) == 0 ? e.field
+                                                              : where + "." + e.field;
+    return make_error(e.code, field + ": " + e.message, field);
+}
+
+std::string at(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
+
+}  // namespace
+
+Result<void> check_scenes(const Exercise& exercise) {
+    Variables at_min;
+    for (const auto& v : exercise.vary) at_min.emplace_back(v.name, v.min);
+    auto variant = make_variant_from_values(exercise, 0, at_min);
+    if (!variant) return variant.failure();
+    const Exercise& ex = variant->exercise;
+
+    auto start = SceneModel::load(variant->start);
+    if (!start) return inside("start", start.failure());
+    for (std::size_t i = 0; i < ex.goals.size(); ++i)
+        if (auto r = run_check(ex.goals[i].check, start.value()); !r) return inside(at("goals", i), r.failure());
+    for (std::size_t i = 0; i < ex.questions.size(); ++i)
+        if (auto r = run_measure(ex.questions[i].answer, start.value()); !r)
+            return inside(at("questions", i) + ".answer", r.failure());
+
+    if (auto solution = SceneModel::load(variant->solution); !solution) return inside("solution", solution.failure());
+    for (std::size_t i = 0; i < ex.mistakes.size(); ++i)
+        if (auto m = SceneModel::load(merge_fields(variant->start, ex.mistakes[i].state)); !m)
+            return inside(at("mistakes", i) + ".state", m.failure());
+
+    // An editable path names a field the demo's documents have: a typo such
+    // as "tensoin" would otherwise lock everything without a word.
+    const Json& normalized = start->normalized();
+    for (std::size_t i = 0; i < ex.editable.size(); ++i) {
+        const auto path = parse_field_path(ex.editable[i]);
+        if (path && !normalized.contains(path->field))
+            return make_error(ErrorCode::unknown_field,
+                              "\"" + at("editable", i) + "\": the " + ex.demo + " scene has no field \"" +
+                                  path->field + "\"",
+                              at("editable", i));
+    }
+    return {};
+}
+
+}  // namespace splinelab::exercise

@@ -1,0 +1,223 @@
+// What a scene counts and what its knots are: the degree, the points, a
+// knot's multiplicity and the knot vector's properties (knots.hpp), the
+// points whose basis function acts at u, and any number of the document.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "check_kinds.hpp"
+#include "curve_access.hpp"
+#include "field_path.hpp"
+#include "math/bspline_basis.hpp"
+#include "state/scenes/knot_edits.hpp"
+
+namespace splinelab::exercise::checks {
+namespace {
+
+using state::compare::Family;
+
+template <class P>
+Result<double> curve_degree(const state::CurveScene<P>& scene, const std::string& demo) {
+    return std::visit(
+        [&](const auto& s) -> Result<double> {
+            using S = std::decay_t<decltype(s)>;
+            const double n = double(s.points.size());
+            if constexpr (std::is_same_v<S, state::BezierScene<P>>) return s.spline ? 3.0 : n - 1.0;
+            else if constexpr (std::is_same_v<S, state::LagrangeScene<P>>) return n - 1.0;
+            else if constexpr (std::is_same_v<S, state::BSplineScene<P>>) return double(s.degree);
+            else if constexpr (std::is_same_v<S, state::SubdivisionScene<P>>) {
+                switch (s.rule.scheme) {
+                    case SubdivisionScheme::chaikin: return 2.0;
+                    case SubdivisionScheme::cubic_bspline: return 3.0;
+                    case SubdivisionScheme::lane_riesenfeld: return double(s.rule.degree);
+                    case SubdivisionScheme::four_point: break;
+                }
+                return wrong_demo("degree", "a subdivision scheme with a degree (not the four-point scheme)", demo);
+            } else {
+                return 3.0;  // the cubic interpolating families
+            }
+        },
+        scene);
+}
+
+Result<KnotVector> knots_of(const SceneParts& parts, const std::string& kind) {
+    const auto* scene = parts.curve2 ? std::get_if<state::BSplineScene<glm::dvec2>>(&parts.curve2->scene) : nullptr;
+    if (scene) return state::scene_knots(*scene);
+    const auto* scene3 = parts.curve3 ? std::get_if<state::BSplineScene<glm::dvec3>>(&parts.curve3->scene) : nullptr;
+    if (scene3) return state::scene_knots(*scene3);
+    return wrong_demo(kind, "a bspline or nurbs scene", parts.demo);
+}
+
+std::string knots_text(const std::vector<double>& knots) {
+    std::string s;
+    for (std::size_t i = 0; i < knots.size() && i < 16; ++i) s += (i == 0 ? "" : ", ") + short_number(knots[i]);
+    return "(" + s + (knots.size() > 16 ? ", …)" : ")");
+}
+
+int multiplicity_near(const KnotVector& kv, double knot) {
+    int m = 0;
+    for (double t : kv.values()) m += std::abs(t - knot) <= 1e-9 * std::max(1.0, std::abs(knot)) ? 1 : 0;
+    return m;
+}
+
+struct BezierLayout {
+    std::size_t points = 0;
+    bool spline = false, closed = false;
+};
+
+template <class P>
+std::optional<BezierLayout> layout_of(const std::optional<CurveParts<P>>& curve) {
+    const auto* scene = curve ? std::get_if<state::BezierScene<P>>(&curve->scene) : nullptr;
+    if (!scene) return std::nullopt;
+    return BezierLayout{scene->points.size(), scene->spline, scene->closed};
+}
+
+// A bezier scene's points: one curve, or a path of cubic segments.
+std::optional<BezierLayout> bezier_layout(const SceneParts& parts) {
+    if (auto layout = layout_of(parts.curve2)) return layout;
+    return layout_of(parts.curve3);
+}
+
+// The value at a path ("points[1][0]") of the document.
+Result<const Json*> follow_path(const Json& doc, const std::string& text) {
+    auto path = parse_field_path(text);
+    if (!path) return make_error(ErrorCode::invalid, "\"field\" " + state::describe(text) + ": " + path.error(), "field");
+    if (!doc.contains(path->field))
+        return make_error(ErrorCode::invalid, "\"field\": the scene has no field \"" + path->field + "\"", "field");
+    const Json* at = &doc[path->field];
+    std::string where = path->field;
+    for (std::size_t index : path->indices) {
+        where += "[" + std::to_string(index) + "]";
+        if (!at->is_array() || index >= at->size())
+            return make_error(ErrorCode::out_of_range, "\"field\": the scene has no " + where, "field");
+        at = &(*at)[index];
+    }
+    return at;
+}
+
+}  // namespace
+
+Result<double> degree_of(const Json& c, const SceneParts& parts) {
+    if (parts.curve2) return curve_degree(parts.curve2->scene, parts.demo);
+    if (parts.curve3) return curve_degree(parts.curve3->scene, parts.demo);
+    if (parts.compare) {
+        SPLINELAB_TRY(choice, curve_of(c, parts, "degree"));
+        (void)choice;  // the family is known and its curve builds
+        const auto family = state::compare::family_from_id(c["family"].get<std::string>());
+        const double n = double(parts.compare->points.size());
+        if (family == Family::lagrange || family == Family::bezier) return n - 1.0;
+        if (family == Family::bspline) return std::min(3.0, n - 1.0);
+        return 3.0;
+    }
+    if (parts.forward) return 3.0;
+    return wrong_demo("degree", "a curve scene", parts.demo);
+}
+
+Result<double> point_count_of(const Json&, const SceneParts& parts) {
+    if (parts.curve2) return double(state::scene_points(parts.curve2->scene).size());
+    if (parts.curve3) return double(state::scene_points(parts.curve3->scene).size());
+    if (parts.compare) return double(parts.compare->points.size());
+    if (parts.animation) return double(parts.animation->scene.keys.size());
+    if (parts.camera) return double(parts.camera->scene.points.size());
+    if (parts.ik) return double(parts.ik->scene.links.size());
+    if (parts.blend) return double(parts.blend->scene.neutral.size());
+    if (parts.skinning) return double(parts.skinning->scene.keys.size());
+    if (parts.forward) return 4.0;
+    return 16.0;  // the surface's 4 x 4 net
+}
+
+Result<double> knot_multiplicity_of(const Json& c, const SceneParts& parts) {
+    SPLINELAB_TRY(kv, knots_of(parts, "knot_multiplicity"));
+    SPLINELAB_TRY(knot, required_number(c, "knot"));
+    return double(multiplicity_near(kv, knot));
+}
+
+Result<double> field_value_of(const Json& c, const SceneParts& parts) {
+    if (!c.contains("field") || !c["field"].is_string())
+        return make_error(ErrorCode::wrong_type, "\"field\" must be a path into the scene, e.g. \"tension\"", "field");
+    SPLINELAB_TRY(value, follow_path(parts.normalized, c["field"].get<std::string>()));
+    if (value->is_boolean()) return value->get<bool>() ? 1.0 : 0.0;
+    if (!value->is_number())
+        return make_error(ErrorCode::wrong_type, "\"field\": the scene's " + c["field"].get<std::string>() +
+                                                     " is not a number but " + state::describe(*value),
+                          "field");
+    return value->get<double>();
+}
+
+Result<CheckResult> knots(const Json& c, const SceneParts& parts) {
+    SPLINELAB_TRY(kv, knots_of(parts, "knots"));
+    SPLINELAB_TRY(property, optional_string(c, "property", "", {"clamped", "uniform", "multiplicity"}));
+    if (property.empty()) return make_error(ErrorCode::invalid, "missing field \"property\"", "property");
+    const std::string vector = "The knot vector " + knots_text(kv.values());
+    const int p = kv.degree();
+    if (property == "multiplicity") {
+        SPLINELAB_TRY(knot, required_number(c, "knot"));
+        SPLINELAB_TRY(comparison, read_comparison(c, 0.0));
+        const double m = double(multiplicity_near(kv, knot));
+        CheckResult r = compared("The multiplicity of the knot " + short_number(knot), m, short_number(m), comparison);
+        if (!r.pass)
+            r.feedback += " A knot of multiplicity k makes a curve of degree " + std::to_string(p) + " C" +
+                          (p >= int(m) ? std::to_string(p - int(m)) : std::string("\u22121")) + " there (p \u2212 k).";
+        return r;
+    }
+    if (c.contains("tolerance") && property != "uniform")
+        return make_error(ErrorCode::invalid, "\"tolerance\" goes with the property \"uniform\"", "tolerance");
+    CheckResult r;
+    if (property == "clamped") {
+        const auto& t = kv.values();
+        const std::size_t q = std::size_t(p);
+        r.pass = t[0] == t[q] && t[t.size() - 1] == t[t.size() - 1 - q];
+        r.feedback = vector + (r.pass ? " is clamped: the curve starts at the first control point and ends at the last."
+                                      : " is not clamped. A clamped curve of degree " + std::to_string(p) + " needs its first " +
+                                            std::to_string(p + 1) + " and its last " + std::to_string(p + 1) +
+                                            " knots equal, so that it starts and ends at the end control points.");
+    } else {
+        SPLINELAB_TRY(tolerance, optional_number(c, "tolerance", 1e-9, 0.0));
+        // The knots of the domain t_p .. t_n are equally spaced.
+        const std::size_t first = std::size_t(p), last = kv.control_count();
+        const double span = (kv[last] - kv[first]) / double(last - first);
+        double worst = 0.0;
+        for (std::size_t i = first; i < last; ++i) worst = std::max(worst, std::abs(kv[i + 1] - kv[i] - span));
+        r.pass = worst <= tolerance;
+        r.feedback = vector + (r.pass ? " is uniform over the curve's domain."
+                                      : " is not uniform: its spans over the domain differ from " + short_number(span, 4) +
+                                            " by up to " + short_number(worst, 4) + ".");
+    }
+    r.measured = r.pass ? 1.0 : 0.0;
+    r.measured_text = r.pass ? "yes" : "no";
+    return r;
+}
+
+Result<Json> measure_active_points(const Json& c, const SceneParts& parts) {
+    Json out = Json::array();
+    if (const auto bezier = bezier_layout(parts)) {
+        SPLINELAB_TRY(curve, curve_of(c, parts, "active_points"));  // the layout is one that builds
+        (void)curve;
+        const std::size_t n = bezier->points;
+        const std::size_t segments = bezier->spline ? (n - (bezier->closed ? 0 : 1)) / 3 : 1;
+        SPLINELAB_TRY(u, curve_parameter(c, 0.0, double(segments)));
+        // The Bernstein polynomials are all positive inside their segment;
+        // at its ends only the end point acts.
+        const std::size_t k = std::min(std::size_t(u), segments - 1), first = bezier->spline ? 3 * k : 0;
+        const std::size_t count = bezier->spline ? 4 : n;
+        const double local = u - double(k);
+        for (std::size_t i = 0; i < count; ++i)
+            if ((local > 0.0 || i == 0) && (local < 1.0 || i + 1 == count)) out.push_back((first + i) % n);
+        return out;
+    }
+    SPLINELAB_TRY(kv, knots_of(parts, "active_points"));
+    SPLINELAB_TRY(u, curve_parameter(c, kv.domain_begin(), kv.domain_end()));
+    const std::size_t n = parts.curve2 ? state::scene_points(parts.curve2->scene).size()
+                                       : state::scene_points(parts.curve3->scene).size();
+    const std::size_t span = kv.find_span(u);
+    const BasisValues basis = cox_de_boor_basis(kv, span, u);
+    std::vector<std::size_t> indices;
+    for (int j = 0; j <= kv.degree(); ++j)
+        if (basis[std::size_t(j)] > 0.0) indices.push_back((span - std::size_t(kv.degree()) + std::size_t(j)) % n);
+    std::sort(indices.begin(), indices.end());
+    indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+    for (std::size_t i : indices) out.push_back(i);
+    return out;
+}
+
+}  // namespace splinelab::exercise::checks

@@ -1,0 +1,64 @@
+// What a SceneModel holds (private to core/exercise): the demo's scene as
+// the core/state reader gives it, and what the checks measure built from it
+// once: the curve, the keyframe motion, the camera path, the patch.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "math/bezier_surface.hpp"
+#include "math/camera_path.hpp"
+#include "math/keyframe_motion.hpp"
+#include "math/piecewise_curve.hpp"
+#include "scene_model.hpp"
+#include "state/curve_scene.hpp"
+#include "state/scenes/animation.hpp"
+#include "state/scenes/blend_shapes.hpp"
+#include "state/scenes/camera_path.hpp"
+#include "state/scenes/compare.hpp"
+#include "state/scenes/compare_measure.hpp"
+#include "state/scenes/forward_differencing.hpp"
+#include "state/scenes/inverse_kinematics.hpp"
+#include "state/scenes/skinning.hpp"
+#include "state/scenes/surface.hpp"
+
+namespace splinelab::exercise {
+
+// A curve demo's scene and its curve (an error when the scene has no curve,
+// e.g. fewer points than its degree needs: checks of the curve report it).
+template <class P>
+struct CurveParts {
+    state::CurveScene<P> scene;
+    Result<PiecewiseCurve<P>> curve;
+};
+
+struct SceneParts {
+    std::string demo;
+    state::Json normalized;
+
+    std::optional<CurveParts<glm::dvec2>> curve2;
+    std::optional<CurveParts<glm::dvec3>> curve3;
+
+    std::optional<state::compare::CompareScene> compare;
+    // The compare families' curves, built when a check first names one.
+    const Result<PiecewiseCurve<glm::dvec2>>& compare_curve(state::compare::Family family) const;
+
+    std::optional<state::AnimationDoc> animation;
+    std::optional<Result<anim::KeyframeMotion>> motion;
+    std::optional<state::CameraPathDoc> camera;
+    std::optional<Result<CameraPath>> camera_path;
+    std::optional<state::InverseKinematicsDoc> ik;
+    std::optional<state::BlendShapesDoc> blend;
+    std::optional<state::SkinningDoc> skinning;
+    std::optional<state::ForwardDifferencingScene> forward;
+    std::optional<state::surface::SurfaceDoc> surface;
+    std::optional<Result<BezierSurface>> patch;
+
+private:
+    mutable std::map<state::compare::Family, Result<PiecewiseCurve<glm::dvec2>>> compare_curves_;
+};
+
+}  // namespace splinelab::exercise

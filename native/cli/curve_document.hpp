@@ -1,0 +1,53 @@
+// A curve demo's state document read for a CLI command: the envelope, then
+// the demo (only the curve demos have one curve to work on), then the scene
+// in the dimension of its points. Shared by the commands that read a curve
+// (sample, info, state, svg, compare).
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include "state/curve_scene.hpp"
+#include "state/scene_document.hpp"
+
+namespace splinelab::cli {
+
+inline const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, natural-cubic, natural-cubic-closed, "
+                                       "bspline, nurbs, subdivision";
+
+// A local file: the CLI's limits (256 MiB, 2,000,000 points), not a link's.
+inline Result<state::SceneDocument> parse_local_document(const std::string& text) {
+    return state::parse_scene_document(text, state::limits::kLocalFile);
+}
+
+inline Result<state::SceneDocument> read_curve_document(Result<state::SceneDocument> doc) {
+    if (!doc) return doc.failure();
+    const std::string& id = doc->demo;
+    if (state::is_curve_demo(id)) return doc;
+    for (const char* other : {"compare", "animation", "forward-differencing", "surface", "camera-path"})
+        if (id == other)
+            return make_error("demo \"" + id + "\" has no single curve to work on; splinelab reads the curve demos: " +
+                              kCurveDemos);
+    return make_error(ErrorCode::unknown_demo,
+                      "unknown demo \"" + id + "\"; splinelab reads the curve demos: " + kCurveDemos);
+}
+
+// Parses the scene in the dimension of its points and calls fn(doc, scene)
+// with a CurveScene<dvec2> or CurveScene<dvec3>. A demo's presentation
+// fields are accepted (a document exported from the app reads as is) and
+// do not change the curve.
+template <class R, class Fn>
+Result<R> with_curve_scene(Result<state::SceneDocument> parsed, Fn&& fn) {
+    auto doc = read_curve_document(std::move(parsed));
+    if (!doc) return doc.failure();
+    if (state::point_dimension(doc->body) == 3) {
+        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value());
+        if (!scene) return scene.failure();
+        return fn(doc.value(), scene.value());
+    }
+    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
+    if (!scene) return scene.failure();
+    return fn(doc.value(), scene.value());
+}
+
+}  // namespace splinelab::cli
