@@ -13,7 +13,7 @@ foreach(name ${demo_modules})
 endforeach()
 include(WasmSiteSize)
 splinelab_size_optimize(splinelab_web_shell splinelab_ui_shell splinelab_demo_parts ${demo_module_targets}
-  splinelab_state splinelab_imgui)
+  splinelab_state splinelab_exercise splinelab_imgui)
 set(web_modules "")
 foreach(name ${demo_modules})
   set(target splinelab_web_${name})
