@@ -87,10 +87,11 @@ export function copyExercises(list, out) {
 }
 
 // A prompt as HTML: text escaped, $…$ as MathML (KaTeX, as the page
-// formulas), {name} of a varied value shown as the variable's name.
+// formulas), {name} of a varied value shown as ⟨name⟩: each student's
+// variant has its own number there (the card says so).
 function promptHtml(doc, escapeHtml, katex) {
   const names = new Set((Array.isArray(doc.vary) ? doc.vary : []).map((v) => v && v.name));
-  const variable = (tex) => tex.replace(/\{([A-Za-z_][A-Za-z0-9_]*)\}/g, (all, name) => (names.has(name) ? `\\textit{${name}}` : all));
+  const variable = (tex) => tex.replace(/\{([A-Za-z_][A-Za-z0-9_]*)\}/g, (all, name) => (names.has(name) ? `\\langle\\textit{${name}}\\rangle` : all));
   return doc.prompt.split(/(\$[^$]*\$)/).map((part) => {
     if (part.length > 1 && part.startsWith('$') && part.endsWith('$')) {
       try {
@@ -99,8 +100,15 @@ function promptHtml(doc, escapeHtml, katex) {
         throw new Error(`exercises/${doc.id}.json: "prompt" has math KaTeX cannot read: ${part} (${e.message})`);
       }
     }
-    return escapeHtml(part).replace(/\{([A-Za-z_][A-Za-z0-9_]*)\}/g, '<var>$1</var>');
+    return escapeHtml(part).replace(/\{([A-Za-z_][A-Za-z0-9_]*)\}/g, (all, name) => (names.has(name) ? `<var>⟨${name}⟩</var>` : all));
   }).join('');
+}
+
+// Which values of the prompt each student's variant draws for itself.
+function variedNote(doc, escapeHtml) {
+  const names = (Array.isArray(doc.vary) ? doc.vary : []).map((v) => v && v.name).filter((n) => typeof n === 'string');
+  if (!names.length) return '';
+  return `        <p class="varied">Each student gets their own ${names.map((n) => `<var>⟨${escapeHtml(n)}⟩</var>`).join(', ')}.</p>\n`;
 }
 
 // The <ul> entries of exercises.html, one <section> per set, grouped by topic
@@ -126,7 +134,7 @@ export function exerciseSections(list, demos, escapeHtml, katex) {
         // The demo is named where the topic does not say it already.
         const demoName = topic === titleOf(d.demo) ? '' : ` <span class="demo-name">(${escapeHtml(titleOf(d.demo))})</span>`;
         return `      <li id="exercise-${escapeHtml(d.id)}"><a href="${escapeHtml(`${page}?exercise=${d.id}`)}">${escapeHtml(d.title)}</a>` +
-          `${demoName}\n        <p>${promptHtml(d, escapeHtml, katex)}</p>\n` +
+          `${demoName}\n        <p>${promptHtml(d, escapeHtml, katex)}</p>\n${variedNote(d, escapeHtml)}` +
           `        <details><summary>Embed in a course page</summary><label>The embed snippet ` +
           `<textarea rows="3" readonly data-embed="${escapeHtml(embed)}" data-title="${escapeHtml(title)}">` +
           `${escapeHtml(snippet)}</textarea></label></details></li>`;

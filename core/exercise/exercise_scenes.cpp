@@ -1,5 +1,7 @@
 #include "exercise_scenes.hpp"
 
+#include <vector>
+
 #include "checks.hpp"
 #include "field_path.hpp"
 #include "scene_model.hpp"
@@ -29,23 +31,39 @@ Result<void> check_scenes(const Exercise& exercise) {
 
     auto start = SceneModel::load(variant->start);
     if (!start) return inside("start", start.failure());
+    // The checks run on the solution, which must pass them all: a check may
+    // be about what the student builds (a joint of a curve closed later), so
+    // the start need not have it; grading such a start fails that goal with
+    // the reason.
+    auto solution = SceneModel::load(variant->solution);
+    if (!solution) return inside("solution", solution.failure());
     for (std::size_t i = 0; i < ex.goals.size(); ++i)
-        if (auto r = run_check(ex.goals[i].check, start.value()); !r) return inside(at("goals", i), r.failure());
+        if (auto r = run_check(ex.goals[i].check, solution.value()); !r) return inside(at("goals", i), r.failure());
     for (std::size_t i = 0; i < ex.questions.size(); ++i)
-        if (auto r = run_measure(ex.questions[i].answer, start.value()); !r)
+        if (auto r = run_measure(ex.questions[i].answer, solution.value()); !r)
             return inside(at("questions", i) + ".answer", r.failure());
 
-    if (auto solution = SceneModel::load(variant->solution); !solution) return inside("solution", solution.failure());
     for (std::size_t i = 0; i < ex.mistakes.size(); ++i)
         if (auto m = SceneModel::load(merge_fields(variant->start, ex.mistakes[i].state)); !m)
             return inside(at("mistakes", i) + ".state", m.failure());
 
     // An editable path names a field the demo's documents have: a typo such
-    // as "tensoin" would otherwise lock everything without a word.
-    const Json& normalized = start->normalized();
+    // as "tensoin" would otherwise lock everything without a word. A field
+    // that only a choice writes (the four-point tension, animation key times)
+    // may be absent from the start, so the solution's and the mistakes'
+    // scenes count too.
+    std::vector<Json> scenes{start->normalized()};
+    scenes.push_back(solution->normalized());
+    for (const auto& m : ex.mistakes)
+        if (auto mistake = normalize_document(merge_fields(variant->start, m.state))) scenes.push_back(std::move(mistake).value());
+    const auto has_field = [&scenes](const std::string& field) {
+        for (const Json& scene : scenes)
+            if (scene.contains(field)) return true;
+        return false;
+    };
     for (std::size_t i = 0; i < ex.editable.size(); ++i) {
         const auto path = parse_field_path(ex.editable[i]);
-        if (path && !normalized.contains(path->field))
+        if (path && !has_field(path->field))
             return make_error(ErrorCode::unknown_field,
                               "\"" + at("editable", i) + "\": the " + ex.demo + " scene has no field \"" +
                                   path->field + "\"",

@@ -1,6 +1,7 @@
 #include "resolve.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace splinelab::exercise {
@@ -17,7 +18,11 @@ Result<Json> resolve_numbers(const Json& value, const Variables& variables, cons
             const Error& e = number.failure();
             return make_error(e.code, field + ": " + e.message + " in \"" + text.substr(0, 60) + "\"", field);
         }
-        return Json(number.value());
+        // A whole result is written as an integer: a field such as "steps"
+        // or "degree" takes whole numbers only, and 10.0 is not one to JSON.
+        const double v = number.value();
+        if (std::floor(v) == v && std::fabs(v) <= 9007199254740992.0) return Json(static_cast<std::int64_t>(v));
+        return Json(v);
     }
     if (value.is_array()) {
         Json out = Json::array();

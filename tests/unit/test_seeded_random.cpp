@@ -64,6 +64,9 @@ TEST_CASE("exercise seeds: a text seed is FNV-1a 64 of its bytes, masked to 53 b
     CHECK(seed_from_text("") == (0xCBF29CE484222325ull & kMaxSeed));  // the offset basis
     CHECK(seed_from_text("a") == (0xAF63DC4C8601EC8Cull & kMaxSeed));  // the reference value of "a"
     CHECK(seed_from_text("learner-42") == 7030175386564055ull);
+    // The SCORM run-time hashes cmi.core.student_id in JavaScript (web/site/scorm-runtime.js);
+    // tests/browser/scorm_runtime.mjs pins the same value there.
+    CHECK(seed_from_text("student-42") == 5705494848953105ull);
     CHECK(seed_from_text("learner-42") != seed_from_text("learner-43"));
     CHECK(kMaxSeed == 9007199254740991ull);
 }

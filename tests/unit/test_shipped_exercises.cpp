@@ -140,5 +140,5 @@ TEST_CASE("exercise variants of 100 seeds are the same in every build, bit for b
         const std::uint64_t one = checksum_of(ex.value());
         all.bytes(&one, sizeof one);
     }
-    CHECK_MESSAGE(all.h == 4003771936179271280ull, "the shipped exercises' checksum is ", all.h, "ull");
+    CHECK_MESSAGE(all.h == 1327304418148093311ull, "the shipped exercises' checksum is ", all.h, "ull");
 }
