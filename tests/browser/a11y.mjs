@@ -17,6 +17,8 @@
 //     postMessage, then the mirror's names and values equal the module's
 //   - an exercise open (the panel's mirror, before and after a check, on a
 //     page and in an embed), the exercise list and the gallery: axe clean
+//   - every page with a shipped exercise open: axe clean, and Check reached
+//     and pressed by keyboard alone, its result announced
 //   node tests/browser/a11y.mjs --site build/wasm/site --out /tmp/a11y-shots [--only id,id] [--sync id,id]
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
@@ -311,6 +313,37 @@ if (demos.some((d) => d.id === 'bezier')) {
     await frame.waitForSelector('#a11y-exercise-check', { state: 'attached' });
     await axeClean(embed, 'bezier exercise embed');
     assert.deepEqual(embedProblems, []);
+    await context.close();
+  }]);
+}
+
+// Every page with one of its shipped exercises open: axe clean before and
+// after a check, and by keyboard alone, from the top of the page, Tab reaches
+// the exercise's Check button, Enter checks, and the live region says the
+// result. Every page has shipped exercises; a page without one fails here.
+const exerciseDir = path.join(site, 'exercises');
+const shipped = fs.existsSync(exerciseDir)
+  ? fs.readdirSync(exerciseDir).filter((f) => f.endsWith('.json') && f !== 'sets.json').sort()
+    .map((f) => JSON.parse(fs.readFileSync(path.join(exerciseDir, f), 'utf8')))
+  : [];
+for (const demo of demos) {
+  const exercise = shipped.find((e) => e.demo === demo.id);
+  tests.push([`${demo.id} with a shipped exercise open: axe clean, Check by keyboard alone and announced`, async () => {
+    assert.ok(exercise, `${demo.id}: no shipped exercise in ${exerciseDir}`);
+    const context = await newContext({ width: 1000, height: 700 });
+    const page = await context.newPage();
+    const problems = watchPage(page, server.url);
+    await page.goto(`${server.url}${demo.id}.html?exercise=${exercise.id}&seed=1`);
+    await waitFrames(page, 3);
+    assert.equal(await page.evaluate(() => globalThis.SplineLabExercises.ready), '', `${exercise.id} did not open`);
+    await page.waitForSelector('#a11y-exercise-check', { state: 'attached' });
+    await tabUntil(page, page, (i) => i.id === 'a11y-exercise-check', `${demo.id}: Tab to the exercise's Check`, 400);
+    await axeClean(page, `${demo.id} exercise ${exercise.id}`);
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => /Check 1/.test(document.getElementById('a11y-live').textContent), null, { timeout: 10000 })
+      .catch(async () => { throw new Error(`${demo.id}: no announcement of the check: "${await page.locator('#a11y-live').textContent()}"`); });
+    await axeClean(page, `${demo.id} exercise ${exercise.id} after a check`);
+    assert.deepEqual(problems, []);
     await context.close();
   }]);
 }

@@ -192,7 +192,8 @@ TEST_CASE("every shipped exercise opens in the app, fails Check at its start and
             CHECK_MESSAGE(loaded == "", "the solution breaks a lock: " << loaded);
             ui.frames(2);
             CHECK(command(ui, {{"action", "check"}}) == "");
-            for (const Json& g : exercise_of(ui)["goals"]) {
+            const Json checked = exercise_of(ui);  // kept: a loop over a temporary's member dangles
+            for (const Json& g : checked["goals"]) {
                 INFO(g.dump());
                 CHECK(g["pass"] == true);
             }
