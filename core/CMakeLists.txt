@@ -74,7 +74,8 @@ foreach(source ${demo_sources})
   get_filename_component(name "${source}" NAME_WE)
   string(REGEX REPLACE "_demo$" "" name "${name}")
   add_library(splinelab_demo_${name} OBJECT "${source}")
-  target_link_libraries(splinelab_demo_${name} PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+  # A demo registers its scene's exercise support beside itself (exercise/scene_support.hpp).
+  target_link_libraries(splinelab_demo_${name} PUBLIC splinelab_exercise splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
   # The registry records which page module holds the demo (DemoInfo::module).
   target_compile_definitions(splinelab_demo_${name} PRIVATE SPLINELAB_DEMO_MODULE="${name}")
   target_sources(splinelab_ui INTERFACE $<TARGET_OBJECTS:splinelab_demo_${name}>)

@@ -18,6 +18,13 @@ else()
   add_test(NAME unit-native COMMAND splinelab_unit_tests)
 endif()
 
+# ---- the exercise library with one scene support, as a page module links it
+if(NOT EMSCRIPTEN)
+  add_executable(splinelab_one_support_tests supports/test_one_scene_support.cpp)
+  target_link_libraries(splinelab_one_support_tests PRIVATE splinelab_exercise splinelab_state splinelab_warnings)
+  add_test(NAME unit-one-support COMMAND splinelab_one_support_tests)
+endif()
+
 if(NOT EMSCRIPTEN)
   # ---- tests that drive the wasm build (built first by scripts/test.sh) from
   # this ctest run, so one summary covers every layer.

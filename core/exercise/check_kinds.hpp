@@ -1,6 +1,7 @@
 // Every check and measure of the vocabulary (private to core/exercise):
-// checks.cpp dispatches to these by kind. Each reads its own fields from
-// `c` (errors name them) and measures the scene in `parts`.
+// the scene supports list these by kind (scene_support_table.hpp) and
+// checks.cpp dispatches to them. Each reads its own fields from `c` (errors
+// name them) and measures the scene in `parts`.
 #pragma once
 
 #include "check_fields.hpp"
@@ -30,13 +31,15 @@ Result<Json> measure_joint_class(const Json& c, const SceneParts& parts);
 Result<CheckResult> no_self_loop(const Json& c, const SceneParts& parts);
 Result<double> segment_count_of(const Json& c, const SceneParts& parts);
 
-// [SECTION] scene_counts.cpp
-Result<double> degree_of(const Json& c, const SceneParts& parts);
-Result<double> point_count_of(const Json& c, const SceneParts& parts);
+// [SECTION] scene_counts.cpp: a curve demo's scene
+Result<double> curve_degree_of(const Json& c, const SceneParts& parts);
+Result<double> curve_point_count_of(const Json& c, const SceneParts& parts);
 Result<double> knot_multiplicity_of(const Json& c, const SceneParts& parts);
-Result<double> field_value_of(const Json& c, const SceneParts& parts);
 Result<CheckResult> knots(const Json& c, const SceneParts& parts);
 Result<Json> measure_active_points(const Json& c, const SceneParts& parts);
+
+// [SECTION] field_value.cpp: any scene
+Result<double> field_value_of(const Json& c, const SceneParts& parts);
 
 // [SECTION] animation_checks.cpp
 Result<CheckResult> speed_variation(const Json& c, const SceneParts& parts);

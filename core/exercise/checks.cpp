@@ -1,9 +1,14 @@
-// The vocabulary's table: each kind, the fields it takes, and the function
-// that measures it (check_kinds.hpp). A kind that compares one number takes
-// the shared comparison ("equals", "at_least", "at_most").
+// The vocabulary's table: each kind, the fields it takes and the scenes it
+// fits; the function that measures it comes from the scene's support
+// (scene_support_table.hpp), so this table names every kind in every build
+// and links none of their math. A kind that compares one number takes the
+// shared comparison ("equals", "at_least", "at_most").
 #include "checks.hpp"
 
+#include <type_traits>
+
 #include "check_kinds.hpp"
+#include "scene_support_table.hpp"
 
 namespace splinelab::exercise {
 namespace {
@@ -11,12 +16,18 @@ namespace {
 using namespace checks;
 
 const std::vector<std::string> kCurve = {"family"};
+// The scenes a kind fits, for the error of one that does not ("\"tangent\"
+// checks a curve scene, not skinning").
+const char* const kCurveScene = "a curve scene";
+const char* const kKnotScene = "a bspline or nurbs scene";
+
+enum class Run { check, quantity };  // a check of its own, or a number compared
 
 struct CheckKind {
     const char* kind;
     std::vector<std::string> fields;
-    Check check = nullptr;        // a check of its own
-    Quantity quantity = nullptr;  // or a number compared
+    const char* fits;
+    Run run = Run::check;
     const char* subject = "";     // "The degree": the number in words
     int decimals = 0;             // of the number in words
     double tolerance = 0.0;       // of "equals" when none is given; negative: required
@@ -29,29 +40,30 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 const std::vector<CheckKind>& kinds() {
     static const std::vector<CheckKind> table = {
-        {"point_at", with({"u", "target", "tolerance"}, kCurve), point_at},
-        {"passes_through", with({"target", "tolerance"}, kCurve), passes_through},
+        {"point_at", with({"u", "target", "tolerance"}, kCurve), kCurveScene},
+        {"passes_through", with({"target", "tolerance"}, kCurve), kCurveScene},
         {"tangent", with({"u", "joint", "side", "direction", "angle_tolerance", "length", "equals", "at_least", "at_most",
                           "tolerance"}, kCurve),
-         tangent},
-        {"continuity", with({"joint", "at_least", "exactly", "not", "tolerance", "angle_tolerance"}, kCurve), continuity},
-        {"degree", kCurve, nullptr, degree_of, "The degree"},
-        {"point_count", {}, nullptr, point_count_of, "The number of points"},
-        {"segment_count", kCurve, nullptr, segment_count_of, "The number of segments"},
-        {"knots", {"property", "knot", "equals", "at_least", "at_most", "tolerance"}, knots},
-        {"no_self_loop", with({"segment"}, kCurve), no_self_loop},
-        {"inside", with({"min", "max"}, kCurve), inside},
-        {"arc_length", kCurve, nullptr, arc_length_of, "The curve's length", 4, -1.0},
-        {"on_circle", with({"center", "radius", "tolerance"}, kCurve), on_circle},
-        {"value", {"field"}, nullptr, field_value_of, "", 4, 1e-9},
-        {"speed_variation", {"tolerance"}, speed_variation},
-        {"camera_up", {"max_step"}, camera_up},
-        {"ik_reached", {"tolerance"}, ik_reached},
-        {"area_kept", {"share", "time"}, area_kept},
-        {"blend_weight", {"target", "time"}, nullptr, blend_weight_of, "", 3, -1.0},
-        {"surface_point", {"u", "v", "target", "tolerance"}, surface_point},
-        {"surface_normal", {"u", "v", "direction", "angle_tolerance"}, surface_normal},
-        {"walk_error", {}, nullptr, walk_error_of, "The distance from the walk's last point to C(1)", 6, -1.0},
+         kCurveScene},
+        {"continuity", with({"joint", "at_least", "exactly", "not", "tolerance", "angle_tolerance"}, kCurve), kCurveScene},
+        {"degree", kCurve, kCurveScene, Run::quantity, "The degree"},
+        {"point_count", {}, "any scene", Run::quantity, "The number of points"},
+        {"segment_count", kCurve, kCurveScene, Run::quantity, "The number of segments"},
+        {"knots", {"property", "knot", "equals", "at_least", "at_most", "tolerance"}, kKnotScene},
+        {"no_self_loop", with({"segment"}, kCurve), kCurveScene},
+        {"inside", with({"min", "max"}, kCurve), kCurveScene},
+        {"arc_length", kCurve, kCurveScene, Run::quantity, "The curve's length", 4, -1.0},
+        {"on_circle", with({"center", "radius", "tolerance"}, kCurve), kCurveScene},
+        {"value", {"field"}, "any scene", Run::quantity, "", 4, 1e-9},
+        {"speed_variation", {"tolerance"}, "an animation scene"},
+        {"camera_up", {"max_step"}, "a camera-path scene"},
+        {"ik_reached", {"tolerance"}, "an inverse-kinematics scene"},
+        {"area_kept", {"share", "time"}, "a skinning scene"},
+        {"blend_weight", {"target", "time"}, "a blend-shapes scene", Run::quantity, "", 3, -1.0},
+        {"surface_point", {"u", "v", "target", "tolerance"}, "a surface scene"},
+        {"surface_normal", {"u", "v", "direction", "angle_tolerance"}, "a surface scene"},
+        {"walk_error", {}, "a forward-differencing scene", Run::quantity,
+         "The distance from the walk's last point to C(1)", 6, -1.0},
     };
     return table;
 }
@@ -59,23 +71,23 @@ const std::vector<CheckKind>& kinds() {
 struct MeasureKind {
     const char* kind;
     std::vector<std::string> fields;
-    Measure measure = nullptr;
-    Quantity quantity = nullptr;
+    const char* fits;
+    Run run = Run::check;  // a value of its own, or a number
 };
 
 const std::vector<MeasureKind>& measures() {
     static const std::vector<MeasureKind> table = {
-        {"point", with({"u", "component"}, kCurve), measure_point},
-        {"tangent", with({"u", "joint", "side", "component"}, kCurve), measure_tangent},
-        {"joint_class", with({"joint", "tolerance", "angle_tolerance"}, kCurve), measure_joint_class},
-        {"active_points", {"u"}, measure_active_points},
-        {"degree", kCurve, nullptr, degree_of},
-        {"point_count", {}, nullptr, point_count_of},
-        {"segment_count", kCurve, nullptr, segment_count_of},
-        {"arc_length", kCurve, nullptr, arc_length_of},
-        {"knot_multiplicity", {"knot"}, nullptr, knot_multiplicity_of},
-        {"value", {"field"}, nullptr, field_value_of},
-        {"blend_weight", {"target", "time"}, nullptr, blend_weight_of},
+        {"point", with({"u", "component"}, kCurve), kCurveScene},
+        {"tangent", with({"u", "joint", "side", "component"}, kCurve), kCurveScene},
+        {"joint_class", with({"joint", "tolerance", "angle_tolerance"}, kCurve), kCurveScene},
+        {"active_points", {"u"}, kKnotScene},
+        {"degree", kCurve, kCurveScene, Run::quantity},
+        {"point_count", {}, "any scene", Run::quantity},
+        {"segment_count", kCurve, kCurveScene, Run::quantity},
+        {"arc_length", kCurve, kCurveScene, Run::quantity},
+        {"knot_multiplicity", {"knot"}, kKnotScene, Run::quantity},
+        {"value", {"field"}, "any scene", Run::quantity},
+        {"blend_weight", {"target", "time"}, "a blend-shapes scene", Run::quantity},
     };
     return table;
 }
@@ -93,7 +105,6 @@ std::string list_of(const std::vector<std::string>& names) {
     return s;
 }
 
-// The subject of a "value" or "blend_weight" comparison, from its fields.
 template <class Table>
 std::vector<std::string> names_of(const Table& table) {
     std::vector<std::string> out;
@@ -101,7 +112,9 @@ std::vector<std::string> names_of(const Table& table) {
     return out;
 }
 
-// Called once the quantity was measured, so the fields are known to be good.
+// The subject of a comparison: its kind's, or for "value" and
+// "blend_weight" made from its fields. Called once the quantity was
+// measured, so the fields are known to be good.
 std::string subject_of(const CheckKind& k, const Json& c, const SceneParts& parts) {
     if (std::string(k.kind) == "value") return "The scene's " + c["field"].get<std::string>();
     if (std::string(k.kind) == "blend_weight") {
@@ -112,17 +125,32 @@ std::string subject_of(const CheckKind& k, const Json& c, const SceneParts& part
     return k.subject;
 }
 
+// Runs the implementation of `kind` in the scene's support, or says which
+// scenes the kind fits. "value" reads the normalized document, which every
+// scene has.
+template <class F>
+auto run_in_support(const std::vector<KindImpl<F>> SceneSupport::*list, const std::string& kind, const char* fits,
+                    const Json& c, const SceneModel& scene) -> decltype(F()(c, scene.parts())) {
+    F run = find_kind(scene.parts().support->*list, kind);
+    if constexpr (std::is_same_v<F, Quantity>) {
+        if (kind == "value") run = field_value_of;
+    }
+    if (!run) return wrong_demo(kind, fits, scene.demo());
+    return run(c, scene.parts());
+}
+
 }  // namespace
 
 Result<CheckResult> run_check(const Json& check, const SceneModel& scene) {
     SPLINELAB_TRY(kind, kind_of(check, "check"));
     for (const CheckKind& k : kinds()) {
         if (kind != k.kind) continue;
-        if (auto ok = allow_fields(check, k.quantity ? with(k.fields, kComparisonFields) : k.fields); !ok)
+        const bool compares = k.run == Run::quantity;
+        if (auto ok = allow_fields(check, compares ? with(k.fields, kComparisonFields) : k.fields); !ok)
             return ok.failure();
-        if (k.check) return k.check(check, scene.parts());
+        if (!compares) return run_in_support(&SceneSupport::checks, kind, k.fits, check, scene);
         SPLINELAB_TRY(comparison, read_comparison(check, k.tolerance));
-        SPLINELAB_TRY(value, k.quantity(check, scene.parts()));
+        SPLINELAB_TRY(value, run_in_support(&SceneSupport::quantities, kind, k.fits, check, scene));
         const std::string text = k.decimals == 0 ? short_number(value, 0) : short_number(value, k.decimals);
         return compared(subject_of(k, check, scene.parts()), value, text, comparison);
     }
@@ -135,8 +163,8 @@ Result<state::Json> run_measure(const Json& measure, const SceneModel& scene) {
     for (const MeasureKind& m : measures()) {
         if (kind != m.kind) continue;
         if (auto ok = allow_fields(measure, m.fields); !ok) return ok.failure();
-        if (m.measure) return m.measure(measure, scene.parts());
-        SPLINELAB_TRY(value, m.quantity(measure, scene.parts()));
+        if (m.run == Run::check) return run_in_support(&SceneSupport::measures, kind, m.fits, measure, scene);
+        SPLINELAB_TRY(value, run_in_support(&SceneSupport::quantities, kind, m.fits, measure, scene));
         return Json(value);
     }
     return make_error(ErrorCode::out_of_range,

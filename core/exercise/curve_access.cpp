@@ -1,23 +1,14 @@
 #include "curve_access.hpp"
 
+#include "scene_support_table.hpp"
+
 namespace splinelab::exercise::checks {
 
 Result<CurveChoice> curve_of(const Json& check, const SceneParts& parts, const std::string& kind) {
     CurveChoice choice;
-    if (parts.compare) {
-        if (!check.contains("family") || !check["family"].is_string())
-            return make_error(ErrorCode::invalid,
-                              "a check of a compare scene names its curve: \"family\" (e.g. \"natural\")", "family");
-        const auto family = state::compare::family_from_id(check["family"].get<std::string>());
-        if (!family)
-            return make_error(ErrorCode::out_of_range,
-                              "\"family\" " + state::describe(check["family"]) + " is not a family of the compare demo",
-                              "family");
-        const auto& curve = parts.compare_curve(*family);
-        if (!curve) return make_error(ErrorCode::invalid, "the " + check["family"].get<std::string>() +
-                                                              " curve of this scene cannot be built: " + curve.error(),
-                                      "family");
-        choice.c2 = &curve.value();
+    if (parts.family_curve) {
+        SPLINELAB_TRY(curve, parts.family_curve(check, parts));
+        choice.c2 = curve;
         return choice;
     }
     if (check.contains("family"))
@@ -50,6 +41,21 @@ Result<double> curve_parameter(const Json& check, double begin, double end, cons
                               short_number(end, 6),
                           field);
     return std::clamp(u.value(), begin, end);
+}
+
+SceneSupport with_curve_kinds(SceneSupport support) {
+    support.checks.insert(support.checks.end(), {{"point_at", point_at},
+                                                 {"passes_through", passes_through},
+                                                 {"tangent", tangent},
+                                                 {"continuity", continuity},
+                                                 {"no_self_loop", no_self_loop},
+                                                 {"inside", inside},
+                                                 {"on_circle", on_circle}});
+    support.quantities.insert(support.quantities.end(),
+                              {{"segment_count", segment_count_of}, {"arc_length", arc_length_of}});
+    support.measures.insert(support.measures.end(),
+                            {{"point", measure_point}, {"tangent", measure_tangent}, {"joint_class", measure_joint_class}});
+    return support;
 }
 
 }  // namespace splinelab::exercise::checks

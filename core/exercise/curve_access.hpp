@@ -13,8 +13,10 @@
 #include <glm/glm.hpp>
 
 #include "check_fields.hpp"
+#include "check_kinds.hpp"
 #include "math/arc_length.hpp"
 #include "scene_parts.hpp"
+#include "scene_support.hpp"
 
 namespace splinelab::exercise::checks {
 
@@ -23,9 +25,13 @@ struct CurveChoice {
     const PiecewiseCurve<glm::dvec3>* c3 = nullptr;
 };
 // Errors: a demo without a curve ("\"tangent\" checks a curve scene, not
-// skinning"), a compare scene without a known "family", a curve that could
-// not be built.
+// skinning"), a compare scene without a known "family" (the compare
+// support's SceneParts::family_curve), a curve that could not be built.
 Result<CurveChoice> curve_of(const Json& check, const SceneParts& parts, const std::string& kind);
+
+// `support` with the checks and measures of a curve added, which the curve
+// and the compare supports share.
+SceneSupport with_curve_kinds(SceneSupport support);
 
 // Calls f(curve, dims) with the curve as PiecewiseCurve<dvec2> or <dvec3>.
 template <class F>

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "exercise.hpp"
+#include "exercise_demos.hpp"
 #include "exercise_fields.hpp"
 #include "exercise_limits.hpp"
 #include "exercise_scenes.hpp"
@@ -22,11 +23,6 @@ const std::vector<std::string> kFields = {"format", "version", "id", "demo", "to
 const std::vector<std::string> kGoalFields = {"id", "label", "points", "pass", "fail"};
 const std::vector<std::string> kQuestionFields = {"id",      "kind",      "prompt", "options", "answer",
                                                   "tolerance", "points", "pass",    "fail"};
-
-const std::vector<std::string> kDemos = {
-    "lagrange",    "hermite",  "bezier",    "catmull-rom", "natural-cubic",       "natural-cubic-closed",
-    "bspline",     "nurbs",    "subdivision", "compare",   "animation",           "forward-differencing",
-    "surface",     "camera-path", "inverse-kinematics",   "blend-shapes",         "skinning"};
 
 // Names an expression gives a meaning of its own.
 const std::vector<std::string> kReservedNames = {"pi",  "sqrt", "abs",   "min",   "max", "sin",
@@ -173,7 +169,7 @@ Result<void> read_envelope(const Json& d, Exercise& ex) {
     if (auto ok = f::known_fields(d, "", kFields); !ok) return ok.failure();
     SPLINELAB_TRY(id, f::id(d, "", "id"));
     SPLINELAB_TRY(demo, f::text(d, "", "demo", true));
-    if (std::find(kDemos.begin(), kDemos.end(), demo) == kDemos.end())
+    if (!is_known_demo(demo))
         return f::fail(ErrorCode::unknown_demo, "demo", "names no demo of Spline Lab: \"" + demo.substr(0, 40) + "\"");
     SPLINELAB_TRY(topic, f::text(d, "", "topic", false, true));
     SPLINELAB_TRY(title, f::text(d, "", "title", true, true));

@@ -1,20 +1,17 @@
-// What a scene counts and what its knots are: the degree, the points, a
-// knot's multiplicity and the knot vector's properties (knots.hpp), the
-// points whose basis function acts at u, and any number of the document.
+// What a curve scene counts and what its knots are: the degree, the points,
+// a knot's multiplicity and the knot vector's properties (knots.hpp), and
+// the points whose basis function acts at u.
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
 #include "check_kinds.hpp"
 #include "curve_access.hpp"
-#include "field_path.hpp"
 #include "math/bspline_basis.hpp"
 #include "state/scenes/knot_edits.hpp"
 
 namespace splinelab::exercise::checks {
 namespace {
-
-using state::compare::Family;
 
 template <class P>
 Result<double> curve_degree(const state::CurveScene<P>& scene, const std::string& demo) {
@@ -78,70 +75,22 @@ std::optional<BezierLayout> bezier_layout(const SceneParts& parts) {
     return layout_of(parts.curve3);
 }
 
-// The value at a path ("points[1][0]") of the document.
-Result<const Json*> follow_path(const Json& doc, const std::string& text) {
-    auto path = parse_field_path(text);
-    if (!path) return make_error(ErrorCode::invalid, "\"field\" " + state::describe(text) + ": " + path.error(), "field");
-    if (!doc.contains(path->field))
-        return make_error(ErrorCode::invalid, "\"field\": the scene has no field \"" + path->field + "\"", "field");
-    const Json* at = &doc[path->field];
-    std::string where = path->field;
-    for (std::size_t index : path->indices) {
-        where += "[" + std::to_string(index) + "]";
-        if (!at->is_array() || index >= at->size())
-            return make_error(ErrorCode::out_of_range, "\"field\": the scene has no " + where, "field");
-        at = &(*at)[index];
-    }
-    return at;
-}
-
 }  // namespace
 
-Result<double> degree_of(const Json& c, const SceneParts& parts) {
+Result<double> curve_degree_of(const Json&, const SceneParts& parts) {
     if (parts.curve2) return curve_degree(parts.curve2->scene, parts.demo);
-    if (parts.curve3) return curve_degree(parts.curve3->scene, parts.demo);
-    if (parts.compare) {
-        SPLINELAB_TRY(choice, curve_of(c, parts, "degree"));
-        (void)choice;  // the family is known and its curve builds
-        const auto family = state::compare::family_from_id(c["family"].get<std::string>());
-        const double n = double(parts.compare->points.size());
-        if (family == Family::lagrange || family == Family::bezier) return n - 1.0;
-        if (family == Family::bspline) return std::min(3.0, n - 1.0);
-        return 3.0;
-    }
-    if (parts.forward) return 3.0;
-    return wrong_demo("degree", "a curve scene", parts.demo);
+    return curve_degree(parts.curve3->scene, parts.demo);
 }
 
-Result<double> point_count_of(const Json&, const SceneParts& parts) {
+Result<double> curve_point_count_of(const Json&, const SceneParts& parts) {
     if (parts.curve2) return double(state::scene_points(parts.curve2->scene).size());
-    if (parts.curve3) return double(state::scene_points(parts.curve3->scene).size());
-    if (parts.compare) return double(parts.compare->points.size());
-    if (parts.animation) return double(parts.animation->scene.keys.size());
-    if (parts.camera) return double(parts.camera->scene.points.size());
-    if (parts.ik) return double(parts.ik->scene.links.size());
-    if (parts.blend) return double(parts.blend->scene.neutral.size());
-    if (parts.skinning) return double(parts.skinning->scene.keys.size());
-    if (parts.forward) return 4.0;
-    return 16.0;  // the surface's 4 x 4 net
+    return double(state::scene_points(parts.curve3->scene).size());
 }
 
 Result<double> knot_multiplicity_of(const Json& c, const SceneParts& parts) {
     SPLINELAB_TRY(kv, knots_of(parts, "knot_multiplicity"));
     SPLINELAB_TRY(knot, required_number(c, "knot"));
     return double(multiplicity_near(kv, knot));
-}
-
-Result<double> field_value_of(const Json& c, const SceneParts& parts) {
-    if (!c.contains("field") || !c["field"].is_string())
-        return make_error(ErrorCode::wrong_type, "\"field\" must be a path into the scene, e.g. \"tension\"", "field");
-    SPLINELAB_TRY(value, follow_path(parts.normalized, c["field"].get<std::string>()));
-    if (value->is_boolean()) return value->get<bool>() ? 1.0 : 0.0;
-    if (!value->is_number())
-        return make_error(ErrorCode::wrong_type, "\"field\": the scene's " + c["field"].get<std::string>() +
-                                                     " is not a number but " + state::describe(*value),
-                          "field");
-    return value->get<double>();
 }
 
 Result<CheckResult> knots(const Json& c, const SceneParts& parts) {

@@ -1,6 +1,7 @@
 // What a SceneModel holds (private to core/exercise): the demo's scene as
 // the core/state reader gives it, and what the checks measure built from it
-// once: the curve, the keyframe motion, the camera path, the patch.
+// once: the curve, the keyframe motion, the camera path, the patch. The
+// scene's support (scene_support_table.hpp) fills the slots of its family.
 #pragma once
 
 #include <map>
@@ -35,16 +36,22 @@ struct CurveParts {
     Result<PiecewiseCurve<P>> curve;
 };
 
+struct SceneSupport;
+
 struct SceneParts {
     std::string demo;
+    const SceneSupport* support = nullptr;  // the support that read the scene
     state::Json normalized;
 
     std::optional<CurveParts<glm::dvec2>> curve2;
     std::optional<CurveParts<glm::dvec3>> curve3;
 
     std::optional<state::compare::CompareScene> compare;
-    // The compare families' curves, built when a check first names one.
-    const Result<PiecewiseCurve<glm::dvec2>>& compare_curve(state::compare::Family family) const;
+    // The compare family that the check's "family" names, for the curve
+    // checks (set by the compare support, so a build without it carries none
+    // of the families' math); its curves are built when a check first names one.
+    Result<const PiecewiseCurve<glm::dvec2>*> (*family_curve)(const state::Json& check, const SceneParts& parts) = nullptr;
+    mutable std::map<state::compare::Family, Result<PiecewiseCurve<glm::dvec2>>> compare_curves;
 
     std::optional<state::AnimationDoc> animation;
     std::optional<Result<anim::KeyframeMotion>> motion;
@@ -56,9 +63,6 @@ struct SceneParts {
     std::optional<state::ForwardDifferencingScene> forward;
     std::optional<state::surface::SurfaceDoc> surface;
     std::optional<Result<BezierSurface>> patch;
-
-private:
-    mutable std::map<state::compare::Family, Result<PiecewiseCurve<glm::dvec2>>> compare_curves_;
 };
 
 }  // namespace splinelab::exercise

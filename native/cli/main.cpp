@@ -16,6 +16,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "compare_samples.hpp"
+#include "exercise/scene_support.hpp"
 #include "exercise_commands.hpp"
 #include "state/limits.hpp"
 
@@ -160,6 +161,8 @@ int run_exercise_command(const splinelab::cli::Arguments& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // The tool grades any demo's exercises and links no demo.
+    splinelab::exercise::use_every_scene_support();
     auto parsed = splinelab::cli::parse_arguments(std::vector<std::string>(argv + 1, argv + argc));
     if (!parsed) return fail(parsed.error());
     const splinelab::cli::Arguments& o = parsed.value();

@@ -22,6 +22,7 @@
 #include "bench_cli_path.hpp"
 #include "bench_exercise_checks.hpp"
 #include "bench_harness.hpp"
+#include "exercise/scene_support.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_sampling.hpp"
 #include "math/natural_cubic.hpp"
@@ -192,6 +193,7 @@ void print_memory() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    splinelab::exercise::use_every_scene_support();  // the exercise checks' cases grade any demo
     Options o;
     bool no_malloc_tuning = false;
     bool cli_path = true;

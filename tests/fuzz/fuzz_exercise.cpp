@@ -11,6 +11,7 @@
 #include <string>
 
 #include "exercise/grading.hpp"
+#include "exercise/scene_support.hpp"
 #include "exercise/seeded_random.hpp"
 
 using namespace splinelab::exercise;
@@ -39,6 +40,12 @@ void grade_variant(const Exercise& exercise, std::uint64_t seed) {
 }
 
 }  // namespace
+
+// An exercise may be for any demo: the target grades them all.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+    use_every_scene_support();
+    return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "state/scenes/animation.hpp"
 #include "state/scenes/key_timeline.hpp"
 #include "ui/demos/motion_drawing.hpp"
@@ -293,5 +294,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(AnimationDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(animation_scene_support);
 
 }  // namespace splinelab::ui

@@ -8,6 +8,7 @@
 
 #include "bezier_drawing.hpp"
 #include "bezier_spline_edit.hpp"
+#include "exercise/scene_support.hpp"
 #include "math/bezier.hpp"
 #include "ui/curve_demo.hpp"
 #include "ui/description.hpp"
@@ -282,5 +283,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(BezierDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include "blend_face.hpp"
+#include "exercise/scene_support.hpp"
 #include "math/blend_shapes.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
@@ -221,5 +222,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(BlendShapesDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(blend_shapes_scene_support);
 
 }  // namespace splinelab::ui

@@ -10,6 +10,7 @@
 
 #include "bspline_common.hpp"
 #include "bspline_drawing.hpp"
+#include "exercise/scene_support.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_refine.hpp"
 #include "math/bspline_sampling.hpp"
@@ -266,5 +267,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(BSplineDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

@@ -11,6 +11,7 @@
 
 #include "camera_flight.hpp"
 #include "camera_view.hpp"
+#include "exercise/scene_support.hpp"
 #include "state/scenes/camera_path.hpp"
 #include "ui/description.hpp"
 #include "ui/function_plot.hpp"
@@ -281,5 +282,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(CameraPathDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(camera_path_scene_support);
 
 }  // namespace splinelab::ui

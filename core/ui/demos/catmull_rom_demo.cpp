@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "math/cardinal.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
@@ -258,5 +259,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(CatmullRomDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

@@ -9,6 +9,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "state/scenes/compare.hpp"
 #include "state/scenes/compare_measure.hpp"
 #include "ui/handles.hpp"
@@ -292,5 +293,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(CompareDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(compare_scene_support);
 
 }  // namespace splinelab::ui

@@ -9,6 +9,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "math/bezier.hpp"
 #include "math/forward_difference.hpp"
 #include "state/scenes/forward_differencing.hpp"
@@ -255,5 +256,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(ForwardDifferencingDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(forward_differencing_scene_support);
 
 }  // namespace splinelab::ui

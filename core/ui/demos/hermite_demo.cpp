@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "math/hermite.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
@@ -261,5 +262,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(HermiteDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "exercise/scene_support.hpp"
 #include "math/keyframe_motion.hpp"
 #include "chain_drawing.hpp"
 #include "state/scenes/inverse_kinematics.hpp"
@@ -237,5 +238,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(InverseKinematicsDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(inverse_kinematics_scene_support);
 
 }  // namespace splinelab::ui

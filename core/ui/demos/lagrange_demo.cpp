@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "math/lagrange.hpp"
 #include "math/natural_cubic.hpp"
 #include "state/scene_equality.hpp"
@@ -277,5 +278,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(LagrangeDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

@@ -10,6 +10,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "math/natural_cubic.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
@@ -279,5 +280,6 @@ DemoDescriptor describe_closed() {
 
 SPLINELAB_REGISTER_DEMO(NaturalCubicDemo<false>, describe_open);
 SPLINELAB_REGISTER_DEMO(NaturalCubicDemo<true>, describe_closed);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

@@ -8,6 +8,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "state/limits.hpp"
 #include "bspline_common.hpp"
 #include "nurbs_conic.hpp"
@@ -278,5 +279,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(NurbsDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "chain_drawing.hpp"
+#include "exercise/scene_support.hpp"
 #include "state/scenes/skinning.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
@@ -229,5 +230,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(SkinningDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(skinning_scene_support);
 
 }  // namespace splinelab::ui

@@ -10,6 +10,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
 #include "ui/handles.hpp"
@@ -249,5 +250,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(SubdivisionDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(curve_scene_support);
 
 }  // namespace splinelab::ui

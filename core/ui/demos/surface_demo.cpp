@@ -13,6 +13,7 @@
 
 #include <imgui.h>
 
+#include "exercise/scene_support.hpp"
 #include "state/scenes/surface.hpp"
 #include "ui/handles.hpp"
 #include "ui/orbit_drag.hpp"
@@ -256,5 +257,6 @@ DemoDescriptor describe() {
 }  // namespace
 
 SPLINELAB_REGISTER_DEMO(SurfaceDemo, describe);
+SPLINELAB_USE_EXERCISE_SUPPORT(surface_scene_support);
 
 }  // namespace splinelab::ui
