@@ -1,6 +1,8 @@
-// The curve demos' scene support: the nine curve families, 2D and 3D, read
-// by core/state's curve table and built into the PiecewiseCurve the demo
-// draws; the curve checks, and the knots of a bspline or nurbs scene.
+// The curve demos' scene supports: the nine curve families read by
+// core/state's curve table and built into the PiecewiseCurve the demo draws;
+// the curve checks, and the knots of a bspline or nurbs scene. The plane's
+// and space's are two supports: the pages draw plane curves only, and the
+// families' 3D math would double a curve page's share of them.
 #include <type_traits>
 #include <utility>
 
@@ -28,30 +30,41 @@ Result<CurveParts<P>> read_curve(const std::string& demo, const Json& document) 
 }
 
 template <class P>
-Result<Json> load_curve(const std::string& demo, const Json& document, std::optional<CurveParts<P>>& slot) {
+std::optional<CurveParts<P>>& slot_of(SceneParts& parts) {
+    if constexpr (std::is_same_v<P, glm::dvec3>) return parts.curve3;
+    else return parts.curve2;
+}
+
+template <class P>
+Result<Json> load(const std::string& demo, const Json& document, SceneParts& parts) {
     SPLINELAB_TRY(curve, read_curve<P>(demo, document));
     Json fields = state::curve_scene_fields(curve.scene);
-    slot = std::move(curve);
+    slot_of<P>(parts) = std::move(curve);
     return fields;
 }
 
-Result<Json> load(const std::string& demo, const Json& document, SceneParts& parts) {
-    if (state::point_dimension(document) == 3) return load_curve(demo, document, parts.curve3);
-    return load_curve(demo, document, parts.curve2);
+template <class P>
+SceneSupport make_support() {
+    return checks::with_curve_kinds({{"lagrange", "hermite", "bezier", "catmull-rom", "natural-cubic",
+                                      "natural-cubic-closed", "bspline", "nurbs", "subdivision"},
+                                     load<P>,
+                                     {{"knots", checks::knots}},
+                                     {{"degree", checks::curve_degree_of},
+                                      {"point_count", checks::curve_point_count_of},
+                                      {"knot_multiplicity", checks::knot_multiplicity_of}},
+                                     {{"active_points", checks::measure_active_points}},
+                                     P::length()});
 }
 
 }  // namespace
 
 const SceneSupport& curve_scene_support() {
-    static const SceneSupport support = checks::with_curve_kinds(
-        {{"lagrange", "hermite", "bezier", "catmull-rom", "natural-cubic", "natural-cubic-closed", "bspline", "nurbs",
-          "subdivision"},
-         load,
-         {{"knots", checks::knots}},
-         {{"degree", checks::curve_degree_of},
-          {"point_count", checks::curve_point_count_of},
-          {"knot_multiplicity", checks::knot_multiplicity_of}},
-         {{"active_points", checks::measure_active_points}}});
+    static const SceneSupport support = make_support<glm::dvec2>();
+    return support;
+}
+
+const SceneSupport& curve_3d_scene_support() {
+    static const SceneSupport support = make_support<glm::dvec3>();
     return support;
 }
 

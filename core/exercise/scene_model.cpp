@@ -26,10 +26,15 @@ Result<std::string> read_envelope(const Json& document) {
 }
 
 // A demo this build's exercise code does not read: a page module carries
-// only its own demo's scene support (scene_support.hpp).
-Error missing_support(const std::string& demo) {
+// only its own demo's scene support (scene_support.hpp), and a curve page
+// only the plane's curves, which its demo draws.
+Error missing_support(const std::string& demo, const Json& document) {
     if (!is_known_demo(demo))
         return make_error(ErrorCode::unknown_demo, "\"demo\" \"" + demo + "\" is not a demo of Spline Lab", "demo");
+    if (state::point_dimension(document) == 3)
+        return make_error(ErrorCode::unknown_demo,
+                          "exercises on 3D " + demo + " scenes are not part of this page; the splinelab tool grades them",
+                          "points");
     return make_error(ErrorCode::unknown_demo,
                       "exercises on the " + demo + " demo are not part of this page; open them on the " + demo +
                           " page",
@@ -43,8 +48,8 @@ Result<SceneModel> SceneModel::load(const state::Json& document) {
     if (!demo) return demo.failure();
     auto parts = std::make_shared<SceneParts>();
     parts->demo = demo.value();
-    parts->support = find_scene_support(parts->demo);
-    if (!parts->support) return missing_support(parts->demo);
+    parts->support = find_scene_support(parts->demo, document);
+    if (!parts->support) return missing_support(parts->demo, document);
     // Read and written again by the same core writer, so two documents that
     // mean the same scene compare equal.
     SPLINELAB_TRY(fields, parts->support->load(parts->demo, document, *parts));

@@ -12,7 +12,8 @@ namespace splinelab::exercise {
 struct SceneSupport;
 
 // One per family, each in its *_support.cpp.
-const SceneSupport& curve_scene_support();  // the nine curve demos, 2D and 3D
+const SceneSupport& curve_scene_support();     // the nine curve demos in the plane, as their pages draw them
+const SceneSupport& curve_3d_scene_support();  // and in space, as the CLI reads them
 const SceneSupport& compare_scene_support();
 const SceneSupport& animation_scene_support();
 const SceneSupport& camera_path_scene_support();

@@ -22,9 +22,12 @@ void use_scene_support(const SceneSupport& support) {
     if (std::find(supports.begin(), supports.end(), &support) == supports.end()) supports.push_back(&support);
 }
 
-const SceneSupport* find_scene_support(const std::string& demo) {
-    for (const SceneSupport* support : registered())
-        if (std::find(support->demos.begin(), support->demos.end(), demo) != support->demos.end()) return support;
+const SceneSupport* find_scene_support(const std::string& demo, const state::Json& document) {
+    for (const SceneSupport* support : registered()) {
+        if (std::find(support->demos.begin(), support->demos.end(), demo) == support->demos.end()) continue;
+        const bool space = support->dimension != 0 && state::point_dimension(document) == 3;
+        if (support->dimension == 0 || space == (support->dimension == 3)) return support;
+    }
     return nullptr;
 }
 

@@ -30,10 +30,13 @@ struct SceneSupport {
     // Numbers, each serving the check and the measure of its name ("degree").
     std::vector<KindImpl<checks::Quantity>> quantities;
     std::vector<KindImpl<checks::Measure>> measures;
+    // 3: only documents whose points are 3D; 2: only the others; 0: any.
+    int dimension = 0;
 };
 
-// The registered support that reads `demo`, or null when this build has none.
-const SceneSupport* find_scene_support(const std::string& demo);
+// The registered support that reads `document` of `demo`, or null when this
+// build has none.
+const SceneSupport* find_scene_support(const std::string& demo, const state::Json& document);
 
 template <class F>
 F find_kind(const std::vector<KindImpl<F>>& kinds, const std::string& kind) {

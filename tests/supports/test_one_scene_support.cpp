@@ -1,6 +1,7 @@
-// A build that carries one scene support, as a page module does: the curve
-// demos' exercises grade, another demo's scene is refused with words that
-// say where it is graded, and every kind still has its name and its error.
+// A build that carries one scene support, as a page module does: the plane
+// curve demos' exercises grade, another demo's scene (or a curve in space)
+// is refused with words that say where it is graded, and every kind still
+// has its name and its error.
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
@@ -38,6 +39,10 @@ TEST_CASE("a demo whose support the build lacks is refused, naming its page") {
     REQUIRE_FALSE(skinning.ok());
     CHECK(skinning.code() == ErrorCode::unknown_demo);
     CHECK(skinning.error() == "exercises on the skinning demo are not part of this page; open them on the skinning page");
+    auto space = exercise::SceneModel::load(
+        json(R"({"version": 1, "demo": "bezier", "points": [[0, 0, 0], [1, 2, 1], [3, 2, 0], [4, 0, 1]]})"));
+    REQUIRE_FALSE(space.ok());
+    CHECK(space.error() == "exercises on 3D bezier scenes are not part of this page; the splinelab tool grades them");
     auto unknown = exercise::SceneModel::load(json(R"({"version": 1, "demo": "spirograph"})"));
     REQUIRE_FALSE(unknown.ok());
     CHECK(unknown.error() == "\"demo\" \"spirograph\" is not a demo of Spline Lab");
