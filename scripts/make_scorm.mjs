@@ -68,7 +68,11 @@ function manifest(set, exercises) {
     `        <title>${xml(e.title)}</title>\n      </item>`).join('\n');
   const resources = exercises.map((e) =>
     `    <resource identifier="sco-${e.id}" type="webcontent" adlcp:scormtype="sco" href="${e.id}.html">\n` +
-    `      <file href="${e.id}.html"/>\n    </resource>`).join('\n');
+    `      <file href="${e.id}.html"/>\n    </resource>`).join('\n') +
+    // The launch pages' header links ("Spline Lab", "All demos") go to
+    // index.html, which here lists the set's exercises.
+    `\n    <resource identifier="index-${set.id}" type="webcontent" adlcp:scormtype="asset" href="index.html">\n` +
+    `      <file href="index.html"/>\n    </resource>`;
   return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="splinelab-${set.id}" version="1.0"
     xmlns="http://www.imsproject.org/xsd/imscp_rootv1p1p2"
@@ -88,6 +92,17 @@ ${resources}
   </resources>
 </manifest>
 `;
+}
+
+// The package's own index.html, where a launch page's header links lead:
+// the set's exercises, as a plain page (no script, so no policy to keep).
+function indexPage(set, exercises) {
+  const html = (t) => String(t).replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
+  const items = exercises.map((e) => `    <li><a href="${e.id}.html">${html(e.title)}</a></li>`).join('\n');
+  return `<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n` +
+    `<meta name="viewport" content="width=device-width, initial-scale=1">\n<title>${html(set.title)} · Spline Lab</title>\n` +
+    `<style>body{font:16px/1.5 system-ui,sans-serif;max-width:48rem;margin:2rem auto;padding:0 1rem;color:#1a1a1a}a{color:#0b57a4}</style>\n` +
+    `</head>\n<body>\n<main>\n  <h1>${html(set.title)}</h1>\n  <ul>\n${items}\n  </ul>\n</main>\n</body>\n</html>\n`;
 }
 
 function main() {
@@ -110,6 +125,7 @@ function main() {
     });
     const files = { 'imsmanifest.xml': strToU8(manifest(set, exercises)) };
     for (const e of exercises) files[`${e.id}.html`] = strToU8(launchPage(e));
+    files['index.html'] = strToU8(indexPage(set, exercises));
     const archive = zipSync(files, { level: 9, mtime: new Date('2026-01-01T00:00:00Z') });
     fs.writeFileSync(path.join(out, `${set.id}.zip`), archive);
   }

@@ -1,6 +1,8 @@
 // What makes an exercise sound (`splinelab check --validate` and the tests
 // of every shipped exercise): its solution passes, its start does not, and
 // each typical mistake fails the goals it names.
+#include <algorithm>
+
 #include "grading.hpp"
 #include "scene_model.hpp"
 
@@ -53,6 +55,13 @@ Result<void> validate_variant(const Variant& variant) {
     if (!started) return make_error(started.code(), "the start" + seed_words(variant) + ": " + started.error(), "start");
     if (started->passed)
         return make_error(ErrorCode::invalid, "the start" + seed_words(variant) + " already passes: a student would pass without a change",
+                          "start");
+    // Unanswered questions always fail, so with goals the start must fail one
+    // of them: else the task asks for no change of the scene at all.
+    const bool a_goal_fails = std::any_of(started->goals.begin(), started->goals.end(), [](const ItemResult& g) { return !g.pass; });
+    if (!started->goals.empty() && !a_goal_fails)
+        return make_error(ErrorCode::invalid,
+                          "the start" + seed_words(variant) + " already passes every goal: only the questions are left to answer",
                           "start");
 
     for (std::size_t m = 0; m < ex.mistakes.size(); ++m) {
