@@ -61,10 +61,14 @@ async function transferred(page, action) {
 // 353 / 321 KiB (the largest page module, bezier's) since each page loads a
 // module with its own demo only (web/CMakeLists.txt); with all 16 demos in one
 // module it was 566 / 534, 694 / 631 with the trimmed SDL2, 702 / 638 with
-// all of SDL (BENCHMARKS.md, "Web module bytes by part"). Enforced just above
-// the build, so a regression shows; issue 11's goals are 450 / 400.
-const FIRST_VISIT_KIB = 362;
-const MODULE_KIB = 330;
+// all of SDL (BENCHMARKS.md, "Web module bytes by part"). Exercises (the
+// reader, variants, grading and the checks of the page's own scene: each demo
+// registers its scene support, core/exercise/scene_support.hpp) brought them
+// to about 424 / 402 KiB (the largest module, nurbs'); the exercise documents
+// themselves load on demand. Enforced just above the build, so a regression
+// shows; the goals are 450 / 400.
+const FIRST_VISIT_KIB = 440;
+const MODULE_KIB = 410;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
   const met = value <= goal;
