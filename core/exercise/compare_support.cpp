@@ -57,7 +57,7 @@ Result<Json> load(const std::string&, const Json& document, SceneParts& parts) {
 }  // namespace
 
 const SceneSupport& compare_scene_support() {
-    static const SceneSupport support = checks::with_curve_kinds(
+    static const SceneSupport support = checks::with_curve_kinds<glm::dvec2>(
         {{"compare"}, load, {}, {{"degree", degree_of}, {"point_count", point_count_of}}, {}});
     return support;
 }

@@ -108,8 +108,9 @@ std::string requirement_text(const Requirement& q) {
 
 }  // namespace
 
+template <class P>
 Result<CheckResult> continuity(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "continuity", [&](const auto& curve, int) -> Result<CheckResult> {
+    return with_curve<P>(c, parts, "continuity", [&](const auto& curve, int) -> Result<CheckResult> {
         SPLINELAB_TRY(requirement, read_requirement(c));
         SPLINELAB_TRY(tolerance, read_tolerance(c));
         const auto joints = curve.joints(tolerance);
@@ -153,12 +154,16 @@ Result<CheckResult> continuity(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<Json> measure_joint_class(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "joint_class", [&](const auto& curve, int) -> Result<Json> {
+    return with_curve<P>(c, parts, "joint_class", [&](const auto& curve, int) -> Result<Json> {
         SPLINELAB_TRY(tolerance, read_tolerance(c));
         SPLINELAB_TRY(joint, read_joint(c, curve));
         return Json(class_of(curve.joints(tolerance)[std::size_t(joint - 1)].continuity));
     });
 }
+
+SPLINELAB_CURVE_KIND(Result<CheckResult>, continuity);
+SPLINELAB_CURVE_KIND(Result<Json>, measure_joint_class);
 
 }  // namespace splinelab::exercise::checks

@@ -4,30 +4,18 @@
 
 namespace splinelab::exercise::checks {
 
-Result<CurveChoice> curve_of(const Json& check, const SceneParts& parts, const std::string& kind) {
-    CurveChoice choice;
-    if (parts.family_curve) {
-        SPLINELAB_TRY(curve, parts.family_curve(check, parts));
-        choice.c2 = curve;
-        return choice;
-    }
+template <class P>
+Result<const PiecewiseCurve<P>*> curve_of(const Json& check, const SceneParts& parts, const std::string& kind) {
+    if constexpr (std::is_same_v<P, glm::dvec2>)
+        if (parts.family_curve) return parts.family_curve(check, parts);
     if (check.contains("family"))
         return make_error(ErrorCode::invalid, "\"family\" names a curve of a compare scene, not of " + parts.demo,
                           "family");
-    const auto failed = [&](const std::string& message) {
-        return make_error(ErrorCode::invalid, "the scene's curve cannot be built: " + message, "points");
-    };
-    if (parts.curve2) {
-        if (!parts.curve2->curve) return failed(parts.curve2->curve.error());
-        choice.c2 = &parts.curve2->curve.value();
-        return choice;
-    }
-    if (parts.curve3) {
-        if (!parts.curve3->curve) return failed(parts.curve3->curve.error());
-        choice.c3 = &parts.curve3->curve.value();
-        return choice;
-    }
-    return wrong_demo(kind, "a curve scene", parts.demo);
+    const auto& slot = curve_slot<P>(parts);
+    if (!slot) return wrong_demo(kind, "a curve scene", parts.demo);
+    if (!slot->curve)
+        return make_error(ErrorCode::invalid, "the scene's curve cannot be built: " + slot->curve.error(), "points");
+    return &slot->curve.value();
 }
 
 Result<double> curve_parameter(const Json& check, double begin, double end, const char* field) {
@@ -43,19 +31,26 @@ Result<double> curve_parameter(const Json& check, double begin, double end, cons
     return std::clamp(u.value(), begin, end);
 }
 
+template <class P>
 SceneSupport with_curve_kinds(SceneSupport support) {
-    support.checks.insert(support.checks.end(), {{"point_at", point_at},
-                                                 {"passes_through", passes_through},
-                                                 {"tangent", tangent},
-                                                 {"continuity", continuity},
-                                                 {"no_self_loop", no_self_loop},
-                                                 {"inside", inside},
-                                                 {"on_circle", on_circle}});
+    support.checks.insert(support.checks.end(), {{"point_at", point_at<P>},
+                                                 {"passes_through", passes_through<P>},
+                                                 {"tangent", tangent<P>},
+                                                 {"continuity", continuity<P>},
+                                                 {"no_self_loop", no_self_loop<P>},
+                                                 {"inside", inside<P>},
+                                                 {"on_circle", on_circle<P>}});
     support.quantities.insert(support.quantities.end(),
-                              {{"segment_count", segment_count_of}, {"arc_length", arc_length_of}});
-    support.measures.insert(support.measures.end(),
-                            {{"point", measure_point}, {"tangent", measure_tangent}, {"joint_class", measure_joint_class}});
+                              {{"segment_count", segment_count_of<P>}, {"arc_length", arc_length_of<P>}});
+    support.measures.insert(support.measures.end(), {{"point", measure_point<P>},
+                                                     {"tangent", measure_tangent<P>},
+                                                     {"joint_class", measure_joint_class<P>}});
     return support;
 }
+
+template Result<const PiecewiseCurve<glm::dvec2>*> curve_of(const Json&, const SceneParts&, const std::string&);
+template Result<const PiecewiseCurve<glm::dvec3>*> curve_of(const Json&, const SceneParts&, const std::string&);
+template SceneSupport with_curve_kinds<glm::dvec2>(SceneSupport);
+template SceneSupport with_curve_kinds<glm::dvec3>(SceneSupport);
 
 }  // namespace splinelab::exercise::checks

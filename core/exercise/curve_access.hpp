@@ -20,27 +20,25 @@
 
 namespace splinelab::exercise::checks {
 
-struct CurveChoice {
-    const PiecewiseCurve<glm::dvec2>* c2 = nullptr;
-    const PiecewiseCurve<glm::dvec3>* c3 = nullptr;
-};
+// The scene's curve in the plane (glm::dvec2) or in space (dvec3).
 // Errors: a demo without a curve ("\"tangent\" checks a curve scene, not
 // skinning"), a compare scene without a known "family" (the compare
 // support's SceneParts::family_curve), a curve that could not be built.
-Result<CurveChoice> curve_of(const Json& check, const SceneParts& parts, const std::string& kind);
+template <class P>
+Result<const PiecewiseCurve<P>*> curve_of(const Json& check, const SceneParts& parts, const std::string& kind);
 
 // `support` with the checks and measures of a curve added, which the curve
 // and the compare supports share.
+template <class P>
 SceneSupport with_curve_kinds(SceneSupport support);
 
-// Calls f(curve, dims) with the curve as PiecewiseCurve<dvec2> or <dvec3>.
-template <class F>
+// Calls f(curve, dims) with the scene's curve and its points' dimension.
+template <class P, class F>
 auto with_curve(const Json& check, const SceneParts& parts, const std::string& kind, F&& f)
-    -> decltype(f(std::declval<const PiecewiseCurve<glm::dvec2>&>(), 2)) {
-    auto choice = curve_of(check, parts, kind);
-    if (!choice) return choice.failure();
-    if (choice->c3) return f(*choice->c3, 3);
-    return f(*choice->c2, 2);
+    -> decltype(f(std::declval<const PiecewiseCurve<P>&>(), 2)) {
+    auto curve = curve_of<P>(check, parts, kind);
+    if (!curve) return curve.failure();
+    return f(*curve.value(), P::length());
 }
 
 template <class P>

@@ -30,8 +30,9 @@ double angle_degrees(const glm::dvec3& a, const glm::dvec3& b) {
 
 }  // namespace
 
+template <class P>
 Result<CheckResult> point_at(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "point_at", [&](const auto& curve, int dims) -> Result<CheckResult> {
+    return with_curve<P>(c, parts, "point_at", [&](const auto& curve, int dims) -> Result<CheckResult> {
         SPLINELAB_TRY(u, curve_parameter(c, curve.begin(), curve.end()));
         SPLINELAB_TRY(target, required_vector(c, "target", dims));
         SPLINELAB_TRY(tolerance, required_number(c, "tolerance", 0.0));
@@ -45,9 +46,9 @@ Result<CheckResult> point_at(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<CheckResult> passes_through(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "passes_through", [&](const auto& curve, int dims) -> Result<CheckResult> {
-        using P = std::decay_t<decltype(curve.position(0.0))>;
+    return with_curve<P>(c, parts, "passes_through", [&](const auto& curve, int dims) -> Result<CheckResult> {
         SPLINELAB_TRY(target, required_vector(c, "target", dims));
         SPLINELAB_TRY(tolerance, required_number(c, "tolerance", 0.0));
         P query;
@@ -62,8 +63,9 @@ Result<CheckResult> passes_through(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<CheckResult> tangent(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "tangent", [&](const auto& curve, int dims) -> Result<CheckResult> {
+    return with_curve<P>(c, parts, "tangent", [&](const auto& curve, int dims) -> Result<CheckResult> {
         SPLINELAB_TRY(place, read_tangent(c, curve));
         const int ways = int(c.contains("direction")) + int(c.contains("length")) +
                          int(c.contains("equals") && c["equals"].is_array());
@@ -117,8 +119,9 @@ Result<CheckResult> tangent(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<CheckResult> inside(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "inside", [&](const auto& curve, int dims) -> Result<CheckResult> {
+    return with_curve<P>(c, parts, "inside", [&](const auto& curve, int dims) -> Result<CheckResult> {
         SPLINELAB_TRY(lo, required_vector(c, "min", dims));
         SPLINELAB_TRY(hi, required_vector(c, "max", dims));
         for (int i = 0; i < dims; ++i)
@@ -143,8 +146,9 @@ Result<CheckResult> inside(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<CheckResult> on_circle(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "on_circle", [&](const auto& curve, int dims) -> Result<CheckResult> {
+    return with_curve<P>(c, parts, "on_circle", [&](const auto& curve, int dims) -> Result<CheckResult> {
         if (dims != 2) return make_error(ErrorCode::invalid, "\"on_circle\" checks a plane curve", "center");
         SPLINELAB_TRY(center, required_vector(c, "center", 2));
         SPLINELAB_TRY(radius, required_number(c, "radius", 0.0));
@@ -159,8 +163,9 @@ Result<CheckResult> on_circle(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<double> arc_length_of(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "arc_length", [&](const auto& curve, int) -> Result<double> {
+    return with_curve<P>(c, parts, "arc_length", [&](const auto& curve, int) -> Result<double> {
         // Piece by piece: |C'| may kink at the joints, never inside a piece.
         double total = 0.0;
         for (std::size_t i = 0; i < curve.piece_count(); ++i) total += arc_length(piece_curve(curve, i), 1e-10);
@@ -168,8 +173,9 @@ Result<double> arc_length_of(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<Json> measure_point(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "point", [&](const auto& curve, int dims) -> Result<Json> {
+    return with_curve<P>(c, parts, "point", [&](const auto& curve, int dims) -> Result<Json> {
         SPLINELAB_TRY(u, curve_parameter(c, curve.begin(), curve.end()));
         SPLINELAB_TRY(component, optional_string(c, "component", "x", dims == 3 ? std::vector<std::string>{"x", "y", "z"}
                                                                                 : std::vector<std::string>{"x", "y"}));
@@ -177,8 +183,9 @@ Result<Json> measure_point(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<Json> measure_tangent(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "tangent", [&](const auto& curve, int dims) -> Result<Json> {
+    return with_curve<P>(c, parts, "tangent", [&](const auto& curve, int dims) -> Result<Json> {
         SPLINELAB_TRY(place, read_tangent(c, curve));
         SPLINELAB_TRY(component, optional_string(c, "component", "length",
                                                  dims == 3 ? std::vector<std::string>{"x", "y", "z", "length"}
@@ -187,5 +194,14 @@ Result<Json> measure_tangent(const Json& c, const SceneParts& parts) {
         return Json(place.vector[component[0] - 'x']);
     });
 }
+
+SPLINELAB_CURVE_KIND(Result<CheckResult>, point_at);
+SPLINELAB_CURVE_KIND(Result<CheckResult>, passes_through);
+SPLINELAB_CURVE_KIND(Result<CheckResult>, tangent);
+SPLINELAB_CURVE_KIND(Result<CheckResult>, inside);
+SPLINELAB_CURVE_KIND(Result<CheckResult>, on_circle);
+SPLINELAB_CURVE_KIND(Result<double>, arc_length_of);
+SPLINELAB_CURVE_KIND(Result<Json>, measure_point);
+SPLINELAB_CURVE_KIND(Result<Json>, measure_tangent);
 
 }  // namespace splinelab::exercise::checks

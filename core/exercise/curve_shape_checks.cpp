@@ -35,9 +35,14 @@ void sample_piece(const PiecewiseCurve<P>& curve, std::size_t i, std::vector<glm
 
 }  // namespace
 
+template <class P>
 Result<CheckResult> no_self_loop(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "no_self_loop", [&](const auto& curve, int) -> Result<CheckResult> {
-        const bool polygon = parts.curve2 && std::holds_alternative<state::SubdivisionScene<glm::dvec2>>(parts.curve2->scene);
+    return with_curve<P>(c, parts, "no_self_loop", [&](const auto& curve, int) -> Result<CheckResult> {
+        // A plane subdivision scene's refined polygon is one segment, as its
+        // page draws it; in space each of its edges is a segment.
+        const auto& slot = curve_slot<P>(parts);
+        const bool polygon = std::is_same_v<P, glm::dvec2> && slot &&
+                             std::holds_alternative<state::SubdivisionScene<P>>(slot->scene);
         const int segments = polygon ? 1 : int(curve.piece_count());
         int first = 1, last = segments;
         if (c.contains("segment")) {
@@ -88,8 +93,9 @@ Result<CheckResult> no_self_loop(const Json& c, const SceneParts& parts) {
     });
 }
 
+template <class P>
 Result<double> segment_count_of(const Json& c, const SceneParts& parts) {
-    return with_curve(c, parts, "segment_count", [&](const auto& curve, int) -> Result<double> {
+    return with_curve<P>(c, parts, "segment_count", [&](const auto& curve, int) -> Result<double> {
         std::vector<double> lengths;
         double total = 0.0;
         for (std::size_t i = 0; i < curve.piece_count(); ++i) {
@@ -103,5 +109,8 @@ Result<double> segment_count_of(const Json& c, const SceneParts& parts) {
         return count;
     });
 }
+
+SPLINELAB_CURVE_KIND(Result<CheckResult>, no_self_loop);
+SPLINELAB_CURVE_KIND(Result<double>, segment_count_of);
 
 }  // namespace splinelab::exercise::checks

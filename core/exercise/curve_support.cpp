@@ -30,30 +30,24 @@ Result<CurveParts<P>> read_curve(const std::string& demo, const Json& document) 
 }
 
 template <class P>
-std::optional<CurveParts<P>>& slot_of(SceneParts& parts) {
-    if constexpr (std::is_same_v<P, glm::dvec3>) return parts.curve3;
-    else return parts.curve2;
-}
-
-template <class P>
 Result<Json> load(const std::string& demo, const Json& document, SceneParts& parts) {
     SPLINELAB_TRY(curve, read_curve<P>(demo, document));
     Json fields = state::curve_scene_fields(curve.scene);
-    slot_of<P>(parts) = std::move(curve);
+    curve_slot<P>(parts) = std::move(curve);
     return fields;
 }
 
 template <class P>
 SceneSupport make_support() {
-    return checks::with_curve_kinds({{"lagrange", "hermite", "bezier", "catmull-rom", "natural-cubic",
-                                      "natural-cubic-closed", "bspline", "nurbs", "subdivision"},
-                                     load<P>,
-                                     {{"knots", checks::knots}},
-                                     {{"degree", checks::curve_degree_of},
-                                      {"point_count", checks::curve_point_count_of},
-                                      {"knot_multiplicity", checks::knot_multiplicity_of}},
-                                     {{"active_points", checks::measure_active_points}},
-                                     P::length()});
+    return checks::with_curve_kinds<P>({{"lagrange", "hermite", "bezier", "catmull-rom", "natural-cubic",
+                                         "natural-cubic-closed", "bspline", "nurbs", "subdivision"},
+                                        load<P>,
+                                        {{"knots", checks::knots<P>}},
+                                        {{"degree", checks::curve_degree_of<P>},
+                                         {"point_count", checks::curve_point_count_of<P>},
+                                         {"knot_multiplicity", checks::knot_multiplicity_of<P>}},
+                                        {{"active_points", checks::measure_active_points<P>}},
+                                        P::length()});
 }
 
 }  // namespace

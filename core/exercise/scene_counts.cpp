@@ -37,11 +37,11 @@ Result<double> curve_degree(const state::CurveScene<P>& scene, const std::string
         scene);
 }
 
+template <class P>
 Result<KnotVector> knots_of(const SceneParts& parts, const std::string& kind) {
-    const auto* scene = parts.curve2 ? std::get_if<state::BSplineScene<glm::dvec2>>(&parts.curve2->scene) : nullptr;
+    const auto& slot = curve_slot<P>(parts);
+    const auto* scene = slot ? std::get_if<state::BSplineScene<P>>(&slot->scene) : nullptr;
     if (scene) return state::scene_knots(*scene);
-    const auto* scene3 = parts.curve3 ? std::get_if<state::BSplineScene<glm::dvec3>>(&parts.curve3->scene) : nullptr;
-    if (scene3) return state::scene_knots(*scene3);
     return wrong_demo(kind, "a bspline or nurbs scene", parts.demo);
 }
 
@@ -62,39 +62,37 @@ struct BezierLayout {
     bool spline = false, closed = false;
 };
 
+// A bezier scene's points: one curve, or a path of cubic segments.
 template <class P>
-std::optional<BezierLayout> layout_of(const std::optional<CurveParts<P>>& curve) {
+std::optional<BezierLayout> bezier_layout(const SceneParts& parts) {
+    const auto& curve = curve_slot<P>(parts);
     const auto* scene = curve ? std::get_if<state::BezierScene<P>>(&curve->scene) : nullptr;
     if (!scene) return std::nullopt;
     return BezierLayout{scene->points.size(), scene->spline, scene->closed};
 }
 
-// A bezier scene's points: one curve, or a path of cubic segments.
-std::optional<BezierLayout> bezier_layout(const SceneParts& parts) {
-    if (auto layout = layout_of(parts.curve2)) return layout;
-    return layout_of(parts.curve3);
-}
-
 }  // namespace
 
+template <class P>
 Result<double> curve_degree_of(const Json&, const SceneParts& parts) {
-    if (parts.curve2) return curve_degree(parts.curve2->scene, parts.demo);
-    return curve_degree(parts.curve3->scene, parts.demo);
+    return curve_degree(curve_slot<P>(parts)->scene, parts.demo);
 }
 
+template <class P>
 Result<double> curve_point_count_of(const Json&, const SceneParts& parts) {
-    if (parts.curve2) return double(state::scene_points(parts.curve2->scene).size());
-    return double(state::scene_points(parts.curve3->scene).size());
+    return double(state::scene_points(curve_slot<P>(parts)->scene).size());
 }
 
+template <class P>
 Result<double> knot_multiplicity_of(const Json& c, const SceneParts& parts) {
-    SPLINELAB_TRY(kv, knots_of(parts, "knot_multiplicity"));
+    SPLINELAB_TRY(kv, knots_of<P>(parts, "knot_multiplicity"));
     SPLINELAB_TRY(knot, required_number(c, "knot"));
     return double(multiplicity_near(kv, knot));
 }
 
+template <class P>
 Result<CheckResult> knots(const Json& c, const SceneParts& parts) {
-    SPLINELAB_TRY(kv, knots_of(parts, "knots"));
+    SPLINELAB_TRY(kv, knots_of<P>(parts, "knots"));
     SPLINELAB_TRY(property, optional_string(c, "property", "", {"clamped", "uniform", "multiplicity"}));
     if (property.empty()) return make_error(ErrorCode::invalid, "missing field \"property\"", "property");
     const std::string vector = "The knot vector " + knots_text(kv.values());
@@ -137,10 +135,11 @@ Result<CheckResult> knots(const Json& c, const SceneParts& parts) {
     return r;
 }
 
+template <class P>
 Result<Json> measure_active_points(const Json& c, const SceneParts& parts) {
     Json out = Json::array();
-    if (const auto bezier = bezier_layout(parts)) {
-        SPLINELAB_TRY(curve, curve_of(c, parts, "active_points"));  // the layout is one that builds
+    if (const auto bezier = bezier_layout<P>(parts)) {
+        SPLINELAB_TRY(curve, curve_of<P>(c, parts, "active_points"));  // the layout is one that builds
         (void)curve;
         const std::size_t n = bezier->points;
         const std::size_t segments = bezier->spline ? (n - (bezier->closed ? 0 : 1)) / 3 : 1;
@@ -154,10 +153,9 @@ Result<Json> measure_active_points(const Json& c, const SceneParts& parts) {
             if ((local > 0.0 || i == 0) && (local < 1.0 || i + 1 == count)) out.push_back((first + i) % n);
         return out;
     }
-    SPLINELAB_TRY(kv, knots_of(parts, "active_points"));
+    SPLINELAB_TRY(kv, knots_of<P>(parts, "active_points"));
     SPLINELAB_TRY(u, curve_parameter(c, kv.domain_begin(), kv.domain_end()));
-    const std::size_t n = parts.curve2 ? state::scene_points(parts.curve2->scene).size()
-                                       : state::scene_points(parts.curve3->scene).size();
+    const std::size_t n = state::scene_points(curve_slot<P>(parts)->scene).size();
     const std::size_t span = kv.find_span(u);
     const BasisValues basis = cox_de_boor_basis(kv, span, u);
     std::vector<std::size_t> indices;
@@ -168,5 +166,11 @@ Result<Json> measure_active_points(const Json& c, const SceneParts& parts) {
     for (std::size_t i : indices) out.push_back(i);
     return out;
 }
+
+SPLINELAB_CURVE_KIND(Result<double>, curve_degree_of);
+SPLINELAB_CURVE_KIND(Result<double>, curve_point_count_of);
+SPLINELAB_CURVE_KIND(Result<double>, knot_multiplicity_of);
+SPLINELAB_CURVE_KIND(Result<CheckResult>, knots);
+SPLINELAB_CURVE_KIND(Result<Json>, measure_active_points);
 
 }  // namespace splinelab::exercise::checks

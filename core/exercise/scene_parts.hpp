@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include <glm/glm.hpp>
 
@@ -64,5 +65,12 @@ struct SceneParts {
     std::optional<state::surface::SurfaceDoc> surface;
     std::optional<Result<BezierSurface>> patch;
 };
+
+// The curve demo's slot for points of type P: curve2 or curve3.
+template <class P, class Parts>
+auto& curve_slot(Parts& parts) {
+    if constexpr (std::is_same_v<P, glm::dvec3>) return parts.curve3;
+    else return parts.curve2;
+}
 
 }  // namespace splinelab::exercise
