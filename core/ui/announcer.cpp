@@ -1,22 +1,44 @@
 #include "announcer.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "description.hpp"
 
 namespace splinelab::ui {
 
-void Announcer::say(std::string text, double now) {
+void Announcer::say(std::string text, double now, const std::string& subject) {
     if (text.empty()) return;
-    ready_ = std::move(text);
+    // A general remark ("P2, control point, at ...") gives way to what
+    // follows it; a sentence about a point or a control waits for its poll.
+    pending_.erase(std::remove_if(pending_.begin(), pending_.end(),
+                                  [&](const Pending& p) { return p.subject == subject || p.subject.empty(); }),
+                   pending_.end());
+    // A page that stops polling (a hidden tab) keeps the few newest, not a backlog.
+    constexpr std::size_t kMaxPending = 3;
+    if (pending_.size() >= kMaxPending) pending_.erase(pending_.begin());
+    pending_.push_back({subject, std::move(text)});
     held_.clear();
     last_ = now;
 }
 
+void Announcer::replace(std::string text, double now) {
+    pending_.clear();
+    say(std::move(text), now);
+}
+
 void Announcer::add(const std::string& text, double now) {
     if (text.empty()) return;
-    ready_ = ready_.empty() ? text : ready_ + " " + text;
+    if (pending_.empty()) pending_.push_back({{}, text});
+    else pending_.back().text += " " + text;
     last_ = now;
+}
+
+std::string Announcer::take() {
+    std::string out;
+    for (const Pending& p : pending_) out += (out.empty() ? "" : " ") + p.text;
+    pending_.clear();
+    return out;
 }
 
 std::string joint_change_sentence(const std::vector<std::string>& before, const std::vector<std::string>& after) {

@@ -19,22 +19,37 @@ public:
 
     // May a new announcement pass at `now`?
     bool due(double now) const { return now - last_ >= interval_; }
-    // Replaces the pending announcement now.
-    void say(std::string text, double now);
+    // Says `text` at the next take(). `subject` names what it is about (a
+    // point, a control): a newer sentence about the same subject replaces
+    // the one not yet taken, one about another subject is said after it, so
+    // a control's "Render: shaded." is not lost to a point's move that the
+    // same poll of the page's live region picks up.
+    void say(std::string text, double now, const std::string& subject = {});
+    // Says `text` instead of everything pending: an edit that was undone
+    // (a locked point) leaves only the reason.
+    void replace(std::string text, double now);
     // Adds to the pending announcement: a notice that appears with an edit
     // is said after the edit's own words, not instead of them.
     void add(const std::string& text, double now);
     // Keeps `text` for when the drag ends (release_held).
-    void hold(std::string text) { held_ = std::move(text); }
+    void hold(std::string text, std::string subject = {}) {
+        held_ = std::move(text);
+        held_subject_ = std::move(subject);
+    }
     bool has_held() const { return !held_.empty(); }
+    const std::string& held_subject() const { return held_subject_; }
     std::string release_held() { return std::exchange(held_, std::string()); }
-    // The pending announcement, cleared ("" if none).
-    std::string take() { return std::exchange(ready_, std::string()); }
+    // Everything pending, in the order said, cleared ("" if none).
+    std::string take();
 
 private:
+    struct Pending {
+        std::string subject, text;
+    };
     double interval_;
     double last_ = -1e300;
-    std::string ready_, held_;
+    std::vector<Pending> pending_;
+    std::string held_, held_subject_;
 };
 
 // "Joint 1 is now C1." for every joint whose class changed between `before`

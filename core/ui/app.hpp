@@ -202,7 +202,9 @@ private:
     void escape_pressed();
     void after_canvas_edits();
     void draw_focus_ring(Canvas& canvas) const;
-    void announce(const std::string& what, bool dragging);
+    // `subject`: what the sentence is about, for the announcer (a point's
+    // name, a control's); "" for the general remarks.
+    void announce(const std::string& what, bool dragging, const std::string& subject = {});
     // A declared control was operated (panel, key or mirror): announce its
     // new value, and the points and joints it changed; while a panel slider
     // is dragged, at most one per interval (flush_held_announcement).

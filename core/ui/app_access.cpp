@@ -302,14 +302,16 @@ void App::after_canvas_edits() {
         announce("Deleted a point; " + counted(h.size(), "point") + " left.", false);
         if (!h.empty()) select_handle(std::min(ev.deleted, static_cast<int>(h.size()) - 1));
     } else if (ev.moved && ch.active >= 0 && std::size_t(ch.active) < h.size()) {
-        announce(name(ch.active) + " moved to " + spoken_point(h[std::size_t(ch.active)]) + ".", ch.dragging);
+        announce(name(ch.active) + " moved to " + spoken_point(h[std::size_t(ch.active)]) + ".", ch.dragging,
+                 "point " + name(ch.active));
         if (ch.dragging) dragged_handle_ = ch.active;
     }
     // The drag's last word: where the point ended up.
     if (ev.drag_finished && dragged_handle_ >= 0) {
         announcer_.release_held();
         if (std::size_t(dragged_handle_) < h.size())
-            announce(name(dragged_handle_) + " moved to " + spoken_point(h[std::size_t(dragged_handle_)]) + ".", false);
+            announce(name(dragged_handle_) + " moved to " + spoken_point(h[std::size_t(dragged_handle_)]) + ".", false,
+                     "point " + name(dragged_handle_));
         dragged_handle_ = -1;
     }
 }
@@ -322,15 +324,15 @@ std::vector<std::string> App::current_joint_labels() const {
     return labels;
 }
 
-void App::announce(const std::string& what, bool dragging) {
+void App::announce(const std::string& what, bool dragging, const std::string& subject) {
     if (dragging && !announcer_.due(clock_)) {
-        announcer_.hold(what);
+        announcer_.hold(what, subject);
         return;
     }
     std::vector<std::string> labels = current_joint_labels();
     const std::string joints = joint_change_sentence(joint_labels_, labels);
     joint_labels_ = std::move(labels);
-    announcer_.say(joints.empty() ? what : what + " " + joints, clock_);
+    announcer_.say(joints.empty() ? what : what + " " + joints, clock_, subject);
 }
 
 // [SECTION] control changes, announced like point edits
@@ -352,7 +354,7 @@ std::string point_count_change(std::size_t before, std::size_t after) {
 void App::control_operated(const Control& control, std::size_t points_before, bool continuous) {
     announce(control_change_sentence(control, &control == demo_->parameter_control()) +
                  point_count_change(points_before, demo_->handles(overlays_).size()),
-             continuous);
+             continuous, "control " + control.spec.name);
 }
 
 void App::demo_command(const KeyCommand& command) {
@@ -384,8 +386,9 @@ void App::speak_new_notices(const std::vector<std::string>& notices) {
 void App::flush_held_announcement() {
     // A panel slider's last value, once the drag on it ends (a point drag
     // says its own last word in after_canvas_edits).
-    if (announcer_.has_held() && !edits_.dragging && !ImGui::IsAnyItemActive())
-        announce(announcer_.release_held(), false);
+    if (!announcer_.has_held() || edits_.dragging || ImGui::IsAnyItemActive()) return;
+    const std::string subject = announcer_.held_subject();
+    announce(announcer_.release_held(), false, subject);
 }
 
 void App::draw_focus_ring(Canvas& canvas) const {

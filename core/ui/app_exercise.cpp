@@ -76,7 +76,7 @@ void App::guard_exercise_locks() {
         show_notice(notice);
         notices_said_.push_back(notice);  // said now, instead of the edit's words; not again as a notice
         announcer_.release_held();
-        if (!held) announcer_.say(notice, clock_);
+        if (!held) announcer_.replace(notice, clock_);
         return;
     }
     exercise_accepted_ = std::move(now);

@@ -114,6 +114,15 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
   if (controls && hasUsable) {
     const control = await tabUntil(page, frame, usable, `${what}: Tab to a control`);
     const before = controlValues(await moduleModel(frame));
+    // Every text the live region says from now on: a screen reader hears
+    // each, so a later announcement (a point's held move) that replaces the
+    // region's text does not unsay this one.
+    await frame.evaluate(() => {
+      const live = document.getElementById('a11y-live');
+      globalThis.liveSaid = [];
+      new MutationObserver(() => globalThis.liveSaid.push(live.textContent))
+        .observe(live, { childList: true, characterData: true, subtree: true });
+    });
     await operateControl(page, control);
     await waitFrames(frame, 2);
     const after = await moduleModel(frame);
@@ -121,9 +130,9 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
     // The core announces the change with the control's label ("Degree p set to 4.", "Closed curve on.").
     const declared = after.controls.find((c) => control.id === `a11y-control-${c.name}` || control.id.startsWith(`a11y-control-${c.name}-`));
     assert.ok(declared, `${what}: ${control.id} is no declared control`);
-    await frame.waitForFunction((label) => document.getElementById('a11y-live').textContent.toLowerCase().includes(label),
+    await frame.waitForFunction((label) => globalThis.liveSaid.some((t) => t.toLowerCase().includes(label)),
                                 declared.label.toLowerCase(), { timeout: 10000 })
-      .catch(async () => { throw new Error(`${what}: no announcement of ${declared.label}: "${await frame.locator('#a11y-live').textContent()}"`); });
+      .catch(async () => { throw new Error(`${what}: no announcement of ${declared.label}: ${JSON.stringify(await frame.evaluate(() => globalThis.liveSaid))}`); });
   }
   // The rest of the points table is more of the same: from its last cell
   // (focused by script, not by a mouse), Tab leaves the demo.

@@ -178,14 +178,25 @@ TEST_CASE("announcements name the joint whose continuity an edit changed") {
     UiHarness ui("bezier");
     REQUIRE(ui.app().set_control("mode", 1).ok());  // the spline path: its 4th joint type is a corner at P9
     ui.frames(2);
+    // The shape's sentence, not yet taken by a poll, is not lost to the move
+    // that follows: both are said, in order.
     const auto h = ui.app().handle_infos();
     REQUIRE(h.size() == 13);
     // P10 mirrored through P9 from P8 makes the corner's tangents equal: C1.
     REQUIRE(ui.app().move_handle(10, 2.0 * h[9].world - h[8].world).ok());
     ui.frames(1);
     const std::string said = ui.app().take_announcement();
-    CHECK(said.find("P10 moved to (2.40, 2.40).") == 0);
+    CHECK(said.find("Shape") == 0);
+    CHECK(said.find("P10 moved to (2.40, 2.40).") != std::string::npos);
     CHECK(said.find("Joint 3 is now C1") != std::string::npos);
+    // A second move of the same point replaces the first one not yet taken.
+    REQUIRE(ui.app().move_handle(10, h[10].world).ok());
+    ui.frames(1);
+    REQUIRE(ui.app().move_handle(10, 2.0 * h[9].world - h[8].world).ok());
+    ui.frames(1);
+    const std::string again = ui.app().take_announcement();
+    CHECK(again.find("P10 moved to (2.40, 2.40).") == 0);
+    CHECK(again.find("P10 moved to", 1) == std::string::npos);
 }
 
 TEST_CASE("announcements while dragging: at most about two a second, and one when the drag ends") {
