@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "seeded_random.hpp"
+#include "state/limits.hpp"
 
 namespace splinelab::exercise::limits {
 
@@ -44,10 +45,10 @@ inline constexpr int kMaxAttempts = 100;
 // Paths in "editable": one per handle a student may move, at most.
 inline constexpr std::size_t kMaxEditablePaths = 64;
 // A path's index ("points[99999]"): within the state format's point limit.
-inline constexpr std::size_t kMaxPathIndex = 100000;
+inline constexpr std::size_t kMaxPathIndex = state::limits::kMaxPoints;
 // A variable's bounds and step, in absolute value: the state format's
 // coordinate limit, so a value used as a coordinate is always readable.
-inline constexpr double kMaxVariableValue = 1e6;
+inline constexpr double kMaxVariableValue = state::limits::kMaxCoordinate;
 // The values of a stepped variable, (max - min) / step + 1: the draw picks
 // one of them by scaling 53 random bits, which stays uniform far beyond this.
 inline constexpr double kMaxVariableSteps = 1e9;
