@@ -24,6 +24,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(Warnings)
 include(Dependencies)
+include(Catalogs)
 
 add_subdirectory(core)
 if(SPLINELAB_APPS)

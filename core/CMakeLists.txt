@@ -15,25 +15,32 @@ add_library(splinelab_state STATIC ${state_sources})
 add_library(splinelab::state ALIAS splinelab_state)
 target_link_libraries(splinelab_state PUBLIC splinelab_math PRIVATE splinelab_warnings)
 
+# ---- translation: the catalogs' lookup (tr, trn, format) and the active
+# locale; English is the source text, so a missing catalog shows English
+file(GLOB i18n_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/i18n/*.cpp")
+add_library(splinelab_i18n STATIC ${i18n_sources})
+add_library(splinelab::i18n ALIAS splinelab_i18n)
+target_link_libraries(splinelab_i18n PUBLIC splinelab_math PRIVATE splinelab_warnings)
+
 # ---- exercises: the document format, seeded variants, the vocabulary of
 # checks and grading (docs/exercise-format.md); no UI, so the CLI grades with it
 file(GLOB exercise_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/exercise/*.cpp")
 add_library(splinelab_exercise STATIC ${exercise_sources})
 add_library(splinelab::exercise ALIAS splinelab_exercise)
-target_link_libraries(splinelab_exercise PUBLIC splinelab_state PRIVATE splinelab_warnings)
+target_link_libraries(splinelab_exercise PUBLIC splinelab_state splinelab_i18n PRIVATE splinelab_warnings)
 
 # ---- the embedded UI font: DejaVu Sans from fonts-dejavu-core, subset to the
 # glyphs the UI can draw: the blocks in ui/font_glyphs.txt (for text that
 # comes from a scene file) and every character written in the core's sources
-# and the two shells (labels, formulas, messages), so a new label never shows
-# a missing glyph.
+# and the two shells (labels, formulas, messages) and the shipped exercises'
+# texts, so a new label never shows a missing glyph.
 set(font_source "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
 set(font_subset "${CMAKE_CURRENT_BINARY_DIR}/DejaVuSans-subset.ttf")
 set(font_cpp "${CMAKE_CURRENT_BINARY_DIR}/embedded_font.cpp")
 find_program(PYFTSUBSET pyftsubset REQUIRED)
 file(GLOB_RECURSE font_text_sources CONFIGURE_DEPENDS
   "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp"
-  "${PROJECT_SOURCE_DIR}/native/*.cpp" "${PROJECT_SOURCE_DIR}/web/*.cpp")
+  "${PROJECT_SOURCE_DIR}/native/*.cpp" "${PROJECT_SOURCE_DIR}/web/*.cpp" "${PROJECT_SOURCE_DIR}/exercises/*.json")
 list(TRANSFORM font_text_sources PREPEND "--text-file=" OUTPUT_VARIABLE font_text_args)
 add_custom_command(OUTPUT "${font_subset}"
   COMMAND "${PYFTSUBSET}" "${font_source}" --output-file=${font_subset}
@@ -63,9 +70,9 @@ file(GLOB demo_part_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/de
 file(GLOB demo_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/demos/*_demo.cpp")
 list(REMOVE_ITEM demo_part_sources ${demo_sources})
 add_library(splinelab_ui_shell OBJECT ${shell_sources} "${font_cpp}")
-target_link_libraries(splinelab_ui_shell PUBLIC splinelab_exercise splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+target_link_libraries(splinelab_ui_shell PUBLIC splinelab_exercise splinelab_state splinelab_i18n splinelab_imgui PRIVATE splinelab_warnings)
 add_library(splinelab_demo_parts STATIC ${demo_part_sources})
-target_link_libraries(splinelab_demo_parts PUBLIC splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+target_link_libraries(splinelab_demo_parts PUBLIC splinelab_state splinelab_i18n splinelab_imgui PRIVATE splinelab_warnings)
 add_library(splinelab_ui INTERFACE)
 add_library(splinelab::ui ALIAS splinelab_ui)
 target_sources(splinelab_ui INTERFACE $<TARGET_OBJECTS:splinelab_ui_shell>)
@@ -75,7 +82,7 @@ foreach(source ${demo_sources})
   string(REGEX REPLACE "_demo$" "" name "${name}")
   add_library(splinelab_demo_${name} OBJECT "${source}")
   # A demo registers its scene's exercise support beside itself (exercise/scene_support.hpp).
-  target_link_libraries(splinelab_demo_${name} PUBLIC splinelab_exercise splinelab_state splinelab_imgui PRIVATE splinelab_warnings)
+  target_link_libraries(splinelab_demo_${name} PUBLIC splinelab_exercise splinelab_state splinelab_i18n splinelab_imgui PRIVATE splinelab_warnings)
   # The registry records which page module holds the demo (DemoInfo::module).
   target_compile_definitions(splinelab_demo_${name} PRIVATE SPLINELAB_DEMO_MODULE="${name}")
   target_sources(splinelab_ui INTERFACE $<TARGET_OBJECTS:splinelab_demo_${name}>)

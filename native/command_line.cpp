@@ -5,20 +5,22 @@
 
 namespace splinelab::native {
 
+// i18n: not shown (the terminal, like the CLI, stays English)
 const char* usage() {
-    return "usage: splinelab-app [--demo ID] [--scale 1..3] [--theme light|dark] [--embed]\n"
+    return "usage: splinelab-app [--demo ID] [--scale 1..3] [--theme light|dark] [--embed] [--lang CODE]\n"
            "                     [--state FILE.json] [--exercise FILE.json [--seed N]]\n"
            "                     [--size WxH] [--select POINT]\n"
            "                     [--screenshot OUT.png [--frames N]] [--hear OUT.wav] [--list-demos]\n";
 }
 
+// Its errors go to the terminal with the usage, in English like the CLI.  i18n: not shown
 CommandLine parse_command_line(int argc, char** argv) {
     CommandLine cl;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
         const auto value = [&](const char* name) -> std::string {
             if (i + 1 >= argc) {
-                cl.error = std::string(name) + " needs a value";
+                cl.error = std::string(name) + " needs a value";  // i18n: not shown
                 return {};
             }
             return argv[++i];
@@ -33,6 +35,7 @@ CommandLine parse_command_line(int argc, char** argv) {
         else if (arg == "--state") cl.state_file = value("--state");
         else if (arg == "--exercise") cl.exercise_file = value("--exercise");
         else if (arg == "--seed") cl.seed = value("--seed");
+        else if (arg == "--lang") cl.lang = value("--lang");
         else if (arg == "--screenshot") cl.screenshot = value("--screenshot");
         else if (arg == "--hear") cl.hear = value("--hear");
         else if (arg == "--frames") cl.frames = std::atoi(value("--frames").c_str());
@@ -40,12 +43,12 @@ CommandLine parse_command_line(int argc, char** argv) {
             const std::string s = value("--size");
             if (std::sscanf(s.c_str(), "%dx%d", &cl.width, &cl.height) != 2 || cl.width < 64 || cl.height < 64 ||
                 cl.width > 8192 || cl.height > 8192)
-                cl.error = "--size must be WxH between 64 and 8192, got \"" + s + "\"";
-        } else cl.error = "unknown argument \"" + arg + "\"";
+                cl.error = "--size must be WxH between 64 and 8192, got \"" + s + "\"";  // i18n: not shown
+        } else cl.error = "unknown argument \"" + arg + "\"";  // i18n: not shown
         if (!cl.error.empty()) break;
     }
-    if (cl.frames < 1 || cl.frames > 1000) cl.error = "--frames must be 1..1000";
-    if (!cl.seed.empty() && cl.exercise_file.empty() && cl.error.empty()) cl.error = "--seed needs --exercise";
+    if (cl.frames < 1 || cl.frames > 1000) cl.error = "--frames must be 1..1000";  // i18n: not shown
+    if (!cl.seed.empty() && cl.exercise_file.empty() && cl.error.empty()) cl.error = "--seed needs --exercise";  // i18n: not shown
     return cl;
 }
 

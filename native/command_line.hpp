@@ -14,6 +14,7 @@ struct CommandLine {
     std::string state_file;            // --state FILE (read and passed on as state=...)
     std::string exercise_file;         // --exercise FILE: opened as an exercise (App::open_exercise)
     std::string seed;                  // --seed N or text: the exercise's variant
+    std::string lang;                  // --lang CODE: the UI's language (else the environment's)
     std::string screenshot;            // --screenshot out.png
     std::string hear;                  // --hear out.wav: the audio trace ("y" key) as a file, no window
     int width = 1280, height = 800;    // --size WxH

@@ -14,8 +14,10 @@
 
 #include "audio_out.hpp"
 #include "command_line.hpp"
+#include "locale_files.hpp"
 #include "png_writer.hpp"
 #include "wav_writer.hpp"
+#include "i18n/translate.hpp"
 #include "ui/app.hpp"
 
 namespace {
@@ -33,19 +35,20 @@ void serve_requests(splinelab::ui::App& app, SDL_Window* window, float pixel_rat
     using namespace splinelab;
     ui::PlatformRequests r = app.take_requests();
     for (const auto& f : r.files)
-        app.show_notice(write_file(f.filename, f.bytes) ? "Saved " + f.filename : "Could not write " + f.filename);
+        app.show_notice(i18n::format(write_file(f.filename, f.bytes) ? i18n::tr("Saved {file}") : i18n::tr("Could not write {file}"),
+                                     {{"file", f.filename}}));
     if (r.toggle_fullscreen) {
         const bool full = (SDL_GetWindowFlags(window) & SDL_WINDOW_FULLSCREEN_DESKTOP) != 0;
         SDL_SetWindowFullscreen(window, full ? 0 : SDL_WINDOW_FULLSCREEN_DESKTOP);
     }
     if (const std::string failed = audio.play(r.audio); !failed.empty()) app.show_notice(failed);
-    if (r.import_state) app.show_notice("Drop a state .json file onto the window to import it.");
-    if (r.import_exercise) app.show_notice("Drop an exercise .json file onto the window to open it.");
+    if (r.import_state) app.show_notice(i18n::tr("Drop a state .json file onto the window to import it."));
+    if (r.import_exercise) app.show_notice(i18n::tr("Drop an exercise .json file onto the window to open it."));
     if (r.capture_png) {
         const bool ok = native::write_framebuffer_region_png(
             r.png_filename, int(r.canvas_x * pixel_ratio), int(r.canvas_y * pixel_ratio), int(r.canvas_w * pixel_ratio),
             int(r.canvas_h * pixel_ratio), framebuffer_height);
-        app.show_notice(ok ? "Saved " + r.png_filename : "Could not write " + r.png_filename);
+        app.show_notice(i18n::format(ok ? i18n::tr("Saved {file}") : i18n::tr("Could not write {file}"), {{"file", r.png_filename}}));
     }
 }
 
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_MINOR_VERSION, 2);
     SDL_GL_SetAttribute(SDL_GL_CONTEXT_FLAGS, SDL_GL_CONTEXT_FORWARD_COMPATIBLE_FLAG);
     SDL_GL_SetAttribute(SDL_GL_DOUBLEBUFFER, 1);
+    // The product's name, in every language.  i18n: not shown
     SDL_Window* window = SDL_CreateWindow("Spline Lab", SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, cl.width,
                                           cl.height, SDL_WINDOW_OPENGL | SDL_WINDOW_RESIZABLE | SDL_WINDOW_ALLOW_HIGHDPI);
     SDL_GLContext gl = window ? SDL_GL_CreateContext(window) : nullptr;
@@ -138,6 +142,11 @@ int main(int argc, char** argv) {
     ImGui_ImplOpenGL3_Init("#version 150");
     {
         ui::App app(options);
+        const std::string folder = native::locale_folder();
+        if (Result<void> lang = native::load_locale(app, native::chosen_locale(cl.lang, folder), folder); !lang) {
+            std::fprintf(stderr, "splinelab-app: %s\n", lang.error().c_str());  // i18n: not shown
+            if (!cl.lang.empty()) return 2;
+        }
         if (!exercise.empty())
             if (Result<void> opened = app.open_exercise(exercise, ui::seed_from_option(cl.seed)); !opened) {
                 std::fprintf(stderr, "splinelab-app: %s: %s\n", cl.exercise_file.c_str(), opened.error().c_str());

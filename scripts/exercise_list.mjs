@@ -71,7 +71,8 @@ export function readExercises(dir, demoIds) {
     });
   }
   const rest = [...byId.values()].filter((d) => !inSet.has(d.id));
-  if (rest.length) sets.push({ id: 'more', title: sets.length ? 'More exercises' : 'Exercises', description: '', exercises: rest });
+  // `page`: the title is the page's own text (translated as such), not an exercise set's.
+  if (rest.length) sets.push({ id: 'more', title: sets.length ? 'More exercises' : 'Exercises', description: '', exercises: rest, page: true });
   return { sets, exercises: [...byId.values()], dir };
 }
 
@@ -108,13 +109,19 @@ function promptHtml(doc, escapeHtml, katex) {
 function variedNote(doc, escapeHtml) {
   const names = (Array.isArray(doc.vary) ? doc.vary : []).map((v) => v && v.name).filter((n) => typeof n === 'string');
   if (!names.length) return '';
-  return `        <p class="varied">Each student gets their own ${names.map((n) => `<var>⟨${escapeHtml(n)}⟩</var>`).join(', ')}.</p>\n`;
+  return `        <p class="varied" data-i18n="Each student gets their own {names}."><span data-i18n-part="names">` +
+    `${names.map((n) => `<var>⟨${escapeHtml(n)}⟩</var>`).join(', ')}</span>.</p>\n`;
 }
 
 // The <ul> entries of exercises.html, one <section> per set, grouped by topic
 // (the demo's title where an exercise names none). `demos` are the registry's.
+// Texts are marked for the page's translation (web/site/i18n.js): the page's
+// own with data-i18n, the exercises' with the context "exercise" (their
+// catalog entries, scripts/i18n/extract_exercises.mjs), the demos' titles as
+// the C++ catalog has them. Prompts with math stay as written.
 export function exerciseSections(list, demos, escapeHtml, katex) {
-  if (!list.sets.length) return '  <p>No exercises are shipped with this build.</p>';
+  if (!list.sets.length) return '  <p data-i18n>No exercises are shipped with this build.</p>';
+  const ex = (text) => `data-i18n="${escapeHtml(text)}" data-i18n-ctx="exercise"`;
   const titleOf = (id) => demos.find((d) => d.id === id).title;
   return list.sets.map((set) => {
     const topics = new Map();
@@ -123,7 +130,8 @@ export function exerciseSections(list, demos, escapeHtml, katex) {
       if (!topics.has(topic)) topics.set(topic, []);
       topics.get(topic).push(d);
     }
-    const groups = [...topics].map(([topic, docs]) => `    <h3>${escapeHtml(topic)}</h3>\n    <ul class="exercise-list">\n` +
+    const topicMark = (topic, docs) => (docs[0].topic ? ex(topic) : `data-i18n="${escapeHtml(topic)}"`);
+    const groups = [...topics].map(([topic, docs]) => `    <h3 ${topicMark(topic, docs)}>${escapeHtml(topic)}</h3>\n    <ul class="exercise-list">\n` +
       docs.map((d) => {
         const page = `${d.demo}.html`;
         const embed = `${page}?embed=1&exercise=${d.id}`;
@@ -132,15 +140,17 @@ export function exerciseSections(list, demos, escapeHtml, katex) {
         // relative address that web/site/exercise-list.js makes absolute.
         const snippet = `<iframe src="${escapeHtml(embed)}" width="800" height="500" style="border:0" allow="fullscreen" title="${escapeHtml(title)}"></iframe>`;
         // The demo is named where the topic does not say it already.
-        const demoName = topic === titleOf(d.demo) ? '' : ` <span class="demo-name">(${escapeHtml(titleOf(d.demo))})</span>`;
-        return `      <li id="exercise-${escapeHtml(d.id)}"><a href="${escapeHtml(`${page}?exercise=${d.id}`)}">${escapeHtml(d.title)}</a>` +
+        const demoName = topic === titleOf(d.demo) ? ''
+          : ` <span class="demo-name" data-i18n="({title})" data-i18n-args="${escapeHtml(JSON.stringify({ title: { tr: titleOf(d.demo) } }))}">(${escapeHtml(titleOf(d.demo))})</span>`;
+        return `      <li id="exercise-${escapeHtml(d.id)}"><a href="${escapeHtml(`${page}?exercise=${d.id}`)}" ${ex(d.title)}>${escapeHtml(d.title)}</a>` +
           `${demoName}\n        <p>${promptHtml(d, escapeHtml, katex)}</p>\n${variedNote(d, escapeHtml)}` +
-          `        <details><summary>Embed in a course page</summary><label>The embed snippet ` +
+          `        <details><summary data-i18n>Embed in a course page</summary><label><span data-i18n>The embed snippet</span> ` +
           `<textarea rows="3" readonly data-embed="${escapeHtml(embed)}" data-title="${escapeHtml(title)}">` +
           `${escapeHtml(snippet)}</textarea></label></details></li>`;
       }).join('\n') + '\n    </ul>').join('\n');
-    const about = set.description ? `    <p>${escapeHtml(set.description)}</p>\n` : '';
+    const about = set.description ? `    <p ${ex(set.description)}>${escapeHtml(set.description)}</p>\n` : '';
+    const titleMark = set.page ? `data-i18n="${escapeHtml(set.title)}"` : ex(set.title);
     return `  <section id="set-${escapeHtml(set.id)}" aria-labelledby="set-${escapeHtml(set.id)}-title">\n` +
-      `    <h2 id="set-${escapeHtml(set.id)}-title">${escapeHtml(set.title)}</h2>\n${about}${groups}\n  </section>`;
+      `    <h2 id="set-${escapeHtml(set.id)}-title" ${titleMark}>${escapeHtml(set.title)}</h2>\n${about}${groups}\n  </section>`;
   }).join('\n');
 }

@@ -7,7 +7,15 @@
 // copied to exercises/ beside the pages and listed in exercises.html.
 //   node --no-experimental-fetch scripts/make_site.mjs --modules build/wasm/web \
 //        --site-data build/wasm/web/splinelab_site_data.js --templates web/site --out build/wasm/site \
-//        [--exercises exercises]
+//        [--exercises exercises] [--locales build/wasm/locale]
+// With --locales (the catalogs' build folder, cmake/Catalogs.cmake: <locale>.json,
+// locales.json, fonts/<locale>.ttf) the catalogs are copied to i18n/ and the
+// fonts to fonts/ beside the pages; without it, an i18n/locales.json already
+// in --out is used. Each online page carries the list of locales for its
+// language switch (web/site/i18n.js), so an English visit fetches nothing more.
+// The pages stay English HTML: every text to translate is marked with
+// data-i18n (scripts/i18n/extract_site.mjs collects them), and i18n.js
+// translates them in the browser from the same catalog the module reads.
 import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -27,6 +35,7 @@ const templates = arg('--templates');
 const out = arg('--out');
 const exerciseDir = process.argv.includes('--exercises') ? arg('--exercises')
   : path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', 'exercises');
+const localeDir = process.argv.includes('--locales') ? arg('--locales') : null;
 
 const escapeHtml = (s) => String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
 const fill = (template, values) => template.replace(/\{\{(\w+)\}\}/g, (_, k) => {
@@ -45,6 +54,25 @@ const moduleFiles = (d) => {
 };
 
 fs.mkdirSync(path.join(out, 'offline'), { recursive: true });
+// ---- the locales: the catalogs and fonts beside the pages, and their list in each page.
+if (localeDir) {
+  fs.mkdirSync(path.join(out, 'i18n'), { recursive: true });
+  for (const f of fs.readdirSync(localeDir).filter((n) => n.endsWith('.json')))
+    fs.copyFileSync(path.join(localeDir, f), path.join(out, 'i18n', f));
+  const fonts = path.join(localeDir, 'fonts');
+  if (fs.existsSync(fonts)) {
+    fs.mkdirSync(path.join(out, 'fonts'), { recursive: true });
+    for (const f of fs.readdirSync(fonts).filter((n) => n.endsWith('.ttf'))) fs.copyFileSync(path.join(fonts, f), path.join(out, 'fonts', f));
+  }
+}
+const localesFile = path.join(out, 'i18n', 'locales.json');
+const localeList = fs.existsSync(localesFile) ? JSON.parse(fs.readFileSync(localesFile, 'utf8')) : [];
+if (!Array.isArray(localeList)) throw new Error(`${localesFile} must be an array of locales`);
+// Whether a locale has a font of its own (its glyphs beyond the UI font's),
+// so that the page fetches none that is not there.
+const withFonts = localeList.map((l) => ('font' in l ? l : { ...l, font: fs.existsSync(path.join(out, 'fonts', `${l.locale}.ttf`)) }));
+const localesBlock = localeList.length > 1
+  ? `<script type="application/json" id="splinelab-locales">${JSON.stringify(withFonts).replace(/</g, '\\u003c')}</script>\n` : '';
 const pageTemplate = fs.readFileSync(path.join(templates, 'demo.html'), 'utf8');
 // The explanation is the demo's own text (the same as its in-app panel);
 // formulas are LaTeX rendered to MathML now, so pages need no math library.
@@ -58,22 +86,24 @@ const formulas = (list) => (list || []).length === 0 ? '' : '    <div class="for
 // pages, the module fetched early (preload) and compiled while it streams in,
 // scripts deferred so nothing blocks the first paint. Offline: one file with
 // everything inside, and a CSP that allows only what the file itself carries.
-const pageScripts = ['url-state.js', 'embed-bridge.js', 'share-panel.js', 'exercise-page.js', 'exercise-bar.js', 'a11y-exercise.js',
+const pageScripts = ['i18n.js', 'url-state.js', 'embed-bridge.js', 'share-panel.js', 'exercise-page.js', 'exercise-bar.js', 'a11y-exercise.js',
   'a11y-mirror.js', 'splinelab-page.js'];
 const read = (dir, f) => fs.readFileSync(path.join(dir, f), 'utf8');
-const shareLinks = '  <label>Link to this scene <input id="share-link" type="text" readonly></label>\n' +
-  '  <button type="button" data-copy="#share-link">Copy</button>\n' +
-  '  <label>Embed in a course page <textarea id="share-iframe" rows="3" readonly></textarea></label>\n' +
-  '  <button type="button" data-copy="#share-iframe">Copy</button>\n';
+const shareLinks = '  <label><span data-i18n>Link to this scene</span> <input id="share-link" type="text" readonly></label>\n' +
+  '  <button type="button" data-copy="#share-link" data-i18n>Copy</button>\n' +
+  '  <label><span data-i18n>Embed in a course page</span> <textarea id="share-iframe" rows="3" readonly></textarea></label>\n' +
+  '  <button type="button" data-copy="#share-iframe" data-i18n>Copy</button>\n';
+// A text of the C++ catalog (a demo's title) as a data-i18n-args value.
+const trArgs = (values) => escapeHtml(JSON.stringify(Object.fromEntries(Object.entries(values).map(([k, v]) => [k, { tr: v }]))));
 const online = (d) => ({
   csp: "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self'; img-src 'self' data: blob:; " +
        "connect-src 'self'; base-uri 'none'; form-action 'none'",
   head_assets: `<link rel="preload" href="${moduleFiles(d).wasm}" as="fetch" type="application/wasm" crossorigin>\n` +
-               `<link rel="preload" href="${moduleFiles(d).js}" as="script">\n<link rel="stylesheet" href="style.css">`,
+               `<link rel="preload" href="${moduleFiles(d).js}" as="script">\n<link rel="stylesheet" href="style.css">\n${localesBlock}`.trimEnd(),
   share_links: shareLinks,
   // The pages beside this one, where a scene saved on another page opens (web/site/splinelab-page.js).
   site_demos: demos.map((other) => escapeHtml(other.id)).join(' '),
-  offline_link: `<a class="offline-link" href="offline/${escapeHtml(d.id)}.html" download="spline-lab-${escapeHtml(d.id)}.html">Download for offline use</a>`,
+  offline_link: `<a class="offline-link" href="offline/${escapeHtml(d.id)}.html" download="spline-lab-${escapeHtml(d.id)}.html" data-i18n>Download for offline use</a>`,
   body_scripts: [moduleFiles(d).js, ...pageScripts].map((f) => `<script src="${f}" defer></script>`).join('\n'),
 });
 const sha256 = (text) => "'sha256-" + crypto.createHash('sha256').update(text, 'utf8').digest('base64') + "'";
@@ -84,8 +114,8 @@ const inlineSafe = (text) => {
 };
 const offlineStyle = inlineSafe(read(templates, 'style.css'));
 const offline = (d) => {
-  const scripts = [read(moduleDir, moduleFiles(d).js), read(templates, 'offline-module.js'),
-    ...pageScripts.map((f) => read(templates, f))].map(inlineSafe);
+  const scripts = [read(moduleDir, moduleFiles(d).js), read(templates, 'i18n.js'), read(templates, 'offline-module.js'),
+    ...pageScripts.filter((f) => f !== 'i18n.js').map((f) => read(templates, f))].map(inlineSafe);
   const wasmPacked = zlib.gzipSync(fs.readFileSync(path.join(moduleDir, moduleFiles(d).wasm)), { level: 9 }).toString('base64');
   return {
     csp: `default-src 'none'; script-src ${scripts.map(sha256).join(' ')} 'wasm-unsafe-eval'; ` +
@@ -99,7 +129,8 @@ const offline = (d) => {
   };
 };
 for (const d of demos) {
-  const values = { id: escapeHtml(d.id), title: escapeHtml(d.title), explanation: paragraphs(d.explanation), formulas: formulas(d.formulas) };
+  const values = { id: escapeHtml(d.id), title: escapeHtml(d.title), title_args: trArgs({ title: d.title }),
+    explanation: paragraphs(d.explanation), explanation_text: escapeHtml(String(d.explanation || '').trim()), formulas: formulas(d.formulas) };
   fs.writeFileSync(path.join(out, `${d.id}.html`), fill(pageTemplate, { ...values, ...online(d) }));
   fs.writeFileSync(path.join(out, 'offline', `${d.id}.html`), fill(pageTemplate, { ...values, ...offline(d) }));
 }
@@ -118,13 +149,14 @@ const thumb = (d, inline) => inline
   : `thumbs/${escapeHtml(d.id)}.svg`;
 const cards = (inline) => demos.map((d) =>
   `    <li><a href="${escapeHtml(d.id)}.html"><img src="${thumb(d, inline)}" alt="" width="480" height="300" loading="lazy">` +
-  `<h2>${escapeHtml(d.title)}</h2><p>${escapeHtml(d.summary)}</p></a></li>`).join('\n');
+  `<h2 data-i18n="${escapeHtml(d.title)}">${escapeHtml(d.title)}</h2><p data-i18n="${escapeHtml(d.summary)}">${escapeHtml(d.summary)}</p></a></li>`).join('\n');
 const archiveName = 'spline-lab-offline.zip';
 const offlineIndex = fill(galleryTemplate, {
   csp: `default-src 'none'; style-src ${sha256(offlineStyle)}; img-src data:; base-uri 'none'; form-action 'none'`,
   head_assets: `<style>${offlineStyle}</style>`,
   offline_note: '  <p class="lead">Offline copies: each page is one file that runs from disk, without a network.</p>',
   cards: cards(true),
+  body_scripts: '',
 });
 fs.writeFileSync(path.join(out, 'offline', 'index.html'), offlineIndex);
 // One archive of every offline page, for a course's file area (fflate from npm).
@@ -138,19 +170,25 @@ const exerciseList = readExercises(exerciseDir, demos.map((d) => d.id));
 copyExercises(exerciseList, out);
 fs.writeFileSync(path.join(out, 'exercises.html'), fill(fs.readFileSync(path.join(templates, 'exercises.html'), 'utf8'), {
   csp: "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'",
-  head_assets: '<link rel="stylesheet" href="style.css">',
+  head_assets: `<link rel="stylesheet" href="style.css">\n${localesBlock}`.trimEnd(),
   sets: exerciseSections(exerciseList, demos, escapeHtml, katex),
-  body_scripts: ['share-panel.js', 'exercise-list.js'].map((f) => `<script src="${f}" defer></script>`).join('\n'),
+  body_scripts: ['i18n.js', 'share-panel.js', 'exercise-list.js'].map((f) => `<script src="${f}" defer></script>`).join('\n'),
 }));
 const exerciseCount = exerciseList.exercises.length;
 fs.writeFileSync(path.join(out, 'index.html'), fill(galleryTemplate, {
   csp: "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' data:; base-uri 'none'; form-action 'none'",
-  head_assets: '<link rel="stylesheet" href="style.css">',
-  offline_note: `  <p class="exercises-link"><a href="exercises.html">Exercises</a>: ${exerciseCount} task${exerciseCount === 1 ? '' : 's'} ` +
+  head_assets: `<link rel="stylesheet" href="style.css">\n${localesBlock}`.trimEnd(),
+  // Sentences with a link inside: the link is a part the translation places ({link}).
+  offline_note: `  <p class="exercises-link" data-i18n="{link}: {count} task that the demos check, with feedback and a score for a course site" ` +
+                `data-i18n-plural="{link}: {count} tasks that the demos check, with feedback and a score for a course site" data-i18n-n="${exerciseCount}">` +
+                `<a href="exercises.html" data-i18n-part="link" data-i18n>Exercises</a>: ${exerciseCount} task${exerciseCount === 1 ? '' : 's'} ` +
                 'that the demos check, with feedback and a score for a course site</p>\n' +
-                `  <p class="offline-all"><a href="${archiveName}" download>Download every demo for offline use</a> ` +
+                `  <p class="offline-all" data-i18n="{link} (zip, {size} MB: one HTML file per demo that runs from disk, without a network)" ` +
+                `data-i18n-args="${escapeHtml(JSON.stringify({ size: (archive.length / 1048576).toFixed(1) }))}">` +
+                `<a href="${archiveName}" download data-i18n-part="link" data-i18n>Download every demo for offline use</a> ` +
                 `(zip, ${(archive.length / 1048576).toFixed(1)} MB: one HTML file per demo that runs from disk, without a network)</p>`,
   cards: cards(false),
+  body_scripts: '<script src="i18n.js" defer></script>',
 }));
 
 for (const f of ['style.css', 'exercise-list.js', ...pageScripts]) fs.copyFileSync(path.join(templates, f), path.join(out, f));

@@ -1,7 +1,7 @@
 # ---- doctest unit tests: the same sources, natively and as wasm under node
 file(GLOB unit_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp")
 add_executable(splinelab_unit_tests ${unit_sources})
-target_link_libraries(splinelab_unit_tests PRIVATE splinelab_exercise splinelab_state splinelab_warnings)
+target_link_libraries(splinelab_unit_tests PRIVATE splinelab_exercise splinelab_state splinelab_i18n splinelab_warnings)
 target_compile_definitions(splinelab_unit_tests PRIVATE
   SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md"
   SPLINELAB_LIMITS_HEADER="${PROJECT_SOURCE_DIR}/core/state/limits.hpp"
@@ -60,7 +60,10 @@ if(NOT EMSCRIPTEN)
               --site "${SPLINELAB_WASM_BUILD_DIR}/site" --out "${CMAKE_BINARY_DIR}/screenshots/exercises")
     add_test(NAME browser-scorm
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/scorm.mjs" --site "${SPLINELAB_WASM_BUILD_DIR}/site")
+    add_test(NAME browser-i18n
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/i18n.mjs" --site "${SPLINELAB_WASM_BUILD_DIR}/site")
     set_tests_properties(browser-exercises browser-scorm PROPERTIES TIMEOUT 900)
+    set_tests_properties(browser-i18n PROPERTIES TIMEOUT 1500)
     set_tests_properties(browser PROPERTIES TIMEOUT 1500)
     set_tests_properties(browser-monkey PROPERTIES TIMEOUT 1200)
     set_tests_properties(web-budgets PROPERTIES TIMEOUT 300)
@@ -98,7 +101,9 @@ if(NOT EMSCRIPTEN)
     SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md"
     SPLINELAB_ACCESSIBILITY_DOC="${PROJECT_SOURCE_DIR}/docs/accessibility.md"
     SPLINELAB_UI_SOURCE_DIR="${PROJECT_SOURCE_DIR}/core/ui"
-    SPLINELAB_UI_EXERCISES_DIR="${PROJECT_SOURCE_DIR}/exercises")
+    SPLINELAB_UI_EXERCISES_DIR="${PROJECT_SOURCE_DIR}/exercises"
+    SPLINELAB_LOCALE_DIR="${SPLINELAB_LOCALE_DIR}")
+  add_dependencies(splinelab_ui_tests catalogs)
   add_test(NAME ui-headless COMMAND splinelab_ui_tests)
 endif()
 
@@ -126,6 +131,10 @@ if(NOT EMSCRIPTEN)
   endif()
   add_test(NAME static-server COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/static_server.mjs")
   add_test(NAME scorm-runtime COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/scorm_runtime.mjs")
+  # The catalogs: current with the sources, no literal outside them, every
+  # locale complete with its placeholders (scripts/i18n/check_catalogs.mjs).
+  add_test(NAME i18n-catalogs COMMAND "${NODE}" "${PROJECT_SOURCE_DIR}/scripts/i18n/check_catalogs.mjs")
+  add_test(NAME i18n-scripts COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/i18n/scripts_test.mjs")
   add_test(NAME fuzz-url-state
     COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/url_state_property.mjs"
             "${PROJECT_SOURCE_DIR}/docs/state-format.md" --runs 200000 --seconds ${SPLINELAB_FUZZ_SECONDS})

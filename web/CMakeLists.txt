@@ -4,7 +4,7 @@
 # first visit at most 450 KiB gzip, the module 400). Then the static site,
 # generated from the demo registry (scripts/make_site.mjs).
 add_library(splinelab_web_shell OBJECT main.cpp canvas_surface.cpp html5_input.cpp webgl2_renderer.cpp)
-target_link_libraries(splinelab_web_shell PUBLIC splinelab_state splinelab_imgui
+target_link_libraries(splinelab_web_shell PUBLIC splinelab_state splinelab_i18n splinelab_imgui
   PRIVATE splinelab_warnings)
 get_property(demo_modules GLOBAL PROPERTY SPLINELAB_DEMO_MODULES)
 set(demo_module_targets "")
@@ -29,10 +29,11 @@ foreach(name ${demo_modules})
     -sMODULARIZE=1 -sEXPORT_NAME=createSplineLab -sINVOKE_RUN=0 -sEXIT_RUNTIME=0
     -sENVIRONMENT=web -sDYNAMIC_EXECUTION=0
     # No file system: the page reads nothing from files (the font is compiled in,
+    # a locale's catalog and font are copied into the heap: _malloc, _free),
     # scenes come through the page script); emmalloc is the smaller allocator.
     -sFILESYSTEM=0 -sMALLOC=emmalloc
     "-sEXPORTED_RUNTIME_METHODS=['callMain','ccall','UTF8ToString']"
-    "-sEXPORTED_FUNCTIONS=['_main']")
+    "-sEXPORTED_FUNCTIONS=['_main','_malloc','_free']")
   # Emscripten 3.1.6 without the closure compiler keeps every local name of its
   # JS glue; scripts/mangle_js.mjs shortens them with emscripten's own Terser.
   add_custom_command(TARGET ${target} POST_BUILD
@@ -55,11 +56,21 @@ target_link_options(splinelab_site_data PRIVATE
 set(site "${CMAKE_BINARY_DIR}/site")
 file(GLOB site_inputs CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/site/*")
 file(GLOB exercise_inputs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/exercises/*.json")
+# The locales' catalogs and fonts (cmake/Catalogs.cmake) go to i18n/ and
+# fonts/ beside the pages, and their list into each page's language switch.
+set(site_locale_args "")
+set(site_locale_inputs "")
+if(SPLINELAB_LOCALE_DIR)
+  set(site_locale_args --locales "${SPLINELAB_LOCALE_DIR}")
+  set(site_locale_inputs catalogs ${catalog_outputs})
+endif()
 add_custom_command(OUTPUT "${site}/index.html"
   COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
           node --no-experimental-fetch "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
           --modules "${CMAKE_CURRENT_BINARY_DIR}" --site-data "$<TARGET_FILE:splinelab_site_data>" --templates "${CMAKE_CURRENT_SOURCE_DIR}/site" --out "${site}"
+          ${site_locale_args}
   DEPENDS ${web_modules} splinelab_site_data ${site_inputs} ${exercise_inputs} "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
+          "${PROJECT_SOURCE_DIR}/scripts/exercise_list.mjs" ${site_locale_inputs}
   COMMENT "Generating the static site in ${site}")
 # SCORM 1.2 packages of the exercise sets, made from the offline copies (scripts/make_scorm.mjs).
 add_custom_command(OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/scorm.stamp"

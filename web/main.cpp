@@ -13,6 +13,9 @@
 #include <emscripten/html5.h>
 #include <imgui.h>
 
+#include "i18n/catalog.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "ui/accessibility_model.hpp"
 #include "ui/app.hpp"
 #include "ui/draw_fingerprint.hpp"
@@ -25,6 +28,9 @@ namespace {
 
 constexpr const char* kCanvas = "#canvas";
 constexpr const char* kStage = "#stage";  // the canvas fills it (web/site/style.css)
+// What an export answers before main made the app: the page calls none of
+// them before then.
+constexpr const char* kNotStarted = "not started";  // i18n: not shown
 
 struct WebApp {
     std::unique_ptr<splinelab::ui::App> app;
@@ -38,6 +44,10 @@ struct WebApp {
     // again (the canvas keeps showing it), see ui/draw_fingerprint.hpp.
     std::uint64_t shown = 0;
     bool redraw = true;
+    // A language chosen before main created the app (splinelab_set_locale).
+    std::string pending_catalog;
+    std::vector<unsigned char> pending_font;
+    bool locale_pending = false;
 };
 WebApp g;  // the one instance behind emscripten's C main loop and the JS exports
 
@@ -129,13 +139,25 @@ void frame() {
     // the GPU process (web/webgl2_renderer.hpp).
     if (g.frames == 3) {
         const std::string failure = g.renderer.link_failure();
-        if (!failure.empty()) show_page_error(("Spline Lab cannot draw in this browser: " + failure).c_str());
+        if (!failure.empty()) {
+            const std::string text = splinelab::i18n::format(
+                // TRANSLATORS: {reason} is the browser's own (English) message about the failed shader.
+                splinelab::i18n::tr("Spline Lab cannot draw in this browser: {reason}"), {{"reason", failure}});
+            show_page_error(text.c_str());
+        }
     }
 }
 
 std::string& reply_buffer() {
     static std::string buffer;  // valid until the next exported call
     return buffer;
+}
+
+// An export's answer for display: "" when it worked, else the error in the
+// page's language (the host and the page show it as it comes).
+const char* reply_error(const splinelab::Result<void>& result) {
+    reply_buffer() = result ? std::string() : splinelab::i18n::error_text(result.failure());
+    return reply_buffer().c_str();
 }
 
 }  // namespace
@@ -147,8 +169,8 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_get_state() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_set_state(const char* json) {
-    reply_buffer() = g.app ? g.app->set_state_json(json ? json : "").error() : "not started";
-    return reply_buffer().c_str();
+    if (!g.app) return reply_buffer() = kNotStarted, reply_buffer().c_str();
+    return reply_error(g.app->set_state_json(json ? json : ""));
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_handles() {
     reply_buffer() = g.app ? g.app->handles_json() : "[]";
@@ -179,7 +201,7 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_a11y_command(const char* json) {
-    reply_buffer() = g.app ? splinelab::ui::run_accessibility_command(*g.app, json ? json : "") : "not started";
+    reply_buffer() = g.app ? splinelab::ui::run_accessibility_command(*g.app, json ? json : "") : kNotStarted;
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_take_announcement() {
@@ -189,8 +211,8 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_take_announcement() {
 // Exercises (web/site/exercise-page.js): each returns "" or the error message,
 // except the two readers, which return JSON ("null" without an exercise).
 EMSCRIPTEN_KEEPALIVE const char* splinelab_open_exercise(const char* json, const char* seed_text) {
-    reply_buffer() = g.app ? g.app->open_exercise(json ? json : "", splinelab::ui::seed_from_option(seed_text ? seed_text : "")).error() : "not started";
-    return reply_buffer().c_str();
+    if (!g.app) return reply_buffer() = kNotStarted, reply_buffer().c_str();
+    return reply_error(g.app->open_exercise(json ? json : "", splinelab::ui::seed_from_option(seed_text ? seed_text : "")));
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_exercise() {
     reply_buffer() = g.app && g.app->has_exercise() ? g.app->exercise_json() : "null";
@@ -202,12 +224,35 @@ EMSCRIPTEN_KEEPALIVE const char* splinelab_exercise_progress() {
     return reply_buffer().c_str();
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_resume_exercise(const char* json) {
-    reply_buffer() = g.app ? g.app->resume_exercise(json ? json : "").error() : "not started";
-    return reply_buffer().c_str();
+    if (!g.app) return reply_buffer() = kNotStarted, reply_buffer().c_str();
+    return reply_error(g.app->resume_exercise(json ? json : ""));
 }
 EMSCRIPTEN_KEEPALIVE const char* splinelab_exercise_command(const char* json) {
-    reply_buffer() = g.app ? g.app->exercise_command(json ? json : "").error() : "not started";
-    return reply_buffer().c_str();
+    if (!g.app) return reply_buffer() = kNotStarted, reply_buffer().c_str();
+    return reply_error(g.app->exercise_command(json ? json : ""));
+}
+// The page's language (web/site/i18n.js): a catalog as the build makes it
+// ("" for English) and the locale's font, its bytes in the module's heap
+// (none: the built-in font). Returns "" or why the catalog was refused, in
+// which case the language stays as it was.
+EMSCRIPTEN_KEEPALIVE const char* splinelab_set_locale(const char* catalog_json, const unsigned char* font, int font_len) {
+    std::vector<unsigned char> bytes;
+    if (font && font_len > 0) bytes.assign(font, font + font_len);
+    if (!g.app) {
+        // Before main (the page fetched the catalog while the module loaded):
+        // checked now, applied by main before the first frame and notice.
+        const std::string json = catalog_json ? catalog_json : "";
+        if (!json.empty()) {
+            const splinelab::Result<splinelab::i18n::Catalog> catalog = splinelab::i18n::Catalog::parse(json);
+            if (!catalog) return reply_error(catalog.failure());
+        }
+        g.pending_catalog = json;
+        g.pending_font = std::move(bytes);
+        g.locale_pending = true;
+        reply_buffer().clear();
+        return reply_buffer().c_str();
+    }
+    return reply_error(g.app->set_locale(catalog_json ? catalog_json : "", std::move(bytes)));
 }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_state_revision() { return g.app ? g.app->state_revision() : 0; }
 EMSCRIPTEN_KEEPALIVE unsigned splinelab_mirror_revision() { return g.app ? g.app->mirror_revision() : 0; }
@@ -225,14 +270,22 @@ int main(int argc, char** argv) {
     const ui::AppOptions options = ui::parse_app_options(pairs, warnings);
 
     if (!web::create_webgl2_context(kCanvas)) {
-        show_page_error("This browser could not create a WebGL 2 context, which Spline Lab needs to draw.");
+        show_page_error(i18n::tr("This browser could not create a WebGL 2 context, which Spline Lab needs to draw."));
         return 1;
     }
     ImGui::CreateContext();
     web::html5_input_init(kCanvas);
     g.renderer.init();
     g.app = std::make_unique<ui::App>(options);
-    for (const auto& w : warnings) g.app->show_notice("Link option ignored: " + w);
+    if (g.locale_pending) {
+        // Checked when it came, so it cannot fail here.
+        (void)g.app->set_locale(g.pending_catalog, std::move(g.pending_font));
+        g.pending_catalog.clear();
+        g.locale_pending = false;
+    }
+    for (const auto& w : warnings)
+        // TRANSLATORS: {warning} says which option of the page's address was not understood.
+        g.app->show_notice(i18n::format(i18n::tr("Link option ignored: {warning}"), {{"warning", w}}));
     emscripten_set_main_loop(frame, 0, false);
     return 0;
 }

@@ -6,6 +6,8 @@
 #include <GLES3/gl3.h>
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::web {
 namespace {
 
@@ -65,7 +67,7 @@ void WebGL2Renderer::init() {
     ImGui::GetIO().BackendRendererName = "splinelab_webgl2";
     // 32-bit indices (core/ui/config/splinelab_imconfig.h): WebGL 2 has no
     // base-vertex draw, so ImGui must not split a list with vertex offsets.
-    static_assert(sizeof(ImDrawIdx) == 4, "the draw call below passes GL_UNSIGNED_INT");
+    static_assert(sizeof(ImDrawIdx) == 4, "the draw call below passes GL_UNSIGNED_INT");  // i18n: not shown
     vertex_shader_ = compile(GL_VERTEX_SHADER, kVertexShader);
     fragment_shader_ = compile(GL_FRAGMENT_SHADER, kFragmentShader);
     program_ = glCreateProgram();
@@ -163,8 +165,9 @@ std::string WebGL2Renderer::link_failure() const {
     glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &length);
     std::string log(length > 0 ? std::size_t(length) : 0, '\0');
     if (length > 0) glGetProgramInfoLog(program_, length, nullptr, log.data());
-    return "the drawing program did not link: " + std::string(log.c_str()) + shader_log(vertex_shader_) +
-           shader_log(fragment_shader_);
+    // TRANSLATORS: {log} is the browser's own (English) report of the shaders' errors.
+    return i18n::format(i18n::tr("the drawing program did not link: {log}"),
+                        {{"log", std::string(log.c_str()) + shader_log(vertex_shader_) + shader_log(fragment_shader_)}});
 }
 
 }  // namespace splinelab::web

@@ -8,8 +8,6 @@
 namespace splinelab::exercise::checks {
 namespace {
 
-std::string quoted(const std::string& field) { return "\"" + field + "\""; }
-
 // Rounding of what was measured must not fail a goal set exactly at the
 // boundary ("at least 0.9" of an area measured 0.8999999999999999).
 double slack(double value) { return 1e-12 * std::max(1.0, std::abs(value)); }
@@ -25,7 +23,7 @@ Result<void> allow_fields(const Json& c, const std::vector<std::string>& fields)
 }
 
 Result<double> required_number(const Json& c, const char* field, double lo, double hi) {
-    if (!c.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
+    if (!c.contains(field)) return make_error(ErrorCode::invalid, field, N_("missing field \"{field}\""), {{"field", field}});
     return state::read_number(c, field, 0.0, lo, hi);
 }
 
@@ -34,25 +32,24 @@ Result<double> optional_number(const Json& c, const char* field, double fallback
 }
 
 Result<int> required_index(const Json& c, const char* field, int lo, int hi) {
-    if (!c.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
+    if (!c.contains(field)) return make_error(ErrorCode::invalid, field, N_("missing field \"{field}\""), {{"field", field}});
     return state::read_int(c, field, lo, lo, hi);
 }
 
 Result<glm::dvec3> required_vector(const Json& c, const char* field, int dims) {
-    if (!c.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
+    if (!c.contains(field)) return make_error(ErrorCode::invalid, field, N_("missing field \"{field}\""), {{"field", field}});
     const Json& v = c[field];
     const std::string shape = dims == 3 ? "[x, y, z]" : "[x, y]";
     if (!v.is_array() || v.size() != std::size_t(dims))
-        return make_error(ErrorCode::wrong_type, quoted(field) + " must be " + shape + ", got " + state::describe(v),
-                          field);
+        return make_error(ErrorCode::wrong_type, field, N_("\"{field}\" must be {shape}, got {value}"),
+                          {{"field", field}, {"shape", shape}, {"value", state::describe(v)}});
     glm::dvec3 out(0.0);
     for (int i = 0; i < dims; ++i) {
         const Json& x = v[std::size_t(i)];
         if (!x.is_number() || !std::isfinite(x.get<double>()) || std::abs(x.get<double>()) > kMaxCheckNumber)
-            return make_error(ErrorCode::wrong_type,
-                              quoted(field) + "[" + std::to_string(i) + "] must be a finite number, got " +
-                                  state::describe(x),
-                              std::string(field) + "[" + std::to_string(i) + "]");
+            return make_error(ErrorCode::wrong_type, std::string(field) + "[" + std::to_string(i) + "]",
+                              N_("\"{field}\"[{index}] must be a finite number, got {value}"),
+                              {{"field", field}, {"index", std::to_string(i)}, {"value", state::describe(x)}});
         out[i] = x.get<double>();
     }
     return out;
@@ -63,11 +60,11 @@ Result<std::string> optional_string(const Json& c, const char* field, const std:
     if (!c.contains(field)) return fallback;
     const Json& v = c[field];
     std::string list;
-    for (const auto& s : choices) list += (list.empty() ? "" : ", ") + quoted(s);
+    for (const auto& s : choices) list += (list.empty() ? "\"" : ", \"") + s + "\"";
     if (v.is_string() && std::find(choices.begin(), choices.end(), v.get<std::string>()) != choices.end())
         return v.get<std::string>();
-    return make_error(ErrorCode::out_of_range, quoted(field) + " must be one of " + list + ", got " + state::describe(v),
-                      field);
+    return make_error(ErrorCode::out_of_range, field, N_("\"{field}\" must be one of {choices}, got {value}"),
+                      {{"field", field}, {"choices", list}, {"value", state::describe(v)}});
 }
 
 bool Comparison::holds(double measured) const {
@@ -95,16 +92,16 @@ Result<Comparison> read_comparison(const Json& c, double tolerance) {
         out.value = value.value();
     }
     if (given != 1)
-        return make_error(ErrorCode::invalid, "the check needs exactly one of \"equals\", \"at_least\" or \"at_most\"",
+        return make_error(ErrorCode::invalid, N_("the check needs exactly one of \"equals\", \"at_least\" or \"at_most\""),
                           given == 0 ? "equals" : "at_least");
     if (out.kind == Comparison::Kind::equals) {
         if (tolerance < 0.0 && !c.contains("tolerance"))
-            return make_error(ErrorCode::invalid, "\"equals\" needs a \"tolerance\" here", "tolerance");
+            return make_error(ErrorCode::invalid, N_("\"equals\" needs a \"tolerance\" here"), "tolerance");
         auto t = optional_number(c, "tolerance", std::max(tolerance, 0.0), 0.0);
         if (!t) return t.failure();
         out.tolerance = t.value();
     } else if (c.contains("tolerance")) {
-        return make_error(ErrorCode::invalid, "\"tolerance\" goes with \"equals\", not with a bound", "tolerance");
+        return make_error(ErrorCode::invalid, N_("\"tolerance\" goes with \"equals\", not with a bound"), "tolerance");
     }
     return out;
 }
@@ -127,11 +124,16 @@ std::string point_text(const glm::dvec3& p, int dims) {
 
 std::string comparison_text(const Comparison& c) {
     switch (c.kind) {
-        case Comparison::Kind::at_least: return "at least " + short_number(c.value);
-        case Comparison::Kind::at_most: return "at most " + short_number(c.value);
+        // TRANSLATORS: what a goal needs of a measured number, put in "The goal needs {needed}."
+        case Comparison::Kind::at_least: return say(N_("at least {value}"), {{"value", short_number(c.value)}});
+        // TRANSLATORS: what a goal needs of a measured number, put in "The goal needs {needed}."
+        case Comparison::Kind::at_most: return say(N_("at most {value}"), {{"value", short_number(c.value)}});
         case Comparison::Kind::equals: break;
     }
-    if (c.tolerance > 0.0) return short_number(c.value) + " (tolerance " + short_number(c.tolerance, 6) + ")";
+    if (c.tolerance > 0.0)
+        // TRANSLATORS: what a goal needs: a value and how far from it a measurement may be.
+        return say(N_("{value} (tolerance {tolerance})"),
+                   {{"value", short_number(c.value)}, {"tolerance", short_number(c.tolerance, 6)}});
     return short_number(c.value);
 }
 
@@ -142,14 +144,21 @@ CheckResult compared(const std::string& subject, double measured, const std::str
     r.measured = measured;
     r.measured_text = measured_text;
     const bool bound = c.kind != Comparison::Kind::equals || c.tolerance > 0.0;
-    r.feedback = !r.pass ? subject + " is " + measured_text + ". The goal needs " + comparison_text(c) + "."
-                 : bound ? subject + " is " + measured_text + ", as the goal needs (" + comparison_text(c) + ")."
-                         : subject + " is " + measured_text + ", as the goal needs.";
+    // TRANSLATORS: {subject} is what was measured ("The degree", "The curve's length"),
+    // {measured} its value, {needed} what the goal asks ("at least 3").
+    r.feedback = !r.pass ? say(N_("{subject} is {measured}. The goal needs {needed}."),
+                               {{"subject", subject}, {"measured", measured_text}, {"needed", comparison_text(c)}})
+                 : bound ? say(N_("{subject} is {measured}, as the goal needs ({needed})."),
+                               {{"subject", subject}, {"measured", measured_text}, {"needed", comparison_text(c)}})
+                         : say(N_("{subject} is {measured}, as the goal needs."),
+                               {{"subject", subject}, {"measured", measured_text}});
     return r;
 }
 
-Error wrong_demo(const std::string& kind, const std::string& demos, const std::string& demo) {
-    return make_error(ErrorCode::invalid, quoted(kind) + " checks " + demos + ", not " + demo, "check");
+Error wrong_demo(const std::string& kind, const char* demos, const std::string& demo) {
+    // TRANSLATORS: {kind} is a check's name, {scenes} the scenes it fits ("a curve scene"), {demo} a demo's id.
+    return compose_error(ErrorCode::invalid, "check", N_("\"{kind}\" checks {scenes}, not {demo}"),
+                         {{"kind", kind}, {"demo", demo}}, {text_arg("scenes", demos)});
 }
 
 }  // namespace splinelab::exercise::checks

@@ -9,6 +9,8 @@
 #include <glm/glm.hpp>
 
 #include "checks.hpp"
+#include "exercise_errors.hpp"
+#include "i18n/translate.hpp"
 #include "math/number_text.hpp"
 #include "state/json_fields.hpp"
 
@@ -52,15 +54,23 @@ inline const std::vector<std::string> kComparisonFields = {"equals", "at_least",
 std::string short_number(double v, int decimals = 3);
 std::string degrees_text(double degrees);  // "12.0°"
 std::string point_text(const glm::dvec3& p, int dims);  // "(1, −2)"
-// "at least 3", "at most 0.5", "6 (tolerance 0.1)"
+// "at least 3", "at most 0.5", "6 (tolerance 0.1)", in the active locale
 std::string comparison_text(const Comparison& c);
 
 // The common result of a compared number: "The degree is 2. The goal needs
 // at least 3." or "The degree is 3, as the goal needs (at least 3)."
+// `subject` is a noun phrase in the active locale ("The degree").
 CheckResult compared(const std::string& subject, double measured, const std::string& measured_text,
                      const Comparison& c);
 
 // The demo a check does not fit: "\"knots\" checks a bspline or nurbs scene, not hermite".
-Error wrong_demo(const std::string& kind, const std::string& demos, const std::string& demo);
+// `demos` is English marked N_ ("a curve scene").
+Error wrong_demo(const std::string& kind, const char* demos, const std::string& demo);
+
+// A sentence for the student: the template (marked N_, so xgettext finds it)
+// in the active locale, filled.
+inline std::string say(const char* text_template, std::initializer_list<i18n::Arg> args) {
+    return i18n::format(i18n::tr(text_template), args);
+}
 
 }  // namespace splinelab::exercise::checks

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "check_kinds.hpp"
+#include "exercise_errors.hpp"
 #include "scene_support_table.hpp"
 
 namespace splinelab::exercise {
@@ -18,8 +19,8 @@ using namespace checks;
 const std::vector<std::string> kCurve = {"family"};
 // The scenes a kind fits, for the error of one that does not ("\"tangent\"
 // checks a curve scene, not skinning").
-const char* const kCurveScene = "a curve scene";
-const char* const kKnotScene = "a bspline or nurbs scene";
+const char* const kCurveScene = N_("a curve scene");
+const char* const kKnotScene = N_("a bspline or nurbs scene");
 
 enum class Run { check, quantity };  // a check of its own, or a number compared
 
@@ -28,7 +29,7 @@ struct CheckKind {
     std::vector<std::string> fields;
     const char* fits;
     Run run = Run::check;
-    const char* subject = "";     // "The degree": the number in words
+    const char* subject = "";     // N_("The degree"): the number in words
     int decimals = 0;             // of the number in words
     double tolerance = 0.0;       // of "equals" when none is given; negative: required
 };
@@ -46,24 +47,24 @@ const std::vector<CheckKind>& kinds() {
                           "tolerance"}, kCurve),
          kCurveScene},
         {"continuity", with({"joint", "at_least", "exactly", "not", "tolerance", "angle_tolerance"}, kCurve), kCurveScene},
-        {"degree", kCurve, kCurveScene, Run::quantity, "The degree"},
-        {"point_count", {}, "any scene", Run::quantity, "The number of points"},
-        {"segment_count", kCurve, kCurveScene, Run::quantity, "The number of segments"},
+        {"degree", kCurve, kCurveScene, Run::quantity, N_("The degree")},
+        {"point_count", {}, N_("any scene"), Run::quantity, N_("The number of points")},
+        {"segment_count", kCurve, kCurveScene, Run::quantity, N_("The number of segments")},
         {"knots", {"property", "knot", "equals", "at_least", "at_most", "tolerance"}, kKnotScene},
         {"no_self_loop", with({"segment"}, kCurve), kCurveScene},
         {"inside", with({"min", "max"}, kCurve), kCurveScene},
-        {"arc_length", kCurve, kCurveScene, Run::quantity, "The curve's length", 4, -1.0},
+        {"arc_length", kCurve, kCurveScene, Run::quantity, N_("The curve's length"), 4, -1.0},
         {"on_circle", with({"center", "radius", "tolerance"}, kCurve), kCurveScene},
-        {"value", {"field"}, "any scene", Run::quantity, "", 4, 1e-9},
-        {"speed_variation", {"tolerance"}, "an animation scene"},
-        {"camera_up", {"max_step"}, "a camera-path scene"},
-        {"ik_reached", {"tolerance"}, "an inverse-kinematics scene"},
-        {"area_kept", {"share", "time"}, "a skinning scene"},
-        {"blend_weight", {"target", "time"}, "a blend-shapes scene", Run::quantity, "", 3, -1.0},
-        {"surface_point", {"u", "v", "target", "tolerance"}, "a surface scene"},
-        {"surface_normal", {"u", "v", "direction", "angle_tolerance"}, "a surface scene"},
-        {"walk_error", {}, "a forward-differencing scene", Run::quantity,
-         "The distance from the walk's last point to C(1)", 6, -1.0},
+        {"value", {"field"}, N_("any scene"), Run::quantity, "", 4, 1e-9},
+        {"speed_variation", {"tolerance"}, N_("an animation scene")},
+        {"camera_up", {"max_step"}, N_("a camera-path scene")},
+        {"ik_reached", {"tolerance"}, N_("an inverse-kinematics scene")},
+        {"area_kept", {"share", "time"}, N_("a skinning scene")},
+        {"blend_weight", {"target", "time"}, N_("a blend-shapes scene"), Run::quantity, "", 3, -1.0},
+        {"surface_point", {"u", "v", "target", "tolerance"}, N_("a surface scene")},
+        {"surface_normal", {"u", "v", "direction", "angle_tolerance"}, N_("a surface scene")},
+        {"walk_error", {}, N_("a forward-differencing scene"), Run::quantity,
+         N_("The distance from the walk's last point to C(1)"), 6, -1.0},
     };
     return table;
 }
@@ -82,20 +83,20 @@ const std::vector<MeasureKind>& measures() {
         {"joint_class", with({"joint", "tolerance", "angle_tolerance"}, kCurve), kCurveScene},
         {"active_points", {"u"}, kKnotScene},
         {"degree", kCurve, kCurveScene, Run::quantity},
-        {"point_count", {}, "any scene", Run::quantity},
+        {"point_count", {}, N_("any scene"), Run::quantity},
         {"segment_count", kCurve, kCurveScene, Run::quantity},
         {"arc_length", kCurve, kCurveScene, Run::quantity},
         {"knot_multiplicity", {"knot"}, kKnotScene, Run::quantity},
-        {"value", {"field"}, "any scene", Run::quantity},
-        {"blend_weight", {"target", "time"}, "a blend-shapes scene", Run::quantity},
+        {"value", {"field"}, N_("any scene"), Run::quantity},
+        {"blend_weight", {"target", "time"}, N_("a blend-shapes scene"), Run::quantity},
     };
     return table;
 }
 
 Result<std::string> kind_of(const Json& c, const char* key) {
-    if (!c.is_object()) return make_error(ErrorCode::wrong_type, "a check must be a JSON object", key);
+    if (!c.is_object()) return make_error(ErrorCode::wrong_type, N_("a check must be a JSON object"), key);
     if (!c.contains(key) || !c[key].is_string())
-        return make_error(ErrorCode::wrong_type, "missing string field \"" + std::string(key) + "\"", key);
+        return make_error(ErrorCode::wrong_type, key, N_("missing string field \"{field}\""), {{"field", key}});
     return c[key].get<std::string>();
 }
 
@@ -116,13 +117,15 @@ std::vector<std::string> names_of(const Table& table) {
 // "blend_weight" made from its fields. Called once the quantity was
 // measured, so the fields are known to be good.
 std::string subject_of(const CheckKind& k, const Json& c, const SceneParts& parts) {
-    if (std::string(k.kind) == "value") return "The scene's " + c["field"].get<std::string>();
+    // TRANSLATORS: the subject of "{subject} is {measured}."; {field} is a field's path ("tension", "points[1][0]").
+    if (std::string(k.kind) == "value") return say(N_("The scene's {field}"), {{"field", c["field"].get<std::string>()}});
     if (std::string(k.kind) == "blend_weight") {
         const Json& t = c["target"];
         const std::string name = t.is_string() ? t.get<std::string>() : parts.blend->scene.targets[t.get<std::size_t>()].name;
-        return "The weight of \"" + name + "\" at " + short_number(c["time"].get<double>()) + " s";
+        // TRANSLATORS: the subject of "{subject} is {measured}."; {name} is a blend shape's name, {time} seconds.
+        return say(N_("The weight of \"{name}\" at {time} s"), {{"name", name}, {"time", short_number(c["time"].get<double>())}});
     }
-    return k.subject;
+    return i18n::tr(k.subject);
 }
 
 // Runs the implementation of `kind` in the scene's support, or says which
@@ -154,8 +157,8 @@ Result<CheckResult> run_check(const Json& check, const SceneModel& scene) {
         const std::string text = k.decimals == 0 ? short_number(value, 0) : short_number(value, k.decimals);
         return compared(subject_of(k, check, scene.parts()), value, text, comparison);
     }
-    return make_error(ErrorCode::out_of_range, "unknown check \"" + kind + "\"; the checks are " + list_of(check_kinds()),
-                      "check");
+    return make_error(ErrorCode::out_of_range, "check", N_("unknown check \"{kind}\"; the checks are {kinds}"),
+                      {{"kind", kind}, {"kinds", list_of(check_kinds())}});
 }
 
 Result<state::Json> run_measure(const Json& measure, const SceneModel& scene) {
@@ -167,8 +170,8 @@ Result<state::Json> run_measure(const Json& measure, const SceneModel& scene) {
         SPLINELAB_TRY(value, run_in_support(&SceneSupport::quantities, kind, m.fits, measure, scene));
         return Json(value);
     }
-    return make_error(ErrorCode::out_of_range,
-                      "unknown measure \"" + kind + "\"; the measures are " + list_of(measure_kinds()), "measure");
+    return make_error(ErrorCode::out_of_range, "measure", N_("unknown measure \"{kind}\"; the measures are {kinds}"),
+                      {{"kind", kind}, {"kinds", list_of(measure_kinds())}});
 }
 
 const std::vector<std::string>& check_kinds() {

@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "curve_access.hpp"
+#include "exercise_errors.hpp"
 #include "scene_support_table.hpp"
 
 namespace splinelab::exercise {
@@ -14,13 +15,12 @@ using state::compare::Family;
 
 Result<Family> family_of(const Json& check) {
     if (!check.contains("family") || !check["family"].is_string())
-        return make_error(ErrorCode::invalid, "a check of a compare scene names its curve: \"family\" (e.g. \"natural\")",
+        return make_error(ErrorCode::invalid, N_("a check of a compare scene names its curve: \"family\" (e.g. \"natural\")"),
                           "family");
     const auto family = state::compare::family_from_id(check["family"].get<std::string>());
     if (!family)
-        return make_error(ErrorCode::out_of_range,
-                          "\"family\" " + state::describe(check["family"]) + " is not a family of the compare demo",
-                          "family");
+        return make_error(ErrorCode::out_of_range, "family", N_("\"family\" {family} is not a family of the compare demo"),
+                          {{"family", state::describe(check["family"])}});
     return *family;
 }
 
@@ -30,10 +30,8 @@ Result<const PiecewiseCurve<glm::dvec2>*> family_curve(const Json& check, const 
     if (it == parts.compare_curves.end())
         it = parts.compare_curves.emplace(family, state::compare::build_family(family, parts.compare->points)).first;
     if (!it->second)
-        return make_error(ErrorCode::invalid,
-                          "the " + check["family"].get<std::string>() + " curve of this scene cannot be built: " +
-                              it->second.error(),
-                          "family");
+        return compose_error(ErrorCode::invalid, "family", N_("the {family} curve of this scene cannot be built: {error}"),
+                             {{"family", check["family"].get<std::string>()}}, {error_arg("error", it->second.failure())});
     return &it->second.value();
 }
 

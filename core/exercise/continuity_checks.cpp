@@ -39,22 +39,29 @@ std::string next_up(const std::string& cls) {
 }
 
 // Why `cls` fails at the joint: its first requirement that does not hold.
-std::string why_not(const ContinuityReport& r, const std::string& cls, const std::string& joint) {
+// {class} is a continuity class ("C1", "G2"), {joint} the joint's number.
+std::string why_not(const ContinuityReport& r, const std::string& cls, int joint) {
     if (!r.c0)
-        return "The pieces at " + joint + " do not meet: the gap is " + short_number(r.position_gap, 4) + ". " + cls +
-               " needs them to meet.";
+        return say(N_("The pieces at joint {joint} do not meet: the gap is {gap}. {class} needs them to meet."),
+                   {{"joint", joint}, {"gap", short_number(r.position_gap, 4)}, {"class", cls}});
     const bool geometric = cls == "G1" || cls == "G2";
-    if (cls != "C0" && (geometric || !r.c1) && !r.g1)
-        return "The tangents at " + joint + " differ in direction by " + degrees_text(kDegreesPerRadian * r.tangent_angle) +
-               ". " + cls + (geometric ? " needs them parallel." : " needs them equal.");
+    if (cls != "C0" && (geometric || !r.c1) && !r.g1) {
+        const std::string angle = degrees_text(kDegreesPerRadian * r.tangent_angle);
+        return geometric ? say(N_("The tangents at joint {joint} differ in direction by {angle}. {class} needs them parallel."),
+                               {{"joint", joint}, {"angle", angle}, {"class", cls}})
+                         : say(N_("The tangents at joint {joint} differ in direction by {angle}. {class} needs them equal."),
+                               {{"joint", joint}, {"angle", angle}, {"class", cls}});
+    }
     if ((cls == "C1" || cls == "C2") && !r.c1)
-        return "The tangents at " + joint + " point the same way but differ in length (the right one is " +
-               short_number(r.speed_ratio, 3) + " times the left). " + cls + " needs equal tangent vectors.";
+        // TRANSLATORS: {ratio} is how many times longer the right tangent is than the left one.
+        return say(N_("The tangents at joint {joint} point the same way but differ in length (the right one is {ratio} "
+                      "times the left). {class} needs equal tangent vectors."),
+                   {{"joint", joint}, {"ratio", short_number(r.speed_ratio, 3)}, {"class", cls}});
     if (cls == "C2")
-        return "The second derivatives at " + joint + " differ by " + short_number(r.second_gap, 4) +
-               ". C2 needs them equal.";
-    return "The curvatures at " + joint + " differ: " + short_number(r.curvature_left, 4) + " on the left, " +
-           short_number(r.curvature_right, 4) + " on the right. G2 needs them equal.";
+        return say(N_("The second derivatives at joint {joint} differ by {gap}. C2 needs them equal."),
+                   {{"joint", joint}, {"gap", short_number(r.second_gap, 4)}});
+    return say(N_("The curvatures at joint {joint} differ: {left} on the left, {right} on the right. G2 needs them equal."),
+               {{"joint", joint}, {"left", short_number(r.curvature_left, 4)}, {"right", short_number(r.curvature_right, 4)}});
 }
 
 struct Requirement {
@@ -73,7 +80,7 @@ Result<Requirement> read_requirement(const Json& c) {
         out.cls = cls;
     }
     if (given != 1)
-        return make_error(ErrorCode::invalid, "a continuity check takes one of \"at_least\", \"exactly\" or \"not\"",
+        return make_error(ErrorCode::invalid, N_("a continuity check takes one of \"at_least\", \"exactly\" or \"not\""),
                           "at_least");
     return out;
 }
@@ -89,21 +96,25 @@ Result<ContinuityTolerance> read_tolerance(const Json& c) {
 
 // The verdict at one joint: "" when it passes, else why not.
 std::string verdict(const ContinuityReport& r, const Requirement& q, int number) {
-    const std::string joint = "joint " + std::to_string(number), Joint = "Joint " + std::to_string(number);
     const std::string is = class_of(r);
     if (q.how == "not")
-        return holds(r, q.cls) ? Joint + " is " + is + ", so it is " + q.cls +
-                                     ". The goal needs it not to be " + q.cls + "."
+        // TRANSLATORS: {is} and {class} are continuity classes ("C2", "G1").
+        return holds(r, q.cls) ? say(N_("Joint {joint} is {is}, so it is {class}. The goal needs it not to be {class}."),
+                                     {{"joint", number}, {"is", is}, {"class", q.cls}})
                                : "";
-    if (!holds(r, q.cls)) return why_not(r, q.cls, joint);
+    if (!holds(r, q.cls)) return why_not(r, q.cls, number);
     if (q.how == "exactly" && !next_up(q.cls).empty() && holds(r, next_up(q.cls)))
-        return Joint + " is " + is + ", more than " + q.cls + ". Exactly " + q.cls +
-               " needs it not to be " + next_up(q.cls) + ".";
+        // TRANSLATORS: {is}, {class} and {next} are continuity classes; {next} is the class above {class}.
+        return say(N_("Joint {joint} is {is}, more than {class}. Exactly {class} needs it not to be {next}."),
+                   {{"joint", number}, {"is", is}, {"class", q.cls}, {"next", next_up(q.cls)}});
     return "";
 }
 
 std::string requirement_text(const Requirement& q) {
-    return (q.how == "at_least" ? "at least " : q.how == "exactly" ? "exactly " : "not ") + q.cls;
+    // TRANSLATORS: what a continuity goal needs; {class} is "C0", "G1", "C1", "G2" or "C2".
+    if (q.how == "at_least") return say(N_("at least {class}"), {{"class", q.cls}});
+    if (q.how == "exactly") return say(N_("exactly {class}"), {{"class", q.cls}});
+    return say(N_("not {class}"), {{"class", q.cls}});
 }
 
 }  // namespace
@@ -120,8 +131,10 @@ Result<CheckResult> continuity(const Json& c, const SceneParts& parts) {
             // One polynomial piece: infinitely smooth, so every class holds.
             r.pass = requirement.how == "at_least";
             r.measured_text = "C\u221e";
-            r.feedback = "The curve is one polynomial piece, with no joints: it is C\u221e." +
-                         std::string(r.pass ? "" : " The goal needs " + requirement_text(requirement) + ".");
+            r.feedback = r.pass ? say(N_("The curve is one polynomial piece, with no joints: it is C∞."), {})
+                                : say(N_("The curve is one polynomial piece, with no joints: it is C∞. The goal needs "
+                                         "{needed}."),
+                                      {{"needed", requirement_text(requirement)}});
             return r;
         }
         int first = 1, last = int(joints.size());
@@ -147,9 +160,18 @@ Result<CheckResult> continuity(const Json& c, const SceneParts& parts) {
             r.measured = std::max(r.measured, kDegreesPerRadian * report.tangent_angle);
         }
         r.measured_text = weakest;
-        r.feedback = (all ? "Every joint is " : "Joint " + std::to_string(first) + " is ") +
-                     (requirement.how == "not" ? "not " + requirement.cls : weakest) + ", as the goal needs (" +
-                     requirement_text(requirement) + ").";
+        const std::string needed = requirement_text(requirement);
+        if (requirement.how == "not")
+            // TRANSLATORS: {class} is a continuity class ("C1"), {needed} the goal's words ("at least G1").
+            r.feedback = all ? say(N_("Every joint is not {class}, as the goal needs ({needed})."),
+                                   {{"class", requirement.cls}, {"needed", needed}})
+                             : say(N_("Joint {joint} is not {class}, as the goal needs ({needed})."),
+                                   {{"joint", first}, {"class", requirement.cls}, {"needed", needed}});
+        else
+            r.feedback = all ? say(N_("Every joint is {class}, as the goal needs ({needed})."),
+                                   {{"class", weakest}, {"needed", needed}})
+                             : say(N_("Joint {joint} is {class}, as the goal needs ({needed})."),
+                                   {{"joint", first}, {"class", weakest}, {"needed", needed}});
         return r;
     });
 }

@@ -9,12 +9,13 @@ Result<const PiecewiseCurve<P>*> curve_of(const Json& check, const SceneParts& p
     if constexpr (std::is_same_v<P, glm::dvec2>)
         if (parts.family_curve) return parts.family_curve(check, parts);
     if (check.contains("family"))
-        return make_error(ErrorCode::invalid, "\"family\" names a curve of a compare scene, not of " + parts.demo,
-                          "family");
+        return make_error(ErrorCode::invalid, "family", N_("\"family\" names a curve of a compare scene, not of {demo}"),
+                          {{"demo", parts.demo}});
     const auto& slot = curve_slot<P>(parts);
-    if (!slot) return wrong_demo(kind, "a curve scene", parts.demo);
+    if (!slot) return wrong_demo(kind, N_("a curve scene"), parts.demo);
     if (!slot->curve)
-        return make_error(ErrorCode::invalid, "the scene's curve cannot be built: " + slot->curve.error(), "points");
+        return compose_error(ErrorCode::invalid, "points", N_("the scene's curve cannot be built: {error}"), {},
+                             {error_arg("error", slot->curve.failure())});
     return &slot->curve.value();
 }
 
@@ -23,11 +24,10 @@ Result<double> curve_parameter(const Json& check, double begin, double end, cons
     if (!u) return u.failure();
     const double slack = 1e-12 * std::max(1.0, std::abs(end - begin));
     if (u.value() < begin - slack || u.value() > end + slack)
-        return make_error(ErrorCode::out_of_range,
-                          "\"" + std::string(field) + "\" is " + short_number(u.value(), 6) +
-                              ", outside the curve's domain from " + short_number(begin, 6) + " to " +
-                              short_number(end, 6),
-                          field);
+        return make_error(ErrorCode::out_of_range, field,
+                          N_("\"{field}\" is {value}, outside the curve's domain from {begin} to {end}"),
+                          {{"field", field}, {"value", short_number(u.value(), 6)}, {"begin", short_number(begin, 6)},
+                           {"end", short_number(end, 6)}});
     return std::clamp(u.value(), begin, end);
 }
 

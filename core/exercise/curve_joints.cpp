@@ -8,13 +8,16 @@ template <class P>
 Result<int> read_joint(const Json& check, const PiecewiseCurve<P>& curve) {
     const std::size_t count = curve.piece_count() - 1 + (curve.closed() ? 1 : 0);
     if (count == 0 && check.contains("joint"))
-        return make_error(ErrorCode::out_of_range, "\"joint\": the curve is one piece and has no joints", "joint");
+        return make_error(ErrorCode::out_of_range, N_("\"joint\": the curve is one piece and has no joints"), "joint");
     auto joint = required_index(check, "joint", 1, int(std::min<std::size_t>(count, 1u << 30)));
-    if (!joint && check.contains("joint") && check["joint"].is_number_integer())
-        return make_error(ErrorCode::out_of_range,
-                          "\"joint\" is " + state::describe(check["joint"]) + ", but the curve has " +
-                              std::to_string(count) + (count == 1 ? " joint" : " joints (1 to " + std::to_string(count) + ")"),
-                          "joint");
+    if (!joint && check.contains("joint") && check["joint"].is_number_integer()) {
+        MessageArgs args;
+        args.push_back({"joint", state::describe(check["joint"])});
+        args.push_back({"count", std::to_string(count)});
+        const char* text = count == 1 ? N_("\"joint\" is {joint}, but the curve has 1 joint")
+                                      : N_("\"joint\" is {joint}, but the curve has {count} joints (1 to {count})");
+        return make_error(ErrorCode::out_of_range, "joint", text, std::move(args));
+    }
     return joint;
 }
 
@@ -50,20 +53,23 @@ Result<TangentPlace> read_tangent(const Json& check, const PiecewiseCurve<P>& cu
     if (!side) return side.failure();
     const bool left = side.value() == "left";
     if (check.contains("joint") == check.contains("u"))
-        return make_error(ErrorCode::invalid, "the tangent is at a \"u\" or at a \"joint\": give one of them", "u");
+        return make_error(ErrorCode::invalid, N_("the tangent is at a \"u\" or at a \"joint\": give one of them"), "u");
     TangentPlace place;
     if (check.contains("joint")) {
         auto joint = read_joint(check, curve);
         if (!joint) return joint.failure();
         const JointSides<P> sides = joint_sides(curve, joint.value());
         place.vector = as_3d(left ? sides.left.first : sides.right.first);
-        place.where = "at joint " + std::to_string(joint.value()) + " (" + side.value() + " side)";
+        // TRANSLATORS: where a tangent is taken, put in "The tangent {where} is (1, 2)."; {joint} is its number.
+        place.where = left ? say(N_("at joint {joint} (left side)"), {{"joint", joint.value()}})
+                           : say(N_("at joint {joint} (right side)"), {{"joint", joint.value()}});
         return place;
     }
     auto u = curve_parameter(check, curve.begin(), curve.end());
     if (!u) return u.failure();
     place.vector = as_3d(side_at(curve, u.value(), left).first);
-    place.where = "at u = " + short_number(u.value(), 4);
+    // TRANSLATORS: where a tangent is taken, put in "The tangent {where} is (1, 2)."; {u} is the curve parameter.
+    place.where = say(N_("at u = {u}"), {{"u", short_number(u.value(), 4)}});
     return place;
 }
 

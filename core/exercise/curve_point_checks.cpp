@@ -38,11 +38,12 @@ Result<CheckResult> point_at(const Json& c, const SceneParts& parts) {
         SPLINELAB_TRY(tolerance, required_number(c, "tolerance", 0.0));
         const glm::dvec3 p = as_3d(curve.position(u));
         const double d = glm::length(p - target);
-        const std::string at = "C(" + short_number(u, 4) + ") is " + point_text(p, dims);
+        const std::string us = short_number(u, 4), ps = point_text(p, dims), ts = short_number(tolerance, 6);
         return within(d, tolerance,
-                      at + ", " + short_number(d, 4) + " from the target " + point_text(target, dims) + " (tolerance " +
-                          short_number(tolerance, 6) + ").",
-                      at + ", within " + short_number(tolerance, 6) + " of the target.");
+                      say(N_("C({u}) is {point}, {distance} from the target {target} (tolerance {tolerance})."),
+                          {{"u", us}, {"point", ps}, {"distance", short_number(d, 4)}, {"target", point_text(target, dims)},
+                           {"tolerance", ts}}),
+                      say(N_("C({u}) is {point}, within {tolerance} of the target."), {{"u", us}, {"point", ps}, {"tolerance", ts}}));
     });
 }
 
@@ -55,11 +56,13 @@ Result<CheckResult> passes_through(const Json& c, const SceneParts& parts) {
         for (int i = 0; i < dims; ++i) query[i] = target[i];
         // Several samples per piece, so a closest point past a joint is not missed.
         const auto closest = closest_point(whole_curve(curve), query, std::max<std::size_t>(64, 8 * curve.piece_count()));
-        const std::string where = "The curve comes closest to " + point_text(target, dims) + " at u = " +
-                                  short_number(closest.parameter, 3) + ", ";
+        const std::string ts = point_text(target, dims), us = short_number(closest.parameter, 3),
+                          tol = short_number(tolerance, 6);
         return within(closest.distance, tolerance,
-                      where + short_number(closest.distance, 4) + " away (tolerance " + short_number(tolerance, 6) + ").",
-                      where + "within " + short_number(tolerance, 6) + " of it.");
+                      say(N_("The curve comes closest to {target} at u = {u}, {distance} away (tolerance {tolerance})."),
+                          {{"target", ts}, {"u", us}, {"distance", short_number(closest.distance, 4)}, {"tolerance", tol}}),
+                      say(N_("The curve comes closest to {target} at u = {u}, within {tolerance} of it."),
+                          {{"target", ts}, {"u", us}, {"tolerance", tol}}));
     });
 }
 
@@ -71,20 +74,22 @@ Result<CheckResult> tangent(const Json& c, const SceneParts& parts) {
                          int(c.contains("equals") && c["equals"].is_array());
         if (ways != 1)
             return make_error(ErrorCode::invalid,
-                              "a tangent check takes one of \"equals\" [x, y], \"direction\" [x, y] or \"length\"",
+                              N_("a tangent check takes one of \"equals\" [x, y], \"direction\" [x, y] or \"length\""),
                               "direction");
-        const std::string what = "The tangent " + place.where + " is " + point_text(place.vector, dims);
+        const std::string vector = point_text(place.vector, dims);
         if (c.contains("direction")) {
             SPLINELAB_TRY(direction, required_vector(c, "direction", dims));
             if (!(glm::length(direction) > 0.0))
-                return make_error(ErrorCode::out_of_range, "\"direction\" must not be the zero vector", "direction");
+                return make_error(ErrorCode::out_of_range, N_("\"direction\" must not be the zero vector"), "direction");
             SPLINELAB_TRY(tolerance, optional_number(c, "angle_tolerance", 1.0, 0.0, 180.0));
             if (!(glm::length(place.vector) > 0.0)) {
                 CheckResult r;
                 r.measured = 180.0;
                 r.measured_text = degrees_text(180.0);
-                r.feedback = "The tangent " + place.where + " is zero, so it has no direction: the curve stops there. "
-                             "Move the control points that set it apart.";
+                // TRANSLATORS: {where} is "at u = 0.5" or "at joint 1 (left side)".
+                r.feedback = say(N_("The tangent {where} is zero, so it has no direction: the curve stops there. "
+                                    "Move the control points that set it apart."),
+                                 {{"where", place.where}});
                 return r;
             }
             const double angle = angle_degrees(place.vector, direction);
@@ -92,30 +97,39 @@ Result<CheckResult> tangent(const Json& c, const SceneParts& parts) {
             r.pass = angle <= tolerance + 1e-9;
             r.measured = angle;
             r.measured_text = degrees_text(angle);
-            r.feedback = what + (r.pass ? ", within " + degrees_text(tolerance) + " of the direction " +
-                                              point_text(direction, dims) + "."
-                                        : ": it points " + degrees_text(angle) + " away from the direction " +
-                                              point_text(direction, dims) + " (tolerance " + degrees_text(tolerance) +
-                                              ").");
+            // TRANSLATORS: {where} is "at u = 0.5" or "at joint 1 (left side)"; {vector} the tangent.
+            r.feedback = r.pass ? say(N_("The tangent {where} is {vector}, within {tolerance} of the direction {direction}."),
+                                      {{"where", place.where}, {"vector", vector}, {"tolerance", degrees_text(tolerance)},
+                                       {"direction", point_text(direction, dims)}})
+                                : say(N_("The tangent {where} is {vector}: it points {angle} away from the direction "
+                                         "{direction} (tolerance {tolerance})."),
+                                      {{"where", place.where}, {"vector", vector}, {"angle", degrees_text(angle)},
+                                       {"direction", point_text(direction, dims)}, {"tolerance", degrees_text(tolerance)}});
             return r;
         }
         if (c.contains("length")) {
             if (!c["length"].is_boolean() || !c["length"].get<bool>())
                 return make_error(ErrorCode::wrong_type,
-                                  "\"length\" must be true: the tangent's length is compared by \"equals\", "
-                                  "\"at_least\" or \"at_most\"",
+                                  N_("\"length\" must be true: the tangent's length is compared by \"equals\", "
+                                     "\"at_least\" or \"at_most\""),
                                   "length");
             SPLINELAB_TRY(comparison, read_comparison(c, -1.0));
             const double length = glm::length(place.vector);
-            return compared("The tangent's length " + place.where, length, short_number(length, 4), comparison);
+            // TRANSLATORS: the subject of "{subject} is {measured}."; {where} is "at u = 0.5" or "at joint 1 (left side)".
+            return compared(say(N_("The tangent's length {where}"), {{"where", place.where}}), length, short_number(length, 4),
+                            comparison);
         }
         SPLINELAB_TRY(target, required_vector(c, "equals", dims));
         SPLINELAB_TRY(tolerance, required_number(c, "tolerance", 0.0));
         const double d = glm::length(place.vector - target);
+        const std::string ts = point_text(target, dims), tol = short_number(tolerance, 6);
         return within(d, tolerance,
-                      what + ", " + short_number(d, 4) + " from " + point_text(target, dims) + " (tolerance " +
-                          short_number(tolerance, 6) + ").",
-                      what + ", within " + short_number(tolerance, 6) + " of " + point_text(target, dims) + ".");
+                      // TRANSLATORS: {where} is "at u = 0.5" or "at joint 1 (left side)"; {vector} the tangent, {target} the goal's vector.
+                      say(N_("The tangent {where} is {vector}, {distance} from {target} (tolerance {tolerance})."),
+                          {{"where", place.where}, {"vector", vector}, {"distance", short_number(d, 4)}, {"target", ts},
+                           {"tolerance", tol}}),
+                      say(N_("The tangent {where} is {vector}, within {tolerance} of {target}."),
+                          {{"where", place.where}, {"vector", vector}, {"tolerance", tol}, {"target", ts}}));
     });
 }
 
@@ -126,22 +140,24 @@ Result<CheckResult> inside(const Json& c, const SceneParts& parts) {
         SPLINELAB_TRY(hi, required_vector(c, "max", dims));
         for (int i = 0; i < dims; ++i)
             if (lo[i] > hi[i])
-                return make_error(ErrorCode::out_of_range, "\"min\" must not be above \"max\" in any coordinate", "min");
+                return make_error(ErrorCode::out_of_range, N_("\"min\" must not be above \"max\" in any coordinate"), "min");
         const auto outside = [&](const auto& p) {
             const glm::dvec3 q = as_3d(p);
             return glm::length(q - glm::clamp(q, lo, hi));
         };
         const CurveExtreme worst = curve_maximum(curve, outside);
         const double d = std::max(0.0, worst.value);
-        const std::string box = "the box from " + point_text(lo, dims) + " to " + point_text(hi, dims);
+        const std::string from = point_text(lo, dims), to = point_text(hi, dims);
         CheckResult r;
         r.pass = !(d > 0.0);
         r.measured = d;
         r.measured_text = short_number(d, 4);
-        r.feedback = r.pass ? "The curve stays inside " + box + "."
-                            : "The curve leaves " + box + " by " + short_number(d, 4) + " near u = " +
-                                  short_number(worst.u, 3) + ", at " + point_text(as_3d(curve.position(worst.u)), dims) +
-                                  ". All of it must stay inside.";
+        r.feedback = r.pass ? say(N_("The curve stays inside the box from {min} to {max}."), {{"min", from}, {"max", to}})
+                            : say(N_("The curve leaves the box from {min} to {max} by {distance} near u = {u}, at {point}. "
+                                     "All of it must stay inside."),
+                                  {{"min", from}, {"max", to}, {"distance", short_number(d, 4)},
+                                   {"u", short_number(worst.u, 3)},
+                                   {"point", point_text(as_3d(curve.position(worst.u)), dims)}});
         return r;
     });
 }
@@ -149,17 +165,20 @@ Result<CheckResult> inside(const Json& c, const SceneParts& parts) {
 template <class P>
 Result<CheckResult> on_circle(const Json& c, const SceneParts& parts) {
     return with_curve<P>(c, parts, "on_circle", [&](const auto& curve, int dims) -> Result<CheckResult> {
-        if (dims != 2) return make_error(ErrorCode::invalid, "\"on_circle\" checks a plane curve", "center");
+        if (dims != 2) return make_error(ErrorCode::invalid, N_("\"on_circle\" checks a plane curve"), "center");
         SPLINELAB_TRY(center, required_vector(c, "center", 2));
         SPLINELAB_TRY(radius, required_number(c, "radius", 0.0));
         SPLINELAB_TRY(tolerance, required_number(c, "tolerance", 0.0));
         const auto off = [&](const auto& p) { return std::abs(glm::length(as_3d(p) - center) - radius); };
         const CurveExtreme worst = curve_maximum(curve, off);
-        const std::string circle = "the circle of radius " + short_number(radius) + " around " + point_text(center, 2);
+        const std::string rs = short_number(radius), cs = point_text(center, 2), ts = short_number(tolerance, 6);
         return within(worst.value, tolerance,
-                      "The curve strays " + short_number(worst.value, 4) + " from " + circle + " near u = " +
-                          short_number(worst.u, 3) + " (tolerance " + short_number(tolerance, 6) + ").",
-                      "The curve lies on " + circle + ", within " + short_number(tolerance, 6) + ".");
+                      say(N_("The curve strays {distance} from the circle of radius {radius} around {center} near u = {u} "
+                             "(tolerance {tolerance})."),
+                          {{"distance", short_number(worst.value, 4)}, {"radius", rs}, {"center", cs},
+                           {"u", short_number(worst.u, 3)}, {"tolerance", ts}}),
+                      say(N_("The curve lies on the circle of radius {radius} around {center}, within {tolerance}."),
+                          {{"radius", rs}, {"center", cs}, {"tolerance", ts}}));
     });
 }
 

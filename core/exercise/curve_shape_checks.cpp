@@ -79,15 +79,23 @@ Result<CheckResult> no_self_loop(const Json& c, const SceneParts& parts) {
         r.measured = double(looping.size());
         r.measured_text = std::to_string(looping.size());
         if (r.pass) {
-            r.feedback = first == last && segments > 1 ? "Segment " + std::to_string(first) + " does not cross itself."
-                                                       : "No segment of the curve crosses itself.";
+            r.feedback = first == last && segments > 1
+                             ? say(N_("Segment {segment} does not cross itself."), {{"segment", first}})
+                             : say(N_("No segment of the curve crosses itself."), {});
         } else {
-            std::string list;
-            for (std::size_t k = 0; k < looping.size(); ++k)
-                list += (k == 0 ? "" : k + 1 == looping.size() ? " and " : ", ") + std::to_string(looping[k]);
-            r.feedback = (looping.size() == 1 ? "Segment " + list + " crosses itself" : "Segments " + list + " cross themselves") +
-                         " (the first loop starts near u = " + short_number(where, 3) +
-                         "). A segment without a loop keeps its control polygon from folding back over itself.";
+            const std::string u = short_number(where, 3);
+            if (looping.size() == 1) {
+                r.feedback = say(N_("Segment {segment} crosses itself (the first loop starts near u = {u}). A segment "
+                                    "without a loop keeps its control polygon from folding back over itself."),
+                                 {{"segment", looping[0]}, {"u", u}});
+            } else {
+                std::string list;
+                for (std::size_t k = 0; k + 1 < looping.size(); ++k) list += (k == 0 ? "" : ", ") + std::to_string(looping[k]);
+                // TRANSLATORS: {segments} is a list of segment numbers ("1, 2"), {last} the last one of them.
+                r.feedback = say(N_("Segments {segments} and {last} cross themselves (the first loop starts near u = {u}). "
+                                    "A segment without a loop keeps its control polygon from folding back over itself."),
+                                 {{"segments", list}, {"last", looping.back()}, {"u", u}});
+            }
         }
         return r;
     });

@@ -8,18 +8,19 @@ namespace splinelab::exercise::fields {
 std::string at(const std::string& parent, const std::string& key) { return parent.empty() ? key : parent + "." + key; }
 std::string at(const std::string& parent, std::size_t index) { return parent + "[" + std::to_string(index) + "]"; }
 
-Error fail(ErrorCode code, const std::string& where, const std::string& what) {
-    return make_error(code, "\"" + where + "\" " + what, where);
+Error fail(ErrorCode code, const std::string& where, const char* text_template, MessageArgs args) {
+    args.insert(args.begin(), MessageArg{"field", where});
+    return make_error(code, where, text_template, std::move(args));
 }
 
 Result<void> known_fields(const Json& object, const std::string& where, const std::vector<std::string>& allowed) {
-    if (!object.is_object()) return fail(ErrorCode::wrong_type, where, "must be an object");
+    if (!object.is_object()) return fail(ErrorCode::wrong_type, where, N_("\"{field}\" must be an object"));
     for (auto it = object.begin(); it != object.end(); ++it) {
         bool known = false;
         for (const auto& name : allowed) known = known || it.key() == name;
         if (!known) {
             const std::string field = at(where, it.key());
-            return make_error(ErrorCode::unknown_field, "unknown field \"" + field + "\"", field);
+            return make_error(ErrorCode::unknown_field, field, N_("unknown field \"{field}\""), {{"field", field}});
         }
     }
     return {};
@@ -28,7 +29,7 @@ Result<void> known_fields(const Json& object, const std::string& where, const st
 Result<const Json*> find(const Json& object, const std::string& parent, const std::string& key, bool required) {
     const auto it = object.find(key);
     if (it != object.end()) return &*it;
-    if (required) return make_error(ErrorCode::invalid, "missing field \"" + at(parent, key) + "\"", at(parent, key));
+    if (required) return make_error(ErrorCode::invalid, at(parent, key), N_("missing field \"{field}\""), {{"field", at(parent, key)}});
     return static_cast<const Json*>(nullptr);
 }
 
@@ -37,16 +38,15 @@ Result<std::string> text(const Json& object, const std::string& parent, const st
     SPLINELAB_TRY(value, find(object, parent, key, required));
     if (!value) return std::string();
     const std::string where = at(parent, key);
-    if (!value->is_string()) return fail(ErrorCode::wrong_type, where, "must be a text, got " + state::describe(*value));
+    if (!value->is_string()) return fail(ErrorCode::wrong_type, where, N_("\"{field}\" must be a text, got {value}"), {{"value", state::describe(*value)}});
     const auto& s = value->get_ref<const std::string&>();
     std::size_t characters = 0;  // UTF-8: every byte but the continuation bytes 10xxxxxx starts one
     for (const char c : s) characters += (static_cast<unsigned char>(c) & 0xC0u) != 0x80u;
     if (characters > limits::kMaxTextLength)
-        return fail(ErrorCode::out_of_range, where,
-                    "has " + std::to_string(characters) + " characters, more than the limit of " +
-                        std::to_string(limits::kMaxTextLength));
+        return fail(ErrorCode::out_of_range, where, N_("\"{field}\" has {count} characters, more than the limit of {limit}"),
+                    {{"count", std::to_string(characters)}, {"limit", std::to_string(limits::kMaxTextLength)}});
     if (one_line && s.find_first_of("\r\n") != std::string::npos)
-        return fail(ErrorCode::invalid, where, "must be one line");
+        return fail(ErrorCode::invalid, where, N_("\"{field}\" must be one line"));
     return s;
 }
 
@@ -56,9 +56,8 @@ Result<std::string> id_value(const Json& value, const std::string& where) {
     fits = fits && !s.empty() && s.size() <= limits::kMaxIdLength;
     for (const char c : s) fits = fits && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-');
     if (!fits)
-        return fail(ErrorCode::invalid, where,
-                    "must be 1 to " + std::to_string(limits::kMaxIdLength) + " characters of a-z, 0-9 and '-', got " +
-                        state::describe(value));
+        return fail(ErrorCode::invalid, where, N_("\"{field}\" must be 1 to {limit} characters of a-z, 0-9 and '-', got {value}"),
+                    {{"limit", std::to_string(limits::kMaxIdLength)}, {"value", state::describe(value)}});
     return s;
 }
 
@@ -71,7 +70,8 @@ Result<Json> scene_fields(const Json& object, const std::string& parent, const s
     SPLINELAB_TRY(fields, fields::object(object, parent, key, true));
     for (const char* envelope : {"version", "demo"})
         if (fields.contains(envelope))
-            return fail(ErrorCode::invalid, at(at(parent, key), envelope), "belongs to the exercise, not to a scene in it");
+            return fail(ErrorCode::invalid, at(at(parent, key), envelope),
+                        N_("\"{field}\" belongs to the exercise, not to a scene in it"));
     return fields;
 }
 
@@ -84,8 +84,8 @@ Result<double> number(const Json& object, const std::string& parent, const std::
         if (v >= lo && v <= hi) return v;
     }
     return fail(value->is_number() ? ErrorCode::out_of_range : ErrorCode::wrong_type, at(parent, key),
-                "must be a number from " + number_text(lo) + " to " + number_text(hi) + ", got " +
-                    state::describe(*value));
+                N_("\"{field}\" must be a number from {min} to {max}, got {value}"),
+                {{"min", number_text(lo)}, {"max", number_text(hi)}, {"value", state::describe(*value)}});
 }
 
 Result<int> integer(const Json& object, const std::string& parent, const std::string& key, int fallback, int lo,
@@ -97,15 +97,16 @@ Result<int> integer(const Json& object, const std::string& parent, const std::st
         if (v >= lo && v <= hi) return int(v);
     }
     return fail(value->is_number_integer() ? ErrorCode::out_of_range : ErrorCode::wrong_type, at(parent, key),
-                "must be a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
-                    state::describe(*value));
+                N_("\"{field}\" must be a whole number from {min} to {max}, got {value}"),
+                {{"min", std::to_string(lo)}, {"max", std::to_string(hi)}, {"value", state::describe(*value)}});
 }
 
 Result<bool> boolean(const Json& object, const std::string& parent, const std::string& key, bool fallback) {
     SPLINELAB_TRY(value, find(object, parent, key, false));
     if (!value) return fallback;
     if (!value->is_boolean())
-        return fail(ErrorCode::wrong_type, at(parent, key), "must be true or false, got " + state::describe(*value));
+        return fail(ErrorCode::wrong_type, at(parent, key), N_("\"{field}\" must be true or false, got {value}"),
+                    {{"value", state::describe(*value)}});
     return value->get<bool>();
 }
 
@@ -114,11 +115,11 @@ Result<Json> array(const Json& object, const std::string& parent, const std::str
     SPLINELAB_TRY(value, find(object, parent, key, required));
     if (!value) return Json::array();
     const std::string where = at(parent, key);
-    if (!value->is_array()) return fail(ErrorCode::wrong_type, where, "must be an array, got " + state::describe(*value));
+    if (!value->is_array())
+        return fail(ErrorCode::wrong_type, where, N_("\"{field}\" must be an array, got {value}"), {{"value", state::describe(*value)}});
     if (value->size() > max_count)
-        return fail(ErrorCode::out_of_range, where,
-                    "has " + std::to_string(value->size()) + " entries, more than the limit of " +
-                        std::to_string(max_count));
+        return fail(ErrorCode::out_of_range, where, N_("\"{field}\" has {count} entries, more than the limit of {limit}"),
+                    {{"count", std::to_string(value->size())}, {"limit", std::to_string(max_count)}});
     return *value;
 }
 
@@ -126,7 +127,8 @@ Result<Json> object(const Json& object, const std::string& parent, const std::st
     SPLINELAB_TRY(value, find(object, parent, key, required));
     if (!value) return Json();
     if (!value->is_object())
-        return fail(ErrorCode::wrong_type, at(parent, key), "must be an object, got " + state::describe(*value));
+        return fail(ErrorCode::wrong_type, at(parent, key), N_("\"{field}\" must be an object, got {value}"),
+                    {{"value", state::describe(*value)}});
     return *value;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "i18n/translate.hpp"
 #include "math/result.hpp"
 #include "state/json_fields.hpp"
 
@@ -18,8 +19,10 @@ using state::Json;
 std::string at(const std::string& parent, const std::string& key);
 std::string at(const std::string& parent, std::size_t index);
 
-// `where` quoted, then `what`: "\"goals[2].points\" must be ...".
-Error fail(ErrorCode code, const std::string& where, const std::string& what);
+// The error of field `where`: "\"goals[2].points\" must be ...".
+// `text_template` is the whole message, marked N_, with {field} for `where`:
+// N_("\"{field}\" must be an object").
+Error fail(ErrorCode code, const std::string& where, const char* text_template, MessageArgs args = {});
 
 // The object at `where` may contain only `allowed`.
 Result<void> known_fields(const Json& object, const std::string& where, const std::vector<std::string>& allowed);

@@ -5,6 +5,7 @@
 
 #include "exercise.hpp"
 #include "exercise_demos.hpp"
+#include "exercise_errors.hpp"
 #include "exercise_fields.hpp"
 #include "exercise_limits.hpp"
 #include "exercise_scenes.hpp"
@@ -37,24 +38,26 @@ Result<Variable> read_variable(const Json& v, const std::string& where) {
     for (const char c : name) fits = fits && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_');
     if (!fits)
         return f::fail(ErrorCode::invalid, f::at(where, "name"),
-                       "must be a name of a-z, 0-9 and '_' not beginning with a digit, got " +
-                           state::describe(*name_value));
+                       N_("\"{field}\" must be a name of a-z, 0-9 and '_' not beginning with a digit, got {value}"),
+                       {{"value", state::describe(*name_value)}});
     if (std::find(kReservedNames.begin(), kReservedNames.end(), name) != kReservedNames.end())
-        return f::fail(ErrorCode::invalid, f::at(where, "name"), "\"" + name + "\" is a function or constant of expressions");
+        return f::fail(ErrorCode::invalid, f::at(where, "name"),
+                       N_("\"{field}\" \"{name}\" is a function or constant of expressions"), {{"name", name}});
     const double bound = limits::kMaxVariableValue;
-    if (!v.contains("min")) return f::fail(ErrorCode::invalid, f::at(where, "min"), "is missing");
-    if (!v.contains("max")) return f::fail(ErrorCode::invalid, f::at(where, "max"), "is missing");
+    if (!v.contains("min")) return f::fail(ErrorCode::invalid, f::at(where, "min"), N_("\"{field}\" is missing"));
+    if (!v.contains("max")) return f::fail(ErrorCode::invalid, f::at(where, "max"), N_("\"{field}\" is missing"));
     SPLINELAB_TRY(lo, f::number(v, where, "min", 0.0, -bound, bound));
     SPLINELAB_TRY(hi, f::number(v, where, "max", 0.0, lo, bound));
     SPLINELAB_TRY(step, f::number(v, where, "step", 0.0, 0.0, bound));
     if (step > 0.0 && (hi - lo) / step > limits::kMaxVariableSteps)
         return f::fail(ErrorCode::out_of_range, f::at(where, "step"),
-                       "gives more than " + std::to_string(long(limits::kMaxVariableSteps)) + " values from min to max");
+                       N_("\"{field}\" gives more than {limit} values from min to max"),
+                       {{"limit", std::to_string(long(limits::kMaxVariableSteps))}});
     return Variable{name, lo, hi, step};
 }
 
 Result<Goal> read_goal(const Json& g, const std::string& where) {
-    if (!g.is_object()) return f::fail(ErrorCode::wrong_type, where, "must be an object");
+    if (!g.is_object()) return f::fail(ErrorCode::wrong_type, where, N_("\"{field}\" must be an object"));
     Goal goal;
     SPLINELAB_TRY(id, f::id(g, where, "id"));
     SPLINELAB_TRY(label, f::text(g, where, "label", false, true));
@@ -62,7 +65,7 @@ Result<Goal> read_goal(const Json& g, const std::string& where) {
     SPLINELAB_TRY(pass, f::text(g, where, "pass", false));
     SPLINELAB_TRY(fail, f::text(g, where, "fail", false));
     SPLINELAB_TRY(kind, f::find(g, where, "check", true));
-    if (!kind->is_string()) return f::fail(ErrorCode::wrong_type, f::at(where, "check"), "must be the name of a check");
+    if (!kind->is_string()) return f::fail(ErrorCode::wrong_type, f::at(where, "check"), N_("\"{field}\" must be the name of a check"));
     goal.id = id;
     goal.label = label;
     goal.points = points;
@@ -81,7 +84,8 @@ Result<Question> read_question(const Json& q, const std::string& where) {
     SPLINELAB_TRY(id, f::id(q, where, "id"));
     SPLINELAB_TRY(kind, f::text(q, where, "kind", true));
     if (kind != "number" && kind != "choice")
-        return f::fail(ErrorCode::invalid, f::at(where, "kind"), "must be \"number\" or \"choice\", got \"" + kind + "\"");
+        return f::fail(ErrorCode::invalid, f::at(where, "kind"), N_("\"{field}\" must be \"number\" or \"choice\", got \"{kind}\""),
+                       {{"kind", kind}});
     question.id = id;
     question.kind = kind == "number" ? QuestionKind::number : QuestionKind::choice;
     SPLINELAB_TRY(prompt, f::text(q, where, "prompt", true));
@@ -97,24 +101,24 @@ Result<Question> read_question(const Json& q, const std::string& where) {
     SPLINELAB_TRY(answer, f::object(q, where, "answer", true));
     SPLINELAB_TRY(measure, f::find(answer, f::at(where, "answer"), "measure", true));
     if (!measure->is_string())
-        return f::fail(ErrorCode::wrong_type, f::at(where, "answer.measure"), "must be the name of a measure");
+        return f::fail(ErrorCode::wrong_type, f::at(where, "answer.measure"), N_("\"{field}\" must be the name of a measure"));
     question.answer = answer;
     const bool choice = question.kind == QuestionKind::choice;
     if (!choice && q.contains("options"))
-        return f::fail(ErrorCode::invalid, f::at(where, "options"), "belongs to a choice question only");
+        return f::fail(ErrorCode::invalid, f::at(where, "options"), N_("\"{field}\" belongs to a choice question only"));
     if (choice && q.contains("tolerance"))
-        return f::fail(ErrorCode::invalid, f::at(where, "tolerance"), "belongs to a number question only");
+        return f::fail(ErrorCode::invalid, f::at(where, "tolerance"), N_("\"{field}\" belongs to a number question only"));
     SPLINELAB_TRY(options, f::array(q, where, "options", limits::kMaxOptions, choice));
     if (choice && options.size() < limits::kMinOptions)
-        return f::fail(ErrorCode::out_of_range, f::at(where, "options"),
-                       "needs at least " + std::to_string(limits::kMinOptions) + " options");
+        return f::fail(ErrorCode::out_of_range, f::at(where, "options"), N_("\"{field}\" needs at least {count} options"),
+                       {{"count", std::to_string(limits::kMinOptions)}});
     for (std::size_t i = 0; i < options.size(); ++i) {
         const std::string at = f::at(f::at(where, "options"), i);
         if (auto ok = f::known_fields(options[i], at, {"text", "value"}); !ok) return ok.failure();
         SPLINELAB_TRY(text, f::text(options[i], at, "text", true, true));
         SPLINELAB_TRY(value, f::find(options[i], at, "value", true));
         if (value->is_object() || value->is_null() || value->is_boolean())
-            return f::fail(ErrorCode::wrong_type, f::at(at, "value"), "must be a number, a text or an array");
+            return f::fail(ErrorCode::wrong_type, f::at(at, "value"), N_("\"{field}\" must be a number, a text or an array"));
         question.options.push_back({text, *value});
     }
     return question;
@@ -133,7 +137,7 @@ Result<Mistake> read_mistake(const Json& m, const std::string& where) {
     SPLINELAB_TRY(note, f::text(m, where, "note", false));
     SPLINELAB_TRY(state, f::scene_fields(m, where, "state"));
     SPLINELAB_TRY(fails, f::array(m, where, "fails", limits::kMaxGoals, true));
-    if (fails.empty()) return f::fail(ErrorCode::invalid, f::at(where, "fails"), "must name at least one goal");
+    if (fails.empty()) return f::fail(ErrorCode::invalid, f::at(where, "fails"), N_("\"{field}\" must name at least one goal"));
     for (std::size_t i = 0; i < fails.size(); ++i) {
         SPLINELAB_TRY(goal, f::id_value(fails[i], f::at(f::at(where, "fails"), i)));
         mistake.fails.push_back(goal);
@@ -157,20 +161,20 @@ Result<std::vector<T>> read_list(const Json& d, const char* key, std::size_t max
 }
 
 Result<void> read_envelope(const Json& d, Exercise& ex) {
-    if (!d.is_object()) return make_error(ErrorCode::parse, "an exercise must be a JSON object");
+    if (!d.is_object()) return make_error(ErrorCode::parse, N_("an exercise must be a JSON object"));
     SPLINELAB_TRY(format, f::find(d, "", "format", true));
     if (!format->is_string() || format->get<std::string>() != kExerciseFormat)
-        return f::fail(ErrorCode::parse, "format", "must be \"" + std::string(kExerciseFormat) + "\"");
+        return f::fail(ErrorCode::parse, "format", N_("\"{field}\" must be \"{format}\""), {{"format", kExerciseFormat}});
     SPLINELAB_TRY(version, f::find(d, "", "version", true));
     if (!version->is_number_integer() || version->get<long long>() != kExerciseVersion)
-        return f::fail(ErrorCode::out_of_range, "version",
-                       "must be " + std::to_string(kExerciseVersion) + " (the version this build reads), got " +
-                           state::describe(*version));
+        return f::fail(ErrorCode::out_of_range, "version", N_("\"{field}\" must be {version} (the version this build reads), got {value}"),
+                       {{"version", std::to_string(kExerciseVersion)}, {"value", state::describe(*version)}});
     if (auto ok = f::known_fields(d, "", kFields); !ok) return ok.failure();
     SPLINELAB_TRY(id, f::id(d, "", "id"));
     SPLINELAB_TRY(demo, f::text(d, "", "demo", true));
     if (!is_known_demo(demo))
-        return f::fail(ErrorCode::unknown_demo, "demo", "names no demo of Spline Lab: \"" + demo.substr(0, 40) + "\"");
+        return f::fail(ErrorCode::unknown_demo, "demo", N_("\"{field}\" names no demo of Spline Lab: \"{demo}\""),
+                       {{"demo", demo.substr(0, 40)}});
     SPLINELAB_TRY(topic, f::text(d, "", "topic", false, true));
     SPLINELAB_TRY(title, f::text(d, "", "title", true, true));
     SPLINELAB_TRY(prompt, f::text(d, "", "prompt", true));
@@ -190,9 +194,12 @@ Result<void> read_scenes(const Json& d, Exercise& ex) {
     SPLINELAB_TRY(editable, f::array(d, "", "editable", limits::kMaxEditablePaths));
     for (std::size_t i = 0; i < editable.size(); ++i) {
         const std::string where = f::at("editable", i);
-        if (!editable[i].is_string()) return f::fail(ErrorCode::wrong_type, where, "must be a path such as \"points[1]\"");
+        if (!editable[i].is_string())
+            return f::fail(ErrorCode::wrong_type, where, N_("\"{field}\" must be a path such as \"points[1]\""));
         auto path = parse_field_path(editable[i].get<std::string>());
-        if (!path) return make_error(ErrorCode::invalid, "\"" + where + "\": " + path.error(), where);
+        if (!path)
+            return compose_error(ErrorCode::invalid, where, N_("\"{field}\": {error}"), {{"field", where}},
+                                 {error_arg("error", path.failure())});
         ex.editable.push_back(editable[i].get<std::string>());
     }
     return {};
@@ -218,7 +225,9 @@ Result<void> check_ids(const Exercise& ex) {
     std::vector<std::pair<std::string, std::string>> seen;  // id, where
     const auto add = [&seen](const std::string& id, const std::string& where) -> Result<void> {
         for (const auto& s : seen)
-            if (s.first == id) return f::fail(ErrorCode::invalid, where, "\"" + id + "\" is already the id of " + s.second);
+            if (s.first == id)
+                return f::fail(ErrorCode::invalid, where, N_("\"{field}\" \"{id}\" is already the id of {other}"),
+                               {{"id", id}, {"other", s.second}});
         seen.emplace_back(id, where);
         return {};
     };
@@ -232,13 +241,14 @@ Result<void> check_ids(const Exercise& ex) {
             const bool goal = std::any_of(ex.goals.begin(), ex.goals.end(), [&id](const Goal& g) { return g.id == id; });
             if (!goal)
                 return f::fail(ErrorCode::invalid, f::at(f::at(f::at("mistakes", m), "fails"), k),
-                               "names no goal of the exercise: \"" + id + "\"");
+                               N_("\"{field}\" names no goal of the exercise: \"{id}\""), {{"id", id}});
         }
     for (std::size_t i = 0; i < ex.vary.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (ex.vary[i].name == ex.vary[j].name)
                 return f::fail(ErrorCode::invalid, f::at(f::at("vary", i), "name"),
-                               "\"" + ex.vary[i].name + "\" is already the name of vary[" + std::to_string(j) + "]");
+                               N_("\"{field}\" \"{name}\" is already the name of vary[{index}]"),
+                               {{"name", ex.vary[i].name}, {"index", std::to_string(j)}});
     return {};
 }
 
@@ -246,19 +256,18 @@ Result<void> check_ids(const Exercise& ex) {
 
 Result<Exercise> read_exercise(const std::string& text) {
     if (text.size() > limits::kMaxExerciseBytes)
-        return make_error(ErrorCode::out_of_range, "the exercise is too large (" + std::to_string(text.size()) +
-                                                       " bytes, limit " + std::to_string(limits::kMaxExerciseBytes) + ")");
+        return make_error(ErrorCode::out_of_range, "", N_("the exercise is too large ({size} bytes, limit {limit})"),
+                          {{"size", std::to_string(text.size())}, {"limit", std::to_string(limits::kMaxExerciseBytes)}});
     int depth = 0;
     const Json::parser_callback_t measure = [&depth](int d, Json::parse_event_t, Json&) {
         depth = std::max(depth, d);
         return true;
     };
     const Json doc = Json::parse(text, measure, false);
-    if (doc.is_discarded()) return make_error(ErrorCode::parse, "the exercise is not valid JSON");
+    if (doc.is_discarded()) return make_error(ErrorCode::parse, N_("the exercise is not valid JSON"));
     if (depth > limits::kMaxExerciseNesting)
-        return make_error(ErrorCode::out_of_range, "the exercise nests " + std::to_string(depth) +
-                                                       " levels deep, more than the limit of " +
-                                                       std::to_string(limits::kMaxExerciseNesting));
+        return make_error(ErrorCode::out_of_range, "", N_("the exercise nests {depth} levels deep, more than the limit of {limit}"),
+                          {{"depth", std::to_string(depth)}, {"limit", std::to_string(limits::kMaxExerciseNesting)}});
     return read_exercise_json(doc);
 }
 
@@ -276,7 +285,8 @@ Result<Exercise> read_exercise_json(const Json& d) {
     ex.hints = std::move(hints);
     ex.mistakes = std::move(mistakes);
     if (ex.goals.empty() && ex.questions.empty())
-        return make_error(ErrorCode::invalid, "\"goals\" and \"questions\" are empty: an exercise needs at least one of them", "goals");
+        return make_error(ErrorCode::invalid, N_("\"goals\" and \"questions\" are empty: an exercise needs at least one of them"),
+                          "goals");
     if (auto ok = read_scenes(d, ex); !ok) return ok.failure();
     if (auto ok = read_rules(d, ex); !ok) return ok.failure();
     if (auto ok = check_ids(ex); !ok) return ok.failure();

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "checks.hpp"
+#include "exercise_errors.hpp"
 #include "field_path.hpp"
 #include "scene_model.hpp"
 #include "variant.hpp"
@@ -15,7 +16,7 @@ Error inside(const std::string& where, const Error& e) {
     const std::string field = e.field.empty() ? where
                               : e.field.rfind(where, 0) == 0 ? e.field
                                                               : where + "." + e.field;
-    return make_error(e.code, field + ": " + e.message, field);
+    return prefixed_error(Error{e.message, e.code, field, e.text_template, e.text_args}, field);
 }
 
 std::string at(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
@@ -64,10 +65,9 @@ Result<void> check_scenes(const Exercise& exercise) {
     for (std::size_t i = 0; i < ex.editable.size(); ++i) {
         const auto path = parse_field_path(ex.editable[i]);
         if (path && !has_field(path->field))
-            return make_error(ErrorCode::unknown_field,
-                              "\"" + at("editable", i) + "\": the " + ex.demo + " scene has no field \"" +
-                                  path->field + "\"",
-                              at("editable", i));
+            return make_error(ErrorCode::unknown_field, at("editable", i),
+                              N_("\"{path}\": the {demo} scene has no field \"{field}\""),
+                              {{"path", at("editable", i)}, {"demo", ex.demo}, {"field", path->field}});
     }
     return {};
 }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exercise_limits.hpp"
+#include "i18n/translate.hpp"
 #include "portable_math.hpp"
 
 namespace splinelab::exercise {
@@ -31,7 +32,7 @@ public:
         auto value = sum(0);
         if (!value) return value;
         skip_space();
-        if (pos_ < text_.size()) return fail("unexpected '" + std::string(1, text_[pos_]) + "'");
+        if (pos_ < text_.size()) return fail(N_("unexpected '{character}' at {position}"), {{"character", std::string(1, text_[pos_])}});
         return value;
     }
 
@@ -40,8 +41,10 @@ private:
     const Variables& variables_;
     std::size_t pos_ = 0;
 
-    Error fail(const std::string& what) const {
-        return make_error(ErrorCode::invalid, what + " at " + std::to_string(pos_ + 1));
+    // `text_template` ends in "at {position}": where in the expression, from 1.
+    Error fail(const char* text_template, MessageArgs args = {}) const {
+        args.push_back({"position", std::to_string(pos_ + 1)});
+        return make_error(ErrorCode::invalid, "", text_template, std::move(args));
     }
     void skip_space() {
         while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t')) ++pos_;
@@ -80,8 +83,8 @@ private:
 
     Result<double> unary(int depth) {
         if (depth > limits::kMaxExpressionDepth)
-            return fail("the expression nests more than " + std::to_string(limits::kMaxExpressionDepth) +
-                        " levels deep");
+            return fail(N_("the expression nests more than {limit} levels deep at {position}"),
+                        {{"limit", std::to_string(limits::kMaxExpressionDepth)}});
         if (accept('-')) {
             auto inner = unary(depth + 1);
             if (!inner) return inner;
@@ -98,18 +101,18 @@ private:
 
     Result<double> primary(int depth) {
         skip_space();
-        if (pos_ >= text_.size()) return fail("expected a number, a name or '('");
+        if (pos_ >= text_.size()) return fail(N_("expected a number, a name or '(' at {position}"));
         const char c = text_[pos_];
         if (c == '(') {
             ++pos_;
             auto inner = sum(depth + 1);
             if (!inner) return inner;
-            if (!accept(')')) return fail("expected ')'");
+            if (!accept(')')) return fail(N_("expected ')' at {position}"));
             return inner;
         }
         if (is_digit(c) || c == '.') return number();
         if (is_name_start(c)) return name(depth);
-        return fail("unexpected '" + std::string(1, c) + "'");
+        return fail(N_("unexpected '{character}' at {position}"), {{"character", std::string(1, c)}});
     }
 
     // Digits, an optional fraction and exponent, read through the JSON
@@ -122,7 +125,7 @@ private:
             ++pos_;
             const std::size_t fraction = pos_;
             while (pos_ < text_.size() && is_digit(text_[pos_])) ++pos_;
-            if (digits.empty() && pos_ == fraction) return fail("expected a digit");
+            if (digits.empty() && pos_ == fraction) return fail(N_("expected a digit at {position}"));
             digits = (digits.empty() ? "0" : digits) + "." +
                      (pos_ == fraction ? "0" : text_.substr(fraction, pos_ - fraction));
         }
@@ -140,7 +143,7 @@ private:
         std::size_t zeros = 0;
         while (zeros + 1 < digits.size() && digits[zeros] == '0' && is_digit(digits[zeros + 1])) ++zeros;
         const auto value = nlohmann::json::parse(digits.substr(zeros), nullptr, false);
-        if (!value.is_number()) return fail("malformed number");
+        if (!value.is_number()) return fail(N_("malformed number at {position}"));
         return value.get<double>();
     }
 
@@ -154,7 +157,7 @@ private:
         for (const auto& variable : variables_)
             if (variable.first == id) return variable.second;
         pos_ = begin;
-        return fail("unknown variable \"" + id + "\"");
+        return fail(N_("unknown variable \"{name}\" at {position}"), {{"name", id}});
     }
 
     Result<double> call(const std::string& function, std::size_t begin, int depth) {
@@ -170,7 +173,7 @@ private:
             if (function == candidate.name) f = &candidate;
         if (!f) {
             pos_ = begin;
-            return fail("unknown function \"" + function + "\"");
+            return fail(N_("unknown function \"{name}\" at {position}"), {{"name", function}});
         }
         ++pos_;  // '('
         std::vector<double> args;
@@ -179,13 +182,15 @@ private:
             if (!arg) return arg;
             args.push_back(arg.value());
         } while (accept(','));
-        if (!accept(')')) return fail("expected ')'");
+        if (!accept(')')) return fail(N_("expected ')' at {position}"));
         if (args.size() < f->min_args || args.size() > f->max_args) {
             pos_ = begin;  // the message points at the function's name
-            const std::string takes = f->min_args == f->max_args ? std::to_string(f->min_args)
-                                                                 : std::to_string(f->min_args) + " to " + std::to_string(f->max_args);
-            return fail(function + " takes " + takes + (f->max_args == 1 ? " argument" : " arguments") + ", got " +
-                        std::to_string(args.size()));
+            MessageArgs values = {{"name", function}, {"min", std::to_string(f->min_args)},
+                                  {"max", std::to_string(f->max_args)}, {"count", std::to_string(args.size())}};
+            if (f->max_args == 1) return fail(N_("{name} takes 1 argument, got {count} at {position}"), std::move(values));
+            if (f->min_args == f->max_args)
+                return fail(N_("{name} takes {max} arguments, got {count} at {position}"), std::move(values));
+            return fail(N_("{name} takes {min} to {max} arguments, got {count} at {position}"), std::move(values));
         }
         return apply(function, args);
     }
@@ -222,13 +227,13 @@ private:
 
 Result<double> evaluate_expression(const std::string& text, const Variables& variables) {
     if (text.size() > limits::kMaxExpressionLength)
-        return make_error(ErrorCode::out_of_range, "the expression is " + std::to_string(text.size()) +
-                                                       " characters long, more than the limit of " +
-                                                       std::to_string(limits::kMaxExpressionLength));
+        return make_error(ErrorCode::out_of_range, "",
+                          N_("the expression is {count} characters long, more than the limit of {limit}"),
+                          {{"count", std::to_string(text.size())}, {"limit", std::to_string(limits::kMaxExpressionLength)}});
     auto value = Parser(text, variables).parse();
     if (!value) return value;
     if (!std::isfinite(value.value()))
-        return make_error(ErrorCode::not_finite, "the expression's value is not finite");
+        return make_error(ErrorCode::not_finite, N_("the expression's value is not finite"));
     return value;
 }
 

@@ -1,31 +1,36 @@
 #include "field_path.hpp"
 
 #include "exercise_limits.hpp"
+#include "i18n/translate.hpp"
 
 namespace splinelab::exercise {
 
 Result<FieldPath> parse_field_path(const std::string& text) {
-    const auto fail = [&text](const std::string& what) {
-        return make_error(ErrorCode::invalid, "the path \"" + text + "\" " + what);
+    // `what` is a whole message with {path} for the text.
+    const auto fail = [&text](const char* what, MessageArgs args = {}) {
+        args.push_back({"path", text});
+        return make_error(ErrorCode::invalid, "", what, std::move(args));
     };
     FieldPath path;
     std::size_t i = 0;
     while (i < text.size() && ((text[i] >= 'a' && text[i] <= 'z') || text[i] == '_' ||
                                (i > 0 && text[i] >= '0' && text[i] <= '9')))
         ++i;
-    if (i == 0) return fail("must begin with a field name (a-z, _)");
+    if (i == 0) return fail(N_("the path \"{path}\" must begin with a field name (a-z, _)"));
     path.field = text.substr(0, i);
     while (i < text.size()) {
-        if (text[i] != '[') return fail("has '" + std::string(1, text[i]) + "' where '[' or the end belongs");
+        if (text[i] != '[') return fail(N_("the path \"{path}\" has '{character}' where '[' or the end belongs"),
+                                            {{"character", std::string(1, text[i])}});
         std::size_t index = 0, digits = 0;
         for (++i; i < text.size() && text[i] >= '0' && text[i] <= '9'; ++i, ++digits) {
             index = index * 10 + std::size_t(text[i] - '0');
             if (index > limits::kMaxPathIndex)
-                return fail("has an index above the limit of " + std::to_string(limits::kMaxPathIndex));
+                return fail(N_("the path \"{path}\" has an index above the limit of {limit}"),
+                            {{"limit", std::to_string(limits::kMaxPathIndex)}});
         }
-        if (digits == 0) return fail("needs a whole number inside '[ ]'");
-        if (digits > 1 && text[i - digits] == '0') return fail("has an index with a leading zero");
-        if (i >= text.size() || text[i] != ']') return fail("needs ']' after the index");
+        if (digits == 0) return fail(N_("the path \"{path}\" needs a whole number inside '[ ]'"));
+        if (digits > 1 && text[i - digits] == '0') return fail(N_("the path \"{path}\" has an index with a leading zero"));
+        if (i >= text.size() || text[i] != ']') return fail(N_("the path \"{path}\" needs ']' after the index"));
         ++i;
         path.indices.push_back(index);
     }

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "checks.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "resolve.hpp"
 #include "scene_model.hpp"
 
@@ -47,7 +49,7 @@ ItemResult grade_goal(const Goal& goal, const SceneModel& scene) {
     auto result = run_check(goal.check, scene);
     if (!result) {
         // A scene the check cannot measure (a joint the student deleted) fails the goal.
-        item.feedback = joined(result.error(), goal.fail_text);
+        item.feedback = joined(i18n::error_text(result.failure()), goal.fail_text);
         return item;
     }
     item.pass = result->pass;
@@ -74,28 +76,31 @@ ItemResult grade_question(const Question& q, const SceneModel& scene, const Answ
     const double* answer = find_answer(answers, q.id);
     std::string verdict;
     if (!measured) {
-        verdict = measured.error();
+        verdict = i18n::error_text(measured.failure());
     } else if (q.kind == QuestionKind::number) {
         if (!measured->is_number()) {
-            verdict = "The measure gives " + state::describe(measured.value()) + ", not a number.";
+            verdict = i18n::format(i18n::tr("The measure gives {value}, not a number."),
+                                   {{"value", state::describe(measured.value())}});
         } else {
             item.measured = measured->get<double>();
             item.measured_text = value_text(item.measured);
             item.pass = answer && std::abs(*answer - item.measured) <= q.tolerance;
-            verdict = !answer     ? "Not answered yet."
-                      : item.pass ? "Right."
-                                  : value_text(*answer) + " is not within " + value_text(q.tolerance) +
-                                        " of the value in the scene.";
+            // TRANSLATORS: {answer} is the student's number, {tolerance} how far from the scene's value it may be.
+            verdict = !answer     ? i18n::tr("Not answered yet.")
+                      : item.pass ? i18n::trc("answer", "Right.")
+                                  : i18n::format(i18n::tr("{answer} is not within {tolerance} of the value in the scene."),
+                                                 {{"answer", value_text(*answer)}, {"tolerance", value_text(q.tolerance)}});
         }
     } else {
         const int right = right_option(q, measured.value());
         item.measured = right;
         item.measured_text = right >= 0 ? q.options[std::size_t(right)].text : state::describe(measured.value());
         item.pass = right >= 0 && answer && *answer == double(right);
-        verdict = right < 0   ? "None of the options is the scene's value " + state::describe(measured.value()) + "."
-                  : !answer   ? "Not answered yet."
-                  : item.pass ? "Right."
-                              : "Not this option.";
+        verdict = right < 0   ? i18n::format(i18n::tr("None of the options is the scene's value {value}."),
+                                             {{"value", state::describe(measured.value())}})
+                  : !answer   ? i18n::tr("Not answered yet.")
+                  : item.pass ? i18n::trc("answer", "Right.")
+                              : i18n::tr("Not this option.");
     }
     item.points = item.pass ? q.points : 0.0;
     item.feedback = joined(verdict, item.pass ? q.pass_text : q.fail_text);

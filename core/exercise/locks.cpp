@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "exercise_errors.hpp"
 #include "field_path.hpp"
 #include "grading.hpp"
 #include "scene_model.hpp"
@@ -32,24 +33,44 @@ std::string words(const std::string& field) {
 }
 
 // What a refused edit says, in the demo's words: points are named as the
-// canvas labels them (P0, P1, ...), settings by their name.
-std::string locked_message(const std::string& demo, const FieldPath& path, bool count) {
+// canvas labels them (P0, P1, ...), settings by their name. {index} is the
+// point's number as its label shows it.
+Error locked_error(const std::string& demo, const FieldPath& path, bool count, std::string field) {
     const bool curve = state::is_curve_demo(demo) || demo == "compare" || demo == "forward-differencing";
     const auto& i = path.indices;
-    const std::string point = i.empty() ? "" : "P" + std::to_string(i[0]);
-    const std::string fixed = " fixed in this exercise.";
+    const char* text = nullptr;
+    MessageArgs args;
+    if (!i.empty()) args.push_back({"index", std::to_string(i[0])});
     if (path.field == "points") {
-        if (count || i.empty()) return "The number of points is" + fixed;
-        return (curve ? point : "Point " + std::to_string(i[0] + 1)) + " is" + fixed;
+        if (count || i.empty()) {
+            text = N_("The number of points is fixed in this exercise.");
+        } else if (curve) {
+            text = N_("P{index} is fixed in this exercise.");
+        } else {
+            text = N_("Point {number} is fixed in this exercise.");
+            args.push_back({"number", std::to_string(i[0] + 1)});
+        }
+    } else if (path.field == "net" && i.size() >= 2 && !count) {
+        // TRANSLATORS: {row} and {column} are a net point's indices, shown as P{row}{column} (P03).
+        text = N_("Net point P{row}{column} is fixed in this exercise.");
+        args.push_back({"row", std::to_string(i[0])});
+        args.push_back({"column", std::to_string(i[1])});
+    } else if (path.field == "weights" && !i.empty() && !count) {
+        text = N_("The weight of P{index} is fixed in this exercise.");
+    } else if (path.field == "tangents" && !i.empty() && !count) {
+        text = N_("The tangent at P{index} is fixed in this exercise.");
+    } else if (path.field == "knots") {
+        text = N_("The knot vector is fixed in this exercise.");
+    } else if (path.field == "closed") {
+        text = N_("Whether the curve is closed is fixed in this exercise.");
+    } else {
+        // TRANSLATORS: {setting} is a field of the scene's document in words ("tension", "key times").
+        text = count                      ? N_("The number of entries of {setting} is fixed in this exercise.")
+               : path.field.back() == 's' ? N_("The {setting} are fixed in this exercise.")
+                                          : N_("The {setting} is fixed in this exercise.");
+        args.push_back({"setting", words(path.field)});
     }
-    if (path.field == "net" && i.size() >= 2 && !count)
-        return "Net point P" + std::to_string(i[0]) + std::to_string(i[1]) + " is" + fixed;
-    if (path.field == "weights" && !i.empty() && !count) return "The weight of " + point + " is" + fixed;
-    if (path.field == "tangents" && !i.empty() && !count) return "The tangent at " + point + " is" + fixed;
-    if (path.field == "knots") return "The knot vector is" + fixed;
-    if (path.field == "closed") return "Whether the curve is closed is" + fixed;
-    if (count) return "The number of entries of " + words(path.field) + " is" + fixed;
-    return "The " + words(path.field) + (path.field.back() == 's' ? " are" : " is") + fixed;
+    return make_error(ErrorCode::invalid, std::move(field), text, std::move(args));
 }
 
 class LockCheck {
@@ -82,22 +103,24 @@ private:
     std::vector<FieldPath> editable_;
 
     Error refuse(const FieldPath& path, bool count) const {
-        return make_error(ErrorCode::invalid, locked_message(demo_, path, count), path_text(path));
+        return locked_error(demo_, path, count, path_text(path));
     }
 };
 
 }  // namespace
 
 Result<void> check_locks(const Exercise& exercise, const Json& baseline, const Json& candidate) {
-    if (!candidate.is_object()) return make_error(ErrorCode::parse, "the answer must be a JSON object (a scene)");
+    if (!candidate.is_object()) return make_error(ErrorCode::parse, N_("the answer must be a JSON object (a scene)"));
     const auto demo = candidate.find("demo");
     if (demo != candidate.end() && demo->is_string() && demo->get<std::string>() != exercise.demo)
-        return make_error(ErrorCode::unknown_demo,
-                          "The answer is a scene of the " + demo->get<std::string>() + " demo; this exercise is on " +
-                              exercise.demo + ".",
-                          "demo");
+        return make_error(ErrorCode::unknown_demo, "demo",
+                          // TRANSLATORS: {demo} and {exercise_demo} are demo ids ("bezier", "catmull-rom").
+                          N_("The answer is a scene of the {demo} demo; this exercise is on {exercise_demo}."),
+                          {{"demo", demo->get<std::string>()}, {"exercise_demo", exercise.demo}});
     auto before = normalize_document(baseline);
-    if (!before) return make_error(before.code(), "the exercise's start: " + before.error(), before.failure().field);
+    if (!before)
+        return compose_error(before.code(), before.failure().field, N_("the exercise's start: {error}"), {},
+                             {error_arg("error", before.failure())});
     auto after = normalize_document(candidate);
     if (!after) return after.failure();
 

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "exercise_errors.hpp"
+
 namespace splinelab::exercise {
 
 using state::Json;
@@ -16,7 +18,8 @@ Result<Json> resolve_numbers(const Json& value, const Variables& variables, cons
         auto number = evaluate_expression(" " + text.substr(1), variables);
         if (!number) {
             const Error& e = number.failure();
-            return make_error(e.code, field + ": " + e.message + " in \"" + text.substr(0, 60) + "\"", field);
+            return compose_error(e.code, field, N_("{field}: {error} in \"{expression}\""),
+                                 {{"field", field}, {"expression", text.substr(0, 60)}}, {error_arg("error", e)});
         }
         // A whole result is written as an integer: a field such as "steps"
         // or "degree" takes whole numbers only, and 10.0 is not one to JSON.

@@ -29,7 +29,7 @@ Result<double> curve_degree(const state::CurveScene<P>& scene, const std::string
                     case SubdivisionScheme::lane_riesenfeld: return double(s.rule.degree);
                     case SubdivisionScheme::four_point: break;
                 }
-                return wrong_demo("degree", "a subdivision scheme with a degree (not the four-point scheme)", demo);
+                return wrong_demo("degree", N_("a subdivision scheme with a degree (not the four-point scheme)"), demo);
             } else {
                 return 3.0;  // the cubic interpolating families
             }
@@ -42,7 +42,7 @@ Result<KnotVector> knots_of(const SceneParts& parts, const std::string& kind) {
     const auto& slot = curve_slot<P>(parts);
     const auto* scene = slot ? std::get_if<state::BSplineScene<P>>(&slot->scene) : nullptr;
     if (scene) return state::scene_knots(*scene);
-    return wrong_demo(kind, "a bspline or nurbs scene", parts.demo);
+    return wrong_demo(kind, N_("a bspline or nurbs scene"), parts.demo);
 }
 
 std::string knots_text(const std::vector<double>& knots) {
@@ -94,30 +94,39 @@ template <class P>
 Result<CheckResult> knots(const Json& c, const SceneParts& parts) {
     SPLINELAB_TRY(kv, knots_of<P>(parts, "knots"));
     SPLINELAB_TRY(property, optional_string(c, "property", "", {"clamped", "uniform", "multiplicity"}));
-    if (property.empty()) return make_error(ErrorCode::invalid, "missing field \"property\"", "property");
-    const std::string vector = "The knot vector " + knots_text(kv.values());
+    if (property.empty())
+        return make_error(ErrorCode::invalid, "property", N_("missing field \"{field}\""), {{"field", "property"}});
+    const std::string vector = knots_text(kv.values());
     const int p = kv.degree();
     if (property == "multiplicity") {
         SPLINELAB_TRY(knot, required_number(c, "knot"));
         SPLINELAB_TRY(comparison, read_comparison(c, 0.0));
         const double m = double(multiplicity_near(kv, knot));
-        CheckResult r = compared("The multiplicity of the knot " + short_number(knot), m, short_number(m), comparison);
+        // TRANSLATORS: the subject of "{subject} is {measured}."; {knot} is a knot's value.
+        CheckResult r = compared(say(N_("The multiplicity of the knot {knot}"), {{"knot", short_number(knot)}}), m,
+                                 short_number(m), comparison);
         if (!r.pass)
-            r.feedback += " A knot of multiplicity k makes a curve of degree " + std::to_string(p) + " C" +
-                          (p >= int(m) ? std::to_string(p - int(m)) : std::string("\u22121")) + " there (p \u2212 k).";
+            // TRANSLATORS: {degree} is the curve's degree p, {class} a continuity class ("C1"): C to the p − k.
+            r.feedback += " " + say(N_("A knot of multiplicity k makes a curve of degree {degree} {class} there (p − k)."),
+                                    {{"degree", p},
+                                     {"class", "C" + (p >= int(m) ? std::to_string(p - int(m)) : std::string("\u22121"))}});
         return r;
     }
     if (c.contains("tolerance") && property != "uniform")
-        return make_error(ErrorCode::invalid, "\"tolerance\" goes with the property \"uniform\"", "tolerance");
+        return make_error(ErrorCode::invalid, N_("\"tolerance\" goes with the property \"uniform\""), "tolerance");
     CheckResult r;
     if (property == "clamped") {
         const auto& t = kv.values();
         const std::size_t q = std::size_t(p);
         r.pass = t[0] == t[q] && t[t.size() - 1] == t[t.size() - 1 - q];
-        r.feedback = vector + (r.pass ? " is clamped: the curve starts at the first control point and ends at the last."
-                                      : " is not clamped. A clamped curve of degree " + std::to_string(p) + " needs its first " +
-                                            std::to_string(p + 1) + " and its last " + std::to_string(p + 1) +
-                                            " knots equal, so that it starts and ends at the end control points.");
+        // TRANSLATORS: {knots} is the knot vector's values, "(0, 0, 1, 2)"; {count} is the degree + 1.
+        r.feedback = r.pass ? say(N_("The knot vector {knots} is clamped: the curve starts at the first control point and "
+                                     "ends at the last."),
+                                  {{"knots", vector}})
+                            : say(N_("The knot vector {knots} is not clamped. A clamped curve of degree {degree} needs its "
+                                     "first {count} and its last {count} knots equal, so that it starts and ends at the end "
+                                     "control points."),
+                                  {{"knots", vector}, {"degree", p}, {"count", p + 1}});
     } else {
         SPLINELAB_TRY(tolerance, optional_number(c, "tolerance", 1e-9, 0.0));
         // The knots of the domain t_p .. t_n are equally spaced.
@@ -126,12 +135,14 @@ Result<CheckResult> knots(const Json& c, const SceneParts& parts) {
         double worst = 0.0;
         for (std::size_t i = first; i < last; ++i) worst = std::max(worst, std::abs(kv[i + 1] - kv[i] - span));
         r.pass = worst <= tolerance;
-        r.feedback = vector + (r.pass ? " is uniform over the curve's domain."
-                                      : " is not uniform: its spans over the domain differ from " + short_number(span, 4) +
-                                            " by up to " + short_number(worst, 4) + ".");
+        r.feedback = r.pass ? say(N_("The knot vector {knots} is uniform over the curve's domain."), {{"knots", vector}})
+                            : say(N_("The knot vector {knots} is not uniform: its spans over the domain differ from {span} by "
+                                     "up to {difference}."),
+                                  {{"knots", vector}, {"span", short_number(span, 4)}, {"difference", short_number(worst, 4)}});
     }
     r.measured = r.pass ? 1.0 : 0.0;
-    r.measured_text = r.pass ? "yes" : "no";
+    // TRANSLATORS: a knot property's measured value: it holds or not.
+    r.measured_text = r.pass ? i18n::trc("measured", "yes") : i18n::trc("measured", "no");
     return r;
 }
 

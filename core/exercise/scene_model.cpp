@@ -3,6 +3,7 @@
 #include <utility>
 
 #include "exercise_demos.hpp"
+#include "i18n/translate.hpp"
 #include "scene_parts.hpp"
 #include "scene_support_table.hpp"
 
@@ -12,16 +13,15 @@ namespace {
 using state::Json;
 
 Result<std::string> read_envelope(const Json& document) {
-    if (!document.is_object()) return make_error(ErrorCode::parse, "the scene must be a JSON object");
+    if (!document.is_object()) return make_error(ErrorCode::parse, N_("the scene must be a JSON object"));
     if (!document.contains("version") || !document["version"].is_number_integer())
-        return make_error(ErrorCode::wrong_type, "the scene needs an integer \"version\"", "version");
+        return make_error(ErrorCode::wrong_type, N_("the scene needs an integer \"version\""), "version");
     if (document["version"].get<long long>() != state::kStateVersion)
-        return make_error(ErrorCode::out_of_range,
-                          "unsupported state version " + state::describe(document["version"]) + " (this build reads version " +
-                              std::to_string(state::kStateVersion) + ")",
-                          "version");
+        return make_error(ErrorCode::out_of_range, "version",
+                          N_("unsupported state version {value} (this build reads version {version})"),
+                          {{"value", state::describe(document["version"])}, {"version", std::to_string(state::kStateVersion)}});
     if (!document.contains("demo") || !document["demo"].is_string())
-        return make_error(ErrorCode::wrong_type, "the scene needs a string \"demo\"", "demo");
+        return make_error(ErrorCode::wrong_type, N_("the scene needs a string \"demo\""), "demo");
     return document["demo"].get<std::string>();
 }
 
@@ -30,15 +30,16 @@ Result<std::string> read_envelope(const Json& document) {
 // only the plane's curves, which its demo draws.
 Error missing_support(const std::string& demo, const Json& document) {
     if (!is_known_demo(demo))
-        return make_error(ErrorCode::unknown_demo, "\"demo\" \"" + demo + "\" is not a demo of Spline Lab", "demo");
+        return make_error(ErrorCode::unknown_demo, "demo", N_("\"demo\" \"{demo}\" is not a demo of Spline Lab"),
+                          {{"demo", demo}});
     if (state::point_dimension(document) == 3)
-        return make_error(ErrorCode::unknown_demo,
-                          "exercises on 3D " + demo + " scenes are not part of this page; the splinelab tool grades them",
-                          "points");
-    return make_error(ErrorCode::unknown_demo,
-                      "exercises on the " + demo + " demo are not part of this page; open them on the " + demo +
-                          " page",
-                      "demo");
+        return make_error(ErrorCode::unknown_demo, "points",
+                          // TRANSLATORS: {demo} is a demo's id ("bezier"); "splinelab" is the command-line tool's name.
+                          N_("exercises on 3D {demo} scenes are not part of this page; the splinelab tool grades them"),
+                          {{"demo", demo}});
+    return make_error(ErrorCode::unknown_demo, "demo",
+                      N_("exercises on the {demo} demo are not part of this page; open them on the {demo} page"),
+                      {{"demo", demo}});
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "variant.hpp"
 
 #include "checks.hpp"
+#include "i18n/translate.hpp"
 #include "resolve.hpp"
 #include "seeded_random.hpp"
 #include "state/scene_document.hpp"
@@ -10,9 +11,16 @@ namespace {
 
 std::string at(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }
 
-// The texts a student reads, with {name} replaced.
+// The texts a student reads, in the active locale and with {name} replaced.
+// A shipped exercise's texts are in the catalogs (msgctxt "exercise", made by
+// scripts/i18n/extract_exercises.mjs); a translation is looked up before the
+// values are put in, so it gets this variant's values. A text no catalog
+// knows (an instructor's own exercise) stays as written.
 void substitute_texts(Exercise& ex, const Variables& values) {
-    const auto sub = [&values](std::string& text) { text = substitute_values(text, values); };
+    const auto sub = [&values](std::string& text) {
+        if (!text.empty()) text = substitute_values(i18n::trc("exercise", text), values);
+    };
+    sub(ex.topic);
     sub(ex.title);
     sub(ex.prompt);
     for (auto& g : ex.goals) {
@@ -27,7 +35,8 @@ void substitute_texts(Exercise& ex, const Variables& values) {
         for (auto& o : q.options) sub(o.text);
     }
     for (auto& h : ex.hints) sub(h.text);
-    for (auto& m : ex.mistakes) sub(m.note);
+    // Authors' notes: never shown to a student, so not translated.
+    for (auto& m : ex.mistakes) m.note = substitute_values(m.note, values);
 }
 
 // Every "= expression" of the documents, the checks and the measures.
@@ -73,14 +82,18 @@ Result<Variant> make_variant_from_values(const Exercise& exercise, std::uint64_t
 
 Result<Variant> make_variant(const Exercise& exercise, std::uint64_t seed) {
     if (seed > kMaxSeed)
-        return make_error(ErrorCode::out_of_range,
-                          "the seed " + std::to_string(seed) + " is above the limit of 2^53 - 1", "seed");
+        return make_error(ErrorCode::out_of_range, "seed", N_("the seed {seed} is above the limit of 2^53 - 1"),
+                          {{"seed", std::to_string(seed)}});
     // One generator drawn in the order of `vary`: a variable's value depends
     // only on the seed and its place, the same natively and in wasm.
     SeededRandom random(seed);
     Variables values;
     for (const auto& v : exercise.vary) values.emplace_back(v.name, random.in_steps(v.min, v.max, v.step));
     return make_variant_from_values(exercise, seed, std::move(values));
+}
+
+Result<Variant> relocalized(const Exercise& exercise, const Variant& variant) {
+    return make_variant_from_values(exercise, variant.seed, variant.values);
 }
 
 Json merge_fields(const Json& document, const Json& fields) {

@@ -23,6 +23,13 @@ Result<Variant> make_variant(const Exercise& exercise, std::uint64_t seed);
 // Exercise::vary): the reader checks an exercise with every variable at its min.
 Result<Variant> make_variant_from_values(const Exercise& exercise, std::uint64_t seed, Variables values);
 
+// The same variant (its seed's values, not drawn again) with its texts in
+// the active locale, for an open exercise after the language changed:
+// `exercise` is the document as read (ExerciseSession's source), `variant`
+// one made from it. Nothing the student did depends on the texts, so a
+// session keeps its attempts, hints and answers and only swaps the variant.
+Result<Variant> relocalized(const Exercise& exercise, const Variant& variant);
+
 // Fields merged over a full state document: each field replaces the document's.
 Json merge_fields(const Json& document, const Json& fields);
 

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -9,20 +10,21 @@ namespace splinelab {
 std::optional<Error> check_arc_length_knots(const std::vector<double>& knots, double domain_start, double domain_end,
                                             int subdivisions) {
     if (subdivisions < 1) {
-        return make_error("need at least 1 arc-length subdivision per knot interval, got " +
-                          std::to_string(subdivisions));
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} arc-length subdivision per knot interval, got {got}"),
+                          {{"count", "1"}, {"got", std::to_string(subdivisions)}});
     }
-    if (auto e = check_count(knots, 2, "knots", "an arc-length table spans at least one interval")) return e;
-    if (auto e = check_finite(knots, "knot")) return e;
+    if (auto e = check_count(knots, 2, N_("need at least {count} knots, got {got} (an arc-length table spans at least one interval)"))) return e;
+    if (auto e = check_finite(knots, N_("knot[{index}] is not a finite number"))) return e;
     for (std::size_t i = 1; i < knots.size(); ++i) {
         if (!(knots[i] > knots[i - 1])) {
-            return make_error("knots must be strictly increasing: knot[" + std::to_string(i) +
-                              "] is not greater than knot[" + std::to_string(i - 1) + "]");
+            return make_error(ErrorCode::invalid, {},
+                              N_("knots must be strictly increasing: knot[{index}] is not greater than knot[{previous}]"),
+                              {{"index", std::to_string(i)}, {"previous", std::to_string(i - 1)}});
         }
     }
     if (knots.front() != domain_start || knots.back() != domain_end) {
-        return make_error("knots must start and end at the curve's domain [" + std::to_string(domain_start) + ", " +
-                          std::to_string(domain_end) + "]");
+        return make_error(ErrorCode::invalid, {}, N_("knots must start and end at the curve's domain [{start}, {end}]"),
+                          {{"start", std::to_string(domain_start)}, {"end", std::to_string(domain_end)}});
     }
     return std::nullopt;
 }

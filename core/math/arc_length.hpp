@@ -31,6 +31,7 @@
 
 #include <glm/glm.hpp>
 
+#include "i18n/translate.hpp"
 #include "result.hpp"
 
 namespace splinelab {
@@ -230,7 +231,9 @@ ArcLengthTable ArcLengthTable::from_breakpoints(const Curve& curve, std::vector<
 
 template <class Curve>
 Result<ArcLengthTable> ArcLengthTable::build(const Curve& curve, int pieces, double tolerance) {
-    if (pieces < 1) return make_error("need at least 1 arc-length piece, got " + std::to_string(pieces));
+    if (pieces < 1)
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} arc-length piece, got {got}"),
+                          {{"count", "1"}, {"got", std::to_string(pieces)}});
     return build(curve, std::vector<double>{curve.domain_start(), curve.domain_end()}, pieces, tolerance);
 }
 

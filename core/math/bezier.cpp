@@ -30,8 +30,8 @@ std::vector<double> bernstein_basis(int n, double t) {
 
 template <class P>
 Result<BezierCurve<P>> BezierCurve<P>::from_points(std::vector<P> control) {
-    if (auto e = check_count(control, 1, "control points")) return *e;
-    if (auto e = check_finite(control, "control point")) return *e;
+    if (auto e = check_count(control, 1, N_("need at least {count} control points, got {got}"))) return *e;
+    if (auto e = check_finite(control, N_("control point[{index}] is not a finite number"))) return *e;
     return BezierCurve(std::move(control));
 }
 

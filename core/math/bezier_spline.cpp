@@ -34,17 +34,22 @@ P constrained_opposite_handle(JointType joint, const P& anchor, const P& moved, 
 
 template <class P>
 Result<BezierSpline<P>> BezierSpline<P>::from_anchors(std::vector<Anchor<P>> anchors, bool closed) {
-    if (auto e = check_count(anchors, 2, "anchors", "a segment joins two anchors")) return *e;
+    if (auto e = check_count(anchors, 2, N_("need at least {count} anchors, got {got} (a segment joins two anchors)"))) return *e;
     for (std::size_t i = 0; i < anchors.size(); ++i) {
-        const std::string name = "anchor[" + std::to_string(i) + "] ";
-        if (!is_finite(anchors[i].position)) return make_error(name + "position is not a finite number");
-        if (!is_finite(anchors[i].handle_in)) return make_error(name + "in-handle is not a finite number");
-        if (!is_finite(anchors[i].handle_out)) return make_error(name + "out-handle is not a finite number");
+        const MessageArgs index = {{"index", std::to_string(i)}};
+        if (!is_finite(anchors[i].position))
+            return make_error(ErrorCode::invalid, {}, N_("anchor[{index}] position is not a finite number"), index);
+        if (!is_finite(anchors[i].handle_in))
+            return make_error(ErrorCode::invalid, {}, N_("anchor[{index}] in-handle is not a finite number"), index);
+        if (!is_finite(anchors[i].handle_out))
+            return make_error(ErrorCode::invalid, {}, N_("anchor[{index}] out-handle is not a finite number"), index);
     }
     for (std::size_t i = 0; i < anchors.size(); ++i) {
         enforce_joint(anchors[i]);
         if (!is_finite(anchors[i].handle_in)) {
-            return make_error("anchor[" + std::to_string(i) + "] in-handle is out of double range after enforcing its joint");
+            return make_error(ErrorCode::invalid, {},
+                              N_("anchor[{index}] in-handle is out of double range after enforcing its joint"),
+                              {{"index", std::to_string(i)}});
         }
     }
     return BezierSpline(std::move(anchors), closed);

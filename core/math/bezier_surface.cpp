@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "number_text.hpp"
 #include "validate.hpp"
 
@@ -49,20 +50,23 @@ void bernstein_derivative_weights(int n, double t, double* out) {
 }  // namespace
 
 Result<BezierSurface> BezierSurface::from_net(const std::vector<std::vector<glm::dvec3>>& net) {
-    if (auto e = check_count(net, 2, "rows of control points")) return *e;
-    if (auto e = check_count(net[0], 2, "control points per row")) return *e;
+    if (auto e = check_count(net, 2, N_("need at least {count} rows of control points, got {got}"))) return *e;
+    if (auto e = check_count(net[0], 2, N_("need at least {count} control points per row, got {got}"))) return *e;
     for (std::size_t i = 0; i < net.size(); ++i) {
         if (net[i].size() != net[0].size()) {
-            return make_error("row " + std::to_string(i) + " has " + std::to_string(net[i].size()) +
-                              " control points, row 0 has " + std::to_string(net[0].size()));
+            return make_error(ErrorCode::invalid, {}, N_("row {row} has {count} control points, row 0 has {first}"),
+                              {{"row", std::to_string(i)}, {"count", std::to_string(net[i].size())},
+                               {"first", std::to_string(net[0].size())}});
         }
-        const std::string name = "control point[" + std::to_string(i) + "]";
-        if (auto e = check_finite(net[i], name.c_str())) return *e;
+        const std::string row = std::to_string(i);
+        if (auto e = check_finite(net[i], N_("control point[{row}][{index}] is not a finite number"), {{"row", row}}))
+            return *e;
         for (std::size_t j = 0; j < net[i].size(); ++j) {
             const glm::dvec3 a = glm::abs(net[i][j]);
             if (std::max({a.x, a.y, a.z}) > max_surface_coordinate) {
-                return make_error(name + "[" + std::to_string(j) + "] is too large (a coordinate beyond " +
-                                  number_text(max_surface_coordinate) + ")");
+                return make_error(ErrorCode::invalid, {},
+                                  N_("control point[{row}][{index}] is too large (a coordinate beyond {limit})"),
+                                  {{"row", row}, {"index", std::to_string(j)}, {"limit", number_text(max_surface_coordinate)}});
             }
         }
     }
@@ -155,7 +159,8 @@ glm::dvec3 BezierSurface::fallback_normal(double u, double v) const {
 Result<SurfaceTessellation> BezierSurface::tessellate(int samples_u, int samples_v) const {
     for (int s : {samples_u, samples_v}) {
         if (s < 2 || s > 4096) {
-            return make_error("tessellation samples must lie in 2..4096 per direction, got " + std::to_string(s));
+            return make_error(ErrorCode::invalid, {}, N_("tessellation samples must lie in 2..4096 per direction, got {got}"),
+                              {{"got", std::to_string(s)}});
         }
     }
     const int m = degree_u();

@@ -18,10 +18,11 @@ std::optional<Error> check_degree(int degree) {
 
 template <class P>
 std::optional<Error> check_control(const std::vector<P>& control, int degree) {
-    if (auto e = check_count(control, static_cast<std::size_t>(degree) + 1, "control points",
-                             "degree " + std::to_string(degree)))
+    if (auto e = check_count(control, static_cast<std::size_t>(degree) + 1,
+                             N_("need at least {count} control points, got {got} (degree {degree})"),
+                             {{"degree", std::to_string(degree)}}))
         return e;
-    return check_finite(control, "control point");
+    return check_finite(control, N_("control point[{index}] is not a finite number"));
 }
 
 }  // namespace
@@ -31,8 +32,8 @@ Result<BSpline<P>> BSpline<P>::create(std::vector<P> control, KnotVector knots) 
     if (auto e = check_degree(knots.degree())) return *e;
     if (auto e = check_control(control, knots.degree())) return *e;
     if (knots.control_count() != control.size()) {
-        return make_error("knot vector is for " + std::to_string(knots.control_count()) +
-                          " control points, got " + std::to_string(control.size()));
+        return make_error(ErrorCode::invalid, {}, N_("knot vector is for {count} control points, got {got}"),
+                          {{"count", std::to_string(knots.control_count())}, {"got", std::to_string(control.size())}});
     }
     return BSpline(std::move(control), std::move(knots));
 }
@@ -42,7 +43,7 @@ Result<BSpline<P>> BSpline<P>::from_knots(std::vector<P> control, int degree, st
     if (auto e = check_degree(degree)) return *e;
     if (auto e = check_control(control, degree)) return *e;
     auto kv = KnotVector::from_values(std::move(knots), degree, control.size());
-    if (!kv) return make_error(kv.error());
+    if (!kv) return recoded_error(kv.failure(), ErrorCode::invalid);
     return BSpline(std::move(control), std::move(kv).value());
 }
 
@@ -65,8 +66,8 @@ Result<BSpline<P>> BSpline<P>::open_uniform(std::vector<P> control, int degree) 
 template <class P>
 Result<BSpline<P>> BSpline<P>::closed(const std::vector<P>& control, int degree) {
     if (auto e = check_degree(degree)) return *e;
-    if (auto e = check_count(control, 3, "control points", "closed curve")) return *e;
-    if (auto e = check_finite(control, "control point")) return *e;
+    if (auto e = check_count(control, 3, N_("need at least {count} control points, got {got} (closed curve)"))) return *e;
+    if (auto e = check_finite(control, N_("control point[{index}] is not a finite number"))) return *e;
     // Wrapping p points makes the last p spans see P_0.. again: the periodic basis.
     std::vector<P> wrapped(control);
     for (std::size_t i = 0; i < static_cast<std::size_t>(degree); ++i) wrapped.push_back(control[i % control.size()]);

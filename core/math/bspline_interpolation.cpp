@@ -7,8 +7,8 @@ namespace splinelab {
 
 template <class P>
 Result<BSpline<P>> interpolate_cubic_bspline(const std::vector<P>& points) {
-    if (auto e = check_count(points, 2, "points", "interpolating cubic B-spline")) return *e;
-    if (auto e = check_finite(points, "point")) return *e;
+    if (auto e = check_count(points, 2, N_("need at least {count} points, got {got} (interpolating cubic B-spline)"))) return *e;
+    if (auto e = check_finite(points, N_("point[{index}] is not a finite number"))) return *e;
     const std::size_t n = points.size();
     std::vector<double> sub(n, 1.0), diag(n, 4.0), super(n, 1.0);
     std::vector<P> rhs(n);
@@ -19,7 +19,7 @@ Result<BSpline<P>> interpolate_cubic_bspline(const std::vector<P>& points) {
     rhs.front() = points.front();
     rhs.back() = points.back();
     auto solved = solve_tridiagonal(sub, diag, super, std::move(rhs));
-    if (!solved) return make_error(solved.error());
+    if (!solved) return recoded_error(solved.failure(), ErrorCode::invalid);
     const std::vector<P>& x = *solved;
     std::vector<P> control;
     control.reserve(n + 2);
@@ -31,14 +31,14 @@ Result<BSpline<P>> interpolate_cubic_bspline(const std::vector<P>& points) {
 
 template <class P>
 Result<BSpline<P>> interpolate_cubic_bspline_closed(const std::vector<P>& points) {
-    if (auto e = check_count(points, 3, "points", "closed interpolating cubic B-spline")) return *e;
-    if (auto e = check_finite(points, "point")) return *e;
+    if (auto e = check_count(points, 3, N_("need at least {count} points, got {got} (closed interpolating cubic B-spline)"))) return *e;
+    if (auto e = check_finite(points, N_("point[{index}] is not a finite number"))) return *e;
     const std::size_t n = points.size();
     std::vector<double> sub(n, 1.0), diag(n, 4.0), super(n, 1.0);
     std::vector<P> rhs(n);
     for (std::size_t i = 0; i < n; ++i) rhs[i] = 6.0 * points[i];
     auto solved = solve_tridiagonal_cyclic(sub, diag, super, std::move(rhs));
-    if (!solved) return make_error(solved.error());
+    if (!solved) return recoded_error(solved.failure(), ErrorCode::invalid);
     const std::vector<P>& x = *solved;
     // closed() puts C(i) at (P_i + 4 P_(i+1) + P_(i+2)) / 6, so P_(i+1) = X_i:
     // rotate the solution by one.

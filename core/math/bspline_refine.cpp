@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab {
 
 namespace {
@@ -34,16 +36,19 @@ BSpline<P> insert_once(const BSpline<P>& curve, double u) {
 
 template <class P>
 Result<BSpline<P>> insert_knot(const BSpline<P>& curve, double u, int times) {
-    if (!std::isfinite(u)) return make_error("knot to insert is not a finite number");
+    if (!std::isfinite(u)) return make_error(ErrorCode::invalid, N_("knot to insert is not a finite number"));
     if (u < curve.domain_begin() || u > curve.domain_end()) {
-        return make_error("knot to insert lies outside the domain [" + format_number(curve.domain_begin()) + ", " +
-                          format_number(curve.domain_end()) + "]");
+        return make_error(ErrorCode::invalid, {}, N_("knot to insert lies outside the domain [{start}, {end}]"),
+                          {{"start", format_number(curve.domain_begin())}, {"end", format_number(curve.domain_end())}});
     }
-    if (times < 1) return make_error("knot must be inserted at least once, got " + std::to_string(times));
+    if (times < 1)
+        return make_error(ErrorCode::invalid, {}, N_("knot must be inserted at least once, got {times}"),
+                          {{"times", std::to_string(times)}});
     const int existing = curve.knots().multiplicity(u);
     if (existing + times > curve.degree()) {
-        return make_error("inserting the knot would raise its multiplicity to " + std::to_string(existing + times) +
-                          ", above the degree " + std::to_string(curve.degree()));
+        return make_error(ErrorCode::invalid, {},
+                          N_("inserting the knot would raise its multiplicity to {multiplicity}, above the degree {degree}"),
+                          {{"multiplicity", std::to_string(existing + times)}, {"degree", std::to_string(curve.degree())}});
     }
     BSpline<P> refined = curve;
     for (int r = 0; r < times; ++r) refined = insert_once(refined, u);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "bspline_kernels.hpp"
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -110,20 +111,21 @@ Result<PiecewisePolynomial<P>> PiecewisePolynomial<P>::from_power_coefficients(s
                                                                                int degree,
                                                                                std::vector<P> coefficients) {
     if (degree < 0 || degree > kMaxDegree) return degree_error(degree, 0, kMaxDegree);
-    if (auto e = check_count(breaks, 2, "breakpoints")) return *e;
-    if (auto e = check_finite(breaks, "breakpoint")) return *e;
+    if (auto e = check_count(breaks, 2, N_("need at least {count} breakpoints, got {got}"))) return *e;
+    if (auto e = check_finite(breaks, N_("breakpoint[{index}] is not a finite number"))) return *e;
     for (std::size_t k = 1; k < breaks.size(); ++k) {
         if (!(breaks[k] > breaks[k - 1])) {
-            return make_error("breakpoints must be strictly increasing, but breakpoint[" + std::to_string(k) +
-                              "] <= breakpoint[" + std::to_string(k - 1) + "]");
+            return make_error(ErrorCode::invalid, {},
+                              N_("breakpoints must be strictly increasing, but breakpoint[{index}] <= breakpoint[{previous}]"),
+                              {{"index", std::to_string(k)}, {"previous", std::to_string(k - 1)}});
         }
     }
     const std::size_t expected = (breaks.size() - 1) * (static_cast<std::size_t>(degree) + 1);
     if (coefficients.size() != expected) {
-        return make_error("expected " + std::to_string(expected) + " coefficients (pieces * (degree + 1)), got " +
-                          std::to_string(coefficients.size()));
+        return make_error(ErrorCode::invalid, {}, N_("expected {count} coefficients (pieces * (degree + 1)), got {got}"),
+                          {{"count", std::to_string(expected)}, {"got", std::to_string(coefficients.size())}});
     }
-    if (auto e = check_finite(coefficients, "coefficient")) return *e;
+    if (auto e = check_finite(coefficients, N_("coefficient[{index}] is not a finite number"))) return *e;
     return PiecewisePolynomial(std::move(breaks), degree, std::move(coefficients));
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cardinal.hpp"
+#include "i18n/translate.hpp"
 
 namespace splinelab {
 namespace {
@@ -40,12 +41,12 @@ Quat look_orientation(const glm::dvec3& forward, const glm::dvec3& up) {
 Result<CameraPath> CameraPath::build(const std::vector<glm::dvec3>& keys, const std::vector<EulerAngles>& orientations,
                                      int samples_per_segment) {
     if (orientations.size() != keys.size())
-        return make_error(ErrorCode::invalid, "need one orientation per key: " + std::to_string(keys.size()) +
-                                                  " keys, " + std::to_string(orientations.size()) + " orientations");
-    if (samples_per_segment < 1) return make_error(ErrorCode::out_of_range, "need at least 1 sample per segment");
+        return make_error(ErrorCode::invalid, {}, N_("need one orientation per key: {keys} keys, {count} orientations"),
+                          {{"keys", std::to_string(keys.size())}, {"count", std::to_string(orientations.size())}});
+    if (samples_per_segment < 1) return make_error(ErrorCode::out_of_range, N_("need at least 1 sample per segment"));
     for (const EulerAngles& e : orientations)
         if (!std::isfinite(e.yaw) || !std::isfinite(e.pitch) || !std::isfinite(e.roll))
-            return make_error(ErrorCode::not_finite, "an orientation is not finite");
+            return make_error(ErrorCode::not_finite, N_("an orientation is not finite"));
     auto spline = catmull_rom_spline(keys, alpha_uniform, EndMode::Reflect);
     if (!spline) return spline.failure();
     CameraPath c(piecewise_from(spline.value()));

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -12,18 +13,18 @@ namespace {
 
 template <class P>
 std::optional<Error> check_cardinal_input(const std::vector<P>& points, const CardinalOptions& o) {
-    if (!std::isfinite(o.tension)) return make_error("tension is not a finite number");
-    if (!std::isfinite(o.alpha)) return make_error("alpha is not a finite number");
-    if (o.alpha < 0.0) return make_error("alpha must be >= 0 (0 uniform, 0.5 centripetal, 1 chordal)");
+    if (!std::isfinite(o.tension)) return make_error(ErrorCode::invalid, N_("tension is not a finite number"));
+    if (!std::isfinite(o.alpha)) return make_error(ErrorCode::invalid, N_("alpha is not a finite number"));
+    if (o.alpha < 0.0) return make_error(ErrorCode::invalid, N_("alpha must be >= 0 (0 uniform, 0.5 centripetal, 1 chordal)"));
     if (o.closed) {
-        if (auto e = check_count(points, 3, "points", "a closed curve needs three or more")) return e;
+        if (auto e = check_count(points, 3, N_("need at least {count} points, got {got} (a closed curve needs three or more)"))) return e;
     } else if (o.end_mode == EndMode::TangentGuides) {
-        if (auto e = check_count(points, 4, "points", "the first and last points only guide the end tangents"))
+        if (auto e = check_count(points, 4, N_("need at least {count} points, got {got} (the first and last points only guide the end tangents)")))
             return e;
     } else {
-        if (auto e = check_count(points, 2, "points", "a segment joins two points")) return e;
+        if (auto e = check_count(points, 2, N_("need at least {count} points, got {got} (a segment joins two points)"))) return e;
     }
-    return check_finite(points, "point");
+    return check_finite(points, N_("point[{index}] is not a finite number"));
 }
 
 // m_i from the neighbours and the knot intervals d = t_i - t_(i-1),
@@ -39,10 +40,9 @@ P cardinal_tangent(const P& prev, const P& here, const P& next, double d, double
 }
 
 Error zero_interval_error(std::size_t i, std::size_t j) {
-    return make_error(ErrorCode::coincident_points,
-                      "point[" + std::to_string(i) + "] and point[" + std::to_string(j) +
-                          "] coincide: with alpha > 0 that is a zero-length knot interval",
-                      "points[" + std::to_string(j) + "]");
+    return make_error(ErrorCode::coincident_points, "points[" + std::to_string(j) + "]",
+                      N_("point[{first}] and point[{second}] coincide: with alpha > 0 that is a zero-length knot interval"),
+                      {{"first", std::to_string(i)}, {"second", std::to_string(j)}});
 }
 
 template <class P>

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -21,8 +22,10 @@ CubicPowerBasis<P> CubicPowerBasis<P>::from_bezier(const std::array<P, 4>& contr
 
 template <class P>
 Result<ForwardDifferencer<P>> ForwardDifferencer<P>::create(const CubicPowerBasis<P>& cubic, std::size_t steps) {
-    if (steps < 1) return make_error("need at least 1 forward-difference step, got 0");
-    if (auto e = check_finite(std::vector<P>{cubic.a, cubic.b, cubic.c, cubic.d}, "cubic coefficient")) return *e;
+    if (steps < 1)
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} forward-difference step, got {got}"),
+                          {{"count", "1"}, {"got", "0"}});
+    if (auto e = check_finite(std::vector<P>{cubic.a, cubic.b, cubic.c, cubic.d}, N_("cubic coefficient[{index}] is not a finite number"))) return *e;
     const double h = 1.0 / double(steps);
     const double h2 = h * h, h3 = h2 * h;
     const P d1 = cubic.a * h3 + cubic.b * h2 + cubic.c * h;
@@ -43,7 +46,7 @@ void ForwardDifferencer<P>::step() {
 template <class P>
 Result<std::vector<P>> forward_difference_points(const CubicPowerBasis<P>& cubic, std::size_t steps) {
     auto walker = ForwardDifferencer<P>::create(cubic, steps);
-    if (!walker) return make_error(walker.error());
+    if (!walker) return recoded_error(walker.failure(), ErrorCode::invalid);
     ForwardDifferencer<P> w = std::move(walker).value();
     std::vector<P> points;
     points.reserve(steps + 1);
@@ -58,7 +61,7 @@ Result<std::vector<P>> forward_difference_points(const CubicPowerBasis<P>& cubic
 template <class P>
 Result<ForwardDifferenceDrift> forward_difference_drift(const CubicPowerBasis<P>& cubic, std::size_t steps) {
     auto walker = ForwardDifferencer<P>::create(cubic, steps);
-    if (!walker) return make_error(walker.error());
+    if (!walker) return recoded_error(walker.failure(), ErrorCode::invalid);
     ForwardDifferencer<P> w = std::move(walker).value();
     ForwardDifferenceDrift drift{0.0, 0, 0.0};
     for (;;) {
@@ -90,12 +93,12 @@ glm::dvec2 to_float(const glm::dvec2& v) { return glm::dvec2(glm::vec2(v)); }
 Result<PrecisionForwardDifferencer> PrecisionForwardDifferencer::create(const CubicPowerBasis<glm::dvec2>& cubic,
                                                                         std::size_t steps, Precision precision) {
     auto walker = ForwardDifferencer<glm::dvec2>::create(cubic, steps);
-    if (!walker) return make_error(walker.error());
+    if (!walker) return recoded_error(walker.failure(), ErrorCode::invalid);
     const auto& w = walker.value();
     glm::dvec2 p = w.point(), d1 = w.first_difference(), d2 = w.second_difference(), d3 = w.third_difference();
     if (precision == Precision::Float) {
         if (!fits_float(p) || !fits_float(d1) || !fits_float(d2) || !fits_float(d3))
-            return make_error("the cubic's coefficients are beyond single-precision range");
+            return make_error(ErrorCode::invalid, N_("the cubic's coefficients are beyond single-precision range"));
         p = to_float(p);
         d1 = to_float(d1);
         d2 = to_float(d2);

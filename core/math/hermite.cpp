@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cubic_matrix_form.hpp"
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -91,22 +92,23 @@ Result<HermiteSpline<P>> HermiteSpline<P>::from_tangents(std::vector<P> points, 
 template <class P>
 Result<HermiteSpline<P>> HermiteSpline<P>::from_tangents(std::vector<P> points, std::vector<P> tangents,
                                                          std::vector<double> params) {
-    if (auto e = check_count(points, 2, "points", "a segment joins two points")) return *e;
+    if (auto e = check_count(points, 2, N_("need at least {count} points, got {got} (a segment joins two points)"))) return *e;
     if (tangents.size() != points.size()) {
-        return make_error("need one tangent per point: " + std::to_string(points.size()) + " points, " +
-                          std::to_string(tangents.size()) + " tangents");
+        return make_error(ErrorCode::invalid, {}, N_("need one tangent per point: {points} points, {count} tangents"),
+                          {{"points", std::to_string(points.size())}, {"count", std::to_string(tangents.size())}});
     }
     if (params.size() != points.size()) {
-        return make_error("need one parameter per point: " + std::to_string(points.size()) + " points, " +
-                          std::to_string(params.size()) + " parameters");
+        return make_error(ErrorCode::invalid, {}, N_("need one parameter per point: {points} points, {count} parameters"),
+                          {{"points", std::to_string(points.size())}, {"count", std::to_string(params.size())}});
     }
-    if (auto e = check_finite(points, "point")) return *e;
-    if (auto e = check_finite(tangents, "tangent")) return *e;
-    if (auto e = check_finite(params, "parameter")) return *e;
+    if (auto e = check_finite(points, N_("point[{index}] is not a finite number"))) return *e;
+    if (auto e = check_finite(tangents, N_("tangent[{index}] is not a finite number"))) return *e;
+    if (auto e = check_finite(params, N_("parameter[{index}] is not a finite number"))) return *e;
     for (std::size_t i = 1; i < params.size(); ++i) {
         if (!(params[i] > params[i - 1])) {
-            return make_error("parameters must be strictly increasing: parameter[" + std::to_string(i) +
-                              "] is not greater than parameter[" + std::to_string(i - 1) + "]");
+            return make_error(ErrorCode::invalid, {},
+                              N_("parameters must be strictly increasing: parameter[{index}] is not greater than parameter[{previous}]"),
+                              {{"index", std::to_string(i)}, {"previous", std::to_string(i - 1)}});
         }
     }
     // Every segment's Bezier form b1 = p0 + h g0 / 3, b2 = p1 - h g1 / 3 must be
@@ -114,12 +116,12 @@ Result<HermiteSpline<P>> HermiteSpline<P>::from_tangents(std::vector<P> points, 
     for (std::size_t i = 1; i < params.size(); ++i) {
         const double h = params[i] - params[i - 1];
         if (!std::isfinite(h))
-            return make_error("parameter[" + std::to_string(i - 1) + "] to parameter[" + std::to_string(i) +
-                              "] is an interval beyond double range");
+            return make_error(ErrorCode::invalid, {}, N_("parameter[{previous}] to parameter[{index}] is an interval beyond double range"),
+                              {{"previous", std::to_string(i - 1)}, {"index", std::to_string(i)}});
         const auto b = hermite_on_interval(points[i - 1], points[i], tangents[i - 1], tangents[i], h).to_bezier();
         if (!is_finite(b[1]) || !is_finite(b[2]))
-            return make_error("tangent[" + std::to_string(is_finite(b[1]) ? i : i - 1) +
-                              "] times its parameter interval is beyond double range");
+            return make_error(ErrorCode::invalid, {}, N_("tangent[{index}] times its parameter interval is beyond double range"),
+                              {{"index", std::to_string(is_finite(b[1]) ? i : i - 1)}});
     }
     return HermiteSpline(std::move(points), std::move(tangents), std::move(params));
 }

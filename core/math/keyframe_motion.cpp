@@ -5,6 +5,7 @@
 
 #include <glm/gtc/constants.hpp>
 
+#include "i18n/translate.hpp"
 #include "math/cardinal.hpp"
 #include "math/natural_cubic.hpp"
 
@@ -29,7 +30,9 @@ struct KeyframeMotion::PathCurve {
 };
 
 Result<PiecewiseCurve<glm::dvec2>> keyframe_path(const std::vector<glm::dvec2>& keys, Interpolation interpolation) {
-    if (keys.size() < 2) return make_error("need at least 2 keys, got " + std::to_string(keys.size()));
+    if (keys.size() < 2)
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} keys, got {got}"),
+                          {{"count", "2"}, {"got", std::to_string(keys.size())}});
     switch (interpolation) {
         case Interpolation::Linear: return piecewise_polyline(keys, false);
         case Interpolation::CatmullRom: {
@@ -43,17 +46,17 @@ Result<PiecewiseCurve<glm::dvec2>> keyframe_path(const std::vector<glm::dvec2>& 
             return piecewise_from(s.value());
         }
     }
-    return make_error("unknown interpolation");
+    return make_error(ErrorCode::invalid, N_("unknown interpolation"));
 }
 
 Result<KeyframeMotion> KeyframeMotion::build(const std::vector<glm::dvec2>& keys, Interpolation interpolation,
                                              Timing timing, double duration, std::vector<double> key_times) {
-    if (!(duration > 0.0) || !std::isfinite(duration)) return make_error("the duration must be positive");
+    if (!(duration > 0.0) || !std::isfinite(duration)) return make_error(ErrorCode::invalid, N_("the duration must be positive"));
     if (timing == Timing::KeyTimes) {
-        if (key_times.size() != keys.size()) return make_error("key times need one time per key");
+        if (key_times.size() != keys.size()) return make_error(ErrorCode::invalid, N_("key times need one time per key"));
         for (std::size_t i = 0; i < key_times.size(); ++i)
             if (!(key_times[i] >= 0.0 && key_times[i] <= duration) || (i > 0 && !(key_times[i] > key_times[i - 1])))
-                return make_error("key times must increase strictly within the duration");
+                return make_error(ErrorCode::invalid, N_("key times must increase strictly within the duration"));
     }
     auto path = keyframe_path(keys, interpolation);
     if (!path) return path.failure();

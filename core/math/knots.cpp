@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab {
 
 std::string format_number(double v) {
@@ -17,48 +19,54 @@ std::string format_number(double v) {
 }
 
 Error degree_error(int degree, int lowest, int highest) {
-    return make_error("degree must be between " + std::to_string(lowest) + " and " + std::to_string(highest) +
-                      ", got " + std::to_string(degree));
+    return make_error(ErrorCode::invalid, {}, N_("degree must be between {low} and {high}, got {degree}"),
+                      {{"low", std::to_string(lowest)}, {"high", std::to_string(highest)}, {"degree", std::to_string(degree)}});
 }
 
 Result<KnotVector> KnotVector::from_values(std::vector<double> knots, int degree, std::size_t control_count) {
     if (degree < 0 || degree > kMaxDegree) return degree_error(degree, 0, kMaxDegree);
     const auto p = static_cast<std::size_t>(degree);
     if (control_count < p + 1) {
-        return make_error("need at least " + std::to_string(p + 1) + " control points, got " +
-                          std::to_string(control_count) + " (degree " + std::to_string(degree) + ")");
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} control points, got {got} (degree {degree})"),
+                          {{"count", std::to_string(p + 1)}, {"got", std::to_string(control_count)},
+                           {"degree", std::to_string(degree)}});
     }
     const std::size_t expected = control_count + p + 1;
     if (knots.size() != expected) {
-        return make_error("knot vector has " + std::to_string(knots.size()) + " knots, expected " +
-                          std::to_string(expected) + " (control points + degree + 1)");
+        return make_error(ErrorCode::invalid, {}, N_("knot vector has {count} knots, expected {expected} (control points + degree + 1)"),
+                          {{"count", std::to_string(knots.size())}, {"expected", std::to_string(expected)}});
     }
     for (std::size_t i = 0; i < knots.size(); ++i) {
-        if (!std::isfinite(knots[i])) return make_error("knot[" + std::to_string(i) + "] is not a finite number");
+        if (!std::isfinite(knots[i]))
+            return make_error(ErrorCode::invalid, {}, N_("knot[{index}] is not a finite number"), {{"index", std::to_string(i)}});
     }
     // Basis functions divide by knot differences and samples interpolate
     // across the whole vector, so its full span must be a finite number.
     if (!knots.empty() && !std::isfinite(knots.back() - knots.front()))
-        return make_error("knot vector spans beyond double range (knot[" + std::to_string(knots.size() - 1) +
-                          "] - knot[0] overflows)");
+        return make_error(ErrorCode::invalid, {}, N_("knot vector spans beyond double range (knot[{last}] - knot[0] overflows)"),
+                          {{"last", std::to_string(knots.size() - 1)}});
     for (std::size_t i = 1; i < knots.size(); ++i) {
         if (knots[i] < knots[i - 1]) {
-            return make_error("knots must be non-decreasing, but knot[" + std::to_string(i) + "] = " +
-                              format_number(knots[i]) + " < knot[" + std::to_string(i - 1) + "] = " + format_number(knots[i - 1]));
+            return make_error(ErrorCode::invalid, {},
+                              N_("knots must be non-decreasing, but knot[{index}] = {value} < knot[{previous}] = {previous_value}"),
+                              {{"index", std::to_string(i)}, {"value", format_number(knots[i])},
+                               {"previous", std::to_string(i - 1)}, {"previous_value", format_number(knots[i - 1])}});
         }
     }
     for (std::size_t i = 0; i < knots.size();) {
         std::size_t j = i;
         while (j < knots.size() && knots[j] == knots[i]) ++j;
         if (j - i > p + 1) {
-            return make_error("knot " + format_number(knots[i]) + " has multiplicity " + std::to_string(j - i) +
-                              ", more than degree + 1 = " + std::to_string(p + 1));
+            return make_error(ErrorCode::invalid, {}, N_("knot {value} has multiplicity {multiplicity}, more than degree + 1 = {limit}"),
+                              {{"value", format_number(knots[i])}, {"multiplicity", std::to_string(j - i)},
+                               {"limit", std::to_string(p + 1)}});
         }
         i = j;
     }
     if (!(knots[p] < knots[control_count])) {
-        return make_error("knot vector has an empty domain: knot[" + std::to_string(p) + "] = knot[" +
-                          std::to_string(control_count) + "] = " + format_number(knots[p]));
+        return make_error(ErrorCode::invalid, {}, N_("knot vector has an empty domain: knot[{first}] = knot[{last}] = {value}"),
+                          {{"first", std::to_string(p)}, {"last", std::to_string(control_count)},
+                           {"value", format_number(knots[p])}});
     }
     return KnotVector(std::move(knots), degree);
 }

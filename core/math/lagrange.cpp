@@ -6,6 +6,7 @@
 #include <numeric>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -37,14 +38,15 @@ std::vector<double> chebyshev_nodes(std::size_t count, double a, double b) {
 
 template <class P>
 Result<std::vector<double>> chord_length_nodes(const std::vector<P>& points) {
-    if (auto e = check_count(points, 2, "points")) return *e;
-    if (auto e = check_finite(points, "point")) return *e;
+    if (auto e = check_count(points, 2, N_("need at least {count} points, got {got}"))) return *e;
+    if (auto e = check_finite(points, N_("point[{index}] is not a finite number"))) return *e;
     std::vector<double> t(points.size(), 0.0);
     for (std::size_t i = 1; i < points.size(); ++i) {
         const double chord = glm::length(points[i] - points[i - 1]);
         if (!(chord > 0.0)) {
-            return make_error("chord-length parameters need distinct consecutive points: point[" +
-                              std::to_string(i) + "] equals point[" + std::to_string(i - 1) + "]");
+            return make_error(ErrorCode::invalid, {},
+                              N_("chord-length parameters need distinct consecutive points: point[{index}] equals point[{previous}]"),
+                              {{"index", std::to_string(i)}, {"previous", std::to_string(i - 1)}});
         }
         t[i] = t[i - 1] + chord;
     }
@@ -74,13 +76,13 @@ LagrangeCurve<P>::LagrangeCurve(std::vector<P> points, std::vector<double> param
 
 template <class P>
 Result<LagrangeCurve<P>> LagrangeCurve<P>::from_points(std::vector<P> points, std::vector<double> params) {
-    if (auto e = check_count(points, 2, "points", "a polynomial curve needs two or more")) return *e;
+    if (auto e = check_count(points, 2, N_("need at least {count} points, got {got} (a polynomial curve needs two or more)"))) return *e;
     if (params.size() != points.size()) {
-        return make_error("need one parameter per point: " + std::to_string(points.size()) + " points, " +
-                          std::to_string(params.size()) + " parameters");
+        return make_error(ErrorCode::invalid, {}, N_("need one parameter per point: {points} points, {count} parameters"),
+                          {{"points", std::to_string(points.size())}, {"count", std::to_string(params.size())}});
     }
-    if (auto e = check_finite(points, "point")) return *e;
-    if (auto e = check_finite(params, "parameter")) return *e;
+    if (auto e = check_finite(points, N_("point[{index}] is not a finite number"))) return *e;
+    if (auto e = check_finite(params, N_("parameter[{index}] is not a finite number"))) return *e;
 
     std::vector<std::size_t> order(params.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -88,8 +90,9 @@ Result<LagrangeCurve<P>> LagrangeCurve<P>::from_points(std::vector<P> points, st
     for (std::size_t k = 1; k < order.size(); ++k) {
         if (params[order[k]] == params[order[k - 1]]) {
             const std::size_t i = std::min(order[k], order[k - 1]), j = std::max(order[k], order[k - 1]);
-            return make_error("parameter[" + std::to_string(j) + "] equals parameter[" + std::to_string(i) +
-                              "] (duplicate parameters make the interpolation singular)");
+            return make_error(ErrorCode::invalid, {},
+                              N_("parameter[{index}] equals parameter[{other}] (duplicate parameters make the interpolation singular)"),
+                              {{"index", std::to_string(j)}, {"other", std::to_string(i)}});
         }
     }
 
@@ -104,8 +107,9 @@ Result<LagrangeCurve<P>> LagrangeCurve<P>::from_points(std::vector<P> points, st
         }
         w[i] = 1.0 / prod;
         if (!std::isfinite(w[i]) || w[i] == 0.0) {
-            return make_error("barycentric weight " + std::to_string(i) +
-                              " is out of double range (too many or too clustered parameters)");
+            return make_error(ErrorCode::invalid, {},
+                              N_("barycentric weight {index} is out of double range (too many or too clustered parameters)"),
+                              {{"index", std::to_string(i)}});
         }
     }
     // One more common factor: the largest weight becomes 1, so no term of the
@@ -129,13 +133,13 @@ Result<LagrangeCurve<P>> LagrangeCurve<P>::from_points(std::vector<P> points, No
         }
         case NodeSpacing::ChordLength: {
             // Counted first so too few points reads the same for every spacing.
-            if (auto e = check_count(points, 2, "points", "a polynomial curve needs two or more")) return *e;
+            if (auto e = check_count(points, 2, N_("need at least {count} points, got {got} (a polynomial curve needs two or more)"))) return *e;
             auto t = chord_length_nodes(points);
-            if (!t.ok()) return make_error(t.error());
+            if (!t.ok()) return recoded_error(t.failure(), ErrorCode::invalid);
             return from_points(std::move(points), std::move(t).value());
         }
     }
-    return make_error("unknown node spacing");
+    return make_error(ErrorCode::invalid, N_("unknown node spacing"));
 }
 
 template <class P>

@@ -4,26 +4,28 @@
 #include <string>
 #include <utility>
 
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
 
 namespace {
 
-const char* needs_reason(EndCondition condition) {
+// The whole sentence for too few points under each end condition.
+const char* too_few_template(EndCondition condition) {
     switch (condition) {
-        case EndCondition::Natural: return "natural end conditions";
-        case EndCondition::Clamped: return "clamped end conditions";
-        case EndCondition::Closed: return "a closed spline";
-        case EndCondition::NotAKnot: return "not-a-knot end conditions";
+        case EndCondition::Natural: return N_("need at least {count} points, got {got} (natural end conditions)");
+        case EndCondition::Clamped: return N_("need at least {count} points, got {got} (clamped end conditions)");
+        case EndCondition::Closed: return N_("need at least {count} points, got {got} (a closed spline)");
+        case EndCondition::NotAKnot: return N_("need at least {count} points, got {got} (not-a-knot end conditions)");
     }
-    return "";
+    return N_("need at least {count} points, got {got}");
 }
 
 template <class P>
 std::optional<Error> check_points(const std::vector<P>& points, EndCondition condition) {
-    if (auto e = check_count(points, minimum_points(condition), "points", needs_reason(condition))) return e;
-    return check_finite(points, "point");
+    if (auto e = check_count(points, minimum_points(condition), too_few_template(condition))) return e;
+    return check_finite(points, N_("point[{index}] is not a finite number"));
 }
 
 }  // namespace
@@ -41,8 +43,8 @@ std::size_t minimum_points(EndCondition condition) {
 template <class P>
 Result<std::vector<double>> cubic_spline_parameters(const std::vector<P>& points, Parameterization kind,
                                                     bool closed) {
-    if (auto e = check_count(points, 1, "points")) return *e;
-    if (auto e = check_finite(points, "point")) return *e;
+    if (auto e = check_count(points, 1, N_("need at least {count} points, got {got}"))) return *e;
+    if (auto e = check_finite(points, N_("point[{index}] is not a finite number"))) return *e;
     const std::size_t n = points.size();
     std::vector<double> params(closed ? n + 1 : n);
     params[0] = 0.0;
@@ -54,15 +56,15 @@ Result<std::vector<double>> cubic_spline_parameters(const std::vector<P>& points
         const std::size_t j = i == n ? 0 : i;  // the closing chord returns to points[0]
         const double chord = glm::length(points[j] - points[i - 1]);
         if (!(chord > 0.0)) {
-            return make_error(ErrorCode::coincident_points,
-                              "point[" + std::to_string(i - 1) + "] and point[" + std::to_string(j) +
-                                  "] coincide, so chord-length parameters give a zero interval",
-                              "points[" + std::to_string(j) + "]");
+            return make_error(ErrorCode::coincident_points, "points[" + std::to_string(j) + "]",
+                              N_("point[{first}] and point[{second}] coincide, so chord-length parameters give a zero interval"),
+                              {{"first", std::to_string(i - 1)}, {"second", std::to_string(j)}});
         }
         params[i] = params[i - 1] + chord;
         if (!std::isfinite(params[i])) {
-            return make_error("the chord from point[" + std::to_string(i - 1) + "] to point[" + std::to_string(j) +
-                              "] (or the running length up to it) is beyond double range");
+            return make_error(ErrorCode::invalid, {},
+                              N_("the chord from point[{first}] to point[{second}] (or the running length up to it) is beyond double range"),
+                              {{"first", std::to_string(i - 1)}, {"second", std::to_string(j)}});
         }
     }
     return params;
@@ -154,8 +156,8 @@ Result<HermiteSpline<P>> solve_for_tangents(std::vector<P> points, std::vector<d
 template <class P>
 std::optional<Error> check_clamped_tangents(const SplineEnds<P>& ends) {
     if (ends.condition != EndCondition::Clamped) return std::nullopt;
-    if (!is_finite(ends.start_tangent)) return make_error("start tangent is not a finite number");
-    if (!is_finite(ends.end_tangent)) return make_error("end tangent is not a finite number");
+    if (!is_finite(ends.start_tangent)) return make_error(ErrorCode::invalid, N_("start tangent is not a finite number"));
+    if (!is_finite(ends.end_tangent)) return make_error(ErrorCode::invalid, N_("end tangent is not a finite number"));
     return std::nullopt;
 }
 
@@ -172,7 +174,7 @@ template <class P>
 Result<HermiteSpline<P>> natural_cubic_spline(std::vector<P> points, Parameterization kind,
                                               const SplineEnds<P>& ends, NaturalCubicWorkspace& workspace) {
     const EndCondition condition = ends.condition;
-    if (auto e = check_count(points, minimum_points(condition), "points", needs_reason(condition))) return *e;
+    if (auto e = check_count(points, minimum_points(condition), too_few_template(condition))) return *e;
     if (auto e = check_clamped_tangents(ends)) return *e;
     auto params = cubic_spline_parameters(points, kind, ends.condition == EndCondition::Closed);
     if (!params) return params.failure();
@@ -194,15 +196,17 @@ Result<HermiteSpline<P>> natural_cubic_spline(std::vector<P> points, std::vector
     if (auto e = check_clamped_tangents(ends)) return *e;
     const std::size_t n = points.size();
     if (params.size() != (closed ? n + 1 : n)) {
-        return make_error(std::string(closed ? "need one parameter per point plus one for the closing seam: "
-                                             : "need one parameter per point: ") +
-                          std::to_string(n) + " points, " + std::to_string(params.size()) + " parameters");
+        return make_error(ErrorCode::invalid, {},
+                          closed ? N_("need one parameter per point plus one for the closing seam: {points} points, {count} parameters")
+                                 : N_("need one parameter per point: {points} points, {count} parameters"),
+                          {{"points", std::to_string(n)}, {"count", std::to_string(params.size())}});
     }
-    if (auto e = check_finite(params, "parameter")) return *e;
+    if (auto e = check_finite(params, N_("parameter[{index}] is not a finite number"))) return *e;
     for (std::size_t i = 1; i < params.size(); ++i) {
         if (!(params[i] > params[i - 1])) {
-            return make_error("parameters must be strictly increasing: parameter[" + std::to_string(i) +
-                              "] is not greater than parameter[" + std::to_string(i - 1) + "]");
+            return make_error(ErrorCode::invalid, {},
+                              N_("parameters must be strictly increasing: parameter[{index}] is not greater than parameter[{previous}]"),
+                              {{"index", std::to_string(i)}, {"previous", std::to_string(i - 1)}});
         }
     }
     return solve_for_tangents(std::move(points), std::move(params), ends, workspace);

@@ -6,6 +6,7 @@
 
 #include "bspline_basis.hpp"
 #include "bspline_kernels.hpp"
+#include "i18n/translate.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -34,14 +35,14 @@ P cartesian_part(const HomogeneousOf<P>& h) {
 
 std::optional<Error> check_weights(const std::vector<double>& weights, std::size_t control_count) {
     if (weights.size() != control_count) {
-        return make_error("got " + std::to_string(weights.size()) + " weights for " + std::to_string(control_count) +
-                          " control points");
+        return make_error(ErrorCode::invalid, {}, N_("got {count} weights for {points} control points"),
+                          {{"count", std::to_string(weights.size())}, {"points", std::to_string(control_count)}});
     }
-    if (auto e = check_finite(weights, "weight")) return e;
+    if (auto e = check_finite(weights, N_("weight[{index}] is not a finite number"))) return e;
     for (std::size_t i = 0; i < weights.size(); ++i) {
         if (!(weights[i] > 0.0)) {
-            return make_error("weight[" + std::to_string(i) + "] must be positive, got " +
-                              format_number(weights[i]));
+            return make_error(ErrorCode::invalid, {}, N_("weight[{index}] must be positive, got {value}"),
+                              {{"index", std::to_string(i)}, {"value", format_number(weights[i])}});
         }
     }
     return std::nullopt;
@@ -50,11 +51,11 @@ std::optional<Error> check_weights(const std::vector<double>& weights, std::size
 // Squared sine of the angle between the axes, relative: 0 for parallel or zero axes.
 template <class P>
 std::optional<Error> check_axes(const P& center, const P& axis_u, const P& axis_v) {
-    if (!is_finite(center)) return make_error("conic center is not a finite number");
-    if (!is_finite(axis_u) || !is_finite(axis_v)) return make_error("conic axis is not a finite number");
+    if (!is_finite(center)) return make_error(ErrorCode::invalid, N_("conic center is not a finite number"));
+    if (!is_finite(axis_u) || !is_finite(axis_v)) return make_error(ErrorCode::invalid, N_("conic axis is not a finite number"));
     const double uu = glm::dot(axis_u, axis_u), vv = glm::dot(axis_v, axis_v), uv = glm::dot(axis_u, axis_v);
     if (!(uu * vv - uv * uv > 1e-24 * uu * vv) || uu == 0.0 || vv == 0.0) {
-        return make_error("conic axes are zero or parallel: the conic would be degenerate");
+        return make_error(ErrorCode::invalid, N_("conic axes are zero or parallel: the conic would be degenerate"));
     }
     return std::nullopt;
 }
@@ -95,21 +96,22 @@ NurbsCurve<P>::NurbsCurve(std::vector<P> control, std::vector<double> weights, K
 template <class P>
 Result<NurbsCurve<P>> NurbsCurve<P>::create(std::vector<P> control, std::vector<double> weights, KnotVector knots) {
     if (knots.degree() < 1) return degree_error(knots.degree(), 1, kMaxDegree);
-    if (auto e = check_count(control, static_cast<std::size_t>(knots.degree()) + 1, "control points",
-                             "degree " + std::to_string(knots.degree())))
+    if (auto e = check_count(control, static_cast<std::size_t>(knots.degree()) + 1,
+                             N_("need at least {count} control points, got {got} (degree {degree})"),
+                             {{"degree", std::to_string(knots.degree())}}))
         return *e;
-    if (auto e = check_finite(control, "control point")) return *e;
+    if (auto e = check_finite(control, N_("control point[{index}] is not a finite number"))) return *e;
     if (knots.control_count() != control.size()) {
-        return make_error("knot vector is for " + std::to_string(knots.control_count()) +
-                          " control points, got " + std::to_string(control.size()));
+        return make_error(ErrorCode::invalid, {}, N_("knot vector is for {count} control points, got {got}"),
+                          {{"count", std::to_string(knots.control_count())}, {"got", std::to_string(control.size())}});
     }
     if (auto e = check_weights(weights, control.size())) return *e;
     // The homogeneous points (w P, w) are what every evaluation and the
     // Bezier decomposition work on: they must be finite too.
     for (std::size_t i = 0; i < control.size(); ++i) {
         if (!is_finite(lift(control[i], weights[i])))
-            return make_error("weight[" + std::to_string(i) + "] times control point[" + std::to_string(i) +
-                              "] is beyond double range");
+            return make_error(ErrorCode::invalid, {}, N_("weight[{index}] times control point[{index}] is beyond double range"),
+                              {{"index", std::to_string(i)}});
     }
     return NurbsCurve(std::move(control), std::move(weights), std::move(knots));
 }
@@ -118,11 +120,12 @@ template <class P>
 Result<NurbsCurve<P>> NurbsCurve<P>::from_knots(std::vector<P> control, std::vector<double> weights, int degree,
                                                 std::vector<double> knots) {
     if (degree < 1 || degree > kMaxDegree) return degree_error(degree, 1, kMaxDegree);
-    if (auto e = check_count(control, static_cast<std::size_t>(degree) + 1, "control points",
-                             "degree " + std::to_string(degree)))
+    if (auto e = check_count(control, static_cast<std::size_t>(degree) + 1,
+                             N_("need at least {count} control points, got {got} (degree {degree})"),
+                             {{"degree", std::to_string(degree)}}))
         return *e;
     auto kv = KnotVector::from_values(std::move(knots), degree, control.size());
-    if (!kv) return make_error(kv.error());
+    if (!kv) return recoded_error(kv.failure(), ErrorCode::invalid);
     return create(std::move(control), std::move(weights), std::move(kv).value());
 }
 
@@ -130,7 +133,7 @@ template <class P>
 Result<NurbsCurve<P>> NurbsCurve<P>::open_uniform(std::vector<P> control, std::vector<double> weights, int degree) {
     if (degree < 1 || degree > kMaxDegree) return degree_error(degree, 1, kMaxDegree);
     auto kv = KnotVector::open_uniform(degree, control.size());
-    if (!kv) return make_error(kv.error());
+    if (!kv) return recoded_error(kv.failure(), ErrorCode::invalid);
     return create(std::move(control), std::move(weights), std::move(kv).value());
 }
 
@@ -191,10 +194,10 @@ template <class P>
 Result<NurbsCurve<P>> nurbs_ellipse_arc(const P& center, const P& axis_u, const P& axis_v, double start_angle,
                                         double end_angle) {
     if (auto e = check_axes(center, axis_u, axis_v)) return *e;
-    if (!std::isfinite(start_angle) || !std::isfinite(end_angle)) return make_error("arc angle is not a finite number");
+    if (!std::isfinite(start_angle) || !std::isfinite(end_angle)) return make_error(ErrorCode::invalid, N_("arc angle is not a finite number"));
     const double sweep = end_angle - start_angle;
-    if (sweep == 0.0) return make_error("arc has a zero angle span");
-    if (std::abs(sweep) > 2.0 * kPi * (1.0 + 1e-12)) return make_error("arc spans more than a full turn");
+    if (sweep == 0.0) return make_error(ErrorCode::invalid, N_("arc has a zero angle span"));
+    if (std::abs(sweep) > 2.0 * kPi * (1.0 + 1e-12)) return make_error(ErrorCode::invalid, N_("arc spans more than a full turn"));
     // The weight cos(d/2) of an arc reaches 0 at d = 180 degrees; 90 degrees
     // keeps it at sqrt(2)/2 and the middle points close to the curve.
     const int arcs = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / (0.5 * kPi) - 1e-9)));
@@ -204,8 +207,8 @@ Result<NurbsCurve<P>> nurbs_ellipse_arc(const P& center, const P& axis_u, const 
 namespace {
 
 std::optional<Error> check_radius(double radius) {
-    if (!std::isfinite(radius)) return make_error("circle radius is not a finite number");
-    if (!(radius > 0.0)) return make_error("circle radius must be positive, got " + format_number(radius));
+    if (!std::isfinite(radius)) return make_error(ErrorCode::invalid, N_("circle radius is not a finite number"));
+    if (!(radius > 0.0)) return make_error(ErrorCode::invalid, {}, N_("circle radius must be positive, got {value}"), {{"value", format_number(radius)}});
     return std::nullopt;
 }
 

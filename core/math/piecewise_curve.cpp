@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "bspline_refine.hpp"
+#include "i18n/translate.hpp"
 #include "lagrange_derivatives.hpp"
 
 namespace splinelab {
@@ -27,12 +28,14 @@ CurvePiece<P> bezier_piece(const BezierCurve<P>& curve, double begin, double end
 
 template <class P>
 Result<PiecewiseCurve<P>> PiecewiseCurve<P>::from_pieces(std::vector<CurvePiece<P>> pieces, bool closed) {
-    if (pieces.empty()) return make_error("a curve needs at least one piece");
+    if (pieces.empty()) return make_error(ErrorCode::invalid, N_("a curve needs at least one piece"));
     for (std::size_t i = 0; i < pieces.size(); ++i) {
         if (!(pieces[i].begin < pieces[i].end) || !pieces[i].evaluate)
-            return make_error("piece " + std::to_string(i) + " has an empty parameter interval");
+            return make_error(ErrorCode::invalid, {}, N_("piece {index} has an empty parameter interval"),
+                              {{"index", std::to_string(i)}});
         if (i > 0 && pieces[i].begin != pieces[i - 1].end)
-            return make_error("piece " + std::to_string(i) + " does not start where the previous one ends");
+            return make_error(ErrorCode::invalid, {}, N_("piece {index} does not start where the previous one ends"),
+                              {{"index", std::to_string(i)}});
     }
     return PiecewiseCurve(std::move(pieces), closed);
 }
@@ -136,7 +139,9 @@ PiecewiseCurve<P> piecewise_from(const LagrangeCurve<P>& curve) {
 
 template <class P>
 Result<PiecewiseCurve<P>> piecewise_polyline(const std::vector<P>& points, bool closed) {
-    if (points.size() < 2) return make_error("need at least 2 points, got " + std::to_string(points.size()));
+    if (points.size() < 2)
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} points, got {got}"),
+                          {{"count", "2"}, {"got", std::to_string(points.size())}});
     std::vector<CurvePiece<P>> pieces;
     const std::size_t edges = closed ? points.size() : points.size() - 1;
     for (std::size_t i = 0; i < edges; ++i) {

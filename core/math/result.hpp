@@ -14,6 +14,9 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
+
+#include "message.hpp"
 
 namespace splinelab {
 
@@ -32,9 +35,17 @@ enum class ErrorCode {
 };
 
 struct Error {
-    std::string message;
+    std::string message;  // English, complete: what the CLI prints
     ErrorCode code = ErrorCode::invalid;
     std::string field;
+    // For translation (i18n::error_text): the template and values. Empty for a fixed text, its own
+    // key (a fixed text placed in a frame is kept here, without values).
+    std::string text_template = {};
+    MessageArgs text_args = {};
+    // Templates the message was placed in (within_error), innermost first;
+    // the translated text so far fills each one's {message}. Empty for a
+    // message that stands alone.
+    std::vector<MessageFrame> frames = {};
 };
 
 template <class T>
@@ -83,9 +94,37 @@ private:
     bool failed_ = false;
 };
 
-inline Error make_error(std::string message) { return Error{std::move(message), ErrorCode::invalid, {}}; }
+inline Error make_error(std::string message) { return Error{std::move(message), ErrorCode::invalid, {}, {}, {}, {}}; }
 inline Error make_error(ErrorCode code, std::string message, std::string field = {}) {
-    return Error{std::move(message), code, std::move(field)};
+    return Error{std::move(message), code, std::move(field), {}, {}, {}};
+}
+// A message built from a template (mark it N_ for the catalogs) and named
+// values: `message` is the English text, and a translator's template gets
+// the same values.
+inline Error make_error(ErrorCode code, std::string field, const char* text_template, MessageArgs args) {
+    std::string message = fill_template(text_template, args);
+    return Error{std::move(message), code, std::move(field), text_template, std::move(args), {}};
+}
+// `inner` placed in a template at {message} ("{place}: {message}"), so that
+// the composed text translates as a whole: the inner message's own template
+// and values are kept, and the frame's template is looked up too. The code
+// stays the inner one's; the field is the given one.
+inline Error within_error(Error inner, std::string field, const char* frame_template, MessageArgs args) {
+    // A fixed inner text becomes a template without values: the same key.
+    if (inner.text_template.empty() && inner.frames.empty()) inner.text_template = inner.message;
+    MessageArgs filled = args;
+    filled.push_back({"message", std::move(inner.message)});
+    inner.message = fill_template(frame_template, filled);
+    inner.frames.push_back({frame_template, std::move(args)});
+    inner.field = std::move(field);
+    return inner;
+}
+// The same Error with another code and field, its texts unchanged: for a
+// reader that reports a helper's message under its own code.
+inline Error recoded_error(Error error, ErrorCode code, std::string field = {}) {
+    error.code = code;
+    error.field = std::move(field);
+    return error;
 }
 
 }  // namespace splinelab

@@ -5,8 +5,9 @@
 #include <string>
 #include <utility>
 
-#include "subdivision_rules.hpp"
+#include "i18n/translate.hpp"
 #include "number_text.hpp"
+#include "subdivision_rules.hpp"
 #include "validate.hpp"
 
 namespace splinelab {
@@ -60,27 +61,54 @@ std::size_t refined_count(const SubdivisionRule& rule, bool closed, std::size_t 
     return 2 * count;
 }
 
+namespace {
+
+// Too few points for a scheme, one whole sentence per scheme and kind of
+// polygon; Lane-Riesenfeld names its {degree}.
+const char* too_few_template(SubdivisionScheme scheme, bool closed) {
+    switch (scheme) {
+        case SubdivisionScheme::chaikin:
+            return closed ? N_("need at least {count} points, got {got} (closed Chaikin subdivision)")
+                          : N_("need at least {count} points, got {got} (open Chaikin subdivision)");
+        case SubdivisionScheme::cubic_bspline:
+            return closed ? N_("need at least {count} points, got {got} (closed cubic B-spline subdivision)")
+                          : N_("need at least {count} points, got {got} (open cubic B-spline subdivision)");
+        case SubdivisionScheme::four_point:
+            return closed ? N_("need at least {count} points, got {got} (closed four-point subdivision)")
+                          : N_("need at least {count} points, got {got} (open four-point subdivision)");
+        case SubdivisionScheme::lane_riesenfeld:
+            return closed ? N_("need at least {count} points, got {got} (closed Lane-Riesenfeld subdivision of degree {degree})")
+                          : N_("need at least {count} points, got {got} (open Lane-Riesenfeld subdivision of degree {degree})");
+    }
+    return closed ? N_("need at least {count} points, got {got} (closed unknown subdivision)")
+                  : N_("need at least {count} points, got {got} (open unknown subdivision)");
+}
+
+}  // namespace
+
 template <class P>
 Result<SubdivisionCurve<P>> SubdivisionCurve<P>::create(std::vector<P> polygon, bool closed, SubdivisionRule rule) {
     if (rule.scheme == SubdivisionScheme::lane_riesenfeld &&
         (rule.degree < min_lane_riesenfeld_degree || rule.degree > max_lane_riesenfeld_degree)) {
-        return make_error("Lane-Riesenfeld degree must lie in " + std::to_string(min_lane_riesenfeld_degree) + ".." +
-                          std::to_string(max_lane_riesenfeld_degree) + ", got " + std::to_string(rule.degree));
+        return make_error(ErrorCode::invalid, {}, N_("Lane-Riesenfeld degree must lie in {low}..{high}, got {degree}"),
+                          {{"low", std::to_string(min_lane_riesenfeld_degree)},
+                           {"high", std::to_string(max_lane_riesenfeld_degree)}, {"degree", std::to_string(rule.degree)}});
     }
     if (rule.scheme == SubdivisionScheme::four_point &&
         !(rule.tension >= 0.0 && rule.tension < max_four_point_tension)) {
-        return make_error("four-point tension must lie in [0, (sqrt(5)-1)/8 = " +
-                          number_text(max_four_point_tension) + "), got " + number_text(rule.tension));
+        return make_error(ErrorCode::invalid, {}, N_("four-point tension must lie in [0, (sqrt(5)-1)/8 = {limit}), got {value}"),
+                          {{"limit", number_text(max_four_point_tension)}, {"value", number_text(rule.tension)}});
     }
-    std::string reason = std::string(closed ? "closed " : "open ") + scheme_name(rule.scheme) + " subdivision";
-    if (rule.scheme == SubdivisionScheme::lane_riesenfeld) reason += " of degree " + std::to_string(rule.degree);
-    if (auto e = check_count(polygon, minimum_points(rule, closed), "points", reason)) return *e;
-    if (auto e = check_finite(polygon, "point")) return *e;
+    if (auto e = check_count(polygon, minimum_points(rule, closed), too_few_template(rule.scheme, closed),
+                             {{"degree", std::to_string(rule.degree)}}))
+        return *e;
+    if (auto e = check_finite(polygon, N_("point[{index}] is not a finite number"))) return *e;
     for (std::size_t i = 0; i < polygon.size(); ++i) {
         for (int k = 0; k < P::length(); ++k)
             if (!(std::abs(polygon[i][k]) <= max_subdivision_coordinate))
-                return make_error("point[" + std::to_string(i) + "] has a coordinate beyond +-" +
-                                  number_text(max_subdivision_coordinate) + ", which refinement could overflow");
+                return make_error(ErrorCode::invalid, {},
+                                  N_("point[{index}] has a coordinate beyond +-{limit}, which refinement could overflow"),
+                                  {{"index", std::to_string(i)}, {"limit", number_text(max_subdivision_coordinate)}});
     }
     return SubdivisionCurve(std::move(polygon), closed, rule);
 }
@@ -88,8 +116,8 @@ Result<SubdivisionCurve<P>> SubdivisionCurve<P>::create(std::vector<P> polygon, 
 template <class P>
 std::optional<Error> SubdivisionCurve<P>::check_levels(int levels, bool count_all_levels) const {
     if (levels < 0 || levels > max_subdivision_levels) {
-        return make_error("subdivision levels must lie in 0.." + std::to_string(max_subdivision_levels) + ", got " +
-                          std::to_string(levels));
+        return make_error(ErrorCode::invalid, {}, N_("subdivision levels must lie in 0..{high}, got {levels}"),
+                          {{"high", std::to_string(max_subdivision_levels)}, {"levels", std::to_string(levels)}});
     }
     std::size_t count = polygon_.size();
     std::size_t total = count;
@@ -99,9 +127,12 @@ std::optional<Error> SubdivisionCurve<P>::check_levels(int levels, bool count_al
         // count <= 2^24 before doubling, so neither sum can overflow.
         const std::size_t needed = count_all_levels ? total : count;
         if (needed > max_subdivision_points) {
-            return make_error(std::to_string(levels) + " levels would create " + std::to_string(needed) +
-                              " points" + (count_all_levels ? " in all" : "") + ", more than the limit of " +
-                              std::to_string(max_subdivision_points) + " (2^24)");
+            return make_error(ErrorCode::invalid, {},
+                              count_all_levels
+                                  ? N_("{levels} levels would create {count} points in all, more than the limit of {limit} (2^24)")
+                                  : N_("{levels} levels would create {count} points, more than the limit of {limit} (2^24)"),
+                              {{"levels", std::to_string(levels)}, {"count", std::to_string(needed)},
+                               {"limit", std::to_string(max_subdivision_points)}});
         }
     }
     return std::nullopt;
@@ -136,7 +167,7 @@ template <class P>
 Result<std::vector<P>> SubdivisionCurve<P>::refined(int levels) const {
     std::vector<P> out, scratch;
     auto written = refine_into(levels, out, scratch);
-    if (!written) return make_error(written.error());
+    if (!written) return recoded_error(written.failure(), ErrorCode::invalid);
     return out;
 }
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <optional>
 
+#include "i18n/translate.hpp"
 #include "subdivision.hpp"
 
 namespace splinelab {
@@ -106,26 +107,48 @@ std::vector<P> SubdivisionCurve<P>::limit_points() const {
     return pts;
 }
 
+namespace {
+
+// No closed form for a scheme's limit: one whole sentence per scheme and kind
+// of polygon; Lane-Riesenfeld names its {degree}.
+const char* no_closed_form_template(SubdivisionScheme scheme, bool closed) {
+    switch (scheme) {
+        case SubdivisionScheme::chaikin:
+            return closed ? N_("the limit of closed Chaikin subdivision has no closed form to sample")
+                          : N_("the limit of open Chaikin subdivision has no closed form to sample");
+        case SubdivisionScheme::cubic_bspline:
+            return closed ? N_("the limit of closed cubic B-spline subdivision has no closed form to sample")
+                          : N_("the limit of open cubic B-spline subdivision has no closed form to sample");
+        case SubdivisionScheme::four_point:
+            return closed ? N_("the limit of closed four-point subdivision has no closed form to sample")
+                          : N_("the limit of open four-point subdivision has no closed form to sample");
+        case SubdivisionScheme::lane_riesenfeld:
+            return closed ? N_("the limit of closed Lane-Riesenfeld subdivision of degree {degree} has no closed form to sample")
+                          : N_("the limit of open Lane-Riesenfeld subdivision of degree {degree} has no closed form to sample");
+    }
+    return closed ? N_("the limit of closed unknown subdivision has no closed form to sample")
+                  : N_("the limit of open unknown subdivision has no closed form to sample");
+}
+
+}  // namespace
+
 template <class P>
 Result<std::vector<P>> SubdivisionCurve<P>::sample_limit_curve(int samples_per_span) const {
     if (samples_per_span < 1 || samples_per_span > 1024) {
-        return make_error("samples per span must lie in 1..1024, got " + std::to_string(samples_per_span));
+        return make_error(ErrorCode::invalid, {}, N_("samples per span must lie in 1..1024, got {got}"),
+                          {{"got", std::to_string(samples_per_span)}});
     }
     const auto spline = limit_spline(polygon_, closed_, rule_);
     if (!spline) {
-        return make_error(std::string("the limit of ") + (closed_ ? "closed " : "open ") + scheme_name(rule_.scheme) +
-                          " subdivision" +
-                          (rule_.scheme == SubdivisionScheme::lane_riesenfeld
-                               ? " of degree " + std::to_string(rule_.degree)
-                               : std::string()) +
-                          " has no closed form to sample");
+        return make_error(ErrorCode::invalid, {}, no_closed_form_template(rule_.scheme, closed_),
+                          {{"degree", std::to_string(rule_.degree)}});
     }
     const std::size_t spans = spline->span_count();
     const auto per_span = static_cast<std::size_t>(samples_per_span);
     const std::size_t total = spans * per_span + (closed_ ? 0 : 1);
     if (total > max_subdivision_points) {
-        return make_error("sampling would create " + std::to_string(total) + " points, more than the limit of " +
-                          std::to_string(max_subdivision_points) + " (2^24)");
+        return make_error(ErrorCode::invalid, {}, N_("sampling would create {count} points, more than the limit of {limit} (2^24)"),
+                          {{"count", std::to_string(total)}, {"limit", std::to_string(max_subdivision_points)}});
     }
     std::vector<P> pts;
     pts.reserve(total);

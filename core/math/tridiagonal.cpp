@@ -2,20 +2,26 @@
 
 #include <utility>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab {
 
 namespace {
 
 std::optional<Error> check_sizes(std::size_t sub, std::size_t diag, std::size_t super, std::size_t rhs,
-                                 std::size_t at_least, const char* system) {
+                                 std::size_t at_least, bool cyclic) {
     if (sub != diag || super != diag || rhs != diag) {
-        return make_error(std::string(system) + " has mismatched sizes (sub " + std::to_string(sub) + ", diag " +
-                          std::to_string(diag) + ", super " + std::to_string(super) + ", rhs " +
-                          std::to_string(rhs) + ")");
+        return make_error(ErrorCode::invalid, {},
+                          cyclic ? N_("cyclic tridiagonal system has mismatched sizes (sub {sub}, diag {diag}, super {super}, rhs {rhs})")
+                                 : N_("tridiagonal system has mismatched sizes (sub {sub}, diag {diag}, super {super}, rhs {rhs})"),
+                          {{"sub", std::to_string(sub)}, {"diag", std::to_string(diag)}, {"super", std::to_string(super)},
+                           {"rhs", std::to_string(rhs)}});
     }
     if (diag < at_least) {
-        return make_error("need at least " + std::to_string(at_least) + " unknowns in a " + system + ", got " +
-                          std::to_string(diag));
+        return make_error(ErrorCode::invalid, {},
+                          cyclic ? N_("need at least {count} unknowns in a cyclic tridiagonal system, got {got}")
+                                 : N_("need at least {count} unknowns in a tridiagonal system, got {got}"),
+                          {{"count", std::to_string(at_least)}, {"got", std::to_string(diag)}});
     }
     return std::nullopt;
 }
@@ -34,7 +40,7 @@ template <class P>
 std::optional<Error> solve_tridiagonal_in_place(const std::vector<double>& sub, const std::vector<double>& diag,
                                                 const std::vector<double>& super, std::vector<P>& rhs,
                                                 TridiagonalScratch& scratch) {
-    if (auto e = check_sizes(sub.size(), diag.size(), super.size(), rhs.size(), 1, "tridiagonal system")) return e;
+    if (auto e = check_sizes(sub.size(), diag.size(), super.size(), rhs.size(), 1, false)) return e;
     return solve_tridiagonal_generated(rhs.size(), band_rows(sub, diag, super, rhs), rhs, scratch);
 }
 
@@ -43,7 +49,7 @@ std::optional<Error> solve_tridiagonal_cyclic_in_place(const std::vector<double>
                                                        const std::vector<double>& diag,
                                                        const std::vector<double>& super, std::vector<P>& rhs,
                                                        TridiagonalScratch& scratch) {
-    if (auto e = check_sizes(sub.size(), diag.size(), super.size(), rhs.size(), 3, "cyclic tridiagonal system")) {
+    if (auto e = check_sizes(sub.size(), diag.size(), super.size(), rhs.size(), 3, true)) {
         return e;
     }
     return solve_tridiagonal_cyclic_generated(rhs.size(), band_rows(sub, diag, super, rhs), rhs, scratch);

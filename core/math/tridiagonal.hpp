@@ -31,6 +31,7 @@
 
 #include <glm/glm.hpp>
 
+#include "i18n/translate.hpp"
 #include "result.hpp"
 
 namespace splinelab {
@@ -86,7 +87,8 @@ inline bool is_zero_pivot(double pivot, double magnitude) {
 }
 
 inline Error zero_pivot_error(std::size_t row) {
-    return make_error("tridiagonal system is singular (zero pivot in row " + std::to_string(row) + ")");
+    return make_error(ErrorCode::invalid, {}, N_("tridiagonal system is singular (zero pivot in row {row})"),
+                      {{"row", std::to_string(row)}});
 }
 
 }  // namespace detail
@@ -94,7 +96,9 @@ inline Error zero_pivot_error(std::size_t row) {
 template <class P, class RowFn>
 std::optional<Error> solve_tridiagonal_generated(std::size_t n, RowFn&& row, std::vector<P>& x,
                                                  TridiagonalScratch& scratch) {
-    if (n == 0) return make_error("need at least 1 unknowns in a tridiagonal system, got 0");
+    if (n == 0)
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} unknowns in a tridiagonal system, got {got}"),
+                          {{"count", "1"}, {"got", "0"}});
     std::vector<double>& c = scratch.modified_super;
     c.resize(n);
     x.resize(n);
@@ -120,7 +124,8 @@ template <class P, class RowFn>
 std::optional<Error> solve_tridiagonal_cyclic_generated(std::size_t n, RowFn&& row, std::vector<P>& x,
                                                         TridiagonalScratch& scratch) {
     if (n < 3) {
-        return make_error("need at least 3 unknowns in a cyclic tridiagonal system, got " + std::to_string(n));
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} unknowns in a cyclic tridiagonal system, got {got}"),
+                          {{"count", "3"}, {"got", std::to_string(n)}});
     }
     std::vector<double>& c = scratch.modified_super;
     std::vector<double>& z = scratch.correction;
@@ -166,7 +171,7 @@ std::optional<Error> solve_tridiagonal_cyclic_generated(std::size_t n, RowFn&& r
     const double v_dot_z = z[0] + top_right * z[n - 1] / gamma;
     const double denominator = 1.0 + v_dot_z;
     if (detail::is_zero_pivot(denominator, 1.0 + std::abs(v_dot_z))) {
-        return make_error("cyclic tridiagonal system is singular (Sherman-Morrison denominator is zero)");
+        return make_error(ErrorCode::invalid, N_("cyclic tridiagonal system is singular (Sherman-Morrison denominator is zero)"));
     }
     const P factor = (x[0] + (top_right / gamma) * x[n - 1]) / denominator;
     for (std::size_t i = 0; i < n; ++i) x[i] = x[i] - z[i] * factor;

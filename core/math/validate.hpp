@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "i18n/translate.hpp"
 #include "result.hpp"
 
 namespace splinelab {
@@ -22,25 +23,29 @@ inline bool is_finite(const glm::dvec4& p) {
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(p.w);
 }
 
-// "what" names the input in the message, e.g. "control points".
+// `text_template` is the whole message with {index} for the entry that is
+// not finite, e.g. N_("control point[{index}] is not a finite number"), so
+// that each input's sentence is translated as a whole.
 template <class P>
-std::optional<Error> check_finite(const std::vector<P>& values, const char* what) {
+std::optional<Error> check_finite(const std::vector<P>& values, const char* text_template, MessageArgs args = {}) {
     for (std::size_t i = 0; i < values.size(); ++i) {
         if (!is_finite(values[i])) {
-            return make_error(std::string(what) + "[" + std::to_string(i) + "] is not a finite number");
+            args.push_back({"index", std::to_string(i)});
+            return make_error(ErrorCode::invalid, {}, text_template, std::move(args));
         }
     }
     return std::nullopt;
 }
 
+// `text_template` has {count} for at_least and {got} for the size, e.g.
+// N_("need at least {count} points, got {got} (a segment joins two points)").
 template <class P>
-std::optional<Error> check_count(const std::vector<P>& values, std::size_t at_least, const char* what,
-                                 const std::string& reason = {}) {
+std::optional<Error> check_count(const std::vector<P>& values, std::size_t at_least, const char* text_template,
+                                 MessageArgs args = {}) {
     if (values.size() >= at_least) return std::nullopt;
-    std::string msg = "need at least " + std::to_string(at_least) + " " + what + ", got " +
-                      std::to_string(values.size());
-    if (!reason.empty()) msg += " (" + reason + ")";
-    return make_error(msg);
+    args.push_back({"count", std::to_string(at_least)});
+    args.push_back({"got", std::to_string(values.size())});
+    return make_error(ErrorCode::invalid, {}, text_template, std::move(args));
 }
 
 // True when every point equals the first: such input has no shape to fit.

@@ -1,5 +1,7 @@
 #include "curve_scene.hpp"
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 namespace {
 
@@ -64,15 +66,16 @@ template <class P>
 Result<CurveScene<P>> parse_curve_scene(const SceneDocument& doc, const std::vector<std::string>& extra) {
     const Json& d = doc.body;
     const CurveFamily<P>* family = find_family<P>(doc.demo);
-    if (!family) return make_error("demo \"" + doc.demo + "\" has no curve state");
+    if (!family)
+        return make_error(ErrorCode::invalid, {}, N_("demo {demo} has no curve state"), {{"demo", "\"" + doc.demo + "\""}});
     std::vector<std::string> known = family->fields;
     for (const auto* more : {&family->presentation, &kCommonFields, &extra})
         known.insert(known.end(), more->begin(), more->end());
-    if (auto ok = check_known_fields(d, known); !ok) return make_error(ok.error());
+    if (auto ok = check_known_fields(d, known); !ok) return recoded_error(ok.failure(), ErrorCode::invalid);
     if (d.contains("overlays") && !d["overlays"].is_object())
-        return make_error("\"overlays\" must be an object of true/false switches");
+        return make_error(ErrorCode::invalid, N_("\"overlays\" must be an object of true/false switches"));
     if (auto t = read_number(d, "t", 0.0, -limits::kMaxParameter, limits::kMaxParameter); !t)
-        return make_error(t.error());
+        return recoded_error(t.failure(), ErrorCode::invalid);
     return family->parse(d, doc.max_points);
 }
 

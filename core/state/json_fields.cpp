@@ -2,18 +2,22 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
+#include "i18n/translate.hpp"
 #include "math/number_text.hpp"
 
 namespace splinelab::state {
 namespace {
 std::string quoted(const char* field) { return "\"" + std::string(field) + "\""; }
 
-std::string too_many(const char* field, std::size_t count, std::size_t max_count) {
-    return quoted(field) + " has " + std::to_string(count) + " entries, more than the limit of " +
-           std::to_string(max_count);
+Error missing(const char* field) {
+    return make_error(ErrorCode::invalid, field, N_("missing field {field}"), {{"field", quoted(field)}});
+}
+
+Error too_many(const char* field, std::size_t count, std::size_t max_count) {
+    return make_error(ErrorCode::out_of_range, field, N_("{field} has {count} entries, more than the limit of {limit}"),
+                      {{"field", quoted(field)}, {"count", std::to_string(count)}, {"limit", std::to_string(max_count)}});
 }
 // Neighbouring distinct values (in increasing order) at least
 // kMinParameterGap apart; equal ones are left to the family's own checks
@@ -25,11 +29,13 @@ std::optional<Error> check_gaps(const std::vector<double>& values, const char* f
     for (std::size_t k = 1; k < order.size(); ++k) {
         const double gap = values[order[k]] - values[order[k - 1]];
         if (gap > 0.0 && gap < limits::kMinParameterGap) {
-            char buf[200];
-            std::snprintf(buf, sizeof buf, "\"%s\"[%zu] and \"%s\"[%zu] are %g apart, closer than the limit of %g",
-                          field, std::min(order[k], order[k - 1]), field, std::max(order[k], order[k - 1]), gap,
-                          limits::kMinParameterGap);
-            return make_error(buf);
+            return make_error(ErrorCode::invalid, {},
+                              N_("{field}[{first}] and {field}[{second}] are {gap} apart, closer than the limit of {limit}"),
+                              {{"field", quoted(field)},
+                               {"first", std::to_string(std::min(order[k], order[k - 1]))},
+                               {"second", std::to_string(std::max(order[k], order[k - 1]))},
+                               {"gap", number_text(gap)},
+                               {"limit", number_text(limits::kMinParameterGap)}});
         }
     }
     return std::nullopt;
@@ -47,9 +53,11 @@ Result<std::vector<double>> optional_parameters(const Json& doc, const char* fie
     return read_parameters(doc, field, max_count);
 }
 
+// The shape of a JSON value where a message quotes it, like the value
+// itself: written in the format's terms.  i18n: not shown
 std::string describe(const Json& value) {
     if (value.is_array()) return "an array of " + std::to_string(value.size());
-    if (value.is_object()) return "an object";
+    if (value.is_object()) return "an object";  // i18n: not shown
     std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
     constexpr std::size_t kShown = 40;
     if (text.size() > kShown) text = text.substr(0, kShown) + "...";
@@ -57,11 +65,13 @@ std::string describe(const Json& value) {
 }
 
 Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>& allowed) {
-    if (!doc.is_object()) return make_error(ErrorCode::parse, "expected a JSON object", "");
+    if (!doc.is_object()) return make_error(ErrorCode::parse, N_("expected a JSON object"), "");
     for (auto it = doc.begin(); it != doc.end(); ++it) {
         bool known = false;
         for (const auto& a : allowed) known = known || it.key() == a;
-        if (!known) return make_error(ErrorCode::unknown_field, "unknown field \"" + it.key() + "\"", it.key());
+        if (!known)
+            return make_error(ErrorCode::unknown_field, it.key(), N_("unknown field {field}"),
+                              {{"field", "\"" + it.key() + "\""}});
     }
     return true;
 }
@@ -69,10 +79,11 @@ Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>&
 template <class P>
 Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound, std::size_t max_count) {
     constexpr int dim = P::length();
-    if (!doc.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
+    if (!doc.contains(field)) return missing(field);
     const Json& arr = doc[field];
-    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be an array of points", field);
-    if (arr.size() > max_count) return make_error(ErrorCode::out_of_range, too_many(field, arr.size(), max_count), field);
+    if (!arr.is_array())
+        return make_error(ErrorCode::wrong_type, field, N_("{field} must be an array of points"), {{"field", quoted(field)}});
+    if (arr.size() > max_count) return too_many(field, arr.size(), max_count);
     std::vector<P> points;
     points.reserve(arr.size());
     for (std::size_t i = 0; i < arr.size(); ++i) {
@@ -81,14 +92,19 @@ Result<std::vector<P>> read_points(const Json& doc, const char* field, double bo
         bool numbers = p.is_array() && p.size() == std::size_t(dim);
         for (std::size_t k = 0; numbers && k < std::size_t(dim); ++k) numbers = p[k].is_number();
         if (!numbers)
-            return make_error(ErrorCode::wrong_type, where + (dim == 2 ? " must be a pair of numbers [x, y]" : " must be three numbers [x, y, z]"), field);
+            return make_error(ErrorCode::wrong_type, field,
+                              dim == 2 ? N_("{place} must be a pair of numbers [x, y]") : N_("{place} must be three numbers [x, y, z]"),
+                              {{"place", where}});
         P v;
         for (int k = 0; k < dim; ++k) v[k] = p[std::size_t(k)].get<double>();
         for (int k = 0; k < dim; ++k) {
-            if (!std::isfinite(v[k])) return make_error(ErrorCode::not_finite, where + " is not finite", field);
+            if (!std::isfinite(v[k]))
+                return make_error(ErrorCode::not_finite, field, N_("{place} is not finite"), {{"place", where}});
             if (std::abs(v[k]) > bound)
-                return make_error(ErrorCode::out_of_range, where + "[" + std::to_string(k) + "] is " + number_text(v[k]) +
-                                  ", outside the limit of " + number_text(bound) + " in absolute value", field);
+                return make_error(ErrorCode::out_of_range, field,
+                                  N_("{place}[{coordinate}] is {value}, outside the limit of {limit} in absolute value"),
+                                  {{"place", where}, {"coordinate", std::to_string(k)}, {"value", number_text(v[k])},
+                                   {"limit", number_text(bound)}});
         }
         points.push_back(v);
     }
@@ -116,13 +132,12 @@ int point_dimension(const Json& doc, const char* field) {
 Result<double> read_number(const Json& doc, const char* field, double fallback, double lo, double hi) {
     if (!doc.contains(field)) return fallback;
     const Json& v = doc[field];
-    if (!v.is_number()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be a number", field);
+    if (!v.is_number()) return make_error(ErrorCode::wrong_type, field, N_("{field} must be a number"), {{"field", quoted(field)}});
     const double d = v.get<double>();
-    if (!std::isfinite(d) || d < lo || d > hi) {
-        char buf[160];
-        std::snprintf(buf, sizeof buf, " must be a number from %g to %g, got %s", lo, hi, describe(v).c_str());
-        return make_error(ErrorCode::out_of_range, quoted(field) + buf, field);
-    }
+    if (!std::isfinite(d) || d < lo || d > hi)
+        return make_error(ErrorCode::out_of_range, field, N_("{field} must be a number from {low} to {high}, got {value}"),
+                          {{"field", quoted(field)}, {"low", number_text(lo)}, {"high", number_text(hi)},
+                           {"value", describe(v)}});
     return d;
 }
 
@@ -130,33 +145,36 @@ Result<int> read_int(const Json& doc, const char* field, int fallback, int lo, i
     if (!doc.contains(field)) return fallback;
     const Json& v = doc[field];
     if (!v.is_number_integer() || v.get<long long>() < lo || v.get<long long>() > hi)
-        return make_error(ErrorCode::out_of_range, quoted(field) + " must be a whole number from " + std::to_string(lo) + " to " +
-                          std::to_string(hi) + ", got " + describe(v), field);
+        return make_error(ErrorCode::out_of_range, field, N_("{field} must be a whole number from {low} to {high}, got {value}"),
+                          {{"field", quoted(field)}, {"low", std::to_string(lo)}, {"high", std::to_string(hi)},
+                           {"value", describe(v)}});
     return static_cast<int>(v.get<long long>());
 }
 
 Result<bool> read_bool(const Json& doc, const char* field, bool fallback) {
     if (!doc.contains(field)) return fallback;
-    if (!doc[field].is_boolean()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be true or false", field);
+    if (!doc[field].is_boolean())
+        return make_error(ErrorCode::wrong_type, field, N_("{field} must be true or false"), {{"field", quoted(field)}});
     return doc[field].get<bool>();
 }
 
 Result<std::vector<double>> read_numbers(const Json& doc, const char* field, double lo, double hi,
                                          std::size_t max_count) {
-    if (!doc.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
+    if (!doc.contains(field)) return missing(field);
     const Json& arr = doc[field];
-    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be an array of numbers", field);
-    if (arr.size() > max_count) return make_error(ErrorCode::out_of_range, too_many(field, arr.size(), max_count), field);
+    if (!arr.is_array())
+        return make_error(ErrorCode::wrong_type, field, N_("{field} must be an array of numbers"), {{"field", quoted(field)}});
+    if (arr.size() > max_count) return too_many(field, arr.size(), max_count);
     std::vector<double> out;
     out.reserve(arr.size());
     for (std::size_t i = 0; i < arr.size(); ++i) {
         const std::string where = quoted(field) + "[" + std::to_string(i) + "]";
         if (!arr[i].is_number() || !std::isfinite(arr[i].get<double>()))
-            return make_error(ErrorCode::not_finite, where + " must be a finite number", field);
+            return make_error(ErrorCode::not_finite, field, N_("{place} must be a finite number"), {{"place", where}});
         const double d = arr[i].get<double>();
         if (d < lo || d > hi)
-            return make_error(ErrorCode::out_of_range, where + " is " + number_text(d) + ", outside the limits " + number_text(lo) + " to " +
-                              number_text(hi), field);
+            return make_error(ErrorCode::out_of_range, field, N_("{place} is {value}, outside the limits {low} to {high}"),
+                              {{"place", where}, {"value", number_text(d)}, {"low", number_text(lo)}, {"high", number_text(hi)}});
         out.push_back(d);
     }
     return out;

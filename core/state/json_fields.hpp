@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "i18n/translate.hpp"
 #include "limits.hpp"
 #include "math/result.hpp"
 
@@ -77,7 +78,8 @@ Result<E> read_choice(const Json& doc, const char* field, E fallback,
         for (const auto& n : names)
             if (s == n.first) return n.second;
     }
-    return make_error("\"" + std::string(field) + "\" must be one of " + choices + ", got " + describe(v));
+    return make_error(ErrorCode::invalid, {}, N_("{field} must be one of {choices}, got {value}"),
+                      {{"field", "\"" + std::string(field) + "\""}, {"choices", choices}, {"value", describe(v)}});
 }
 
 template <class E>

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 
 Result<SceneDocument> parse_scene_document(const std::string& text, const limits::ReadLimits& source) {
     if (text.size() > source.bytes)
-        return make_error("state is too large (" + std::to_string(text.size()) + " bytes, limit " +
-                          std::to_string(source.bytes) + ")");
+        return make_error(ErrorCode::invalid, {}, N_("state is too large ({size} bytes, limit {limit})"),
+                          {{"size", std::to_string(text.size())}, {"limit", std::to_string(source.bytes)}});
     // allow_exceptions = false: a parse error yields a "discarded" value instead
     // of a throw, which would abort the exception-free wasm build. The
     // callback only measures the nesting.
@@ -17,17 +19,17 @@ Result<SceneDocument> parse_scene_document(const std::string& text, const limits
         return true;
     };
     Json doc = Json::parse(text, measure, false);
-    if (doc.is_discarded()) return make_error("state is not valid JSON");
+    if (doc.is_discarded()) return make_error(ErrorCode::invalid, N_("state is not valid JSON"));
     if (depth > limits::kMaxNestingDepth)
-        return make_error("state nests " + std::to_string(depth) + " levels deep, more than the limit of " +
-                          std::to_string(limits::kMaxNestingDepth));
-    if (!doc.is_object()) return make_error("state must be a JSON object");
-    if (!doc.contains("version")) return make_error("missing field \"version\"");
-    if (!doc["version"].is_number_integer()) return make_error("\"version\" must be an integer");
+        return make_error(ErrorCode::invalid, {}, N_("state nests {depth} levels deep, more than the limit of {limit}"),
+                          {{"depth", std::to_string(depth)}, {"limit", std::to_string(limits::kMaxNestingDepth)}});
+    if (!doc.is_object()) return make_error(ErrorCode::invalid, N_("state must be a JSON object"));
+    if (!doc.contains("version")) return make_error(ErrorCode::invalid, {}, N_("missing field {field}"), {{"field", "\"version\""}});
+    if (!doc["version"].is_number_integer()) return make_error(ErrorCode::invalid, N_("\"version\" must be an integer"));
     if (doc["version"].get<long long>() != kStateVersion)
-        return make_error("unsupported state version " + describe(doc["version"]) + " (this build reads version " +
-                          std::to_string(kStateVersion) + ")");
-    if (!doc.contains("demo") || !doc["demo"].is_string()) return make_error("missing string field \"demo\"");
+        return make_error(ErrorCode::invalid, {}, N_("unsupported state version {version} (this build reads version {supported})"),
+                          {{"version", describe(doc["version"])}, {"supported", std::to_string(kStateVersion)}});
+    if (!doc.contains("demo") || !doc["demo"].is_string()) return make_error(ErrorCode::invalid, N_("missing string field \"demo\""));
     return SceneDocument{doc["demo"].get<std::string>(), std::move(doc), source.points};
 }
 

@@ -6,8 +6,14 @@
 #include <limits>
 
 #include "continuity_panel.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 
 namespace splinelab::ui {
+
+using i18n::format;
+using i18n::tr;
+using i18n::trc;
 
 namespace {
 
@@ -22,13 +28,21 @@ std::string two_decimals(double v) {
 std::optional<ResultTable> joints_table(const Demo& demo) {
     const auto curve = demo.inspected_curve();
     if (!curve) return std::nullopt;
-    ResultTable t{"joints", "Continuity at the joints", {"joint", "u", "class", "C0", "C1", "C2", "G1", "G2", "angle"}, {}};
     const auto joints = curve->joints();
-    if (joints.empty()) t.caption += ": none, the curve is one polynomial piece";
+    // TRANSLATORS: the caption of the table of the curve's joints (the mirror's copy of the continuity inspector).
+    const char* caption = joints.empty() ? tr("Continuity at the joints: none, the curve is one polynomial piece")
+                                         : tr("Continuity at the joints");
+    // TRANSLATORS: columns of the joints table; C0 … G2 are continuity classes.
+    ResultTable t{"joints", caption,
+                  {trc("table column", "joint"), "u", trc("table column", "class"), "C0", "C1", "C2", "G1", "G2",
+                   trc("table column", "angle")},
+                  {}};
     for (std::size_t j = 0; j < joints.size() && j < kMirrorMaxRows; ++j) {
         const ContinuityReport& c = joints[j].continuity;
-        std::vector<std::string> row{"Joint " + std::to_string(j + 1), format_cell(joints[j].u, "%.3g"), continuity_label(c)};
-        for (bool v : {c.c0, c.c1, c.c2, c.g1, c.g2}) row.emplace_back(v ? "yes" : "no");
+        // TRANSLATORS: a row of the joints table; {index} numbers the joints from 1.
+        std::vector<std::string> row{format(tr("Joint {index}"), {{"index", j + 1}}), format_cell(joints[j].u, "%.3g"),
+                                     continuity_label(c)};
+        for (bool v : {c.c0, c.c1, c.c2, c.g1, c.g2}) row.emplace_back(v ? trc("table cell", "yes") : trc("table cell", "no"));
         row.push_back(format_cell(c.tangent_angle * 57.29577951308232, "%.2f°"));
         t.rows.push_back(std::move(row));
     }
@@ -58,7 +72,7 @@ std::string accessibility_json(App& app) {
         const HandleInfo& h = handles[i];
         const glm::dvec2 p = h.world;
         points.push_back({{"index", h.index}, {"name", h.name}, {"role", h.role}, {"x", p.x}, {"y", p.y},
-                          {"value", "x " + two_decimals(p.x) + ", y " + two_decimals(p.y)}, {"selected", h.selected}});
+                          {"value", format(tr("x {x}, y {y}"), {{"x", two_decimals(p.x)}, {"y", two_decimals(p.y)}})}, {"selected", h.selected}});
     }
     state::Json tables = state::Json::array();
     for (const ResultTable& t : demo.tables()) tables.push_back(result_table_json(t));
@@ -66,7 +80,7 @@ std::string accessibility_json(App& app) {
     state::Json keys = state::Json::array();
     const KeyMap key_map = app.key_map();  // a value: iterate a named copy, not a temporary's member
     for (const KeyBinding& k : key_map.bindings()) keys.push_back({{"key", key_name(k.key)}, {"label", k.label}});
-    const state::Json out = {{"title", app.demo_info().title}, {"description", app.describe()},
+    const state::Json out = {{"title", tr(app.demo_info().title)}, {"description", app.describe()},
                              {"revision", app.state_revision()}, {"points", std::move(points)},
                              {"point_count", handles.size()}, {"controls", state::Json::parse(app.controls_json())},
                              {"tables", std::move(tables)}, {"keys", std::move(keys)},
@@ -76,7 +90,7 @@ std::string accessibility_json(App& app) {
 
 std::string run_accessibility_command(App& app, const std::string& json) {
     const state::Json cmd = state::Json::parse(json, nullptr, false);
-    if (!cmd.is_object() || !cmd.contains("cmd") || !cmd["cmd"].is_string()) return "a mirror command must be an object with \"cmd\"";
+    if (!cmd.is_object() || !cmd.contains("cmd") || !cmd["cmd"].is_string()) return tr("a mirror command must be an object with \"cmd\"");
     const std::string what = cmd["cmd"].get<std::string>();
     const auto index = [&]() -> long {
         const auto it = cmd.find("index");
@@ -87,7 +101,7 @@ std::string run_accessibility_command(App& app, const std::string& json) {
     const auto handles = app.demo().handles(app.overlay_values());
     const std::size_t count = handles.size();
     const bool needs_index = what == "select" || what == "move" || what == "nudge" || what == "delete";
-    if (needs_index && (i < 0 || static_cast<std::size_t>(i) >= count)) return "no point " + std::to_string(i) + " in this scene";
+    if (needs_index && (i < 0 || static_cast<std::size_t>(i) >= count)) return format(tr("no point {index} in this scene"), {{"index", i}});
     const auto ui = static_cast<std::size_t>(i);
     Result<void> done;
     if (what == "select") {
@@ -105,17 +119,19 @@ std::string run_accessibility_command(App& app, const std::string& json) {
     } else if (what == "delete") {
         done = app.delete_handle(ui);
     } else if (what == "control") {
-        if (!cmd.contains("name") || !cmd["name"].is_string()) return "a control command needs a \"name\"";
+        if (!cmd.contains("name") || !cmd["name"].is_string()) return tr("a control command needs a \"name\"");
         done = app.set_control(cmd["name"].get<std::string>(), field("value"));
     } else if (what == "exercise") {
         done = app.exercise_command(json);  // it says its own refusals
-        return done.error();
+        return done ? std::string() : i18n::error_text(done.failure());
     } else {
-        return "unknown mirror command \"" + what.substr(0, 40) + "\"";
+        return format(tr("unknown mirror command \"{command}\""), {{"command", what.substr(0, 40)}});
     }
     if (done) return {};
-    app.show_notice("Not changed: " + done.error() + ".");  // the canvas says what the live region says
-    return done.error();
+    const std::string reason = i18n::error_text(done.failure());
+    // TRANSLATORS: {reason} says why an edit from the accessible mirror was refused.
+    app.show_notice(format(tr("Not changed: {reason}."), {{"reason", reason}}));  // the canvas says what the live region says
+    return reason;
 }
 
 }  // namespace splinelab::ui

@@ -4,8 +4,14 @@
 #include <cmath>
 
 #include "description.hpp"
+#include "i18n/translate.hpp"
 
 namespace splinelab::ui {
+
+using i18n::format;
+using i18n::tr;
+using i18n::trc;
+using i18n::trn;
 
 void Announcer::say(std::string text, double now, const std::string& subject) {
     if (text.empty()) return;
@@ -44,14 +50,15 @@ std::string Announcer::take() {
 std::string joint_change_sentence(const std::vector<std::string>& before, const std::vector<std::string>& after) {
     if (before.size() != after.size()) {
         const std::size_t n = after.size();
-        return n == 0 ? "The curve now has no joints."
-                      : "The curve now has " + std::to_string(n) + (n == 1 ? " joint." : " joints.");
+        return n == 0 ? std::string(tr("The curve now has no joints."))
+                      : format(trn("The curve now has {count} joint.", "The curve now has {count} joints.", n), {{"count", n}});
     }
     std::string out;
     for (std::size_t i = 0; i < after.size(); ++i)
         if (before[i] != after[i]) {
             if (!out.empty()) out += ' ';
-            out += "Joint " + std::to_string(i + 1) + " is now " + after[i] + ".";
+            // TRANSLATORS: {index} numbers the joints from 1; {class} is a continuity class (C2, C1, G1, C0, gap).
+            out += format(tr("Joint {index} is now {class}."), {{"index", i + 1}, {"class", after[i]}});
         }
     return out;
 }
@@ -79,23 +86,31 @@ int decimals_of(const Control& c) {
 
 std::string control_change_sentence(const Control& c, bool is_parameter) {
     const ControlSpec& s = c.spec;
-    const std::string name = sentence_start(s.label);
+    const std::string label = control_label(s);
+    const std::string name = sentence_start(label);
     const double v = c.get ? c.get() : 0.0;
+    // TRANSLATORS: {control} is a control's label, said after it was operated.
     switch (s.kind) {
-        case ControlKind::button: return name + ".";
-        case ControlKind::checkbox: return name + (v != 0.0 ? " on." : " off.");
+        case ControlKind::button: return format(tr("{control}."), {{"control", name}});
+        case ControlKind::checkbox:
+            return format(v != 0.0 ? tr("{control} on.") : tr("{control} off."), {{"control", name}});
         case ControlKind::choice:
         case ControlKind::menu: {
             const long i = std::lround(v);
             const bool valid = i >= 0 && static_cast<std::size_t>(i) < s.choices.size();
-            return name + ": " + (valid ? s.choices[static_cast<std::size_t>(i)] : std::string("none")) + ".";
+            // TRANSLATORS: {choice} is the option now chosen in a list of options.
+            return format(tr("{control}: {choice}."),
+                          {{"control", name},
+                           {"choice", valid ? control_choice(s, static_cast<std::size_t>(i)) : std::string(trc("no choice", "none"))}});
         }
         default: break;
     }
     if (s.kind == ControlKind::integer && s.none && std::lround(v) == std::lround(c.current_range().min))
-        return name + ": " + s.none + ".";
+        return format(tr("{control}: {choice}."), {{"control", name}, {"choice", control_none(s)}});
     const std::string value = spoken_number(v, decimals_of(c));
-    return is_parameter ? s.label + " = " + value + "." : name + " set to " + value + ".";
+    // The curve parameter is said as the formula "t = 0.49.".
+    if (is_parameter) return format("{control} = {value}.", {{"control", label}, {"value", value}});
+    return format(tr("{control} set to {value}."), {{"control", name}, {"value", value}});
 }
 
 }  // namespace splinelab::ui

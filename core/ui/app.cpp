@@ -7,10 +7,24 @@
 
 #include "continuity_panel.hpp"
 #include "fonts.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "state/scene_document.hpp"
 #include "widgets.hpp"
 
 namespace splinelab::ui {
+
+using i18n::format;
+using i18n::tr;
+using i18n::trc;
+
+namespace {
+
+// A header's or window's label: the translated text, with an id of its own
+// so its open state survives a change of language.
+std::string stable_label(const char* text, const char* id) { return std::string(text) + "###" + id; }
+
+}  // namespace
 
 // [SECTION] construction, demo switching, state
 
@@ -20,14 +34,16 @@ App::App(const AppOptions& options)
     if (!select_demo(options.demo)) {
         const auto all = DemoRegistry::instance().list();
         if (!all.empty()) select_demo(all.front()->id);
-        show_notice("Unknown demo \"" + options.demo + "\"; showing " + demo_title_ + " instead.");
+        show_notice(format(tr("Unknown demo \"{demo}\"; showing {title} instead."),
+                           {{"demo", options.demo}, {"title", tr(demo_title_)}}));
     }
     if (!options.notice.empty()) show_notice(options.notice);
     if (options.select >= 0) select_handle(options.select);
     if (!options.state_json.empty()) {
         const Result<void> loaded = set_state_json(options.state_json);
         if (!loaded)
-            show_notice("The shared state could not be used (" + loaded.error() + "). Showing the default scene.");
+            show_notice(format(tr("The shared state could not be used ({reason}). Showing the default scene."),
+                               {{"reason", i18n::error_text(loaded.failure())}}));
         history_.reset(state_json());  // the opened scene is where undo stops
     }
 }
@@ -66,7 +82,7 @@ std::string App::state_json() const {
 
 Result<void> App::set_state_json(const std::string& text) {
     const auto fail = [this](Error error) -> Result<void> {
-        show_notice("Could not load the state: " + error.message + ".");
+        show_notice(format(tr("Could not load the state: {reason}."), {{"reason", i18n::error_text(error)}}));
         return error;
     };
     auto doc = state::parse_scene_document(text);
@@ -77,8 +93,8 @@ Result<void> App::set_state_json(const std::string& text) {
         // so a scene saved on another page lands here: say which demos this one has.
         std::string here;
         for (const auto* d : DemoRegistry::instance().list()) here += (here.empty() ? "" : ", ") + d->id;
-        return fail(make_error(ErrorCode::unknown_demo,
-                               "unknown demo \"" + doc->demo + "\" (the demos here: " + here + ")", "demo"));
+        return fail(make_error(ErrorCode::unknown_demo, "demo", N_("unknown demo \"{demo}\" (the demos here: {demos})"),
+                               {{"demo", doc->demo}, {"demos", here}}));
     }
     // Load into a fresh instance and swap it in only on success, so a bad
     // document never leaves a half-loaded scene behind.
@@ -121,7 +137,7 @@ Control* App::control(const std::string& name) {
 
 Result<void> App::set_control(const std::string& name, double value) {
     Control* c = control(name);
-    if (!c) return make_error(ErrorCode::unknown_field, "no control \"" + name + "\" in this demo", name);
+    if (!c) return make_error(ErrorCode::unknown_field, name, N_("no control \"{name}\" in this demo"), {{"name", name}});
     const std::size_t points = demo_->handles(overlays_).size();
     const std::string before = state_json();
     Result<void> set = set_control_value(*c, value);
@@ -217,36 +233,39 @@ void App::reveal_step(int direction) {
     const int n = static_cast<int>(info_->overlays.size());
     reveal_ = reveal_ < 0 ? 0 : std::clamp(reveal_ + direction, 0, n);
     for (int i = 0; i < n; ++i) overlays_.set(std::size_t(i), i < reveal_);
-    if (reveal_ == n && direction > 0) show_notice("All overlays shown. Press B to step back.", 3.0);
+    if (reveal_ == n && direction > 0) show_notice(tr("All overlays shown. Press B to step back."), 3.0);
 }
 
 // [SECTION] per frame
 
 KeyMap App::key_map() {
     KeyMap keys;
-    keys.add('?', "this help (Esc closes)", "shell", [this] { show_help_ = !show_help_; });
-    keys.add('f', "fit the view", "shell", [this] { fit_view(); });
-    keys.add('g', "snap to grid", "shell", [this] { snap_ = !snap_; });
-    keys.add('d', "dark / light theme", "shell", [this] { set_dark(!theme_.dark); });
-    keys.add('+', "larger UI", "shell", [this] { set_ui_scale(ui_scale_ + 0.25f); });
-    keys.add('=', "larger UI", "shell", [this] { set_ui_scale(ui_scale_ + 0.25f); });
-    keys.add('-', "smaller UI", "shell", [this] { set_ui_scale(ui_scale_ - 0.25f); });
-    keys.add(' ', "step-by-step reveal: next overlay", "shell", [this] { reveal_step(+1); });
-    keys.add('b', "step-by-step reveal: back", "shell", [this] { reveal_step(-1); });
+    // The labels are in the active language: the help overlay, the page's
+    // key list and the docs' keyboard map (made in English) all read them.
+    keys.add('?', tr("this help (Esc closes)"), "shell", [this] { show_help_ = !show_help_; });
+    keys.add('f', tr("fit the view"), "shell", [this] { fit_view(); });
+    keys.add('g', tr("snap to grid"), "shell", [this] { snap_ = !snap_; });
+    keys.add('d', tr("dark / light theme"), "shell", [this] { set_dark(!theme_.dark); });
+    keys.add('+', tr("larger UI"), "shell", [this] { set_ui_scale(ui_scale_ + 0.25f); });
+    keys.add('=', tr("larger UI"), "shell", [this] { set_ui_scale(ui_scale_ + 0.25f); });
+    keys.add('-', tr("smaller UI"), "shell", [this] { set_ui_scale(ui_scale_ - 0.25f); });
+    keys.add(' ', tr("step-by-step reveal: next overlay"), "shell", [this] { reveal_step(+1); });
+    keys.add('b', tr("step-by-step reveal: back"), "shell", [this] { reveal_step(-1); });
     add_access_keys(keys);
     if (exercise_) add_exercise_keys(keys);
     if (!demo_) return keys;
     for (std::size_t i = 0; i < info_->overlays.size(); ++i) {
         const OverlaySpec& o = info_->overlays[i];
-        keys.add(o.shortcut, o.label, "overlay", [this, i] { overlays_.set(i, !overlays_[i]); });
+        keys.add(o.shortcut, overlay_name(o), "overlay", [this, i] { overlays_.set(i, !overlays_[i]); });
     }
     // By name, not by address: a key typed after one that loaded a document
     // must reach the new instance's control.
     for (const Control& c : demo_->controls())
-        keys.add(c.spec.key, c.spec.label, "control", [this, name = c.spec.name] {
+        keys.add(c.spec.key, control_label(c.spec), "control", [this, name = c.spec.name] {
             if (Control* now = control(name)) control_key(*now);
         });
-    for (const KeyCommand& k : demo_->commands()) keys.add(k.key, k.label, "demo", [this, k] { demo_command(k); });
+    for (const KeyCommand& k : demo_->commands())
+        keys.add(k.key, tr(k.label), "demo", [this, k] { demo_command(k); });
     return keys;
 }
 
@@ -311,17 +330,19 @@ void App::frame(double dt) {
 
 void App::side_panel(float width, float height) {
     ImGui::BeginChild("##panel", {width, height}, true);
-    ImGui::TextUnformatted(demo_title_.c_str());
+    fitting_text(tr(demo_title_.c_str()));
     if (demo_) {
         // An exercise sets its own scene: a preset would replace it.
         static const std::vector<Preset> none;
         const auto& presets = exercise_ ? none : info_->presets;
         if (!presets.empty()) {
             ImGui::SetNextItemWidth(std::max(120.0f * ui_scale_, ImGui::GetContentRegionAvail().x * 0.4f));
-            if (ImGui::BeginCombo("##presets", "Presets…")) {
-                for (const auto& p : presets)
-                    if (ImGui::Selectable(p.name.c_str()))
+            if (ImGui::BeginCombo("##presets", tr("Presets…"))) {
+                for (std::size_t i = 0; i < presets.size(); ++i) {
+                    const Preset& p = presets[i];
+                    if (ImGui::Selectable((tr(p.name) + "##preset" + std::to_string(i)).c_str()))
                         set_state_json(state::make_scene_document(demo_id_, p.fields).dump());
+                }
                 ImGui::EndCombo();
             }
         }
@@ -329,13 +350,13 @@ void App::side_panel(float width, float height) {
         const auto button = [](const char* label, bool enabled, bool first) {
             if (!first) same_line_if_fits(label);
             ImGui::BeginDisabled(!enabled);
-            const bool pressed = ImGui::Button(label);
+            const bool pressed = fitting_button(label);
             ImGui::EndDisabled();
             return pressed;
         };
-        if (button("Reset", true, presets.empty())) reset_demo();
-        if (button("Undo", history_.can_undo(), false)) undo();
-        if (button("Redo", history_.can_redo(), false)) redo();
+        if (button(tr("Reset"), true, presets.empty())) reset_demo();
+        if (button(tr("Undo"), history_.can_undo(), false)) undo();
+        if (button(tr("Redo"), history_.can_redo(), false)) redo();
     }
     ImGui::Separator();
     if (exercise_) exercise_section();
@@ -350,27 +371,27 @@ void App::side_panel(float width, float height) {
 }
 
 void App::demo_sections(Canvas& panel_canvas) {
-    if (ImGui::CollapsingHeader("Controls", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::CollapsingHeader(stable_label(tr("Controls"), "controls").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushID("demo");
         demo_controls(panel_canvas);
         ImGui::PopID();
     }
-    if (ImGui::CollapsingHeader("Explanation", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::CollapsingHeader(stable_label(tr("Explanation"), "explanation").c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
         ImGui::PushTextWrapPos(0.0f);
         // The scene now, in words (what a screen reader hears on the page).
         ImGui::TextUnformatted(describe().c_str());
         ImGui::Separator();
-        ImGui::TextUnformatted(info_->explanation.c_str());
+        ImGui::TextUnformatted(tr(info_->explanation).c_str());
         ImGui::PopTextWrapPos();
     }
     // The curve is built only while the inspector is open: with thousands of
     // points it is not free.
-    if (ImGui::CollapsingHeader("Continuity at the joints")) {
+    if (ImGui::CollapsingHeader(stable_label(tr("Continuity at the joints"), "continuity").c_str())) {
         if (auto curve = demo_->inspected_curve()) {
-            ImGui::Checkbox("Label joints on the canvas", &show_joint_marks_);
+            fitting_checkbox(tr("Label joints on the canvas"), &show_joint_marks_);
             continuity_table(*curve, theme_);
         } else {
-            ImGui::TextDisabled("No curve with joints in this configuration.");
+            fitting_text(tr("No curve with joints in this configuration."), true);
         }
     }
 }
@@ -397,54 +418,67 @@ void App::demo_controls(Canvas& panel_canvas) {
     }
     if (!info_->overlays.empty()) {
         ImGui::Spacing();
-        ImGui::TextDisabled("Overlays");
+        fitting_text(tr("Overlays"), true);
         overlay_checkboxes(info_->overlays, overlays_);
     }
 }
 
 void App::lecture_section() {
-    if (!ImGui::CollapsingHeader("Lecture mode")) return;
+    if (!ImGui::CollapsingHeader(stable_label(tr("Lecture mode"), "lecture").c_str())) return;
     const int n = demo_ ? static_cast<int>(info_->overlays.size()) : 0;
     if (n > 0) {
         if (reveal_ < 0) {
-            if (ImGui::Button("Start step-by-step reveal  [space]")) reveal_step(+1);
+            if (fitting_button(tr("Start step-by-step reveal  [space]"))) reveal_step(+1);
         } else {
-            ImGui::Text("Reveal: %d of %d overlays", reveal_, n);
-            if (ImGui::Button("Next [space]")) reveal_step(+1);
-            ImGui::SameLine();
-            if (ImGui::Button("Back [b]")) reveal_step(-1);
-            ImGui::SameLine();
-            if (ImGui::Button("End")) reveal_ = -1;
+            // TRANSLATORS: {shown} overlays of the demo's {count} are on, in the step-by-step reveal.
+            const std::string step = format(i18n::trn("Reveal: {shown} of {count} overlay", "Reveal: {shown} of {count} overlays",
+                                                      static_cast<unsigned long long>(n)),
+                                            {{"shown", reveal_}, {"count", n}});
+            fitting_text(step.c_str());
+            if (fitting_button(tr("Next [space]"))) reveal_step(+1);
+            const char* back = tr("Back [b]");
+            same_line_if_fits(back);
+            if (fitting_button(back)) reveal_step(-1);
+            // TRANSLATORS: a button that ends the step-by-step reveal.
+            const char* end = trc("reveal", "End");
+            same_line_if_fits(end);
+            if (fitting_button(end)) reveal_ = -1;
         }
     }
-    if (ImGui::Button("Full screen")) requests_.toggle_fullscreen = true;
-    ImGui::SameLine();
-    if (ImGui::Button("Shortcuts  [?]")) show_help_ = true;
+    if (fitting_button(tr("Full screen"))) requests_.toggle_fullscreen = true;
+    const char* shortcuts = tr("Shortcuts  [?]");
+    same_line_if_fits(shortcuts);
+    if (fitting_button(shortcuts)) show_help_ = true;
 }
 
 void App::view_section() {
-    if (!ImGui::CollapsingHeader("View")) return;
+    // TRANSLATORS: the panel section with the UI scale, the theme and the grid.
+    if (!ImGui::CollapsingHeader(stable_label(trc("section", "View"), "view").c_str())) return;
     float scale = ui_scale_;
-    if (ImGui::SliderFloat("UI scale", &scale, 1.0f, 3.0f, "%.2fx")) set_ui_scale(scale);
+    if (ImGui::SliderFloat((std::string(tr("UI scale")) + "##ui-scale").c_str(), &scale, 1.0f, 3.0f, "%.2fx"))
+        set_ui_scale(scale);
     bool dark = theme_.dark;
-    if (ImGui::Checkbox("Dark theme [d]", &dark)) set_dark(dark);
-    ImGui::Checkbox("Snap to grid [g]", &snap_);
-    if (ImGui::Button("Fit view [f]")) fit_view();
+    if (fitting_checkbox((std::string(tr("Dark theme [d]")) + "##dark").c_str(), &dark)) set_dark(dark);
+    fitting_checkbox((std::string(tr("Snap to grid [g]")) + "##snap").c_str(), &snap_);
+    if (fitting_button(tr("Fit view [f]"))) fit_view();
 }
 
 void App::export_section() {
-    if (!ImGui::CollapsingHeader("Export / import")) return;
-    if (ImGui::Button("State (JSON)")) request_file("json", "application/json", state_json() + "\n");
-    ImGui::SameLine();
-    if (ImGui::Button("Figure (SVG)")) export_svg();
-    ImGui::SameLine();
-    if (ImGui::Button("Image (PNG)")) {
+    if (!ImGui::CollapsingHeader(stable_label(tr("Export / import"), "export").c_str())) return;
+    if (fitting_button(tr("State (JSON)"))) request_file("json", "application/json", state_json() + "\n");
+    const char* svg = tr("Figure (SVG)");
+    same_line_if_fits(svg);
+    if (fitting_button(svg)) export_svg();
+    const char* png = tr("Image (PNG)");
+    same_line_if_fits(png);
+    if (fitting_button(png)) {
         requests_.capture_png = true;
         requests_.png_filename = "splinelab-" + demo_id_ + ".png";
     }
-    if (ImGui::Button("Import state…")) requests_.import_state = true;
-    same_line_if_fits("Open exercise…");
-    if (ImGui::Button("Open exercise…")) requests_.import_exercise = true;
+    if (fitting_button(tr("Import state…"))) requests_.import_state = true;
+    const char* open_exercise = tr("Open exercise…");
+    same_line_if_fits(open_exercise);
+    if (fitting_button(open_exercise)) requests_.import_exercise = true;
 }
 
 // [SECTION] canvas
@@ -504,10 +538,12 @@ void App::canvas_area(float width, float height) {
     }
     if (reveal_ >= 0 && demo_) {
         const OverlaySpecs& overlays = info_->overlays;
-        const std::string step = reveal_ == 0 ? "Reveal: press space to show the first overlay"
-                                 : reveal_ <= static_cast<int>(overlays.size())
-                                     ? std::string("Showing: ") + overlays[std::size_t(reveal_ - 1)].label
-                                     : "";
+        const std::string step =
+            reveal_ == 0 ? std::string(tr("Reveal: press space to show the first overlay"))
+            : reveal_ <= static_cast<int>(overlays.size())
+                // TRANSLATORS: {overlay} is the overlay the step-by-step reveal just switched on.
+                ? format(tr("Showing: {overlay}"), {{"overlay", overlay_name(overlays[std::size_t(reveal_ - 1)])}})
+                : std::string();
         dl->AddText({origin.x + 40 * ui_scale_, end.y - ImGui::GetFontSize() - 10 * ui_scale_}, theme_.muted_text,
                     step.c_str());
     }
@@ -520,7 +556,7 @@ void App::canvas_area(float width, float height) {
     } else {
         ImGui::SetCursorScreenPos({origin.x + 6 * ui_scale_, origin.y + 6 * ui_scale_});
         if (ImGui::SmallButton(panel_open_ ? "<" : ">")) panel_open_ = !panel_open_;
-        if (ImGui::IsItemHovered()) ImGui::SetTooltip(panel_open_ ? "Hide the panel" : "Show the panel");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", panel_open_ ? tr("Hide the panel") : tr("Show the panel"));
     }
     ImGui::SetCursorScreenPos(after);
 }
@@ -529,19 +565,21 @@ void App::embed_toolbar(float x, float y) {
     // Embedded in a course page: the canvas and one row of essentials; the
     // demo's controls open in a floating window on demand.
     ImGui::SetCursorScreenPos({x, y});
-    if (ImGui::SmallButton("Controls")) embed_controls_open_ = !embed_controls_open_;
+    if (ImGui::SmallButton(tr("Controls"))) embed_controls_open_ = !embed_controls_open_;
     ImGui::SameLine();
-    if (ImGui::SmallButton("Reset")) reset_demo();
+    if (ImGui::SmallButton(tr("Reset"))) reset_demo();
     ImGui::SameLine();
-    if (ImGui::SmallButton("Undo")) undo();
+    if (ImGui::SmallButton(tr("Undo"))) undo();
     ImGui::SameLine();
-    if (ImGui::SmallButton("Fit")) fit_view();
+    // TRANSLATORS: a small toolbar button: fit the view to the points.
+    if (ImGui::SmallButton(trc("view", "Fit"))) fit_view();
     ImGui::SameLine();
     if (ImGui::SmallButton("?")) show_help_ = !show_help_;
     if (embed_controls_open_ && demo_) {
         ImGui::SetNextWindowPos({x, y + ImGui::GetFrameHeightWithSpacing()}, ImGuiCond_Appearing);
         ImGui::SetNextWindowSizeConstraints({160, 80}, {std::max(160.0f, canvas_rect_[2] - 12), std::max(80.0f, canvas_rect_[3] - 40)});
-        if (ImGui::Begin(demo_title_.c_str(), &embed_controls_open_, ImGuiWindowFlags_AlwaysAutoResize)) {
+        if (ImGui::Begin(stable_label(tr(demo_title_.c_str()), "embedded-controls").c_str(), &embed_controls_open_,
+                         ImGuiWindowFlags_AlwaysAutoResize)) {
             if (exercise_) exercise_section();
             Canvas panel_canvas(view_, theme_, ui_scale_, ImGui::GetWindowDrawList(), false);
             demo_controls(panel_canvas);
@@ -555,7 +593,7 @@ void App::help_window() {
     ImGui::SetNextWindowPos({vp->WorkPos.x + vp->WorkSize.x * 0.5f, vp->WorkPos.y + vp->WorkSize.y * 0.5f},
                             ImGuiCond_Always, {0.5f, 0.5f});
     ImGui::SetNextWindowBgAlpha(0.96f);
-    if (!ImGui::Begin("Keyboard shortcuts", &show_help_,
+    if (!ImGui::Begin(stable_label(tr("Keyboard shortcuts"), "keyboard-shortcuts").c_str(), &show_help_,
                       ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
         ImGui::End();
         return;
@@ -568,11 +606,12 @@ void App::help_window() {
         ImGui::TextUnformatted(what);
     };
     if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_SizingFixedFit)) {
-        row("drag", "move a point (drag empty space: pan)");
-        row("double-click", "add a point");
-        row("right-click", "delete a point");
-        row("click again", "pick the next of overlapping points");
-        row("wheel", "zoom about the mouse");
+        // TRANSLATORS: the mouse's gestures in the help overlay, beside what they do.
+        row(trc("mouse", "drag"), tr("move a point (drag empty space: pan)"));
+        row(trc("mouse", "double-click"), tr("add a point"));
+        row(trc("mouse", "right-click"), tr("delete a point"));
+        row(trc("mouse", "click again"), tr("pick the next of overlapping points"));
+        row(trc("mouse", "wheel"), tr("zoom about the mouse"));
         for (const auto& [key, what] : canvas_keys()) row(key.c_str(), what.c_str());
         const KeyMap keys = key_map();
         for (const KeyBinding& k : keys.bindings()) row(key_name(k.key).c_str(), k.label.c_str());

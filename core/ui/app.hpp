@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "announcer.hpp"
@@ -137,6 +138,13 @@ public:
     // The non-character keys of the canvas (arrows, Delete...) for the help
     // overlay and the docs; the character keys are in key_map().
     static const std::vector<std::pair<std::string, std::string>>& canvas_keys();
+
+    // The language of every text (core/ui/app_locale.cpp): a catalog as the
+    // build makes it (core/i18n/catalog.hpp; "" for English, the source) and
+    // a font with the locale's glyphs (empty: the built-in font's). The font
+    // atlas is rebuilt at the next prepare_frame. A bad catalog changes nothing.
+    Result<void> set_locale(std::string_view catalog_json, std::vector<unsigned char> font_ttf);
+    std::string locale() const;
 
     void set_ui_scale(float scale);
     float ui_scale() const { return ui_scale_; }
@@ -278,6 +286,7 @@ private:
     mutable std::string description_;
     mutable unsigned description_revision_ = ~0u;
     mutable double description_time_ = -1.0;
+    mutable const void* description_catalog_ = nullptr;  // the language it was made in
 };
 
 }  // namespace splinelab::ui

@@ -12,10 +12,18 @@
 #include "audio_trace.hpp"
 #include "continuity_panel.hpp"
 #include "description.hpp"
+#include "i18n/catalog.hpp"
+#include "i18n/translate.hpp"
 #include "result_table.hpp"
 #include "state/limits.hpp"
 
 namespace splinelab::ui {
+
+using i18n::format;
+using i18n::tr;
+using i18n::trc;
+using i18n::trn;
+
 namespace {
 
 constexpr int kAudioSampleRate = 22050;
@@ -24,41 +32,64 @@ bool pressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key))
 
 Result<void> check_world(glm::dvec2 world) {
     if (!std::isfinite(world.x) || !std::isfinite(world.y))
-        return make_error(ErrorCode::not_finite, "a point's coordinates must be finite numbers", "points");
+        return make_error(ErrorCode::not_finite, N_("a point's coordinates must be finite numbers"), "points");
     if (std::abs(world.x) > state::limits::kMaxCoordinate || std::abs(world.y) > state::limits::kMaxCoordinate)
-        return make_error(ErrorCode::out_of_range, "a coordinate must lie within ±1e6", "points");
+        return make_error(ErrorCode::out_of_range, N_("a coordinate must lie within ±1e6"), "points");
     return {};
+}
+
+Error no_such_point(std::size_t i) {
+    return make_error(ErrorCode::out_of_range, "points", N_("no point {index} in this scene"), {{"index", std::to_string(i)}});
+}
+
+using KeyRows = std::vector<std::pair<std::string, std::string>>;
+
+// The canvas's keys in the active language.
+KeyRows translated_canvas_keys() {
+    // TRANSLATORS: key names in the help overlay: translate the words ("arrows"), keep the
+    // names printed on the keys if a keyboard in your language shows them so.
+    static const std::pair<const char*, const char*> keys[] = {
+        {NC_("key", "arrows"), N_("move the selected point (none selected: pan)")},
+        {NC_("key", "Shift+arrows"), N_("move the selected point in fine steps")},
+        {NC_("key", "Ctrl+arrows"), N_("pan the view")},
+        {NC_("key", "Page Up / Page Down"), N_("zoom in / out")},
+        {NC_("key", "Insert / Enter"), N_("add a point after the selected one")},
+        {NC_("key", "Delete / Backspace"), N_("delete the selected point")},
+        {NC_("key", "Escape"), N_("cancel a drag, close this help, else leave the canvas")},
+        {NC_("key", "Ctrl+Z / Ctrl+Shift+Z"), N_("undo / redo")},
+    };
+    KeyRows rows;
+    for (const auto& [key, what] : keys) rows.emplace_back(trc("key", key), tr(what));
+    return rows;
 }
 
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& App::canvas_keys() {
-    static const std::vector<std::pair<std::string, std::string>> keys = {
-        {"arrows", "move the selected point (none selected: pan)"},
-        {"Shift+arrows", "move the selected point in fine steps"},
-        {"Ctrl+arrows", "pan the view"},
-        {"Page Up / Page Down", "zoom in / out"},
-        {"Insert / Enter", "add a point after the selected one"},
-        {"Delete / Backspace", "delete the selected point"},
-        {"Escape", "cancel a drag, close this help, else leave the canvas"},
-        {"Ctrl+Z / Ctrl+Shift+Z", "undo / redo"},
-    };
-    return keys;
+    // One list per catalog, kept like the catalogs themselves, so a
+    // reference the caller holds stays valid when the language changes.
+    static std::vector<std::pair<const i18n::Catalog*, std::unique_ptr<KeyRows>>> lists;
+    const i18n::Catalog* catalog = &i18n::active();
+    for (const auto& [c, rows] : lists)
+        if (c == catalog) return *rows;
+    lists.emplace_back(catalog, std::make_unique<KeyRows>(translated_canvas_keys()));
+    return *lists.back().second;
 }
 
 void App::add_access_keys(KeyMap& keys) {
-    keys.add('[', "select the previous point", "canvas", [this] { cycle_selection(-1); });
-    keys.add(']', "select the next point", "canvas", [this] { cycle_selection(+1); });
-    keys.add('\\', "select the next point under the selected one", "canvas", [this] { cycle_overlapping(); });
+    keys.add('[', tr("select the previous point"), "canvas", [this] { cycle_selection(-1); });
+    keys.add(']', tr("select the next point"), "canvas", [this] { cycle_selection(+1); });
+    keys.add('\\', tr("select the next point under the selected one"), "canvas", [this] { cycle_overlapping(); });
     if (demo_ && demo_->parameter_control()) {
-        const std::string t = demo_->parameter_control()->spec.label;
-        keys.add('<', "step " + t + " back", "canvas", [this] { step_parameter(-1); });
-        keys.add('>', "step " + t + " forward", "canvas", [this] { step_parameter(+1); });
+        const std::string t = control_label(demo_->parameter_control()->spec);
+        // TRANSLATORS: {parameter} is the curve parameter's name, e.g. "t" or "u".
+        keys.add('<', format(tr("step {parameter} back"), {{"parameter", t}}), "canvas", [this] { step_parameter(-1); });
+        keys.add('>', format(tr("step {parameter} forward"), {{"parameter", t}}), "canvas", [this] { step_parameter(+1); });
     }
-    keys.add('y', "hear the curve (pitch: height, left-right: x)", "canvas", [this] {
+    keys.add('y', tr("hear the curve (pitch: height, left-right: x)"), "canvas", [this] {
         requests_.audio = hear_curve();
-        announcer_.say(requests_.audio.stereo.empty() ? "No curve to play in this configuration."
-                                                      : "Playing the curve from its start to its end.",
+        announcer_.say(requests_.audio.stereo.empty() ? tr("No curve to play in this configuration.")
+                                                      : tr("Playing the curve from its start to its end."),
                        clock_);
     });
 }
@@ -68,7 +99,7 @@ std::vector<HandleInfo> App::handle_infos() const {
     if (!demo_) return out;
     const std::vector<glm::dvec2> h = demo_->handles(overlays_);
     for (std::size_t i = 0; i < h.size(); ++i)
-        out.push_back({i, demo_->handle_name(i, overlays_), demo_->handle_role(i, overlays_), h[i],
+        out.push_back({i, demo_->handle_name(i, overlays_), tr(demo_->handle_role(i, overlays_)), h[i],
                        static_cast<int>(i) == selected_});
     return out;
 }
@@ -83,8 +114,7 @@ bool App::select_handle(int i) {
 }
 
 Result<void> App::move_handle(std::size_t i, glm::dvec2 world) {
-    if (!demo_ || i >= demo_->handles(overlays_).size())
-        return make_error(ErrorCode::out_of_range, "no point " + std::to_string(i) + " in this scene", "points");
+    if (!demo_ || i >= demo_->handles(overlays_).size()) return no_such_point(i);
     if (Result<void> ok = check_world(world); !ok) return ok;
     if (edits_.queue.empty()) joint_labels_ = current_joint_labels();  // what the announcement compares with
     edits_.queue.push_back({HandleEdit::Kind::move, static_cast<int>(i), world});
@@ -99,8 +129,7 @@ Result<void> App::add_handle(glm::dvec2 world) {
 }
 
 Result<void> App::delete_handle(std::size_t i) {
-    if (!demo_ || i >= demo_->handles(overlays_).size())
-        return make_error(ErrorCode::out_of_range, "no point " + std::to_string(i) + " in this scene", "points");
+    if (!demo_ || i >= demo_->handles(overlays_).size()) return no_such_point(i);
     if (edits_.queue.empty()) joint_labels_ = current_joint_labels();
     edits_.queue.push_back({HandleEdit::Kind::remove, static_cast<int>(i), {}});
     return {};
@@ -109,8 +138,12 @@ Result<void> App::delete_handle(std::size_t i) {
 std::string App::describe() const {
     if (!demo_) return {};
     // Rebuilt after an edit or twice a second (drags do not bump the revision).
-    if (description_revision_ != revision_ || clock_ - description_time_ >= 0.5) {
-        description_ = demo_title_ + ". " + demo_->describe(overlays_, demo_id_);
+    if (description_revision_ != revision_ || clock_ - description_time_ >= 0.5 ||
+        description_catalog_ != &i18n::active()) {
+        description_catalog_ = &i18n::active();
+        // TRANSLATORS: the start of the scene's description: the demo's title, then sentences about the scene.
+        description_ = format(tr("{title}. {description}"),
+                              {{"title", tr(demo_title_)}, {"description", demo_->describe(overlays_, demo_id_)}});
         description_revision_ = revision_;
         description_time_ = clock_;
     }
@@ -163,7 +196,7 @@ void App::keyboard_commands() {
     if (pressed(ImGuiKey_PageDown)) view_.zoom_at(centre, 1.0 / 1.25);
     if (pressed(ImGuiKey_Delete) || pressed(ImGuiKey_Backspace)) {
         if (selected_ >= 0) delete_handle(std::size_t(selected_));
-        else announcer_.say("No point selected: press ] to select one.", clock_);
+        else announcer_.say(tr("No point selected: press ] to select one."), clock_);
     }
     if (pressed(ImGuiKey_Insert) || pressed(ImGuiKey_Enter) || pressed(ImGuiKey_KeyPadEnter)) {
         // After the selected point: on the edge to the next one (the editor
@@ -200,19 +233,21 @@ void App::cycle_selection(int direction) {
     const auto infos = handle_infos();
     const int n = static_cast<int>(infos.size());
     if (n == 0) {
-        announcer_.say("No points in this scene.", clock_);
+        announcer_.say(tr("No points in this scene."), clock_);
         return;
     }
     // -1 (nothing selected: the arrows pan) is part of the cycle.
     const int next = (selected_ + 1 + direction + (n + 1)) % (n + 1) - 1;
     select_handle(next);
     if (next < 0) {
-        announcer_.say("No point selected; the arrow keys pan the view.", clock_);
+        announcer_.say(tr("No point selected; the arrow keys pan the view."), clock_);
         return;
     }
     const HandleInfo& h = infos[std::size_t(next)];
-    announcer_.say(h.name + ", " + h.role + ", at " + spoken_point(h.world) + ". " + std::to_string(next + 1) +
-                       " of " + std::to_string(n) + ".",
+    // TRANSLATORS: the point the keyboard selected: "P2, control point, at (1.50, 2.00). 3 of 5."
+    announcer_.say(format(tr("{name}, {role}, at {point}. {index} of {count}."),
+                          {{"name", h.name}, {"role", h.role}, {"point", spoken_point(h.world)}, {"index", next + 1},
+                           {"count", n}}),
                    clock_);
 }
 
@@ -227,13 +262,16 @@ void App::cycle_overlapping() {
     const auto self = std::find(under.begin(), under.end(), selected_);
     const std::size_t k = std::size_t(self - under.begin());
     if (under.size() < 2) {
-        announcer_.say("No other point under " + demo_->handle_name(std::size_t(selected_), overlays_) + ".", clock_);
+        announcer_.say(format(tr("No other point under {name}."),
+                              {{"name", demo_->handle_name(std::size_t(selected_), overlays_)}}),
+                       clock_);
         return;
     }
     const int next = under[(k + 1) % under.size()];
     select_handle(next);
-    announcer_.say(demo_->handle_name(std::size_t(next), overlays_) + ", " + demo_->handle_role(std::size_t(next), overlays_) +
-                       ", under the previous point.",
+    announcer_.say(format(tr("{name}, {role}, under the previous point."),
+                          {{"name", demo_->handle_name(std::size_t(next), overlays_)},
+                           {"role", tr(demo_->handle_role(std::size_t(next), overlays_))}}),
                    clock_);
 }
 
@@ -260,13 +298,22 @@ void App::escape_pressed() {
 
 // [SECTION] after the demo drew: follow, record and announce its edits
 
+namespace {
+
+std::string moved_sentence(const std::string& name, glm::dvec2 at) {
+    // TRANSLATORS: a point was moved: "P2 moved to (1.50, 2.00)."
+    return format(tr("{name} moved to {point}."), {{"name", name}, {"point", spoken_point(at)}});
+}
+
+}  // namespace
+
 void App::after_canvas_edits() {
     if (!demo_) return;
     flush_held_announcement();
     HandleEditChannel& ch = edits_;
     if (!ch.served) {
         ch.selected_at.reset();  // no editor ran: no point to ring
-        if (!ch.queue.empty()) announcer_.say("The points cannot be edited in this view.", clock_);
+        if (!ch.queue.empty()) announcer_.say(tr("The points cannot be edited in this view."), clock_);
         ch.queue.clear();
         return;
     }
@@ -276,16 +323,17 @@ void App::after_canvas_edits() {
         restore(history_.current());
         announcer_.release_held();
         dragged_handle_ = -1;
-        if (!std::exchange(drag_cancelled_by_lock_, false)) announcer_.say("Drag cancelled.", clock_);
+        if (!std::exchange(drag_cancelled_by_lock_, false)) announcer_.say(tr("Drag cancelled."), clock_);
         ch.dragging = false;
         return;
     }
     if (ch.applied_edit && ch.last.kind != HandleEdit::Kind::select) {
         history_pending_ = true;
         if (ch.refused) {
-            const char* what = ch.last.kind == HandleEdit::Kind::add      ? "This demo cannot add a point here."
-                               : ch.last.kind == HandleEdit::Kind::remove ? "That point cannot be deleted: the scene needs it."
-                                                                          : "That point cannot be moved now.";
+            const char* what = ch.last.kind == HandleEdit::Kind::add ? tr("This demo cannot add a point here.")
+                               : ch.last.kind == HandleEdit::Kind::remove
+                                   ? tr("That point cannot be deleted: the scene needs it.")
+                                   : tr("That point cannot be moved now.");
             announcer_.say(what, clock_);
         }
     }
@@ -297,20 +345,22 @@ void App::after_canvas_edits() {
     const std::vector<glm::dvec2> h = demo_->handles(overlays_);
     const auto name = [&](int i) { return demo_->handle_name(std::size_t(i), overlays_); };
     if (ev.added >= 0 && std::size_t(ev.added) < h.size()) {
-        announce("Added " + name(ev.added) + " at " + spoken_point(h[std::size_t(ev.added)]) + ".", false);
+        announce(format(tr("Added {name} at {point}."), {{"name", name(ev.added)}, {"point", spoken_point(h[std::size_t(ev.added)])}}),
+                 false);
     } else if (ev.deleted >= 0) {
-        announce("Deleted a point; " + counted(h.size(), "point") + " left.", false);
+        announce(format(trn("Deleted a point; {count} point left.", "Deleted a point; {count} points left.", h.size()),
+                        {{"count", h.size()}}),
+                 false);
         if (!h.empty()) select_handle(std::min(ev.deleted, static_cast<int>(h.size()) - 1));
     } else if (ev.moved && ch.active >= 0 && std::size_t(ch.active) < h.size()) {
-        announce(name(ch.active) + " moved to " + spoken_point(h[std::size_t(ch.active)]) + ".", ch.dragging,
-                 "point " + name(ch.active));
+        announce(moved_sentence(name(ch.active), h[std::size_t(ch.active)]), ch.dragging, "point " + name(ch.active));
         if (ch.dragging) dragged_handle_ = ch.active;
     }
     // The drag's last word: where the point ended up.
     if (ev.drag_finished && dragged_handle_ >= 0) {
         announcer_.release_held();
         if (std::size_t(dragged_handle_) < h.size())
-            announce(name(dragged_handle_) + " moved to " + spoken_point(h[std::size_t(dragged_handle_)]) + ".", false,
+            announce(moved_sentence(name(dragged_handle_), h[std::size_t(dragged_handle_)]), false,
                      "point " + name(dragged_handle_));
         dragged_handle_ = -1;
     }
@@ -346,7 +396,8 @@ namespace {
 
 // " Now 5 points." after an edit that added or removed points, else "".
 std::string point_count_change(std::size_t before, std::size_t after) {
-    return after == before ? std::string() : " Now " + counted(after, "point") + ".";
+    if (after == before) return {};
+    return " " + format(trn("Now {count} point.", "Now {count} points.", after), {{"count", after}});
 }
 
 }  // namespace
@@ -371,7 +422,8 @@ void App::demo_command(const KeyCommand& command) {
         if (old != before.end() && old->second == c.get()) continue;
         what += (what.empty() ? "" : " ") + control_change_sentence(c, &c == demo_->parameter_control());
     }
-    if (what.empty()) what = sentence_start(command.label) + ".";
+    // TRANSLATORS: a key command with no visible effect says its label as a sentence: "Split the curve."
+    if (what.empty()) what = format(tr("{command}."), {{"command", sentence_start(tr(command.label))}});
     // Held keys repeat: spoken at most once per interval, like a drag.
     announce(what + point_count_change(points, demo_->handles(overlays_).size()), true);
 }

@@ -12,11 +12,16 @@
 #include "app.hpp"
 #include "exercise/exercise.hpp"
 #include "exercise_panel.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "math_text.hpp"
 #include "state/scene_document.hpp"
 
 namespace splinelab::ui {
 
+using i18n::format;
+using i18n::tr;
+using i18n::trn;
 using state::Json;
 
 namespace {
@@ -28,6 +33,9 @@ std::string without_full_stop(std::string text) {
     while (!text.empty() && (text.back() == '.' || text.back() == ' ')) text.pop_back();
     return text;
 }
+
+// An Error's text as the UI shows it inside a sentence of its own.
+std::string reason_of(const Error& e) { return without_full_stop(i18n::error_text(e)); }
 
 }  // namespace
 
@@ -41,7 +49,7 @@ Result<Json> App::saved_form(const std::string& text) const {
     auto doc = state::parse_scene_document(text);
     if (!doc) return doc.failure();
     const DemoInfo* info = DemoRegistry::instance().find(doc->demo);
-    if (!info) return make_error(ErrorCode::unknown_demo, "this build has no demo \"" + doc->demo + "\"", "demo");
+    if (!info) return make_error(ErrorCode::unknown_demo, "demo", N_("this build has no demo \"{demo}\""), {{"demo", doc->demo}});
     auto overlays = read_overlays(doc->body, info->overlays, Overlays(info->overlays));
     if (!overlays) return overlays.failure();
     std::unique_ptr<Demo> demo = info->make();
@@ -53,7 +61,16 @@ Result<void> App::exercise_allows(const std::string& document) const {
     if (!exercise_ || document == exercise_accepted_) return {};
     Result<void> allowed = exercise_->check_locks(parsed(document));
     if (allowed) return {};
-    return make_error(allowed.code(), without_full_stop(allowed.error()), allowed.failure().field);
+    // Without its full stop, in English (the message) and as shown: the
+    // translated text is its own template then, since a shortened template
+    // would no longer be the catalog's key.
+    Error e = allowed.failure();
+    const std::string shown = reason_of(e);
+    e.message = without_full_stop(e.message);
+    e.text_template = shown;
+    e.text_args.clear();
+    e.frames.clear();
+    return e;
 }
 
 void App::guard_exercise_locks() {
@@ -69,7 +86,7 @@ void App::guard_exercise_locks() {
         const int keep = selected_;
         restore(exercise_accepted_);
         if (keep >= 0) select_handle(keep);  // the keyboard keeps its point
-        const std::string notice = allowed.error() + ".";
+        const std::string notice = i18n::error_text(allowed.failure()) + ".";
         // A panel slider held on a locked value is refused every frame: said once
         // (a canvas drag of a fixed point ends at its first refusal).
         const bool held = !edits_.dragging && ImGui::IsAnyItemActive() && visible_notice() == notice;
@@ -86,7 +103,9 @@ void App::guard_exercise_locks() {
     for (std::size_t i = 0; i < exercise_->live()->goals.size() && i < before->goals.size(); ++i) {
         const exercise::ItemResult& g = exercise_->live()->goals[i];
         if (g.pass != before->goals[i].pass)
-            announcer_.add((g.pass ? "Goal met: " : "Goal no longer met: ") + math_text(g.label) + ".", clock_);
+            // TRANSLATORS: said when a goal's live tick turns; {goal} is the goal's label.
+            announcer_.add(format(g.pass ? tr("Goal met: {goal}.") : tr("Goal no longer met: {goal}."), {{"goal", math_text(g.label)}}),
+                           clock_);
     }
 }
 
@@ -101,7 +120,8 @@ void App::exercise_scene_taken() {
 
 Result<void> App::start_exercise(ExerciseSession session) {
     Result<Json> baseline = saved_form(session.variant().start.dump());
-    if (!baseline) return make_error(baseline.code(), "its start: " + baseline.error(), baseline.failure().field);
+    // TRANSLATORS: {message} says what is wrong with the exercise's start scene.
+    if (!baseline) return within_error(baseline.failure(), baseline.failure().field, N_("its start: {message}"), {});
     session.set_baseline(*baseline);
     std::optional<ExerciseSession> previous = std::move(exercise_);
     exercise_ = std::move(session);
@@ -118,10 +138,12 @@ Result<void> App::open_exercise(const std::string& exercise_json, std::uint64_t 
     Result<ExerciseSession> session = ExerciseSession::open(exercise_json, seed);
     Result<void> started = session ? start_exercise(std::move(session).value()) : Result<void>(session.failure());
     if (!started) {
-        show_notice("Could not open the exercise: " + without_full_stop(started.error()) + ".");
+        show_notice(format(tr("Could not open the exercise: {reason}."), {{"reason", reason_of(started.failure())}}));
         return started;
     }
-    announcer_.say("Exercise: " + math_text(exercise_->exercise().title) + ". " + math_text(exercise_->exercise().prompt),
+    // TRANSLATORS: said when an exercise opens: its {title}, then its task ({prompt}, one or more sentences).
+    announcer_.say(format(tr("Exercise: {title}. {prompt}"),
+                          {{"title", math_text(exercise_->exercise().title)}, {"prompt", math_text(exercise_->exercise().prompt)}}),
                    clock_);
     return {};
 }
@@ -142,10 +164,10 @@ std::string App::exercise_progress() const {
 
 Result<void> App::resume_exercise(const std::string& progress_json) {
     const auto fail = [this](const Error& e) -> Result<void> {
-        show_notice("Could not resume the exercise: " + without_full_stop(e.message) + ".");
+        show_notice(format(tr("Could not resume the exercise: {reason}."), {{"reason", reason_of(e)}}));
         return e;
     };
-    if (!exercise_) return fail(make_error("no exercise is open"));
+    if (!exercise_) return fail(make_error(ErrorCode::invalid, N_("no exercise is open")));
     const Json progress = parsed(progress_json);
     auto resumed = exercise_->resumed(progress);
     if (!resumed) return fail(resumed.failure());
@@ -165,8 +187,11 @@ Result<void> App::resume_exercise(const std::string& progress_json) {
         return loaded;
     }
     exercise_scene_taken();
-    announcer_.say("Exercise resumed: " + math_text(exercise_->exercise().title) + ", " +
-                       std::to_string(exercise_->attempt()) + (exercise_->attempt() == 1 ? " check" : " checks") + " made.",
+    const int checks = exercise_->attempt();
+    // TRANSLATORS: {count} is the number of checks the student had made before.
+    announcer_.say(format(trn("Exercise resumed: {title}, {count} check made.", "Exercise resumed: {title}, {count} checks made.",
+                              static_cast<unsigned long long>(checks)),
+                          {{"title", math_text(exercise_->exercise().title)}, {"count", checks}}),
                    clock_);
     return {};
 }
@@ -184,16 +209,17 @@ Result<void> App::exercise_command(const std::string& command_json) {
     const Json command = parsed(command_json);
     Result<void> done = run_exercise_action(command);
     if (!done) {
-        show_notice(without_full_stop(done.error()) + ".");
-        announcer_.say(without_full_stop(done.error()) + ".", clock_);
+        const std::string said = reason_of(done.failure()) + ".";
+        show_notice(said);
+        announcer_.say(said, clock_);
     }
     return done;
 }
 
 Result<void> App::run_exercise_action(const Json& command) {
     if (!command.is_object() || !command.contains("action") || !command["action"].is_string())
-        return make_error(ErrorCode::parse, "an exercise command is an object with \"action\"", "action");
-    if (!exercise_) return make_error("No exercise is open");
+        return make_error(ErrorCode::parse, N_("an exercise command is an object with \"action\""), "action");
+    if (!exercise_) return make_error(ErrorCode::invalid, N_("No exercise is open"));
     const std::string action = command["action"].get<std::string>();
     const auto say = [this](const std::string& text) { announcer_.say(text, clock_); };
     if (action == "check") {
@@ -204,31 +230,33 @@ Result<void> App::run_exercise_action(const Json& command) {
     } else if (action == "hint") {
         Result<std::string> hint = exercise_->hint();
         if (!hint) return hint.failure();
-        say("Hint " + std::to_string(exercise_->hints_shown()) + ": " + *hint);
+        // TRANSLATORS: {index} numbers the hints from 1, {text} is the hint.
+        say(format(tr("Hint {index}: {text}"), {{"index", exercise_->hints_shown()}, {"text", *hint}}));
     } else if (action == "solution") {
         Result<Json> solution = exercise_->solution();
         if (!solution) return solution.failure();
         if (Result<void> step = set_state_json(solution->dump()); !step) return step;
-        say("The solution is shown in the scene.");
+        say(tr("The solution is shown in the scene."));
     } else if (action == "reset") {
         if (Result<void> step = set_state_json(exercise_->variant().start.dump()); !step) return step;
         ++exercise_revision_;
-        say("The exercise is back at its start.");
+        say(tr("The exercise is back at its start."));
     } else if (action == "new-variant") {
         std::uint64_t seed = exercise_->next_seed();
         if (command.contains("seed")) {
             const Json& s = command["seed"];
             if (s.is_number_unsigned()) seed = s.get<std::uint64_t>();
             else if (s.is_string()) seed = seed_from_option(s.get<std::string>());
-            else return make_error(ErrorCode::wrong_type, "a seed is a whole number or a text", "seed");
+            else return make_error(ErrorCode::wrong_type, N_("a seed is a whole number or a text"), "seed");
         }
         ExerciseSession next = *exercise_;
         if (Result<void> step = next.new_variant(seed); !step) return step;
         if (Result<void> step = start_exercise(std::move(next)); !step) return step;
-        say("A new variant: " + math_text(exercise_->exercise().prompt));
+        // TRANSLATORS: {prompt} is the new variant's task.
+        say(format(tr("A new variant: {prompt}"), {{"prompt", math_text(exercise_->exercise().prompt)}}));
     } else if (action == "answer") {
         if (!command.contains("id") || !command["id"].is_string())
-            return make_error(ErrorCode::wrong_type, "an answer needs the question's \"id\"", "id");
+            return make_error(ErrorCode::wrong_type, N_("an answer needs the question's \"id\""), "id");
         const Json value = command.value("value", Json(nullptr));
         std::optional<double> number;
         if (value.is_number()) number = value.get<double>();
@@ -236,15 +264,16 @@ Result<void> App::run_exercise_action(const Json& command) {
             const std::string text = value.get<std::string>();
             char* end = nullptr;
             const double v = std::strtod(text.c_str(), &end);
-            if (text.empty() || !end || *end != '\0') return make_error(ErrorCode::wrong_type, "an answer must be a number", "value");
+            if (text.empty() || !end || *end != '\0') return make_error(ErrorCode::wrong_type, N_("an answer must be a number"), "value");
             number = v;
-        } else if (!value.is_null()) return make_error(ErrorCode::wrong_type, "an answer must be a number", "value");
+        } else if (!value.is_null()) return make_error(ErrorCode::wrong_type, N_("an answer must be a number"), "value");
         if (Result<void> step = exercise_->answer(command["id"].get<std::string>(), number); !step) return step;
     } else if (action == "close") {
         close_exercise();
-        say("The exercise is closed.");
+        say(tr("The exercise is closed."));
     } else {
-        return make_error(ErrorCode::unknown_field, "unknown exercise action \"" + action.substr(0, 40) + "\"", "action");
+        return make_error(ErrorCode::unknown_field, "action", N_("unknown exercise action \"{action}\""),
+                          {{"action", action.substr(0, 40)}});
     }
     return {};
 }
@@ -278,14 +307,16 @@ void App::draw_exercise_locks(Canvas& canvas) const {
 // [SECTION] the panel and the keys
 
 void App::exercise_section() {
-    if (!ImGui::CollapsingHeader("Exercise", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    // The ID stays the English one: the header keeps its open state when the language changes.
+    const std::string header = std::string(i18n::trc("panel section", "Exercise")) + "###Exercise";
+    if (!ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) return;
     if (std::optional<Json> command = exercise_panel(*exercise_, theme_)) exercise_command(command->dump());
 }
 
 void App::add_exercise_keys(KeyMap& keys) {
-    keys.add(kCheckKey, "check the exercise", "exercise", [this] { exercise_command(R"({"action": "check"})"); });
+    keys.add(kCheckKey, N_("check the exercise"), "exercise", [this] { exercise_command(R"({"action": "check"})"); });
     if (!exercise_->exercise().hints.empty())
-        keys.add(kHintKey, "show the next hint", "exercise", [this] { exercise_command(R"({"action": "hint"})"); });
+        keys.add(kHintKey, N_("show the next hint"), "exercise", [this] { exercise_command(R"({"action": "hint"})"); });
 }
 
 }  // namespace splinelab::ui

@@ -17,6 +17,7 @@ struct AppOptions {
     std::string state_json;  // a full state document, validated on load
     std::string notice;      // shown once at start (e.g. the page could not decode a link)
     int select = -1;         // a point selected as if by the keyboard (figures of the focus ring); -1: none
+    std::string lang;        // the language asked for ("ko"); the platform loads its catalog (App::set_locale)
 };
 
 using KeyValues = std::vector<std::pair<std::string, std::string>>;

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::ui {
 
 const char* continuity_label(const ContinuityReport& r) {
@@ -11,13 +13,14 @@ const char* continuity_label(const ContinuityReport& r) {
     if (r.g2) return "G2";
     if (r.g1) return "G1";
     if (r.c0) return "C0";
-    return "gap";
+    // TRANSLATORS: the continuity class of a joint where the pieces do not meet (not even C0).
+    return i18n::trc("continuity class", "gap");
 }
 
 void continuity_table(const PiecewiseCurve<glm::dvec2>& curve, const Theme& theme) {
     const auto joints = curve.joints();
     if (joints.empty()) {
-        ImGui::TextDisabled("No joints: one polynomial piece.");
+        ImGui::TextDisabled("%s", i18n::tr("No joints: one polynomial piece."));
         return;
     }
     const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY |
@@ -26,7 +29,8 @@ void continuity_table(const PiecewiseCurve<glm::dvec2>& curve, const Theme& them
     if (!ImGui::BeginTable("##continuity", 7, flags, {0, ImGui::GetTextLineHeightWithSpacing() * (rows + 0.5f)}))
         return;
     ImGui::TableSetupScrollFreeze(0, 1);
-    for (const char* h : {"u", "C0", "C1", "C2", "G1", "G2", "angle"}) ImGui::TableSetupColumn(h);
+    // TRANSLATORS: a column of the continuity table: the tangent angle at a joint.
+    for (const char* h : {"u", "C0", "C1", "C2", "G1", "G2", i18n::trc("table column", "angle")}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
     const ImVec4 yes = ImGui::ColorConvertU32ToFloat4(theme.series_color(2));
     const ImVec4 no = ImGui::ColorConvertU32ToFloat4(theme.marker);
@@ -36,7 +40,7 @@ void continuity_table(const PiecewiseCurve<glm::dvec2>& curve, const Theme& them
         ImGui::Text("%.3g", j.u);
         for (bool v : {j.continuity.c0, j.continuity.c1, j.continuity.c2, j.continuity.g1, j.continuity.g2}) {
             ImGui::TableNextColumn();
-            ImGui::TextColored(v ? yes : no, v ? "yes" : "no");
+            ImGui::TextColored(v ? yes : no, "%s", v ? i18n::trc("table cell", "yes") : i18n::trc("table cell", "no"));
         }
         ImGui::TableNextColumn();
         ImGui::Text("%.2f°", j.continuity.tangent_angle * 57.29577951308232);

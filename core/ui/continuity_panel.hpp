@@ -13,7 +13,8 @@ void continuity_table(const PiecewiseCurve<glm::dvec2>& curve, const Theme& them
 // A small badge at each joint on the canvas with its highest class.
 void continuity_marks(Canvas& canvas, const PiecewiseCurve<glm::dvec2>& curve);
 
-// "C2", "C1", "G2", "G1", "C0" or "—": the strongest class that holds.
+// "C2", "C1 G2", "C1", "G2", "G1", "C0" or "gap" (the one word, in the active
+// language): the strongest class that holds.
 const char* continuity_label(const ContinuityReport& r);
 
 }  // namespace splinelab::ui

@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "math/number_text.hpp"
 #include "widgets.hpp"
 
@@ -22,14 +23,41 @@ bool label_beside(ControlKind kind) {
 }
 
 void help_tooltip(const ControlSpec& s) {
-    if (!s.help.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", s.help.c_str());
+    if (!s.help.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip("%s", control_help(s).c_str());
 }
 
 int option_count(const ControlSpec& s) { return static_cast<int>(s.choices.size()); }
 
+// A text for ImGui's printf-style slider format: a '%' in a translation is
+// shown as written instead of read as a conversion.
+std::string literal_format(const std::string& text) {
+    std::string out;
+    for (char c : text) {
+        out += c;
+        if (c == '%') out += '%';
+    }
+    return out;
+}
+
 }  // namespace
 
-std::string visible_label(const ControlSpec& s) { return with_key_hint(s.label, s.key); }
+std::string control_label(const ControlSpec& s) { return i18n::tr(s.label); }
+
+std::string control_help(const ControlSpec& s) {
+    if (s.help_args.empty()) return i18n::tr(s.help);
+    MessageArgs args = s.help_args;
+    for (MessageArg& a : args) a.value = i18n::tr(a.value);
+    return fill_template(i18n::tr(s.help), args);
+}
+
+std::string control_choice(const ControlSpec& s, std::size_t i) {
+    return i < s.choices.size() ? i18n::tr(s.choices[i]) : std::string();
+}
+
+std::string control_none(const ControlSpec& s) { return s.none ? std::string(i18n::tr(s.none)) : std::string(); }
+
+std::string visible_label(const ControlSpec& s) { return with_key_hint(control_label(s), s.key); }
 
 LabelColumn label_column(const Controls& controls) {
     const float row = ImGui::GetContentRegionAvail().x;
@@ -49,8 +77,9 @@ std::optional<double> draw_control(const Control& c, const LabelColumn& column) 
     if (label_beside(s.kind)) {
         const std::string shown = visible_label(s);
         if (ImGui::CalcTextSize(shown.c_str()).x > column.label_width + 0.5f) {
-            // Too long for the column: the label above, the widget the whole row.
-            ImGui::TextUnformatted(shown.c_str());
+            // Too long for the column: the label above (on more lines when
+            // longer than the row), the widget the whole row.
+            fitting_text(shown.c_str());
             ImGui::SetNextItemWidth(-FLT_MIN);
             label = "##" + s.name;
         } else {
@@ -71,8 +100,8 @@ std::optional<double> draw_control(const Control& c, const LabelColumn& column) 
         }
         case ControlKind::integer: {
             int v = static_cast<int>(std::lround(value));
-            const char* format = s.none && v == static_cast<int>(r.min) ? s.none : "%d";
-            if (ImGui::SliderInt(label.c_str(), &v, static_cast<int>(r.min), static_cast<int>(r.max), format)) {
+            const std::string format = s.none && v == static_cast<int>(r.min) ? literal_format(control_none(s)) : "%d";
+            if (ImGui::SliderInt(label.c_str(), &v, static_cast<int>(r.min), static_cast<int>(r.max), format.c_str())) {
                 value = std::clamp(double(v), r.min, r.max);
                 changed = true;
             }
@@ -89,20 +118,20 @@ std::optional<double> draw_control(const Control& c, const LabelColumn& column) 
         }
         case ControlKind::checkbox: {
             bool on = value != 0.0;
-            if (ImGui::Checkbox(label.c_str(), &on)) {
+            if (fitting_checkbox(label.c_str(), &on)) {
                 value = on ? 1.0 : 0.0;
                 changed = true;
             }
             break;
         }
         case ControlKind::choice: {
-            ImGui::TextDisabled("%s", s.label.c_str());
+            fitting_text(control_label(s).c_str(), true);
             help_tooltip(s);
             const int current = static_cast<int>(std::lround(value));
             for (int i = 0; i < option_count(s); ++i) {
-                const std::string option = s.choices[std::size_t(i)] + "##" + s.name + std::to_string(i);
+                const std::string option = control_choice(s, std::size_t(i)) + "##" + s.name + std::to_string(i);
                 if (i > 0) same_line_if_fits(radio_width(option.c_str()));
-                if (ImGui::RadioButton(option.c_str(), current == i) && current != i) {
+                if (fitting_radio(option.c_str(), current == i) && current != i) {
                     value = i;
                     changed = true;
                 }
@@ -112,10 +141,11 @@ std::optional<double> draw_control(const Control& c, const LabelColumn& column) 
         }
         case ControlKind::menu: {
             const int current = static_cast<int>(std::lround(value));
-            const char* preview = current >= 0 && current < option_count(s) ? s.choices[std::size_t(current)].c_str() : "";
-            if (ImGui::BeginCombo(label.c_str(), preview)) {
+            const std::string preview = current >= 0 ? control_choice(s, std::size_t(current)) : std::string();
+            if (ImGui::BeginCombo(label.c_str(), preview.c_str())) {
                 for (int i = 0; i < option_count(s); ++i)
-                    if (ImGui::Selectable(s.choices[std::size_t(i)].c_str(), current == i) && current != i) {
+                    if (ImGui::Selectable((control_choice(s, std::size_t(i)) + "##" + std::to_string(i)).c_str(), current == i) &&
+                        current != i) {
                         value = i;
                         changed = true;
                     }
@@ -124,7 +154,7 @@ std::optional<double> draw_control(const Control& c, const LabelColumn& column) 
             break;
         }
         case ControlKind::button:
-            if (ImGui::Button(label.c_str())) {
+            if (fitting_button(label.c_str())) {
                 value = 1.0;
                 changed = true;
             }
@@ -154,18 +184,17 @@ std::optional<ControlChange> draw_controls(Controls& controls, std::size_t first
 Result<void> set_control_value(Control& c, double value) {
     const ControlSpec& s = c.spec;
     if (!std::isfinite(value))
-        return make_error(ErrorCode::not_finite, "\"" + s.name + "\" must be a finite number", s.name);
-    if (!c.is_enabled()) return make_error(ErrorCode::invalid, "\"" + s.name + "\" is not available now", s.name);
+        return make_error(ErrorCode::not_finite, s.name, N_("\"{name}\" must be a finite number"), {{"name", s.name}});
+    if (!c.is_enabled())
+        return make_error(ErrorCode::invalid, s.name, N_("\"{name}\" is not available now"), {{"name", s.name}});
     switch (s.kind) {
         case ControlKind::slider:
         case ControlKind::number:
         case ControlKind::integer: {
             const ControlRange r = c.current_range();
             if (value < r.min || value > r.max)
-                return make_error(ErrorCode::out_of_range,
-                                  "\"" + s.name + "\" must be between " + number_text(r.min) + " and " +
-                                      number_text(r.max),
-                                  s.name);
+                return make_error(ErrorCode::out_of_range, s.name, N_("\"{name}\" must be between {min} and {max}"),
+                                  {{"name", s.name}, {"min", number_text(r.min)}, {"max", number_text(r.max)}});
             if (s.kind == ControlKind::integer) value = std::round(value);
             break;
         }
@@ -173,10 +202,9 @@ Result<void> set_control_value(Control& c, double value) {
         case ControlKind::choice:
         case ControlKind::menu:
             if (value != std::floor(value) || value < 0 || value >= double(option_count(s)))
-                return make_error(ErrorCode::out_of_range,
-                                  "\"" + s.name + "\" must be an option index from 0 to " +
-                                      std::to_string(option_count(s) - 1),
-                                  s.name);
+                return make_error(ErrorCode::out_of_range, s.name,
+                                  N_("\"{name}\" must be an option index from 0 to {last}"),
+                                  {{"name", s.name}, {"last", std::to_string(option_count(s) - 1)}});
             break;
         case ControlKind::button: value = 1.0; break;
     }
@@ -218,14 +246,19 @@ const char* control_kind_name(ControlKind kind) {
 state::Json control_json(const Control& c) {
     const ControlSpec& s = c.spec;
     const ControlRange r = c.current_range();
-    state::Json j = {{"name", s.name}, {"label", s.label}, {"kind", control_kind_name(s.kind)},
-                     {"help", s.help},  {"enabled", c.is_enabled()}};
+    // `name` is the id; the texts are the ones the panel shows.
+    state::Json j = {{"name", s.name}, {"label", control_label(s)}, {"kind", control_kind_name(s.kind)},
+                     {"help", control_help(s)}, {"enabled", c.is_enabled()}};
     if (s.kind == ControlKind::slider || s.kind == ControlKind::integer || s.kind == ControlKind::number) {
         j["min"] = r.min;
         j["max"] = r.max;
         j["step"] = s.kind == ControlKind::integer ? 1.0 : s.step > 0 ? s.step : (r.max - r.min) / 100.0;
     }
-    if (!s.choices.empty()) j["choices"] = s.choices;
+    if (!s.choices.empty()) {
+        state::Json choices = state::Json::array();
+        for (std::size_t i = 0; i < s.choices.size(); ++i) choices.push_back(control_choice(s, i));
+        j["choices"] = std::move(choices);
+    }
     if (s.key) j["key"] = std::string(1, s.key);
     if (s.kind != ControlKind::button && c.get) j["value"] = c.get();
     return j;

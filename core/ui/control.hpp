@@ -4,6 +4,9 @@
 // page's accessible mirror are all made from these declarations, so they
 // cannot drift apart. Values travel as doubles: a checkbox is 0/1, a choice
 // or menu the index of its option, a button is pressed by setting 1.
+// The texts are declared in English (marked N_ for the catalogs) and
+// translated where they are shown: control_label, control_help and
+// control_choice below.
 #pragma once
 
 #include <algorithm>
@@ -40,7 +43,19 @@ struct ControlSpec {
     char key = 0;       // checkbox: toggles; choice/menu: next option; button: presses
     const char* format = "%.3f";  // slider / number display
     const char* none = nullptr;   // integer: what the panel shows at `min` (a "no selection" value)
+    // Values for {placeholders} in `help`, declared like it: each value is
+    // translated too when shown ("Runs {parameter} along the curve, looping.").
+    MessageArgs help_args = {};
 };
+
+// A declaration's texts in the active language, as every view shows them
+// (panel, tooltips, help overlay, key map, mirror, announcements).
+std::string control_label(const ControlSpec& spec);
+std::string control_help(const ControlSpec& spec);
+// Option i of a choice or menu; "" past the last.
+std::string control_choice(const ControlSpec& spec, std::size_t i);
+// The integer's `none` text, or "" when it has none.
+std::string control_none(const ControlSpec& spec);
 
 struct ControlRange {
     double min, max;
@@ -74,14 +89,15 @@ struct ControlChange {
     double value = 0.0;
 };
 
-// What the panel shows as a control's label: the declared label and its key,
+// What the panel shows as a control's label: the translated label and its key,
 // "closed curve  [o]" (a choice shows only the label above its radios).
 std::string visible_label(const ControlSpec& spec);
 
 // The panel's label column: sliders, numbers and menus have their label to
 // the right of the widget, and every widget is as wide as the longest such
 // label leaves of the row, so no label is cut off at the panel's edge. A
-// label longer than half the row goes above its widget instead.
+// label longer than half the row goes above its widget instead, on more
+// lines when it is longer than the row.
 struct LabelColumn {
     float label_width = 0.0f;   // the widest label beside its widget
     float widget_width = 0.0f;  // what is left of the row for the widget
@@ -89,7 +105,8 @@ struct LabelColumn {
 LabelColumn label_column(const Controls& controls);
 
 // Draws one control as its ImGui widget; the value asked for when the user
-// changed it (not yet applied).
+// changed it (not yet applied). A checkbox's, radio's or button's label too
+// long for the row wraps inside it (fitting_checkbox and the others).
 std::optional<double> draw_control(const Control& control, const LabelColumn& column);
 // Controls [first, last), in order, with radios and buttons kept on one row
 // while they fit; the one the user operated, if any.

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "control.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::ui {
@@ -19,7 +21,7 @@ Result<Scene> read_curve_fields(const char* demo, const state::Json& fields,
     auto parsed = state::parse_curve_scene<glm::dvec2>({demo, fields}, extra_fields);
     if (!parsed) return parsed.failure();
     const Scene* scene = std::get_if<Scene>(&parsed.value());
-    if (!scene) return make_error(ErrorCode::parse, std::string("not a \"") + demo + "\" scene", "demo");
+    if (!scene) return make_error(ErrorCode::parse, "demo", N_("not a \"{demo}\" scene"), {{"demo", demo}});
     return *scene;
 }
 
@@ -50,9 +52,12 @@ ControlRange domain_of(const Result<Curve>& curve) {
 
 // The canvas notice for a curve that could not be built: too few points
 // speaks for itself (it says what to do); anything else follows `what`
-// ("No Hermite curve: ...").
+// ("No Hermite curve: ...", in the active language).
 inline std::string curve_notice(const Error& error, const std::string& what) {
-    return error.code == ErrorCode::too_few_points ? error.message : what + ": " + error.message + ".";
+    const std::string reason = i18n::error_text(error);
+    if (error.code == ErrorCode::too_few_points) return reason;
+    // TRANSLATORS: {what} says which curve is missing ("No Hermite curve"), {reason} why.
+    return i18n::format(i18n::tr("{what}: {reason}."), {{"what", what}, {"reason", reason}});
 }
 
 // An optional parameter field within `domain` (absent: its midpoint); with

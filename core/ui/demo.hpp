@@ -19,6 +19,7 @@
 
 #include "canvas.hpp"
 #include "control.hpp"
+#include "i18n/translate.hpp"  // N_ for the declarations' texts
 #include "math/piecewise_curve.hpp"
 #include "math/result.hpp"
 #include "overlays.hpp"
@@ -33,6 +34,8 @@ struct Preset {
     state::Json fields;
 };
 
+// The texts are English, marked N_ for the catalogs; the shell translates
+// what it shows (the title, the explanation, the presets' names).
 struct DemoDescriptor {
     std::string id;       // also the page name: <id>.html
     std::string title;

@@ -6,9 +6,13 @@
 
 #include "demo.hpp"
 #include "description.hpp"
+#include "i18n/translate.hpp"
 #include "scene_description.hpp"
 
 namespace splinelab::ui {
+
+using i18n::format;
+using i18n::tr;
 
 std::pair<const HandleGroup*, std::size_t> Demo::handle_group(std::size_t i, const Overlays& overlays) const {
     std::size_t first = 0;
@@ -30,7 +34,7 @@ std::string Demo::handle_name(std::size_t i, const Overlays& overlays) const {
 std::string Demo::handle_role(std::size_t i, const Overlays& overlays) const {
     const auto [group, k] = handle_group(i, overlays);
     (void)k;
-    return group ? group->role : std::string("control point");
+    return group ? group->role : std::string(N_("control point"));
 }
 
 std::string Demo::scene_sentences(const Overlays& overlays, const std::string& demo_id) const {
@@ -40,18 +44,18 @@ std::string Demo::scene_sentences(const Overlays& overlays, const std::string& d
 
 namespace {
 
-// "A goal", "an end point".
-std::string with_article(const std::string& noun) {
-    const bool vowel = !noun.empty() && std::string("aeiouAEIOU").find(noun[0]) != std::string::npos;
-    return (vowel ? "an " : "a ") + noun;
+// "a goal (goal0) at (1.00, 2.00)", "an end point (P0) at …": the English
+// article by the English role's first letter, each as its own template.
+std::string single_point(const std::string& role, const std::string& name, glm::dvec2 at) {
+    const bool vowel = !role.empty() && std::string("aeiouAEIOU").find(role[0]) != std::string::npos;
+    // TRANSLATORS: one point of a role in a list, {role} its role ("goal"), {name} its name ("goal0").
+    const char* text = vowel ? tr("an {role} ({name}) at {point}") : tr("a {role} ({name}) at {point}");
+    return format(text, {{"role", tr(role)}, {"name", name}, {"point", spoken_point(at)}});
 }
 
-// "a, b and c"
-std::string listed(const std::vector<std::string>& items) {
-    std::string out;
-    for (std::size_t i = 0; i < items.size(); ++i)
-        out += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
-    return out;
+std::string sentence_case(std::string s) {
+    if (!s.empty() && s[0] >= 'a' && s[0] <= 'z') s[0] = char(s[0] - 'a' + 'A');
+    return s;
 }
 
 }  // namespace
@@ -60,7 +64,7 @@ std::string listed(const std::vector<std::string>& items) {
 // where a role has one point, that point in place: "A goal (goal0) at (..),
 // a base (base0) at (..) and 3 joints."
 std::string Demo::points_sentence(const std::vector<glm::dvec2>& points, const Overlays& overlays) const {
-    if (points.empty()) return "No points yet.";
+    if (points.empty()) return tr("No points yet.");
     struct Group {
         std::string role;
         std::size_t first, count;
@@ -74,17 +78,18 @@ std::string Demo::points_sentence(const std::vector<glm::dvec2>& points, const O
     const bool singles = std::any_of(groups.begin(), groups.end(), [](const Group& g) { return g.count == 1; });
     std::vector<std::string> items;
     for (const Group& g : groups)
-        items.push_back(singles && g.count == 1 ? with_article(g.role) + " (" + handle_name(g.first, overlays) +
-                                                      ") at " + spoken_point(points[g.first])
+        items.push_back(singles && g.count == 1 ? single_point(g.role, handle_name(g.first, overlays), points[g.first])
                                                 : counted(g.count, g.role));
-    std::string out = listed(items);
-    if (singles) {
-        out[0] = char(std::toupper(static_cast<unsigned char>(out[0])));
-        return out + ".";
-    }
+    if (singles) return sentence_case(listed_with_and(items)) + ".";
     const std::size_t last = groups[0].count - 1;
-    return out + ", from " + handle_name(0, overlays) + " " + spoken_point(points[0]) + " to " + handle_name(last, overlays) +
-           " " + spoken_point(points[last]) + ".";
+    // TRANSLATORS: {points} counts the points by role ("4 control points and 4 tangent handles"),
+    // {first} and {last} are point names (P0, P3), {first_point} and {last_point} their coordinates.
+    return format(tr("{points}, from {first} {first_point} to {last} {last_point}."),
+                  {{"points", listed_with_and(items)},
+                   {"first", handle_name(0, overlays)},
+                   {"first_point", spoken_point(points[0])},
+                   {"last", handle_name(last, overlays)},
+                   {"last_point", spoken_point(points[last])}});
 }
 
 std::string Demo::describe(const Overlays& overlays, const std::string& demo_id) const {
@@ -93,12 +98,15 @@ std::string Demo::describe(const Overlays& overlays, const std::string& demo_id)
     if (const std::string scene = scene_sentences(overlays, demo_id); !scene.empty()) out += " " + scene;
     if (const Control* t = parameter_control()) {
         const double v = t->get();
-        const std::string name = t->spec.label;
+        const std::string name = control_label(t->spec);
         const auto curve = traced_curve();
         const ControlRange r = t->current_range();
         const bool same_domain = curve && std::abs(curve->begin() - r.min) < 1e-9 && std::abs(curve->end() - r.max) < 1e-9;
-        if (same_domain) out += " At " + name + " = " + spoken_number(v) + " the point is " + spoken_point(curve->position(v)) + ".";
-        else out += " " + name + " = " + spoken_number(v) + ".";
+        // TRANSLATORS: {parameter} is the curve parameter's name (t or u), {point} the curve's point there.
+        if (same_domain)
+            out += " " + format(tr("At {parameter} = {value} the point is {point}."),
+                                {{"parameter", name}, {"value", spoken_number(v)}, {"point", spoken_point(curve->position(v))}});
+        else out += " " + format("{parameter} = {value}.", {{"parameter", name}, {"value", spoken_number(v)}});
     }
     if (const auto inspected = inspected_curve()) out += " " + joints_sentence(*inspected);
     return out;

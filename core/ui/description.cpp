@@ -5,12 +5,22 @@
 #include <algorithm>
 
 #include "continuity_panel.hpp"
+#include "i18n/translate.hpp"
 #include "math/bounds.hpp"
 #include "math/number_text.hpp"
 
 namespace splinelab::ui {
 
-std::string spoken_number(double v, int decimals) { return decimal_text(v, decimals); }
+using i18n::format;
+using i18n::tr;
+using i18n::trc;
+using i18n::trn;
+
+std::string spoken_number(double v, int decimals) {
+    // TRANSLATORS: said for a number that is NaN or infinite.
+    if (!std::isfinite(v)) return tr("undefined");
+    return decimal_text(v, decimals);
+}
 
 std::string spoken_point(glm::dvec2 p, int decimals) {
     return "(" + spoken_number(p.x, decimals) + ", " + spoken_number(p.y, decimals) + ")";
@@ -20,38 +30,81 @@ std::string spoken_point(glm::dvec3 p, int decimals) {
     return "(" + spoken_number(p.x, decimals) + ", " + spoken_number(p.y, decimals) + ", " + spoken_number(p.z, decimals) + ")";
 }
 
-std::string counted(std::size_t n, const std::string& noun) {
-    if (n == 1) return "1 " + noun;
-    // The plural of the noun before any remark: "control points (projected)", "families".
+std::string list_separator() {
+    // TRANSLATORS: between the items of a list in a spoken sentence ("P0, P1, P2").
+    return trc("list separator", ", ");
+}
+
+std::string listed(const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) out += (i ? list_separator() : std::string()) + items[i];
+    return out;
+}
+
+std::string listed_with_and(const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        // TRANSLATORS: before the last item of a list in a spoken sentence ("a goal, a base and 3 joints").
+        const std::string before = i == 0 ? std::string() : i + 1 == items.size() ? trc("last list separator", " and ") : list_separator();
+        out += before + items[i];
+    }
+    return out;
+}
+
+namespace {
+
+// The English plural of a noun, before any remark: "control points
+// (projected)", "families".
+std::string english_plural(const std::string& noun) {
     const std::size_t end = std::min(noun.find(" ("), noun.size());
     std::string word = noun.substr(0, end);
     const bool consonant_y =
         word.size() > 1 && word.back() == 'y' && std::string("aeiou").find(word[word.size() - 2]) == std::string::npos;
     word = consonant_y ? word.substr(0, word.size() - 1) + "ies" : word + "s";
-    return std::to_string(n) + " " + word + noun.substr(end);
+    return word + noun.substr(end);
+}
+
+}  // namespace
+
+std::string counted(std::size_t n, const std::string& noun) {
+    const std::string name = tr(noun);
+    // TRANSLATORS: a number of points of one role, e.g. "4 control points". {noun} is the role's
+    // name; {nouns} is it with an English plural -s, for English only: other languages use {noun}.
+    return format(i18n::trcn("counted noun", "{count} {noun}", "{count} {nouns}", n), {{"count", n}, {"noun", name}, {"nouns", english_plural(name)}});
 }
 
 std::string bezier_curve_sentence(const std::vector<glm::dvec2>& p) {
-    static const char* names[] = {"Constant", "Linear", "Quadratic", "Cubic", "Quartic", "Quintic"};
+    static const char* names[] = {N_("Constant Bezier curve"), N_("Linear Bezier curve"), N_("Quadratic Bezier curve"),
+                                  N_("Cubic Bezier curve"), N_("Quartic Bezier curve"), N_("Quintic Bezier curve")};
     if (p.size() < 2) return {};
     const std::size_t n = p.size() - 1;
-    const std::string name = n <= 5 ? names[n] : "Degree " + std::to_string(n);
-    return name + " Bezier curve: it leaves P0 towards P1 and arrives at P" + std::to_string(n) + " from P" +
-           std::to_string(n - 1) + ". It stays inside the convex hull of its control points, a polygon with " +
-           std::to_string(convex_hull(p).size()) + " corners.";
+    const std::string name = n <= 5 ? std::string(tr(names[n])) : format(tr("Degree {degree} Bezier curve"), {{"degree", n}});
+    // TRANSLATORS: {curve} is the curve's name ("Cubic Bezier curve"); P0, P{last} are control points.
+    return format(tr("{curve}: it leaves P0 towards P1 and arrives at P{last} from P{previous}."),
+                  {{"curve", name}, {"last", n}, {"previous", n - 1}}) +
+           " " +
+           format(trn("It stays inside the convex hull of its control points, a polygon with {count} corner.",
+                      "It stays inside the convex hull of its control points, a polygon with {count} corners.",
+                      convex_hull(p).size()),
+                  {{"count", convex_hull(p).size()}});
 }
 
 std::string bezier_path_sentence(std::size_t point_count, const std::vector<JointType>& anchor_types) {
-    static const char* kinds[] = {"corner", "aligned", "smooth"};
-    std::string types;
-    for (JointType j : anchor_types) types += (types.empty() ? "" : ", ") + std::string(kinds[int(j)]);
-    return "A path of " + counted(point_count / 3, "cubic segment") + "; anchor types: " + types + ".";
+    static const char* kinds[] = {NC_("anchor type", "corner"), NC_("anchor type", "aligned"), NC_("anchor type", "smooth")};
+    std::vector<std::string> types;
+    for (JointType j : anchor_types) types.emplace_back(trc("anchor type", kinds[int(j)]));
+    const std::size_t segments = point_count / 3;
+    // TRANSLATORS: {types} lists each anchor's type: corner, aligned or smooth.
+    return format(trn("A path of {count} cubic segment; anchor types: {types}.",
+                      "A path of {count} cubic segments; anchor types: {types}.", segments),
+                  {{"count", segments}, {"types", listed(types)}});
 }
 
 std::string joints_sentence(const PiecewiseCurve<glm::dvec2>& curve) {
     const auto joints = curve.joints();
-    if (joints.empty()) return "One polynomial piece, no joints.";
-    if (joints.size() == 1) return std::string("One joint, ") + continuity_label(joints[0].continuity) + ".";
+    if (joints.empty()) return tr("One polynomial piece, no joints.");
+    // TRANSLATORS: {class} is a continuity class: C2, C1, G1, C0 or "gap".
+    if (joints.size() == 1) return format(tr("One joint, {class}."), {{"class", continuity_label(joints[0].continuity)}});
     // Classes in the order of the first joint that has them.
     std::vector<std::pair<std::string, std::size_t>> classes;
     for (const auto& j : joints) {
@@ -60,11 +113,15 @@ std::string joints_sentence(const PiecewiseCurve<glm::dvec2>& curve) {
         if (it == classes.end()) classes.emplace_back(label, 1);
         else ++it->second;
     }
-    std::string out = counted(joints.size(), "joint") + (classes.size() == 1 && joints.size() > 1 ? ", all " : ": ");
-    if (classes.size() == 1 && joints.size() > 1) return out + classes.front().first + ".";
-    for (std::size_t i = 0; i < classes.size(); ++i)
-        out += (i ? ", " : "") + std::to_string(classes[i].second) + " " + classes[i].first;
-    return out + ".";
+    const std::size_t n = joints.size();
+    if (classes.size() == 1)
+        return format(trn("{count} joint, all {class}.", "{count} joints, all {class}.", n),
+                      {{"count", n}, {"class", classes.front().first}});
+    std::vector<std::string> items;
+    // TRANSLATORS: how many joints have one continuity class, e.g. "2 C2".
+    for (const auto& [label, count] : classes) items.push_back(format(trc("joints of a class", "{count} {class}"), {{"count", count}, {"class", label}}));
+    // TRANSLATORS: {classes} lists the joints by class, e.g. "2 C2, 1 C0".
+    return format(trn("{count} joint: {classes}.", "{count} joints: {classes}.", n), {{"count", n}, {"classes", listed(items)}});
 }
 
 }  // namespace splinelab::ui

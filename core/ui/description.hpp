@@ -18,8 +18,14 @@ std::string spoken_number(double v, int decimals = 2);
 // "(-1.50, 2.00)", "(0.96, -0.26, 0.00)"
 std::string spoken_point(glm::dvec2 p, int decimals = 2);
 std::string spoken_point(glm::dvec3 p, int decimals = 2);
-// "1 control point", "4 control points", "2 families", "16 control points (projected)"
+// "1 control point", "4 control points", "2 families", "16 control points
+// (projected)": `noun` is English as declared (a handle's role, marked N_)
+// and translated here.
 std::string counted(std::size_t n, const std::string& noun);
+// Items joined as the language lists them: "a, b, c", and "a, b and c".
+std::string list_separator();
+std::string listed(const std::vector<std::string>& items);
+std::string listed_with_and(const std::vector<std::string>& items);
 
 // The Bezier demo's idea in words: the degree, how the curve leaves and
 // reaches its end points, its convex hull; a path's segments and anchor types.

@@ -8,11 +8,15 @@
 #include <imgui.h>
 
 #include "exercise/checks.hpp"
+#include "i18n/translate.hpp"
 #include "math_text.hpp"
 #include "widgets.hpp"
 
 namespace splinelab::ui {
 
+using i18n::format;
+using i18n::tr;
+using i18n::trc;
 using state::Json;
 namespace ex = exercise;
 
@@ -40,11 +44,14 @@ const ex::ItemResult* item_of(const std::optional<ex::GradeReport>& report, bool
     return nullptr;
 }
 
-std::string points_of(double scored, double max) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%g/%g", scored, max);
+// A score as the panel writes it: "%g", "1.5".
+std::string number_of(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
     return buf;
 }
+
+std::string points_of(double scored, double max) { return number_of(scored) + "/" + number_of(max); }
 
 // A tick, a cross or an open circle (not checked yet), in its colour; the
 // text after it wraps with a hanging indent.
@@ -94,7 +101,7 @@ std::optional<Json> questions(const ExerciseSession& s, const Theme& theme) {
             char buf[64] = "";
             if (given) std::snprintf(buf, sizeof buf, "%.10g", *given);
             ImGui::SetNextItemWidth(-1.0f);
-            if (ImGui::InputTextWithHint("##answer", "your answer", buf, sizeof buf, ImGuiInputTextFlags_CharsScientific)) {
+            if (ImGui::InputTextWithHint("##answer", tr("your answer"), buf, sizeof buf, ImGuiInputTextFlags_CharsScientific)) {
                 char* end = nullptr;
                 const double v = std::strtod(buf, &end);
                 if (buf[0] == '\0') command = Json{{"action", "answer"}, {"id", q.id}, {"value", nullptr}};
@@ -134,32 +141,37 @@ std::optional<Json> buttons(const ExerciseSession& s) {
     };
     const ex::Exercise& e = s.exercise();
     const std::string blocked = s.check_blocked();
-    button(with_key_hint("Check", kCheckKey), "check", blocked.empty(), blocked);
+    // TRANSLATORS: the exercise's buttons; the tooltips say why a button cannot be pressed yet.
+    button(with_key_hint(trc("exercise button", "Check"), kCheckKey), "check", blocked.empty(), blocked);
     if (!e.hints.empty())
-        button(with_key_hint("Hint", kHintKey), "hint", s.hint_available(),
-               s.hints_shown() >= int(e.hints.size()) ? "Every hint is shown." : "A hint comes after a failed check.");
+        button(with_key_hint(trc("exercise button", "Hint"), kHintKey), "hint", s.hint_available(),
+               s.hints_shown() >= int(e.hints.size()) ? tr("Every hint is shown.") : tr("A hint comes after a failed check."));
     if (e.show_solution_after >= 0)
-        button("Show solution", "solution", s.solution_available(),
-               s.solution_shown() ? "The solution is shown." : "The solution comes after more failed checks.");
-    button("Reset", "reset", true, "");
-    if (s.can_vary()) button("New variant", "new-variant", true, "");
+        button(trc("exercise button", "Show solution"), "solution", s.solution_available(),
+               s.solution_shown() ? tr("The solution is shown.") : tr("The solution comes after more failed checks."));
+    button(trc("exercise button", "Reset"), "reset", true, "");
+    if (s.can_vary()) button(trc("exercise button", "New variant"), "new-variant", true, "");
     return command;
 }
 
 void status(const ExerciseSession& s, const Theme& theme) {
     const int allowed = s.exercise().attempts;
-    std::string line = "Checks: " + std::to_string(s.attempt()) + (allowed > 0 ? " of " + std::to_string(allowed) : "");
-    if (s.report()) line += "   Score: " + points_of(s.report()->score, s.report()->max_score);
+    // TRANSLATORS: the checks made so far ({count}), of the {allowed} the exercise allows.
+    std::string line = allowed > 0 ? format(tr("Checks: {count} of {allowed}"), {{"count", s.attempt()}, {"allowed", allowed}})
+                                   : format(tr("Checks: {count}"), {{"count", s.attempt()}});
+    // TRANSLATORS: the last check's score in points, e.g. "Score: 1.5/2".
+    if (s.report())
+        line += "   " + format(tr("Score: {score}/{max}"), {{"score", number_of(s.report()->score)}, {"max", number_of(s.report()->max_score)}});
     ImGui::TextWrapped("%s", line.c_str());
     if (s.report()) {
         const bool passed = s.report()->passed;
         ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(passed ? theme.series_color(2) : theme.marker), "%s",
-                           passed ? "✓ Passed" : "✗ Not passed yet");
+                           (passed ? "✓ " + std::string(tr("Passed")) : "✗ " + std::string(tr("Not passed yet"))).c_str());
     }
     if (const std::string blocked = s.check_blocked(); !blocked.empty()) hint_text(blocked.c_str());
     const auto& hints = s.exercise().hints;
     for (int i = 0; i < s.hints_shown() && i < int(hints.size()); ++i)
-        ImGui::TextWrapped("Hint %d: %s", i + 1, panel_text(hints[std::size_t(i)].text).c_str());
+        ImGui::TextWrapped("%s", format(tr("Hint {index}: {text}"), {{"index", i + 1}, {"text", panel_text(hints[std::size_t(i)].text)}}).c_str());
 }
 
 }  // namespace
@@ -167,7 +179,8 @@ void status(const ExerciseSession& s, const Theme& theme) {
 std::optional<Json> exercise_panel(const ExerciseSession& s, const Theme& theme) {
     ImGui::PushID("exercise");
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextWrapped("Exercise: %s", panel_text(s.exercise().title).c_str());
+    // TRANSLATORS: the heading of the exercise's section; {title} is the exercise's title.
+    ImGui::TextWrapped("%s", format(tr("Exercise: {title}"), {{"title", panel_text(s.exercise().title)}}).c_str());
     ImGui::TextWrapped("%s", panel_text(s.exercise().prompt).c_str());
     ImGui::Spacing();
     goals(s, theme);

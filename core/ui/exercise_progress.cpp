@@ -6,6 +6,7 @@
 
 #include "exercise/seeded_random.hpp"
 #include "exercise_session.hpp"
+#include "i18n/translate.hpp"
 
 namespace splinelab::ui {
 
@@ -18,7 +19,8 @@ namespace {
 // storage or an LMS, so it is checked like any document.
 Result<ex::GradeReport> read_report(const Json& j) {
     const auto bad = [](const std::string& field) {
-        return make_error(ErrorCode::wrong_type, "the saved result's \"" + field + "\" is not what was saved", "report." + field);
+        return make_error(ErrorCode::wrong_type, "report." + field, N_("the saved result's \"{field}\" is not what was saved"),
+                          {{"field", field}});
     };
     if (!j.is_object()) return bad("report");
     ex::GradeReport r;
@@ -54,11 +56,11 @@ Result<ex::GradeReport> read_report(const Json& j) {
 
 Result<int> read_count(const Json& progress, const char* key, int max) {
     if (!progress.contains(key) || !progress[key].is_number_integer())
-        return make_error(ErrorCode::wrong_type, std::string("the progress needs \"") + key + "\" as a whole number", key);
+        return make_error(ErrorCode::wrong_type, key, N_("the progress needs \"{field}\" as a whole number"), {{"field", key}});
     const long long v = progress[key].get<long long>();
     if (v < 0 || v > max)
-        return make_error(ErrorCode::out_of_range,
-                          std::string("the progress's \"") + key + "\" must be from 0 to " + std::to_string(max), key);
+        return make_error(ErrorCode::out_of_range, key, N_("the progress's \"{field}\" must be from 0 to {max}"),
+                          {{"field", key}, {"max", std::to_string(max)}});
     return static_cast<int>(v);
 }
 
@@ -74,15 +76,16 @@ Json ExerciseSession::progress_json(const Json& state) const {
 }
 
 Result<std::pair<ExerciseSession, Json>> ExerciseSession::resumed(const Json& progress) const {
-    if (!progress.is_object()) return make_error(ErrorCode::parse, "the progress must be a JSON object");
+    if (!progress.is_object()) return make_error(ErrorCode::parse, N_("the progress must be a JSON object"));
     if (!progress.contains("exercise") || !progress["exercise"].is_string() ||
         progress["exercise"].get<std::string>() != source_.id)
-        return make_error(ErrorCode::invalid, "the progress is of another exercise than \"" + source_.id + "\"", "exercise");
+        return make_error(ErrorCode::invalid, "exercise", N_("the progress is of another exercise than \"{exercise}\""),
+                          {{"exercise", source_.id}});
     if (!progress.contains("seed") || !progress["seed"].is_number_unsigned() ||
         progress["seed"].get<std::uint64_t>() > ex::kMaxSeed)
-        return make_error(ErrorCode::out_of_range, "the progress's \"seed\" must be a whole number below 2^53", "seed");
+        return make_error(ErrorCode::out_of_range, N_("the progress's \"seed\" must be a whole number below 2^53"), "seed");
     if (!progress.contains("state") || !progress["state"].is_object())
-        return make_error(ErrorCode::wrong_type, "the progress needs its \"state\" document", "state");
+        return make_error(ErrorCode::wrong_type, N_("the progress needs its \"state\" document"), "state");
     ExerciseSession s = *this;
     if (Result<void> drawn = s.new_variant(progress["seed"].get<std::uint64_t>()); !drawn) return drawn.failure();
     const int allowed = s.exercise().attempts;
@@ -98,9 +101,9 @@ Result<std::pair<ExerciseSession, Json>> ExerciseSession::resumed(const Json& pr
     s.solution_shown_ = progress.value("solution_shown", false) == true;
     if (progress.contains("answers")) {
         const Json& answers = progress["answers"];
-        if (!answers.is_object()) return make_error(ErrorCode::wrong_type, "the progress's \"answers\" must be an object", "answers");
+        if (!answers.is_object()) return make_error(ErrorCode::wrong_type, N_("the progress's \"answers\" must be an object"), "answers");
         for (const auto& [id, value] : answers.items()) {
-            if (!value.is_number()) return make_error(ErrorCode::wrong_type, "an answer must be a number", "answers." + id);
+            if (!value.is_number()) return make_error(ErrorCode::wrong_type, N_("an answer must be a number"), "answers." + id);
             if (Result<void> given = s.answer(id, value.get<double>()); !given) return given.failure();
         }
     }

@@ -6,10 +6,14 @@
 #include "description.hpp"
 #include "exercise/checks.hpp"
 #include "exercise/seeded_random.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "math_text.hpp"
 
 namespace splinelab::ui {
 
+using i18n::format;
+using i18n::trc;
 using state::Json;
 namespace ex = exercise;
 
@@ -90,12 +94,19 @@ std::optional<double> ExerciseSession::answer_of(const std::string& question) co
     return std::nullopt;
 }
 
-std::string ExerciseSession::check_blocked() const {
+std::optional<Error> ExerciseSession::blocked() const {
     const int allowed = exercise().attempts;
+    // TRANSLATORS: {count} is the number of checks the exercise allows (at least 1).
     if (allowed > 0 && attempt_ >= allowed)
-        return "No checks left: all " + std::to_string(allowed) + " are used.";
-    if (solution_shown_) return "The solution was shown, so there is nothing left to check.";
-    return {};
+        return make_error(ErrorCode::invalid, "", N_("No checks left: all {count} are used."),
+                          {{"count", std::to_string(allowed)}});
+    if (solution_shown_) return make_error(ErrorCode::invalid, N_("The solution was shown, so there is nothing left to check."));
+    return std::nullopt;
+}
+
+std::string ExerciseSession::check_blocked() const {
+    const std::optional<Error> why = blocked();
+    return why ? i18n::error_text(*why) : std::string();
 }
 
 bool ExerciseSession::hint_available() const {
@@ -115,7 +126,7 @@ Result<void> ExerciseSession::check_locks(const Json& document) const {
 // [SECTION] what the student does
 
 Result<ex::GradeReport> ExerciseSession::check(const Json& document) {
-    if (const std::string blocked = check_blocked(); !blocked.empty()) return make_error(blocked);
+    if (std::optional<Error> why = blocked()) return *why;
     Result<ex::GradeReport> graded = ex::grade(variant_, document, answers_);
     if (!graded) return graded;
     ++attempt_;
@@ -143,21 +154,27 @@ bool ExerciseSession::update_live(const Json& document) {
 Result<std::string> ExerciseSession::hint() {
     const auto& hints = exercise().hints;
     if (hints_shown_ >= static_cast<int>(hints.size()))
-        return make_error(hints.empty() ? "This exercise has no hints." : "Every hint is shown already.");
+        return make_error(ErrorCode::invalid, hints.empty() ? N_("This exercise has no hints.") : N_("Every hint is shown already."));
     const ex::Hint& next = hints[std::size_t(hints_shown_)];
+    // An Error's template has one form: the English singular and plural are
+    // two templates (a language with more forms words them to fit).
     if (next.after > failed_)
-        return make_error("The next hint comes after " + std::to_string(next.after) + " failed " +
-                          (next.after == 1 ? "check." : "checks."));
+        return make_error(ErrorCode::invalid, "",
+                          next.after == 1 ? N_("The next hint comes after {count} failed check.")
+                                          : N_("The next hint comes after {count} failed checks."),
+                          {{"count", std::to_string(next.after)}});
     ++hints_shown_;
     return math_text(next.text);
 }
 
 Result<Json> ExerciseSession::solution() {
     const int after = exercise().show_solution_after;
-    if (after < 0) return make_error("This exercise does not show its solution.");
+    if (after < 0) return make_error(ErrorCode::invalid, N_("This exercise does not show its solution."));
     if (failed_ < after)
-        return make_error("The solution is shown after " + std::to_string(after) + " failed " +
-                          (after == 1 ? "check." : "checks."));
+        return make_error(ErrorCode::invalid, "",
+                          after == 1 ? N_("The solution is shown after {count} failed check.")
+                                     : N_("The solution is shown after {count} failed checks."),
+                          {{"count", std::to_string(after)}});
     solution_shown_ = true;
     return variant_.solution;
 }
@@ -165,16 +182,16 @@ Result<Json> ExerciseSession::solution() {
 Result<void> ExerciseSession::answer(const std::string& question, std::optional<double> value) {
     const auto& qs = exercise().questions;
     const auto q = std::find_if(qs.begin(), qs.end(), [&](const ex::Question& x) { return x.id == question; });
-    if (q == qs.end()) return make_error(ErrorCode::unknown_field, "no question \"" + question.substr(0, 64) + "\" in this exercise", "id");
+    if (q == qs.end())
+        return make_error(ErrorCode::unknown_field, "id", N_("no question \"{id}\" in this exercise"), {{"id", question.substr(0, 64)}});
     answers_.erase(std::remove_if(answers_.begin(), answers_.end(), [&](const auto& a) { return a.first == question; }),
                    answers_.end());
     if (!value) return {};
-    if (!std::isfinite(*value)) return make_error(ErrorCode::not_finite, "an answer must be a finite number", "value");
+    if (!std::isfinite(*value)) return make_error(ErrorCode::not_finite, N_("an answer must be a finite number"), "value");
     if (q->kind == ex::QuestionKind::choice &&
         (*value < 0 || *value >= double(q->options.size()) || std::floor(*value) != *value))
-        return make_error(ErrorCode::out_of_range,
-                          "a choice is answered by an option's index from 0 to " + std::to_string(q->options.size() - 1),
-                          "value");
+        return make_error(ErrorCode::out_of_range, "value", N_("a choice is answered by an option's index from 0 to {max}"),
+                          {{"max", std::to_string(q->options.size() - 1)}});
     answers_.emplace_back(question, *value);
     return {};
 }
@@ -182,9 +199,15 @@ Result<void> ExerciseSession::answer(const std::string& question, std::optional<
 std::string ExerciseSession::summary() const {
     if (!report_) return {};
     const int allowed = exercise().attempts;
-    std::string out = "Check " + std::to_string(attempt_) + (allowed > 0 ? " of " + std::to_string(allowed) : "") + ": " +
-                      points_text(report_->score) + " of " + points_text(report_->max_score) + " points.";
-    if (report_->passed) return out + " Passed.";
+    // TRANSLATORS: after the student pressed Check: check number {attempt} (of {allowed} allowed), the
+    // score in points ({score} and {max} may be fractions, "1.5").
+    std::string out = format(allowed > 0 ? trc("exercise score", "Check {attempt} of {allowed}: {score} of {max} points.")
+                                         : trc("exercise score", "Check {attempt}: {score} of {max} points."),
+                             {{"attempt", attempt_},
+                              {"allowed", allowed},
+                              {"score", points_text(report_->score)},
+                              {"max", points_text(report_->max_score)}});
+    if (report_->passed) return out + " " + trc("exercise result", "Passed.");
     for (const auto* items : {&report_->goals, &report_->questions})
         for (const ex::ItemResult& item : *items)
             if (!item.pass && !item.feedback.empty()) out += " " + as_sentence(item.feedback);

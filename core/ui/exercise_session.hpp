@@ -71,7 +71,7 @@ public:
     // A question's answer: a number, or a choice's option index; nullopt clears it.
     Result<void> answer(const std::string& question, std::optional<double> value);
 
-    // "Check 2 of 3: 2 of 3 points." and, when it failed, the feedback of
+    // "Check 2 of 3: 2 of 3 points." (in the active language) and, when it failed, the feedback of
     // each goal or question that failed; "" before the first check.
     std::string summary() const;
 
@@ -86,6 +86,9 @@ public:
     state::Json to_json() const;
 
 private:
+    // check_blocked() as an Error, which the panel and the notice translate.
+    std::optional<Error> blocked() const;
+
     exercise::Exercise source_;  // as written: a new variant is drawn from it
     exercise::Variant variant_;
     state::Json baseline_;

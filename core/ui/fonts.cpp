@@ -1,11 +1,42 @@
 #include "fonts.hpp"
 
+#include <string>
+#include <vector>
+
 #include <imgui.h>
 
 extern const unsigned char embedded_font[];
 extern const unsigned embedded_font_size;
 
 namespace splinelab::ui {
+namespace {
+
+// The locale's font and its glyph ranges: ImGui keeps pointers to both
+// until the atlas is rebuilt, so they live here, beside the atlas they feed.
+struct LocaleFont {
+    std::vector<unsigned char> ttf;
+    ImVector<ImWchar> ranges;
+};
+
+LocaleFont& locale_font() {
+    static LocaleFont font;
+    return font;
+}
+
+}  // namespace
+
+void set_locale_font(std::vector<unsigned char> ttf, const std::string& text) {
+    LocaleFont& font = locale_font();
+    font.ttf = std::move(ttf);
+    font.ranges.clear();
+    if (font.ttf.empty()) return;
+    // Only the characters the catalog's texts use, not the 11,172 Hangul
+    // syllables: the atlas stays small at every scale. Characters the UI
+    // font has already are kept from it (ImGui merges without overwriting).
+    ImFontGlyphRangesBuilder builder;
+    builder.AddText(text.c_str(), text.c_str() + text.size());
+    builder.BuildRanges(&font.ranges);
+}
 
 void load_ui_font(float ui_scale, float pixel_ratio) {
     // Every block the subset can draw from (core/CMakeLists.txt: font_glyphs.txt
@@ -28,6 +59,14 @@ void load_ui_font(float ui_scale, float pixel_ratio) {
     const float pixels = 16.0f * ui_scale * pixel_ratio;
     io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(embedded_font), static_cast<int>(embedded_font_size),
                                    pixels, &config, ranges);
+    const LocaleFont& extra = locale_font();
+    if (!extra.ttf.empty() && extra.ranges.Size > 1) {
+        ImFontConfig merged = config;
+        merged.MergeMode = true;
+        merged.OversampleH = 1;  // Hangul's dense strokes gain little from oversampling, and the atlas halves
+        io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(extra.ttf.data()), static_cast<int>(extra.ttf.size()),
+                                       pixels, &merged, extra.ranges.Data);
+    }
     io.Fonts->Build();
     io.FontGlobalScale = 1.0f / pixel_ratio;
 }

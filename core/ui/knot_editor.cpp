@@ -8,11 +8,17 @@
 
 #include "canvas.hpp"
 #include "function_plot.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "math/bspline_basis.hpp"
 #include "state/json_fields.hpp"
 #include "state/limits.hpp"
 
 namespace splinelab::ui {
+
+using i18n::format;
+using i18n::tr;
+
 namespace {
 
 ImU32 with_alpha(ImU32 color, int alpha) {
@@ -192,9 +198,12 @@ ResultTable basis_table(const KnotVector& kv, double u, const std::vector<double
     const std::size_t span = kv.find_span(at);
     const BasisValues values = active_basis(kv, span, at, rational ? weights : nullptr);
     const char* letter = rational ? "R" : "N";
-    ResultTable table{"basis-at-u", std::string("The p+1 non-zero ") + (rational ? "Rᵢ,ₚ" : "Nᵢ,ₚ") + " at u = " +
-                                        format_cell(at),
-                      {"", "value"}, {}};
+    // TRANSLATORS: {functions} is "Nᵢ,ₚ" or "Rᵢ,ₚ" (the basis functions), {u} a number.
+    ResultTable table{"basis-at-u",
+                      format(tr("The p+1 non-zero {functions} at u = {u}"),
+                             {{"functions", rational ? "Rᵢ,ₚ" : "Nᵢ,ₚ"}, {"u", format_cell(at)}}),
+                      // TRANSLATORS: the header of a column of basis function values.
+                      {"", i18n::trc("column", "value")}, {}};
     for (std::size_t j = 0; j <= pu; ++j) {
         const std::size_t i = span - pu + j;
         table.rows.push_back({subscript_name(letter, wrap ? i % wrap : i), format_cell(values[j])});
@@ -204,7 +213,8 @@ ResultTable basis_table(const KnotVector& kv, double u, const std::vector<double
 
 ResultTable knot_table(const KnotVector& kv, const KnotWindow& window, int selected) {
     const std::vector<double>& t = kv.values();
-    ResultTable table{"knots", "Knot vector (the knots in view; ▶ selected)", {"", "tᵢ", "multiplicity"}, {}};
+    ResultTable table{"knots", tr("Knot vector (the knots in view; ▶ selected)"),
+                      {"", "tᵢ", i18n::trc("column", "multiplicity")}, {}};
     for (std::size_t i = 0; i < t.size(); ++i) {
         if (t[i] < window.x0 || t[i] > window.x1) continue;
         const std::string mark = static_cast<int>(i) == selected ? "▶ " : "";
@@ -314,7 +324,7 @@ std::pair<std::size_t, std::size_t> knot_group(const std::vector<double>& knots,
 }  // namespace
 
 std::string KnotEditor::raise_multiplicity(std::vector<double>& knots, int degree, std::size_t control_count) {
-    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return "select a knot first";
+    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return tr("select a knot first");
     const auto s = static_cast<std::size_t>(selected_);
     const auto [lo, hi] = knot_group(knots, s);
     const auto pu = static_cast<std::size_t>(degree);
@@ -322,8 +332,10 @@ std::string KnotEditor::raise_multiplicity(std::vector<double>& knots, int degre
     const bool end = v <= knots[pu] || v >= knots[knots.size() - 1 - pu];
     const std::size_t cap = end ? pu + 1 : pu;
     if (hi - lo + 1 >= cap)
-        return "this knot already has multiplicity " + std::to_string(hi - lo + 1) +
-               (end ? " (the most at an end)" : " (the most inside the domain: the curve is only C0 there)");
+        return format(end ? tr("this knot already has multiplicity {count} (the most at an end)")
+                          : tr("this knot already has multiplicity {count} (the most inside the domain: the curve is "
+                               "only C0 there)"),
+                      {{"count", hi - lo + 1}});
     // Pull the nearer neighbouring knot onto this value.
     std::vector<std::size_t> order;
     if (lo > 0) order.push_back(lo - 1);
@@ -338,11 +350,11 @@ std::string KnotEditor::raise_multiplicity(std::vector<double>& knots, int degre
             return "";
         }
     }
-    return "no neighbouring knot can join this one without emptying the domain";
+    return tr("no neighbouring knot can join this one without emptying the domain");
 }
 
 std::string KnotEditor::nudge(std::vector<double>& knots, double delta, int degree, std::size_t control_count) {
-    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return "select a knot first";
+    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return tr("select a knot first");
     const auto [lo, hi] = knot_group(knots, static_cast<std::size_t>(selected_));
     const std::size_t k = delta > 0 ? hi : lo;
     // The order never changes and distinct knots keep the state format's
@@ -355,29 +367,30 @@ std::string KnotEditor::nudge(std::vector<double>& knots, double delta, int degr
         while (side * (neighbour - v) < gap) v = std::nextafter(v, -side * HUGE_VAL);  // rounding
     }
     if (!(delta > 0 ? v > knots[k] : v < knots[k]))
-        return "t" + std::to_string(k) + " is against its neighbour (m stacks them)";
+        // TRANSLATORS: t{index} names a knot; [m] is the key that stacks knots.
+        return format(tr("t{index} is against its neighbour (m stacks them)"), {{"index", k}});
     std::vector<double> candidate = knots;
     candidate[k] = v;
-    if (auto ok = check_knots(candidate, degree, control_count); !ok) return ok.error();
+    if (auto ok = check_knots(candidate, degree, control_count); !ok) return i18n::error_text(ok.failure());
     knots = std::move(candidate);
     select(static_cast<int>(k));
     return "";
 }
 
 std::string KnotEditor::set_value(std::vector<double>& knots, double v, int degree, std::size_t control_count) {
-    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return "select a knot first";
+    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return tr("select a knot first");
     std::vector<double> candidate = knots;
     candidate[static_cast<std::size_t>(selected_)] = v;
-    if (auto ok = check_knots(candidate, degree, control_count); !ok) return ok.error();
+    if (auto ok = check_knots(candidate, degree, control_count); !ok) return i18n::error_text(ok.failure());
     knots = std::move(candidate);
     return "";
 }
 
 std::string KnotEditor::lower_multiplicity(std::vector<double>& knots, int degree, std::size_t control_count) {
-    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return "select a knot first";
+    if (selected_ < 0 || selected_ >= static_cast<int>(knots.size())) return tr("select a knot first");
     const auto s = static_cast<std::size_t>(selected_);
     const auto [lo, hi] = knot_group(knots, s);
-    if (hi == lo) return "this knot is simple already (multiplicity 1)";
+    if (hi == lo) return tr("this knot is simple already (multiplicity 1)");
     const double v = knots[s];
     for (int side = 0; side < 2; ++side) {
         std::vector<double> candidate = knots;
@@ -390,7 +403,7 @@ std::string KnotEditor::lower_multiplicity(std::vector<double>& knots, int degre
             return "";
         }
     }
-    return "there is no room to move a copy of this knot";
+    return tr("there is no room to move a copy of this knot");
 }
 
 }  // namespace splinelab::ui

@@ -4,6 +4,7 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "widgets.hpp"
 
 namespace splinelab::ui {
@@ -16,7 +17,9 @@ void Overlays::set(std::size_t i, bool on) {
     if (i < on_.size()) on_[i] = on ? 1 : 0;
 }
 
-std::string overlay_label(const OverlaySpec& o) { return with_key_hint(o.label, o.shortcut); }
+std::string overlay_name(const OverlaySpec& o) { return i18n::tr(o.label); }
+
+std::string overlay_label(const OverlaySpec& o) { return with_key_hint(overlay_name(o), o.shortcut); }
 
 bool overlay_checkboxes(const OverlaySpecs& specs, Overlays& values) {
     bool changed = false;
@@ -24,7 +27,7 @@ bool overlay_checkboxes(const OverlaySpecs& specs, Overlays& values) {
         const OverlaySpec& o = specs[i];
         const std::string label = overlay_label(o) + "##ov" + std::to_string(i);
         bool on = values[i];
-        if (ImGui::Checkbox(label.c_str(), &on)) {
+        if (fitting_checkbox(label.c_str(), &on)) {
             values.set(i, on);
             changed = true;
         }
@@ -43,16 +46,17 @@ Result<Overlays> read_overlays(const state::Json& doc, const OverlaySpecs& specs
     if (!doc.contains("overlays")) return out;
     const state::Json& obj = doc["overlays"];
     if (!obj.is_object())
-        return make_error(ErrorCode::wrong_type, "\"overlays\" must be an object of true/false switches", "overlays");
+        return make_error(ErrorCode::wrong_type, N_("\"overlays\" must be an object of true/false switches"), "overlays");
     for (auto it = obj.begin(); it != obj.end(); ++it) {
         std::size_t match = specs.size();
         for (std::size_t i = 0; i < specs.size(); ++i)
             if (it.key() == specs[i].key) match = i;
         if (match == specs.size())
-            return make_error(ErrorCode::unknown_field, "unknown overlay \"" + it.key() + "\"", "overlays." + it.key());
+            return make_error(ErrorCode::unknown_field, "overlays." + it.key(), N_("unknown overlay \"{name}\""),
+                              {{"name", it.key()}});
         if (!it.value().is_boolean())
-            return make_error(ErrorCode::wrong_type, "overlay \"" + it.key() + "\" must be true or false",
-                              "overlays." + it.key());
+            return make_error(ErrorCode::wrong_type, "overlays." + it.key(), N_("overlay \"{name}\" must be true or false"),
+                              {{"name", it.key()}});
         out.set(match, it.value().get<bool>());
     }
     return out;

@@ -38,10 +38,13 @@ private:
     std::vector<char> on_;
 };
 
+// An overlay's label in the active language (declared in English, marked N_).
+std::string overlay_name(const OverlaySpec& spec);
 // What an overlay's checkbox says: its label and its shortcut, "Convex hull  [h]".
 std::string overlay_label(const OverlaySpec& spec);
 
-// One checkbox per overlay, with its shortcut in the label. True if one changed.
+// One checkbox per overlay, with its shortcut in the label (wrapped inside the
+// row when too long for it). True if one changed.
 bool overlay_checkboxes(const OverlaySpecs& specs, Overlays& values);
 
 state::Json write_overlays(const OverlaySpecs& specs, const Overlays& values);

@@ -112,17 +112,20 @@ protected:
         parameter_ = field;
         parameter_range_ = range;
         speed_ = std::move(speed);
-        const std::string what = spec.label;
+        const std::string what = spec.label;  // translated with the help, where it is shown
         bind(std::move(spec), field).range = std::move(range);
         mark_parameter_control();
-        bind({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Runs " + what + " along the curve, looping.", play_key},
-             playing_);
+        ControlSpec play{"play", N_("Play"), ControlKind::checkbox, 0, 1, 0, {},
+                         // TRANSLATORS: {parameter} is the curve parameter's name ("t", "u", "time").
+                         N_("Runs {parameter} along the curve, looping."), play_key};
+        play.help_args = {{"parameter", what}};
+        bind(std::move(play), playing_);
     }
     // The clock of an animated document: a time slider over [0, duration]
     // in seconds, with Play at one second per second.
     void declare_clock(double Doc::*time, double Doc::*duration) {
-        ControlSpec spec{"time", "time", ControlKind::slider, 0, state::limits::kMaxAnimationDuration, 0.05, {},
-                         "Seconds into the animation."};
+        ControlSpec spec{"time", N_("time"), ControlKind::slider, 0, state::limits::kMaxAnimationDuration, 0.05, {},
+                         N_("Seconds into the animation.")};
         spec.format = "%.2f s";
         declare_parameter(spec, time, [this, duration] { return ControlRange{0.0, doc_.*duration}; }, 1.0);
     }

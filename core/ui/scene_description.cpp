@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "description.hpp"
+#include "i18n/translate.hpp"
 #include "math/forward_difference.hpp"
 #include "math/number_text.hpp"
 #include "state/curve_scene.hpp"
@@ -16,6 +17,13 @@
 #include "state/scenes/surface.hpp"
 
 namespace splinelab::ui {
+
+using i18n::format;
+using i18n::tr;
+using i18n::trc;
+using i18n::trcn;
+using i18n::trn;
+
 namespace {
 
 std::string lower_label(std::string s) {
@@ -32,19 +40,30 @@ std::string describe_animation(const Demo& demo) {
     const state::AnimationScene& s = doc->scene;
     const auto motion = anim::KeyframeMotion::build(s.keys, s.interpolation, s.timing, s.duration, s.key_times);
     if (!motion) return {};
-    static const char* paths[] = {"a polyline (linear)", "a Catmull-Rom path", "a natural cubic path"};
-    static const char* timings[] = {"equal time per segment (uniform u)", "constant speed (arc length)",
-                                    "ease in and out", "a time of its own at each key"};
-    std::string out = "Keyframe animation: " + counted(s.keys.size(), "key") + " joined by " +
-                      paths[int(s.interpolation)] + " of " + counted(motion->segments(), "segment") + ", length " +
-                      spoken_number(motion->length()) + ", timed with " + timings[int(motion->timing())] +
-                      " over " + spoken_number(motion->duration()) + " s.";
+    static const char* paths[] = {N_("a polyline (linear)"), N_("a Catmull-Rom path"), N_("a natural cubic path")};
+    static const char* timings[] = {N_("equal time per segment (uniform u)"), N_("constant speed (arc length)"),
+                                    N_("ease in and out"), N_("a time of its own at each key")};
+    const std::size_t keys = s.keys.size(), segments = motion->segments();
+    // TRANSLATORS: {keys} is "{count} keys", {path} how they are joined ("a Catmull-Rom path"), {segments}
+    // is "{count} segments", {timing} how the time is spread ("constant speed (arc length)"); s is seconds.
+    std::string out = format(tr("Keyframe animation: {keys} joined by {path} of {segments}, length {length}, "
+                                "timed with {timing} over {duration} s."),
+                             {{"keys", format(trcn("animation", "{count} key", "{count} keys", keys), {{"count", keys}})},
+                              {"path", tr(paths[int(s.interpolation)])},
+                              {"segments", format(trn("{count} segment", "{count} segments", segments), {{"count", segments}})},
+                              {"length", spoken_number(motion->length())},
+                              {"timing", tr(timings[int(motion->timing())])},
+                              {"duration", spoken_number(motion->duration())}});
     const anim::MotionSample m = motion->exact_at(doc->time);
-    out += " At time " + spoken_number(doc->time) + " s the particle is at " + spoken_point(m.position) +
-           ", speed " + spoken_number(glm::length(m.velocity)) + ".";
+    out += " " + format(tr("At time {time} s the particle is at {point}, speed {speed}."),
+                        {{"time", spoken_number(doc->time)},
+                         {"point", spoken_point(m.position)},
+                         {"speed", spoken_number(glm::length(m.velocity))}});
     for (std::size_t i = 0; i <= motion->segments(); ++i)
         if (motion->key_time(i) > doc->time + 1e-9) {
-            out += " Next it passes K" + std::to_string(i) + " at " + spoken_number(motion->key_time(i)) + " s.";
+            // TRANSLATORS: K{index} names a keyframe (K0, K1, …).
+            out += " " + format(tr("Next it passes K{index} at {time} s."),
+                                {{"index", i}, {"time", spoken_number(motion->key_time(i))}});
             break;
         }
     return out;
@@ -55,16 +74,23 @@ std::string describe_compare(const Demo& demo) {
     if (!scene) return {};
     std::size_t shown = 0;
     for (bool on : scene->enabled) shown += on ? 1 : 0;
-    std::string out = counted(shown, "spline family") + " on the same " + counted(scene->points.size(), "point") + ".";
+    const std::size_t points = scene->points.size();
+    // TRANSLATORS: {families} is "{count} spline families", {points} is "{count} points".
+    std::string out = format(tr("{families} on the same {points}."),
+                             {{"families", format(trn("{count} spline family", "{count} spline families", shown), {{"count", shown}})},
+                              {"points", format(trn("{count} point", "{count} points", points), {{"count", points}})}});
     // The measured desiderata, row by row: "Natural: through yes, joints C2, local no."
     for (const ResultTable& t : demo.tables()) {
         if (t.id != "desiderata") continue;
         for (const auto& row : t.rows) {
             if (row.empty()) continue;
-            out += " " + row[0] + ":";
+            std::vector<std::string> measures;
             for (std::size_t c = 1; c < row.size() && c < t.columns.size(); ++c)
-                out += (c > 1 ? ", " : " ") + lower_label(t.columns[c]) + " " + row[c];
-            out += ".";
+                // TRANSLATORS: a measured property of a spline family and its value ("through yes", "joints C2").
+                measures.push_back(format(trc("property and value", "{property} {value}"),
+                                          {{"property", lower_label(t.columns[c])}, {"value", row[c]}}));
+            // TRANSLATORS: {family} is a spline family's name, {measures} lists its measured properties.
+            out += " " + format(tr("{family}: {measures}."), {{"family", row[0]}, {"measures", listed(measures)}});
         }
     }
     return out;
@@ -82,12 +108,32 @@ std::string describe_forward_differencing(const Demo& demo) {
     const double t = walk.t();
     const glm::dvec2 direct = evaluate_horner(cubic, t, s->precision);
     const double error = glm::length(walk.point() - direct);
-    return "Forward differencing of one cubic Bezier segment in N = " + std::to_string(s->steps) +
-           " steps (h = " + number_text(1.0 / s->steps) + "), adding in " + (single ? "single" : "double") +
-           " precision. Step " + std::to_string(walk.step_index()) + " of " + std::to_string(s->steps) + ", t = " +
-           spoken_number(t) + ": after " + counted(3 * walk.step_index(), "addition") + " the walk is at " +
-           spoken_point(walk.point()) + "; direct evaluation gives " + spoken_point(direct) + ", an error of " +
-           number_text(error) + ".";
+    const std::size_t steps = std::size_t(s->steps), additions = 3 * walk.step_index();
+    // TRANSLATORS: N is the number of steps and h the step 1/N.
+    const char* first = single ? trn("Forward differencing of one cubic Bezier segment in N = {steps} step (h = {h}), "
+                                     "adding in single precision.",
+                                     "Forward differencing of one cubic Bezier segment in N = {steps} steps (h = {h}), "
+                                     "adding in single precision.",
+                                     steps)
+                               : trn("Forward differencing of one cubic Bezier segment in N = {steps} step (h = {h}), "
+                                     "adding in double precision.",
+                                     "Forward differencing of one cubic Bezier segment in N = {steps} steps (h = {h}), "
+                                     "adding in double precision.",
+                                     steps);
+    // TRANSLATORS: {count} is the number of additions so far, {walk} and {direct} are points.
+    const char* second = trn("Step {step} of {steps}, t = {t}: after {count} addition the walk is at {walk}; "
+                             "direct evaluation gives {direct}, an error of {error}.",
+                             "Step {step} of {steps}, t = {t}: after {count} additions the walk is at {walk}; "
+                             "direct evaluation gives {direct}, an error of {error}.",
+                             additions);
+    return format(first, {{"steps", steps}, {"h", number_text(1.0 / s->steps)}}) + " " +
+           format(second, {{"step", walk.step_index()},
+                           {"steps", steps},
+                           {"t", spoken_number(t)},
+                           {"count", additions},
+                           {"walk", spoken_point(walk.point())},
+                           {"direct", spoken_point(direct)},
+                           {"error", number_text(error)}});
 }
 
 std::string describe_surface(const Demo& demo) {
@@ -96,16 +142,29 @@ std::string describe_surface(const Demo& demo) {
     if (!doc) return {};
     const auto patch = sf::surface_of(doc->net);
     if (!patch) return {};
-    std::string out = "Bicubic Bezier patch on a 4 × 4 control net, drawn " +
-                      std::string(doc->mode == sf::Mode::Shaded ? "shaded" : "as a wireframe") + " with " +
-                      std::to_string(doc->lines) + " iso lines each way. At (u, v) = (" + spoken_number(doc->u) +
-                      ", " + spoken_number(doc->v) + ") the surface point is " +
-                      spoken_point(patch->evaluate(doc->u, doc->v)) + ", normal " +
-                      spoken_point(patch->normal(doc->u, doc->v)) + ".";
+    const int lines = doc->lines;
+    // TRANSLATORS: {count} iso lines in each of the u and v directions.
+    const char* drawn = doc->mode == sf::Mode::Shaded
+                            ? trn("Bicubic Bezier patch on a 4 × 4 control net, drawn shaded with {count} iso line each way.",
+                                  "Bicubic Bezier patch on a 4 × 4 control net, drawn shaded with {count} iso lines each way.",
+                                  static_cast<unsigned long long>(std::max(lines, 0)))
+                            : trn("Bicubic Bezier patch on a 4 × 4 control net, drawn as a wireframe with {count} iso "
+                                  "line each way.",
+                                  "Bicubic Bezier patch on a 4 × 4 control net, drawn as a wireframe with {count} iso "
+                                  "lines each way.",
+                                  static_cast<unsigned long long>(std::max(lines, 0)));
+    std::string out = format(drawn, {{"count", lines}});
+    out += " " + format(tr("At (u, v) = ({u}, {v}) the surface point is {point}, normal {normal}."),
+                        {{"u", spoken_number(doc->u)},
+                         {"v", spoken_number(doc->v)},
+                         {"point", spoken_point(patch->evaluate(doc->u, doc->v))},
+                         {"normal", spoken_point(patch->normal(doc->u, doc->v))}});
+    // TRANSLATORS: {edge} is a boundary of the patch as an equation ("u = 0").
     if (const char* edge = sf::collapsed_edge(doc->net))
-        out += " The boundary " + std::string(edge) + " is collapsed to one point: a curved triangle.";
-    return out + " Seen from yaw " + spoken_number(doc->camera.yaw, 0) + "°, pitch " +
-           spoken_number(doc->camera.pitch, 0) + "°.";
+        out += " " + format(tr("The boundary {edge} is collapsed to one point: a curved triangle."), {{"edge", edge}});
+    // TRANSLATORS: the camera's angles in degrees.
+    return out + " " + format(tr("Seen from yaw {yaw}°, pitch {pitch}°."),
+                              {{"yaw", spoken_number(doc->camera.yaw, 0)}, {"pitch", spoken_number(doc->camera.pitch, 0)}});
 }
 
 std::string family_description(const std::string& demo_id, const Demo& demo, const Overlays&) {

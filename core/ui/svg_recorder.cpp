@@ -54,12 +54,12 @@ void SvgRecorder::polyline(const std::vector<ImVec2>& pts, ImU32 color, float wi
 
 void SvgRecorder::polygon_fill(const std::vector<ImVec2>& pts, ImU32 fill) {
     if (pts.size() < 3) return;
-    body_ += "<polygon points=\"" + point_list(pts) + "\" fill=\"" + rgb(fill) + "\" fill-opacity=\"" + alpha(fill) +
+    body_ += "<polygon points=\"" + point_list(pts) + "\" fill=\"" + rgb(fill) + "\" fill-opacity=\"" + alpha(fill) +  // i18n: not shown (SVG markup)
              "\" stroke=\"none\"/>\n";
 }
 
 void SvgRecorder::circle(ImVec2 c, float r, ImU32 fill, ImU32 stroke, float stroke_width) {
-    body_ += "<circle cx=\"" + num(c.x - origin_.x) + "\" cy=\"" + num(c.y - origin_.y) + "\" r=\"" + num(r) +
+    body_ += "<circle cx=\"" + num(c.x - origin_.x) + "\" cy=\"" + num(c.y - origin_.y) + "\" r=\"" + num(r) +  // i18n: not shown (SVG markup)
              "\" fill=\"" + rgb(fill) + "\" fill-opacity=\"" + alpha(fill) + "\" stroke=\"" + rgb(stroke) +
              "\" stroke-width=\"" + num(stroke_width) + "\"/>\n";
 }
@@ -70,12 +70,12 @@ void SvgRecorder::triangle(ImVec2 a, ImVec2 b, ImVec2 c, ImU32 fill) { polygon_f
 
 void SvgRecorder::text(ImVec2 top_left, float font_size, ImU32 color, const std::string& text) {
     body_ += "<text x=\"" + num(top_left.x - origin_.x) + "\" y=\"" + num(top_left.y - origin_.y + font_size * 0.8f) +
-             "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"" + num(font_size) + "\" fill=\"" + rgb(color) +
+             "\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"" + num(font_size) + "\" fill=\"" + rgb(color) +  // i18n: not shown (SVG markup)
              "\">" + escape_xml(text) + "</text>\n";
 }
 
 std::string SvgRecorder::finish() const {
-    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +  // i18n: not shown (SVG markup)
            num(size_.x) + "\" height=\"" + num(size_.y) + "\" viewBox=\"0 0 " + num(size_.x) + ' ' + num(size_.y) +
            "\">\n" + body_ + "</svg>\n";
 }

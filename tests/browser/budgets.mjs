@@ -1,6 +1,8 @@
 // Web budgets (issue 11: lecture-hall ready), measured in headless chromium:
 //   - bytes transferred for a first visit to one demo page (gzip)  enforced at
 //     FIRST_VISIT_KIB; the goal is 450 KiB
+//   - the same in Korean (?lang=ko: the catalog and the font too)  <= 650 KiB;
+//     then a second Korean page: catalog and font from the cache   <= 8 KiB
 //   - each page's wasm module alone (gzip, level 9), the largest    enforced at
 //     MODULE_KIB; the goal is 400 KiB
 //   - a second demo page after the first: its own HTML and module are new,
@@ -67,7 +69,10 @@ async function transferred(page, action) {
 // to about 436 / 401 KiB on the wire (the largest module, bspline's); the
 // exercise documents themselves load on demand. Enforced just above the
 // build, so a regression shows, and below the goals of 450 / 400 + 10.
-const FIRST_VISIT_KIB = 446;
+// The language switch and the pages' translation runtime (web/site/i18n.js,
+// 5 KiB) took the first visit to 443 KiB with the old module; it is now
+// enforced at the goal itself, 450 KiB.
+const FIRST_VISIT_KIB = 450;
 const MODULE_KIB = 410;
 const rows = [];
 const add = (name, value, unit, goal, enforced) => {
@@ -182,6 +187,30 @@ async function frameCost(count) {
   await waitFrames(page, 130);
   return page.evaluate(() => globalThis.splinelabPage.frameMs());
 }
+// The same first visit in Korean (?lang=ko), in a context of its own with an
+// empty cache: the page, its module, the catalog (i18n/ko.json) and the
+// locale's font (fonts/ko.ttf, the glyphs the catalog uses); then another
+// page, which gets the catalog and the font from the cache.
+const KOREAN_FIRST_VISIT_KIB = 650;
+if (fs.existsSync(path.join(site, 'i18n', 'ko.json'))) {
+  const koContext = await browser.newContext({ viewport: { width: 1200, height: 800 } });
+  const koPage = await koContext.newPage();
+  const ko1 = await transferred(koPage, () => koPage.goto(`${server.url}${first}.html?lang=ko`));
+  await waitFrames(koPage, 3);
+  assert.equal(await koPage.evaluate(() => document.documentElement.lang), 'ko', 'the Korean visit is not in Korean');
+  const localeFiles = Object.entries(ko1.byPath).filter(([where]) => /^(i18n|fonts)\//.test(where));
+  console.log(`Korean first visit: locale files ${localeFiles.map(([where, n]) => `${where} ${(n / 1024).toFixed(1)} KiB`).join(', ')}`);
+  add(`first visit to ${first}.html?lang=ko`, Math.round(ko1.bytes / 1024), 'KiB', KOREAN_FIRST_VISIT_KIB, true);
+  const ko2 = await transferred(koPage, () => koPage.goto(`${server.url}${second}.html?lang=ko`));
+  await waitFrames(koPage, 3);
+  const koShared = Object.entries(ko2.byPath).filter(([where]) => !ownFiles.includes(where.replace(/\?.*$/, '')));
+  add(`then ${second}.html?lang=ko: shared scripts, styles, catalog and font again`,
+    Math.round(koShared.reduce((n, [, b]) => n + b, 0) / 1024), 'KiB', 8, true);
+  await koContext.close();
+} else {
+  console.log('no Korean catalog in the site (i18n/ko.json): the Korean first visit is not measured');
+}
+
 for (const [count, goal] of [[1000, 8], [10000, 16]]) {
   // A time is never a failure: a machine too loaded to draw 130 frames within
   // the harness's wait gets a note in the report instead of a number.

@@ -1,15 +1,16 @@
-// Every label the side panel draws for a demo's declarations (controls and
-// overlays, with their key hints) fits the panel at its default width and
-// font. ImGui does not wrap a checkbox's or a button's label: a longer one is
-// cut at the panel's edge, and the key hint at its end is the part lost.
-#include <algorithm>
+// Nothing the side panel draws runs past its edge, in any locale and at the
+// lecture scales. ImGui does not wrap a checkbox's, radio's or button's
+// label: a long one would be cut at the panel's edge, and the key hint at its
+// end is the part lost. The panel draws those with fitting_checkbox and the
+// others, which wrap the label inside the row; what is measured here is what
+// ImGui laid out, every item of the panel.
 #include <string>
 
 #include <doctest/doctest.h>
-#include <imgui_internal.h>
 
+#include "locale_files.hpp"
+#include "panel_measure.hpp"
 #include "ui/control.hpp"
-#include "ui/overlays.hpp"
 #include "ui/widgets.hpp"
 #include "ui_harness.hpp"
 
@@ -18,64 +19,115 @@ using splinelab::test::UiHarness;
 
 namespace {
 
-// The panel's row width as drawn in the last frame: its work area, which
-// leaves out the padding and the scrollbar when there is one.
-float panel_row_width() {
-    for (ImGuiWindow* w : GImGui->Windows)
-        if (std::string(w->Name).find("##splinelab/##panel") == 0) return w->WorkRect.GetWidth();
-    return 0.0f;
+// The panel's sections (App::side_panel): closed ones are opened, so their
+// checkboxes and buttons are measured too.
+void open_every_section(UiHarness& ui) {
+    ImGuiWindow* panel = test::panel_window();
+    REQUIRE(panel != nullptr);
+    test::open_panel_sections(panel, {"controls", "explanation", "continuity", "lecture", "view", "export"});
+    ui.frames(3);  // the sections drawn, then the scrollbar their length asks for, then the layout with it
 }
 
-float text_width(const std::string& text) { return ImGui::CalcTextSize(text.c_str(), nullptr, true).x; }
-
-// The widest thing draw_control puts on one row for this control: a checkbox
-// is its box and text; a slider's, number's or menu's label sits beside the
-// widget or, when too long for that, alone above it; a choice has its label
-// above and one radio per option; a button is its text and frame padding.
-float widest_part(const ui::ControlSpec& s) {
-    const std::string label = ui::visible_label(s);
-    switch (s.kind) {
-        case ui::ControlKind::checkbox: return ui::radio_width(label.c_str());
-        case ui::ControlKind::button: return ui::button_width(label.c_str());
-        case ui::ControlKind::choice: {
-            float widest = text_width(s.label);
-            for (const std::string& option : s.choices) widest = std::max(widest, ui::radio_width(option.c_str()));
-            return widest;
-        }
-        default: return text_width(label);
-    }
-}
+const std::string kLong = "Iso-curves at u and v through S(u, v), with both tangents, the normal and the curvature";
 
 }  // namespace
 
-TEST_CASE("every control and overlay label, with its key hint, fits the default panel width") {
-    int checked = 0;
+// In English, in the pseudo-locale (every message 40% longer) and in Korean,
+// at UI scale 1 (the panel at its default width), 1.5 and 2 (a lecture hall).
+TEST_CASE("nothing the side panel draws runs past its edge, in every locale and at every lecture scale") {
+    int measured = 0;
     for (const auto* info : ui::DemoRegistry::instance().list()) {
-        UiHarness ui(info->id);  // 1280 x 800 at scale 1: the wide layout, the panel at its default width
-        const float row = panel_row_width();
-        REQUIRE(row > 200.0f);
-        for (const ui::Control& c : ui.app().demo().controls()) {
-            INFO(info->id << ": control \"" << ui::visible_label(c.spec) << "\" needs " << widest_part(c.spec)
-                          << " px of " << row);
-            CHECK(widest_part(c.spec) <= row);
-            ++checked;
+        UiHarness ui(info->id);  // 1280 x 800: the wide layout, the panel beside the canvas
+        ui.frames(1);
+        open_every_section(ui);
+        for (const char* locale : {"en", "en-XA", "ko"}) {
+            test::use_locale(ui.app(), locale);
+            for (const float scale : {1.0f, 1.5f, 2.0f}) {
+                ui.app().set_ui_scale(scale);
+                ui.frames(3);  // the atlas with the locale's glyphs at this size, then the layout with them
+                const ImGuiWindow* panel = test::panel_window();
+                REQUIRE(panel != nullptr);
+                REQUIRE(panel->WorkRect.GetWidth() > 200.0f);
+                INFO(locale << " " << info->id << " at scale " << scale << ": the panel's row is "
+                            << panel->WorkRect.GetWidth() << " px; the widest item reaches " << test::overflow(panel)
+                            << " px past it");
+                CHECK(test::overflow(panel) < 1.0f);
+                ++measured;
+            }
         }
-        for (const ui::OverlaySpec& o : info->overlays) {
-            const std::string label = ui::overlay_label(o);
-            INFO(info->id << ": overlay \"" << label << "\" needs " << ui::radio_width(label.c_str()) << " px of "
-                          << row);
-            CHECK(ui::radio_width(label.c_str()) <= row);
-            ++checked;
-        }
+        test::use_locale(ui.app(), "en");
     }
-    CHECK(checked > 50);
+    CHECK(measured > 50);
 }
 
-TEST_CASE("the measure sees a label too long for the panel") {
-    UiHarness ui("surface");
-    const float row = panel_row_width();
-    const ui::OverlaySpec long_label{"x", "Iso-curves at u, v with S(u,v), both tangents and the normal", 'i'};
-    CHECK(ui::radio_width(ui::overlay_label(long_label).c_str()) > row);
-    const ui::OverlaySpec short_label{"x", "Hull", 'h'};
-    CHECK(ui::radio_width(ui::overlay_label(short_label).c_str()) < row);
+TEST_CASE("the measure sees a label too long for the panel; the panel's widgets wrap it and stay one clickable item") {
+    UiHarness ui("catmull-rom");
+    ui.frames(2);
+    const float row = test::panel_row_width();
+    REQUIRE(row > 200.0f);
+
+    // ImGui's own widgets with a label longer than the row run past it, and
+    // the measure sees that; the panel's widgets with the same label do not,
+    // they take more lines instead.
+    const std::string label = kLong + "  [i]##probe";
+    struct Drawn {
+        float reach = 0, height = 0, line = 0;
+    };
+    const auto probe = [&](auto draw) {
+        ImGui::NewFrame();
+        ImGui::SetNextWindowPos({0, 0});
+        ImGui::SetNextWindowSize({row + 2 * ImGui::GetStyle().WindowPadding.x, 600});
+        ImGui::Begin("##probe", nullptr, ImGuiWindowFlags_NoScrollbar);
+        draw();
+        const ImGuiWindow* w = ImGui::GetCurrentWindow();
+        CHECK(w->WorkRect.GetWidth() == doctest::Approx(row).epsilon(0.01));
+        const Drawn drawn{test::overflow(w), ImGui::GetItemRectSize().y, ImGui::GetFrameHeight()};
+        ImGui::End();
+        ImGui::Render();
+        return drawn;
+    };
+    bool on = false;
+    CHECK(probe([&] { ImGui::Checkbox(label.c_str(), &on); }).reach > 100.0f);
+    CHECK(probe([&] { ImGui::RadioButton(label.c_str(), true); }).reach > 100.0f);
+    CHECK(probe([&] { ImGui::Button(label.c_str()); }).reach > 100.0f);
+    for (const Drawn& d : {probe([&] { ui::fitting_checkbox(label.c_str(), &on); }),
+                           probe([&] { ui::fitting_radio(label.c_str(), true); }),
+                           probe([&] { ui::fitting_button(label.c_str()); })}) {
+        INFO("a wrapped widget reaches " << d.reach << " px past the row and is " << d.height << " px tall");
+        CHECK(d.reach < 1.0f);
+        CHECK(d.height > 1.8f * d.line);  // on two lines at least
+    }
+    // A label that fits is ImGui's own widget, on one line as before.
+    const Drawn hull = probe([&] { ui::fitting_checkbox("Hull  [h]##hull", &on); });
+    CHECK(hull.reach < 1.0f);
+    CHECK(hull.height == doctest::Approx(hull.line));
+
+    // In the panel: the checkbox "closed curve  [o]" with a long label is one
+    // item with its id as before, clicked on its last line it toggles.
+    ui::Control* closed = nullptr;
+    for (ui::Control& c : ui.app().demo().controls())
+        if (c.spec.name == "closed") closed = &c;
+    REQUIRE(closed != nullptr);
+    closed->spec.label = kLong;
+    ui.frames(2);
+    ImGuiWindow* panel = test::panel_window();
+    REQUIRE(panel != nullptr);
+    CHECK(test::overflow(panel) < 1.0f);
+    const ImGuiID id = ImHashStr((ui::visible_label(closed->spec) + "##closed").c_str(), 0, ImHashStr("demo", 0, panel->ID));
+    const float x = panel->WorkRect.Min.x + 0.5f * panel->WorkRect.GetWidth();
+    float top = -1, bottom = -1;
+    for (float y = panel->InnerRect.Min.y + 1; y < panel->InnerRect.Max.y; y += 2) {
+        ui.move_to({x, y});
+        if (GImGui->HoveredId == id) {
+            if (top < 0) top = y;
+            bottom = y;
+        } else if (top >= 0) {
+            break;
+        }
+    }
+    REQUIRE_MESSAGE(top >= 0, "the wrapped checkbox is not found by its id");
+    CHECK(bottom - top > 1.5f * ImGui::GetFontSize());  // hovered over more than one line
+    const double before = closed->get();
+    ui.click({x, bottom});
+    CHECK(closed->get() != before);
 }

@@ -7,16 +7,17 @@
 // commands. Text only: nothing from an exercise is inserted as HTML.
 (function () {
   'use strict';
+  const { t, tn, format, label, N_ } = globalThis.SplineLabI18n;
 
   // `tools` are the mirror's own helpers: el(tag, attrs, text), rebuild(box, shape, make).
   function create(tools) {
     const { el, rebuild } = tools;
     const exercises = () => globalThis.SplineLabExercises;
-    const box = el('section', { id: 'a11y-exercise', 'aria-label': 'Exercise' });
+    const box = el('section', { id: 'a11y-exercise', 'aria-label': t('Exercise') });
     const head = el('div');
     const questions = el('div', { id: 'a11y-exercise-questions' });
-    const buttons = el('div', { id: 'a11y-exercise-buttons', role: 'group', 'aria-label': 'Exercise actions' });
-    const open = el('button', { type: 'button', id: 'a11y-exercise-open' }, 'Open exercise…');
+    const buttons = label(el('div', { id: 'a11y-exercise-buttons', role: 'group' }), 'Exercise actions', 'aria-label');
+    const open = label(el('button', { type: 'button', id: 'a11y-exercise-open' }), 'Open exercise…');
     open.addEventListener('click', () => exercises() && exercises().openFile());
     box.append(head, questions, buttons);
     let shown = null;
@@ -26,18 +27,18 @@
       if (exercises()) exercises().command(cmd);
       update(current(), true);
     };
-    const button = (id, label, cmd) => {
-      const b = el('button', { type: 'button', id: 'a11y-exercise-' + id }, label);
+    const button = (id, text, cmd) => {
+      const b = label(el('button', { type: 'button', id: 'a11y-exercise-' + id }), text);
       b.addEventListener('click', () => (typeof cmd === 'function' ? cmd() : run(cmd)));
       return b;
     };
     buttons.append(
-      button('check', 'Check', { action: 'check' }),
-      button('hint', 'Hint', { action: 'hint' }),
-      button('solution', 'Show solution', { action: 'solution' }),
-      button('reset', 'Reset', { action: 'reset' }),
-      button('new-variant', 'New variant', { action: 'new-variant' }),
-      button('start-over', 'Start over', () => exercises().startOver().then(() => update(current(), true))));
+      button('check', N_('Check'), { action: 'check' }),
+      button('hint', N_('Hint'), { action: 'hint' }),
+      button('solution', N_('Show solution'), { action: 'solution' }),
+      button('reset', N_('Reset'), { action: 'reset' }),
+      button('new-variant', N_('New variant'), { action: 'new-variant' }),
+      button('start-over', N_('Start over'), () => exercises().startOver().then(() => update(current(), true))));
 
     const current = () => (exercises() ? exercises().current() : null);
 
@@ -64,13 +65,13 @@
       return wrap;
     }
 
-    const verdict = (pass) => (pass ? 'passed' : 'not passed');
+    const verdict = (pass) => (pass ? t('passed') : t('not passed'));
     const list = (v) => (Array.isArray(v) ? v : []);
 
     // Shows `ex` (the module's exercise panel data, or null); `force` rereads the inputs too.
     function update(ex, force) {
       if (!ex || typeof ex !== 'object') {
-        box.setAttribute('aria-label', 'Exercise: none open');
+        box.setAttribute('aria-label', t('Exercise: none open'));
         head.replaceChildren();
         questions.replaceChildren();
         questions.dataset.shape = '';
@@ -78,27 +79,33 @@
         shown = null;
         return;
       }
-      box.setAttribute('aria-label', 'Exercise');
+      box.setAttribute('aria-label', t('Exercise'));
       buttons.hidden = false;
       const checked = Boolean(ex.checked);
-      const attempts = ex.attempts > 0 ? `${ex.attempt} of ${ex.attempts}` : String(ex.attempt);
-      const status = `Variant ${ex.seed}. Checks made: ${attempts}. ` +
-        (checked ? `Score ${ex.score} of ${ex.max}: ${ex.passed ? 'passed' : 'not passed yet'}.` : `Up to ${ex.max} points.`) +
-        (ex.check_blocked ? ` ${ex.check_blocked}` : '');
-      const goals = el('ul', { id: 'a11y-exercise-goals', 'aria-label': 'Goals' });
+      // TRANSLATORS: {seed} is the variant's number; {attempt} the checks made, {attempts} how many are allowed.
+      const made = ex.attempts > 0 ? format(t('Variant {seed}. Checks made: {attempt} of {attempts}.'), ex)
+        : format(t('Variant {seed}. Checks made: {attempt}.'), ex);
+      const score = checked
+        ? format(ex.passed ? t('Score {score} of {max}: passed.') : t('Score {score} of {max}: not passed yet.'), ex)
+        : format(tn('Up to {max} point.', 'Up to {max} points.', Number(ex.max)), ex);
+      const status = `${made} ${score}` + (ex.check_blocked ? ` ${ex.check_blocked}` : '');
+      const goals = el('ul', { id: 'a11y-exercise-goals', 'aria-label': t('Goals') });
       for (const g of list(ex.goals)) {
         // The last check's verdict, else the live tick while editing (where the exercise has them).
         const pass = checked ? g.pass : g.live_pass;
         const known = pass === true || pass === false;
-        const words = known ? `${g.label}: ${verdict(pass)}${checked && g.measured_text ? ` (${g.measured_text})` : ''}.` : `${g.label}.`;
+        // TRANSLATORS: a goal's line: {goal} is the goal, {verdict} "passed" or "not passed", {measured} the value found.
+        const words = !known ? format(t('{goal}.'), { goal: g.label })
+          : checked && g.measured_text ? format(t('{goal}: {verdict} ({measured}).'), { goal: g.label, verdict: verdict(pass), measured: g.measured_text })
+            : format(t('{goal}: {verdict}.'), { goal: g.label, verdict: verdict(pass) });
         goals.append(el('li', { 'data-goal': g.id, 'data-pass': known ? String(pass) : '' },
           checked && g.feedback ? `${words} ${g.feedback}` : words));
       }
-      const parts = [el('h2', { id: 'a11y-exercise-title' }, 'Exercise: ' + ex.title),
+      const parts = [el('h2', { id: 'a11y-exercise-title' }, format(t('Exercise: {title}'), { title: ex.title })),
         el('p', { id: 'a11y-exercise-prompt' }, ex.prompt), el('p', { id: 'a11y-exercise-status' }, status), goals];
       const hints = list(ex.hints);
       if (hints.length) {
-        const ul = el('ul', { id: 'a11y-exercise-hints', 'aria-label': 'Hints' });
+        const ul = el('ul', { id: 'a11y-exercise-hints', 'aria-label': t('Hints') });
         for (const h of hints) ul.append(el('li', {}, h));
         parts.push(ul);
       }
@@ -110,7 +117,7 @@
       qs.forEach((q, i) => {
         const id = 'a11y-exercise-q' + i;
         const result = document.getElementById(id + '-result');
-        if (result) result.textContent = checked && q.answer !== null && q.answer !== undefined ? ` ${q.pass ? 'Right.' : 'Not right.'}` : '';
+        if (result) result.textContent = checked && q.answer !== null && q.answer !== undefined ? ` ${q.pass ? t('Right.') : t('Not right.')}` : '';
         if (q.kind === 'choice') {
           questions.querySelectorAll(`input[name="${id}"]`).forEach((r, k) => { r.checked = q.answer === k; });
         } else {
@@ -130,6 +137,7 @@
     // The module speaks every Check's summary (the score, then the feedback
     // of what failed) through the live region; the part shows the new result.
     if (exercises()) exercises().onResult(() => update(current(), false));
+    SplineLabI18n.onChange((info) => { box.lang = info.locale; update(current(), true); });
 
     // `open` goes at the end of the mirror: a page without an exercise has
     // the points and controls first, as before.

@@ -9,6 +9,7 @@
 (function () {
   'use strict';
   const POLL_MS = 250;
+  const { t, format, label } = globalThis.SplineLabI18n;
 
   function el(tag, attrs, text) {
     const e = document.createElement(tag);
@@ -30,11 +31,13 @@
   function install(page) {
     const stage = document.getElementById('stage');
     const canvas = document.getElementById('canvas');
-    const layer = el('section', { id: 'a11y', class: 'a11y', 'aria-label': 'Accessible view of the demo' });
+    const layer = label(el('section', { id: 'a11y', class: 'a11y', lang: SplineLabI18n.locale() }), 'Accessible view of the demo', 'aria-label');
     const live = el('div', { id: 'a11y-live', class: 'a11y-live', role: 'status', 'aria-live': 'polite' });
     const description = el('p', { id: 'a11y-description' });
-    const points = el('div', { id: 'a11y-points', role: 'group', 'aria-label': 'Points: arrow keys move, Shift for fine steps' });
-    const controls = el('div', { id: 'a11y-controls', role: 'group', 'aria-label': 'Controls' });
+    const points = el('div', { id: 'a11y-points', role: 'group' });
+    const pointsLabel = () => points.setAttribute('aria-label', t('Points: arrow keys move, Shift for fine steps'));
+    pointsLabel();
+    const controls = label(el('div', { id: 'a11y-controls', role: 'group' }), 'Controls', 'aria-label');
     const pointsTable = el('div', { id: 'a11y-points-table' });
     const tables = el('div', { id: 'a11y-tables' });
     const ring = el('div', { id: 'a11y-ring', class: 'a11y-ring', hidden: '' });
@@ -62,7 +65,8 @@
     // Runs a command; a refusal is spoken (the canvas shows the same notice).
     const command = (cmd) => {
       const error = call('splinelab_a11y_command', JSON.stringify(cmd));
-      say(error ? 'Not changed: ' + error + '.' : '');
+      // TRANSLATORS: {reason} is the module's refusal, e.g. "x must be a number".
+      say(error ? format(t('Not changed: {reason}.'), { reason: error }) : '');
       refresh(true);
       return error;
     };
@@ -80,12 +84,14 @@
       }));
       for (const p of list) {
         const e = points.children[p.index];
-        e.setAttribute('aria-label', `${p.name}, ${p.role}`);
+        // TRANSLATORS: a point's slider: {name} is "P2", {role} what it does ("control point"), {value} where it is.
+        e.setAttribute('aria-label', format(t('{name}, {role}'), { name: p.name, role: p.role }));
         e.setAttribute('aria-valuetext', p.value);
         e.setAttribute('aria-valuenow', String(Math.round(p.x * 100) / 100));
-        e.textContent = `${p.name}, ${p.role}: ${p.value}`;
+        e.textContent = format(t('{name}, {role}: {value}'), { name: p.name, role: p.role, value: p.value });
       }
-      if (count > list.length) points.setAttribute('aria-label', `Points (the first ${list.length} of ${count})`);
+      if (count > list.length) points.setAttribute('aria-label', format(t('Points (the first {shown} of {count})'), { shown: list.length, count }));
+      else pointsLabel();
     }
 
     function pointKey(ev, index) {
@@ -179,9 +185,11 @@
     function showPointsTable(list) {
       const fresh = rebuild(pointsTable, String(list.length), () => {
         const table = el('table');
-        table.append(el('caption', {}, 'Points: edit a coordinate and press Enter'));
+        table.append(label(el('caption'), 'Points: edit a coordinate and press Enter'));
         const head = el('tr');
-        for (const h of ['point', 'x', 'y']) head.append(el('th', { scope: 'col' }, h));
+        // TRANSLATORS: the points table's first column header (x and y stay as they are).
+        head.append(label(el('th', { scope: 'col' }), 'point'));
+        for (const h of ['x', 'y']) head.append(el('th', { scope: 'col' }, h));
         table.append(el('thead'));
         table.tHead.append(head);
         const body = el('tbody');
@@ -263,6 +271,13 @@
       if (!ring.hidden || points.contains(document.activeElement)) placeRing();
     }
     refresh(true);
+    // Another language: the module's texts are new (web/site/splinelab-page.js
+    // gave it the catalog first), the page's own ones follow their data-i18n.
+    SplineLabI18n.onChange((info) => {
+      layer.lang = info.locale;
+      for (const box of [points, controls, pointsTable]) delete box.dataset.shape;
+      refresh(true);
+    });
     setInterval(() => {
       refresh(false);
       say(page.takeAnnouncement ? page.takeAnnouncement() : '');

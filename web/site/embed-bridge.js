@@ -11,7 +11,9 @@
     ['splinelab:set-state', ['type', 'id', 'state']],
     ['splinelab:get-result', ['type', 'id']],
     ['splinelab:set-exercise', ['type', 'id', 'exercise', 'seed']],
+    ['splinelab:set-locale', ['type', 'id', 'locale']],
   ]);
+  const LOCALE = /^[A-Za-z]{2,3}(-[A-Za-z0-9]{1,8}){0,3}$/;
 
   function parseOrigins(list) {
     if (!list) return null;
@@ -39,6 +41,8 @@
         return '"state" must be a state object or its JSON text';
       }
     }
+    if (data.type === 'splinelab:set-locale' && !(typeof data.locale === 'string' && data.locale.length <= 35 && LOCALE.test(data.locale)))
+      return '"locale" must be a language tag such as "ko"';
     if (data.type === 'splinelab:set-exercise') {
       const x = data.exercise;
       if (typeof x === 'string') {
@@ -81,6 +85,10 @@
       if (!page.ready) { reply({ type: 'splinelab:error', id, error: 'the demo is still starting' }); return; }
       if (data.type === 'splinelab:get-result' || data.type === 'splinelab:set-exercise') {
         exerciseRequest(data, id).then(reply);
+      } else if (data.type === 'splinelab:set-locale') {
+        // The page's language (web/site/i18n.js), the module's with it.
+        globalThis.SplineLabI18n.set(data.locale).then((err) =>
+          reply(err ? { type: 'splinelab:result', id, ok: false, error: err } : { type: 'splinelab:result', id, ok: true }));
       } else if (data.type === 'splinelab:get-state') {
         reply({ type: 'splinelab:state', id, state: page.getState() });
       } else {

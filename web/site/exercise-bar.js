@@ -7,6 +7,7 @@
   'use strict';
   let exercises = null;
   let bar = null;
+  const { t, format, label } = globalThis.SplineLabI18n;
 
   function install(api) {
     exercises = api;
@@ -15,7 +16,7 @@
     const b = document.createElement('button');
     b.type = 'button';
     b.id = 'share-open-exercise';
-    b.textContent = 'Open exercise…';
+    label(b, 'Open exercise…');
     b.addEventListener('click', () => exercises.openFile());
     before.before(b);
   }
@@ -27,21 +28,25 @@
       bar = document.createElement('section');
       bar.id = 'exercise-bar';
       bar.className = 'exercise-bar';
-      bar.setAttribute('aria-label', 'Exercise');
+      label(bar, 'Exercise', 'aria-label');
       const title = document.createElement('span');
       title.id = 'exercise-bar-title';
       const again = document.createElement('button');
       again.type = 'button';
       again.id = 'exercise-start-over';
-      again.textContent = 'Start over';
-      again.title = 'Forget the saved attempts and scene of this exercise';
+      label(again, 'Start over');
+      label(again, 'Forget the saved attempts and scene of this exercise', 'title');
       again.addEventListener('click', () => exercises.startOver());
       bar.append(title, again);
       document.querySelector('main').before(bar);
     }
     bar.hidden = !ex;
-    if (ex) bar.querySelector('#exercise-bar-title').textContent = `Exercise: ${ex.title} (variant ${ex.seed})`;
+    if (ex) {
+      // TRANSLATORS: {title} is the exercise's title, {seed} the number of the student's variant.
+      bar.querySelector('#exercise-bar-title').textContent = format(t('Exercise: {title} (variant {seed})'), { title: ex.title, seed: ex.seed });
+    }
   }
+  globalThis.SplineLabI18n.onChange(() => { if (bar && exercises) show(exercises.current()); });
 
   globalThis.SplineLabExerciseBar = { install, show };
 })();

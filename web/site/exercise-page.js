@@ -13,6 +13,7 @@
   const MAX_TEXT = 1 << 20;          // characters held before the module's own, smaller limit refuses it
   const ID = /^[a-z0-9-]{1,64}$/;    // an exercise id, as the format defines it: also a safe file name
   const STORE = 'splinelab:exercise:';
+  const { t, format } = globalThis.SplineLabI18n;
 
   let page = null;
   let installed;
@@ -78,14 +79,16 @@
   }
 
   const fetchShipped = async (id) => {
-    if (!ID.test(id)) throw new Error('"' + id.slice(0, 64) + '" is not an exercise id (a-z, 0-9 and -)');
+    if (!ID.test(id)) throw new Error(format(t('"{id}" is not an exercise id (a-z, 0-9 and -)'), { id: id.slice(0, 64) }));
     let response;
     try {
       response = await fetch(new URL('exercises/' + id + '.json', location.href), { cache: 'no-cache' });
     } catch {
-      throw new Error('exercise "' + id + '" could not be fetched' + (location.protocol === 'file:' ? ' (an offline copy opens exercises from files only)' : ''));
+      throw new Error(format(location.protocol === 'file:'
+        ? t('exercise "{id}" could not be fetched (an offline copy opens exercises from files only)')
+        : t('exercise "{id}" could not be fetched'), { id }));
     }
-    if (!response.ok) throw new Error('there is no shipped exercise "' + id + '"');
+    if (!response.ok) throw new Error(format(t('there is no shipped exercise "{id}"'), { id }));
     return response.text();
   };
 
@@ -99,12 +102,12 @@
     let text, shipped = '';
     try {
       text = typeof docOrText === 'string' ? docOrText : JSON.stringify(docOrText);
-      if (typeof text !== 'string') throw new Error('an exercise must be a document or its JSON text');
+      if (typeof text !== 'string') throw new Error(t('an exercise must be a document or its JSON text'));
       if (ID.test(text)) {
         shipped = text;
         text = await fetchShipped(text);
       }
-      if (text.length > MAX_TEXT) throw new Error('the exercise is too large');
+      if (text.length > MAX_TEXT) throw new Error(t('the exercise is too large'));
     } catch (e) {
       return refuse(e.message);
     }
@@ -125,7 +128,7 @@
     opened = { id, text, shipped, seedText: chosen, given };
     if (saved && saved.seed === chosen && saved.progress) {
       const resumed = resume(saved.progress);
-      if (resumed) notify('The saved attempt could not be restored (' + resumed + '); starting afresh.', true);
+      if (resumed) notify(format(t('The saved attempt could not be restored ({reason}); starting afresh.'), { reason: resumed }), true);
     }
     lastAttempt = attemptOf(current());
     savedText = '';
@@ -135,7 +138,8 @@
   }
 
   function refuse(error, shown = false) {
-    notify('Could not open the exercise: ' + error.replace(/\.$/, '') + '.', shown);
+    // TRANSLATORS: {reason} says what is wrong with the exercise.
+    notify(format(t('Could not open the exercise: {reason}.'), { reason: error.replace(/\.$/, '') }), shown);
     return error;
   }
 
@@ -172,10 +176,10 @@
   }
 
   function resume(obj) {
-    if (!page || !page.ready) return 'the demo is still starting';
+    if (!page || !page.ready) return t('the demo is still starting');
     let text;
-    try { text = typeof obj === 'string' ? obj : JSON.stringify(obj); } catch { return 'the progress could not be serialised'; }
-    if (typeof text !== 'string' || text.length > MAX_TEXT) return 'the progress is too large';
+    try { text = typeof obj === 'string' ? obj : JSON.stringify(obj); } catch { return t('the progress could not be serialised'); }
+    if (typeof text !== 'string' || text.length > MAX_TEXT) return t('the progress is too large');
     const error = call('splinelab_resume_exercise', text);
     if (!error) { lastAttempt = attemptOf(current()); save(); showBar(); }
     return error;
@@ -192,7 +196,7 @@
 
   // A module command ({"action": "check"|"hint"|…}); '' or its refusal.
   function command(cmd) {
-    if (!page || !page.ready) return 'the demo is still starting';
+    if (!page || !page.ready) return t('the demo is still starting');
     const error = call('splinelab_exercise_command', JSON.stringify(cmd));
     follow();
     return error;

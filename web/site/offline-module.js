@@ -7,8 +7,9 @@
   'use strict';
   async function wasmBinary() {
     const block = document.getElementById('splinelab-wasm');
-    if (!block) throw new Error('this offline copy carries no module');
-    if (typeof DecompressionStream !== 'function') throw new Error('this browser cannot unpack the offline module (no DecompressionStream)');
+    const { t } = globalThis.SplineLabI18n;
+    if (!block) throw new Error(t('this offline copy carries no module'));
+    if (typeof DecompressionStream !== 'function') throw new Error(t('this browser cannot unpack the offline module (no DecompressionStream)'));
     const text = atob(block.textContent.trim());
     const packed = new Uint8Array(text.length);
     for (let i = 0; i < text.length; ++i) packed[i] = text.charCodeAt(i);

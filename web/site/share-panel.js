@@ -4,6 +4,7 @@
 // only: nothing from the URL or the state is ever inserted as HTML.
 (function () {
   'use strict';
+  const { t } = globalThis.SplineLabI18n;
   // The <iframe> of an embed (docs/embedding.md), its attributes escaped.
   function iframeSnippet(src, title) {
     const esc = (s) => s.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
@@ -38,9 +39,9 @@
       b.addEventListener('click', async () => {
         const field = panel.querySelector(b.dataset.copy);
         field.select();
-        try { await navigator.clipboard.writeText(field.value); b.textContent = 'Copied'; }
-        catch { b.textContent = 'Press Ctrl+C'; }
-        setTimeout(() => { b.textContent = 'Copy'; }, 1500);
+        try { await navigator.clipboard.writeText(field.value); b.textContent = t('Copied'); }
+        catch { b.textContent = t('Press Ctrl+C'); }
+        setTimeout(() => { b.textContent = t('Copy'); }, 1500);
       });
     }
     panel.querySelector('#share-save').addEventListener('click', () => {

@@ -13,7 +13,9 @@
   const embedded = query.get('embed') === '1' || query.get('embed') === 'true';
   if (embedded) document.documentElement.classList.add('embed');
 
+  const { t, format } = globalThis.SplineLabI18n;
   function fail(message) {
+    status.removeAttribute('data-i18n');  // a switch of language must not bring "Loading…" back
     status.textContent = message;  // text, never HTML
     status.className = 'error';
     status.hidden = false;
@@ -100,7 +102,7 @@
   };
 
   if (typeof createSplineLab !== 'function' || !globalThis.SplineLabUrlState) {
-    fail('The demo code could not be loaded.');
+    fail(t('The demo code could not be loaded.'));
     return;
   }
   // Online, emscripten compiles the module while it downloads (streaming,
@@ -113,7 +115,8 @@
     canvas,
     print: (text) => console.log(text),
     printErr: (text) => console.warn(text),
-    onAbort: (what) => fail('The demo stopped unexpectedly (' + what + '). Reload the page to start again.'),
+    // TRANSLATORS: {reason} is the module's own (English) words for what stopped it.
+    onAbort: (what) => fail(format(t('The demo stopped unexpectedly ({reason}). Reload the page to start again.'), { reason: what })),
   };
   const started = offline
     ? offline.wasmBinary().then((wasmBinary) => createSplineLab({ ...moduleOptions, wasmBinary }))
@@ -137,7 +140,7 @@
     premultipliedAlpha: true, preserveDrawingBuffer: false, powerPreference: 'default', failIfMajorPerformanceCaveat: false,
   });
   if (!context) {
-    fail('Spline Lab needs WebGL 2, which this browser does not provide (or has turned off).');
+    fail(t('Spline Lab needs WebGL 2, which this browser does not provide (or has turned off).'));
     started.catch(() => {});  // the module is never run, so how its start ends does not matter
     return;
   }
@@ -168,7 +171,10 @@
     try {
       text = await SplineLabUrlState.decode(encoded);
     } catch (e) {
-      args.push('notice=' + e.message.charAt(0).toUpperCase() + e.message.slice(1) + '; showing the default scene.');
+      await i18nReady;  // the reason in the page's language (url-state.js translates it)
+      const reason = e.message.charAt(0).toUpperCase() + e.message.slice(1);
+      // TRANSLATORS: {reason} says what is wrong with the scene in the link, e.g. "The state in the link is too long".
+      args.push('notice=' + format(t('{reason}; showing the default scene.'), { reason }));
       return false;
     }
     const there = pageForScene(text);
@@ -197,7 +203,35 @@
     }, 300);
   }
 
-  Promise.all([stateFromLink(), started]).then(([leaving, mod]) => {
+  // The page's language (web/site/i18n.js) goes to the module before main, so
+  // that its first frame and notices are in it, and again on every switch.
+  // The catalog's text and the font are copied into the module's heap.
+  const i18nReady = SplineLabI18n.ready;
+  function moduleLocale(mod, { text, font }) {
+    const bytes = new TextEncoder().encode(text);
+    const catalog = mod._malloc(bytes.length + 1);
+    const fontBytes = font && font.length ? font : null;
+    const fontAt = fontBytes ? mod._malloc(fontBytes.length) : 0;
+    if (!catalog || (fontBytes && !fontAt)) return 'out of memory';
+    mod.HEAPU8.set(bytes, catalog);
+    mod.HEAPU8[catalog + bytes.length] = 0;
+    if (fontBytes) mod.HEAPU8.set(fontBytes, fontAt);
+    try {
+      return mod.ccall('splinelab_set_locale', 'string', ['number', 'number', 'number'], [catalog, fontAt, fontBytes ? fontBytes.length : 0]);
+    } finally {
+      mod._free(catalog);
+      if (fontAt) mod._free(fontAt);
+    }
+  }
+  function giveLocale(mod, info) {
+    let error;
+    try { error = moduleLocale(mod, info); } catch (e) { error = e.message; }
+    if (!error) return;
+    SplineLabI18n.notice(format(t('The demo could not switch its language ({reason}); it stays in English.'), { reason: error }));
+    if (info.locale !== 'en') SplineLabI18n.set('en');
+  }
+
+  Promise.all([stateFromLink(), started, i18nReady]).then(([leaving, mod]) => {
     if (leaving) return;
     const call = (name, ...a) => mod.ccall(name, 'string', a.map(() => 'string'), a);
     page.module = mod;
@@ -214,7 +248,11 @@
     page.heapBytes = () => mod.ccall('splinelab_heap_bytes', 'number', [], []);
     // Milestones since navigation start, for the budget test's report.
     page.timing = { moduleReadyMs: performance.now() };
+    const locale = SplineLabI18n.current();
+    if (locale.locale !== 'en') giveLocale(mod, locale);
+    SplineLabI18n.onChange((info) => giveLocale(mod, info));
     mod.callMain(args);
+    SplineLabI18n.setNoticeSink((text) => page.showNotice(text));
     page.timing.mainDoneMs = performance.now();
     // Two milestones of the first frame, since navigation start: its commands
     // issued (firstFrameMs), and carried out by the GPU (firstFrameDrawnMs), seen
@@ -243,5 +281,5 @@
     if (globalThis.SplineLabExercises) SplineLabExercises.install(page);
     followEdits();
     if (bridge) bridge.ready(demo);
-  }).catch((err) => fail('The demo could not start: ' + (err && err.message ? err.message : err)));
+  }).catch((err) => fail(format(t('The demo could not start: {reason}'), { reason: err && err.message ? err.message : err })));
 })();

@@ -8,6 +8,31 @@
   'use strict';
   const MAX_FRAGMENT = 400000;   // characters of the encoded value
   const MAX_JSON = 1 << 20;      // bytes of decoded JSON, the module's own limit
+  // The page's translations (i18n.js); without them (the SCORM run-time's
+  // unit test runs this file alone) the English texts.
+  const i18n = () => globalThis.SplineLabI18n;
+  const t = (msgid) => (i18n() ? i18n().t(msgid) : msgid);
+  const format = (text, values = {}) => (i18n() ? i18n().format(text, values)
+    : text.replace(/\{(\w+)\}/g, (all, name) => (name in values ? values[name] : all)));
+  // What is wrong with a link, one whole sentence per kind of content (a
+  // scene, or an exercise), in the page's language.
+  const problem = (what, kind, values) => {
+    const texts = what === 'exercise' ? {
+      damaged: t('the exercise in the link is damaged or cut off'),
+      large: t('the exercise in the link is too large'),
+      long: t('the exercise in the link is too long'),
+      text: t('the exercise in the link is not valid text'),
+      format: t('the link uses an unknown exercise format "{format}"'),
+    } : {
+      damaged: t('the state in the link is damaged or cut off'),
+      large: t('the state in the link is too large'),
+      long: t('the state in the link is too long'),
+      text: t('the state in the link is not valid text'),
+      format: t('the link uses an unknown state format "{format}"'),
+    };
+    return new Error(format(texts[kind], values));
+  };
+  const TOO_LARGE = 'splinelab:too-large';
 
   const toB64url = (bytes) => {
     let bin = '';
@@ -15,12 +40,12 @@
     return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
   };
   const fromB64url = (text, what) => {
-    if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error('the link contains characters that are not base64url');
+    if (!/^[A-Za-z0-9_-]*$/.test(text)) throw new Error(t('the link contains characters that are not base64url'));
     let bin;
     try {
       bin = atob(text.replace(/-/g, '+').replace(/_/g, '/'));
     } catch {  // a length of 4k+1 characters is no base64 (atob throws a DOMException)
-      throw new Error(`the ${what} in the link is damaged or cut off`);
+      throw problem(what, 'damaged');
     }
     const out = new Uint8Array(bin.length);
     for (let i = 0; i < bin.length; ++i) out[i] = bin.charCodeAt(i);
@@ -37,7 +62,9 @@
       total += value.length;
       if (total > limit) {
         reader.cancel();
-        throw new Error(`the ${what} in the link is too large`);
+        const error = problem(what, 'large');
+        error.cause = TOO_LARGE;
+        throw error;
       }
       chunks.push(value);
     }
@@ -65,29 +92,29 @@
   }
 
   async function decode(value, what = 'state') {
-    if (value.length > MAX_FRAGMENT) throw new Error(`the ${what} in the link is too long`);
+    if (value.length > MAX_FRAGMENT) throw problem(what, 'long');
     const dot = value.indexOf('.');
     const kind = dot > 0 ? value.slice(0, dot) : '';
     const body = value.slice(dot + 1);
     let bytes;
     if (kind === '1z') {
       const inflate = stream(globalThis.DecompressionStream);
-      if (!inflate) throw new Error('the link is compressed, and this browser cannot unpack it');
+      if (!inflate) throw new Error(t('the link is compressed, and this browser cannot unpack it'));
       try {
         bytes = await pipe(fromB64url(body, what), inflate, MAX_JSON, what);
       } catch (e) {
-        throw new Error(/too large/.test(e.message) ? e.message : `the ${what} in the link is damaged or cut off`);
+        throw e.cause === TOO_LARGE ? e : problem(what, 'damaged');
       }
     } else if (kind === '1j') {
       bytes = fromB64url(body, what);
-      if (bytes.length > MAX_JSON) throw new Error(`the ${what} in the link is too large`);
+      if (bytes.length > MAX_JSON) throw problem(what, 'large');
     } else {
-      throw new Error(`the link uses an unknown ${what} format "` + kind.slice(0, 8) + '"');
+      throw problem(what, 'format', { format: kind.slice(0, 8) });
     }
     try {
       return new TextDecoder('utf-8', { fatal: true }).decode(bytes);
     } catch {
-      throw new Error(`the ${what} in the link is not valid text`);
+      throw problem(what, 'text');
     }
   }
 

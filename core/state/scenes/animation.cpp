@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "math/number_text.hpp"
 #include "state/curve_scene.hpp"
 
@@ -20,20 +21,23 @@ const std::vector<std::pair<const char*, Timing>> kTimings = {
 }  // namespace
 
 Result<void> check_key_times(const std::vector<double>& t, std::size_t key_count, double duration) {
-    const auto fail = [](ErrorCode code, const std::string& message) { return make_error(code, message, "key_times"); };
+    const auto fail = [](ErrorCode code, const char* text_template, MessageArgs args) {
+        return make_error(code, "key_times", text_template, std::move(args));
+    };
     if (t.size() != key_count)
-        return fail(ErrorCode::invalid, "\"key_times\" has " + std::to_string(t.size()) + " times for " +
-                                            std::to_string(key_count) + " keys: one time per key");
+        return fail(ErrorCode::invalid, N_("\"key_times\" has {count} times for {keys} keys: one time per key"),
+                    {{"count", std::to_string(t.size())}, {"keys", std::to_string(key_count)}});
     for (std::size_t i = 0; i < t.size(); ++i) {
         const std::string where = "\"key_times\"[" + std::to_string(i) + "]";
-        if (!std::isfinite(t[i])) return fail(ErrorCode::not_finite, where + " must be a finite number");
+        if (!std::isfinite(t[i])) return fail(ErrorCode::not_finite, N_("{place} must be a finite number"), {{"place", where}});
         if (t[i] < 0.0 || t[i] > duration)
-            return fail(ErrorCode::out_of_range, where + " is " + number_text(t[i]) + ", outside 0 to the duration " +
-                                                     number_text(duration));
+            return fail(ErrorCode::out_of_range, N_("{place} is {time}, outside 0 to the duration {duration}"),
+                        {{"place", where}, {"time", number_text(t[i])}, {"duration", number_text(duration)}});
         if (i > 0 && !(t[i] - t[i - 1] >= limits::kMinKeyTimeGap))
-            return fail(ErrorCode::out_of_range, where + " is " + number_text(t[i]) + ", not " +
-                                                     number_text(limits::kMinKeyTimeGap) + " s or more after " +
-                                                     number_text(t[i - 1]) + ": the times must increase");
+            return fail(ErrorCode::out_of_range,
+                        N_("{place} is {time}, not {gap} s or more after {previous}: the times must increase"),
+                        {{"place", where}, {"time", number_text(t[i])}, {"gap", number_text(limits::kMinKeyTimeGap)},
+                         {"previous", number_text(t[i - 1])}});
     }
     return {};
 }
@@ -45,8 +49,8 @@ Result<AnimationDoc> read_animation(const Json& fields) {
     auto points = read_points<glm::dvec2>(fields, "points");
     if (!points) return points.failure();
     if (points->size() < 2)
-        return make_error(ErrorCode::too_few_points,
-                          "\"points\" needs at least 2 keys, got " + std::to_string(points->size()), "points");
+        return make_error(ErrorCode::too_few_points, "points", N_("\"points\" needs at least {count} keys, got {got}"),
+                          {{"count", "2"}, {"got", std::to_string(points->size())}});
     auto interpolation = read_choice(fields, "interpolation", Interpolation::CatmullRom, kInterpolations);
     if (!interpolation) return interpolation.failure();
     auto timing = read_choice(fields, "timing", Timing::Uniform, kTimings);
@@ -59,8 +63,8 @@ Result<AnimationDoc> read_animation(const Json& fields) {
     const bool keyed = timing.value() == Timing::KeyTimes;
     if (fields.contains("key_times") != keyed)
         return make_error(ErrorCode::invalid,
-                          keyed ? "\"timing\": \"key-times\" needs \"key_times\", one time per key"
-                                : "\"key_times\" is read only with \"timing\": \"key-times\"",
+                          keyed ? N_("\"timing\": \"key-times\" needs \"key_times\", one time per key")
+                                : N_("\"key_times\" is read only with \"timing\": \"key-times\""),
                           "key_times");
     if (keyed) {
         // Finite numbers first; check_key_times then says which bound a time breaks.

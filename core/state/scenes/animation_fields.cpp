@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "math/number_text.hpp"
 #include "state/curve_scene.hpp"
 
@@ -14,33 +15,32 @@ std::string quoted(const char* field) { return "\"" + std::string(field) + "\"";
 
 // An error inside entry `index` of `field`: the entry's place first.
 Error inside(const char* field, std::size_t index, const Error& e) {
-    return {quoted(field) + "[" + std::to_string(index) + "]: " + e.message, e.code,
-            std::string(field) + "[" + std::to_string(index) + "]"};
+    // TRANSLATORS: {place} is where in the document, such as "keys"[2]; {message} is what is wrong there.
+    return within_error(e, std::string(field) + "[" + std::to_string(index) + "]", N_("{place}: {message}"),
+                        {{"place", quoted(field) + "[" + std::to_string(index) + "]"}});
 }
 
 Result<bool> check_key_time(const char* field, std::size_t index, double time, double previous, double duration) {
     if (!std::isfinite(time) || time < 0.0 || time > duration)
-        return make_error(ErrorCode::out_of_range,
-                          quoted(field) + "[" + std::to_string(index) + "] has time " + number_text(time) +
-                              ", outside 0 to the duration " + number_text(duration),
-                          field);
+        return make_error(ErrorCode::out_of_range, field, N_("{field}[{index}] has time {time}, outside 0 to the duration {duration}"),
+                          {{"field", quoted(field)}, {"index", std::to_string(index)}, {"time", number_text(time)},
+                           {"duration", number_text(duration)}});
     if (index > 0 && !(time - previous >= limits::kMinParameterGap))
-        return make_error(ErrorCode::bad_knots,
-                          quoted(field) + " times must increase: entry " + std::to_string(index) + " is at " +
-                              number_text(time) + ", not after " + number_text(previous),
-                          field);
+        return make_error(ErrorCode::bad_knots, field, N_("{field} times must increase: entry {index} is at {time}, not after {previous}"),
+                          {{"field", quoted(field)}, {"index", std::to_string(index)}, {"time", number_text(time)},
+                           {"previous", number_text(previous)}});
     return true;
 }
 
 Result<bool> check_key_count(const Json& doc, const char* field) {
     const Json& arr = doc[field];
-    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, quoted(field) + " must be an array", field);
-    if (arr.empty()) return make_error(ErrorCode::too_few_points, quoted(field) + " needs at least one key", field);
+    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, field, N_("{field} must be an array"), {{"field", quoted(field)}});
+    if (arr.empty())
+        return make_error(ErrorCode::too_few_points, field, N_("{field} needs at least one key"), {{"field", quoted(field)}});
     if (arr.size() > limits::kMaxAnimationKeys)
-        return make_error(ErrorCode::out_of_range,
-                          quoted(field) + " has " + std::to_string(arr.size()) + " keys, more than the limit of " +
-                              std::to_string(limits::kMaxAnimationKeys),
-                          field);
+        return make_error(ErrorCode::out_of_range, field, N_("{field} has {count} keys, more than the limit of {limit}"),
+                          {{"field", quoted(field)}, {"count", std::to_string(arr.size())},
+                           {"limit", std::to_string(limits::kMaxAnimationKeys)}});
     return true;
 }
 
@@ -50,9 +50,10 @@ Result<glm::dvec2> read_point(const Json& doc, const char* field, glm::dvec2 fal
     if (!doc.contains(field)) return fallback;
     const Json wrapped = {{"p", Json::array({doc[field]})}};
     auto p = read_points<glm::dvec2>(wrapped, "p");
-    if (!p) return make_error(p.code(), quoted(field) + " must be a point [x, y] of finite numbers within " +
-                                            number_text(limits::kMaxCoordinate) + ", got " + describe(doc[field]),
-                              field);
+    if (!p)
+        return make_error(p.code(), field, N_("{field} must be a point [x, y] of finite numbers within {limit}, got {value}"),
+                          {{"field", quoted(field)}, {"limit", number_text(limits::kMaxCoordinate)},
+                           {"value", describe(doc[field])}});
     return p->front();
 }
 
@@ -88,10 +89,9 @@ Result<std::vector<KeyedPose>> read_keyed_poses(const Json& doc, const char* fie
         auto values = read_numbers(entry, "angles", lo, hi, width);
         if (!values) return inside(field, i, values.failure());
         if (values->size() != width)
-            return make_error(ErrorCode::invalid,
-                              quoted(field) + "[" + std::to_string(i) + "] needs " + std::to_string(width) +
-                                  " angles, got " + std::to_string(values->size()),
-                              field);
+            return make_error(ErrorCode::invalid, field, N_("{field}[{index}] needs {count} angles, got {got}"),
+                              {{"field", quoted(field)}, {"index", std::to_string(i)}, {"count", std::to_string(width)},
+                               {"got", std::to_string(values->size())}});
         poses.push_back({time.value(), values.value()});
     }
     return poses;
@@ -105,22 +105,22 @@ Json write_keyed_poses(const std::vector<KeyedPose>& poses) {
 
 Result<std::vector<CurveKey>> read_curve_keys(const Json& doc, const char* field, double lo, double hi,
                                               double duration) {
-    if (!doc.contains(field)) return make_error(ErrorCode::invalid, "missing field " + quoted(field), field);
+    if (!doc.contains(field))
+        return make_error(ErrorCode::invalid, field, N_("missing field {field}"), {{"field", quoted(field)}});
     if (auto ok = check_key_count(doc, field); !ok) return ok.failure();
     std::vector<CurveKey> keys;
     const Json& arr = doc[field];
     for (std::size_t i = 0; i < arr.size(); ++i) {
         const Json& k = arr[i];
         if (!k.is_array() || k.size() != 2 || !k[0].is_number() || !k[1].is_number())
-            return make_error(ErrorCode::wrong_type,
-                              quoted(field) + "[" + std::to_string(i) + "] must be a pair [time, value]", field);
+            return make_error(ErrorCode::wrong_type, field, N_("{field}[{index}] must be a pair [time, value]"),
+                              {{"field", quoted(field)}, {"index", std::to_string(i)}});
         const double t = k[0].get<double>(), v = k[1].get<double>();
         if (auto ok = check_key_time(field, i, t, i ? keys.back().time : 0.0, duration); !ok) return ok.failure();
         if (!std::isfinite(v) || v < lo || v > hi)
-            return make_error(ErrorCode::out_of_range,
-                              quoted(field) + "[" + std::to_string(i) + "] has value " + describe(k[1]) +
-                                  ", outside " + number_text(lo) + " to " + number_text(hi),
-                              field);
+            return make_error(ErrorCode::out_of_range, field, N_("{field}[{index}] has value {value}, outside {low} to {high}"),
+                              {{"field", quoted(field)}, {"index", std::to_string(i)}, {"value", describe(k[1])},
+                               {"low", number_text(lo)}, {"high", number_text(hi)}});
         keys.push_back({t, v});
     }
     return keys;

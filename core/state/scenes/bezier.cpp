@@ -1,5 +1,6 @@
 #include "bezier.hpp"
 
+#include "i18n/translate.hpp"
 #include "math/bezier.hpp"
 
 namespace splinelab::state {
@@ -22,7 +23,7 @@ Result<BezierScene<P>> parse_bezier(const Json& d, std::size_t max_points) {
     s.closed = closed;
     if (d.contains("joints")) {
         const Json& j = d["joints"];
-        if (!j.is_array()) return make_error("\"joints\" must be an array of \"corner\", \"aligned\" or \"smooth\"");
+        if (!j.is_array()) return make_error(ErrorCode::invalid, N_("\"joints\" must be an array of \"corner\", \"aligned\" or \"smooth\""));
         for (std::size_t i = 0; i < j.size(); ++i) {
             const Json wrapped = {{"joints[" + std::to_string(i) + "]", j[i]}};
             SPLINELAB_TRY(joint, read_choice(wrapped, ("joints[" + std::to_string(i) + "]").c_str(),
@@ -51,13 +52,14 @@ Result<BezierSpline<P>> make_bezier_spline(const BezierScene<P>& s) {
     // Points run a0, out0, in1, a1, out1, ..., so anchor k sits at 3k.
     const std::size_t n = s.points.size();
     if (s.closed ? (n < 6 || n % 3 != 0) : (n < 4 || n % 3 != 1))
-        return make_error(std::string("a ") + (s.closed ? "closed" : "open") +
-                          " Bezier spline needs " + (s.closed ? "3k points (k >= 2)" : "3k+1 points (k >= 1)") +
-                          ": anchors with two handles between them; got " + std::to_string(n));
+        return make_error(ErrorCode::invalid, {},
+                          s.closed ? N_("a closed Bezier spline needs 3k points (k >= 2): anchors with two handles between them; got {got}")
+                                   : N_("a open Bezier spline needs 3k+1 points (k >= 1): anchors with two handles between them; got {got}"),
+                          {{"got", std::to_string(n)}});
     const std::size_t anchors = s.closed ? n / 3 : n / 3 + 1;
     if (!s.joints.empty() && s.joints.size() != anchors)
-        return make_error("\"joints\" must have one entry per anchor (" + std::to_string(anchors) + "), got " +
-                          std::to_string(s.joints.size()));
+        return make_error(ErrorCode::invalid, {}, N_("\"joints\" must have one entry per anchor ({anchors}), got {got}"),
+                          {{"anchors", std::to_string(anchors)}, {"got", std::to_string(s.joints.size())}});
     std::vector<Anchor<P>> list;
     for (std::size_t k = 0; k < anchors; ++k) {
         const P a = s.points[3 * k];

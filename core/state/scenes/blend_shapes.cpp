@@ -1,21 +1,23 @@
 #include "blend_shapes.hpp"
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 namespace {
 
 Error inside(const std::string& where, const std::string& field, const Error& e) {
-    return {where + ": " + e.message, e.code, field};
+    // TRANSLATORS: {place} is where in the document, such as "targets"[2]; {message} is what is wrong there.
+    return within_error(e, field, N_("{place}: {message}"), {{"place", where}});
 }
 
 Result<std::vector<ShapeStroke>> read_strokes(const Json& fields, std::size_t points) {
     if (!fields.contains("strokes")) return std::vector<ShapeStroke>{{0, points, false}};
     const Json& arr = fields["strokes"];
-    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, "\"strokes\" must be an array", "strokes");
+    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, N_("\"strokes\" must be an array"), "strokes");
     if (arr.size() > limits::kMaxShapeStrokes)
-        return make_error(ErrorCode::out_of_range,
-                          "\"strokes\" has " + std::to_string(arr.size()) + " entries, more than the limit of " +
-                              std::to_string(limits::kMaxShapeStrokes),
-                          "strokes");
+        return make_error(ErrorCode::out_of_range, "strokes", N_("{field} has {count} entries, more than the limit of {limit}"),
+                          {{"field", "\"strokes\""}, {"count", std::to_string(arr.size())},
+                           {"limit", std::to_string(limits::kMaxShapeStrokes)}});
     std::vector<ShapeStroke> strokes;
     const int most = static_cast<int>(points);
     for (std::size_t i = 0; i < arr.size(); ++i) {
@@ -40,16 +42,15 @@ Result<BlendTarget> read_target(const Json& t, std::size_t index, std::size_t po
     BlendTarget target;
     if (t.contains("name")) {
         if (!t["name"].is_string() || t["name"].get<std::string>().size() > 40)
-            return make_error(ErrorCode::wrong_type, where + ": \"name\" must be a string of at most 40 bytes", field);
+            return make_error(ErrorCode::wrong_type, field, N_("{place}: \"name\" must be a string of at most 40 bytes"),
+                              {{"place", where}});
         target.name = t["name"].get<std::string>();
     }
     auto pts = read_points<glm::dvec2>(t, "points", limits::kMaxCoordinate, limits::kMaxShapePoints);
     if (!pts) return inside(where, field, pts.failure());
     if (pts->size() != points)
-        return make_error(ErrorCode::invalid,
-                          where + ": \"points\" needs one point per neutral point (" + std::to_string(points) +
-                              "), got " + std::to_string(pts->size()),
-                          field);
+        return make_error(ErrorCode::invalid, field, N_("{place}: \"points\" needs one point per neutral point ({count}), got {got}"),
+                          {{"place", where}, {"count", std::to_string(points)}, {"got", std::to_string(pts->size())}});
     auto keys = read_curve_keys(t, "keys", limits::kMinBlendWeight, limits::kMaxBlendWeight, duration);
     if (!keys) return inside(where, field, keys.failure());
     target.points = pts.value();
@@ -71,17 +72,16 @@ Result<BlendShapesDoc> read_blend_shapes(const Json& fields) {
     doc.time = clock->time;
     auto neutral = read_points<glm::dvec2>(fields, "neutral", limits::kMaxCoordinate, limits::kMaxShapePoints);
     if (!neutral) return neutral.failure();
-    if (neutral->empty()) return make_error(ErrorCode::too_few_points, "\"neutral\" needs at least one point", "neutral");
+    if (neutral->empty()) return make_error(ErrorCode::too_few_points, N_("\"neutral\" needs at least one point"), "neutral");
     doc.scene.neutral = neutral.value();
     auto strokes = read_strokes(fields, neutral->size());
     if (!strokes) return strokes.failure();
     doc.scene.strokes = strokes.value();
-    if (!fields.contains("targets")) return make_error(ErrorCode::invalid, "missing field \"targets\"", "targets");
+    if (!fields.contains("targets")) return make_error(ErrorCode::invalid, "targets", N_("missing field {field}"), {{"field", "\"targets\""}});
     const Json& arr = fields["targets"];
     if (!arr.is_array() || arr.empty() || arr.size() > limits::kMaxBlendTargets)
-        return make_error(ErrorCode::out_of_range,
-                          "\"targets\" must be an array of 1 to " + std::to_string(limits::kMaxBlendTargets) + " targets",
-                          "targets");
+        return make_error(ErrorCode::out_of_range, "targets", N_("\"targets\" must be an array of 1 to {high} targets"),
+                          {{"high", std::to_string(limits::kMaxBlendTargets)}});
     for (std::size_t i = 0; i < arr.size(); ++i) {
         auto target = read_target(arr[i], i, neutral->size(), doc.duration);
         if (!target) return target.failure();

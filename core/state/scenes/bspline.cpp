@@ -1,5 +1,6 @@
 #include "bspline.hpp"
 
+#include "i18n/translate.hpp"
 #include "math/nurbs.hpp"
 #include "state/scenes/knot_edits.hpp"
 
@@ -37,8 +38,8 @@ Result<BSplineScene<P>> parse_bspline(const Json& d, bool rational, std::size_t 
             s.weights.assign(s.points.size(), 1.0);
         }
         if (s.weights.size() != s.points.size())
-            return make_error("\"weights\" must have one entry per point (" + std::to_string(s.points.size()) +
-                              "), got " + std::to_string(s.weights.size()));
+            return make_error(ErrorCode::invalid, {}, N_("\"weights\" must have one entry per point ({points}), got {got}"),
+                              {{"points", std::to_string(s.points.size())}, {"got", std::to_string(s.weights.size())}});
     }
     return s;
 }
@@ -67,12 +68,12 @@ template <class P>
 Result<PiecewiseCurve<P>> build_piecewise(const BSplineScene<P>& s) {
     if (s.rational) {
         if constexpr (P::length() == 2) {
-            if (s.closed) return make_error("closed NURBS curves are not supported; use open-uniform or custom knots");
+            if (s.closed) return make_error(ErrorCode::invalid, N_("closed NURBS curves are not supported; use open-uniform or custom knots"));
             SPLINELAB_TRY(kv, scene_knots(s));
             SPLINELAB_TRY(curve, NurbsCurve<P>::create(s.points, s.weights, kv));
             return piecewise_from(curve);
         } else {
-            return make_error("NURBS scenes are 2D");
+            return make_error(ErrorCode::invalid, N_("NURBS scenes are 2D"));
         }
     }
     SPLINELAB_TRY(curve, make_bspline(s));

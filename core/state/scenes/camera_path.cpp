@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state {
@@ -51,26 +52,25 @@ Result<CameraPathDoc> read_camera_path(const Json& fields) {
     auto points = read_points<glm::dvec3>(fields, "points", limits::kMaxCoordinate, limits::kMaxCameraKeys);
     if (!points) return points.failure();
     if (points->size() < 2)
-        return make_error(ErrorCode::too_few_points,
-                          "\"points\" needs at least 2 keys, got " + std::to_string(points->size()), "points");
+        return make_error(ErrorCode::too_few_points, "points", N_("\"points\" needs at least {count} keys, got {got}"),
+                          {{"count", "2"}, {"got", std::to_string(points->size())}});
     CameraPathDoc doc;
     doc.scene.points = points.value();
     if (fields.contains("orientations")) {
         auto looks = read_points<glm::dvec3>(fields, "orientations", limits::kMaxAngleDegrees, limits::kMaxCameraKeys);
         if (!looks) return looks.failure();
         if (looks->size() != points->size())
-            return make_error(ErrorCode::invalid,
-                              "\"orientations\" must have one [yaw, pitch, roll] per point (" +
-                                  std::to_string(points->size()) + "), got " + std::to_string(looks->size()),
-                              "orientations");
+            return make_error(ErrorCode::invalid, "orientations",
+                              N_("\"orientations\" must have one [yaw, pitch, roll] per point ({points}), got {got}"),
+                              {{"points", std::to_string(points->size())}, {"got", std::to_string(looks->size())}});
         doc.scene.orientations = looks.value();
     } else {
         doc.scene.orientations.assign(points->size(), glm::dvec3(0.0));
     }
     auto mode = read_choice(fields, "orientation", OrientationMode::RotationMinimizing, kModes);
-    if (!mode) return make_error(ErrorCode::invalid, mode.error(), "orientation");
+    if (!mode) return recoded_error(mode.failure(), ErrorCode::invalid, "orientation");
     auto timing = read_choice(fields, "timing", FlightTiming::ArcLength, kTimings);
-    if (!timing) return make_error(ErrorCode::invalid, timing.error(), "timing");
+    if (!timing) return recoded_error(timing.failure(), ErrorCode::invalid, "timing");
     auto t = read_number(fields, "t", 0.0, 0.0, 1.0);
     if (!t) return t.failure();
     doc.scene.orientation = mode.value();

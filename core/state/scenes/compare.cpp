@@ -3,6 +3,7 @@
 #include <string>
 
 #include "compare_measure.hpp"
+#include "i18n/translate.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state::compare {
@@ -21,7 +22,7 @@ Result<std::vector<bool>> read_families(const state::Json& fields) {
     if (!fields.contains("families")) return default_families();
     const state::Json& list = fields["families"];
     if (!list.is_array())
-        return make_error(ErrorCode::wrong_type, "\"families\" must be an array of family names", "families");
+        return make_error(ErrorCode::wrong_type, N_("\"families\" must be an array of family names"), "families");
     std::string choices;
     for (const auto& f : all_families()) choices += (choices.empty() ? "\"" : ", \"") + std::string(f.id) + "\"";
     std::vector<bool> enabled(all_families().size(), false);
@@ -29,11 +30,11 @@ Result<std::vector<bool>> read_families(const state::Json& fields) {
         const std::string where = "\"families\"[" + std::to_string(i) + "]";
         const auto family = list[i].is_string() ? family_from_id(list[i].get<std::string>()) : std::nullopt;
         if (!family)
-            return make_error(ErrorCode::invalid, where + " must be one of " + choices + ", got " + list[i].dump(),
-                              "families");
+            return make_error(ErrorCode::invalid, "families", N_("{place} must be one of {choices}, got {value}"),
+                              {{"place", where}, {"choices", choices}, {"value", list[i].dump()}});
         const std::size_t at = family_index(*family);
         if (enabled[at])
-            return make_error(ErrorCode::invalid, "\"families\" lists " + list[i].dump() + " twice", "families");
+            return make_error(ErrorCode::invalid, "families", N_("\"families\" lists {value} twice"), {{"value", list[i].dump()}});
         enabled[at] = true;
     }
     return enabled;
@@ -54,7 +55,7 @@ Result<CompareScene> read_scene(const state::Json& fields) {
     if (auto t = read_number(fields, "t", 0.0, -limits::kMaxParameter, limits::kMaxParameter); !t) return t.failure();
     auto points = state::read_points<glm::dvec2>(fields, "points");
     if (!points) return points.failure();
-    if (points->empty()) return make_error(ErrorCode::too_few_points, "\"points\" must hold at least 1 point", "points");
+    if (points->empty()) return make_error(ErrorCode::too_few_points, N_("\"points\" must hold at least 1 point"), "points");
     auto enabled = read_families(fields);
     if (!enabled) return enabled.failure();
     return CompareScene{std::move(points).value(), std::move(enabled).value()};

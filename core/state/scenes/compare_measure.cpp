@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "i18n/translate.hpp"
 #include "math/bounds.hpp"
 #include "math/closest_point.hpp"
 #include "state/curve_scene.hpp"
@@ -69,13 +70,13 @@ int geometric_level(const ContinuityReport& r) { return (r.g2 && r.g1) ? 2 : r.g
 const std::vector<FamilyInfo>& all_families() {
     static const std::vector<FamilyInfo> list = {
         // Colours: the two Catmull-Rom variants share a hue family; none is
-        // the control points' colour.
-        {Family::lagrange, "lagrange", "Lagrange (equispaced)", "Lagrange", 3, 6},
-        {Family::catmull_rom, "catmull-rom", "Catmull-Rom, uniform", "CR uniform", 1, 1},
-        {Family::centripetal, "centripetal", "Catmull-Rom, centripetal", "CR centrip.", 5, 4},
-        {Family::natural, "natural", "Natural cubic", "Natural", 2, 2},
-        {Family::bspline, "bspline", "Cubic B-spline (open-uniform)", "B-spline", 0, 5},
-        {Family::bezier, "bezier", "Bezier (one curve)", "Bezier", 6, 7},
+        // the control points' colour. The names are translated where shown.
+        {Family::lagrange, "lagrange", N_("Lagrange (equispaced)"), N_("Lagrange"), 3, 6},
+        {Family::catmull_rom, "catmull-rom", N_("Catmull-Rom, uniform"), N_("CR uniform"), 1, 1},
+        {Family::centripetal, "centripetal", N_("Catmull-Rom, centripetal"), N_("CR centrip."), 5, 4},
+        {Family::natural, "natural", N_("Natural cubic"), N_("Natural"), 2, 2},
+        {Family::bspline, "bspline", N_("Cubic B-spline (open-uniform)"), N_("B-spline"), 0, 5},
+        {Family::bezier, "bezier", N_("Bezier (one curve)"), N_("Bezier"), 6, 7},
     };
     return list;
 }
@@ -93,12 +94,16 @@ std::optional<Family> family_from_id(const std::string& id) {
 }
 
 Result<PiecewiseCurve<P>> build_family(Family family, const std::vector<P>& points) {
-    if (points.size() < 2) return make_error("need at least 2 points, got " + std::to_string(points.size()));
+    if (points.size() < 2)
+        return make_error(ErrorCode::invalid, {}, N_("need at least {count} points, got {got}"),
+                          {{"count", "2"}, {"got", std::to_string(points.size())}});
     if (family == Family::lagrange && points.size() > limits::kMaxCompareLagrangePoints)
-        return make_error("Lagrange is shown up to " + std::to_string(limits::kMaxCompareLagrangePoints) +
-                          " points (degree " + std::to_string(limits::kMaxCompareLagrangePoints - 1) + ")");
+        return make_error(ErrorCode::invalid, {}, N_("Lagrange is shown up to {count} points (degree {degree})"),
+                          {{"count", std::to_string(limits::kMaxCompareLagrangePoints)},
+                           {"degree", std::to_string(limits::kMaxCompareLagrangePoints - 1)}});
     if (family == Family::bezier && points.size() > limits::kMaxCompareBezierPoints)
-        return make_error("one Bezier curve is shown up to " + std::to_string(limits::kMaxCompareBezierPoints) + " points");
+        return make_error(ErrorCode::invalid, {}, N_("one Bezier curve is shown up to {count} points"),
+                          {{"count", std::to_string(limits::kMaxCompareBezierPoints)}});
     return state::build_curve<P>(scene_for(family, points));
 }
 
@@ -163,13 +168,14 @@ double picture_scale(const std::vector<P>& points) {
 }
 
 Result<PieceChanges> measure_locality(Family family, const std::vector<P>& points, std::size_t index, P offset) {
-    if (index >= points.size()) return make_error("no point " + std::to_string(index) + " to move");
+    if (index >= points.size())
+        return make_error(ErrorCode::invalid, {}, N_("no point {index} to move"), {{"index", std::to_string(index)}});
     auto before = build_family(family, points);
-    if (!before) return make_error(before.error());
+    if (!before) return recoded_error(before.failure(), ErrorCode::invalid);
     std::vector<P> moved = points;
     moved[index] += offset;
     auto after = build_family(family, moved);
-    if (!after) return make_error(after.error());
+    if (!after) return recoded_error(after.failure(), ErrorCode::invalid);
     // Far below the offset, well above rounding: a natural spline's influence
     // decays by about 0.27 per segment, so it still shows 20 segments away.
     const double tolerance = 1e-13 * picture_scale(points);
@@ -182,6 +188,7 @@ FamilyMeasure measure_family(Family family, const std::vector<P>& points, std::s
     auto curve = build_family(family, points);
     if (!curve) {
         m.error = curve.error();
+        m.failure = curve.failure();
         return m;
     }
     const double scale = picture_scale(points);
@@ -194,7 +201,10 @@ FamilyMeasure measure_family(Family family, const std::vector<P>& points, std::s
     const double step = 0.05 * scale / std::sqrt(2.0);
     auto local = measure_locality(family, points, std::min(moved_index, points.size() - 1), P(step, step));
     if (local) m.locality = std::move(local).value();
-    else m.error = local.error();
+    else {
+        m.error = local.error();
+        m.failure = local.failure();
+    }
     return m;
 }
 

@@ -87,6 +87,7 @@ Result<PieceChanges> measure_locality(Family family, const std::vector<glm::dvec
 struct FamilyMeasure {
     Family family = Family::lagrange;
     std::string error;                  // the curve could not be built (then nothing else is set)
+    Error failure = {};                 // the same as an Error, for i18n::error_text where it is shown
     bool interpolation_measured = false;  // false above limits::kMaxMeasuredPoints
     double interpolation_error = 0.0;
     bool interpolates = false;          // error <= 1e-9 * picture scale

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state {
@@ -21,10 +22,9 @@ Result<ForwardDifferencingScene> read_forward_differencing(const Json& fields) {
     auto points = read_points<glm::dvec2>(fields, "points");
     if (!points) return points.failure();
     if (points->size() != 4)
-        return make_error(ErrorCode::out_of_range,
-                          "\"points\" must hold exactly 4 control points (one cubic segment), got " +
-                              std::to_string(points->size()),
-                          "points");
+        return make_error(ErrorCode::out_of_range, "points",
+                          N_("\"points\" must hold exactly 4 control points (one cubic segment), got {got}"),
+                          {{"got", std::to_string(points->size())}});
     auto steps = read_int(fields, "steps", 10, 1, limits::kMaxForwardSteps);
     if (!steps) return steps.failure();
     auto precision = read_choice(fields, "precision", Precision::Double, kPrecisions);

@@ -1,5 +1,7 @@
 #include "hermite.hpp"
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 
 template <class P>
@@ -9,8 +11,8 @@ Result<HermiteScene<P>> parse_hermite(const Json& d, std::size_t max_points) {
     SPLINELAB_TRY(tangents, read_points<P>(d, "tangents", limits::kMaxTangent, max_points));
     SPLINELAB_TRY(params, optional_parameters(d, "params", following_count(max_points)));
     if (tangents.size() != points.size())
-        return make_error("\"tangents\" must have one entry per point (" + std::to_string(points.size()) + "), got " +
-                          std::to_string(tangents.size()));
+        return make_error(ErrorCode::invalid, {}, N_("\"tangents\" must have one entry per point ({points}), got {got}"),
+                          {{"points", std::to_string(points.size())}, {"got", std::to_string(tangents.size())}});
     s.points = std::move(points);
     s.tangents = std::move(tangents);
     s.params = std::move(params);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 namespace {
 
@@ -14,19 +16,18 @@ const std::vector<std::pair<const char*, IkAnimation>> kAnimations = {
     {"off", IkAnimation::off}, {"keyed-angles", IkAnimation::keyed_angles}, {"goal-path", IkAnimation::goal_path}};
 
 Result<std::vector<IkLinkField>> read_links(const Json& fields) {
-    if (!fields.contains("links")) return make_error(ErrorCode::invalid, "missing field \"links\"", "links");
+    if (!fields.contains("links")) return make_error(ErrorCode::invalid, "links", N_("missing field {field}"), {{"field", "\"links\""}});
     const Json& arr = fields["links"];
-    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, "\"links\" must be an array of links", "links");
+    if (!arr.is_array()) return make_error(ErrorCode::wrong_type, N_("\"links\" must be an array of links"), "links");
     if (arr.size() < limits::kMinChainLinks || arr.size() > limits::kMaxChainLinks)
-        return make_error(ErrorCode::out_of_range,
-                          "\"links\" must have " + std::to_string(limits::kMinChainLinks) + " to " +
-                              std::to_string(limits::kMaxChainLinks) + " links, got " + std::to_string(arr.size()),
-                          "links");
+        return make_error(ErrorCode::out_of_range, "links", N_("\"links\" must have {low} to {high} links, got {got}"),
+                          {{"low", std::to_string(limits::kMinChainLinks)}, {"high", std::to_string(limits::kMaxChainLinks)},
+                           {"got", std::to_string(arr.size())}});
     std::vector<IkLinkField> links;
     for (std::size_t i = 0; i < arr.size(); ++i) {
         const std::string where = "\"links\"[" + std::to_string(i) + "]";
         const auto fail = [&](const Error& e) {
-            return Error{where + ": " + e.message, e.code, "links[" + std::to_string(i) + "]"};
+            return within_error(e, "links[" + std::to_string(i) + "]", N_("{place}: {message}"), {{"place", where}});
         };
         const Json& l = arr[i];
         if (auto ok = check_known_fields(l, {"length", "min", "max"}); !ok) return fail(ok.failure());
@@ -37,7 +38,7 @@ Result<std::vector<IkLinkField>> read_links(const Json& fields) {
         auto hi = read_number(l, "max", 180.0, -limits::kMaxJointAngle, limits::kMaxJointAngle);
         if (!hi) return fail(hi.failure());
         if (lo.value() > hi.value())
-            return make_error(ErrorCode::out_of_range, where + ": \"min\" is above \"max\"", "links");
+            return make_error(ErrorCode::out_of_range, "links", N_("{place}: \"min\" is above \"max\""), {{"place", where}});
         links.push_back({length.value(), lo.value(), hi.value()});
     }
     return links;
@@ -69,16 +70,13 @@ Result<InverseKinematicsDoc> read_inverse_kinematics(const Json& fields) {
         auto angles = read_numbers(fields, "angles", -limits::kMaxJointAngle, limits::kMaxJointAngle, s.links.size());
         if (!angles) return angles.failure();
         if (angles->size() != s.links.size())
-            return make_error(ErrorCode::invalid,
-                              "\"angles\" needs one angle per link (" + std::to_string(s.links.size()) + "), got " +
-                                  std::to_string(angles->size()),
-                              "angles");
+            return make_error(ErrorCode::invalid, "angles", N_("\"angles\" needs one angle per link ({links}), got {got}"),
+                              {{"links", std::to_string(s.links.size())}, {"got", std::to_string(angles->size())}});
         for (std::size_t i = 0; i < s.links.size(); ++i)
             if ((*angles)[i] < s.links[i].min_degrees || (*angles)[i] > s.links[i].max_degrees)
-                return make_error(ErrorCode::out_of_range,
-                                  "\"angles\"[" + std::to_string(i) + "] is outside the limits of \"links\"[" +
-                                      std::to_string(i) + "]",
-                                  "angles");
+                return make_error(ErrorCode::out_of_range, "angles",
+                                  N_("\"angles\"[{index}] is outside the limits of \"links\"[{index}]"),
+                                  {{"index", std::to_string(i)}});
         s.angles = angles.value();
     }
     auto goal = read_point(fields, "goal", end_effector(make_chain(s), to_radians(s.angles)));
@@ -113,9 +111,9 @@ Result<InverseKinematicsDoc> read_inverse_kinematics(const Json& fields) {
         s.path = path.value();
     }
     if (s.animation == IkAnimation::keyed_angles && s.poses.empty())
-        return make_error(ErrorCode::too_few_points, "\"animation\": \"keyed-angles\" needs \"poses\"", "poses");
+        return make_error(ErrorCode::too_few_points, N_("\"animation\": \"keyed-angles\" needs \"poses\""), "poses");
     if (s.animation == IkAnimation::goal_path && s.path.size() < 2)
-        return make_error(ErrorCode::too_few_points, "\"animation\": \"goal-path\" needs a \"path\" of 2 points or more",
+        return make_error(ErrorCode::too_few_points, N_("\"animation\": \"goal-path\" needs a \"path\" of 2 points or more"),
                           "path");
     return doc;
 }

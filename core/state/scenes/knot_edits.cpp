@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iterator>
 
+#include "i18n/translate.hpp"
 #include "math/bspline_refine.hpp"
 #include "state/limits.hpp"
 
@@ -12,7 +13,7 @@ template <class P>
 Result<KnotVector> scene_knots(const BSplineScene<P>& s) {
     const std::size_t n = s.points.size();
     if (s.closed) {
-        if (n < 3) return make_error("a closed curve needs at least 3 control points");
+        if (n < 3) return make_error(ErrorCode::invalid, N_("a closed curve needs at least 3 control points"));
         return KnotVector::uniform(s.degree, n + static_cast<std::size_t>(s.degree));
     }
     switch (s.knot_mode) {
@@ -24,8 +25,8 @@ Result<KnotVector> scene_knots(const BSplineScene<P>& s) {
 }
 
 Result<BSplineScene<glm::dvec2>> insert_scene_knot(const BSplineScene<glm::dvec2>& s, double u) {
-    if (s.closed) return make_error("a closed curve keeps its uniform knots; open it first");
-    if (s.points.size() >= limits::kMaxPoints) return make_error("the scene has the most points a state may hold");
+    if (s.closed) return make_error(ErrorCode::invalid, N_("a closed curve keeps its uniform knots; open it first"));
+    if (s.points.size() >= limits::kMaxPoints) return make_error(ErrorCode::invalid, N_("the scene has the most points a state may hold"));
     SPLINELAB_TRY(kv, scene_knots(s));
     BSplineScene<glm::dvec2> out = s;
     out.knot_mode = KnotMode::Custom;

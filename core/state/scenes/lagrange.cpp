@@ -1,5 +1,7 @@
 #include "lagrange.hpp"
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 namespace {
 
@@ -32,8 +34,8 @@ template <class P>
 Result<LagrangeCurve<P>> make_lagrange(const LagrangeScene<P>& s) {
     if (!s.params.empty()) {
         if (s.params.size() != s.points.size())
-            return make_error("\"params\" must have one entry per point (" + std::to_string(s.points.size()) +
-                              "), got " + std::to_string(s.params.size()));
+            return make_error(ErrorCode::invalid, {}, N_("\"params\" must have one entry per point ({points}), got {got}"),
+                              {{"points", std::to_string(s.points.size())}, {"got", std::to_string(s.params.size())}});
         return LagrangeCurve<P>::from_points(s.points, s.params);
     }
     return LagrangeCurve<P>::from_points(s.points, s.nodes);
@@ -64,14 +66,13 @@ Result<bool> read_runge(const Json& fields, LagrangeScene<glm::dvec2>& scene) {
     SPLINELAB_TRY(runge, read_bool(fields, "runge", false));
     if (!runge) return false;
     if (!scene.params.empty())
-        return make_error(ErrorCode::invalid, "\"runge\": true samples f at the \"nodes\", so \"params\" must be absent",
+        return make_error(ErrorCode::invalid, N_("\"runge\": true samples f at the \"nodes\", so \"params\" must be absent"),
                           "runge");
     const std::size_t n = scene.points.size();
     if (n < 2 || n > limits::kMaxRungeSamples)
-        return make_error(ErrorCode::out_of_range,
-                          "\"runge\": true needs 2 to " + std::to_string(limits::kMaxRungeSamples) +
-                              " \"points\" (the number of samples), got " + std::to_string(n),
-                          "runge");
+        return make_error(ErrorCode::out_of_range, "runge",
+                          N_("\"runge\": true needs 2 to {high} \"points\" (the number of samples), got {got}"),
+                          {{"high", std::to_string(limits::kMaxRungeSamples)}, {"got", std::to_string(n)}});
     scene.points = runge_samples(n, scene.nodes);
     return true;
 }

@@ -1,5 +1,7 @@
 #include "natural_cubic.hpp"
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 namespace {
 
@@ -25,20 +27,20 @@ Result<NaturalCubicScene<P>> parse_natural_cubic(const Json& d, EndCondition def
     s.params = std::move(params);
     if (d.contains("end_tangents")) {
         SPLINELAB_TRY(t, read_points<P>(d, "end_tangents", limits::kMaxTangent));
-        if (t.size() != 2) return make_error("\"end_tangents\" must hold two vectors: [start, end]");
+        if (t.size() != 2) return make_error(ErrorCode::invalid, N_("\"end_tangents\" must hold two vectors: [start, end]"));
         s.ends.start_tangent = t[0];
         s.ends.end_tangent = t[1];
     } else if (boundary == EndCondition::Clamped) {
-        return make_error("\"boundary\": \"clamped\" needs \"end_tangents\": [[start], [end]]");
+        return make_error(ErrorCode::invalid, N_("\"boundary\": \"clamped\" needs \"end_tangents\": [[start], [end]]"));
     }
     // One parameter per point, and one more for the seam of a closed curve.
     const bool closed = boundary == EndCondition::Closed;
     const std::size_t want = s.points.size() + (closed ? 1 : 0);
     if (!s.params.empty() && s.params.size() != want)
-        return make_error(ErrorCode::out_of_range,
-                          "\"params\" must have " + std::to_string(want) + " entries (one per point" +
-                              (closed ? " plus the closing seam" : "") + "), got " + std::to_string(s.params.size()),
-                          "params");
+        return make_error(ErrorCode::out_of_range, "params",
+                          closed ? N_("\"params\" must have {count} entries (one per point plus the closing seam), got {got}")
+                                 : N_("\"params\" must have {count} entries (one per point), got {got}"),
+                          {{"count", std::to_string(want)}, {"got", std::to_string(s.params.size())}});
     return s;
 }
 

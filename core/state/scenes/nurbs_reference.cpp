@@ -4,19 +4,21 @@
 #include <cmath>
 #include <string>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 namespace {
 
 Json pair_json(glm::dvec2 p) { return Json::array({p.x, p.y}); }
 Result<glm::dvec2> read_pair(const Json& obj, const char* field) {
     const std::string where = std::string("\"reference\".\"") + field + "\"";
-    if (!obj.contains(field)) return make_error(ErrorCode::parse, "missing field " + where, "reference");
+    if (!obj.contains(field)) return make_error(ErrorCode::parse, "reference", N_("missing field {field}"), {{"field", where}});
     const Json& v = obj[field];
     if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-        return make_error(ErrorCode::wrong_type, where + " must be a pair of numbers [x, y]", "reference");
+        return make_error(ErrorCode::wrong_type, "reference", N_("{place} must be a pair of numbers [x, y]"), {{"place", where}});
     const glm::dvec2 p{v[0].get<double>(), v[1].get<double>()};
     if (!std::isfinite(p.x) || !std::isfinite(p.y))
-        return make_error(ErrorCode::not_finite, where + " is not finite", "reference");
+        return make_error(ErrorCode::not_finite, "reference", N_("{place} is not finite"), {{"place", where}});
     return p;
 }
 
@@ -30,10 +32,11 @@ Result<std::optional<Conic>> read_reference(const Json& doc) {
     if (!doc.contains("reference")) return std::optional<Conic>{};
     const Json& r = doc["reference"];
     if (!r.is_object())
-        return make_error(ErrorCode::wrong_type, "\"reference\" must be an object {\"center\", \"axis_u\", \"axis_v\"}",
+        return make_error(ErrorCode::wrong_type, N_("\"reference\" must be an object {\"center\", \"axis_u\", \"axis_v\"}"),
                           "reference");
     if (auto known = check_known_fields(r, {"center", "axis_u", "axis_v"}); !known)
-        return make_error(ErrorCode::unknown_field, "\"reference\": " + known.error(), "reference");
+        return recoded_error(within_error(known.failure(), "reference", N_("{place}: {message}"), {{"place", "\"reference\""}}),
+                             ErrorCode::unknown_field, "reference");
     auto c = read_pair(r, "center");
     if (!c) return c.failure();
     auto u = read_pair(r, "axis_u");
@@ -42,7 +45,7 @@ Result<std::optional<Conic>> read_reference(const Json& doc) {
     if (!v) return v.failure();
     const double det = u->x * v->y - u->y * v->x;
     if (!(std::abs(det) > 1e-12))
-        return make_error(ErrorCode::singular, "\"reference\" axes must not be parallel or zero", "reference");
+        return make_error(ErrorCode::singular, N_("\"reference\" axes must not be parallel or zero"), "reference");
     return std::optional<Conic>{Conic{*c, *u, *v}};
 }
 

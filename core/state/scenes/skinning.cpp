@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::state {
 namespace {
 
@@ -21,10 +23,9 @@ Result<SkinningDoc> read_skinning(const Json& fields) {
     auto lengths = read_numbers(fields, "lengths", limits::kMinLinkLength, limits::kMaxLinkLength, limits::kMaxSkinBones);
     if (!lengths) return lengths.failure();
     if (lengths->size() < limits::kMinSkinBones)
-        return make_error(ErrorCode::too_few_points,
-                          "\"lengths\" needs " + std::to_string(limits::kMinSkinBones) + " or " +
-                              std::to_string(limits::kMaxSkinBones) + " bones, got " + std::to_string(lengths->size()),
-                          "lengths");
+        return make_error(ErrorCode::too_few_points, "lengths", N_("\"lengths\" needs {low} or {high} bones, got {got}"),
+                          {{"low", std::to_string(limits::kMinSkinBones)}, {"high", std::to_string(limits::kMaxSkinBones)},
+                           {"got", std::to_string(lengths->size())}});
     s.lengths = lengths.value();
     auto width = read_number(fields, "width", 0.5, limits::kMinLinkLength, limits::kMaxLinkLength);
     if (!width) return width.failure();
@@ -42,7 +43,7 @@ Result<SkinningDoc> read_skinning(const Json& fields) {
     if (!clock) return clock.failure();
     doc.duration = clock->duration;
     doc.time = clock->time;
-    if (!fields.contains("keys")) return make_error(ErrorCode::invalid, "missing field \"keys\"", "keys");
+    if (!fields.contains("keys")) return make_error(ErrorCode::invalid, "keys", N_("missing field {field}"), {{"field", "\"keys\""}});
     auto keys = read_keyed_poses(fields, "keys", s.lengths.size(), -limits::kMaxJointAngle, limits::kMaxJointAngle,
                                  doc.duration);
     if (!keys) return keys.failure();

@@ -5,6 +5,7 @@
 #include <functional>
 #include <string>
 
+#include "i18n/translate.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state::surface {
@@ -23,25 +24,28 @@ Net height_field(const std::function<double(int, int)>& z) {
 }
 
 Result<Net> read_net(const state::Json& doc) {
-    if (!doc.contains("net")) return make_error(ErrorCode::parse, "missing field \"net\"", "net");
+    if (!doc.contains("net")) return make_error(ErrorCode::parse, "net", N_("missing field {field}"), {{"field", "\"net\""}});
     const state::Json& rows = doc["net"];
-    const auto fail = [](std::string message) { return make_error(ErrorCode::wrong_type, std::move(message), "net"); };
-    if (!rows.is_array() || rows.size() != 4) return fail("\"net\" must be 4 rows of 4 points [x, y, z]");
+    const auto fail = [](const char* text_template, MessageArgs args) {
+        return make_error(ErrorCode::wrong_type, "net", text_template, std::move(args));
+    };
+    if (!rows.is_array() || rows.size() != 4) return fail(N_("\"net\" must be 4 rows of 4 points [x, y, z]"), {});
     Net net;
     for (std::size_t i = 0; i < 4; ++i) {
         const state::Json& row = rows[i];
         if (!row.is_array() || row.size() != 4)
-            return fail("\"net\"[" + std::to_string(i) + "] must be a row of 4 points [x, y, z]");
+            return fail(N_("\"net\"[{row}] must be a row of 4 points [x, y, z]"), {{"row", std::to_string(i)}});
         for (std::size_t j = 0; j < 4; ++j) {
             const state::Json& p = row[j];
             const std::string where = "\"net\"[" + std::to_string(i) + "][" + std::to_string(j) + "]";
             bool ok = p.is_array() && p.size() == 3;
             for (std::size_t k = 0; ok && k < 3; ++k) ok = p[k].is_number();
-            if (!ok) return fail(where + " must be three numbers [x, y, z]");
+            if (!ok) return fail(N_("{place} must be three numbers [x, y, z]"), {{"place", where}});
             for (std::size_t k = 0; k < 3; ++k) {
                 const double c = p[k].get<double>();
                 if (!std::isfinite(c) || std::abs(c) > limits::kMaxSurfaceCoordinate)
-                    return make_error(ErrorCode::out_of_range, where + " must have coordinates from -" + bound + " to " + bound, "net");
+                    return make_error(ErrorCode::out_of_range, "net", N_("{place} must have coordinates from -{bound} to {bound}"),
+                                      {{"place", where}, {"bound", bound}});
                 net[i][j][int(k)] = c;
             }
         }
@@ -52,7 +56,9 @@ Result<Net> read_net(const state::Json& doc) {
 Result<OrbitCamera> read_camera(const state::Json& doc, OrbitCamera camera) {
     if (!doc.contains("camera")) return camera;
     const state::Json& cam = doc["camera"];
-    const auto fail = [](const Error& e) { return make_error(e.code, "\"camera\": " + e.message, "camera"); };
+    const auto fail = [](const Error& e) {
+        return within_error(e, "camera", N_("{place}: {message}"), {{"place", "\"camera\""}});
+    };
     if (auto ok = state::check_known_fields(cam, {"yaw", "pitch", "distance", "target"}); !ok) return fail(ok.failure());
     auto yaw = state::read_number(cam, "yaw", camera.yaw, -limits::kMaxCameraYaw, limits::kMaxCameraYaw);
     if (!yaw) return fail(yaw.failure());
@@ -67,7 +73,8 @@ Result<OrbitCamera> read_camera(const state::Json& doc, OrbitCamera camera) {
         for (std::size_t k = 0; ok && k < 3; ++k)
             ok = t[k].is_number() && std::isfinite(t[k].get<double>()) && std::abs(t[k].get<double>()) <= limits::kMaxSurfaceCoordinate;
         if (!ok)
-            return fail(make_error(ErrorCode::invalid, "\"target\" must be three numbers [x, y, z] from -" + bound + " to " + bound));
+            return fail(make_error(ErrorCode::invalid, {}, N_("\"target\" must be three numbers [x, y, z] from -{bound} to {bound}"),
+                                   {{"bound", bound}}));
         camera.target = {t[0].get<double>(), t[1].get<double>(), t[2].get<double>()};
     }
     camera.yaw = yaw.value();

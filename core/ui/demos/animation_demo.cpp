@@ -9,6 +9,8 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "state/scenes/animation.hpp"
 #include "state/scenes/key_timeline.hpp"
 #include "ui/demos/motion_drawing.hpp"
@@ -35,7 +37,7 @@ using anim::Timing;
 // equal-time ticks and when the particle passes each key; or why there is none.
 struct Built {
     std::optional<KeyframeMotion> motion;
-    std::string error;
+    Error error;  // why there is no motion (translated when shown)
     MotionTable table;
     std::vector<glm::dvec2> ticks;
     std::vector<double> key_times;  // the times in use, as the scene's own key times would hold them
@@ -45,7 +47,7 @@ Built build(const AnimationScene& s) {
     Built b;
     auto m = KeyframeMotion::build(s.keys, s.interpolation, s.timing, s.duration, s.key_times);
     if (!m) {
-        b.error = m.error();
+        b.error = m.failure();
         return b;
     }
     b.motion = std::move(m).value();
@@ -61,36 +63,42 @@ public:
     AnimationDemo() {
         doc_.scene.keys = {{-4, -1}, {-3.2, 0.6}, {-2.6, 1.2}, {0, 1.5}, {3.5, 0.5}, {4, -1.5}};
         doc_.time = 3.0;
-        declare_handles({{"K", "keyframe", {}}});
-        bind({"interpolation", "Path through the keys", ControlKind::choice, 0, 2, 1, {"Linear", "Catmull-Rom", "Natural"},
-              "How the path runs through the keys.", 'i'}, doc_.scene.interpolation);
-        add_control({"timing", "Timing u(t)", ControlKind::choice, 0, 3, 1, {"Uniform u", "Arc length", "Ease", "Key times"},
-                     "When the particle is where on the path; key times start from the times in use.", 't'},
+        declare_handles({{"K", N_("keyframe"), {}}});
+        bind({"interpolation", N_("Path through the keys"), ControlKind::choice, 0, 2, 1,
+              {N_("Linear"), N_("Catmull-Rom"), N_("Natural")}, N_("How the path runs through the keys."), 'i'},
+             doc_.scene.interpolation);
+        add_control({"timing", N_("Timing u(t)"), ControlKind::choice, 0, 3, 1,
+                     {N_("Uniform u"), N_("Arc length"), N_("Ease"), N_("Key times")},
+                     N_("When the particle is where on the path; key times start from the times in use."), 't'},
                     [this] { return double(doc_.scene.timing); },
                     [this](double v) { state::switch_timing(doc_.scene, Timing(int(v)), times_in_use()); })
             .check = [this](double v) { return anim::Timing(int(v)) == Timing::KeyTimes ? can_time_keys() : Result<void>{}; };
-        ControlSpec time{"time", "time", ControlKind::slider, 0, 6, 0.05, {}, "Seconds since the start."};
+        ControlSpec time{"time", N_("time"), ControlKind::slider, 0, 6, 0.05, {}, N_("Seconds since the start.")};
         time.format = "%.2f s";
         declare_parameter(time, &AnimationDoc::time, [this] { return ControlRange{0.0, doc_.scene.duration}; }, 1.0);
-        ControlSpec duration{"duration", "duration", ControlKind::slider, state::limits::kMinDuration,
-                             state::limits::kMaxDuration, 0.5, {}, "Seconds for the whole motion; the time keeps its fraction."};
+        ControlSpec duration{"duration", N_("duration"), ControlKind::slider, state::limits::kMinDuration,
+                             state::limits::kMaxDuration, 0.5, {},
+                             N_("Seconds for the whole motion; the time keeps its fraction.")};
         duration.format = "%.1f s";
         add_control(duration, [this] { return doc_.scene.duration; }, [this](double v) {
             if (!state::change_duration(doc_, v))
-                notice_.show("At this duration two keys would be closer in time than the format allows: timed uniformly again.");
+                notice_.show(i18n::tr("At this duration two keys would be closer in time than the format allows: timed "
+                                      "uniformly again."));
         });
-        add_button("delete", "Delete key", "Deletes the selected (else the last) key.", 'x',
+        add_button("delete", N_("Delete key"), N_("Deletes the selected (else the last) key."), 'x',
                    [this] { return doc_.scene.keys.size() > 2; }, [this] { delete_key(); });
         const auto timed = [this] { return built().motion.has_value(); };
-        add_button("previous_key", "Previous key", "Selects the key passed last before now and goes to its time.", '{',
+        add_button("previous_key", N_("Previous key"), N_("Selects the key passed last before now and goes to its time."),
+                   '{',
                    timed, [this] { go_to_key(-1); });
-        add_button("next_key", "Next key", "Selects the key passed next after now and goes to its time.", '}', timed,
+        add_button("next_key", N_("Next key"), N_("Selects the key passed next after now and goes to its time."), '}',
+                   timed,
                    [this] { go_to_key(+1); });
         declare_key_time();
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
-        ImGui::TextDisabled("Double-click: add, right-click: delete");
+        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
         const Built& b = built();
         if (!b.motion) return;
         motion::motion_plots(canvas, *b.motion, b.table, doc_.time, doc_.scene.timing);
@@ -98,7 +106,11 @@ public:
 
     // When the particle passes each key.
     std::vector<ResultTable> tables() const override {
-        ResultTable t{"keys", "Keys and when the particle passes them", {"Key", "x", "y", "time"}, {}};
+        ResultTable t{"keys",
+                      i18n::tr("Keys and when the particle passes them"),
+                      // TRANSLATORS: a keyframe, not a key of the keyboard.
+                      {i18n::trc("keyframe", "Key"), "x", "y", i18n::tr("time")},
+                      {}};
         const std::vector<double>& times = times_in_use();
         for (std::size_t i = 0; i < doc_.scene.keys.size(); ++i)
             t.rows.push_back({"K" + std::to_string(i), format_cell(doc_.scene.keys[i].x, "%.2f"),
@@ -111,7 +123,7 @@ public:
         opts.min_points = 2;
         const EditEvents ev = editor_.update(canvas, doc_.scene.keys, opts);
         if (ev.added >= 0 && !state::key_inserted(doc_.scene, std::size_t(ev.added)))
-            notice_.show("No room on the timeline for the new key: the keys are timed uniformly again.");
+            notice_.show(i18n::tr("No room on the timeline for the new key: the keys are timed uniformly again."));
         if (ev.deleted >= 0) {
             state::key_erased(doc_.scene, std::size_t(ev.deleted));
             editor_.select(-1);
@@ -122,7 +134,8 @@ public:
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         if (!b.motion) {
-            canvas.notice("This path cannot be built: " + b.error);
+            canvas.notice(i18n::format(i18n::tr("This path cannot be built: {reason}"),
+                                       {{"reason", i18n::error_text(b.error)}}));
             draw_keys(canvas);
             return;
         }
@@ -140,7 +153,7 @@ public:
             motion::draw_vector(canvas, now.position, now.acceleration, b.table.acceleration_scale, th.series_color(3), "a");
         canvas.point(now.position, 9.0f * s, th.marker, th.point_outline);
         if (m.length() <= 0.0)
-            canvas.notice("All keys sit at the same spot, so the particle has nowhere to go. Drag a key away.");
+            canvas.notice(i18n::tr("All keys sit at the same spot, so the particle has nowhere to go. Drag a key away."));
     }
 
     std::optional<PiecewiseCurve<glm::dvec2>> inspected_curve() const override {
@@ -175,8 +188,8 @@ private:
     // (the rules are values in state/scenes/key_timeline.hpp)
 
     void declare_key_time() {
-        ControlSpec spec{"key_time", "key time", ControlKind::number, 0, state::limits::kMaxDuration, kKeyTimeStep, {},
-                         "When the particle passes the selected key; the keys then keep their own times."};
+        ControlSpec spec{"key_time", N_("key time"), ControlKind::number, 0, state::limits::kMaxDuration, kKeyTimeStep, {},
+                         N_("When the particle passes the selected key; the keys then keep their own times.")};
         spec.format = "%.2f s";
         Control& c = add_control(spec, [this] { return selected_key_time(); }, [this](double v) { set_key_time(v); });
         c.enabled = [this] { return selected_key() >= 0 && built().motion.has_value(); };
@@ -185,8 +198,8 @@ private:
             return ControlRange{r.min, r.max};
         };
         c.check = [this](double v) { return check_key_time(v); };
-        add_command(',', "move the selected key earlier", [this] { nudge_key_time(-kKeyTimeStep); });
-        add_command('.', "move the selected key later", [this] { nudge_key_time(+kKeyTimeStep); });
+        add_command(',', N_("move the selected key earlier"), [this] { nudge_key_time(-kKeyTimeStep); });
+        add_command('.', N_("move the selected key later"), [this] { nudge_key_time(+kKeyTimeStep); });
     }
 
     int selected_key() const {
@@ -199,11 +212,12 @@ private:
     }
     const std::vector<double>& times_in_use() const { return built().key_times; }
     Result<void> can_time_keys() const {
-        if (!built().motion) return make_error("the path cannot be built, so its keys have no times");
+        if (!built().motion)
+            return make_error(ErrorCode::invalid, N_("the path cannot be built, so its keys have no times"));
         return state::check_key_times(times_in_use(), doc_.scene.keys.size(), doc_.scene.duration);
     }
     Result<void> check_key_time(double v) const {
-        if (selected_key() < 0) return make_error("select a key first");
+        if (selected_key() < 0) return make_error(ErrorCode::invalid, N_("select a key first"));
         return state::check_moved_key(times_in_use(), std::size_t(selected_key()), v, doc_.scene);
     }
     void set_key_time(double v) {
@@ -212,12 +226,19 @@ private:
         if (doc_.scene.timing == Timing::KeyTimes) doc_.scene.key_times[std::size_t(selected_key())] = v;
     }
     void nudge_key_time(double step) {
-        if (selected_key() < 0) return notice_.show("Select a key first ([ ] or { }), then , and . move its time.");
-        if (Result<void> ok = can_time_keys(); !ok) return notice_.show("These keys cannot take times of their own: " + ok.error() + ".");
+        if (selected_key() < 0)
+            // TRANSLATORS: [ ] and { } select a key, , and . move its time; keep the keys as written.
+            return notice_.show(i18n::tr("Select a key first ([ ] or { }), then , and . move its time."));
+        if (Result<void> ok = can_time_keys(); !ok)
+            return notice_.show(i18n::format(i18n::tr("These keys cannot take times of their own: {reason}."),
+                                             {{"reason", i18n::error_text(ok.failure())}}));
         const double to = state::stepped_key_time(times_in_use(), std::size_t(selected_key()), doc_.scene.duration, step);
-        if (to == selected_key_time())
-            return notice_.show("K" + std::to_string(selected_key()) + " is as " + (step < 0 ? "early" : "late") +
-                                " as its neighbours and the duration allow.");
+        if (to == selected_key_time()) {
+            // TRANSLATORS: K{index} is a keyframe's name (K0, K1, ...).
+            const char* text = step < 0 ? i18n::tr("K{index} is as early as its neighbours and the duration allow.")
+                                        : i18n::tr("K{index} is as late as its neighbours and the duration allow.");
+            return notice_.show(i18n::format(text, {{"index", selected_key()}}));
+        }
         set_key_time(to);
     }
     void go_to_key(int direction) {
@@ -263,10 +284,10 @@ DemoDescriptor describe() {
     };
     return {
         "animation",
-        "Keyframe animation",
-        "A particle through keyframes: path interpolation, arc-length timing, ease in/out",
+        N_("Keyframe animation"),
+        N_("A particle through keyframes: path interpolation, arc-length timing, ease in/out"),
         100,
-        "Keyframing splits a motion in two. The path p(u) runs through the keys, one unit of u per "
+        N_("Keyframing splits a motion in two. The path p(u) runs through the keys, one unit of u per "
         "segment; the timing u(t) decides where on the path the particle is at time t.\n\n"
         "Uniform timing, u = n·t/T, gives every segment the same time, so the particle rushes along "
         "long segments and crawls along short ones. For constant speed, measure the arc length "
@@ -276,19 +297,21 @@ DemoDescriptor describe() {
         "(u̇ and ü follow from differentiating s(u(t)) twice). A linear path has a corner at every key: p' "
         "jumps, so the velocity jumps and the acceleration is an impulse there, which a frame-by-frame "
         "estimate (x(t+Δt) − 2x(t) + x(t−Δt))/Δt² shows as a spike of height |Δv|/Δt. Catmull-Rom is C¹ "
-        "(no jumps in v, a may jump); the natural cubic is C² (a is continuous too).",
-        {R"(s(u) = \int_0^u \lVert p'(v) \rVert\,dv,\qquad u(t) = s^{-1}\!\left(\frac{t}{T}\,L\right)\ \text{(constant speed)})",
-         R"(\text{ease in/out: } e(x) = \tfrac{1}{2}\,(1 - \cos \pi x))",
+        "(no jumps in v, a may jump); the natural cubic is C² (a is continuous too)."),
+        // TRANSLATORS: LaTeX; translate only the words inside \text{...}.
+        {N_(R"(s(u) = \int_0^u \lVert p'(v) \rVert\,dv,\qquad u(t) = s^{-1}\!\left(\frac{t}{T}\,L\right)\ \text{(constant speed)})"),
+         // TRANSLATORS: LaTeX; translate only the words inside \text{...}.
+         N_(R"(\text{ease in/out: } e(x) = \tfrac{1}{2}\,(1 - \cos \pi x))"),
          R"(v(t) = p'(u)\,\dot u,\qquad a(t) = p''(u)\,\dot u^2 + p'(u)\,\ddot u)"},
-        {preset("Uneven keys, uniform timing", uneven, "catmull-rom", "uniform", 6.0),
-         preset("Constant speed (arc length)", uneven, "catmull-rom", "arc-length", 6.0),
-         preset("Ease in and out", uneven, "natural", "ease", 6.0),
-         preset("Corners: linear keys", zigzag, "linear", "uniform", 5.0),
-         preset("Smooth zig-zag (natural cubic)", zigzag, "natural", "uniform", 5.0)},
-        {{"ticks", "Equal-time ticks along the path", 'k', true},
-         {"trail", "Trail of past positions", 'r', true},
-         {"velocity", "Velocity vector v", 'v', true},
-         {"acceleration", "Acceleration vector a", 'a', false}}};
+        {preset(N_("Uneven keys, uniform timing"), uneven, "catmull-rom", "uniform", 6.0),
+         preset(N_("Constant speed (arc length)"), uneven, "catmull-rom", "arc-length", 6.0),
+         preset(N_("Ease in and out"), uneven, "natural", "ease", 6.0),
+         preset(N_("Corners: linear keys"), zigzag, "linear", "uniform", 5.0),
+         preset(N_("Smooth zig-zag (natural cubic)"), zigzag, "natural", "uniform", 5.0)},
+        {{"ticks", N_("Equal-time ticks along the path"), 'k', true},
+         {"trail", N_("Trail of past positions"), 'r', true},
+         {"velocity", N_("Velocity vector v"), 'v', true},
+         {"acceleration", N_("Acceleration vector a"), 'a', false}}};
 }
 
 }  // namespace

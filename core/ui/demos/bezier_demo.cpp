@@ -9,6 +9,8 @@
 #include "bezier_drawing.hpp"
 #include "bezier_spline_edit.hpp"
 #include "exercise/scene_support.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "math/bezier.hpp"
 #include "ui/curve_demo.hpp"
 #include "ui/description.hpp"
@@ -38,73 +40,81 @@ public:
     BezierDemo() {
         doc_.curve.points = {{-3.0, -1.5}, {-2.0, 1.5}, {1.0, 2.0}, {3.0, -1.0}};
         doc_.spline = edit::sample_path();
-        add_control({"mode", "Shape", ControlKind::choice, 0, 1, 0, {"One curve", "Spline path"},
-                     "One Bezier curve of any degree, or a path of cubic segments."},
+        add_control({"mode", N_("Shape"), ControlKind::choice, 0, 1, 0, {N_("One curve"), N_("Spline path")},
+                     N_("One Bezier curve of any degree, or a path of cubic segments.")},
                     [this] { return doc_.spline_mode ? 1.0 : 0.0; }, [this](double v) { set_mode(v != 0.0); });
         declare_curve_controls();
         declare_spline_controls();
         // Play has no key: p is the polygon overlay's here.
         declare_parameter({"t", "t", ControlKind::slider, 0, 1, 0.01, {},
-                           "The parameter (u on a path) of the marked point."},
+                           N_("The parameter (u on a path) of the marked point.")},
                           &Doc::t, [this] { return ControlRange{0.0, end()}; },
                           [this] { return doc_.spline_mode ? 0.5 : 0.25; }, 0);
     }
 
     void declare_curve_controls() {
         const auto curve_mode = [this] { return !doc_.spline_mode; };
-        add_button("add_point", "Add point", "A control point after the last one.", 0, curve_mode,
+        add_button("add_point", N_("Add point"), N_("A control point after the last one."), 0, curve_mode,
                    [this] { editor_.select(edit::append_control_point(doc_.curve)); });
-        add_button("delete_point", "Delete point", "Deletes the selected (else the last) control point.", 0,
+        add_button("delete_point", N_("Delete point"), N_("Deletes the selected (else the last) control point."), 0,
                    [this] { return !doc_.spline_mode && doc_.curve.points.size() > 1; },
                    [this] { edit_curve([this](Scene& c) { edit::delete_control_point(c, editor_.selected()); }); });
-        add_button("elevate", "Elevate degree", "The same curve with one more control point.", 'e', curve_mode,
+        add_button("elevate", N_("Elevate degree"), N_("The same curve with one more control point."), 'e', curve_mode,
                    [this] { edit_curve(edit::elevate_degree); });
         const auto splittable = [this] {
             return !doc_.spline_mode && doc_.t > 0.01 && doc_.t < 0.99 && Curve::from_points(doc_.curve.points);
         };
-        add_button("keep_left", "Keep [0, t]", "Replaces the curve by its part on [0, t].", 'l', splittable,
+        add_button("keep_left", N_("Keep [0, t]"), N_("Replaces the curve by its part on [0, t]."), 'l', splittable,
                    [this] { keep_part(true); });
-        add_button("keep_right", "Keep [t, 1]", "Replaces the curve by its part on [t, 1].", 'r', splittable,
+        add_button("keep_right", N_("Keep [t, 1]"), N_("Replaces the curve by its part on [t, 1]."), 'r', splittable,
                    [this] { keep_part(false); });
-        add_button("split_to_spline", "As 2-segment spline",
-                   "Both halves as the segments of a spline joined at p(t) (needs degree 3 or less).", '2',
+        add_button("split_to_spline", N_("As 2-segment spline"),
+                   N_("Both halves as the segments of a spline joined at p(t) (needs degree 3 or less)."), '2',
                    [this, splittable] { return splittable() && doc_.curve.points.size() <= 4; },
                    [this] { split_to_spline(); });
     }
 
     void declare_spline_controls() {
-        add_control({"closed", "Closed path", ControlKind::checkbox, 0, 1, 0, {}, "Joins the last anchor to the first."},
+        add_control({"closed", N_("Closed path"), ControlKind::checkbox, 0, 1, 0, {},
+                     N_("Joins the last anchor to the first.")},
                     [this] { return doc_.spline.closed ? 1.0 : 0.0; },
                     [this](double v) {
                         edit::set_closed(doc_.spline, v != 0.0);
                         clamp_parameter();
                     })
             .enabled = [this] { return doc_.spline_mode; };
-        add_control({"joint", "Joint", ControlKind::choice, 0, 2, 0, {"Corner (C⁰)", "Aligned (G¹)", "Smooth (C¹)"},
-                     "How the selected anchor ties its handles: free, on one line, or mirrored.", 'j'},
+        add_control({"joint", N_("Joint"), ControlKind::choice, 0, 2, 0,
+                     {N_("Corner (C⁰)"), N_("Aligned (G¹)"), N_("Smooth (C¹)")},
+                     N_("How the selected anchor ties its handles: free, on one line, or mirrored."), 'j'},
                     [this] { return double(doc_.spline.joints[selected_joint()]); },
                     [this](double v) { edit::set_joint(doc_.spline, selected_joint(), JointType(int(v))); })
             .enabled = [this] {
                 return selected_anchor() >= 0 && !edit::is_open_end(doc_.spline, std::size_t(selected_anchor()));
             };
-        add_button("delete_anchor", "Delete anchor", "Deletes the selected anchor with its handles.", 0,
+        add_button("delete_anchor", N_("Delete anchor"), N_("Deletes the selected anchor with its handles."), 0,
                    [this] { return selected_anchor() >= 0 && edit::anchor_count(doc_.spline) > 2; },
                    [this] {
                        if (edit::delete_anchor(doc_.spline, std::size_t(selected_anchor()))) editor_.select(-1);
                        clamp_parameter();
                    });
-        add_button("insert_anchor", "Insert anchor at u", "Splits the segment at u; the shape stays.", 'i',
+        add_button("insert_anchor", N_("Insert anchor at u"), N_("Splits the segment at u; the shape stays."), 'i',
                    [this] { return doc_.spline_mode; },
                    [this] { editor_.select(edit::insert_at(doc_.spline, doc_.t)); });
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
         if (!doc_.spline_mode) {
-            ImGui::Text("Degree n = %d  (%d control points)", degree(), static_cast<int>(doc_.curve.points.size()));
-            hint_text("Double-click: add, right-click: delete. Overlay [s] shows both halves of a split.");
+            const std::size_t count = doc_.curve.points.size();
+            // TRANSLATORS: a Bezier curve of degree {degree} has {count} (= degree + 1) control points.
+            const std::string summary = i18n::format(i18n::trn("Degree n = {degree}  ({count} control point)",
+                                                               "Degree n = {degree}  ({count} control points)", count),
+                                                     {{"degree", degree()}, {"count", count}});
+            ImGui::TextUnformatted(summary.c_str());
+            hint_text(i18n::tr("Double-click: add, right-click: delete. Overlay [s] shows both halves of a split."));
             if (Curve::from_points(doc_.curve.points))
-                bernstein_plot(canvas, "Bernstein basis Bᵢⁿ(t), n = " + std::to_string(degree()), degree(), doc_.t,
-                               editor_.hovered());
+                bernstein_plot(canvas,
+                               i18n::format(i18n::tr("Bernstein basis Bᵢⁿ(t), n = {degree}"), {{"degree", degree()}}),
+                               degree(), doc_.t, editor_.hovered());
             return;
         }
         edit::path_panel(canvas, doc_.spline, selected_anchor(), doc_.t);
@@ -133,7 +143,7 @@ private:
         const Theme& th = canvas.theme();
         const float s = canvas.ui_scale();
         const auto curve = Curve::from_points(points);
-        if (!curve) return canvas.notice(curve.error());
+        if (!curve) return canvas.notice(i18n::error_text(curve.failure()));
         if (ov[hull]) canvas.convex_hull(points);
         if (ov[polygon]) canvas.control_polygon(points, false, 1.5f);
         canvas.polyline(sample_curve([&](double u) { return curve->evaluate(u); }, 0.0, 1.0,
@@ -149,7 +159,7 @@ private:
         std::vector<glm::dvec2> points = sc.points;
         edit::apply_events(sc, canvas, editor_, editor_.update(canvas, points, {true, true, 0, sc.closed, 0.0}), points);
         const auto spline = state::make_bezier_spline(sc);
-        if (!spline) return canvas.notice(spline.error());
+        if (!spline) return canvas.notice(i18n::error_text(spline.failure()));
         clamp_parameter();
         edit::draw_path(canvas, spline.value(), ov[hull], ov[polygon]);
         const auto [segment, local] = edit::locate(sc, doc_.t);
@@ -173,8 +183,8 @@ private:
         } else {
             if (auto c = Curve::from_points(bez.points); !c) return c.failure();
             if (bez.closed || !bez.joints.empty())
-                return make_error(ErrorCode::invalid, "\"joints\" and \"closed\" belong to spline mode (\"spline\": true)",
-                                  "joints");
+                return make_error(ErrorCode::invalid,
+                                  N_("\"joints\" and \"closed\" belong to spline mode (\"spline\": true)"), "joints");
         }
         SPLINELAB_TRY(t, state::read_number(fields, "t", bez.spline ? 0.5 : 0.4, 0.0, t_end));
         Doc d = doc_;  // the other mode's scene stays
@@ -237,11 +247,11 @@ state::Json spline_preset(const Scene& s, double u) { return write_curve_fields(
 
 DemoDescriptor describe() {
     return {
-        "bezier", "Bezier curves",
-        "de Casteljau's construction, the Bernstein basis, splitting, degree elevation and spline paths with corner, "
-        "aligned and smooth joints",
+        "bezier", N_("Bezier curves"),
+        N_("de Casteljau's construction, the Bernstein basis, splitting, degree elevation and spline paths with "
+           "corner, aligned and smooth joints"),
         30,
-        "A Bezier curve of degree n blends its n+1 control points with the Bernstein polynomials: p(t) = Σ Bᵢⁿ(t) "
+        N_("A Bezier curve of degree n blends its n+1 control points with the Bernstein polynomials: p(t) = Σ Bᵢⁿ(t) "
         "Pᵢ, with Bᵢⁿ(t) = C(n,i) tⁱ (1−t)ⁿ⁻ⁱ. The weights are never negative and always sum to 1, so the curve "
         "stays inside the convex hull of its points. It starts at P₀ and ends at Pₙ, leaving along P₀P₁ and "
         "arriving along Pₙ₋₁Pₙ.\n\n"
@@ -255,29 +265,29 @@ DemoDescriptor describe() {
         "derivatives from the two sides are 3(outᵢ − Aᵢ) and 3(Aᵢ − inᵢ). A corner leaves both handles free (C⁰ "
         "only). An aligned joint keeps them on one line through the anchor, so the tangent direction is shared (G¹) "
         "while the lengths may differ. A smooth joint mirrors them, inᵢ = 2Aᵢ − outᵢ, so the derivative itself is "
-        "continuous (C¹). Dragging a handle moves its partner to keep the joint's rule.",
+        "continuous (C¹). Dragging a handle moves its partner to keep the joint's rule."),
         {R"(p(t) = \sum_{i=0}^{n} B_i^n(t)\,P_i,\qquad B_i^n(t) = \binom{n}{i} t^i (1-t)^{n-i})",
          R"(P_i^{(k)} = (1-t)\,P_i^{(k-1)} + t\,P_{i+1}^{(k-1)},\qquad p(t) = P_0^{(n)})",
          R"(p'(t) = n \sum_{i=0}^{n-1} B_i^{n-1}(t)\,(P_{i+1} - P_i))",
          R"(Q_i = \tfrac{i}{n+1}\,P_{i-1} + \left(1 - \tfrac{i}{n+1}\right) P_i,\qquad i = 0, \dots, n+1)",
-         R"(p'(A_i^-) = 3\,(A_i - \mathrm{in}_i),\quad p'(A_i^+) = 3\,(\mathrm{out}_i - A_i),\qquad )"
-         R"(\text{smooth: } \mathrm{in}_i = 2A_i - \mathrm{out}_i)"},
-        {{"Cubic arch", {{"points", {{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}}}, {"t", 0.4}}},
-         {"S-curve", {{"points", {{-3, -1}, {-1, 3}, {1, -3}, {3, 1}}}, {"t", 0.5}}},
-         {"Quadratic", {{"points", {{-2, -1}, {0, 2}, {2, -1}}}, {"t", 0.5}}},
-         {"Loop", {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"t", 0.5}}},
-         {"Degree 6", {{"points", {{-3, 0}, {-2.5, 2}, {-1, -1}, {0, 2.5}, {1, -1}, {2.5, 2}, {3, 0}}}, {"t", 0.5}}},
-         {"Split a cubic at t",
+         N_(R"(p'(A_i^-) = 3\,(A_i - \mathrm{in}_i),\quad p'(A_i^+) = 3\,(\mathrm{out}_i - A_i),\qquad )"
+            R"(\text{smooth: } \mathrm{in}_i = 2A_i - \mathrm{out}_i)")},
+        {{N_("Cubic arch"), {{"points", {{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}}}, {"t", 0.4}}},
+         {N_("S-curve"), {{"points", {{-3, -1}, {-1, 3}, {1, -3}, {3, 1}}}, {"t", 0.5}}},
+         {N_("Quadratic"), {{"points", {{-2, -1}, {0, 2}, {2, -1}}}, {"t", 0.5}}},
+         {N_("Loop"), {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"t", 0.5}}},
+         {N_("Degree 6"), {{"points", {{-3, 0}, {-2.5, 2}, {-1, -1}, {0, 2.5}, {1, -1}, {2.5, 2}, {3, 0}}}, {"t", 0.5}}},
+         {N_("Split a cubic at t"),
           {{"points", {{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}}},
            {"t", 0.4},
            {"overlays", {{"split", true}, {"construction", true}, {"hull", false}}}}},
-         {"Spline: corner, aligned, smooth", spline_preset(edit::sample_path(), 0.5)},
-         {"Spline: closed circle", spline_preset(edit::circle_path(2.5), 0.5)}},
-        {{"polygon", "Control polygon / handles", 'p', true},
-         {"hull", "Convex hull", 'h', true},
-         {"construction", "de Casteljau construction", 'c', true},
-         {"tangent", "Point and tangent at t", 't', true},
-         {"split", "Split at t: both halves", 's', false}}};
+         {N_("Spline: corner, aligned, smooth"), spline_preset(edit::sample_path(), 0.5)},
+         {N_("Spline: closed circle"), spline_preset(edit::circle_path(2.5), 0.5)}},
+        {{"polygon", N_("Control polygon / handles"), 'p', true},
+         {"hull", N_("Convex hull"), 'h', true},
+         {"construction", N_("de Casteljau construction"), 'c', true},
+         {"tangent", N_("Point and tangent at t"), 't', true},
+         {"split", N_("Split at t: both halves"), 's', false}}};
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "i18n/translate.hpp"
 #include "ui/curve_marks.hpp"
 #include "ui/function_plot.hpp"
 
@@ -19,9 +20,10 @@ void bernstein_plot(const Canvas& canvas, std::string title, int n, double t, in
 
 void degenerate_curve_notice(Canvas& canvas, const std::vector<glm::dvec2>& points) {
     if (points.size() == 1)
-        canvas.notice("One control point: a Bezier curve of degree 0 is just that point. Double-click to add more.");
+        canvas.notice(i18n::tr("One control point: a Bezier curve of degree 0 is just that point. Double-click to add more."));
     else if (std::all_of(points.begin(), points.end(), [&](glm::dvec2 p) { return p == points[0]; }))
-        canvas.notice("All control points are in the same place, so the curve is a single point. Drag one away.");
+        canvas.notice(
+            i18n::tr("All control points are in the same place, so the curve is a single point. Drag one away."));
 }
 
 void draw_bezier_figure(Canvas& canvas, const BezierCurve<glm::dvec2>& curve, double t, const std::string& label,

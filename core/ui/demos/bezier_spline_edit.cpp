@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "math/closest_point.hpp"
 #include "ui/demos/bezier_drawing.hpp"
 #include "ui/tessellate.hpp"
@@ -61,20 +62,52 @@ void draw_path(Canvas& canvas, const Spline& spline, bool hulls, bool handles) {
                                      samples_for_polygon(canvas.view(), {segments[i].begin(), segments[i].end()})),
                         th.curve, 2.5f * s);
     if (collapsed < segments.size())
-        canvas.notice("Segment " + std::to_string(collapsed) +
-                      " has all four points in one place, so it is a single point. Drag one away.");
+        canvas.notice(i18n::format(
+            i18n::tr("Segment {index} has all four points in one place, so it is a single point. Drag one away."),
+            {{"index", collapsed}}));
 }
 
 void path_panel(const Canvas& canvas, const Scene& scene, int sel, double u) {
-    ImGui::Text("%d anchors, %d cubic segments", int(anchor_count(scene)), int(segment_count(scene)));
-    if (sel < 0) hint_text("Click an anchor or a handle to choose its joint type.");
-    else if (is_open_end(scene, std::size_t(sel))) ImGui::Text("A%d is an end of the open path: no joint.", sel);
-    else ImGui::Text("Joint at A%d", sel);
-    hint_text("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
-              "Right-click an anchor: delete it.");
+    const std::size_t segments = segment_count(scene);
+    const char* text =
+        // TRANSLATORS: a path of {anchors} anchors (always two or more) and {count} cubic segments.
+        i18n::trn("{anchors} anchors, {count} cubic segment", "{anchors} anchors, {count} cubic segments", segments);
+    const std::string summary = i18n::format(text, {{"anchors", anchor_count(scene)}, {"count", segments}});
+    ImGui::TextUnformatted(summary.c_str());
+    if (sel < 0) {
+        hint_text(i18n::tr("Click an anchor or a handle to choose its joint type."));
+    } else {
+        const char* joint = is_open_end(scene, std::size_t(sel)) ? i18n::tr("A{index} is an end of the open path: no joint.")
+                                                                 : i18n::tr("Joint at A{index}");
+        ImGui::TextUnformatted(i18n::format(joint, {{"index", sel}}).c_str());
+    }
+    hint_text(i18n::tr("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
+                       "Right-click an anchor: delete it."));
     const auto [segment, local] = locate(scene, u);
-    bernstein_plot(canvas, "Bernstein basis Bᵢ³(t) on segment " + std::to_string(segment), 3, local);
+    bernstein_plot(canvas, i18n::format(i18n::tr("Bernstein basis Bᵢ³(t) on segment {index}"), {{"index", segment}}), 3,
+                   local);
 }
+
+namespace {
+
+// "A2 smooth": an anchor's name with its joint type; an open end has none.
+std::string anchor_label(const Scene& scene, std::size_t anchor) {
+    const i18n::Arg index{"index", anchor};
+    if (is_open_end(scene, anchor)) return i18n::format("A{index}", {index});
+    // One whole label per joint type (JointType's order), so a translation may
+    // put the type before the name.
+    switch (scene.joints[anchor]) {
+    // TRANSLATORS: the label of anchor A{index} with its joint type (free handles).
+    case JointType::Corner: return i18n::format(i18n::tr("A{index} corner"), {index});
+    // TRANSLATORS: the label of anchor A{index} with its joint type (handles on one line, G1).
+    case JointType::Aligned: return i18n::format(i18n::tr("A{index} aligned"), {index});
+    // TRANSLATORS: the label of anchor A{index} with its joint type (mirrored handles, C1).
+    case JointType::Smooth: return i18n::format(i18n::tr("A{index} smooth"), {index});
+    }
+    return i18n::format("A{index}", {index});
+}
+
+}  // namespace
 
 void draw_path_points(Canvas& canvas, const Scene& scene, const PointEditor& editor, int selected) {
     const Theme& th = canvas.theme();
@@ -88,9 +121,7 @@ void draw_path_points(Canvas& canvas, const Scene& scene, const PointEditor& edi
         }
         if (int(role.anchor) == selected)
             canvas.point(scene.points[i], canvas.handle_radius() * 1.8f, th.point_active, th.point_outline);
-        std::string name = "A" + std::to_string(role.anchor);
-        if (!is_open_end(scene, role.anchor)) name += " " + std::string(joint_name(scene.joints[role.anchor]));
-        draw_handle(canvas, scene.points[i], state, name);
+        draw_handle(canvas, scene.points[i], state, anchor_label(scene, role.anchor));
     }
 }
 

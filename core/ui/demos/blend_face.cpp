@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "i18n/translate.hpp"
+
 namespace splinelab::ui::blend {
 namespace {
 
@@ -67,11 +69,12 @@ state::BlendShapesScene face_scene(double duration) {
     state::BlendShapesScene s;
     s.neutral = face({}, &s.strokes);
     const double T = duration;
+    // The names are the scene's data, English in every saved file; the demo shows them translated.
     s.targets = {
-        {"smile", face({1, 0, 0, 0}, nullptr), {{0, 0}, {0.35 * T, 1}, {0.7 * T, 1}, {T, 0}}},
-        {"brows up", face({0, 1, 0, 0}, nullptr), {{0, 0}, {0.2 * T, 0.9}, {0.45 * T, 0}, {T, 0}}},
-        {"mouth open", face({0, 0, 1, 0}, nullptr), {{0, 0}, {0.5 * T, 0}, {0.65 * T, 0.9}, {0.85 * T, 0}, {T, 0}}},
-        {"eyes closed", face({0, 0, 0, 1}, nullptr), {{0, 0}, {0.78 * T, 0}, {0.82 * T, 1}, {0.86 * T, 0}, {T, 0}}}};
+        {NC_("blend shape target", "smile"), face({1, 0, 0, 0}, nullptr), {{0, 0}, {0.35 * T, 1}, {0.7 * T, 1}, {T, 0}}},
+        {NC_("blend shape target", "brows up"), face({0, 1, 0, 0}, nullptr), {{0, 0}, {0.2 * T, 0.9}, {0.45 * T, 0}, {T, 0}}},
+        {NC_("blend shape target", "mouth open"), face({0, 0, 1, 0}, nullptr), {{0, 0}, {0.5 * T, 0}, {0.65 * T, 0.9}, {0.85 * T, 0}, {T, 0}}},
+        {NC_("blend shape target", "eyes closed"), face({0, 0, 0, 1}, nullptr), {{0, 0}, {0.78 * T, 0}, {0.82 * T, 1}, {0.86 * T, 0}, {T, 0}}}};
     return s;
 }
 

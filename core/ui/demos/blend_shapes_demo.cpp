@@ -9,6 +9,7 @@
 
 #include "blend_face.hpp"
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "math/blend_shapes.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
@@ -28,55 +29,63 @@ class BlendShapesDemo final : public SceneDemo<Doc> {
 public:
     BlendShapesDemo() {
         doc_.scene = blend::face_scene(doc_.duration);
-        bind({"shape", "Drag the points of", ControlKind::integer, 0, double(limits::kMaxBlendTargets), 1, {},
-              "0: the neutral shape; i: target i."}, shape_)
+        bind({"shape", N_("Drag the points of"), ControlKind::integer, 0, double(limits::kMaxBlendTargets), 1, {},
+              N_("0: the neutral shape; i: target i.")}, shape_)
             .range = [this] { return ControlRange{0, double(targets().size())}; };
-        add_control({"curve", "Weight curve", ControlKind::integer, 1, double(limits::kMaxBlendTargets), 1, {},
-                     "The target whose weight keys you edit."},
+        add_control({"curve", N_("Weight curve"), ControlKind::integer, 1, double(limits::kMaxBlendTargets), 1, {},
+                     N_("The target whose weight keys you edit.")},
                     [this] { return double(curve_ + 1); }, [this](double v) { select_curve(std::size_t(v) - 1); })
             .range = [this] { return ControlRange{1, double(targets().size())}; };
-        bind({"key", "Key", ControlKind::integer, 0, double(limits::kMaxAnimationKeys - 1), 1, {},
-              "The key of that curve you edit."}, key_)
+        bind({"key", N_("Key"), ControlKind::integer, 0, double(limits::kMaxAnimationKeys - 1), 1, {},
+              N_("The key of that curve you edit.")}, key_)
             .range = [this] { return ControlRange{0, double(keys().size() - 1)}; };
-        ControlSpec key_time{"key_time", "key time", ControlKind::slider, 0, limits::kMaxAnimationDuration, 0.05, {},
-                             "When the key is, between its neighbours."};
+        ControlSpec key_time{"key_time", N_("key time"), ControlKind::slider, 0, limits::kMaxAnimationDuration, 0.05, {},
+                             N_("When the key is, between its neighbours.")};
         key_time.format = "%.2f s";
         add_control(key_time, [this] { return keys()[key_].time; }, [this](double v) { keys()[key_].time = v; })
             .range = [this] { return key_time_range(); };
-        add_control({"key_weight", "key weight", ControlKind::slider, limits::kMinBlendWeight, limits::kMaxBlendWeight,
-                     0.05, {}, "The weight at the key; beyond 0..1 the target exaggerates or inverts."},
+        add_control({"key_weight", N_("key weight"), ControlKind::slider, limits::kMinBlendWeight, limits::kMaxBlendWeight,
+                     0.05, {}, N_("The weight at the key; beyond 0..1 the target exaggerates or inverts.")},
                     [this] { return keys()[key_].value; }, [this](double v) { keys()[key_].value = v; });
-        add_button("add_key", "Key the weight now", "Adds a key at the current time on the weight curve.", 'k',
+        add_button("add_key", N_("Key the weight now"), N_("Adds a key at the current time on the weight curve."), 'k',
                    [this] { return keys().size() < limits::kMaxAnimationKeys; }, [this] { add_key(); });
-        add_button("delete_key", "Delete key", "Deletes the selected key (one stays).", 'x',
+        add_button("delete_key", N_("Delete key"), N_("Deletes the selected key (one stays)."), 'x',
                    [this] { return keys().size() > 1; }, [this] {
                        keys().erase(keys().begin() + std::ptrdiff_t(key_));
                        key_ = std::min(key_, keys().size() - 1);
                    });
         declare_clock(&Doc::time, &Doc::duration);
-        declare_handles({{"P", "shape point", {}}});
+        declare_handles({{"P", N_("shape point"), {}}});
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
         double lo = -0.2, hi = 1.2;
         for (const auto& t : targets())
             for (const auto& k : t.keys) lo = std::min(lo, k.value - 0.1), hi = std::max(hi, k.value + 0.1);
-        PlotSpec spec{"Weights wᵢ(t): key curves", 0, doc_.duration, lo, hi, int(targets().size()), 240, doc_.time, true,
+        PlotSpec spec{i18n::tr("Weights wᵢ(t): key curves"), 0, doc_.duration, lo, hi, int(targets().size()), 240, doc_.time, true,
                       int(curve_)};
         function_plot(spec, [&](int i, double t) { return evaluate_key_curve(targets()[std::size_t(i)].keys, t); },
                       canvas.theme(), canvas.ui_scale(), 120.0f * canvas.ui_scale());
-        for (std::size_t i = 0; i < targets().size(); ++i)
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(int(i))), "%s w%zu = %.2f  %s",
-                               i == curve_ ? "▶" : " ", i + 1, weights()[i], targets()[i].name.c_str());
+        for (std::size_t i = 0; i < targets().size(); ++i) {
+            // Notation and the target's name: nothing here is a sentence to translate.
+            const std::string line = std::string(i == curve_ ? "▶" : " ") + " w" + std::to_string(i + 1) + " = " +
+                                     format_cell(weights()[i], "%.2f") + "  " + target_name(i);
+            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(int(i))), "%s", line.c_str());
+        }
     }
 
     std::vector<ResultTable> tables() const override {
-        ResultTable w{"weights", "The mix now", {"Target", "name", "w(t)", "keys"}, {}};
+        using i18n::tr;
+        using i18n::trc;
+        ResultTable w{"weights", tr("The mix now"),
+                      {trc("table column", "Target"), trc("table column", "name"), "w(t)", trc("table column", "keys")}, {}};
         const auto now = weights();
         for (std::size_t i = 0; i < targets().size(); ++i)
-            w.rows.push_back({"T" + std::to_string(i + 1), targets()[i].name, format_cell(now[i], "%.3f"),
+            w.rows.push_back({"T" + std::to_string(i + 1), target_name(i), format_cell(now[i], "%.3f"),
                               std::to_string(targets()[i].keys.size())});
-        ResultTable k{"keys", "Keys of weight curve " + std::to_string(curve_ + 1), {"Key", "time", "weight"}, {}};
+        // TRANSLATORS: {index} numbers the blend targets from 1.
+        ResultTable k{"keys", i18n::format(tr("Keys of weight curve {index}"), {{"index", curve_ + 1}}),
+                      {trc("table column", "Key"), trc("table column", "time"), trc("table column", "weight")}, {}};
         const auto& ks = targets()[std::min(curve_, targets().size() - 1)].keys;
         for (std::size_t i = 0; i < ks.size(); ++i)
             k.rows.push_back({"K" + std::to_string(i), format_cell(ks[i].time, "%.2f s"), format_cell(ks[i].value, "%.2f")});
@@ -110,10 +119,11 @@ public:
 
 private:
     std::string describe_scene(const Overlays&) const override {
-        std::string out = "Weights now:";
+        std::string list;
         const auto w = weights();
-        for (std::size_t i = 0; i < w.size(); ++i) out += (i ? ", " : " ") + targets()[i].name + " " + format_cell(w[i], "%.2f");
-        return out + ".";
+        for (std::size_t i = 0; i < w.size(); ++i) list += (i ? ", " : "") + target_name(i) + " " + format_cell(w[i], "%.2f");
+        // TRANSLATORS: {weights} lists each target's name and weight now, "smile 0.50, brows up 0.00".
+        return i18n::format(i18n::tr("Weights now: {weights}."), {{"weights", list}});
     }
 
     Result<Doc> read(const state::Json& fields) const override { return state::read_blend_shapes(fields); }
@@ -124,6 +134,11 @@ private:
     }
 
     const std::vector<state::BlendTarget>& targets() const { return doc_.scene.targets; }
+    // A target's name as shown: the names of our own face (blend::face_scene) translated, a
+    // name the scene's file gave that the catalog does not know as written.
+    std::string target_name(std::size_t i) const {
+        return i18n::trc("blend shape target", targets()[i].name);  // i18n: not shown (a context)
+    }
     std::vector<CurveKey>& keys() { return doc_.scene.targets[curve_].keys; }
     const std::vector<CurveKey>& keys() const { return doc_.scene.targets[curve_].keys; }
 
@@ -182,24 +197,24 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"blend-shapes", "Blend shapes",
-                     "A face mixed from target expressions, each weight a key curve over time", 104, {}, {}, {}, {}};
-    d.overlays = {{"neutral", "Neutral shape", 'n', true},
-                  {"targets", "Target shapes", 'o', false},
-                  {"offsets", "Offsets from neutral", 'v', false}};
+    DemoDescriptor d{"blend-shapes", N_("Blend shapes"),
+                     N_("A face mixed from target expressions, each weight a key curve over time"), 104, {}, {}, {}, {}};
+    d.overlays = {{"neutral", N_("Neutral shape"), 'n', true},
+                  {"targets", N_("Target shapes"), 'o', false},
+                  {"offsets", N_("Offsets from neutral"), 'v', false}};
     d.formulas = {R"(x(t) = n + \sum_i w_i(t)\,(t_i - n))",
                   R"(w_i(t_k) = w_{ik},\qquad w_i'(t_k) = \frac{w_{i,k+1} - w_{i,k-1}}{t_{k+1} - t_{k-1}})"};
     d.explanation =
-        "Blend shapes skip the skeleton: an artist models the same outline several times, once neutral and "
-        "once per expression, with the points in the same order. Any mix is then the neutral shape plus each "
-        "target's offset from it, scaled by that target's weight. The mix is linear in the weights, so all "
-        "zeros give the neutral face, a single 1 gives that target, and two targets at 1 add their offsets.\n\n"
-        "Animation keys the weights. Each weight is a curve over time through its keys: a cubic Hermite piece "
-        "between neighbouring keys, with tangents from the neighbours (Catmull-Rom), so it is smooth at the "
-        "keys and can overshoot a little between them. Keys beyond 0..1 are allowed: 2 doubles the offset (a "
-        "caricature), −1 turns a smile into a frown.\n\n"
-        "Pick a curve and a key in the panel to move it in time or in weight, key the current weight, and "
-        "drag the points of the neutral shape or of any target to model your own expression.";
+        N_("Blend shapes skip the skeleton: an artist models the same outline several times, once neutral and "
+           "once per expression, with the points in the same order. Any mix is then the neutral shape plus each "
+           "target's offset from it, scaled by that target's weight. The mix is linear in the weights, so all "
+           "zeros give the neutral face, a single 1 gives that target, and two targets at 1 add their offsets.\n\n"
+           "Animation keys the weights. Each weight is a curve over time through its keys: a cubic Hermite piece "
+           "between neighbouring keys, with tangents from the neighbours (Catmull-Rom), so it is smooth at the "
+           "keys and can overshoot a little between them. Keys beyond 0..1 are allowed: 2 doubles the offset (a "
+           "caricature), −1 turns a smile into a frown.\n\n"
+           "Pick a curve and a key in the panel to move it in time or in weight, key the current weight, and "
+           "drag the points of the neutral shape or of any target to model your own expression.");
     const auto preset = [](const char* name, double duration, double time,
                            std::vector<std::vector<CurveKey>> keys) {
         Doc doc;
@@ -209,12 +224,12 @@ DemoDescriptor describe() {
         for (std::size_t i = 0; i < keys.size(); ++i) doc.scene.targets[i].keys = keys[i];
         return Preset{name, state::write_blend_shapes(doc)};
     };
-    d.presets = {preset("A short performance", 4, 1.6, {}),
-                 preset("Neutral: every weight 0", 4, 0, {{{0, 0}}, {{0, 0}}, {{0, 0}}, {{0, 0}}}),
-                 preset("Exaggerated smile (w = 2)", 4, 2, {{{0, 0}, {2, 2}, {4, 0}}, {{0, 0}}, {{0, 0}}, {{0, 0}}}),
-                 preset("Inverted smile (w = −1): a frown", 4, 2,
+    d.presets = {preset(N_("A short performance"), 4, 1.6, {}),
+                 preset(N_("Neutral: every weight 0"), 4, 0, {{{0, 0}}, {{0, 0}}, {{0, 0}}, {{0, 0}}}),
+                 preset(N_("Exaggerated smile (w = 2)"), 4, 2, {{{0, 0}, {2, 2}, {4, 0}}, {{0, 0}}, {{0, 0}}, {{0, 0}}}),
+                 preset(N_("Inverted smile (w = −1): a frown"), 4, 2,
                         {{{0, 0}, {2, -1}, {4, 0}}, {{0, 0}, {2, -0.6}, {4, 0}}, {{0, 0}}, {{0, 0}}}),
-                 preset("Surprise: brows and mouth added", 4, 2,
+                 preset(N_("Surprise: brows and mouth added"), 4, 2,
                         {{{0, 0}}, {{0, 0}, {2, 1}, {4, 0}}, {{0, 0}, {2, 1}, {4, 0}}, {{0, 0}}})};
     return d;
 }

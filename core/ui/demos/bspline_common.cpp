@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "i18n/translate.hpp"
 #include "ui/curve_marks.hpp"
 
 namespace splinelab::ui {
@@ -17,10 +18,14 @@ std::string refit_custom_knots(KnotScene& scene, int old_degree) {
     if (adapted.empty() || !KnotVector::from_values(adapted, scene.degree, scene.points.size())) {
         scene.knot_mode = KnotMode::OpenUniform;
         scene.knots.clear();
-        return "The custom knots no longer fit, so the knots are open-uniform again.";
+        return i18n::tr("The custom knots no longer fit, so the knots are open-uniform again.");
     }
     scene.knots = std::move(adapted);
-    return "Custom knots adjusted to " + std::to_string(scene.knots.size()) + " knots (n + p + 1), with clamped ends.";
+    const std::size_t count = scene.knots.size();
+    // TRANSLATORS: n is the number of control points, p the degree.
+    return i18n::format(i18n::trn("Custom knots adjusted to {count} knot (n + p + 1), with clamped ends.",
+                                  "Custom knots adjusted to {count} knots (n + p + 1), with clamped ends.", count),
+                        {{"count", count}});
 }
 
 std::string set_scene_degree(KnotScene& scene, int p) {
@@ -32,7 +37,7 @@ std::string set_scene_degree(KnotScene& scene, int p) {
 std::string set_scene_knot_mode(KnotScene& scene, KnotMode mode) {
     if (mode == KnotMode::Custom && scene.knot_mode != KnotMode::Custom) {
         auto kv = scene_knots(scene);
-        if (!kv) return "Add control points first: there are no knots to start from.";
+        if (!kv) return i18n::tr("Add control points first: there are no knots to start from.");
         scene.knots = kv->values();
     }
     scene.knot_mode = mode;
@@ -47,10 +52,11 @@ Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
     if (!scene) return scene.failure();
     // The point editor keeps two points at least (min_points).
     if (scene->points.size() < 2)
-        return make_error(ErrorCode::too_few_points, "\"points\" must hold at least 2 points", "points");
+        return make_error(ErrorCode::too_few_points, N_("\"points\" must hold at least 2 points"), "points");
     if (scene->knot_mode == KnotMode::Custom)
         if (auto kv = KnotVector::from_values(scene->knots, scene->degree, scene->points.size()); !kv)
-            return make_error(ErrorCode::bad_knots, "\"knots\": " + kv.error(), "knots");
+            // TRANSLATORS: {reason} is what is wrong with the knot vector; "knots" is the field's name.
+            return make_error(ErrorCode::bad_knots, "knots", N_("\"knots\": {reason}"), {{"reason", kv.error()}});
     return scene;
 }
 

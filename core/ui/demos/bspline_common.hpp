@@ -14,6 +14,8 @@
 #include <glm/glm.hpp>
 #include <imgui.h>
 
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "state/limits.hpp"
 #include "knot_scene.hpp"
 #include "ui/knot_editor.hpp"
@@ -45,6 +47,13 @@ std::string set_scene_knot_mode(KnotScene& scene, state::KnotMode mode);
 // The scene of `demo` with at least 2 points and, if custom, valid knots.
 Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
                                   const std::vector<std::string>& extra_fields);
+// A reader's failure reported as out_of_range for `field`, its message and
+// its template (for the translation) kept.
+inline Error as_out_of_range(Error e, const char* field) {
+    e.code = ErrorCode::out_of_range;
+    e.field = field;
+    return e;
+}
 
 // [SECTION] canvas
 
@@ -69,19 +78,20 @@ protected:
 
     void declare_knot_controls() {
         KnotScene& sc = doc_.scene;
-        this->add_control({"degree", "degree p", ControlKind::integer, 1, kMaxDegree, 1, {},
-                           "The degree of every polynomial piece; p+1 points act at each u."},
+        this->add_control({"degree", N_("degree p"), ControlKind::integer, 1, kMaxDegree, 1, {},
+                           N_("The degree of every polynomial piece; p+1 points act at each u.")},
                           [&sc] { return double(sc.degree); },
                           [this](double v) {
                               knot_editor_.select(-1);
                               notice_.show(set_scene_degree(doc_.scene, static_cast<int>(v)));
                           });
-        this->add_control({"knot_mode", "knots", ControlKind::choice, 0, 2, 1, {"uniform", "open uniform", "custom"},
-                           "How the knots are spaced: open uniform repeats the end knots p+1 times."},
+        this->add_control({"knot_mode", N_("knots"), ControlKind::choice, 0, 2, 1,
+                           {N_("uniform"), N_("open uniform"), N_("custom")},
+                           N_("How the knots are spaced: open uniform repeats the end knots p+1 times.")},
                           [&sc] { return double(static_cast<int>(sc.knot_mode)); },
                           [this](double v) { set_knot_mode(static_cast<state::KnotMode>(static_cast<int>(v))); })
             .enabled = [&sc] { return !sc.closed; };
-        this->declare_parameter({"u", "u", ControlKind::slider, 0, 1, 0.001, {}, "The parameter of the point C(u)."},
+        this->declare_parameter({"u", "u", ControlKind::slider, 0, 1, 0.001, {}, N_("The parameter of the point C(u).")},
                                 &Doc::t, [] { return ControlRange{0.0, 1.0}; }, 0.08);
         Control& u = this->controls()[this->controls().size() - 2];  // the slider before Play
         u.get = [this] { return current_u(); };
@@ -95,7 +105,8 @@ protected:
         declare_knot_editor_controls();
     }
 
-    // The basis plot over the knot line, and the selected knot.
+    // The basis plot over the knot line, and the selected knot. `title` is
+    // shown as given (translated by the caller).
     void knot_panel(Canvas& canvas, const std::string& title, const std::vector<double>* weights, int hovered) {
         const auto kv = knots();
         if (!kv) return;
@@ -106,8 +117,10 @@ protected:
                            closed ? doc_.scene.points.size() : 0, weights};
         basis_plot(spec, th, s, 130.0f * s);
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled(closed ? "Knots (uniform while closed)"
-                                   : "Knots: drag a marker; stacked = multiple. Keys { } select, , . move, ( ) fine, i insert at u");
+        ImGui::TextDisabled("%s", closed ? i18n::tr("Knots (uniform while closed)")
+                                         // TRANSLATORS: the keys are { } , . ( ) and i; keep them as written.
+                                         : i18n::tr("Knots: drag a marker; stacked = multiple. Keys { } select, , . "
+                                                    "move, ( ) fine, i insert at u"));
         ImGui::PopTextWrapPos();
         std::vector<double> values = kv->values();
         if (knot_editor_.update(values, doc_.scene.degree, kv->control_count(), current_u(), spec.window, !closed, th,
@@ -118,8 +131,16 @@ protected:
         const double v = values[std::size_t(k)];
         const int mult = static_cast<int>(std::count(values.begin(), values.end(), v));
         const int p = doc_.scene.degree;
-        ImGui::Text("t%d = %.3f, multiplicity %d: C%s there", knot_editor_.selected(), v, mult,
-                    mult > p ? "⁻¹ (a break)" : std::to_string(p - mult).c_str());
+        // TRANSLATORS: t{index} is the knot tᵢ; C{continuity} is its continuity class (C2, C1, C0).
+        const std::string info =
+            mult > p ? i18n::format(i18n::tr("t{index} = {value}, multiplicity {multiplicity}: C⁻¹ (a break) there"),
+                                    {{"index", k}, {"value", format_cell(v, "%.3f")}, {"multiplicity", mult}})
+                     : i18n::format(i18n::tr("t{index} = {value}, multiplicity {multiplicity}: C{continuity} there"),
+                                    {{"index", k},
+                                     {"value", format_cell(v, "%.3f")},
+                                     {"multiplicity", mult},
+                                     {"continuity", p - mult}});
+        ImGui::TextUnformatted(info.c_str());
     }
 
     std::vector<ResultTable> knot_tables(const std::vector<double>* weights) const {
@@ -156,24 +177,30 @@ protected:
         const ControlRange d = domain();
         return d.min + std::clamp(doc_.t, 0.0, 1.0) * (d.max - d.min);
     }
-    std::string degenerate_message(const std::string& err) const {
+    // Why the scene makes no curve, in the active locale; `why` is the curve's failure.
+    std::string degenerate_message(const Error& why) const {
         const std::size_t n = doc_.scene.points.size();
-        if (doc_.scene.closed && n < 3) return "A closed curve needs at least 3 control points. Double-click to add one.";
+        if (doc_.scene.closed && n < 3)
+            return i18n::tr("A closed curve needs at least 3 control points. Double-click to add one.");
         const int p = doc_.scene.degree;
         if (!doc_.scene.closed && n < static_cast<std::size_t>(p) + 1)
-            return "Degree " + std::to_string(p) + " needs at least " + std::to_string(p + 1) +
-                   " control points, there are " + std::to_string(n) + ". Double-click to add points, or lower the degree.";
-        return "These knots cannot make a curve: " + err + ".";
+            // TRANSLATORS: {needed} (p + 1, at least 2) and {count} are numbers of control points.
+            return i18n::format(i18n::tr("Degree {degree} needs at least {needed} control points, there are {count}. "
+                                         "Double-click to add points, or lower the degree."),
+                                {{"degree", p}, {"needed", p + 1}, {"count", n}});
+        return i18n::format(i18n::tr("These knots cannot make a curve: {reason}."), {{"reason", i18n::error_text(why)}});
     }
 
     // Boehm's insertion at u made the scene (the button Insert knot at u, key i).
     void insert_knot_at_u() {
         auto refined = insert_scene_knot(doc_.scene, current_u());
-        if (!refined) return notice_.show("Cannot insert a knot here: " + refined.error() + ".");
+        if (!refined)
+            return notice_.show(i18n::format(i18n::tr("Cannot insert a knot here: {reason}."),
+                                             {{"reason", i18n::error_text(refined.failure())}}));
         doc_.scene = std::move(refined).value();
         clear_selection();
         knot_inserted();
-        notice_.show("One more control point, the same curve.");
+        notice_.show(i18n::tr("One more control point, the same curve."));
     }
     virtual void knot_inserted() {}
 
@@ -192,13 +219,14 @@ private:
     }
 
     // An edit of the knots in use (any mode; the result is custom knots).
+    // `refused`: the notice's template (marked N_) for the editor's {reason}.
     template <class Edit>
-    void edit_knots(const char* what, Edit edit) {
+    void edit_knots(const char* refused, Edit edit) {
         const auto kv = knots();
         if (!kv || doc_.scene.closed) return;
         std::vector<double> values = kv->values();
         const std::string err = edit(values, kv->control_count());
-        if (!err.empty()) return notice_.show(std::string("Cannot ") + what + ": " + err + ".");
+        if (!err.empty()) return notice_.show(i18n::format(i18n::tr(refused), {{"reason", err}}));
         set_custom_knots(std::move(values));
     }
 
@@ -212,7 +240,7 @@ private:
 
     using KnotEdit = std::string (KnotEditor::*)(std::vector<double>&, int, std::size_t);
     void change_multiplicity(KnotEdit edit) {
-        edit_knots("change the multiplicity", [this, edit](std::vector<double>& v, std::size_t n) {
+        edit_knots(N_("Cannot change the multiplicity: {reason}."), [this, edit](std::vector<double>& v, std::size_t n) {
             return (knot_editor_.*edit)(v, doc_.scene.degree, n);
         });
     }
@@ -220,7 +248,7 @@ private:
     // A step is a hundredth of the domain, a fine one a thousandth.
     void nudge_knot(double steps) {
         const ControlRange d = domain();
-        edit_knots("move the knot", [&](std::vector<double>& v, std::size_t n) {
+        edit_knots(N_("Cannot move the knot: {reason}."), [&](std::vector<double>& v, std::size_t n) {
             return knot_editor_.nudge(v, steps * 0.01 * (d.max - d.min), doc_.scene.degree, n);
         });
     }
@@ -238,7 +266,8 @@ private:
     Result<void> check_knot_value(double value) const {
         const auto kv = knots();
         const int k = knot_editor_.selected();
-        if (!kv || k < 0 || k >= static_cast<int>(kv->values().size())) return make_error("select a knot first");
+        if (!kv || k < 0 || k >= static_cast<int>(kv->values().size()))
+            return make_error(ErrorCode::invalid, N_("select a knot first"));
         std::vector<double> values = kv->values();
         values[std::size_t(k)] = value;
         return check_knots(values, doc_.scene.degree, kv->control_count());
@@ -247,8 +276,10 @@ private:
     // The knot editor's accessible equivalent: the knot table plus these.
     void declare_knot_editor_controls() {
         const auto editable = [this] { return !doc_.scene.closed && knots().ok(); };
-        this->add_control({"knot", "selected knot", ControlKind::integer, -1, 1, 1, {},
-                           "The index i of the knot tᵢ that the keys and buttons edit; -1: none.", 0, "%.3f", "none"},
+        this->add_control({"knot", N_("selected knot"), ControlKind::integer, -1, 1, 1, {},
+                           N_("The index i of the knot tᵢ that the keys and buttons edit; -1: none."), 0, "%.3f",
+                           // TRANSLATORS: the selected knot's value when no knot is selected.
+                           N_("none")},
                           [this] { return double(knot_editor_.selected()); },
                           [this](double v) { knot_editor_.select(static_cast<int>(v)); })
             .range = [this] {
@@ -261,35 +292,36 @@ private:
             return editable() && knot_editor_.selected() >= 0 &&
                    knot_editor_.selected() < static_cast<int>(kv->values().size());
         };
-        button("raise", "Raise multiplicity",
-               "Pulls the nearest other knot onto the selected one: one order less smooth there.",
+        button("raise", N_("Raise multiplicity"),
+               N_("Pulls the nearest other knot onto the selected one: one order less smooth there."),
                [this] { change_multiplicity(&KnotEditor::raise_multiplicity); }, selected, 'm');
-        button("lower", "Lower", "Moves one copy of the selected knot halfway to the next knot.",
+        button("lower", N_("Lower"), N_("Moves one copy of the selected knot halfway to the next knot."),
                [this] { change_multiplicity(&KnotEditor::lower_multiplicity); }, selected, 'n');
-        this->add_command('{', "select the previous knot", [this] { select_knot(-1); });
-        this->add_command('}', "select the next knot", [this] { select_knot(+1); });
+        this->add_command('{', N_("select the previous knot"), [this] { select_knot(-1); });
+        this->add_command('}', N_("select the next knot"), [this] { select_knot(+1); });
         Control& value = this->add_control(
-            {"knot_value", "value of tᵢ", ControlKind::number, -state::limits::kMaxParameter,
-             state::limits::kMaxParameter, 0.01, {}, "The selected knot, from one neighbour to the other (equal to one: stacked).", 0,
-             "%.4g"},
+            {"knot_value", N_("value of tᵢ"), ControlKind::number, -state::limits::kMaxParameter,
+             state::limits::kMaxParameter, 0.01, {},
+             N_("The selected knot, from one neighbour to the other (equal to one: stacked)."), 0, "%.4g"},
             [this] {
                 const auto kv = knots();
                 const int k = knot_editor_.selected();
                 return kv && k >= 0 && k < static_cast<int>(kv->values().size()) ? kv->values()[std::size_t(k)] : 0.0;
             },
             [this](double v) {
-                edit_knots("move the knot", [&](std::vector<double>& values, std::size_t n) {
+                edit_knots(N_("Cannot move the knot: {reason}."), [&](std::vector<double>& values, std::size_t n) {
                     return knot_editor_.set_value(values, v, doc_.scene.degree, n);
                 });
             });
         value.enabled = selected;
         value.range = [this] { return knot_value_range(); };
         value.check = [this](double v) { return check_knot_value(v); };
-        this->add_command(',', "move the selected knot left", [this] { nudge_knot(-1.0); });
-        this->add_command('.', "move the selected knot right", [this] { nudge_knot(+1.0); });
-        this->add_command('(', "move the selected knot left, fine", [this] { nudge_knot(-0.1); });
-        this->add_command(')', "move the selected knot right, fine", [this] { nudge_knot(+0.1); });
-        button("insert_knot", "Insert knot at u", "Boehm's insertion of a knot at u: one more control point, the same curve.",
+        this->add_command(',', N_("move the selected knot left"), [this] { nudge_knot(-1.0); });
+        this->add_command('.', N_("move the selected knot right"), [this] { nudge_knot(+1.0); });
+        this->add_command('(', N_("move the selected knot left, fine"), [this] { nudge_knot(-0.1); });
+        this->add_command(')', N_("move the selected knot right, fine"), [this] { nudge_knot(+0.1); });
+        button("insert_knot", N_("Insert knot at u"),
+               N_("Boehm's insertion of a knot at u: one more control point, the same curve."),
                [this] { insert_knot_at_u(); }, editable, 'i');
     }
 };

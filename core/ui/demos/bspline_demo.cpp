@@ -11,6 +11,8 @@
 #include "bspline_common.hpp"
 #include "bspline_drawing.hpp"
 #include "exercise/scene_support.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "math/bspline.hpp"
 #include "math/bspline_refine.hpp"
 #include "math/bspline_sampling.hpp"
@@ -44,8 +46,8 @@ public:
     BSplineDemo() {
         doc_.scene.points = {{-3.5, -1.0}, {-2.5, 1.5}, {-0.8, 2.0}, {0.2, -0.5}, {1.5, -1.8}, {2.8, 0.2}, {3.5, 2.0}};
         declare_knot_controls();
-        add_control({"closed", "closed (periodic)", ControlKind::checkbox, 0, 1, 1, {},
-                     "Wraps the first p points around: a closed curve on uniform knots."},
+        add_control({"closed", N_("closed (periodic)"), ControlKind::checkbox, 0, 1, 1, {},
+                     N_("Wraps the first p points around: a closed curve on uniform knots.")},
                     [this] { return doc_.scene.closed ? 1.0 : 0.0; },
                     [this](double v) {
                         doc_.scene.closed = v != 0.0;
@@ -53,50 +55,72 @@ public:
                         knot_editor_.select(-1);
                     });
         const auto has_curve = [this] { return curve().ok(); };
-        button("preview", "Preview insertion", "Shows the polygon Insert knot at u [i] would make, dashed.",
+        button("preview", N_("Preview insertion"), N_("Shows the polygon Insert knot at u [i] would make, dashed."),
                [this] { insert_preview_ = true; }, has_curve);
-        button("cancel", "Cancel preview", "Drops the previewed insertion.", [this] { insert_preview_ = false; },
+        button("cancel", N_("Cancel preview"), N_("Drops the previewed insertion."), [this] { insert_preview_ = false; },
                [this] { return insert_preview_; });
         const auto steps_shown = [this] { return curve() && doc_.scene.points.size() <= kMaxBezierSteps; };
-        Control& steps = bind({"bezier_step", "insertions", ControlKind::integer, 0, 1, 1, {},
-                               "Knot insertions of the conversion into Bezier segments shown (overlay [e])."},
+        Control& steps = bind({"bezier_step", N_("insertions"), ControlKind::integer, 0, 1, 1, {},
+                               N_("Knot insertions of the conversion into Bezier segments shown (overlay [e]).")},
                               &Doc::bezier_step);
         steps.range = [this] { return ControlRange{0.0, double(total_steps())}; };
         steps.enabled = steps_shown;
-        button("back", "Back", "One insertion less.", [this] { step_to(doc_.bezier_step - 1); }, steps_shown);
-        button("next", "Next", "One insertion more.", [this] { step_to(doc_.bezier_step + 1); }, steps_shown);
-        button("all", "All", "Every insertion: the Bezier segments.", [this] { step_to(total_steps()); }, steps_shown);
-        button("restart", "Restart", "No insertion.", [this] { step_to(0); }, steps_shown);
+        button("back", N_("Back"), N_("One insertion less."), [this] { step_to(doc_.bezier_step - 1); }, steps_shown);
+        button("next", N_("Next"), N_("One insertion more."), [this] { step_to(doc_.bezier_step + 1); }, steps_shown);
+        button("all", N_("All"), N_("Every insertion: the Bezier segments."), [this] { step_to(total_steps()); }, steps_shown);
+        button("restart", N_("Restart"), N_("No insertion."), [this] { step_to(0); }, steps_shown);
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
-        ImGui::TextWrapped("%d control points, degree p = %d (order %d)", static_cast<int>(doc_.scene.points.size()),
-                           doc_.scene.degree, doc_.scene.degree + 1);
+        const std::size_t n = doc_.scene.points.size();
+        // TRANSLATORS: the order of a B-spline is its degree + 1.
+        text(i18n::format(i18n::trn("{count} control point, degree p = {degree} (order {order})",
+                                    "{count} control points, degree p = {degree} (order {order})", n),
+                          {{"count", n}, {"degree", doc_.scene.degree}, {"order", doc_.scene.degree + 1}}));
         if (!curve()) return;
-        knot_panel(canvas, "Basis Nᵢ,ₚ(u), bold: the p+1 non-zero at u", nullptr, hovered_point());
+        knot_panel(canvas, i18n::tr("Basis Nᵢ,ₚ(u), bold: the p+1 non-zero at u"), nullptr, hovered_point());
         // Taken after the knot editor, which may have changed the scene (and so the cache).
         const Result<Curve>& c = curve();
         if (!c) return;
         if (insert_preview_) {
             const auto refined = insert_knot(*c, current_u());
-            if (!refined) ImGui::TextWrapped("Cannot insert here: %s.", refined.error().c_str());
-            else if (doc_.scene.closed) ImGui::TextWrapped("Preview only: open the curve to apply the insertion.");
-            else ImGui::TextWrapped("Dashed: the new polygon, %d points. Same curve.",
-                                    static_cast<int>(refined->control().size()));
+            if (!refined) {
+                text(i18n::format(i18n::tr("Cannot insert here: {reason}."),
+                                  {{"reason", i18n::error_text(refined.failure())}}));
+            } else if (doc_.scene.closed) {
+                text(i18n::tr("Preview only: open the curve to apply the insertion."));
+            } else {
+                const std::size_t count = refined->control().size();
+                text(i18n::format(i18n::trn("Dashed: the new polygon, {count} point. Same curve.",
+                                            "Dashed: the new polygon, {count} points. Same curve.", count),
+                                  {{"count", count}}));
+            }
         }
         const int total = total_steps();
-        if (doc_.scene.points.size() > kMaxBezierSteps)
-            ImGui::TextWrapped("Bezier steps are shown for up to %d control points.", static_cast<int>(kMaxBezierSteps));
-        else if (doc_.bezier_step == total)
-            ImGui::TextWrapped("Every knot has multiplicity %d: %d Bezier segments.", doc_.scene.degree,
-                               static_cast<int>(Poly::from_bspline(*c).piece_count()));
-        else if (doc_.bezier_step > 0 && doc_.bezier_step < total)  // a step past a changed plan shows nothing
-            ImGui::TextWrapped("Step %d of %d: inserted u = %.3f.", doc_.bezier_step, total,
-                               bezier_plan(*c)[std::size_t(doc_.bezier_step - 1)]);
+        if (doc_.scene.points.size() > kMaxBezierSteps) {
+            text(i18n::format(i18n::trn("Bezier steps are shown for up to {count} control point.",
+                                        "Bezier steps are shown for up to {count} control points.", kMaxBezierSteps),
+                              {{"count", kMaxBezierSteps}}));
+        } else if (doc_.bezier_step == total) {
+            const std::size_t pieces = Poly::from_bspline(*c).piece_count();
+            text(i18n::format(i18n::trn("Every knot has multiplicity {multiplicity}: {count} Bezier segment.",
+                                        "Every knot has multiplicity {multiplicity}: {count} Bezier segments.", pieces),
+                              {{"multiplicity", doc_.scene.degree}, {"count", pieces}}));
+        } else if (doc_.bezier_step > 0 && doc_.bezier_step < total) {  // a step past a changed plan shows nothing
+            text(i18n::format(i18n::tr("Step {step} of {total}: inserted u = {u}."),
+                              {{"step", doc_.bezier_step},
+                               {"total", total},
+                               {"u", format_cell(bezier_plan(*c)[std::size_t(doc_.bezier_step - 1)], "%.3f")}}));
+        }
         if (locality_.total > 0)
-            ImGui::TextWrapped("Last drag changed %d of %d segments (at most p+1 = %d).", locality_.changed,
-                               locality_.total, doc_.scene.degree + 1);
+            text(i18n::format(i18n::trn("Last drag changed {changed} of {count} segment (at most p+1 = {limit}).",
+                                        "Last drag changed {changed} of {count} segments (at most p+1 = {limit}).",
+                                        static_cast<unsigned long long>(locality_.total)),
+                              {{"changed", locality_.changed}, {"count", locality_.total}, {"limit", doc_.scene.degree + 1}}));
     }
+
+    // Wrapped panel text, never a printf format (a translation may hold a '%').
+    static void text(const std::string& s) { ImGui::TextWrapped("%s", s.c_str()); }
 
     std::vector<ResultTable> tables() const override {
         return knot_tables(nullptr);
@@ -118,7 +142,7 @@ public:
         if (!c) {
             canvas.control_polygon(doc_.scene.points, doc_.scene.closed, 1.5f);
             draw_bspline_points(canvas, doc_.scene.points, editor_);
-            canvas.notice(degenerate_message(c.error()));
+            canvas.notice(degenerate_message(c.failure()));
             return;
         }
         if (doc_.scene.points.size() <= kMaxBezierSteps) doc_.bezier_step = std::clamp(doc_.bezier_step, 0, total_steps());
@@ -181,7 +205,7 @@ private:
     Result<Doc> read(const state::Json& fields) const override {
         SPLINELAB_TRY(scene, read_knot_scene("bspline", fields, {"bezier_step"}));
         auto t = state::read_number(fields, "t", 0.3, 0.0, 1.0);
-        if (!t) return make_error(ErrorCode::out_of_range, t.error(), "t");
+        if (!t) return as_out_of_range(t.failure(), "t");
         SPLINELAB_TRY(step, state::read_int(fields, "bezier_step", 0, 0, 1 << 20));  // its errors are out_of_range
         return Doc{scene, t.value(), step};
     }
@@ -218,10 +242,10 @@ DemoDescriptor describe() {
     const state::Json hexagon = points_json({{2, 0}, {1, 1.8}, {-1, 1.8}, {-2, 0}, {-1, -1.8}, {1, -1.8}});
     return {
         "bspline",
-        "B-splines",
-        "Knots, the Cox-de Boor basis, de Boor's construction, local control and knot insertion",
+        N_("B-splines"),
+        N_("Knots, the Cox-de Boor basis, de Boor's construction, local control and knot insertion"),
         60,
-        "A B-spline of degree p mixes its control points with basis functions that live on a knot "
+        N_("A B-spline of degree p mixes its control points with basis functions that live on a knot "
         "vector t₀ ≤ t₁ ≤ …: "
         "C(u) = Σ Nᵢ,ₚ(u) Pᵢ. They are built by the Cox-de Boor recursion\n"
         "Nᵢ,ₚ(u) = (u−tᵢ)/(tᵢ₊ₚ−tᵢ) Nᵢ,ₚ₋₁(u)"
@@ -234,34 +258,34 @@ DemoDescriptor describe() {
         "knots repeat the end knots p+1 times so the curve starts at the first point and ends at the "
         "last. de Boor's construction evaluates C(u) by repeated interpolation of the p+1 active points "
         "with knot ratios. Inserting a knot (Boehm) adds one control point and keeps the curve; inserting "
-        "every knot until it has multiplicity p splits the curve into Bezier segments.",
+        "every knot until it has multiplicity p splits the curve into Bezier segments."),
         {R"(C(u) = \sum_{i=0}^{n-1} N_{i,p}(u)\,P_i)",
          R"(N_{i,p}(u) = \frac{u - t_i}{t_{i+p} - t_i}\,N_{i,p-1}(u) + \frac{t_{i+p+1} - u}{t_{i+p+1} - t_{i+1}}\,N_{i+1,p-1}(u))",
          R"(P_i^{[r]} = (1 - \alpha_{i,r})\,P_{i-1}^{[r-1]} + \alpha_{i,r}\,P_i^{[r-1]},\qquad \alpha_{i,r} = \frac{u - t_i}{t_{i+p+1-r} - t_i})",
          R"(p(t) = \frac{1}{6} \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} -1 & 3 & -3 & 1 \\ 3 & -6 & 3 & 0 \\ -3 & 0 & 3 & 0 \\ 1 & 4 & 1 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ P_2 \\ P_3 \end{bmatrix})"},
         {
-            {"Cubic, open uniform", {{"points", seven}, {"degree", 3}, {"knots", "open-uniform"}, {"t", 0.3}}},
-            {"Cubic, uniform knots", {{"points", seven}, {"degree", 3}, {"knots", "uniform"}, {"t", 0.3}}},
-            {"Quadratic", {{"points", seven}, {"degree", 2}, {"knots", "open-uniform"}, {"t", 0.3}}},
-            {"Linear (the polygon)", {{"points", seven}, {"degree", 1}, {"knots", "open-uniform"}, {"t", 0.3}}},
-            {"Double knot: C¹ at u = 0.5",
+            {N_("Cubic, open uniform"), {{"points", seven}, {"degree", 3}, {"knots", "open-uniform"}, {"t", 0.3}}},
+            {N_("Cubic, uniform knots"), {{"points", seven}, {"degree", 3}, {"knots", "uniform"}, {"t", 0.3}}},
+            {N_("Quadratic"), {{"points", seven}, {"degree", 2}, {"knots", "open-uniform"}, {"t", 0.3}}},
+            {N_("Linear (the polygon)"), {{"points", seven}, {"degree", 1}, {"knots", "open-uniform"}, {"t", 0.3}}},
+            {N_("Double knot: C¹ at u = 0.5"),
              {{"points", eight}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.25, 0.5, 0.5, 0.75, 1, 1, 1, 1}}, {"t", 0.5}}},
-            {"Triple knot: a corner (C⁰)",
+            {N_("Triple knot: a corner (C⁰)"),
              {{"points", seven}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.5, 0.5, 0.5, 1, 1, 1, 1}}, {"t", 0.5}}},
-            {"Non-uniform knots",
+            {N_("Non-uniform knots"),
              {{"points", eight}, {"degree", 3}, {"knots", {0, 0, 0, 0, 0.1, 0.2, 0.3, 0.8, 1, 1, 1, 1}}, {"t", 0.3}}},
-            {"Closed cubic", {{"points", hexagon}, {"degree", 3}, {"closed", true}, {"t", 0.2}}},
-            {"Closed quintic", {{"points", hexagon}, {"degree", 5}, {"closed", true}, {"t", 0.2}}},
-            {"Long curve (2000 points)",
+            {N_("Closed cubic"), {{"points", hexagon}, {"degree", 3}, {"closed", true}, {"t", 0.2}}},
+            {N_("Closed quintic"), {{"points", hexagon}, {"degree", 5}, {"closed", true}, {"t", 0.2}}},
+            {N_("Long curve (2000 points)"),
              {{"points", points_json(long_curve(2000))}, {"degree", 3}, {"knots", "uniform"}, {"t", 0.5}}},
         },
-        {{"polygon", "Control polygon", 'o', true},
-         {"knots", "Knot points C(tᵢ) on the curve", 'k', true},
-         {"segments", "Colour the segments", 's', false},
-         {"hull", "Convex hull of the active points", 'h', false},
-         {"construction", "de Boor construction at u", 'c', true},
-         {"locality", "Local control while dragging", 'l', true},
-         {"bezier", "Bezier segments (knot insertion)", 'e', false}}};
+        {{"polygon", N_("Control polygon"), 'o', true},
+         {"knots", N_("Knot points C(tᵢ) on the curve"), 'k', true},
+         {"segments", N_("Colour the segments"), 's', false},
+         {"hull", N_("Convex hull of the active points"), 'h', false},
+         {"construction", N_("de Boor construction at u"), 'c', true},
+         {"locality", N_("Local control while dragging"), 'l', true},
+         {"bezier", N_("Bezier segments (knot insertion)"), 'e', false}}};
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "math/bspline_refine.hpp"
 #include "ui/handles.hpp"
 
@@ -78,9 +79,11 @@ LocalityCount draw_locality(Canvas& canvas, const Curve& curve, const PiecewiseP
         canvas.polyline(sp.points, c, 9.0f * s);
     }
     if (dragged) {
-        char buf[64];
-        std::snprintf(buf, sizeof buf, "%d of %d segments changed", count.changed, count.total);
-        canvas.label(*dragged, buf, th.marker, {14, 28});
+        const std::string text = i18n::format(
+            i18n::trn("{changed} of {count} segment changed", "{changed} of {count} segments changed",
+                      static_cast<unsigned long long>(count.total)),
+            {{"changed", count.changed}, {"count", count.total}});
+        canvas.label(*dragged, text, th.marker, {14, 28});
     }
     return count;
 }

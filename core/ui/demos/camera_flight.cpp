@@ -16,33 +16,44 @@ constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 
 std::string describe_flight(const Flight& flight, const state::CameraPathScene& scene, double u) {
     const CameraPose p = flight.path().pose(u, scene.orientation);
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "The camera flies through %zu keys (path length %.1f) by the %s rule, at u = %.2f.",
-                  scene.points.size(), flight.length(), kModeNames[int(scene.orientation)], u);
+    const std::size_t keys = scene.points.size();
+    // TRANSLATORS: {count} keys (camera positions), {length} the path's length, {rule} an orientation rule's
+    // name ("Frenet", "Slerp keys"...), {u} the spline parameter.
+    std::string text = i18n::format(i18n::trn("The camera flies through {count} key (path length {length}) by the {rule} rule, at u = {u}.",
+                                              "The camera flies through {count} keys (path length {length}) by the {rule} rule, at u = {u}.",
+                                              keys),
+                                    {{"count", keys}, {"length", format_cell(flight.length(), "%.1f")},
+                                     {"rule", i18n::tr(kModeNames[int(scene.orientation)])}, {"u", format_cell(u, "%.2f")}});
     // Spoken numbers: a real minus sign, read as "minus".
-    std::string text = std::string(buf) + " It looks towards " + spoken_point(p.forward) + " with up " + spoken_point(p.up) + ".";
+    // TRANSLATORS: {forward} and {up} are points such as (0.71, −0.71, 0.00): the view direction and the camera's up.
+    text += " " + i18n::format(i18n::tr("It looks towards {forward} with up {up}."),
+                         {{"forward", spoken_point(p.forward)}, {"up", spoken_point(p.up)}});
     if (scene.orientation == OrientationMode::Frenet && !p.defined)
-        text += " The path is straight here, so the Frenet frame is undefined and the world's up stands in.";
+        text += " " + std::string(i18n::tr("The path is straight here, so the Frenet frame is undefined and the world's up stands in."));
     if (scene.orientation == OrientationMode::EulerAngles && gimbal_margin(flight.path().euler_at(u)) < 0.2)
-        text += " The pitch is near 90 degrees: gimbal lock, yaw and roll turn about almost the same axis.";
+        text += " " + std::string(i18n::tr("The pitch is near 90 degrees: gimbal lock, yaw and roll turn about almost the same axis."));
     return text;
 }
 
 ResultTable rules_table(const Flight& flight) {
-    ResultTable t{"rules", "Each rule over the whole flight (degrees)",
-                  {"Rule", "Turn in all", "Roll about the view", "Largest step", "Undefined"}, {}};
+    ResultTable t{"rules", i18n::tr("Each rule over the whole flight (degrees)"),
+                  {i18n::trc("table column", "Rule"), i18n::trc("table column", "Turn in all"),
+                   i18n::trc("table column", "Roll about the view"), i18n::trc("table column", "Largest step"),
+                   i18n::trc("table column", "Undefined")},
+                  {}};
     for (int m = 0; m < kOrientationModeCount; ++m) {
         const ModeStats& s = flight.stats()[std::size_t(m)];
-        t.rows.push_back({kModeNames[m], format_cell(s.total_turn * kDegrees, "%.0f"),
+        t.rows.push_back({i18n::tr(kModeNames[m]), format_cell(s.total_turn * kDegrees, "%.0f"),
                           format_cell(s.roll * kDegrees, "%.0f"), format_cell(s.largest_step * kDegrees, "%.1f"),
-                          std::to_string(s.undefined) + " of " + std::to_string(kMeasureSteps)});
+                          // TRANSLATORS: a table cell: at {count} of the {total} measured steps the rule had no frame.
+                          i18n::format(i18n::tr("{count} of {total}"), {{"count", s.undefined}, {"total", kMeasureSteps}})});
     }
     return t;
 }
 
 void plot_turn_rates(const Flight& flight, double u, OrientationMode current, const Canvas& canvas) {
     PlotSpec spec;
-    spec.title = "Turn rate |ω| along the path (degrees per segment)";
+    spec.title = i18n::tr("Turn rate |ω| along the path (degrees per segment)");
     spec.x_max = flight.path().end();
     spec.function_count = kOrientationModeCount;
     spec.samples = kMeasureSteps - 1;

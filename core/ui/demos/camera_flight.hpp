@@ -6,14 +6,17 @@
 #include <string>
 #include <vector>
 
+#include "i18n/translate.hpp"
 #include "state/scenes/camera_flight.hpp"
 #include "ui/canvas.hpp"
 #include "ui/result_table.hpp"
 
 namespace splinelab::ui::camera {
 
-inline const char* const kModeNames[kOrientationModeCount] = {"Frenet", "Rotation-minimizing", "Slerp keys",
-                                                              "Squad keys", "Euler angles"};
+// English, marked for the catalogs: the orientation choice shows them
+// translated, and computed text calls i18n::tr on them.
+inline const char* const kModeNames[kOrientationModeCount] = {N_("Frenet"), N_("Rotation-minimizing"), N_("Slerp keys"),
+                                                              N_("Squad keys"), N_("Euler angles")};
 
 // The flight and its measurements are values of the scene (state/scenes/camera_flight.hpp).
 using state::camera::Flight;

@@ -12,6 +12,8 @@
 #include "camera_flight.hpp"
 #include "camera_view.hpp"
 #include "exercise/scene_support.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "state/scenes/camera_path.hpp"
 #include "ui/description.hpp"
 #include "ui/function_plot.hpp"
@@ -30,11 +32,12 @@ using state::CameraPathScene;
 enum Overlay : std::size_t { frames, inset, compare, keys };
 
 using camera::kModeNames;
-const char* const kModeShort[] = {"Frenet", "RMF", "slerp", "squad", "Euler"};
+// TRANSLATORS: short names of the orientation rules, labels of the up arrows at the camera (RMF: rotation-minimizing frame).
+const char* const kModeShort[] = {N_("Frenet"), N_("RMF"), N_("slerp"), N_("squad"), N_("Euler")};
 
 struct Built {
     std::optional<Flight> flight;
-    std::string error;
+    Error error;  // translated where it is shown
     camera::World world;
     double scale = 1.0;  // frame length: a fortieth of the path, within reason
 };
@@ -43,7 +46,7 @@ Built build(const CameraPathScene& s) {
     Built b;
     auto f = Flight::build(s);
     if (!f) {
-        b.error = f.error();
+        b.error = f.failure();
         return b;
     }
     b.flight = std::move(f).value();
@@ -79,61 +82,72 @@ std::vector<Preset> presets() {
         if (!looks.is_null()) f["orientations"] = looks;
         return Preset{name, f};
     };
-    return {preset("Frenet on an S: undefined, then flipped", s_curve, nullptr, "frenet", 0.8, false),
-            preset("Rotation-minimizing on the same S", s_curve, nullptr, "rotation-minimizing", 0.8, false),
-            preset("Helix: Frenet rolls, the RMF does not", helix, nullptr, "frenet", 0.55, true),
-            preset("Loop by keyed slerp", loop, loop_looks, "slerp", 0.45, false),
-            preset("Loop by squad (smooth at the keys)", loop, loop_looks, "squad", 0.45, false),
-            preset("Loop by Euler angles: gimbal lock", loop, loop_looks, "euler", 0.45, true)};
+    return {preset(N_("Frenet on an S: undefined, then flipped"), s_curve, nullptr, "frenet", 0.8, false),
+            preset(N_("Rotation-minimizing on the same S"), s_curve, nullptr, "rotation-minimizing", 0.8, false),
+            preset(N_("Helix: Frenet rolls, the RMF does not"), helix, nullptr, "frenet", 0.55, true),
+            preset(N_("Loop by keyed slerp"), loop, loop_looks, "slerp", 0.45, false),
+            preset(N_("Loop by squad (smooth at the keys)"), loop, loop_looks, "squad", 0.45, false),
+            preset(N_("Loop by Euler angles: gimbal lock"), loop, loop_looks, "euler", 0.45, true)};
 }
 
 class CameraPathDemo final : public SceneDemo<CameraPathDoc> {
 public:
     CameraPathDemo() {
         (void)load(presets().front().fields);
-        declare_handles({{"K", "camera key", {}}});
-        bind({"orientation", "Orientation", ControlKind::choice, 0, 4, 1,
+        declare_handles({{"K", N_("camera key"), {}}});
+        bind({"orientation", N_("Orientation"), ControlKind::choice, 0, 4, 1,
               {kModeNames[0], kModeNames[1], kModeNames[2], kModeNames[3], kModeNames[4]},
-              "The rule that turns the camera as it flies.", 'o'}, doc_.scene.orientation);
-        bind({"timing", "Timing", ControlKind::choice, 0, 2, 1, {"Uniform u", "Arc length", "Ease"},
-              "When the camera is where on the path (as in the keyframe demo).", 'm'}, doc_.scene.timing);
-        declare_parameter({"t", "flight", ControlKind::slider, 0, 1, 0.01, {}, "The fraction of the flight's time."},
+              N_("The rule that turns the camera as it flies."), 'o'}, doc_.scene.orientation);
+        bind({"timing", N_("Timing"), ControlKind::choice, 0, 2, 1, {N_("Uniform u"), N_("Arc length"), N_("Ease")},
+              N_("When the camera is where on the path (as in the keyframe demo)."), 'm'}, doc_.scene.timing);
+        declare_parameter({"t", N_("flight"), ControlKind::slider, 0, 1, 0.01, {}, N_("The fraction of the flight's time.")},
                           &CameraPathDoc::t, [] { return ControlRange{0.0, 1.0}; }, 0.08);
-        const char* names[] = {"x", "y", "z", "yaw", "pitch", "roll"};
+        // Also the labels: x, y, z are notation, the angles words.
+        const char* names[] = {"x", "y", "z", N_("yaw"), N_("pitch"), N_("roll")};
         for (int k = 0; k < 6; ++k) {
             const bool angle = k >= 3;
             const double bound = angle ? state::limits::kMaxAngleDegrees : state::limits::kMaxCoordinate;
             add_control({names[k], names[k], ControlKind::number, -bound, bound, angle ? 1.0 : 0.05, {},
-                         angle ? "An angle of the selected key's look, in degrees." : "A coordinate of the selected key.",
+                         angle ? N_("An angle of the selected key's look, in degrees.") : N_("A coordinate of the selected key."),
                          0, angle ? "%.1f°" : "%.2f"},
                         [this, k] { return selected() ? key_value(k) : 0.0; },
                         [this, k](double v) { key_value(k) = v; })
                 .enabled = [this] { return selected(); };
         }
-        add_button("add_key", "Add key", "Adds a key after the selected (else the last) one.", 'n',
+        add_button("add_key", N_("Add key"), N_("Adds a key after the selected (else the last) one."), 'n',
                    [this] { return doc_.scene.points.size() < state::limits::kMaxCameraKeys; }, [this] { add_key(); });
-        add_button("delete_key", "Delete key", "Deletes the selected (else the last) key.", 'x',
+        add_button("delete_key", N_("Delete key"), N_("Deletes the selected (else the last) key."), 'x',
                    [this] { return doc_.scene.points.size() > 2; }, [this] { delete_key(); });
-        bind({"view_yaw", "view yaw", ControlKind::slider, -180, 180, 1, {}, "The orbit view's turn about z.", 0, "%.0f°"},
+        bind({"view_yaw", N_("view yaw"), ControlKind::slider, -180, 180, 1, {}, N_("The orbit view's turn about z."), 0, "%.0f°"},
              view_.yaw);
-        bind({"view_pitch", "view pitch", ControlKind::slider, -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch, 1, {},
-              "The orbit view's height angle.", 0, "%.0f°"}, view_.pitch);
-        bind({"view_distance", "view distance", ControlKind::slider, OrbitCamera::kMinDistance,
-              OrbitCamera::kMaxDistance, 0.5, {}, "The orbit view's distance from the path.", 0, "%.1f"},
+        bind({"view_pitch", N_("view pitch"), ControlKind::slider, -OrbitCamera::kMaxPitch, OrbitCamera::kMaxPitch, 1, {},
+              N_("The orbit view's height angle."), 0, "%.0f°"}, view_.pitch);
+        bind({"view_distance", N_("view distance"), ControlKind::slider, OrbitCamera::kMinDistance,
+              OrbitCamera::kMaxDistance, 0.5, {}, N_("The orbit view's distance from the path."), 0, "%.1f"},
              view_.distance);
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("Drag a key; drag empty canvas: orbit; wheel: distance");
+        ImGui::TextDisabled("%s", i18n::tr("Drag a key; drag empty canvas: orbit; wheel: distance"));
         ImGui::PopTextWrapPos();
         const Built& b = built();
         if (!b.flight) return;
         const CameraPose p = pose();
-        ImGui::Text("u = %.3f of %d segments, path length %.2f", u(), int(b.flight->path().segments()),
-                    b.flight->length());
-        ImGui::Text("forward %s", spoken_point(p.forward).c_str());
-        ImGui::Text("up %s%s", spoken_point(p.up).c_str(), p.defined ? "" : ": undefined");
+        const std::size_t segments = b.flight->path().segments();
+        // TRANSLATORS: {u} is the spline parameter, {count} the path's segments, {length} its length.
+        const std::string where = i18n::format(i18n::trn("u = {u} of {count} segment, path length {length}",
+                                                         "u = {u} of {count} segments, path length {length}", segments),
+                                               {{"u", format_cell(u(), "%.3f")}, {"count", segments},
+                                                {"length", format_cell(b.flight->length(), "%.2f")}});
+        ImGui::TextUnformatted(where.c_str());
+        // TRANSLATORS: {direction} is a unit vector such as (0.71, −0.71, 0.00): where the camera looks.
+        const std::string forward = i18n::format(i18n::tr("forward {direction}"), {{"direction", spoken_point(p.forward)}});
+        ImGui::TextUnformatted(forward.c_str());
+        // TRANSLATORS: {direction} is the camera's up vector such as (0.00, 0.00, 1.00).
+        const std::string up = i18n::format(p.defined ? i18n::tr("up {direction}") : i18n::tr("up {direction}: undefined"),
+                                            {{"direction", spoken_point(p.up)}});
+        ImGui::TextUnformatted(up.c_str());
         camera::plot_turn_rates(*b.flight, u(), doc_.scene.orientation, canvas);
     }
 
@@ -141,8 +155,9 @@ public:
         const Built& b = built();
         std::vector<ResultTable> out;
         if (b.flight) out.push_back(camera::rules_table(*b.flight));
-        ResultTable keyed{"keys", "Keys: position and orientation (yaw, pitch, roll in degrees)",
-                          {"Key", "x", "y", "z", "yaw", "pitch", "roll"}, {}};
+        ResultTable keyed{"keys", i18n::tr("Keys: position and orientation (yaw, pitch, roll in degrees)"),
+                          {i18n::trc("table column", "Key"), "x", "y", "z", i18n::trc("table column", "yaw"),
+                           i18n::trc("table column", "pitch"), i18n::trc("table column", "roll")}, {}};
         for (std::size_t i = 0; i < doc_.scene.points.size(); ++i) {
             const glm::dvec3 p = doc_.scene.points[i], a = doc_.scene.orientations[i];
             keyed.rows.push_back({"K" + std::to_string(i), format_cell(p.x, "%.2f"), format_cell(p.y, "%.2f"),
@@ -157,7 +172,7 @@ public:
         drag_.update(canvas, editor_, view_, doc_.scene.points, state::limits::kMaxCoordinate);
         const Built& b = built();
         if (!b.flight) {  // the state reader validated the scene, so only a bug gets here
-            canvas.notice("This path cannot be built: " + b.error);
+            canvas.notice(i18n::format(i18n::tr("This path cannot be built: {error}"), {{"error", i18n::error_text(b.error)}}));
             return;
         }
         const Theme& th = canvas.theme();
@@ -178,17 +193,19 @@ public:
         for (int m = 0; ov[compare] && m < kOrientationModeCount; ++m)
             view3d::arrow3(canvas, view_, p.position,
                             p.position + 1.8 * b.scale * path.pose(u(), OrientationMode(m)).up,
-                            th.series_color(m + 3), kModeShort[m]);
+                            th.series_color(m + 3), i18n::tr(kModeShort[m]));
         draw_handles(canvas, handles({}), editor_, {"K"});
         if (ov[inset])
-            camera::draw_inset(canvas, p, b.world, std::string("Through the camera: ") + kModeNames[int(mode)]);
+            camera::draw_inset(canvas, p, b.world,
+                               // TRANSLATORS: the inset's title; {rule} is an orientation rule's name.
+                               i18n::format(i18n::tr("Through the camera: {rule}"), {{"rule", i18n::tr(kModeNames[int(mode)])}}));
         if (mode == OrientationMode::Frenet && !p.defined)
-            canvas.notice("The Frenet frame is undefined here: the path is straight, p' × p'' = 0, so there is no "
-                          "normal. The camera borrows the world's up.");
+            canvas.notice(i18n::tr("The Frenet frame is undefined here: the path is straight, p' × p'' = 0, so there is no "
+                                   "normal. The camera borrows the world's up."));
         if (mode == OrientationMode::EulerAngles && gimbal_margin(path.euler_at(u())) < 0.2)
-            canvas.notice("Pitch is near ±90°: gimbal lock. Yaw and roll turn about almost the same axis, so the "
-                          "interpolated angles swing the camera round.");
-        if (!(b.flight->length() > 0.0)) canvas.notice("All keys sit at one spot: the camera has nowhere to go.");
+            canvas.notice(i18n::tr("Pitch is near ±90°: gimbal lock. Yaw and roll turn about almost the same axis, so the "
+                                   "interpolated angles swing the camera round."));
+        if (!(b.flight->length() > 0.0)) canvas.notice(i18n::tr("All keys sit at one spot: the camera has nowhere to go."));
     }
 
     std::string describe_scene(const Overlays&) const override {
@@ -244,37 +261,37 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"camera-path", "Camera path",
-                     "A camera on a spline: Frenet and rotation-minimizing frames, slerp and squad against Euler angles",
+    DemoDescriptor d{"camera-path", N_("Camera path"),
+                     N_("A camera on a spline: Frenet and rotation-minimizing frames, slerp and squad against Euler angles"),
                      101, {}, {}, {}, {}};
-    d.overlays = {{"frames", "Frames: forward, up, right", 'e', true},
-                  {"inset", "Inset: the view through the camera", 'i', true},
-                  {"compare", "Each rule's up vector at the camera", 'c', false},
-                  {"keys", "Keyed orientations at the keys", 'k', true}};
+    d.overlays = {{"frames", N_("Frames: forward, up, right"), 'e', true},
+                  {"inset", N_("Inset: the view through the camera"), 'i', true},
+                  {"compare", N_("Each rule's up vector at the camera"), 'c', false},
+                  {"keys", N_("Keyed orientations at the keys"), 'k', true}};
     d.formulas = {R"(T = \frac{p'}{\lVert p' \rVert},\quad B = \frac{p' \times p''}{\lVert p' \times p'' \rVert},\quad N = B \times T)",
                   R"(r_L = r_i - \tfrac{2}{c_1}(v_1 \cdot r_i)\,v_1,\quad r_{i+1} = r_L - \tfrac{2}{c_2}(v_2 \cdot r_L)\,v_2)",
                   R"(\operatorname{slerp}(q_0, q_1; t) = \frac{\sin((1-t)\Omega)\,q_0 + \sin(t\Omega)\,q_1}{\sin \Omega},\quad \cos\Omega = q_0 \cdot q_1)",
                   R"(s_i = q_i \exp\!\Big(-\tfrac{1}{4}\big(\log(q_i^{-1} q_{i+1}) + \log(q_i^{-1} q_{i-1})\big)\Big))",
                   R"(\operatorname{squad}(t) = \operatorname{slerp}\big(\operatorname{slerp}(q_i, q_{i+1}; t), \operatorname{slerp}(s_i, s_{i+1}; t); 2t(1-t)\big))"};
     d.explanation =
-        "A camera needs more than a path: at every moment it also needs a direction to look in and an up. "
-        "Here the position runs along a Catmull-Rom spline through the keys, timed by arc length as in the "
-        "keyframe demo, and the turning comes from one of five rules.\n\n"
-        "Frenet: look along the tangent T = p'/|p'| and take the binormal B = p' × p'' / |p' × p''| as up. "
-        "Where the path is straight p'' is parallel to p', the cross product vanishes and no frame exists; "
-        "where a planar path changes from turning left to turning right, B jumps to the other side and the "
-        "camera rolls upside down in one step. The frame also needs p'' to be continuous: a Catmull-Rom "
-        "path is only C¹, so B jumps a little at every key (the spikes in the plot).\n\n"
-        "Rotation-minimizing: start with the world's up and carry it along by two reflections per step "
-        "(Wang et al., 2008): mirror in the plane halfway between two samples, then in the plane that sends "
-        "the mirrored tangent onto the next tangent. The camera never spins about its view direction more "
-        "than the path forces it to.\n\n"
-        "Keyed looks: each key also holds a yaw, pitch and roll. As unit quaternions q (q and −q are the "
-        "same turn, so each step takes the shorter arc) slerp turns between two keys at a constant rate; "
-        "squad bends the arcs with extra control points sᵢ so the turning rate has no jump at a key. "
-        "Interpolating the three angles one by one instead wobbles, and near pitch ±90° (gimbal lock) yaw "
-        "and roll turn about the same axis, so a small turn can be written as huge angle changes and the "
-        "camera swings round. The plot and the table measure each rule along the same flight.";
+        N_("A camera needs more than a path: at every moment it also needs a direction to look in and an up. "
+           "Here the position runs along a Catmull-Rom spline through the keys, timed by arc length as in the "
+           "keyframe demo, and the turning comes from one of five rules.\n\n"
+           "Frenet: look along the tangent T = p'/|p'| and take the binormal B = p' × p'' / |p' × p''| as up. "
+           "Where the path is straight p'' is parallel to p', the cross product vanishes and no frame exists; "
+           "where a planar path changes from turning left to turning right, B jumps to the other side and the "
+           "camera rolls upside down in one step. The frame also needs p'' to be continuous: a Catmull-Rom "
+           "path is only C¹, so B jumps a little at every key (the spikes in the plot).\n\n"
+           "Rotation-minimizing: start with the world's up and carry it along by two reflections per step "
+           "(Wang et al., 2008): mirror in the plane halfway between two samples, then in the plane that sends "
+           "the mirrored tangent onto the next tangent. The camera never spins about its view direction more "
+           "than the path forces it to.\n\n"
+           "Keyed looks: each key also holds a yaw, pitch and roll. As unit quaternions q (q and −q are the "
+           "same turn, so each step takes the shorter arc) slerp turns between two keys at a constant rate; "
+           "squad bends the arcs with extra control points sᵢ so the turning rate has no jump at a key. "
+           "Interpolating the three angles one by one instead wobbles, and near pitch ±90° (gimbal lock) yaw "
+           "and roll turn about the same axis, so a small turn can be written as huge angle changes and the "
+           "camera swings round. The plot and the table measure each rule along the same flight.");
     d.presets = presets();
     return d;
 }

@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "ui/theme.hpp"
 #include "ui/view3d.hpp"
 
@@ -123,8 +124,9 @@ void draw_frame(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose,
         glm::dvec3 axis;
         ImU32 color;
         const char* name;
-    } axes[] = {{pose.forward, th.tangent, "forward"}, {pose.up, th.series_color(1), "up"},
-                {pose.right, th.series_color(0), "right"}};
+    } axes[] = {{pose.forward, th.tangent, i18n::trc("camera axis", "forward")},
+                {pose.up, th.series_color(1), i18n::trc("camera axis", "up")},
+                {pose.right, th.series_color(0), i18n::trc("camera axis", "right")}};
     for (const auto& a : axes) {
         const ImU32 color = pose.defined ? a.color : th.muted_text;
         if (labels && pose.defined) {
@@ -136,7 +138,7 @@ void draw_frame(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose,
     }
     if (labels && !pose.defined) {
         const auto q = view.project(p + length * pose.up);
-        if (q.visible) canvas.label(q.image, "up: undefined", th.muted_text);
+        if (q.visible) canvas.label(q.image, i18n::tr("up: undefined"), th.muted_text);
     }
 }
 

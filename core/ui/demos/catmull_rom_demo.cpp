@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "math/cardinal.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
@@ -41,43 +42,57 @@ public:
     CatmullRomDemo() {
         // Steep end segments keep the reflected phantoms inside the fitted view.
         doc_.points = {{-4, -0.5}, {-3.6, 1.3}, {-1.2, 0.3}, {1, 1.8}, {3.7, -0.5}, {4, 1.2}};
-        declare_handles({{"P", "data point", {}}});
+        declare_handles({{"P", N_("data point"), {}}});
         CardinalOptions& o = doc_.options;
-        bind({"tension", "tension s", ControlKind::slider, -0.5, 1.5, 0.01, {},
-              "Scales every tangent: ½ is Catmull-Rom, 0 gives corners.", 0, "%.2f"}, o.tension);
-        add_button("catmull-rom", "s = ½", "Back to Catmull-Rom.", 0, {}, [&o] { o.tension = 0.5; });
-        add_control({"spacing", "Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α", ControlKind::choice, 0, 1, 0,
-                     {"uniform", "centripetal", "chordal"}, "α = 0, ½ or 1.", 'k'},
+        bind({"tension", N_("tension s"), ControlKind::slider, -0.5, 1.5, 0.01, {},
+              N_("Scales every tangent: ½ is Catmull-Rom, 0 gives corners."), 0, "%.2f"}, o.tension);
+        add_button("catmull-rom", "s = ½", N_("Back to Catmull-Rom."), 0, {}, [&o] { o.tension = 0.5; });
+        add_control({"spacing", N_("Knot spacing tᵢ₊₁ − tᵢ = |pᵢ₊₁ − pᵢ|^α"), ControlKind::choice, 0, 1, 0,
+                     {N_("uniform"), N_("centripetal"), N_("chordal")}, N_("α = 0, ½ or 1."), 'k'},
                     [&o] { return double(choice_index(kAlphas, o.alpha)); },
                     [&o](double v) { o.alpha = kAlphas[static_cast<int>(v)]; });
-        bind({"alpha", "α", ControlKind::slider, 0, 1, 0.01, {}, "The knot spacing's exponent.", 0, "%.2f"}, o.alpha);
-        add_control({"tangent_rule", "tangent rule", ControlKind::menu, 0, 1, 0, {"chord difference", "Barry-Goldman"},
-                     "How a tangent uses non-uniform knots; with uniform knots both agree.", 'r'},
+        bind({"alpha", "α", ControlKind::slider, 0, 1, 0.01, {}, N_("The knot spacing's exponent."), 0, "%.2f"}, o.alpha);
+        add_control({"tangent_rule", N_("tangent rule"), ControlKind::menu, 0, 1, 0,
+                     {N_("chord difference"), N_("Barry-Goldman")},
+                     N_("How a tangent uses non-uniform knots; with uniform knots both agree."), 'r'},
                     [&o] { return o.tangent_rule == TangentRule::BarryGoldman ? 1.0 : 0.0; },
                     [&o](double v) { o.tangent_rule = v != 0.0 ? TangentRule::BarryGoldman : TangentRule::ChordDifference; });
-        bind({"closed", "closed curve", ControlKind::checkbox, 0, 1, 0, {}, "Joins the last point to the first.", 'o'},
+        bind({"closed", N_("closed curve"), ControlKind::checkbox, 0, 1, 0, {}, N_("Joins the last point to the first."),
+              'o'},
              o.closed);
-        bind({"end", "ends", ControlKind::menu, 0, 1, 0, {"tangent guides", "duplicate ends", "reflect ends"},
-              "What stands in for the missing neighbour of an end point.", 'n'}, o.end_mode)
+        bind({"end", N_("ends"), ControlKind::menu, 0, 1, 0,
+              {N_("tangent guides"), N_("duplicate ends"), N_("reflect ends")},
+              N_("What stands in for the missing neighbour of an end point."), 'n'}, o.end_mode)
             .enabled = [&o] { return !o.closed; };
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
         const CardinalOptions& o = doc_.options;
         const bool catmull_rom = o.tension == 0.5;
-        ImGui::Text("s = %.2f: %s spline", o.tension, catmull_rom ? "Catmull-Rom" : "cardinal");
+        const std::string kind =
+            i18n::format(catmull_rom ? i18n::tr("s = {tension}: Catmull-Rom spline") : i18n::tr("s = {tension}: cardinal spline"),
+                         {{"tension", format_cell(o.tension, "%.2f")}});
+        ImGui::TextUnformatted(kind.c_str());
         if (!catmull_rom) {
             ImGui::SameLine();
-            ImGui::TextDisabled(o.tension == 0.0 ? "(zero tangents: corners)" : o.tension < 0.5 ? "(tighter)" : "(looser)");
+            ImGui::TextDisabled("%s", o.tension == 0.0 ? i18n::tr("(zero tangents: corners)")
+                                      : o.tension < 0.5 ? i18n::tr("(tighter)")
+                                                        : i18n::tr("(looser)"));
         }
-        if (o.alpha == 0.0) ImGui::TextDisabled("With uniform knots both tangent rules agree.");
-        ImGui::TextDisabled("Double-click: add, right-click: delete");
+        if (o.alpha == 0.0) ImGui::TextDisabled("%s", i18n::tr("With uniform knots both tangent rules agree."));
+        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
         const Built& b = built();
         spline_summary(doc_.points.size(), b.curve);
         if (!b.curve.spline) return;
-        if (b.loops.empty()) ImGui::TextUnformatted("No segment crosses itself.");
-        else ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker),
-                                "%d segment(s) loop back over themselves.", static_cast<int>(b.loops.size()));
+        if (b.loops.empty()) {
+            ImGui::TextUnformatted(i18n::tr("No segment crosses itself."));
+        } else {
+            const std::size_t count = b.loops.size();
+            const std::string text = i18n::format(
+                i18n::trn("{count} segment loops back over itself.", "{count} segments loop back over themselves.", count),
+                {{"count", count}});
+            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker), "%s", text.c_str());
+        }
     }
 
     void draw(Canvas& canvas, const Overlays& ov) override {
@@ -105,7 +120,7 @@ public:
         if (ov[tangents]) draw_tangents(canvas, *b.curve.spline);
         for (std::size_t i = 0; ov[loops] && i < b.loops.size(); ++i) {
             canvas.point(b.loops[i], 3.0f * sc, th.marker, th.marker);
-            canvas.label(b.loops[i], "loop", th.marker, {16, 12});
+            canvas.label(b.loops[i], i18n::trc("a segment that crosses itself", "loop"), th.marker, {16, 12});
         }
         draw_points(canvas);
     }
@@ -118,7 +133,7 @@ private:
     Result<Scene> read(const state::Json& fields) const override {
         auto scene = read_curve_fields<Scene>("catmull-rom", fields);
         if (scene && scene->points.empty())
-            return make_error(ErrorCode::too_few_points, "\"points\" needs at least 2 points, got 0", "points");
+            return make_error(ErrorCode::too_few_points, N_("\"points\" needs at least 2 points, got 0"), "points");
         return scene;
     }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
@@ -127,12 +142,14 @@ private:
 
     std::string notice(const Error& e) const {
         const auto& o = doc_.options;
-        if (o.closed && doc_.points.size() < 3) return "A closed curve needs at least three points: add one.";
+        if (o.closed && doc_.points.size() < 3) return i18n::tr("A closed curve needs at least three points: add one.");
         if (!o.closed && o.end_mode == EndMode::TangentGuides && doc_.points.size() < 4)
-            return "With tangent guides the first and last points only steer the ends: add points until there "
-                   "are four.";
-        return no_curve_notice(e, "Two neighbouring points sit on top of each other, so their knot interval |Δp|^α "
-                                  "is zero. Move one of them, or use uniform spacing (α = 0).", "curve");
+            return i18n::tr("With tangent guides the first and last points only steer the ends: add points until "
+                            "there are four.");
+        return no_curve_notice(e,
+                               i18n::tr("Two neighbouring points sit on top of each other, so their knot interval "
+                                        "|Δp|^α is zero. Move one of them, or use uniform spacing (α = 0)."),
+                               "curve");
     }
 
     // mᵢ times a third of the average neighbouring knot interval: in the
@@ -214,10 +231,10 @@ DemoDescriptor describe() {
                            {"end", end},    {"tangent_rule", rule}, {"closed", closed}};
     };
     return {"catmull-rom",
-            "Catmull-Rom and cardinal splines",
-            "Tangents from the neighbours: tension, knot spacing, end modes and the Bezier form",
+            N_("Catmull-Rom and cardinal splines"),
+            N_("Tangents from the neighbours: tension, knot spacing, end modes and the Bezier form"),
             40,
-            "A cardinal spline is a Hermite spline that works out its own tangents from the data: at every point "
+            N_("A cardinal spline is a Hermite spline that works out its own tangents from the data: at every point "
             "the tangent is parallel to the chord between the two neighbours,\n"
             "    mᵢ = 2s (pᵢ₊₁ − pᵢ₋₁) / (tᵢ₊₁ − tᵢ₋₁).\n"
             "With unit knot spacing this is mᵢ = s (pᵢ₊₁ − pᵢ₋₁), and s = ½ is the Catmull-Rom spline "
@@ -235,25 +252,25 @@ DemoDescriptor describe() {
             "The end points lack a neighbour: either they only guide the end tangents, or a phantom point "
             "is made up by duplicating or reflecting the end. Each segment is exactly a cubic Bezier with "
             "b₁ = pᵢ + hᵢmᵢ/3, b₂ = pᵢ₊₁ − hᵢmᵢ₊₁/3 (hᵢ = tᵢ₊₁ − tᵢ); the tangent arrows are drawn at that third, "
-            "so with uniform knots they end on the Bezier points.",
-            {R"(m_i = s\,(P_{i+1} - P_{i-1}),\qquad s = \tfrac{1}{2}\ \text{gives Catmull-Rom})",
+            "so with uniform knots they end on the Bezier points."),
+            {N_(R"(m_i = s\,(P_{i+1} - P_{i-1}),\qquad s = \tfrac{1}{2}\ \text{gives Catmull-Rom})"),
              R"(t_{i+1} = t_i + \lVert P_{i+1} - P_i \rVert^{\alpha},\qquad \alpha = 0,\ \tfrac{1}{2},\ 1)",
              R"(m_i = 2s\,\frac{P_{i+1} - P_{i-1}}{t_{i+1} - t_{i-1}})"},
-            {{"Catmull-Rom wave", doc(wave, 0.5, 0.0, "reflect", "chord-difference", false)},
-             {"Uniform loop (α = 0)", doc(tight, 0.5, 0.0, "reflect", "barry-goldman", false)},
-             {"Same points, centripetal (α = ½)", doc(tight, 0.5, 0.5, "reflect", "barry-goldman", false)},
-             {"Same points, chordal (α = 1)", doc(tight, 0.5, 1.0, "reflect", "barry-goldman", false)},
-             {"Centripetal with the chord-difference tangent still loops",
+            {{N_("Catmull-Rom wave"), doc(wave, 0.5, 0.0, "reflect", "chord-difference", false)},
+             {N_("Uniform loop (α = 0)"), doc(tight, 0.5, 0.0, "reflect", "barry-goldman", false)},
+             {N_("Same points, centripetal (α = ½)"), doc(tight, 0.5, 0.5, "reflect", "barry-goldman", false)},
+             {N_("Same points, chordal (α = 1)"), doc(tight, 0.5, 1.0, "reflect", "barry-goldman", false)},
+             {N_("Centripetal with the chord-difference tangent still loops"),
               doc({{0, 0}, {1.5, 0.9}, {1.2, 0.9}, {-2.7, 1.8}}, 0.5, 0.5, "reflect", "chord-difference", false)},
-             {"Tight cardinal (s = 0.2)", doc(wave, 0.2, 0.0, "reflect", "chord-difference", false)},
-             {"Tangent guides at the ends", doc(wave, 0.5, 0.0, "tangent-guides", "chord-difference", false)},
-             {"Closed loop", doc({{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}, 0.5, 0.5, "reflect",
+             {N_("Tight cardinal (s = 0.2)"), doc(wave, 0.2, 0.0, "reflect", "chord-difference", false)},
+             {N_("Tangent guides at the ends"), doc(wave, 0.5, 0.0, "tangent-guides", "chord-difference", false)},
+             {N_("Closed loop"), doc({{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}, 0.5, 0.5, "reflect",
                                  "barry-goldman", true)}},
-            {{"polygon", "Control polygon", 'p', true},
-             {"tangents", "Derived tangents (mᵢ/3)", 't', true},
-             {"phantoms", "Phantom end points", 'e', true},
-             {"bezier", "Bezier control points per segment", 'z', false},
-             {"loops", "Mark looping segments", 'l', true}}};
+            {{"polygon", N_("Control polygon"), 'p', true},
+             {"tangents", N_("Derived tangents (mᵢ/3)"), 't', true},
+             {"phantoms", N_("Phantom end points"), 'e', true},
+             {"bezier", N_("Bezier control points per segment"), 'z', false},
+             {"loops", N_("Mark looping segments"), 'l', true}}};
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "i18n/translate.hpp"
 #include "state/scenes/animation_fields.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/theme.hpp"
@@ -62,7 +63,7 @@ void draw_keyed_poses(Canvas& canvas, const KinematicChain& chain, const std::ve
 
 void plot_residuals(const Canvas& canvas, const std::vector<double>& residuals) {
     const auto& r = residuals;
-    PlotSpec spec{"log₁₀ residual per iteration (last solve)", 0, double(std::max<std::size_t>(r.size(), 2) - 1),
+    PlotSpec spec{i18n::tr("log₁₀ residual per iteration (last solve)"), 0, double(std::max<std::size_t>(r.size(), 2) - 1),
                   -12, 1, 1, std::max(2, int(r.size()) - 1), -1, false, -1};
     function_plot(spec, [&](int, double x) {
         return r.empty() ? -12.0 : std::log10(std::max(r[std::min(r.size() - 1, std::size_t(std::lround(x)))], 1e-12));

@@ -10,6 +10,8 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "state/scenes/compare.hpp"
 #include "state/scenes/compare_measure.hpp"
 #include "ui/handles.hpp"
@@ -40,7 +42,7 @@ ImU32 family_color(const Theme& th, const FamilyInfo& info) {
 
 struct Built {
     std::optional<PiecewiseCurve<P>> curve;
-    std::string error;
+    Error error;  // why there is no curve
 };
 using Curves = std::vector<Built>;
 
@@ -50,7 +52,7 @@ Curves build_all(const CompareScene& scene) {
         if (!scene.enabled[f]) continue;
         auto c = compare::build_family(compare::all_families()[f].family, scene.points);
         if (c) out[f].curve = std::move(c).value();
-        else out[f].error = c.error();
+        else out[f].error = c.failure();
     }
     return out;
 }
@@ -74,16 +76,52 @@ std::vector<std::vector<P>> sample_pieces(const PiecewiseCurve<P>& curve, int to
     return out;
 }
 
+// A control's help for each family, one whole sentence each (the shell
+// translates it where it is shown); the family's name as its label says it
+// (state/scenes/compare_measure.cpp).
+const char* family_help(compare::Family family) {
+    switch (family) {
+    case compare::Family::lagrange: return N_("Draws the Lagrange (equispaced) curve and measures it in the table.");
+    case compare::Family::catmull_rom: return N_("Draws the Catmull-Rom, uniform curve and measures it in the table.");
+    case compare::Family::centripetal:
+        return N_("Draws the Catmull-Rom, centripetal curve and measures it in the table.");
+    case compare::Family::natural: return N_("Draws the Natural cubic curve and measures it in the table.");
+    case compare::Family::bspline:
+        return N_("Draws the Cubic B-spline (open-uniform) curve and measures it in the table.");
+    case compare::Family::bezier: return N_("Draws the Bezier (one curve) curve and measures it in the table.");
+    }
+    return "";
+}
+
+// The continuity column: the state's notation, its two worded cases translated.
+std::string continuity_cell(const compare::ContinuitySummary& c) {
+    // TRANSLATORS: the continuity of a curve made of one polynomial piece (no joints).
+    if (c.joints == 0) return i18n::tr("C∞ (1 piece)");
+    // TRANSLATORS: the pieces of a curve do not meet at a joint.
+    if (c.parametric < 0) return i18n::trc("continuity", "gap");
+    return compare::continuity_text(c);
+}
+
 // The table's three measured cells of one family.
 std::vector<std::string> measure_cells(const compare::FamilyMeasure& m) {
-    if (!m.error.empty()) return {"off: " + m.error, "", ""};
+    // TRANSLATORS: the family is switched off in the table because its curve cannot be built; {reason} says why.
+    if (!m.error.empty())
+        return {i18n::format(i18n::tr("off: {reason}"), {{"reason", i18n::error_text(m.failure)}}), "", ""};
     char buf[64];
-    std::snprintf(buf, sizeof buf, "no, %.2g", m.interpolation_error);
-    const std::string through = !m.interpolation_measured ? "not measured (over " +
-                                    std::to_string(state::limits::kMaxMeasuredPoints) + " points)"
-                                : m.interpolates ? "yes" : buf;
+    std::string through;
+    if (!m.interpolation_measured) {
+        through = i18n::format(i18n::tr("not measured (over {count} points)"),
+                               {{"count", state::limits::kMaxMeasuredPoints}});
+    } else if (m.interpolates) {
+        // TRANSLATORS: the curve passes through every point.
+        through = i18n::trc("passes through the points", "yes");
+    } else {
+        std::snprintf(buf, sizeof buf, "%.2g", m.interpolation_error);
+        // TRANSLATORS: the curve misses the points; {distance} is the largest distance from a point to it.
+        through = i18n::format(i18n::tr("no, {distance}"), {{"distance", buf}});
+    }
     std::snprintf(buf, sizeof buf, "%zu/%zu", m.locality.changed, m.locality.total);
-    return {through, compare::continuity_text(m.continuity), buf};
+    return {through, continuity_cell(m.continuity), buf};
 }
 
 class CompareDemo final : public SceneDemo<CompareScene> {
@@ -92,8 +130,7 @@ public:
         doc_ = compare::default_scene();
         for (std::size_t f = 0; f < family_count(); ++f) {
             const FamilyInfo& info = compare::all_families()[f];
-            add_control({info.id, info.label, ControlKind::checkbox, 0, 1, 0, {},
-                         std::string("Draws the ") + info.label + " curve and measures it in the table.",
+            add_control({info.id, info.label, ControlKind::checkbox, 0, 1, 0, {}, family_help(info.family),
                          static_cast<char>('1' + f)},
                         [this, f] { return doc_.enabled[f] ? 1.0 : 0.0; },
                         [this, f](double v) { doc_.enabled[f] = v != 0.0; });
@@ -101,34 +138,45 @@ public:
     }
 
     void panel(Canvas&, const Overlays&) override {
-        ImGui::TextDisabled("Double-click: add, right-click: delete");
+        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
         refresh_measures();
         ImGui::PushTextWrapPos(0.0f);
-        if (measure_pending_) ImGui::TextDisabled("(many points: the table updates when the drag ends)");
-        ImGui::TextDisabled("Through?: does the curve pass through every point (else the largest distance). "
-                            "Joints: the weakest continuity where pieces meet. Local?: pieces that change when "
-                            "P%d moves by 5%% of the picture; click a point to choose it.",
-                            measured_.moved);
-        if (!live_valid_) ImGui::TextDisabled("Drag a point to count the pieces that change, live.");
+        if (measure_pending_) ImGui::TextDisabled("%s", i18n::tr("(many points: the table updates when the drag ends)"));
+        // TRANSLATORS: explains the table's columns "Through?", "Joints" and "Local?"; P{index} is a point's name.
+        // xgettext:no-c-format
+        const char* explanation = i18n::tr("Through?: does the curve pass through every point (else the largest "
+                                           "distance). Joints: the weakest continuity where pieces meet. Local?: "
+                                           "pieces that change when P{index} moves by 5% of the picture; click a "
+                                           "point to choose it.");
+        const std::string columns = i18n::format(explanation, {{"index", measured_.moved}});
+        ImGui::TextDisabled("%s", columns.c_str());
+        if (!live_valid_) ImGui::TextDisabled("%s", i18n::tr("Drag a point to count the pieces that change, live."));
         ImGui::PopTextWrapPos();
     }
 
     std::vector<ResultTable> tables() const override {
-        ResultTable t{"desiderata", "", {"Family", "Through?", "Joints", "Local?"}, {}};
-        t.caption = doc_.points.size() < 2 ? "The table needs at least 2 points."
-                                           : "Measured on these points (moving P" + std::to_string(measured_.moved) + "):";
+        ResultTable t{"desiderata",
+                      "",
+                      {i18n::tr("Family"), i18n::tr("Through?"), i18n::tr("Joints"), i18n::tr("Local?")},
+                      {}};
+        t.caption = doc_.points.size() < 2
+                        ? i18n::tr("The table needs at least 2 points.")
+                        : i18n::format(i18n::tr("Measured on these points (moving P{index}):"),
+                                       {{"index", measured_.moved}});
         if (doc_.points.size() < 2) return {t};
         for (std::size_t f = 0; f < family_count() && f < measures_.size(); ++f) {
             if (!measured_.scene.enabled[f]) continue;
-            t.rows.push_back({compare::all_families()[f].short_label});
+            t.rows.push_back({i18n::tr(compare::all_families()[f].short_label)});
             for (std::string& cell : measure_cells(measures_[f])) t.rows.back().push_back(std::move(cell));
         }
         if (!live_valid_) return {t};
-        ResultTable live{"live", "Dragging P" + std::to_string(editor_.active()) + ", pieces changed so far:",
-                         {"Family", "Changed", "Pieces"}, {}};
+        ResultTable live{"live",
+                         i18n::format(i18n::tr("Dragging P{index}, pieces changed so far:"), {{"index", editor_.active()}}),
+                         {i18n::tr("Family"), i18n::tr("Changed"), i18n::tr("Pieces")},
+                         {}};
         for (std::size_t f = 0; f < family_count(); ++f)
             if (doc_.enabled[f] && live_[f].total > 0)
-                live.rows.push_back({compare::all_families()[f].short_label, std::to_string(live_[f].changed),
+                live.rows.push_back({i18n::tr(compare::all_families()[f].short_label), std::to_string(live_[f].changed),
                                      std::to_string(live_[f].total)});
         return {t, live};
     }
@@ -145,9 +193,9 @@ public:
         const float s = canvas.ui_scale();
         if (ov[polygon]) canvas.control_polygon(doc_.points);
         if (doc_.points.size() < 2)
-            canvas.notice("Every family needs at least 2 points. Double-click to add one.");
+            canvas.notice(i18n::tr("Every family needs at least 2 points. Double-click to add one."));
         else if (std::none_of(doc_.enabled.begin(), doc_.enabled.end(), [](bool b) { return b; }))
-            canvas.notice("All families are switched off: tick one in the panel, or press 1-6.");
+            canvas.notice(i18n::tr("All families are switched off: tick one in the panel, or press 1-6."));
 
         const int total = std::clamp(2 * samples_for_polygon(canvas.view(), doc_.points), 64, 8192);
         live_.assign(family_count(), compare::PieceChanges{});
@@ -227,11 +275,19 @@ private:
         for (std::size_t k = 0; k < family_count(); ++k) {
             if (!doc_.enabled[k]) continue;
             const FamilyInfo& info = compare::all_families()[k];
-            std::string text = compact ? info.short_label : info.label;
-            if (!built[k].curve) text += ": off (" + built[k].error + ")";
-            else if (live_valid_ && live_[k].total > 0)
-                text += ": " + std::to_string(live_[k].changed) + " of " + std::to_string(live_[k].total) +
-                        " pieces changed";
+            const std::string family = i18n::tr(compact ? info.short_label : info.label);
+            std::string text = family;
+            if (!built[k].curve) {
+                // TRANSLATORS: a legend row: {family} is not drawn because its curve cannot be built ({reason}).
+                text = i18n::format(i18n::tr("{family}: off ({reason})"),
+                                    {{"family", family}, {"reason", i18n::error_text(built[k].error)}});
+            } else if (live_valid_ && live_[k].total > 0) {
+                const std::size_t total = live_[k].total;
+                // TRANSLATORS: a legend row during a drag: {changed} of the curve's {count} pieces moved.
+                text = i18n::format(i18n::trn("{family}: {changed} of {count} piece changed",
+                                              "{family}: {changed} of {count} pieces changed", total),
+                                    {{"family", family}, {"changed", live_[k].changed}, {"count", total}});
+            }
             rows.push_back({text, family_color(th, info), false});
         }
         ui::draw_legend(canvas, rows);
@@ -252,10 +308,10 @@ DemoDescriptor describe() {
     const state::Json wave = {{-3.5, -1.0}, {-2.5, 1.2}, {-1.0, 1.6}, {0.0, -0.6}, {1.2, -1.4}, {2.4, 0.8}, {3.5, 1.2}};
     return {
         "compare",
-        "Comparing splines",
-        "Interpolation, continuity and locality measured side by side on the same points",
+        N_("Comparing splines"),
+        N_("Interpolation, continuity and locality measured side by side on the same points"),
         90,
-        "What do we want from a curve? It should pass through the points (interpolation), be smooth "
+        N_("What do we want from a curve? It should pass through the points (interpolation), be smooth "
         "where its pieces meet (continuity), and let one point change only the nearby part "
         "(locality). No cubic family gives all three at once.\n\n"
         "Catmull-Rom interpolates and is local: segment i depends on pᵢ₋₁ … pᵢ₊₂, so moving one point "
@@ -265,29 +321,29 @@ DemoDescriptor describe() {
         "passes near its points. Lagrange and Bezier curves are one polynomial: perfectly smooth, but "
         "every point moves the whole curve, and high-degree Lagrange oscillates (Runge).\n\n"
         "The table measures this on your points: the largest distance from a point to the curve, the "
-        "weakest class at the joints, and how many pieces change when the selected point moves a little.",
-        {R"(C^k:\ p_-^{(j)}(u) = p_+^{(j)}(u)\ \text{for } j \le k)",
+        "weakest class at the joints, and how many pieces change when the selected point moves a little."),
+        {N_(R"(C^k:\ p_-^{(j)}(u) = p_+^{(j)}(u)\ \text{for } j \le k)"),
          R"(G^1:\ p_-'(u) = \lambda\,p_+'(u),\ \lambda > 0)"},
-        {{"All six families",
+        {{N_("All six families"),
           {{"points", wave},
            {"families", families({"lagrange", "catmull-rom", "centripetal", "natural", "bspline", "bezier"})}}},
-         {"Local or global: Catmull-Rom, natural, B-spline",
+         {N_("Local or global: Catmull-Rom, natural, B-spline"),
           {{"points", {{-4, 0}, {-3, 1}, {-2, 0}, {-1, 1}, {0, 0}, {1, 1}, {2, 0}, {3, 1}, {4, 0}}},
            {"families", families({"catmull-rom", "natural", "bspline"})}}},
-         {"Interpolating or approximating",
+         {N_("Interpolating or approximating"),
           {{"points", wave}, {"families", families({"natural", "bspline", "bezier"})}}},
-         {"Uniform vs centripetal Catmull-Rom",
+         {N_("Uniform vs centripetal Catmull-Rom"),
           {{"points", {{-3, -1}, {-2.8, 1.5}, {-2.6, -1}, {0.5, 0.5}, {3, -1}, {3.2, 1.2}}},
            {"families", families({"catmull-rom", "centripetal"})}}},
-         {"Runge: Lagrange on 11 points",
+         {N_("Runge: Lagrange on 11 points"),
           {{"points",
             {{-5, 0}, {-4, 0}, {-3, 0.1}, {-2, 0.3}, {-1, 1.5}, {0, 3}, {1, 1.5}, {2, 0.3}, {3, 0.1}, {4, 0}, {5, 0}}},
            {"families", families({"lagrange", "natural"})}}}},
-        {{"polygon", "Control polygon", 'p', true},
-         {"joints", "Piece boundaries (joints)", 'j', true},
-         {"changed", "Thicken changed pieces", 'h', true},
-         {"ghost", "Curves before the drag", 'o', true},
-         {"legend", "Legend on the canvas", 'k', true}}};
+        {{"polygon", N_("Control polygon"), 'p', true},
+         {"joints", N_("Piece boundaries (joints)"), 'j', true},
+         {"changed", N_("Thicken changed pieces"), 'h', true},
+         {"ghost", N_("Curves before the drag"), 'o', true},
+         {"legend", N_("Legend on the canvas"), 'k', true}}};
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "math/bezier.hpp"
 #include "math/forward_difference.hpp"
 #include "state/scenes/forward_differencing.hpp"
@@ -33,14 +35,14 @@ enum Overlay : std::size_t { polygon, exact, differences, error_vector };
 using Sample = ForwardDifferenceSample;
 // The walk the document determines, or (no samples) why there is none.
 struct Walk : ForwardDifferenceWalk {
-    std::string error;
+    Error error;
 };
 using WalkInput = std::tuple<ControlPolygon, int, Precision>;
 
 Walk compute_walk(const WalkInput& input) {
     const auto& [control, steps, precision] = input;
     auto w = record_forward_difference_walk(Cubic::from_bezier(control), std::size_t(steps), precision);
-    return w ? Walk{std::move(w).value(), {}} : Walk{{}, w.error()};
+    return w ? Walk{std::move(w).value(), {}} : Walk{{}, w.failure()};
 }
 
 // A power of ten that brings `length` to about `target` (for magnified error vectors).
@@ -53,18 +55,20 @@ class ForwardDifferencingDemo final : public SceneDemo<Doc> {
 public:
     ForwardDifferencingDemo() {
         doc_.points = {glm::dvec2{-3.0, -1.5}, glm::dvec2{-2.0, 1.5}, glm::dvec2{1.0, 2.0}, glm::dvec2{3.0, -1.0}};
-        add_control({"steps", "Steps N", ControlKind::integer, 1, kMaxSteps, 1, {}, "The number of steps, h = 1/N."},
+        add_control({"steps", N_("Steps N"), ControlKind::integer, 1, kMaxSteps, 1, {}, N_("The number of steps, h = 1/N.")},
                     [this] { return double(doc_.steps); }, [this](double v) { set_steps(int(std::lround(v))); });
-        bind({"precision", "Additions in", ControlKind::choice, 0, 1, 0, {"double", "float (single)"},
-              "The floating-point type the walk adds in."}, doc_.precision);
+        bind({"precision", N_("Additions in"), ControlKind::choice, 0, 1, 0, {N_("double"), N_("float (single)")},
+              N_("The floating-point type the walk adds in.")},
+             doc_.precision);
         const auto running = [this] { return doc_.step < doc_.steps; };
-        add_button("step", "Step", "One more point: three additions.", 'n', running,
+        add_button("step", N_("Step"), N_("One more point: three additions."), 'n', running,
                    [this] { doc_.step = std::min(doc_.step + 1, doc_.steps); });
-        bind({"play", "Play", ControlKind::checkbox, 0, 1, 0, {}, "Walks to the end in about four seconds.", 'a'}, playing_)
+        bind({"play", N_("Play"), ControlKind::checkbox, 0, 1, 0, {}, N_("Walks to the end in about four seconds."), 'a'},
+             playing_)
             .enabled = running;
-        add_button("run_to_end", "Run to end", "Every step at once.", 0, running,
+        add_button("run_to_end", N_("Run to end"), N_("Every step at once."), 0, running,
                    [this] { doc_.step = doc_.steps; });
-        add_button("restart", "Restart", "Back to p₀, paused.", 'r', {}, [this] {
+        add_button("restart", N_("Restart"), N_("Back to p₀, paused."), 'r', {}, [this] {
             doc_.step = 0;
             playing_ = false;
         });
@@ -84,21 +88,28 @@ public:
 
     void panel(Canvas& canvas, const Overlays&) override {
         ImGui::Text("h = 1/N = %.6g", 1.0 / double(doc_.steps));
-        ImGui::Text("Step k = %d of %d,  t = k·h = %.4f", doc_.step, doc_.steps, t());
-        hint_text("Dot: pₖ by additions; ring: p(tₖ) evaluated directly.");
+        const std::string step = i18n::format(i18n::tr("Step k = {step} of {count},  t = k·h = {t}"),
+                                              {{"step", doc_.step}, {"count", doc_.steps}, {"t", format_cell(t(), "%.4f")}});
+        ImGui::TextUnformatted(step.c_str());
+        hint_text(i18n::tr("Dot: pₖ by additions; ring: p(tₖ) evaluated directly."));
         const Walk& w = walk();
         if (w.samples.empty()) return;
         const Sample& s = w.samples[std::size_t(doc_.step)];
-        ImGui::Text("Error |pₖ − p(tₖ)| = %.3e", s.error);
+        const auto line = [](const char* text, double value) {
+            return i18n::format(text, {{"error", format_cell(value, "%.3e")}});
+        };
+        ImGui::TextUnformatted(line(i18n::tr("Error |pₖ − p(tₖ)| = {error}"), s.error).c_str());
         double so_far = 0.0;
         for (int k = 0; k <= doc_.step; ++k) so_far = std::max(so_far, w.samples[std::size_t(k)].error);
-        ImGui::Text("Largest so far   %.3e", so_far);
-        ImGui::Text("Whole walk        %.3e", w.max_error);
+        // TRANSLATORS: the spaces line the two values up under each other in the panel.
+        ImGui::TextUnformatted(line(i18n::tr("Largest so far   {error}"), so_far).c_str());
+        ImGui::TextUnformatted(line(i18n::tr("Whole walk        {error}"), w.max_error).c_str());
         const bool in_float = doc_.precision == Precision::Float;
-        if (in_float) ImGui::TextDisabled("Horner in float: at most %.3e", w.max_horner_error);
+        if (in_float)
+            ImGui::TextDisabled("%s", line(i18n::tr("Horner in float: at most {error}"), w.max_horner_error).c_str());
 
         PlotSpec spec;
-        spec.title = "Error vs step (whole walk; line = step k)";
+        spec.title = i18n::tr("Error vs step (whole walk; line = step k)");
         spec.function_count = in_float ? 2 : 1;
         spec.marker = t();
         spec.show_marker_values = false;
@@ -112,10 +123,12 @@ public:
                 return f == 0 ? w.samples[k].error : w.samples[k].horner_error;
             },
             canvas.theme(), canvas.ui_scale(), 110.0f * canvas.ui_scale());
-        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(0)), "forward differences");
+        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(0)), "%s",
+                           i18n::tr("forward differences"));
         if (in_float) {
             ImGui::SameLine();
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(1)), "Horner (float)");
+            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(1)), "%s",
+                               i18n::tr("Horner (float)"));
         }
     }
 
@@ -125,9 +138,10 @@ public:
         const Sample& s = w.samples[std::size_t(doc_.step)];
         const glm::dvec2 casteljau =
             BezierCurve<glm::dvec2>::from_points({doc_.points.begin(), doc_.points.end()})->evaluate(t());
-        ResultTable table{"differences", "The walk at step k", {"", "x", "y"}, {}};
-        const std::pair<const char*, glm::dvec2> rows[] = {{"pₖ walked", s.point}, {"Δpₖ", s.d1},   {"Δ²pₖ", s.d2},
-                                                           {"Δ³p", s.d3},        {"Horner", s.direct}, {"Casteljau", casteljau}};
+        ResultTable table{"differences", i18n::tr("The walk at step k"), {"", "x", "y"}, {}};
+        const std::pair<const char*, glm::dvec2> rows[] = {
+            {i18n::tr("pₖ walked"), s.point}, {"Δpₖ", s.d1},   {"Δ²pₖ", s.d2}, {"Δ³p", s.d3},
+            {i18n::tr("Horner"), s.direct},   {i18n::tr("Casteljau"), casteljau}};
         for (const auto& [name, v] : rows) table.rows.push_back({name, format_cell(v.x, "%.6g"), format_cell(v.y, "%.6g")});
         return {table};
     }
@@ -144,7 +158,7 @@ public:
         const Walk& w = walk();
         if (ov[polygon]) canvas.control_polygon(pts, false, 1.5f);
         if (w.samples.empty()) {
-            canvas.notice(w.error);
+            canvas.notice(i18n::error_text(w.error));
             draw_handles(canvas, pts, editor_);
             return;
         }
@@ -180,12 +194,14 @@ public:
             const double m = magnification(cur.error * canvas.view().pixels_per_unit(), 40.0 * double(s));
             const glm::dvec2 tip = cur.direct + m * (cur.point - cur.direct);
             canvas.arrow(cur.direct, tip, th.marker, 2.0f * s);
-            char buf[48];
-            std::snprintf(buf, sizeof buf, "error ×%.0e", m);
+            char factor[32];
+            std::snprintf(factor, sizeof factor, "%.0e", m);
+            // TRANSLATORS: the label of the error vector drawn {factor} times (×1e+06) longer than it is.
+            const std::string text = i18n::format(i18n::tr("error ×{factor}"), {{"factor", factor}});
             // Keep the label inside the canvas when the tip is near its right edge.
             const double right = canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
             const bool flip = double(canvas.screen(tip).x) > right - 120.0 * double(s);
-            canvas.label(tip, buf, th.marker, {flip ? -110.0 : 8.0, -8.0});
+            canvas.label(tip, text, th.marker, {flip ? -110.0 : 8.0, -8.0});
         }
         canvas.point(cur.direct, 7.0f * s, th.tangent, th.point_outline);
         canvas.point(cur.point, 4.5f * s, th.marker, th.point_outline);
@@ -193,8 +209,8 @@ public:
         draw_handles(canvas, pts, editor_);
 
         if (std::all_of(pts.begin(), pts.end(), [&](const glm::dvec2& p) { return p == pts[0]; }))
-            canvas.notice("All four control points are in the same place, so the curve is a single point "
-                          "and every difference is zero. Drag one away.");
+            canvas.notice(i18n::tr("All four control points are in the same place, so the curve is a single point "
+                                   "and every difference is zero. Drag one away."));
     }
 
     std::vector<glm::dvec2> handles(const Overlays&) const override { return {doc_.points.begin(), doc_.points.end()}; }
@@ -224,10 +240,10 @@ private:
 DemoDescriptor describe() {
     const state::Json arch = {{-3, -1.5}, {-2, 1.5}, {1, 2}, {3, -1}};
     return {"forward-differencing",
-            "Forward differencing",
-            "Drawing a cubic with three additions per point, and the rounding error that builds up",
+            N_("Forward differencing"),
+            N_("Drawing a cubic with three additions per point, and the rounding error that builds up"),
             110,
-            "Evaluating a cubic p(t) = a t³ + b t² + c t + d at t = 0, h, 2h, … by Horner's rule costs three "
+            N_("Evaluating a cubic p(t) = a t³ + b t² + c t + d at t = 0, h, 2h, … by Horner's rule costs three "
             "multiplications and three additions per coordinate and point. Forward differencing needs only "
             "the additions. The difference Δp(t) = p(t+h) − p(t) of a cubic is a quadratic, its difference "
             "Δ²p is linear, and Δ³p = 6 a h³ is constant. So after the start values\n"
@@ -238,19 +254,19 @@ DemoDescriptor describe() {
             "error in Δ²p reaches p through every later step, so the drift grows with the number of steps "
             "(up to about k³/6 times the error in Δ³p). In double precision it stays invisible; switch to "
             "float and raise N to watch the walked points leave the exact curve, while direct evaluation "
-            "in float stays at the level of one rounding.",
+            "in float stays at the level of one rounding."),
             {R"(\Delta p_0 = a h^3 + b h^2 + c h,\quad \Delta^2 p_0 = 6 a h^3 + 2 b h^2,\quad \Delta^3 p = 6 a h^3)",
              R"(p_{k+1} = p_k + \Delta p_k,\quad \Delta p_{k+1} = \Delta p_k + \Delta^2 p_k,\quad )"
              R"(\Delta^2 p_{k+1} = \Delta^2 p_k + \Delta^3 p)"},
-            {{"Four steps", {{"points", arch}, {"steps", 4}, {"precision", "double"}, {"t", 0.0}}},
-             {"Twenty steps, half way", {{"points", arch}, {"steps", 20}, {"precision", "double"}, {"t", 0.5}}},
-             {"Float drift, 10000 steps", {{"points", arch}, {"steps", 10000}, {"precision", "float"}, {"t", 1.0}}},
-             {"Double, 10000 steps", {{"points", arch}, {"steps", 10000}, {"precision", "double"}, {"t", 1.0}}},
-             {"Loop", {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"steps", 12}, {"t", 0.0}}}},
-            {{"polygon", "Control polygon", 'p', true},
-             {"exact", "Exact curve (direct evaluation)", 'e', true},
-             {"differences", "Next differences Δp, Δ²p", 'v', true},
-             {"error", "Error vector, magnified", 'x', true}}};
+            {{N_("Four steps"), {{"points", arch}, {"steps", 4}, {"precision", "double"}, {"t", 0.0}}},
+             {N_("Twenty steps, half way"), {{"points", arch}, {"steps", 20}, {"precision", "double"}, {"t", 0.5}}},
+             {N_("Float drift, 10000 steps"), {{"points", arch}, {"steps", 10000}, {"precision", "float"}, {"t", 1.0}}},
+             {N_("Double, 10000 steps"), {{"points", arch}, {"steps", 10000}, {"precision", "double"}, {"t", 1.0}}},
+             {N_("Loop"), {{"points", {{-2, 0}, {3, 2.5}, {-3, 2.5}, {2, 0}}}, {"steps", 12}, {"t", 0.0}}}},
+            {{"polygon", N_("Control polygon"), 'p', true},
+             {"exact", N_("Exact curve (direct evaluation)"), 'e', true},
+             {"differences", N_("Next differences Δp, Δ²p"), 'v', true},
+             {"error", N_("Error vector, magnified"), 'x', true}}};
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "math/hermite.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
@@ -47,7 +48,7 @@ glm::dvec2 neighbour_tangent(const std::vector<glm::dvec2>& p, const std::vector
 Result<Spline> build(const Scene& s) {
     if (s.points.size() < 2)
         return make_error(ErrorCode::too_few_points,
-                          "A Hermite segment needs two end points: double-click to add a second point.", "points");
+                          N_("A Hermite segment needs two end points: double-click to add a second point."), "points");
     return s.params.empty() ? Spline::from_tangents(s.points, s.tangents)
                             : Spline::from_tangents(s.points, s.tangents, s.params);
 }
@@ -57,23 +58,31 @@ public:
     HermiteDemo() {
         doc_.scene.points = {{-3.0, -1.0}, {0.0, 1.0}, {3.0, -0.5}};
         doc_.scene.tangents = {{1.5, 4.5}, {3.0, 0.0}, {1.5, -3.0}};
-        declare_parameter({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, "The curve parameter of the marked point."},
+        declare_parameter({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, N_("The curve parameter of the marked point.")},
                           &Doc::t, [this] { return domain(); });
-        declare_handles({{"P", "control point", [this](const Overlays&) { return doc_.scene.points.size(); }},
-                         {"m", "tangent handle", {}}});
+        declare_handles({{"P", N_("control point"), [this](const Overlays&) { return doc_.scene.points.size(); }},
+                         {"m", N_("tangent handle"), {}}});
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
         const int n = static_cast<int>(doc_.scene.points.size());
-        ImGui::Text("%d points, %d segment%s, C1 at every joint", n, std::max(0, n - 1), n == 2 ? "" : "s");
-        ImGui::TextWrapped("Tangent handles are drawn at Pᵢ + mᵢ/3; drag one to change mᵢ, right-click it to take "
-                           "the tangent from the neighbours.");
+        const int segments = std::max(0, n - 1);
+        // TRANSLATORS: {points} points joined by {count} cubic segments; C1 is the continuity class.
+        const std::string summary = i18n::format(i18n::trn("{points} points, {count} segment, C1 at every joint",
+                                                           "{points} points, {count} segments, C1 at every joint",
+                                                           static_cast<unsigned long long>(segments)),
+                                                 {{"points", n}, {"count", segments}});
+        ImGui::TextUnformatted(summary.c_str());
+        ImGui::TextWrapped("%s", i18n::tr("Tangent handles are drawn at Pᵢ + mᵢ/3; drag one to change mᵢ, right-click "
+                                          "it to take the tangent from the neighbours."));
         const Result<Spline>& spline = built().spline;
         if (!spline) return;
         const SegmentLocation loc = spline->locate(doc_.t);
-        ImGui::Text("Segment %d, local t = %.3f", static_cast<int>(loc.index), loc.t);
+        const std::string where = i18n::format(i18n::tr("Segment {index}, local t = {t}"),
+                                               {{"index", loc.index}, {"t", format_cell(loc.t, "%.3f")}});
+        ImGui::TextUnformatted(where.c_str());
         PlotSpec spec;
-        spec.title = "Hermite basis H₀ H₁ (points), H₂ H₃ (tangents)";
+        spec.title = i18n::tr("Hermite basis H₀ H₁ (points), H₂ H₃ (tangents)");
         spec.y_min = -0.25;
         spec.y_max = 1.1;
         spec.function_count = 4;
@@ -87,7 +96,7 @@ public:
     }
 
     std::vector<ResultTable> tables() const override {
-        ResultTable m{"hermite-matrix", "The Hermite basis matrix M_H", {"", "P₀", "P₁", "m₀", "m₁"}, {}};
+        ResultTable m{"hermite-matrix", i18n::tr("The Hermite basis matrix M_H"), {"", "P₀", "P₁", "m₀", "m₁"}, {}};
         const char* powers[4] = {"t³", "t²", "t", "1"};
         for (std::size_t r = 0; r < 4; ++r) {
             m.rows.push_back({powers[r]});
@@ -102,7 +111,7 @@ public:
         const float s = canvas.ui_scale();
         const BuiltSpline& b = built();
         const Result<Spline>& spline = b.spline;
-        if (!spline) canvas.notice(curve_notice(spline.failure(), "No Hermite curve"));
+        if (!spline) canvas.notice(build_failure_notice(spline.failure(), N_("No Hermite curve: {reason}.")));
         for (const auto& q : ov[bezier] ? b.bezier : decltype(b.bezier){}) {
             canvas.dashed_polyline({q.begin(), q.end()}, th.polygon, 1.2f * s, 4.0f * s);
             for (std::size_t k : {1u, 2u}) canvas.point(q[k], 3.5f * s, th.hull_edge, th.point_outline);
@@ -138,7 +147,7 @@ private:
         SPLINELAB_TRY(scene, read_curve_fields<Scene>("hermite", fields));
         // One point is a degenerate scene the editor can reach (and undo to).
         if (scene.points.empty())
-            return make_error(ErrorCode::too_few_points, "\"points\" needs at least 1 point", "points");
+            return make_error(ErrorCode::too_few_points, N_("\"points\" needs at least 1 point"), "points");
         std::optional<ControlRange> domain;
         if (scene.points.size() >= 2) {
             SPLINELAB_TRY(spline, build(scene));
@@ -226,10 +235,10 @@ private:
 DemoDescriptor describe() {
     return {
         "hermite",
-        "Hermite curves",
-        "Cubic segments from end points and tangents: the Hermite basis and C1 joints",
+        N_("Hermite curves"),
+        N_("Cubic segments from end points and tangents: the Hermite basis and C1 joints"),
         20,
-        "A cubic Hermite segment is pinned down by four facts: where it starts and ends (P₀, P₁) and the "
+        N_("A cubic Hermite segment is pinned down by four facts: where it starts and ends (P₀, P₁) and the "
         "velocity it has there (m₀, m₁). Writing p(t) = at³ + bt² + ct + d and imposing p(0), p(1), p'(0), "
         "p'(1) gives four linear equations; their inverse is the basis matrix M_H, and its columns are the "
         "blending functions\n"
@@ -238,25 +247,25 @@ DemoDescriptor describe() {
         "A longer curve strings segments together, each joint sharing one point and one tangent, so the "
         "pieces meet with equal first derivatives (C1) and each point moves only its two segments. The same "
         "cubic is the Bezier curve P₀, P₀ + m₀/3, P₁ − m₁/3, P₁. A zero tangent is still C1, yet the curve "
-        "can turn a sharp corner there: parametric continuity is not the same as a smooth-looking curve.",
+        "can turn a sharp corner there: parametric continuity is not the same as a smooth-looking curve."),
         {R"(p(t) = H_0(t)\,P_0 + H_1(t)\,P_1 + H_2(t)\,m_0 + H_3(t)\,m_1)",
          R"(H_0 = 2t^3 - 3t^2 + 1,\quad H_1 = -2t^3 + 3t^2,\quad H_2 = t^3 - 2t^2 + t,\quad H_3 = t^3 - t^2)",
          R"(p(t) = \begin{bmatrix} t^3 & t^2 & t & 1 \end{bmatrix} \begin{bmatrix} 2 & -2 & 1 & 1 \\ -3 & 3 & -2 & -1 \\ 0 & 0 & 1 & 0 \\ 1 & 0 & 0 & 0 \end{bmatrix} \begin{bmatrix} P_0 \\ P_1 \\ m_0 \\ m_1 \end{bmatrix})",
          R"(b_0 = P_0,\quad b_1 = P_0 + \tfrac{1}{3} m_0,\quad b_2 = P_1 - \tfrac{1}{3} m_1,\quad b_3 = P_1)"},
-        {{"One segment", {{"points", {{-2, 0}, {2, 0}}}, {"tangents", {{3, 6}, {3, -6}}}, {"t", 0.5}}},
-         {"Arch (3 points)",
+        {{N_("One segment"), {{"points", {{-2, 0}, {2, 0}}}, {"tangents", {{3, 6}, {3, -6}}}, {"t", 0.5}}},
+         {N_("Arch (3 points)"),
           {{"points", {{-3, -1}, {0, 1}, {3, -0.5}}}, {"tangents", {{1.5, 4.5}, {3, 0}, {1.5, -3}}}, {"t", 0.5}}},
-         {"Wave (5 points)",
+         {N_("Wave (5 points)"),
           {{"points", {{-4, 0}, {-2, 1.5}, {0, 0}, {2, -1.5}, {4, 0}}},
            {"tangents", {{2, 3}, {2, 0}, {2, -3}, {2, 0}, {2, 3}}},
            {"t", 1.5}}},
-         {"Loop (long tangents)", {{"points", {{-1, 0}, {1, 0}}}, {"tangents", {{8, 8}, {8, -8}}}, {"t", 0.5}}},
-         {"Zero tangent: C1 with a corner",
+         {N_("Loop (long tangents)"), {{"points", {{-1, 0}, {1, 0}}}, {"tangents", {{8, 8}, {8, -8}}}, {"t", 0.5}}},
+         {N_("Zero tangent: C1 with a corner"),
           {{"points", {{-3, 0}, {0, 2}, {3, 0}}}, {"tangents", {{2, 3}, {0, 0}, {2, -3}}}, {"t", 1.0}}}},
-        {{"tangents", "Tangent handles mᵢ (drawn at 1/3)", 'a', true},
-         {"point", "Point p(t) and velocity p'(t)/3", 't', true},
-         {"segments", "Colour each segment", 's', false},
-         {"bezier", "Bezier control points per segment", 'c', false}}};
+        {{"tangents", N_("Tangent handles mᵢ (drawn at 1/3)"), 'a', true},
+         {"point", N_("Point p(t) and velocity p'(t)/3"), 't', true},
+         {"segments", N_("Colour each segment"), 's', false},
+         {"bezier", N_("Bezier control points per segment"), 'c', false}}};
 }
 
 }  // namespace

@@ -1,7 +1,11 @@
 #include "interpolating_spline.hpp"
 
+#include <string_view>
+
 #include <imgui.h>
 
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 #include "ui/tessellate.hpp"
 
 namespace splinelab::ui {
@@ -28,12 +32,24 @@ void draw_spline_segments(Canvas& canvas, const BuiltSpline& built,
 
 void spline_summary(std::size_t points, const BuiltSpline& built) {
     if (!built.spline) return;
-    ImGui::Text("%d points, %d segments", static_cast<int>(points), static_cast<int>(built.spline->segment_count()));
+    const std::size_t segments = built.spline->segment_count();
+    // TRANSLATORS: a spline through {points} points (always two or more) made of {count} cubic segments.
+    const char* text = i18n::trn("{points} points, {count} segment", "{points} points, {count} segments", segments);
+    const std::string summary = i18n::format(text, {{"points", points}, {"count", segments}});
+    ImGui::TextUnformatted(summary.c_str());
 }
 
 std::string no_curve_notice(const Error& error, const std::string& coincident, const char* noun) {
     if (error.code == ErrorCode::coincident_points) return coincident;
-    return std::string("This configuration has no ") + noun + ": " + error.message + ".";
+    const std::string reason = i18n::error_text(error);
+    if (std::string_view(noun) == "spline")
+        return i18n::format(i18n::tr("This configuration has no spline: {reason}."), {{"reason", reason}});
+    return i18n::format(i18n::tr("This configuration has no curve: {reason}."), {{"reason", reason}});
+}
+
+std::string build_failure_notice(const Error& error, const char* sentence) {
+    if (error.code == ErrorCode::too_few_points) return i18n::error_text(error);
+    return i18n::format(i18n::tr(sentence), {{"reason", i18n::error_text(error)}});
 }
 
 }  // namespace splinelab::ui

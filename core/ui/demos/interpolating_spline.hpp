@@ -36,7 +36,15 @@ void draw_spline_segments(Canvas& canvas, const BuiltSpline& built,
 void spline_summary(std::size_t points, const BuiltSpline& built);
 
 // The notice for a spline that could not be built: `coincident` when two
-// neighbouring points coincide (by the error's code), else the message.
+// neighbouring points coincide (by the error's code), else the message in
+// the sentence "This configuration has no curve: ..." (`noun` "curve") or
+// "... no spline: ..." (`noun` "spline").
 std::string no_curve_notice(const Error& error, const std::string& coincident, const char* noun);
+
+// The canvas notice for a curve that could not be built: too few points
+// speaks for itself (it says what to do); anything else is put into
+// `sentence`, an N_-marked English template with {reason} for the error's
+// text ("No Hermite curve: {reason}."), translated here.
+std::string build_failure_notice(const Error& error, const char* sentence);
 
 }  // namespace splinelab::ui

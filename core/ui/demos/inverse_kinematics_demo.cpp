@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "math/keyframe_motion.hpp"
 #include "chain_drawing.hpp"
 #include "state/scenes/inverse_kinematics.hpp"
@@ -36,41 +37,50 @@ public:
         doc_.scene.links = {{2.0, -180, 180}, {1.6, -150, 150}, {1.2, -150, 150}};
         doc_.scene.angles = {30, 40, 30};
         doc_.scene.goal = {1.5, 2.5};
-        bind({"method", "Method", ControlKind::choice, 0, 1, 1, {"CCD", "Damped least squares"},
-              "Cyclic coordinate descent turns one joint at a time; DLS moves all joints along the Jacobian.", 'm'},
+        bind({"method", N_("Method"), ControlKind::choice, 0, 1, 1, {N_("CCD"), N_("Damped least squares")},
+              N_("Cyclic coordinate descent turns one joint at a time; DLS moves all joints along the Jacobian."), 'm'},
              doc_.scene.method);
-        bind({"damping", "damping λ", ControlKind::slider, 0, kShownDamping, 0.05, {},
-              "Damping of least squares: 0 is the pseudo-inverse, which jumps near a straight chain."}, doc_.scene.damping)
+        bind({"damping", N_("damping λ"), ControlKind::slider, 0, kShownDamping, 0.05, {},
+              N_("Damping of least squares: 0 is the pseudo-inverse, which jumps near a straight chain.")}, doc_.scene.damping)
             .enabled = [this] { return doc_.scene.method == IkMethod::DampedLeastSquares; };
-        bind({"iterations", "Iterations per solve", ControlKind::integer, 1, 200, 1, {},
-              "The budget of one solve (a drag or a frame solves once)."}, doc_.scene.iterations);
-        add_control({"links", "Links", ControlKind::integer, double(state::limits::kMinChainLinks),
-                     double(state::limits::kMaxChainLinks), 1, {}, "How many links the chain has."},
+        bind({"iterations", N_("Iterations per solve"), ControlKind::integer, 1, 200, 1, {},
+              N_("The budget of one solve (a drag or a frame solves once).")}, doc_.scene.iterations);
+        add_control({"links", N_("Links"), ControlKind::integer, double(state::limits::kMinChainLinks),
+                     double(state::limits::kMaxChainLinks), 1, {}, N_("How many links the chain has.")},
                     [this] { return double(doc_.scene.links.size()); }, [this](double v) { set_links(std::size_t(v)); });
-        bind({"follow", "Solve while the goal moves", ControlKind::checkbox, 0, 1, 1, {},
-              "Off: the goal moves alone, and Step runs one iteration.", 'c'}, doc_.scene.follow);
-        add_button("step", "Step", "Runs one iteration of the method.", 'n', {}, [this] { run(1); });
-        add_button("solve", "Solve", "Iterates until the goal is reached or the budget is spent.", 's', {},
+        bind({"follow", N_("Solve while the goal moves"), ControlKind::checkbox, 0, 1, 1, {},
+              N_("Off: the goal moves alone, and Step runs one iteration."), 'c'}, doc_.scene.follow);
+        add_button("step", N_("Step"), N_("Runs one iteration of the method."), 'n', {}, [this] { run(1); });
+        add_button("solve", N_("Solve"), N_("Iterates until the goal is reached or the budget is spent."), 's', {},
                    [this] { run(doc_.scene.iterations); });
-        add_control({"animation", "Animation", ControlKind::choice, 0, 2, 1, {"Off", "Keyed joint angles", "Goal on a spline"},
-                     "Keyed angles: forward kinematics between poses. Goal on a spline: IK every frame.", 'a'},
+        add_control({"animation", N_("Animation"), ControlKind::choice, 0, 2, 1,
+                     {N_("Off"), N_("Keyed joint angles"), N_("Goal on a spline")},
+                     N_("Keyed angles: forward kinematics between poses. Goal on a spline: IK every frame."), 'a'},
                     [this] { return double(doc_.scene.animation); },
                     [this](double v) { set_animation(IkAnimation(int(v))); });
-        add_button("key", "Key this pose", "Stores the pose as a key at the current time.", 'k', {}, [this] { key_pose(); });
+        add_button("key", N_("Key this pose"), N_("Stores the pose as a key at the current time."), 'k', {}, [this] { key_pose(); });
         declare_clock(&Doc::time, &Doc::duration);
-        declare_handles({{"goal", "goal", [](const Overlays&) { return std::size_t(1); }}, {"base", "base", [](const Overlays&) { return std::size_t(1); }},
-                         {"J", "joint", [this](const Overlays&) { return doc_.scene.links.size(); }}, {"K", "path key", {}}});
+        declare_handles({{"goal", N_("goal"), [](const Overlays&) { return std::size_t(1); }},
+                         {"base", N_("base"), [](const Overlays&) { return std::size_t(1); }},
+                         {"J", N_("joint"), [this](const Overlays&) { return doc_.scene.links.size(); }},
+                         {"K", N_("path key"), {}}});
     }
 
     void panel(Canvas& canvas, const Overlays&) override { plot_residuals(canvas, last_.residuals); }
 
     std::vector<ResultTable> tables() const override {
-        ResultTable solve{"solve", "The last solve", {"", "value"}, {}};
-        solve.rows = {{"method", doc_.scene.method == IkMethod::DampedLeastSquares ? "damped least squares" : "CCD"},
-                      {"iterations", std::to_string(last_.iterations)},
-                      {"residual |g − e|", format_cell(residual(), "%.3g")},
-                      {"goal", reach_text()}};
-        ResultTable joints{"joints", "Joint angles (degrees)", {"Joint", "angle", "min", "max"}, {}};
+        using i18n::tr;
+        using i18n::trc;
+        ResultTable solve{"solve", tr("The last solve"), {"", trc("table column", "value")}, {}};
+        solve.rows = {{trc("table row", "method"),
+                       doc_.scene.method == IkMethod::DampedLeastSquares ? tr("damped least squares") : tr("CCD")},
+                      {trc("table row", "iterations"), std::to_string(last_.iterations)},
+                      {trc("table row", "residual |g − e|"), format_cell(residual(), "%.3g")},
+                      {trc("table row", "goal"), reach_text()}};
+        ResultTable joints{"joints", tr("Joint angles (degrees)"),
+                           {trc("table column", "Joint"), trc("table column", "angle"), trc("table column", "min"),
+                            trc("table column", "max")},
+                           {}};
         for (std::size_t i = 0; i < doc_.scene.links.size(); ++i)
             joints.rows.push_back({"J" + std::to_string(i), format_cell(doc_.scene.angles[i], "%.1f"),
                                    format_cell(doc_.scene.links[i].min_degrees, "%.0f"), format_cell(doc_.scene.links[i].max_degrees, "%.0f")});
@@ -109,9 +119,9 @@ public:
                 canvas.arrow(joints.back(), joints.back() + 0.25 * col, th.tangent, 1.5f * px);
         if (s.animation == IkAnimation::keyed_angles) return;
         if (residual() > 1e-6) canvas.dashed_polyline({joints.back(), s.goal}, th.marker, 1.5f * px, 5.0f * px);
-        draw_handle(canvas, s.goal, handle_state(editor_, 0), shortfall() > 0 ? "goal: out of reach" : "goal");
+        draw_handle(canvas, s.goal, handle_state(editor_, 0), shortfall() > 0 ? i18n::tr("goal: out of reach") : i18n::tr("goal"));
         draw_handles(canvas, {joints.begin() + 1, joints.end()}, editor_, {"J", 2, 0, {8, -8}});
-        draw_handle(canvas, s.base, handle_state(editor_, 1), "base");
+        draw_handle(canvas, s.base, handle_state(editor_, 1), i18n::tr("base"));
         if (s.animation == IkAnimation::goal_path)
             draw_handles(canvas, s.path, editor_, {"K", int(joints.size()) + 1, 40, {8, -8}});
     }
@@ -127,8 +137,23 @@ public:
 
 private:
     std::string describe_scene(const Overlays&) const override {
-        return std::to_string(doc_.scene.links.size()) + " links; the goal is " + reach_text() + ". The last solve took " +
-               std::to_string(last_.iterations) + " iterations, residual " + format_cell(residual(), "%.3g") + ".";
+        const std::size_t links = doc_.scene.links.size();
+        std::string reach;
+        if (shortfall() > 0)
+            // TRANSLATORS: {count} links of the chain; {distance} how far beyond its reach the goal lies.
+            reach = i18n::format(i18n::trn("{count} link; the goal is out of reach by {distance}.",
+                                           "{count} links; the goal is out of reach by {distance}.", links),
+                                 {{"count", links}, {"distance", format_cell(shortfall(), "%.2f")}});
+        else
+            // TRANSLATORS: {count} is the number of links of the chain.
+            reach = i18n::format(i18n::trn("{count} link; the goal is within reach.", "{count} links; the goal is within reach.", links),
+                                 {{"count", links}});
+        const int iterations = last_.iterations;
+        // TRANSLATORS: {count} iterations of the IK method, {residual} the tip's distance from the goal.
+        const char* solve = i18n::trn("The last solve took {count} iteration, residual {residual}.",
+                                      "The last solve took {count} iterations, residual {residual}.",
+                                      static_cast<unsigned long long>(std::max(iterations, 0)));
+        return reach + " " + i18n::format(solve, {{"count", iterations}, {"residual", format_cell(residual(), "%.3g")}});
     }
     Result<Doc> read(const state::Json& fields) const override { return state::read_inverse_kinematics(fields); }
     state::Json write(const Doc& doc) const override { return state::write_inverse_kinematics(doc); }
@@ -138,7 +163,9 @@ private:
     // How far the goal lies beyond the reach (0 within it): the least residual any pose can leave.
     double shortfall() const { return std::max(0.0, glm::length(doc_.scene.goal - doc_.scene.base) - chain_reach(chain())); }
     std::string reach_text() const {
-        return shortfall() > 0 ? "out of reach by " + format_cell(shortfall(), "%.2f") : "within reach";
+        // TRANSLATORS: a table cell about the goal; {distance} is how far beyond the chain's reach it lies.
+        return shortfall() > 0 ? i18n::format(i18n::tr("out of reach by {distance}"), {{"distance", format_cell(shortfall(), "%.2f")}})
+                               : std::string(i18n::tr("within reach"));
     }
     double residual() const {
         return glm::length(doc_.scene.goal - end_effector(chain(), state::to_radians(doc_.scene.angles)));
@@ -189,30 +216,30 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"inverse-kinematics", "Inverse kinematics",
-                     "A joint chain reaches for a goal: CCD or damped least squares, keyed angles or a goal on a spline",
+    DemoDescriptor d{"inverse-kinematics", N_("Inverse kinematics"),
+                     N_("A joint chain reaches for a goal: CCD or damped least squares, keyed angles or a goal on a spline"),
                      102, {}, {}, {}, {}};
-    d.overlays = {{"reach", "Reach circle", 'e', true},
-                  {"limits", "Joint limits", 'l', true},
-                  {"jacobian", "Jacobian columns ∂e/∂aᵢ", 'j', false},
-                  {"path", "Animation path", 't', true}};
+    d.overlays = {{"reach", N_("Reach circle"), 'e', true},
+                  {"limits", N_("Joint limits"), 'l', true},
+                  {"jacobian", N_("Jacobian columns ∂e/∂aᵢ"), 'j', false},
+                  {"path", N_("Animation path"), 't', true}};
     d.formulas = {
         R"(p_{i+1} = p_i + l_i\,(\cos\varphi_i, \sin\varphi_i),\qquad \varphi_i = a_0 + \dots + a_i)",
         R"(\frac{\partial e}{\partial a_i} = (e - p_i)^{\perp},\qquad (x, y)^{\perp} = (-y, x))",
         R"(\Delta a = J^{\mathsf T}\,(J J^{\mathsf T} + \lambda^2 I)^{-1}\,(g - e))"};
     d.explanation =
-        "A character's limb is a chain of transformations: each joint turns everything after it. Forward "
-        "kinematics adds up the joint angles down the chain and walks the links to the tip e. Animating by "
-        "keying those angles is direct but tedious: to put a hand on a cup you must find every angle yourself.\n\n"
-        "Inverse kinematics turns the question around: you place the goal g and a numerical method searches "
-        "angles that bring e onto it. Cyclic coordinate descent visits the joints from the tip to the base and "
-        "turns each one so that its joint, the tip and the goal line up, then clamps it to its limits. Damped "
-        "least squares linearises instead: turning joint i moves the tip perpendicular to e − pᵢ, which gives "
-        "the Jacobian J, and one step solves J·Δa ≈ g − e in the least-squares sense. The damping λ keeps the "
-        "step small where J loses rank, as when the chain is straight.\n\n"
-        "A goal beyond the reach has no solution: the best the chain can do is point at it. Animate with keyed "
-        "angles (each angle a spline over time, so the tip wanders between the keys) or move the goal along a "
-        "spline and solve every frame (the tip follows the path exactly, wherever it is reachable).";
+        N_("A character's limb is a chain of transformations: each joint turns everything after it. Forward "
+           "kinematics adds up the joint angles down the chain and walks the links to the tip e. Animating by "
+           "keying those angles is direct but tedious: to put a hand on a cup you must find every angle yourself.\n\n"
+           "Inverse kinematics turns the question around: you place the goal g and a numerical method searches "
+           "angles that bring e onto it. Cyclic coordinate descent visits the joints from the tip to the base and "
+           "turns each one so that its joint, the tip and the goal line up, then clamps it to its limits. Damped "
+           "least squares linearises instead: turning joint i moves the tip perpendicular to e − pᵢ, which gives "
+           "the Jacobian J, and one step solves J·Δa ≈ g − e in the least-squares sense. The damping λ keeps the "
+           "step small where J loses rank, as when the chain is straight.\n\n"
+           "A goal beyond the reach has no solution: the best the chain can do is point at it. Animate with keyed "
+           "angles (each angle a spline over time, so the tip wanders between the keys) or move the goal along a "
+           "spline and solve every frame (the tip follows the path exactly, wherever it is reachable).");
     // A preset: links of `lengths` limited to +-limit degrees, and its own fields.
     const auto preset = [](const char* name, std::initializer_list<double> lengths, double limit, state::Json f) {
         f["links"] = state::Json::array();
@@ -222,14 +249,14 @@ DemoDescriptor describe() {
     const state::Json poses = {{{"time", 0}, {"angles", {20, 30, 30}}}, {{"time", 2}, {"angles", {80, -60, 40}}},
                                {{"time", 4}, {"angles", {20, 30, 30}}}};
     d.presets = {
-        preset("Three links, damped least squares", {2, 1.6, 1.2}, 150, {{"angles", {30, 40, 30}}, {"goal", {1.5, 2.5}}}),
-        preset("Cyclic coordinate descent, tight limits", {1.5, 1.5, 1.2, 1.0}, 60, {{"goal", {1.0, 3.0}}, {"method", "ccd"}}),
-        preset("Unreachable goal, small damping", {2, 1.6, 1.2}, 150,
+        preset(N_("Three links, damped least squares"), {2, 1.6, 1.2}, 150, {{"angles", {30, 40, 30}}, {"goal", {1.5, 2.5}}}),
+        preset(N_("Cyclic coordinate descent, tight limits"), {1.5, 1.5, 1.2, 1.0}, 60, {{"goal", {1.0, 3.0}}, {"method", "ccd"}}),
+        preset(N_("Unreachable goal, small damping"), {2, 1.6, 1.2}, 150,
                {{"angles", {10, 0, 0}}, {"goal", {6.5, 3.0}}, {"damping", 0.05}}),
-        preset("Step by step", {1.5, 1.2, 1.0, 0.8, 0.6}, 180,
+        preset(N_("Step by step"), {1.5, 1.2, 1.0, 0.8, 0.6}, 180,
                {{"angles", {90, 0, 0, 0, 0}}, {"goal", {3.0, -1.0}}, {"follow", false}, {"iterations", 40}}),
-        preset("Keyed joint angles", {2, 1.6, 1.2}, 150, {{"animation", "keyed-angles"}, {"time", 1.0}, {"poses", poses}}),
-        preset("Goal on a spline, IK every frame", {2, 1.6, 1.2}, 150,
+        preset(N_("Keyed joint angles"), {2, 1.6, 1.2}, 150, {{"animation", "keyed-angles"}, {"time", 1.0}, {"poses", poses}}),
+        preset(N_("Goal on a spline, IK every frame"), {2, 1.6, 1.2}, 150,
                {{"animation", "goal-path"}, {"duration", 6}, {"time", 0.5}, {"angles", {30, 40, 30}},
                 {"path", {{2.5, 0.5}, {3.0, 2.5}, {0.5, 3.5}, {-2.0, 2.0}, {-1.0, 0.5}}}})};
     return d;

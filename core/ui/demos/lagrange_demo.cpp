@@ -8,11 +8,13 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "math/lagrange.hpp"
 #include "math/natural_cubic.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
 #include "ui/curve_marks.hpp"
+#include "ui/demos/interpolating_spline.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/parameter_axis.hpp"
@@ -48,7 +50,7 @@ struct Built {
 Result<Curve> build_curve(const Scene& s) {
     if (s.points.size() < 2)
         return make_error(ErrorCode::too_few_points,
-                          "One point is a polynomial of degree 0: double-click to add a second point.", "points");
+                          N_("One point is a polynomial of degree 0: double-click to add a second point."), "points");
     return s.params.empty() ? Curve::from_points(s.points, s.nodes) : Curve::from_points(s.points, s.params);
 }
 
@@ -74,35 +76,44 @@ class LagrangeDemo final : public SceneDemo<Doc> {
 public:
     LagrangeDemo() {
         doc_.scene.points = {{-3.0, -1.0}, {-1.5, 1.2}, {0.0, 0.2}, {1.5, 1.5}, {3.0, -0.5}};
-        declare_handles({{"P", "data point", {}}});
-        add_control({"nodes", "nodes tᵢ", ControlKind::menu, 0, 0, 0, {"Equispaced", "Chebyshev", "Chord length"},
-                     "Where the parameters tᵢ of the points lie.", 'o'},
+        declare_handles({{"P", N_("data point"), {}}});
+        add_control({"nodes", N_("nodes tᵢ"), ControlKind::menu, 0, 0, 0,
+                     {N_("Equispaced"), N_("Chebyshev"), N_("Chord length")},
+                     N_("Where the parameters tᵢ of the points lie."), 'o'},
                     [this] { return doc_.scene.params.empty() ? double(choice_index(kSpacings, doc_.scene.nodes)) : -1.0; },
                     [this](double v) { set_spacing(kSpacings[std::size_t(v)]); });
-        add_control({"samples", "samples of f", ControlKind::integer, 2, double(state::limits::kMaxRungeSamples), 1,
-                     {}, "How many samples of Runge's function the polynomial interpolates."},
+        add_control({"samples", N_("samples of f"), ControlKind::integer, 2, double(state::limits::kMaxRungeSamples), 1,
+                     {}, N_("How many samples of Runge's function the polynomial interpolates.")},
                     [this] { return double(doc_.scene.points.size()); },
                     [this](double v) {
                         doc_.scene.points = state::runge_samples(static_cast<std::size_t>(v), doc_.scene.nodes);
                         editor_.select(-1);
                     })
             .enabled = [this] { return doc_.runge; };
-        add_button("sample_runge", "Sample Runge's function", "Replaces the points by 11 samples of f(x) = 1/(1+25x²).",
+        add_button("sample_runge", N_("Sample Runge's function"),
+                   N_("Replaces the points by 11 samples of f(x) = 1/(1+25x²)."),
                    0, [this] { return !doc_.runge; }, [this] { start_runge(11); });
-        declare_parameter({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, "The curve parameter of the marked point."},
+        declare_parameter({"t", "t", ControlKind::slider, 0, 1, 0.01, {}, N_("The curve parameter of the marked point.")},
                           &Doc::t, [this] { return domain(); });
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
         const int n = static_cast<int>(doc_.scene.points.size());
-        ImGui::Text("%d points → degree %d", n, std::max(0, n - 1));
+        // TRANSLATORS: {count} data points give a polynomial of degree {degree} (one less).
+        const char* text = i18n::trn("{count} point → degree {degree}", "{count} points → degree {degree}",
+                                     static_cast<unsigned long long>(n));
+        const std::string summary = i18n::format(text, {{"count", n}, {"degree", std::max(0, n - 1)}});
+        ImGui::TextUnformatted(summary.c_str());
         if (!doc_.scene.params.empty())
-            ImGui::TextWrapped("Custom parameters (from the file): adding or deleting a point drops them.");
+            ImGui::TextWrapped("%s", i18n::tr("Custom parameters (from the file): adding or deleting a point drops them."));
         if (doc_.runge)
-            ImGui::TextWrapped("Runge samples of f(x) = 1/(1+25x²): switching the nodes samples f again at the "
-                               "new nodes%s. Moving a point makes the points free.",
-                               doc_.scene.nodes == NodeSpacing::ChordLength ? " (chord length: equispaced in x)" : "");
-        ImGui::TextDisabled("Double-click: add, right-click: delete");
+            ImGui::TextWrapped("%s", doc_.scene.nodes == NodeSpacing::ChordLength
+                                         ? i18n::tr("Runge samples of f(x) = 1/(1+25x²): switching the nodes samples f "
+                                                    "again at the new nodes (chord length: equispaced in x). Moving a "
+                                                    "point makes the points free.")
+                                         : i18n::tr("Runge samples of f(x) = 1/(1+25x²): switching the nodes samples f "
+                                                    "again at the new nodes. Moving a point makes the points free."));
+        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
         const Built& b = built();
         if (!b.curve) return;
         parameter_axis(b.curve->params(), doc_.t, {b.curve->domain_start(), b.curve->domain_end()}, canvas.theme(),
@@ -136,7 +147,7 @@ public:
             // points; frame the curve too (once, so undo never moves the view).
             if (fit_pending_) canvas.view().fit(framing_box(doc_.scene.points, samples), 48.0 * canvas.ui_scale());
         } else {
-            canvas.notice(curve_notice(b.curve.failure(), "No interpolating polynomial"));
+            canvas.notice(build_failure_notice(b.curve.failure(), N_("No interpolating polynomial: {reason}.")));
         }
         fit_pending_ = false;
 
@@ -153,8 +164,10 @@ public:
     std::vector<glm::dvec2> handles(const Overlays&) const override { return doc_.scene.points; }
     std::string describe_scene(const Overlays&) const override {
         const std::size_t n = doc_.scene.points.size();
-        return n < 2 ? "" : "One polynomial of degree " + std::to_string(n - 1) + " passes through all " +
-                                std::to_string(n) + " points.";
+        if (n < 2) return "";
+        return i18n::format(i18n::trn("One polynomial of degree {degree} passes through {count} point.",
+                                      "One polynomial of degree {degree} passes through all {count} points.", n),
+                            {{"degree", n - 1}, {"count", n}});
     }
 
 private:
@@ -164,12 +177,12 @@ private:
         // Degenerate scenes (one point, coincident points with chord length)
         // load, so undo can return to them; the canvas then explains.
         if (scene.points.empty())
-            return make_error(ErrorCode::too_few_points, "\"points\" needs at least 1 point", "points");
+            return make_error(ErrorCode::too_few_points, N_("\"points\" needs at least 1 point"), "points");
         if (!scene.params.empty() && scene.params.size() != scene.points.size())
-            return make_error(ErrorCode::invalid,
-                              "\"params\" must have one entry per point (" + std::to_string(scene.points.size()) +
-                                  "), got " + std::to_string(scene.params.size()),
-                              "params");
+            return make_error(ErrorCode::invalid, "params",
+                              N_("\"params\" must have one entry per point ({expected}), got {count}"),
+                              {{"expected", std::to_string(scene.points.size())},
+                               {"count", std::to_string(scene.params.size())}});
         std::optional<ControlRange> domain;
         if (const Result<Curve> c = build_curve(scene)) domain = domain_of(c);
         SPLINELAB_TRY(t, read_parameter(fields, "t", domain));
@@ -206,11 +219,13 @@ private:
         const Curve& c = b.curve.value();
         const int count = c.degree() + 1;
         if (count > kMaxPlottedCardinals) {
-            ImGui::TextWrapped("The cardinal functions are plotted for up to %d points.", kMaxPlottedCardinals);
+            ImGui::TextWrapped("%s", i18n::format(i18n::tr("The cardinal functions are plotted for up to {count} points."),
+                                                  {{"count", kMaxPlottedCardinals}})
+                                         .c_str());
             return;
         }
         PlotSpec spec;
-        spec.title = "Cardinal functions Lᵢ(t)";
+        spec.title = i18n::tr("Cardinal functions Lᵢ(t)");
         spec.x_min = c.domain_start();
         spec.x_max = c.domain_end();
         spec.y_min = std::min(-0.25, b.plot_min - 0.05);
@@ -229,8 +244,11 @@ private:
             },
             canvas.theme(), canvas.ui_scale(), 150.0f * canvas.ui_scale());
         if (spec.y_max > 2.0 || spec.y_min < -1.0)
-            ImGui::TextWrapped("Lᵢ range from %.1f to %.1f: large swings mean wiggles near the ends.", spec.y_min,
-                               spec.y_max);
+            ImGui::TextWrapped("%s", i18n::format(i18n::tr("Lᵢ range from {min} to {max}: large swings mean wiggles "
+                                                           "near the ends."),
+                                                  {{"min", format_cell(spec.y_min, "%.1f")},
+                                                   {"max", format_cell(spec.y_max, "%.1f")}})
+                                         .c_str());
     }
 
     bool fit_pending_ = true;
@@ -247,10 +265,10 @@ state::Json runge_preset(std::size_t count, NodeSpacing spacing) {
 DemoDescriptor describe() {
     return {
         "lagrange",
-        "Lagrange interpolation",
-        "One polynomial through all the points: cardinal functions, node choice and Runge's wiggles",
+        N_("Lagrange interpolation"),
+        N_("One polynomial through all the points: cardinal functions, node choice and Runge's wiggles"),
         10,
-        "Through n+1 points at distinct parameters t₀ … tₙ passes exactly one polynomial curve of degree n. "
+        N_("Through n+1 points at distinct parameters t₀ … tₙ passes exactly one polynomial curve of degree n. "
         "Lagrange writes it as a blend p(t) = Σ Lᵢ(t) Pᵢ whose cardinal functions "
         "Lᵢ(t) = Πₖ≠ᵢ (t − tₖ)/(tᵢ − tₖ) equal 1 at their own node and 0 at all the others, so no "
         "linear system has to be solved. For three points at t = 0, ½, 1 this is the quadratic "
@@ -258,21 +276,21 @@ DemoDescriptor describe() {
         "Every Lᵢ spans the whole interval, so moving one point changes the entire curve, and high degrees "
         "swing wildly between the nodes near the ends. Sample Runge's function 1/(1+25x²) at equispaced "
         "nodes to see it; Chebyshev nodes, packed towards the ends, tame the swings. Splines avoid the "
-        "problem altogether by joining low-degree pieces (compare the natural cubic).",
+        "problem altogether by joining low-degree pieces (compare the natural cubic)."),
         {R"(p(t) = \sum_{i=0}^{n} L_i(t)\,P_i,\qquad L_i(t) = \prod_{j \ne i} \frac{t - t_j}{t_i - t_j})",
          R"(p(t) = \frac{\sum_i \frac{w_i}{t - t_i}\,P_i}{\sum_i \frac{w_i}{t - t_i}},\qquad w_i = \frac{1}{\prod_{j \ne i} (t_i - t_j)})",
-         R"(t_i = \tfrac{1}{2}\left(1 - \cos\frac{i\pi}{n}\right)\quad\text{(Chebyshev nodes on [0, 1])})"},
-        {{"Wave (5 points)",
+         N_(R"(t_i = \tfrac{1}{2}\left(1 - \cos\frac{i\pi}{n}\right)\quad\text{(Chebyshev nodes on [0, 1])})")},
+        {{N_("Wave (5 points)"),
           {{"points", {{-3, -1}, {-1.5, 1.2}, {0, 0.2}, {1.5, 1.5}, {3, -0.5}}}, {"nodes", "equispaced"}}},
-         {"Quadratic through 3 points", {{"points", {{-2, -1}, {0, 1.5}, {2, 0}}}, {"nodes", "equispaced"}}},
-         {"Runge, 11 equispaced nodes", runge_preset(11, NodeSpacing::Equispaced)},
-         {"Runge, 11 Chebyshev nodes", runge_preset(11, NodeSpacing::Chebyshev)},
-         {"Uneven spacing (chord length)",
+         {N_("Quadratic through 3 points"), {{"points", {{-2, -1}, {0, 1.5}, {2, 0}}}, {"nodes", "equispaced"}}},
+         {N_("Runge, 11 equispaced nodes"), runge_preset(11, NodeSpacing::Equispaced)},
+         {N_("Runge, 11 Chebyshev nodes"), runge_preset(11, NodeSpacing::Chebyshev)},
+         {N_("Uneven spacing (chord length)"),
           {{"points", {{-3, 0}, {-2.6, 0.8}, {-2.2, 0}, {1, 1}, {3, -1}}}, {"nodes", "chord-length"}}}},
-        {{"point", "Point p(t) on the curve", 't', true},
-         {"node_labels", "Node parameters tᵢ at the points", 'l', false},
-         {"runge_function", "True function f(x) = 1/(1+25x²)", 'r', true},
-         {"natural_cubic", "Natural cubic spline, for comparison", 'n', false}}};
+        {{"point", N_("Point p(t) on the curve"), 't', true},
+         {"node_labels", N_("Node parameters tᵢ at the points"), 'l', false},
+         {"runge_function", N_("True function f(x) = 1/(1+25x²)"), 'r', true},
+         {"natural_cubic", N_("Natural cubic spline, for comparison"), 'n', false}}};
 }
 
 }  // namespace

@@ -5,7 +5,9 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "ui/function_plot.hpp"
+#include "ui/result_table.hpp"
 #include "ui/tessellate.hpp"
 
 namespace splinelab::ui::motion {
@@ -15,7 +17,7 @@ using anim::MotionSample;
 using anim::MotionTable;
 
 // One plot of a quantity over the motion's time, from the table's samples.
-void plot_over_time(const char* title, const MotionTable& table, double T, double now, double y_max,
+void plot_over_time(const std::string& title, const MotionTable& table, double T, double now, double y_max,
                     glm::dvec2 MotionSample::*field, const Canvas& canvas) {
     const int count = static_cast<int>(table.samples.size()) - 1;
     // x over [0, T], y over [0, y_max], one function, the marker at `now` without its values.
@@ -68,24 +70,36 @@ void draw_vector(Canvas& canvas, glm::dvec2 at, glm::dvec2 value, double largest
 void motion_plots(const Canvas& canvas, const anim::KeyframeMotion& m, const MotionTable& table, double time,
                   anim::Timing requested) {
     const auto now = m.exact_at(time);
-    ImGui::Text("u = %.3f of %d segments, path length %.2f", now.u, static_cast<int>(m.segments()), m.length());
-    if (m.timing() != requested) ImGui::TextDisabled("The path has no length: timing falls back to uniform.");
+    const std::size_t segments = m.segments();
+    const std::string where = i18n::format(
+        i18n::trn("u = {u} of {count} segment, path length {length}", "u = {u} of {count} segments, path length {length}",
+                  segments),
+        {{"u", format_cell(now.u, "%.3f")}, {"count", segments}, {"length", format_cell(m.length(), "%.2f")}});
+    ImGui::TextUnformatted(where.c_str());
+    if (m.timing() != requested)
+        ImGui::TextDisabled("%s", i18n::tr("The path has no length: timing falls back to uniform."));
     const double T = m.duration();
-    plot_over_time("Speed |v(t)| over time", table, T, time, std::max(table.max_speed * 1.2, 1e-9),
+    plot_over_time(i18n::tr("Speed |v(t)| over time"), table, T, time, std::max(table.max_speed * 1.2, 1e-9),
                    &MotionSample::velocity, canvas);
-    ImGui::Text("|v| = %.3f units/s   (0 .. %.3f)", glm::length(now.velocity), table.max_speed);
-    plot_over_time("Acceleration |a(t)|, exact (chain rule)", table, T, time, table.acceleration_scale * 1.25,
+    const std::string speed =
+        i18n::format(i18n::tr("|v| = {speed} units/s   (0 .. {max})"),
+                     {{"speed", format_cell(glm::length(now.velocity), "%.3f")},
+                      {"max", format_cell(table.max_speed, "%.3f")}});
+    ImGui::TextUnformatted(speed.c_str());
+    plot_over_time(i18n::tr("Acceleration |a(t)|, exact (chain rule)"), table, T, time, table.acceleration_scale * 1.25,
                    &MotionSample::acceleration, canvas);
-    ImGui::Text("|a| = %.3f units/s²", glm::length(now.acceleration));
+    const std::string acceleration = i18n::format(
+        i18n::tr("|a| = {acceleration} units/s²"), {{"acceleration", format_cell(glm::length(now.acceleration), "%.3f")}});
+    ImGui::TextUnformatted(acceleration.c_str());
     if (!table.velocity_jumps) return;
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker), "%s",
                        m.timing() == anim::Timing::KeyTimes
-                           ? "Key times give each segment its own rate u̇ = 1/(tᵢ₊₁ − tᵢ), so the velocity "
-                             "jumps at a key where the rate changes (or at a corner): there a is an impulse, "
-                             "which no plot can draw."
-                           : "The velocity jumps at a corner key: there a is an impulse, which no plot can "
-                             "draw. Measured frame by frame, |a| ≈ |Δv|/Δt grows without bound as Δt → 0.");
+                           ? i18n::tr("Key times give each segment its own rate u̇ = 1/(tᵢ₊₁ − tᵢ), so the velocity "
+                                      "jumps at a key where the rate changes (or at a corner): there a is an impulse, "
+                                      "which no plot can draw.")
+                           : i18n::tr("The velocity jumps at a corner key: there a is an impulse, which no plot can "
+                                      "draw. Measured frame by frame, |a| ≈ |Δv|/Δt grows without bound as Δt → 0."));
     ImGui::PopTextWrapPos();
 }
 

@@ -11,6 +11,7 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "math/natural_cubic.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
@@ -31,10 +32,21 @@ enum Overlay : std::size_t { polygon, locality, comb };
 
 constexpr EndCondition kConditions[] = {EndCondition::Natural, EndCondition::Clamped, EndCondition::Closed,
                                         EndCondition::NotAKnot};
-constexpr const char* kConditionNames[] = {"natural", "clamped", "closed", "not-a-knot"};
+constexpr const char* kConditionNames[] = {N_("natural"), N_("clamped"), N_("closed"), N_("not-a-knot")};
 constexpr Parameterization kParameterizations[] = {Parameterization::Uniform, Parameterization::ChordLength};
 
-const char* boundary_name(EndCondition c) { return kConditionNames[choice_index(kConditions, c)]; }
+// The notice for fewer points than a boundary needs, in kConditions' order:
+// one whole sentence per boundary, so a translation may inflect its name.
+constexpr const char* kTooFewPoints[] = {
+    N_("The natural boundary needs at least {count} points: double-click to add one."),
+    N_("The clamped boundary needs at least {count} points: double-click to add one."),
+    N_("The closed boundary needs at least {count} points: double-click to add one."),
+    N_("The not-a-knot boundary needs at least {count} points: double-click to add one."),
+};
+
+std::string too_few_points_notice(EndCondition c) {
+    return i18n::format(i18n::tr(kTooFewPoints[choice_index(kConditions, c)]), {{"count", minimum_points(c)}});
+}
 
 Result<HermiteSpline2> build(const Scene& s) {
     if (!s.params.empty()) return natural_cubic_spline(s.points, s.params, s.ends);
@@ -50,15 +62,15 @@ public:
         doc_.points = StartsClosed ? std::vector<P>{{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}}
                                    : std::vector<P>{{-4, -1}, {-2.5, 1.5}, {-0.5, 0.5}, {1, 2}, {2.5, -0.5}, {4, 1}};
         if (StartsClosed) doc_.ends.condition = EndCondition::Closed;
-        declare_handles({{"P", "data point", [this](const Overlays&) { return doc_.points.size(); }},
-                         {"m", "end tangent handle", {}}});
-        add_control({"boundary", "Boundary condition", ControlKind::choice, 0, 1, 0,
+        declare_handles({{"P", N_("data point"), [this](const Overlays&) { return doc_.points.size(); }},
+                         {"m", N_("end tangent handle"), {}}});
+        add_control({"boundary", N_("Boundary condition"), ControlKind::choice, 0, 1, 0,
                      {std::begin(kConditionNames), std::end(kConditionNames)},
-                     "The two conditions a spline through the points still needs.", 'n'},
+                     N_("The two conditions a spline through the points still needs."), 'n'},
                     [this] { return double(choice_index(kConditions, doc_.ends.condition)); },
                     [this](double v) { set_condition(kConditions[static_cast<int>(v)]); });
-        add_control({"parameterization", "Parameterisation", ControlKind::choice, 0, 1, 0, {"uniform", "chord length"},
-                     "Knot intervals of 1, or as long as the chords.", 'u'},
+        add_control({"parameterization", N_("Parameterisation"), ControlKind::choice, 0, 1, 0,
+                     {N_("uniform"), N_("chord length")}, N_("Knot intervals of 1, or as long as the chords."), 'u'},
                     [this] {  // -1: explicit parameters from the state
                         return doc_.params.empty() ? double(choice_index(kParameterizations, doc_.parameterization)) : -1.0;
                     },
@@ -66,13 +78,14 @@ public:
                         doc_.parameterization = kParameterizations[static_cast<int>(v)];
                         doc_.params.clear();
                     });
-        add_button("computed_params", "Use uniform/chord length instead", "Drops the explicit parameters of the state.", 0,
+        add_button("computed_params", N_("Use uniform/chord length instead"),
+                   N_("Drops the explicit parameters of the state."), 0,
                    [this] { return !doc_.params.empty(); }, [this] { doc_.params.clear(); });
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
-        if (!doc_.params.empty()) ImGui::TextDisabled("Explicit parameters from the state.");
-        ImGui::TextDisabled("Double-click: add, right-click: delete");
+        if (!doc_.params.empty()) ImGui::TextDisabled("%s", i18n::tr("Explicit parameters from the state."));
+        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
         const BuiltSpline& b = built();
         if (!b.spline) return;
         spline_summary(doc_.points.size(), b);
@@ -119,8 +132,8 @@ private:
         // Fewer points than the boundary needs is a state the editor can reach (it shows a notice); one is not.
         const std::size_t n = scene->points.size();
         if (n < 2)
-            return make_error(ErrorCode::too_few_points, "\"points\" needs at least 2 points, got " + std::to_string(n),
-                              "points");
+            return make_error(ErrorCode::too_few_points, "points", N_("\"points\" needs at least 2 points, got {count}"),
+                              {{"count", std::to_string(n)}});
         return scene;
     }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
@@ -198,11 +211,11 @@ private:
 
     std::string notice(const Error& e) const {
         const EndCondition c = doc_.ends.condition;
-        if (doc_.points.size() < minimum_points(c))
-            return std::string("The ") + boundary_name(c) + " boundary needs at least " +
-                   std::to_string(minimum_points(c)) + " points: double-click to add one.";
-        return no_curve_notice(e, "Two neighbouring points coincide, so their chord-length interval is zero. Move one "
-                                  "of them, or switch to uniform parameters.", "spline");
+        if (doc_.points.size() < minimum_points(c)) return too_few_points_notice(c);
+        return no_curve_notice(e,
+                               i18n::tr("Two neighbouring points coincide, so their chord-length interval is zero. "
+                                        "Move one of them, or switch to uniform parameters."),
+                               "spline");
     }
 
     // The points as handles; the clamped end tangents' tips smaller, in the tangent colour.
@@ -231,14 +244,14 @@ private:
 
 DemoDescriptor describe(const char* id, const char* title, const char* summary, int order) {
     DemoDescriptor d{id, title, summary, order, {}, {}, {}, {}};
-    d.overlays = {{"polygon", "Data polygon", 'p', true},
-                  {"locality", "Shade segments a drag changes", 'l', true},
-                  {"comb", "Curvature comb", 'c', false}};
-    d.formulas = {R"(p_{i-1}''(u_i) = p_i''(u_i)\quad\text{at every interior knot})",
+    d.overlays = {{"polygon", N_("Data polygon"), 'p', true},
+                  {"locality", N_("Shade segments a drag changes"), 'l', true},
+                  {"comb", N_("Curvature comb"), 'c', false}};
+    d.formulas = {N_(R"(p_{i-1}''(u_i) = p_i''(u_i)\quad\text{at every interior knot})"),
                   R"(h_i\,m_{i-1} + 2(h_{i-1} + h_i)\,m_i + h_{i-1}\,m_{i+1} = 3\,(h_i\,d_{i-1} + h_{i-1}\,d_i),\qquad d_i = \frac{P_{i+1} - P_i}{h_i})",
-                  R"(\text{natural: } p''(u_0) = p''(u_n) = 0\qquad \text{clamped: } p'(u_0) = T_0,\ p'(u_n) = T_n)"};
+                  N_(R"(\text{natural: } p''(u_0) = p''(u_n) = 0\qquad \text{clamped: } p'(u_0) = T_0,\ p'(u_n) = T_n)")};
     d.explanation =
-        "A natural cubic spline asks for more than Catmull-Rom: through every point, and C² at every knot "
+        N_("A natural cubic spline asks for more than Catmull-Rom: through every point, and C² at every knot "
         "(equal position, tangent and second derivative). Writing segment i in Hermite form with unknown "
         "knot tangents mᵢ, C¹ holds by construction and C² at each interior knot gives one equation,\n"
         "    hᵢ mᵢ₋₁ + 2(hᵢ₋₁ + hᵢ) mᵢ + hᵢ₋₁ mᵢ₊₁ = 3(hᵢ dᵢ₋₁ + hᵢ₋₁ dᵢ),\n"
@@ -249,31 +262,31 @@ DemoDescriptor describe(const char* id, const char* title, const char* summary, 
         "The system is tridiagonal and solved in O(n), but its solution couples everything: drag one "
         "point and every segment moves, most near the point and a little far away (the shading is "
         "logarithmic, so small changes still show). Interpolation and C² cost locality. The curvature "
-        "plot shows the C² part: κ bends at the knots but never jumps.";
+        "plot shows the C² part: κ bends at the knots but never jumps.");
     const state::Json wave = {{-4, -1}, {-2.5, 1.5}, {-0.5, 0.5}, {1, 2}, {2.5, -0.5}, {4, 1}};
     const state::Json loop = {{-3, 0}, {-1.5, 2}, {1, 2.2}, {3, 0.5}, {2, -2}, {-1, -1.8}};
     const state::Json uneven = {{-4, 0}, {-3.6, 0.6}, {-3.2, 0}, {1, 1.5}, {4, -0.5}};
-    d.presets = {{"Natural wave", {{"points", wave}, {"boundary", "natural"}, {"parameterization", "uniform"}}},
-                 {"Clamped ends",
+    d.presets = {{N_("Natural wave"), {{"points", wave}, {"boundary", "natural"}, {"parameterization", "uniform"}}},
+                 {N_("Clamped ends"),
                   {{"points", wave}, {"boundary", "clamped"}, {"end_tangents", {{3, 0}, {3, 0}}},
                    {"parameterization", "uniform"}}},
-                 {"Not-a-knot", {{"points", wave}, {"boundary", "not-a-knot"}, {"parameterization", "uniform"}}},
-                 {"Closed loop", {{"points", loop}, {"boundary", "closed"}, {"parameterization", "uniform"}}},
-                 {"Closed loop, chord length",
+                 {N_("Not-a-knot"), {{"points", wave}, {"boundary", "not-a-knot"}, {"parameterization", "uniform"}}},
+                 {N_("Closed loop"), {{"points", loop}, {"boundary", "closed"}, {"parameterization", "uniform"}}},
+                 {N_("Closed loop, chord length"),
                   {{"points", loop}, {"boundary", "closed"}, {"parameterization", "chord-length"}}},
-                 {"Uneven spacing, uniform", {{"points", uneven}, {"boundary", "natural"}, {"parameterization", "uniform"}}},
-                 {"Uneven spacing, chord length",
+                 {N_("Uneven spacing, uniform"), {{"points", uneven}, {"boundary", "natural"}, {"parameterization", "uniform"}}},
+                 {N_("Uneven spacing, chord length"),
                   {{"points", uneven}, {"boundary", "natural"}, {"parameterization", "chord-length"}}}};
     return d;
 }
 
 DemoDescriptor describe_open() {
-    return describe("natural-cubic", "Natural cubic splines",
-                    "C² interpolation from one tridiagonal solve: smooth curvature, no local control", 50);
+    return describe("natural-cubic", N_("Natural cubic splines"),
+                    N_("C² interpolation from one tridiagonal solve: smooth curvature, no local control"), 50);
 }
 DemoDescriptor describe_closed() {
-    return describe("natural-cubic-closed", "Closed natural cubic splines",
-                    "A periodic C² spline through a loop of points: the seam is a knot like any other", 55);
+    return describe("natural-cubic-closed", N_("Closed natural cubic splines"),
+                    N_("A periodic C² spline through a loop of points: the seam is a knot like any other"), 55);
 }
 
 }  // namespace

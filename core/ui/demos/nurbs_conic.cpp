@@ -6,6 +6,9 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
+#include "ui/result_table.hpp"
+
 namespace splinelab::ui {
 
 void draw_reference(Canvas& canvas, const NurbsCurve<glm::dvec2>& c, const Conic& r) {
@@ -17,12 +20,12 @@ void draw_reference(Canvas& canvas, const NurbsCurve<glm::dvec2>& c, const Conic
         conic.push_back(r.center + std::cos(a) * r.axis_u + std::sin(a) * r.axis_v);
     }
     canvas.dashed_polyline(conic, th.tangent, 1.5f * s, 6.0f * s);
-    char buf[80];
-    std::snprintf(buf, sizeof buf, "max radial error %.1e", conic_error(c, r));
+    const std::string text =
+        i18n::format(i18n::tr("max radial error {error}"), {{"error", format_cell(conic_error(c, r), "%.1e")}});
     // In the canvas's lower right corner, clear of the points and their labels.
     const glm::dvec2 corner = canvas.view().viewport_origin() + canvas.view().viewport_size();
-    const double w = double(ImGui::CalcTextSize(buf).x);
-    canvas.label(canvas.view().to_world(corner - glm::dvec2(w + 16.0 * s, 12.0 * s)), buf, th.tangent, {0, 0});
+    const double w = double(ImGui::CalcTextSize(text.c_str()).x);
+    canvas.label(canvas.view().to_world(corner - glm::dvec2(w + 16.0 * s, 12.0 * s)), text, th.tangent, {0, 0});
 }
 
 }  // namespace splinelab::ui

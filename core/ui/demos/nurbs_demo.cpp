@@ -9,6 +9,7 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "state/limits.hpp"
 #include "bspline_common.hpp"
 #include "nurbs_conic.hpp"
@@ -59,34 +60,43 @@ class NurbsDemo final : public KnotSceneDemo<Doc> {
 public:
     NurbsDemo() {
         declare_knot_controls();
-        add_control({"weight", "weight wᵢ", ControlKind::number, kMinWeight, kMaxWeight, 0.1, {},
-                     "wᵢ of the selected point: larger pulls the curve towards it.", 0, "%.4g"},
+        add_control({"weight", N_("weight wᵢ"), ControlKind::number, kMinWeight, kMaxWeight, 0.1, {},
+                     N_("wᵢ of the selected point: larger pulls the curve towards it."), 0, "%.4g"},
                     [this] { return selected_point() ? doc_.scene.weights[std::size_t(editor_.selected())] : 1.0; },
                     [this](double v) {
                         if (selected_point()) doc_.scene.weights[std::size_t(editor_.selected())] = v;
                     })
             .enabled = [this] { return selected_point(); };
-        add_command('*', "raise the selected point's weight (×1.25)", [this] { scale_weight(1.25); });
-        add_command('/', "lower the selected point's weight (÷1.25)", [this] { scale_weight(1.0 / 1.25); });
+        add_command('*', N_("raise the selected point's weight (×1.25)"), [this] { scale_weight(1.25); });
+        add_command('/', N_("lower the selected point's weight (÷1.25)"), [this] { scale_weight(1.0 / 1.25); });
         (void)load(nurbs_presets().front().fields);
     }
 
     void panel(Canvas& canvas, const Overlays& ov) override {
-        ImGui::TextWrapped("%d control points, degree p = %d", static_cast<int>(doc_.scene.points.size()),
-                           doc_.scene.degree);
+        const std::size_t n = doc_.scene.points.size();
+        const std::string count = i18n::format(
+            i18n::trn("{count} control point, degree p = {degree}", "{count} control points, degree p = {degree}", n),
+            {{"count", n}, {"degree", doc_.scene.degree}});
+        ImGui::TextWrapped("%s", count.c_str());
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled(selected_point() ? "Shift+drag a point up or down, or press * and /, to change its weight."
-                                             : "Click a point (or [ ]) to set its weight; Shift+drag changes it too.");
+        ImGui::TextDisabled("%s", selected_point()
+                                      ? i18n::tr("Shift+drag a point up or down, or press * and /, to change its weight.")
+                                      : i18n::tr("Click a point (or [ ]) to set its weight; Shift+drag changes it too."));
         ImGui::PopTextWrapPos();
         if (!curve()) return;
-        knot_panel(canvas, "Rational basis Rᵢ,ₚ(u) = Nᵢ,ₚ wᵢ / Σ Nₖ,ₚ wₖ", &doc_.scene.weights,
+        knot_panel(canvas, i18n::tr("Rational basis Rᵢ,ₚ(u) = Nᵢ,ₚ wᵢ / Σ Nₖ,ₚ wₖ"), &doc_.scene.weights,
                    hovered_point());
         // Taken after the knot editor, which may have changed the scene (and so the cache).
         const Result<Curve>& c = curve();
         if (!c) return;
-        if (doc_.reference && ov[reference])
-            ImGui::Text("Max radial error vs. the true %s: %.2e", is_circle(*doc_.reference) ? "circle" : "ellipse",
-                        conic_error(*c, *doc_.reference));
+        if (doc_.reference && ov[reference]) {
+            const std::string error = format_cell(conic_error(*c, *doc_.reference), "%.2e");
+            const std::string text =
+                is_circle(*doc_.reference)
+                    ? i18n::format(i18n::tr("Max radial error vs. the true circle: {error}"), {{"error", error}})
+                    : i18n::format(i18n::tr("Max radial error vs. the true ellipse: {error}"), {{"error", error}});
+            ImGui::TextUnformatted(text.c_str());
+        }
     }
 
     std::vector<ResultTable> tables() const override { return knot_tables(&doc_.scene.weights); }
@@ -99,7 +109,7 @@ public:
         if (!c) {
             canvas.dashed_polyline(doc_.scene.points, th.polygon, 1.5f * s, 5.0f * s);
             draw_points(canvas, ov[weights]);
-            canvas.notice(degenerate_message(c.error()));
+            canvas.notice(degenerate_message(c.failure()));
             return;
         }
         const auto homogeneous = BSpline<glm::dvec3>::create(c->homogeneous_control(), c->knots());
@@ -139,12 +149,12 @@ private:
         if (!scene) return scene.failure();
         if (scene->closed)
             return make_error(ErrorCode::invalid,
-                              "\"closed\" NURBS curves are not available; use clamped knots (see the circle presets)",
+                              N_("\"closed\" NURBS curves are not available; use clamped knots (see the circle presets)"),
                               "closed");
         auto ref = read_reference(fields);
         if (!ref) return ref.failure();
         auto t = state::read_number(fields, "t", 0.1, 0.0, 1.0);
-        if (!t) return make_error(ErrorCode::out_of_range, t.error(), "t");
+        if (!t) return as_out_of_range(t.failure(), "t");
         return Doc{scene.value(), t.value(), ref.value()};
     }
 
@@ -164,10 +174,10 @@ private:
 
     // The keys' weight edit, within the state format's bounds.
     void scale_weight(double factor) {
-        if (!selected_point()) return notice_.show("Select a point first ([ and ] choose one).");
+        if (!selected_point()) return notice_.show(i18n::tr("Select a point first ([ and ] choose one)."));
         double& w = doc_.scene.weights[std::size_t(editor_.selected())];
         const double next = std::clamp(w * factor, kMinWeight, kMaxWeight);
-        if (next == w) return notice_.show("This weight is at its limit.");
+        if (next == w) return notice_.show(i18n::tr("This weight is at its limit."));
         w = next;
     }
 
@@ -223,23 +233,23 @@ std::vector<Preset> nurbs_presets() {
     const Conic ellipse{{0, 0}, {3.0, 0}, {0, 1.6}};
     const Conic quarter{{-1, -1}, {3, 0}, {0, 3}};
     d.presets = {
-        {"Circle (9 points)", conic_preset(nurbs_circle_9_point(circle.center, r), circle)},
-        {"Circle (7 points)", conic_preset(nurbs_circle_7_point(circle.center, r), circle)},
-        {"Ellipse (9 points)",
+        {N_("Circle (9 points)"), conic_preset(nurbs_circle_9_point(circle.center, r), circle)},
+        {N_("Circle (7 points)"), conic_preset(nurbs_circle_7_point(circle.center, r), circle)},
+        {N_("Ellipse (9 points)"),
          conic_preset(nurbs_circle_9_point(ellipse.center, ellipse.axis_u, ellipse.axis_v), ellipse)},
-        {"Quarter-circle arc",
+        {N_("Quarter-circle arc"),
          conic_preset(nurbs_ellipse_arc(quarter.center, quarter.axis_u, quarter.axis_v, 0.0,
                                         0.5 * 3.14159265358979323846),
                       quarter)},
     };
     const Json arc = state::write_points(std::vector<glm::dvec2>{{-3, -1}, {0, 2.5}, {3, -1}});
-    d.presets.push_back({"Parabola (middle w = 1)",
+    d.presets.push_back({N_("Parabola (middle w = 1)"),
                    {{"points", arc}, {"weights", {1, 1, 1}}, {"degree", 2}, {"knots", "open-uniform"}, {"t", 0.5}}});
-    d.presets.push_back({"Hyperbola (middle w = 3)",
+    d.presets.push_back({N_("Hyperbola (middle w = 3)"),
                    {{"points", arc}, {"weights", {1, 3, 1}}, {"degree", 2}, {"knots", "open-uniform"}, {"t", 0.5}}});
-    d.presets.push_back({"Ellipse arc (middle w = 0.3)",
+    d.presets.push_back({N_("Ellipse arc (middle w = 0.3)"),
                    {{"points", arc}, {"weights", {1, 0.3, 1}}, {"degree", 2}, {"knots", "open-uniform"}, {"t", 0.5}}});
-    d.presets.push_back({"Weights pull and push",
+    d.presets.push_back({N_("Weights pull and push"),
                    {{"points", state::write_points(std::vector<glm::dvec2>{
                                    {-3.5, -1}, {-2.5, 1.5}, {-0.8, 2}, {0.2, -0.5}, {1.5, -1.8}, {2.8, 0.2}, {3.5, 2}})},
                     {"weights", {1, 1, 4, 1, 0.3, 1, 1}},
@@ -251,10 +261,10 @@ std::vector<Preset> nurbs_presets() {
 
 DemoDescriptor describe() {
     return {"nurbs",
-            "NURBS",
-            "Weights, the rational basis and exact circles and ellipses",
+            N_("NURBS"),
+            N_("Weights, the rational basis and exact circles and ellipses"),
             70,
-            "A NURBS curve gives every control point a weight wᵢ > 0 and divides by the weighted sum:\n"
+            N_("A NURBS curve gives every control point a weight wᵢ > 0 and divides by the weighted sum:\n"
             "C(u) = Σ Nᵢ,ₚ(u) wᵢ Pᵢ / Σ Nᵢ,ₚ(u) wᵢ = Σ Rᵢ,ₚ(u) Pᵢ.\n"
             "Raising a weight pulls the curve towards its point, lowering it pushes the curve away; with "
             "all weights equal it is the ordinary B-spline. The rational functions Rᵢ,ₚ still add up to 1 "
@@ -264,16 +274,18 @@ DemoDescriptor describe() {
             "middle weight is cos(θ/2) is a circular arc of angle θ. Four 90° arcs (weights 1 and √2/2) "
             "give the 9-point circle, three 120° arcs (weights 1 and 1/2) the 7-point one. The dashed "
             "conic is the true circle or ellipse; the error is rounding error only. A single quadratic "
-            "arc is an ellipse for w < 1, a parabola for w = 1 and a hyperbola for w > 1.",
+            "arc is an ellipse for w < 1, a parabola for w = 1 and a hyperbola for w > 1."),
             {R"(C(u) = \frac{\sum_i N_{i,p}(u)\,w_i\,P_i}{\sum_i N_{i,p}(u)\,w_i} = \sum_i R_{i,p}(u)\,P_i)",
-             R"((w_i P_i,\ w_i)\ \text{is an ordinary B-spline in homogeneous coordinates})",
-             R"(\text{quarter circle: } P = (1,0),\,(1,1),\,(0,1),\quad w = 1,\ \tfrac{\sqrt{2}}{2},\ 1)"},
+             // TRANSLATORS: LaTeX; translate only the words inside \text{...}.
+             N_(R"((w_i P_i,\ w_i)\ \text{is an ordinary B-spline in homogeneous coordinates})"),
+             // TRANSLATORS: LaTeX; translate only the words inside \text{...}.
+             N_(R"(\text{quarter circle: } P = (1,0),\,(1,1),\,(0,1),\quad w = 1,\ \tfrac{\sqrt{2}}{2},\ 1)")},
             nurbs_presets(),
-            {{"polygon", "Control polygon", 'o', true},
-             {"weights", "Weights next to the points", 'w', true},
-             {"unweighted", "The same points with all weights 1", 'u', false},
-             {"reference", "True circle / ellipse and the error", 'r', true},
-             {"point", "Point at u", 'c', true}}};
+            {{"polygon", N_("Control polygon"), 'o', true},
+             {"weights", N_("Weights next to the points"), 'w', true},
+             {"unweighted", N_("The same points with all weights 1"), 'u', false},
+             {"reference", N_("True circle / ellipse and the error"), 'r', true},
+             {"point", N_("Point at u"), 'c', true}}};
 }
 
 }  // namespace

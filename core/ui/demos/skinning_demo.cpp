@@ -11,6 +11,7 @@
 
 #include "chain_drawing.hpp"
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "state/scenes/skinning.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
@@ -43,49 +44,54 @@ public:
     SkinningDemo() {
         doc_.scene.keys = {{0, {0, 0}}, {2, {0, 130}}, {4, {0, 0}}};
         doc_.time = 2.0;
-        bind({"method", "Blending", ControlKind::choice, 0, 1, 1, {"Linear blend (LBS)", "Dual quaternion"},
-              "Average the moved points (LBS) or the rigid motions (dual quaternions).", 'm'}, doc_.scene.method);
-        bind({"falloff", "Weight falloff", ControlKind::slider, 0, limits::kMaxSkinFalloff, 0.01, {},
-              "Half-width of the blend at a joint, as a fraction of the shorter bone; 0 is a hard split."},
+        bind({"method", N_("Blending"), ControlKind::choice, 0, 1, 1, {N_("Linear blend (LBS)"), N_("Dual quaternion")},
+              N_("Average the moved points (LBS) or the rigid motions (dual quaternions)."), 'm'}, doc_.scene.method);
+        bind({"falloff", N_("Weight falloff"), ControlKind::slider, 0, limits::kMaxSkinFalloff, 0.01, {},
+              N_("Half-width of the blend at a joint, as a fraction of the shorter bone; 0 is a hard split.")},
              doc_.scene.falloff);
-        bind({"width", "Arm half-width", ControlKind::slider, 0.1, 1.5, 0.05, {}, "How thick the strip is."},
+        bind({"width", N_("Arm half-width"), ControlKind::slider, 0.1, 1.5, 0.05, {}, N_("How thick the strip is.")},
              doc_.scene.width);
-        bind({"rows", "Vertex rows", ControlKind::integer, double(limits::kMinSkinRows), 120, 1, {},
-              "Rows of three vertices along the strip."}, doc_.scene.rows);
-        add_control({"bones", "Bones", ControlKind::integer, double(limits::kMinSkinBones), double(limits::kMaxSkinBones),
-                     1, {}, "Two or three bones; the arm keeps its length."},
+        bind({"rows", N_("Vertex rows"), ControlKind::integer, double(limits::kMinSkinRows), 120, 1, {},
+              N_("Rows of three vertices along the strip.")}, doc_.scene.rows);
+        add_control({"bones", N_("Bones"), ControlKind::integer, double(limits::kMinSkinBones), double(limits::kMaxSkinBones),
+                     1, {}, N_("Two or three bones; the arm keeps its length.")},
                     [this] { return double(doc_.scene.lengths.size()); }, [this](double v) { set_bones(std::size_t(v)); });
-        add_button("key", "Key this pose", "Stores the bone angles as a key at the current time.", 'k', {},
+        add_button("key", N_("Key this pose"), N_("Stores the bone angles as a key at the current time."), 'k', {},
                    [this] { set_key(pose()); });
-        add_button("delete_key", "Delete key", "Deletes the key nearest to the current time (one stays).", 'x',
+        add_button("delete_key", N_("Delete key"), N_("Deletes the key nearest to the current time (one stays)."), 'x',
                    [this] { return doc_.scene.keys.size() > 1; }, [this] { delete_key(); });
         declare_clock(&Doc::time, &Doc::duration);
-        declare_handles({{"J", "joint", {}}});
+        declare_handles({{"J", N_("joint"), {}}});
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
         const auto& lengths = doc_.scene.lengths;
         const double f = doc_.scene.falloff * *std::min_element(lengths.begin(), lengths.end());
-        PlotSpec spec{"Bone weights wⱼ(x) along the arm at rest", 0, total(lengths), 0, 1.05, int(lengths.size()), 240,
+        PlotSpec spec{i18n::tr("Bone weights wⱼ(x) along the arm at rest"), 0, total(lengths), 0, 1.05, int(lengths.size()), 240,
                       -1, false, -1};
         function_plot(spec, [&](int j, double x) { return falloff_weights({{x, 0}}, lengths, f)[0][std::size_t(j)]; },
                       canvas.theme(), canvas.ui_scale(), 90.0f * canvas.ui_scale());
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("Drag a joint to pose the arm: it keys the pose at the current time.");
+        ImGui::TextDisabled("%s", i18n::tr("Drag a joint to pose the arm: it keys the pose at the current time."));
         ImGui::PopTextWrapPos();
     }
 
     std::vector<ResultTable> tables() const override {
         const Mesh& m = mesh();
         const auto motions = bone_motions(doc_.scene.lengths, state::to_radians(pose()));
-        ResultTable area{"area", "Area of the strip in this pose", {"Blend", "area", "of rest"}, {}};
-        area.rows.push_back({"rest", format_cell(m.rest_area, "%.3f"), "100%"});
+        using i18n::tr;
+        using i18n::trc;
+        ResultTable area{"area", tr("Area of the strip in this pose"),
+                         {trc("table column", "Blend"), trc("table column", "area"), trc("table column", "of rest")}, {}};
+        // TRANSLATORS: the row of the rest pose (the arm lying straight).
+        area.rows.push_back({trc("table row", "rest"), format_cell(m.rest_area, "%.3f"), "100%"});
         for (auto method : {SkinningMethod::LinearBlend, SkinningMethod::DualQuaternion}) {
             const double a = mesh_area(skin_vertices(m.strip.rest, m.weights, motions, method), m.strip.triangles);
-            area.rows.push_back({method == SkinningMethod::LinearBlend ? "linear blend" : "dual quaternion",
+            area.rows.push_back({method == SkinningMethod::LinearBlend ? tr("linear blend") : tr("dual quaternion"),
                                  format_cell(a, "%.3f"), format_cell(100.0 * a / m.rest_area, "%.1f%%")});
         }
-        ResultTable angles{"bones", "Bone angles now (keyed)", {"Bone", "length", "angle"}, {}};
+        ResultTable angles{"bones", tr("Bone angles now (keyed)"),
+                           {trc("table column", "Bone"), trc("table column", "length"), trc("table column", "angle")}, {}};
         const auto p = pose();
         for (std::size_t j = 0; j < p.size(); ++j)
             angles.rows.push_back({"B" + std::to_string(j), format_cell(doc_.scene.lengths[j], "%.2f"),
@@ -130,7 +136,9 @@ public:
 private:
     std::string describe_scene(const Overlays&) const override {  // the area table: rest, linear blend, dual quaternion
         const auto t = tables().front().rows;
-        return "Area kept: linear blend " + t[1][2] + ", dual quaternions " + t[2][2] + " of the rest area.";
+        // TRANSLATORS: {linear} and {dual} are percentages such as 87.5%: the area each blend keeps.
+        return i18n::format(i18n::tr("Area kept: linear blend {linear}, dual quaternions {dual} of the rest area."),
+                            {{"linear", t[1][2]}, {"dual", t[2][2]}});
     }
 
     Result<Doc> read(const state::Json& fields) const override { return state::read_skinning(fields); }
@@ -187,27 +195,27 @@ private:
 };
 
 DemoDescriptor describe() {
-    DemoDescriptor d{"skinning", "Skinning", "An arm mesh driven by bones: linear blend against dual-quaternion blending",
+    DemoDescriptor d{"skinning", N_("Skinning"), N_("An arm mesh driven by bones: linear blend against dual-quaternion blending"),
                      103, {}, {}, {}, {}};
-    d.overlays = {{"weights", "Weights as colour", 'w', true},
-                  {"other", "The other blend's outline", 'o', true},
-                  {"rest", "Rest pose", 'r', false},
-                  {"bones", "Bones", 'j', true}};
+    d.overlays = {{"weights", N_("Weights as colour"), 'w', true},
+                  {"other", N_("The other blend's outline"), 'o', true},
+                  {"rest", N_("Rest pose"), 'r', false},
+                  {"bones", N_("Bones"), 'j', true}};
     d.formulas = {R"(T_j(x) = p_j + R(\varphi_j)\,(x - s_j),\qquad \textstyle\sum_j w_j(x) = 1)",
                   R"(\text{LBS: } x' = \sum_j w_j\,T_j(x))",
                   R"(\text{DQS: } \hat q = \frac{\sum_j w_j \hat q_j}{\lVert \sum_j w_j \hat q_j \rVert},\qquad x' = \hat q(x))"};
     d.explanation =
-        "A skeleton drives a surface. Each bone carries a rigid motion Tⱼ from the rest pose (the arm lying "
-        "along x) to the current pose, and each vertex of the skin gets one weight per bone, telling how much "
-        "that bone pulls it. Here the weights come from a falloff: near a joint a smooth step hands the vertex "
-        "from one bone to the next, and the weights always add up to 1 (colour shows them).\n\n"
-        "Linear blend skinning moves the vertex by every bone and averages the results. Away from the joints "
-        "that is rigid, but where two bones share a vertex the average of two rotations is not a rotation: at "
-        "a strong bend the inside of the elbow caves in and the arm loses area (see the table).\n\n"
-        "Dual-quaternion skinning averages the motions instead of the points. A rigid motion is written as a "
-        "unit dual quaternion (in the plane: the half-angle rotation and a translation part), the weighted sum "
-        "is normalised back to a unit one, and that single rigid motion moves the vertex. The elbow keeps its "
-        "thickness. The bone angles are keyed over time: drag a joint to key a pose, press Play.";
+        N_("A skeleton drives a surface. Each bone carries a rigid motion Tⱼ from the rest pose (the arm lying "
+           "along x) to the current pose, and each vertex of the skin gets one weight per bone, telling how much "
+           "that bone pulls it. Here the weights come from a falloff: near a joint a smooth step hands the vertex "
+           "from one bone to the next, and the weights always add up to 1 (colour shows them).\n\n"
+           "Linear blend skinning moves the vertex by every bone and averages the results. Away from the joints "
+           "that is rigid, but where two bones share a vertex the average of two rotations is not a rotation: at "
+           "a strong bend the inside of the elbow caves in and the arm loses area (see the table).\n\n"
+           "Dual-quaternion skinning averages the motions instead of the points. A rigid motion is written as a "
+           "unit dual quaternion (in the plane: the half-angle rotation and a translation part), the weighted sum "
+           "is normalised back to a unit one, and that single rigid motion moves the vertex. The elbow keeps its "
+           "thickness. The bone angles are keyed over time: drag a joint to key a pose, press Play.");
     const auto preset = [](const char* name, std::vector<double> lengths, state::Json keys, double time, double falloff,
                            const char* method) {
         return Preset{name, {{"lengths", lengths}, {"keys", keys}, {"time", time}, {"falloff", falloff},
@@ -216,11 +224,11 @@ DemoDescriptor describe() {
     const auto bend = [](double a) {
         return state::Json{{{"time", 0}, {"angles", {0, 0}}}, {{"time", 2}, {"angles", {0, a}}}, {{"time", 4}, {"angles", {0, 0}}}};
     };
-    d.presets = {preset("Elbow at 120°, linear blend: the elbow collapses", {3, 3}, bend(120), 2, 0.27, "linear"),
-                 preset("Elbow at 120°, dual quaternions", {3, 3}, bend(120), 2, 0.27, "dual-quaternion"),
-                 preset("Bend of 150°, wide falloff", {3, 3}, bend(150), 2, 0.4, "linear"),
-                 preset("Hard weights: falloff 0", {3, 3}, bend(90), 2, 0.0, "linear"),
-                 preset("Three bones, a curl", {2.5, 2, 1.5},
+    d.presets = {preset(N_("Elbow at 120°, linear blend: the elbow collapses"), {3, 3}, bend(120), 2, 0.27, "linear"),
+                 preset(N_("Elbow at 120°, dual quaternions"), {3, 3}, bend(120), 2, 0.27, "dual-quaternion"),
+                 preset(N_("Bend of 150°, wide falloff"), {3, 3}, bend(150), 2, 0.4, "linear"),
+                 preset(N_("Hard weights: falloff 0"), {3, 3}, bend(90), 2, 0.0, "linear"),
+                 preset(N_("Three bones, a curl"), {2.5, 2, 1.5},
                         {{{"time", 0}, {"angles", {0, 0, 0}}}, {{"time", 2}, {"angles", {10, 80, 70}}},
                          {{"time", 4}, {"angles", {-10, 20, 10}}}},
                         2, 0.3, "linear")};

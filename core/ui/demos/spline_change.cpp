@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "math/bounds.hpp"
 #include "ui/demos/spline_curvature.hpp"
 
@@ -60,12 +60,23 @@ void SplineChange::clear() {
 
 void change_summary(const SplineChange& change, bool dragging) {
     if (change.change().empty()) {
-        ImGui::TextDisabled("Drag a point to see which segments change.");
+        ImGui::TextDisabled("%s", i18n::tr("Drag a point to see which segments change."));
         return;
     }
-    ImGui::Text("%s: %d of %d segments changed", dragging ? "Dragging" : "Last drag", change.changed(),
-                static_cast<int>(change.change().size()));
-    ImGui::TextDisabled("(%d by more than a pixel)", change.visibly_changed());
+    const std::size_t total = change.change().size();
+    const i18n::Arg changed{"changed", change.changed()}, count{"count", total};
+    const char* text =
+        // TRANSLATORS: {changed} of the spline's {count} segments moved in the drag going on now.
+        dragging ? i18n::trn("Dragging: {changed} of {count} segment changed",
+                             "Dragging: {changed} of {count} segments changed", total)
+                 // TRANSLATORS: {changed} of the spline's {count} segments moved in the last drag.
+                 : i18n::trn("Last drag: {changed} of {count} segment changed",
+                             "Last drag: {changed} of {count} segments changed", total);
+    ImGui::TextUnformatted(i18n::format(text, {changed, count}).c_str());
+    const std::string visible =
+        // TRANSLATORS: how many of the changed segments moved visibly on screen.
+        i18n::format(i18n::tr("({count} by more than a pixel)"), {{"count", change.visibly_changed()}});
+    ImGui::TextDisabled("%s", visible.c_str());
 }
 
 void draw_spline_change(Canvas& canvas, const BuiltSpline& built, const SplineChange& change, bool dragging) {
@@ -82,10 +93,11 @@ void draw_spline_change(Canvas& canvas, const BuiltSpline& built, const SplineCh
     draw_spline_segments(canvas, built, [&](std::size_t i) {
         return SegmentStyle{mix(th.curve, th.series_color(0), k[i]), 2.5f + 4.0f * k[i]};
     });
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "%d of %d segments changed", change.changed(), static_cast<int>(k.size()));
+    const std::string text =
+        i18n::format(i18n::trn("{changed} of {count} segment changed", "{changed} of {count} segments changed", k.size()),
+                     {{"changed", change.changed()}, {"count", k.size()}});
     const glm::dvec2 corner = canvas.view().viewport_origin() + glm::dvec2(12.0 * sc, 40.0 * sc + ImGui::GetFontSize());
-    canvas.label(canvas.view().to_world(corner), buf, th.series_color(0), {0, 0});
+    canvas.label(canvas.view().to_world(corner), text, th.series_color(0), {0, 0});
 }
 
 }  // namespace splinelab::ui

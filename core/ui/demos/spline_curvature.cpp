@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "i18n/translate.hpp"
 #include "math/bounds.hpp"
 #include "math/curvature.hpp"
 #include "ui/function_plot.hpp"
@@ -89,7 +90,7 @@ void curvature_plot(const HermiteSpline<P>& spline, bool closed, int hot, const 
     lo -= margin;
     hi += margin;
 
-    ImGui::TextUnformatted("Signed curvature κ(u); knots dotted");
+    ImGui::TextUnformatted(i18n::tr("Signed curvature κ(u); knots dotted"));
     const PlotArea area = reserve_plot_area(140.0f * sc, th, true);
     const ImVec2 p0 = area.p0, p1 = area.p1;
     const float width = area.width, height = area.height;
@@ -119,9 +120,12 @@ void curvature_plot(const HermiteSpline<P>& spline, bool closed, int hot, const 
         dl->AddPolyline(pts.data(), per + 1, th.series_color(1), ImDrawFlags_None, 2.0f * sc);
     }
     dl->PopClipRect();
-    char buf[96];
-    std::snprintf(buf, sizeof buf, "|κ| ≤ %.3g; largest jump at a knot: %.1e", most, jump);
-    ImGui::TextUnformatted(buf);
+    char most_text[32], jump_text[32];
+    std::snprintf(most_text, sizeof most_text, "%.3g", most);
+    std::snprintf(jump_text, sizeof jump_text, "%.1e", jump);
+    const std::string text = i18n::format(i18n::tr("|κ| ≤ {max}; largest jump at a knot: {jump}"),
+                                          {{"max", most_text}, {"jump", jump_text}});
+    ImGui::TextUnformatted(text.c_str());
 }
 
 }  // namespace splinelab::ui

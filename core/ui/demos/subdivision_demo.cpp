@@ -11,6 +11,8 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/catalog.hpp"
+#include "i18n/translate.hpp"
 #include "state/scene_equality.hpp"
 #include "ui/curve_demo.hpp"
 #include "ui/handles.hpp"
@@ -46,30 +48,33 @@ public:
         doc_.closed = true;
         SubdivisionRule& r = doc_.rule;
         const auto scheme_is = [&r](SubdivisionScheme s) { return [&r, s] { return r.scheme == s; }; };
-        add_control({"scheme", "Scheme", ControlKind::menu, 0, 1, 0,
-                     {"Chaikin", "Cubic B-spline", "Four-point", "Lane-Riesenfeld"}, "The refinement rule."},
+        add_control({"scheme", N_("Scheme"), ControlKind::menu, 0, 1, 0,
+                     {N_("Chaikin"), N_("Cubic B-spline"), N_("Four-point"), N_("Lane-Riesenfeld")},
+                     N_("The refinement rule.")},
                     [&r] { return double(static_cast<int>(r.scheme)); },
                     [&r](double v) {
                         r.scheme = static_cast<SubdivisionScheme>(static_cast<int>(v));
                         if (r.scheme == SubdivisionScheme::lane_riesenfeld) r.degree = 3;
                         state::normalize_rule(r);
                     });
-        bind({"degree", "degree d", ControlKind::integer, min_lane_riesenfeld_degree, max_lane_riesenfeld_degree, 1, {},
-              "Lane-Riesenfeld: how often neighbours are averaged."}, r.degree)
+        bind({"degree", N_("degree d"), ControlKind::integer, min_lane_riesenfeld_degree, max_lane_riesenfeld_degree, 1,
+              {}, N_("Lane-Riesenfeld: how often neighbours are averaged.")},
+             r.degree)
             .enabled = scheme_is(SubdivisionScheme::lane_riesenfeld);
-        bind({"tension", "tension w", ControlKind::slider, 0, max_four_point_tension - 1e-4, 0.001, {},
-              "Four-point: 0 keeps the polygon, 1/16 is the classic choice.", 0, "%.4f"}, r.tension)
+        bind({"tension", N_("tension w"), ControlKind::slider, 0, max_four_point_tension - 1e-4, 0.001, {},
+              N_("Four-point: 0 keeps the polygon, 1/16 is the classic choice."), 0, "%.4f"},
+             r.tension)
             .enabled = scheme_is(SubdivisionScheme::four_point);
-        add_button("tension_classic", "w = 1/16", "The classic four-point tension.", 0,
+        add_button("tension_classic", "w = 1/16", N_("The classic four-point tension."), 0,
                    scheme_is(SubdivisionScheme::four_point), [&r] { r.tension = 1.0 / 16.0; });
-        bind({"closed", "Closed polygon", ControlKind::checkbox, 0, 1, 0, {}, "Joins the last point to the first."},
+        bind({"closed", N_("Closed polygon"), ControlKind::checkbox, 0, 1, 0, {}, N_("Joins the last point to the first.")},
              &Scene::closed);
-        add_button("level_back", "One level back", "Shows the previous level.", ',', [this] { return doc_.levels > 0; },
+        add_button("level_back", N_("One level back"), N_("Shows the previous level."), ',', [this] { return doc_.levels > 0; },
                    [this] { level_step(-1); });
-        add_button("level_deeper", "One level deeper", "Refines once more.", '.',
+        add_button("level_deeper", N_("One level deeper"), N_("Refines once more."), '.',
                    [this] { return doc_.levels < kMaxSubdivisionLevel; }, [this] { level_step(+1); });
-        add_control({"step", "Step through the levels", ControlKind::checkbox, 0, 1, 0, {},
-                     "One level deeper every 0.9 s, starting over after the deepest.", 's'},
+        add_control({"step", N_("Step through the levels"), ControlKind::checkbox, 0, 1, 0, {},
+                     N_("One level deeper every 0.9 s, starting over after the deepest."), 's'},
                     [this] { return playing_ ? 1.0 : 0.0; },
                     [this](double v) {
                         playing_ = v != 0.0;
@@ -89,20 +94,34 @@ public:
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
-        ImGui::Text("Level %d of %d", doc_.levels, kMaxSubdivisionLevel);
-        ImGui::TextDisabled("Double-click: add, right-click: delete");
+        const std::string level =
+            i18n::format(i18n::tr("Level {level} of {count}"), {{"level", doc_.levels}, {"count", kMaxSubdivisionLevel}});
+        ImGui::TextUnformatted(level.c_str());
+        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
         const SubdivisionLevels& d = built();
         if (!d.error.empty()) return;
         const auto& lv = d.levels[std::size_t(d.shown)];
         const auto edges = static_cast<std::size_t>(std::count(lv.is_edge_point.begin(), lv.is_edge_point.end(), true));
-        ImGui::Text("Level %d: %zu points", d.shown, lv.points.size());
+        const std::size_t count = lv.points.size(), vertices = count - edges;
+        const std::string shown = i18n::format(
+            i18n::trn("Level {level}: {count} point", "Level {level}: {count} points", count),
+            {{"level", d.shown}, {"count", count}});
+        ImGui::TextUnformatted(shown.c_str());
         if (d.shown > 0) {
             const Theme& th = canvas.theme();
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(0)), "  ● %zu edge points", edges);
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(2)), "  ● %zu vertex points",
-                               lv.points.size() - edges);
-            if (lv.points.size() > kMaxMarkedPoints)
-                ImGui::TextDisabled("  (too dense to mark: more than %zu points)", kMaxMarkedPoints);
+            const std::string edge_text = i18n::format(
+                i18n::trn("  ● {count} edge point", "  ● {count} edge points", edges), {{"count", edges}});
+            const std::string vertex_text = i18n::format(
+                i18n::trn("  ● {count} vertex point", "  ● {count} vertex points", vertices), {{"count", vertices}});
+            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(0)), "%s", edge_text.c_str());
+            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(2)), "%s", vertex_text.c_str());
+            if (count > kMaxMarkedPoints) {
+                const std::string dense =
+                    i18n::format(i18n::trn("  (too dense to mark: more than {count} point)",
+                                           "  (too dense to mark: more than {count} points)", kMaxMarkedPoints),
+                                 {{"count", kMaxMarkedPoints}});
+                ImGui::TextDisabled("%s", dense.c_str());
+            }
         }
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("%s", limit_curve().note.c_str());
@@ -136,7 +155,7 @@ private:
         // Too few points for the rule is a state the editor can reach (it
         // shows a notice); an empty polygon is not.
         if (scene.points.empty())
-            return make_error(ErrorCode::too_few_points, "\"points\" must hold at least 1 point", "points");
+            return make_error(ErrorCode::too_few_points, N_("\"points\" must hold at least 1 point"), "points");
         state::normalize_rule(scene.rule);
         return scene;
     }
@@ -145,6 +164,12 @@ private:
     void level_step(int direction) { doc_.levels = std::clamp(doc_.levels + direction, 0, kMaxSubdivisionLevel); }
 
     const SubdivisionLevels& built() {
+        // The levels' notices are text in the active locale: a new catalog rebuilds them.
+        if (catalog_ != &i18n::active()) {
+            catalog_ = &i18n::active();
+            levels_.clear();
+            limit_.clear();
+        }
         return levels_.get(doc_, [this](const Scene& s) {
             limit_.clear();  // sampled from the old curve
             return build_levels(s);
@@ -187,18 +212,22 @@ private:
         const Theme& th = canvas.theme();
         std::vector<LegendRow> rows;
         if (ov[points] && d.shown > 0 && d.levels[std::size_t(d.shown)].points.size() <= kMaxMarkedPoints) {
-            rows.push_back({"edge point (new)", th.series_color(0), true});
-            rows.push_back({"vertex point (old, moved)", th.series_color(2), true});
+            rows.push_back({i18n::tr("edge point (new)"), th.series_color(0), true});
+            rows.push_back({i18n::tr("vertex point (old, moved)"), th.series_color(2), true});
         }
-        if (d.shown > 0) rows.push_back({"level " + std::to_string(d.shown), th.curve, false});
-        if (ov[levels] && d.shown > 1) rows.push_back({"earlier levels", with_alpha(th.polygon, 0.5f), false});
-        if (ov[limit]) rows.push_back({limit_curve().exact ? "limit curve" : "limit (approximated)", limit_color(th), false});
+        if (d.shown > 0)
+            rows.push_back({i18n::format(i18n::tr("level {level}"), {{"level", d.shown}}), th.curve, false});
+        if (ov[levels] && d.shown > 1) rows.push_back({i18n::tr("earlier levels"), with_alpha(th.polygon, 0.5f), false});
+        if (ov[limit])
+            rows.push_back({limit_curve().exact ? i18n::tr("limit curve") : i18n::tr("limit (approximated)"),
+                            limit_color(th), false});
         ui::draw_legend(canvas, rows);  // the shared card, not this member
     }
 
     Cached<Scene, SubdivisionLevels> levels_;
     Cached<int, SubdivisionLimit> limit_;
     int per_span_ = 16;  // limit samples per span, from the canvas (see draw)
+    const i18n::Catalog* catalog_ = nullptr;  // the one levels_ and limit_ were worded in
     double step_timer_ = 0.0;
 };
 
@@ -209,10 +238,10 @@ DemoDescriptor describe() {
                               {0, -1.2}, {-1.8, -2.4}, {-1.2, -0.4}, {-2.9, 0.9}, {-0.8, 0.9}};
     return {
         "subdivision",
-        "Subdivision curves",
-        "Chaikin, the cubic B-spline rule, four-point and Lane-Riesenfeld, level by level",
+        N_("Subdivision curves"),
+        N_("Chaikin, the cubic B-spline rule, four-point and Lane-Riesenfeld, level by level"),
         80,
-        "Subdivision defines a smooth curve by a rule instead of a formula: refine the control polygon, "
+        N_("Subdivision defines a smooth curve by a rule instead of a formula: refine the control polygon, "
         "refine the result again, and the polygons converge. Each level doubles the points. Edge points are "
         "new points made from an edge; vertex points are old points moved to a new place.\n\n"
         "Chaikin cuts every corner: each edge pᵢpᵢ₊₁ gives ¾pᵢ + ¼pᵢ₊₁ and ¼pᵢ + ¾pᵢ₊₁. The limit is the "
@@ -224,27 +253,30 @@ DemoDescriptor describe() {
         "has no closed formula.\n"
         "Lane-Riesenfeld of degree d: double every point, then average neighbours d times; the limit is "
         "the uniform B-spline of degree d (d = 2 is Chaikin, d = 3 the cubic rule).\n\n"
-        "Open polygons keep their two end points at every level.",
-        {R"(\text{Chaikin: } Q_{2i} = \tfrac{3}{4} P_i + \tfrac{1}{4} P_{i+1},\qquad Q_{2i+1} = \tfrac{1}{4} P_i + \tfrac{3}{4} P_{i+1})",
-         R"(\text{cubic: } E_i = \tfrac{1}{2} (P_i + P_{i+1}),\qquad V_i = \tfrac{1}{8} (P_{i-1} + 6 P_i + P_{i+1}))",
-         R"(\text{four-point: } Q_{2i+1} = \left(\tfrac{1}{2} + w\right)(P_i + P_{i+1}) - w\,(P_{i-1} + P_{i+2}),\qquad w = \tfrac{1}{16})"},
-        {{"Chaikin: cutting the corners of a square",
+        "Open polygons keep their two end points at every level."),
+        // TRANSLATORS: LaTeX; translate only the words inside \text{...}.
+        {N_(R"(\text{Chaikin: } Q_{2i} = \tfrac{3}{4} P_i + \tfrac{1}{4} P_{i+1},\qquad Q_{2i+1} = \tfrac{1}{4} P_i + \tfrac{3}{4} P_{i+1})"),
+         // TRANSLATORS: LaTeX; translate only the words inside \text{...}.
+         N_(R"(\text{cubic: } E_i = \tfrac{1}{2} (P_i + P_{i+1}),\qquad V_i = \tfrac{1}{8} (P_{i-1} + 6 P_i + P_{i+1}))"),
+         // TRANSLATORS: LaTeX; translate only the words inside \text{...}.
+         N_(R"(\text{four-point: } Q_{2i+1} = \left(\tfrac{1}{2} + w\right)(P_i + P_{i+1}) - w\,(P_{i-1} + P_{i+2}),\qquad w = \tfrac{1}{16})")},
+        {{N_("Chaikin: cutting the corners of a square"),
           {{"points", square}, {"scheme", "chaikin"}, {"levels", 3}, {"closed", true}}},
-         {"Cubic B-spline rule: open zigzag",
+         {N_("Cubic B-spline rule: open zigzag"),
           {{"points", zigzag}, {"scheme", "cubic-bspline"}, {"levels", 2}, {"closed", false}}},
-         {"Four-point: a star through its points",
+         {N_("Four-point: a star through its points"),
           {{"points", star}, {"scheme", "four-point"}, {"tension", 0.0625}, {"levels", 4}, {"closed", true}}},
-         {"Four-point, w = 0: the polygon itself",
+         {N_("Four-point, w = 0: the polygon itself"),
           {{"points", star}, {"scheme", "four-point"}, {"tension", 0.0}, {"levels", 3}, {"closed", true}}},
-         {"Lane-Riesenfeld d = 5: very smooth, far from the points",
+         {N_("Lane-Riesenfeld d = 5: very smooth, far from the points"),
           {{"points", star}, {"scheme", "lane-riesenfeld"}, {"degree", 5}, {"levels", 4}, {"closed", true}}},
-         {"Lane-Riesenfeld d = 1: midpoints only",
+         {N_("Lane-Riesenfeld d = 1: midpoints only"),
           {{"points", square}, {"scheme", "lane-riesenfeld"}, {"degree", 1}, {"levels", 2}, {"closed", true}}}},
-        {{"polygon", "Control polygon (level 0)", 'p', true},
-         {"levels", "Earlier levels, fading", 'l', true},
-         {"points", "Edge and vertex points", 'e', true},
-         {"limit", "Limit curve", 'c', true},
-         {"legend", "Legend on the canvas", 'k', true}}};
+        {{"polygon", N_("Control polygon (level 0)"), 'p', true},
+         {"levels", N_("Earlier levels, fading"), 'l', true},
+         {"points", N_("Edge and vertex points"), 'e', true},
+         {"limit", N_("Limit curve"), 'c', true},
+         {"legend", N_("Legend on the canvas"), 'k', true}}};
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "subdivision_levels.hpp"
 
 #include <cctype>
-#include <cstdio>
+
+#include "i18n/error_text.hpp"
+#include "i18n/translate.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -14,6 +16,35 @@ using Scene = state::SubdivisionScene<P>;
 constexpr std::size_t kMaxDrawnPoints = 200000;
 // The refinement that stands in for a limit curve without a closed form.
 constexpr std::size_t kMaxApproximationPoints = 40000;
+
+// The scheme's name inside a sentence ("Open {scheme} subdivision needs ...").
+std::string scheme_text(SubdivisionScheme scheme) {
+    switch (scheme) {
+        case SubdivisionScheme::chaikin: return i18n::trc("subdivision scheme in a sentence", "Chaikin");
+        case SubdivisionScheme::cubic_bspline: return i18n::trc("subdivision scheme in a sentence", "cubic B-spline");
+        case SubdivisionScheme::four_point: return i18n::trc("subdivision scheme in a sentence", "four-point");
+        case SubdivisionScheme::lane_riesenfeld: return i18n::trc("subdivision scheme in a sentence", "Lane-Riesenfeld");
+    }
+    return scheme_name(scheme);
+}
+
+// Too few points for the rule, as one sentence per case.
+std::string too_few_points(const Scene& s, std::size_t need) {
+    const bool degree = s.rule.scheme == SubdivisionScheme::lane_riesenfeld;
+    // TRANSLATORS: {scheme} is a subdivision scheme (Chaikin, cubic B-spline, ...); {needed} is at least 2.
+    const char* text = s.closed ? (degree ? i18n::tr("Closed {scheme} subdivision of degree {degree} needs at least "
+                                                     "{needed} points (it has {count}). Double-click to add points.")
+                                          : i18n::tr("Closed {scheme} subdivision needs at least {needed} points (it "
+                                                     "has {count}). Double-click to add points."))
+                                : (degree ? i18n::tr("Open {scheme} subdivision of degree {degree} needs at least "
+                                                     "{needed} points (it has {count}). Double-click to add points.")
+                                          : i18n::tr("Open {scheme} subdivision needs at least {needed} points (it "
+                                                     "has {count}). Double-click to add points."));
+    return i18n::format(text, {{"scheme", scheme_text(s.rule.scheme)},
+                               {"degree", s.rule.degree},
+                               {"needed", need},
+                               {"count", s.points.size()}});
+}
 
 }  // namespace
 
@@ -34,12 +65,7 @@ SubdivisionLevels build_levels(const Scene& s) {
     auto curve = SubdivisionCurve<P>::create(s.points, s.closed, s.rule);
     if (!curve) {
         const std::size_t need = minimum_points(s.rule, s.closed);
-        char buf[256];
-        std::snprintf(buf, sizeof buf, "%s %s subdivision%s needs at least %zu points (it has %zu). Double-click to add points.",
-                      s.closed ? "Closed" : "Open", scheme_name(s.rule.scheme),
-                      s.rule.scheme == SubdivisionScheme::lane_riesenfeld ? (" of degree " + std::to_string(s.rule.degree)).c_str() : "",
-                      need, s.points.size());
-        d.error = s.points.size() < need ? std::string(buf) : curve.error();
+        d.error = s.points.size() < need ? too_few_points(s, need) : i18n::error_text(curve.failure());
         return d;
     }
     // The deepest level whose points, summed over all levels, fit the budget.
@@ -48,19 +74,19 @@ SubdivisionLevels build_levels(const Scene& s) {
         count = refined_count(s.rule, s.closed, count);
         total += count;
         if (total > kMaxDrawnPoints) {
-            char buf[200];
-            std::snprintf(buf, sizeof buf,
-                          "Level %d would need %zu points in all, more than this demo draws (%zu). Showing "
-                          "level %d: remove points or step back.",
-                          s.levels, total, kMaxDrawnPoints, d.shown);
-            d.guard_note = buf;
+            d.guard_note = i18n::format(i18n::tr("Level {level} would need {count} points in all, more than this demo "
+                                                 "draws ({limit}). Showing level {shown}: remove points or step back."),
+                                        {{"level", s.levels},
+                                         {"count", total},
+                                         {"limit", kMaxDrawnPoints},
+                                         {"shown", d.shown}});
             break;
         }
         d.shown = k;
     }
     auto levels = curve->levels(d.shown);
     if (!levels) {
-        d.error = levels.error();
+        d.error = i18n::error_text(levels.failure());
         return d;
     }
     d.levels = std::move(levels).value();
@@ -72,7 +98,8 @@ SubdivisionLimit build_limit(const SubdivisionCurve<P>& curve, const Scene& s, i
     auto exact = curve.sample_limit_curve(per_span);
     if (exact)
         return {std::move(exact).value(), true,
-                "Limit curve: the " + std::string(scheme_name(s.rule.scheme)) + " limit sampled exactly (a uniform B-spline)."};
+                i18n::format(i18n::tr("Limit curve: the {scheme} limit sampled exactly (a uniform B-spline)."),
+                             {{"scheme", scheme_text(s.rule.scheme)}})};
     // No closed form: a deep refinement stands in for it.
     std::size_t count = s.points.size();
     int level = 0;
@@ -82,10 +109,14 @@ SubdivisionLimit build_limit(const SubdivisionCurve<P>& curve, const Scene& s, i
         count = next;
     }
     auto approx = curve.refined(level);
-    std::string why = exact.error();
+    // The reason starts the sentence (a letter of a script without case stays as it is).
+    std::string why = i18n::error_text(exact.failure());
     if (!why.empty()) why[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(why[0])));
+    // TRANSLATORS: {reason} says why the limit has no closed form ("The limit of closed four-point
+    // subdivision has no closed form to sample"), already translated.
     return {approx ? std::move(approx).value() : std::vector<P>{}, false,
-            why + "; the limit overlay shows level " + std::to_string(level) + " instead."};
+            i18n::format(i18n::tr("{reason}; the limit overlay shows level {level} instead."),
+                         {{"reason", why}, {"level", level}})};
 }
 
 }  // namespace splinelab::ui

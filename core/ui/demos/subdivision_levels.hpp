@@ -17,6 +17,7 @@ namespace splinelab::ui {
 
 constexpr int kMaxSubdivisionLevel = state::limits::kMaxSubdivisionLevels;
 
+// The texts (error, guard_note, note) are in the locale active when built.
 struct SubdivisionLevels {
     std::string error;  // too few points or another refusal: nothing to draw
     std::optional<SubdivisionCurve<glm::dvec2>> curve;

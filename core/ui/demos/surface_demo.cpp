@@ -14,6 +14,7 @@
 #include <imgui.h>
 
 #include "exercise/scene_support.hpp"
+#include "i18n/translate.hpp"
 #include "state/scenes/surface.hpp"
 #include "ui/handles.hpp"
 #include "ui/orbit_drag.hpp"
@@ -56,30 +57,31 @@ public:
         doc_.camera.yaw = -55.0;
         doc_.camera.pitch = 28.0;
         doc_.camera.distance = 8.0;
-        bind({"mode", "Render", ControlKind::choice, 0, 1, 1, {"Wireframe", "Shaded"},
-              "Iso lines, or flat-shaded triangles painted back to front.", 'm'}, &SurfaceDoc::mode);
-        bind({"lines", "iso lines", ControlKind::integer, limits::kMinIsoLines, limits::kMaxIsoLines, 1, {},
-              "Iso lines per direction in the wireframe."},
+        bind({"mode", N_("Render"), ControlKind::choice, 0, 1, 1, {N_("Wireframe"), N_("Shaded")},
+              N_("Iso lines, or flat-shaded triangles painted back to front."), 'm'}, &SurfaceDoc::mode);
+        bind({"lines", N_("iso lines"), ControlKind::integer, limits::kMinIsoLines, limits::kMaxIsoLines, 1, {},
+              N_("Iso lines per direction in the wireframe.")},
              &SurfaceDoc::lines);
-        for (auto [name, field] : {std::pair{"u", &SurfaceDoc::u}, std::pair{"v", &SurfaceDoc::v}})
-            bind({name, name, ControlKind::slider, 0, 1, 0.01, {},
-                  std::string("The parameter ") + name + " of the marked point S(u, v)."}, field);
-        bind({"axis", "Drag control points", ControlKind::choice, 0, 3, 1, {"in view plane", "x", "y", "z"},
-              "The plane or axis a dragged control point moves along.", 'a'}, drag_axis_);
+        bind({"u", "u", ControlKind::slider, 0, 1, 0.01, {}, N_("The parameter u of the marked point S(u, v).")},
+             &SurfaceDoc::u);
+        bind({"v", "v", ControlKind::slider, 0, 1, 0.01, {}, N_("The parameter v of the marked point S(u, v).")},
+             &SurfaceDoc::v);
+        bind({"axis", N_("Drag control points"), ControlKind::choice, 0, 3, 1, {N_("in view plane"), "x", "y", "z"},
+              N_("The plane or axis a dragged control point moves along."), 'a'}, drag_axis_);
         for (int k = 0; k < 3; ++k)
             add_control({std::string(1, "xyz"[k]), std::string(1, "xyz"[k]), ControlKind::number,
                          -limits::kMaxSurfaceCoordinate, limits::kMaxSurfaceCoordinate, 0.01, {},
-                         "A coordinate of the selected control point.", 0, "%.2f"},
+                         N_("A coordinate of the selected control point."), 0, "%.2f"},
                         [this, k] { return selected() ? (*selected())[k] : 0.0; },
                         [this, k](double v) { (*selected())[k] = v; })
                 .enabled = [this] { return selected() != nullptr; };
-        bind({"yaw", "yaw", ControlKind::slider, -limits::kMaxCameraYaw, limits::kMaxCameraYaw, 1, {},
-              "The camera's turn about the z axis.", 0, "%.0f°"}, doc_.camera.yaw);
-        bind({"pitch", "pitch", ControlKind::slider, -limits::kMaxCameraPitch, limits::kMaxCameraPitch, 1, {},
-              "The camera's height angle above the xy plane.", 0, "%.0f°"}, doc_.camera.pitch);
-        bind({"distance", "distance", ControlKind::slider, limits::kMinCameraDistance, limits::kMaxCameraDistance, 0.5,
-              {}, "The camera's distance from its target.", 0, "%.1f"}, doc_.camera.distance);
-        add_button("look", "Look at the patch", "Aims the camera at the net's centre.", 'l', {}, [this] {
+        bind({"yaw", N_("yaw"), ControlKind::slider, -limits::kMaxCameraYaw, limits::kMaxCameraYaw, 1, {},
+              N_("The camera's turn about the z axis."), 0, "%.0f°"}, doc_.camera.yaw);
+        bind({"pitch", N_("pitch"), ControlKind::slider, -limits::kMaxCameraPitch, limits::kMaxCameraPitch, 1, {},
+              N_("The camera's height angle above the xy plane."), 0, "%.0f°"}, doc_.camera.pitch);
+        bind({"distance", N_("distance"), ControlKind::slider, limits::kMinCameraDistance, limits::kMaxCameraDistance,
+              0.5, {}, N_("The camera's distance from its target."), 0, "%.1f"}, doc_.camera.distance);
+        add_button("look", N_("Look at the patch"), N_("Aims the camera at the net's centre."), 'l', {}, [this] {
             const auto [lo, hi] = net_box(doc_.net);
             doc_.camera.target = 0.5 * (lo + hi);
         });
@@ -87,9 +89,13 @@ public:
 
     void panel(Canvas&, const Overlays&) override {
         const int sel = editor_.selected();
-        if (sel >= 0 && sel < 16) ImGui::Text("Selected: %s", point_name(sel).c_str());
-        else ImGui::TextDisabled("Click a control point to see its coordinates.");
-        ImGui::TextDisabled("Drag empty canvas: orbit. Wheel: distance.");
+        if (sel >= 0 && sel < 16) {
+            const std::string text = i18n::format(i18n::tr("Selected: {name}"), {{"name", point_name(sel)}});
+            ImGui::TextUnformatted(text.c_str());
+        } else {
+            ImGui::TextDisabled("%s", i18n::tr("Click a control point to see its coordinates."));
+        }
+        ImGui::TextDisabled("%s", i18n::tr("Drag empty canvas: orbit. Wheel: distance."));
     }
 
     void draw(Canvas& canvas, const Overlays& ov) override {
@@ -139,7 +145,8 @@ public:
     }
 
     std::string handle_name(std::size_t i, const Overlays&) const override { return point_name(int(i)); }
-    std::string handle_role(std::size_t, const Overlays&) const override { return "control point (projected)"; }
+    // A role as declared (English, marked): the shell translates it where it is shown.
+    std::string handle_role(std::size_t, const Overlays&) const override { return N_("control point (projected)"); }
     std::vector<glm::dvec2> handles(const Overlays&) const override { return view3d::projected(doc_.camera, points()); }
 
 private:
@@ -210,10 +217,12 @@ private:
         for (const auto& row : doc_.net)
             for (const auto& p : row)
                 if (!project(p).visible)
-                    return "Some control points are behind the camera. Turn the wheel to move the camera back.";
+                    return i18n::tr("Some control points are behind the camera. Turn the wheel to move the camera back.");
         if (!edge) return "";
-        return std::string("The edge ") + edge +
-               " has collapsed to a point, so a tangent is zero there; its normal is the limit from inside.";
+        // TRANSLATORS: {edge} is an edge of the patch: "u = 0", "u = 1", "v = 0" or "v = 1".
+        return i18n::format(i18n::tr("The edge {edge} has collapsed to a point, so a tangent is zero there; its normal "
+                                     "is the limit from inside."),
+                            {{"edge", edge}});
     }
 
     DragAxis drag_axis_ = DragAxis::ViewPlane;  // transient, like the selection
@@ -230,10 +239,10 @@ DemoDescriptor describe() {
         return Preset{name, write_surface(doc)};
     };
     return {"surface",
-            "Bezier surfaces",
-            "A bicubic patch in 3D: drag its 4×4 control net, orbit, wireframe and shaded views",
+            N_("Bezier surfaces"),
+            N_("A bicubic patch in 3D: drag its 4×4 control net, orbit, wireframe and shaded views"),
             120,
-            "A bicubic Bezier patch is the tensor product of two Bezier curves: "
+            N_("A bicubic Bezier patch is the tensor product of two Bezier curves: "
             "S(u,v) = Σᵢ Σₖ Bᵢ³(u) Bₖ³(v) Pᵢₖ over a 4×4 net of control points. Fix u and the rows "
             "of the net blend into the four control points of a cubic in v: that isoparametric curve is "
             "what the wireframe draws, N times in each direction. The four corners lie on the surface, the "
@@ -243,15 +252,15 @@ DemoDescriptor describe() {
             "tessellation gets the Lambert brightness max(0, n·l) for a light l beside the eye, and the "
             "triangles are painted from the farthest to the nearest. Where an edge of the net collapses "
             "to a point one tangent vanishes and the cross product is zero; the normal there is the limit "
-            "taken from inside the patch.",
+            "taken from inside the patch."),
             {R"(S(u, v) = \sum_{i=0}^{3} \sum_{j=0}^{3} B_i^3(u)\,B_j^3(v)\,P_{ij})",
              R"(n(u, v) = \frac{S_u \times S_v}{\lVert S_u \times S_v \rVert})"},
-            {preset("Bump", bump_net()), preset("Flat", flat_net()), preset("Saddle", saddle_net()),
-             preset("Wave", wave_net()), preset("Collapsed edge (degenerate)", collapsed_net())},
-            {{"net", "Control net", 'c', true},
-             {"iso", "Iso-curves at u, v, S(u,v), tangents", 'i', true},
-             {"normals", "Normals", 'n', false},
-             {"axes", "Axes", 'x', true}}};
+            {preset(N_("Bump"), bump_net()), preset(N_("Flat"), flat_net()), preset(N_("Saddle"), saddle_net()),
+             preset(N_("Wave"), wave_net()), preset(N_("Collapsed edge (degenerate)"), collapsed_net())},
+            {{"net", N_("Control net"), 'c', true},
+             {"iso", N_("Iso-curves at u, v, S(u,v), tangents"), 'i', true},
+             {"normals", N_("Normals"), 'n', false},
+             {"axes", N_("Axes"), 'x', true}}};
 }
 
 }  // namespace

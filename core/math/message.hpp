@@ -1,0 +1,28 @@
+// A message as a template with named values, "{field} needs at least
+// {count} points", so that a layer above can translate the template and
+// fill in the same values (i18n::error_text) while the CLI prints English.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace splinelab {
+
+struct MessageArg {
+    std::string name, value;
+};
+using MessageArgs = std::vector<MessageArg>;
+
+// A template around another message, which it places at {message}:
+// "{place}: {message}" puts a field's name before what is wrong with it.
+struct MessageFrame {
+    std::string text_template;
+    MessageArgs args;
+};
+
+// Replaces each {name} by its value; {{ and }} are literal braces. A
+// placeholder with no value is left as written.
+std::string fill_template(std::string_view text, const MessageArgs& args);
+
+}  // namespace splinelab
