@@ -30,8 +30,7 @@ inline Error compose_error(ErrorCode code, std::string field, const char* text_t
         english.push_back({t.name, t.english});
         args.push_back({t.name, t.shown});
     }
-    std::string message = fill_template(text_template, english);
-    return Error{std::move(message), code, std::move(field), text_template, std::move(args)};
+    return make_error_shown(code, std::move(field), fill_template(text_template, english), text_template, std::move(args));
 }
 
 // The same error with "field: " put before its message, in both languages.

@@ -16,7 +16,7 @@ Error inside(const std::string& where, const Error& e) {
     const std::string field = e.field.empty() ? where
                               : e.field.rfind(where, 0) == 0 ? e.field
                                                               : where + "." + e.field;
-    return prefixed_error(Error{e.message, e.code, field, e.text_template, e.text_args}, field);
+    return prefixed_error(Error{e.message, e.code, field, e.text}, field);
 }
 
 std::string at(const char* list, std::size_t i) { return std::string(list) + "[" + std::to_string(i) + "]"; }

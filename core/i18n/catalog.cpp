@@ -40,7 +40,7 @@ Catalog::Catalog() : plural_table_(kPluralTableSize) {
 const std::string* Catalog::find(std::string_view key) const {
     if (messages_.empty()) return nullptr;
     const auto it = messages_.find(std::string(key));
-    return it == messages_.end() ? nullptr : &it->second;
+    return it == messages_.end() || !it->is_string() ? nullptr : it->get_ptr<const std::string*>();
 }
 
 std::size_t Catalog::plural_index(unsigned long long n) const {
@@ -49,24 +49,25 @@ std::size_t Catalog::plural_index(unsigned long long n) const {
 }
 
 const std::string* Catalog::find_plural(std::string_view key, unsigned long long n) const {
-    if (plurals_.empty()) return nullptr;
-    const auto it = plurals_.find(std::string(key));
-    if (it == plurals_.end()) return nullptr;
+    if (messages_.empty()) return nullptr;
+    const auto it = messages_.find(std::string(key));
     const std::size_t form = plural_index(n);
-    return form < it->second.size() ? &it->second[form] : nullptr;
+    if (it == messages_.end() || !it->is_array() || form >= it->size()) return nullptr;
+    return (*it)[form].get_ptr<const std::string*>();
 }
 
 std::string Catalog::all_text() const {
     std::string text;
-    for (const auto& [key, value] : messages_) text += value;
-    for (const auto& [key, forms] : plurals_)
-        for (const std::string& f : forms) text += f;
+    for (const Json& value : messages_) {
+        if (value.is_string()) text += value.get_ref<const std::string&>();
+        for (const Json& form : value.is_array() ? value : Json::array()) text += form.get_ref<const std::string&>();
+    }
     return text;
 }
 
 Result<Catalog> Catalog::parse(std::string_view text) {
     if (text.size() > kMaxCatalogBytes) return catalog_error("", N_("The language catalog is larger than 4 MiB."));
-    const Json doc = Json::parse(text.begin(), text.end(), nullptr, false);
+    const Json doc = Json::parse(std::string(text), nullptr, false);
     if (doc.is_discarded() || !doc.is_object()) return catalog_error("", N_("The language catalog is not a JSON object."));
     if (doc.value("format", "") != "splinelab-catalog" || !doc.contains("version") || doc["version"] != 1)
         return catalog_error("format", N_("The language catalog is not a version 1 Spline Lab catalog."));
@@ -87,20 +88,14 @@ Result<Catalog> Catalog::parse(std::string_view text) {
     }
     const Json& messages = doc.contains("messages") ? doc["messages"] : Json();
     if (!messages.is_object()) return catalog_error("messages", N_("The language catalog's \"{field}\" must be an object."));
-    for (const auto& [key, value] : messages.items()) {
-        if (value.is_string()) {
-            c.messages_.emplace(key, value.get<std::string>());
-            continue;
-        }
+    for (const Json& value : messages) {
+        if (value.is_string()) continue;
         if (!value.is_array() || value.empty() || value.size() > kMaxPluralForms)
             return catalog_error("messages", N_("Each message of the language catalog must be a text or a list of plural forms."));
-        std::vector<std::string> forms;
-        for (const Json& f : value) {
+        for (const Json& f : value)
             if (!f.is_string()) return catalog_error("messages", N_("A plural form in the language catalog is not a text."));
-            forms.push_back(f.get<std::string>());
-        }
-        c.plurals_.emplace(key, std::move(forms));
     }
+    c.messages_ = messages;
     return c;
 }
 

@@ -17,8 +17,9 @@
 #include <memory>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "math/result.hpp"
 
@@ -35,7 +36,7 @@ public:
     const std::string* find(std::string_view key) const;
     const std::string* find_plural(std::string_view key, unsigned long long n) const;
     std::size_t plural_index(unsigned long long n) const;
-    std::size_t size() const { return messages_.size() + plurals_.size(); }
+    std::size_t size() const { return messages_.size(); }
     // Every translated text, for the font's glyph ranges.
     std::string all_text() const;
 
@@ -47,8 +48,9 @@ private:
     std::size_t fingerprint_ = 0;
     std::string locale_ = "en", name_ = "English";
     std::vector<unsigned char> plural_table_;
-    std::unordered_map<std::string, std::string> messages_;
-    std::unordered_map<std::string, std::vector<std::string>> plurals_;
+    // The catalog's "messages" object as read: nlohmann's own map, so the
+    // page's module carries no second hash table for it.
+    nlohmann::json messages_ = nlohmann::json::object();
 };
 
 // The catalog tr() reads. Installing one keeps every catalog installed

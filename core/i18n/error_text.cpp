@@ -7,16 +7,12 @@ namespace splinelab::i18n {
 
 std::string error_text(const Error& error) {
     // The innermost message: a template with values, or a fixed text that is
-    // its own key (kept in text_template once the message was placed in a
+    // its own key (kept as the template once the message was placed in a
     // frame, since `message` is then the composed English).
-    std::string text;
-    if (error.text_template.empty())
-        text = tr(error.message);
-    else if (error.text_args.empty())
-        text = tr(error.text_template);
-    else
-        text = fill_template(tr(error.text_template), error.text_args);
-    for (const MessageFrame& frame : error.frames) {
+    if (!error.text) return tr(error.message);
+    const MessageText& t = *error.text;
+    std::string text = t.args.empty() ? tr(t.text_template) : fill_template(tr(t.text_template), t.args);
+    for (const MessageFrame& frame : t.frames) {
         MessageArgs args = frame.args;
         args.push_back({"message", std::move(text)});
         text = fill_template(tr(frame.text_template), args);

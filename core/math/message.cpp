@@ -1,5 +1,7 @@
 #include "message.hpp"
 
+#include "result.hpp"
+
 namespace splinelab {
 
 std::string fill_template(std::string_view text, const MessageArgs& args) {
@@ -29,6 +31,42 @@ std::string fill_template(std::string_view text, const MessageArgs& args) {
         out += c;
     }
     return out;
+}
+
+Error make_error(std::string message) { return Error{std::move(message), ErrorCode::invalid, {}, {}}; }
+
+Error make_error(ErrorCode code, std::string message, std::string field) {
+    return Error{std::move(message), code, std::move(field), {}};
+}
+
+Error make_error(ErrorCode code, std::string field, const char* text_template, MessageArgs args) {
+    std::string message = fill_template(text_template, args);
+    return Error{std::move(message), code, std::move(field),
+                 std::make_shared<const MessageText>(MessageText{text_template, std::move(args), {}})};
+}
+
+Error make_error_shown(ErrorCode code, std::string field, std::string message, std::string text_template,
+                       MessageArgs args) {
+    return Error{std::move(message), code, std::move(field),
+                 std::make_shared<const MessageText>(MessageText{std::move(text_template), std::move(args), {}})};
+}
+
+Error within_error(Error inner, std::string field, const char* frame_template, MessageArgs args) {
+    // A fixed inner text becomes a template without values: the same key.
+    MessageText text = inner.text ? *inner.text : MessageText{inner.message, {}, {}};
+    MessageArgs filled = args;
+    filled.push_back({"message", std::move(inner.message)});
+    inner.message = fill_template(frame_template, filled);
+    text.frames.push_back({frame_template, std::move(args)});
+    inner.text = std::make_shared<const MessageText>(std::move(text));
+    inner.field = std::move(field);
+    return inner;
+}
+
+Error recoded_error(Error error, ErrorCode code, std::string field) {
+    error.code = code;
+    error.field = std::move(field);
+    return error;
 }
 
 }  // namespace splinelab

@@ -21,6 +21,16 @@ struct MessageFrame {
     MessageArgs args;
 };
 
+// What translating an Error needs (i18n::error_text): the innermost
+// message's template and values, and the templates it was placed in,
+// innermost first. Shared, not copied, as an Error travels up through
+// Result<T>s: an Error stays three fields and a pointer.
+struct MessageText {
+    std::string text_template;  // a fixed text is its own template, without values
+    MessageArgs args;
+    std::vector<MessageFrame> frames;
+};
+
 // Replaces each {name} by its value; {{ and }} are literal braces. A
 // placeholder with no value is left as written.
 std::string fill_template(std::string_view text, const MessageArgs& args);

@@ -11,6 +11,7 @@
 // whole input) and a message for people. Code never searches the message.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <variant>
@@ -38,14 +39,9 @@ struct Error {
     std::string message;  // English, complete: what the CLI prints
     ErrorCode code = ErrorCode::invalid;
     std::string field;
-    // For translation (i18n::error_text): the template and values. Empty for a fixed text, its own
-    // key (a fixed text placed in a frame is kept here, without values).
-    std::string text_template = {};
-    MessageArgs text_args = {};
-    // Templates the message was placed in (within_error), innermost first;
-    // the translated text so far fills each one's {message}. Empty for a
-    // message that stands alone.
-    std::vector<MessageFrame> frames = {};
+    // For translation (i18n::error_text); none for a fixed text, which is
+    // then its own catalog key.
+    std::shared_ptr<const MessageText> text = {};
 };
 
 template <class T>
@@ -94,37 +90,25 @@ private:
     bool failed_ = false;
 };
 
-inline Error make_error(std::string message) { return Error{std::move(message), ErrorCode::invalid, {}, {}, {}, {}}; }
-inline Error make_error(ErrorCode code, std::string message, std::string field = {}) {
-    return Error{std::move(message), code, std::move(field), {}, {}, {}};
-}
+// The factories are out of line: an error is made at hundreds of places,
+// and each inlined copy of building its texts would cost the page's module.
+Error make_error(std::string message);
+Error make_error(ErrorCode code, std::string message, std::string field = {});
 // A message built from a template (mark it N_ for the catalogs) and named
 // values: `message` is the English text, and a translator's template gets
 // the same values.
-inline Error make_error(ErrorCode code, std::string field, const char* text_template, MessageArgs args) {
-    std::string message = fill_template(text_template, args);
-    return Error{std::move(message), code, std::move(field), text_template, std::move(args), {}};
-}
+Error make_error(ErrorCode code, std::string field, const char* text_template, MessageArgs args);
+// The same with an English message of its own, for a template whose values
+// are words themselves: English in the message, as shown in `args`.
+Error make_error_shown(ErrorCode code, std::string field, std::string message, std::string text_template,
+                       MessageArgs args);
 // `inner` placed in a template at {message} ("{place}: {message}"), so that
 // the composed text translates as a whole: the inner message's own template
 // and values are kept, and the frame's template is looked up too. The code
 // stays the inner one's; the field is the given one.
-inline Error within_error(Error inner, std::string field, const char* frame_template, MessageArgs args) {
-    // A fixed inner text becomes a template without values: the same key.
-    if (inner.text_template.empty() && inner.frames.empty()) inner.text_template = inner.message;
-    MessageArgs filled = args;
-    filled.push_back({"message", std::move(inner.message)});
-    inner.message = fill_template(frame_template, filled);
-    inner.frames.push_back({frame_template, std::move(args)});
-    inner.field = std::move(field);
-    return inner;
-}
+Error within_error(Error inner, std::string field, const char* frame_template, MessageArgs args);
 // The same Error with another code and field, its texts unchanged: for a
 // reader that reports a helper's message under its own code.
-inline Error recoded_error(Error error, ErrorCode code, std::string field = {}) {
-    error.code = code;
-    error.field = std::move(field);
-    return error;
-}
+Error recoded_error(Error error, ErrorCode code, std::string field = {});
 
 }  // namespace splinelab

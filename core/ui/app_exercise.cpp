@@ -64,13 +64,8 @@ Result<void> App::exercise_allows(const std::string& document) const {
     // Without its full stop, in English (the message) and as shown: the
     // translated text is its own template then, since a shortened template
     // would no longer be the catalog's key.
-    Error e = allowed.failure();
-    const std::string shown = reason_of(e);
-    e.message = without_full_stop(e.message);
-    e.text_template = shown;
-    e.text_args.clear();
-    e.frames.clear();
-    return e;
+    const Error& e = allowed.failure();
+    return make_error_shown(e.code, e.field, without_full_stop(e.message), reason_of(e), {});
 }
 
 void App::guard_exercise_locks() {

@@ -3,6 +3,7 @@
 #include "app.hpp"
 #include "fonts.hpp"
 #include "i18n/catalog.hpp"
+#include "state/json_fields.hpp"
 
 namespace splinelab::ui {
 
@@ -18,6 +19,11 @@ Result<void> App::set_locale(std::string_view catalog_json, std::vector<unsigned
         set_locale_font(std::move(font_ttf), glyph_text);
     }
     font_key_ = 0.0f;  // prepare_frame rebuilds the atlas
+    if (exercise_) {
+        exercise_->relocalize();
+        exercise_->update_live(state::Json::parse(exercise_accepted_, nullptr, false));
+        ++exercise_revision_;  // the page redraws its exercise texts
+    }
     return {};
 }
 

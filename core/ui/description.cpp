@@ -68,9 +68,12 @@ std::string english_plural(const std::string& noun) {
 
 std::string counted(std::size_t n, const std::string& noun) {
     const std::string name = tr(noun);
-    // TRANSLATORS: a number of points of one role, e.g. "4 control points". {noun} is the role's
-    // name; {nouns} is it with an English plural -s, for English only: other languages use {noun}.
-    return format(i18n::trcn("counted noun", "{count} {noun}", "{count} {nouns}", n), {{"count", n}, {"noun", name}, {"nouns", english_plural(name)}});
+    // TRANSLATORS: a number of points of one role, "4 control points": {noun} is the role's name as its
+    // own message translates it, in one form for every number.
+    const std::string shown = i18n::trc("counted noun", "{count} {noun}");
+    // English, the source, puts its noun in the plural: the catalogs' one form cannot.
+    const bool english = shown == "{count} {noun}";
+    return format(shown, {{"count", n}, {"noun", english && n != 1 ? english_plural(name) : name}});
 }
 
 std::string bezier_curve_sentence(const std::vector<glm::dvec2>& p) {

@@ -133,7 +133,16 @@ Result<ex::GradeReport> ExerciseSession::check(const Json& document) {
     if (!graded->passed) ++failed_;
     report_ = *graded;
     live_ = *graded;
+    checked_ = document;
     return graded;
+}
+
+void ExerciseSession::relocalize() {
+    if (Result<ex::Variant> v = ex::relocalized(source_, variant_)) variant_ = std::move(v).value();
+    // Grading is deterministic, so grading the same scene again only changes
+    // the language of its feedback.
+    if (checked_ && report_)
+        if (Result<ex::GradeReport> graded = ex::grade(variant_, *checked_, answers_)) report_ = std::move(graded).value();
 }
 
 bool ExerciseSession::update_live(const Json& document) {

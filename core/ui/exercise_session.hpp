@@ -66,6 +66,10 @@ public:
     Result<state::Json> solution();
     // A new variant: the checks, hints, answers and results start over.
     Result<void> new_variant(std::uint64_t seed);
+    // After a change of language: the exercise's texts and the last check's
+    // feedback in the new one. The variant's values, the scores, attempts,
+    // hints and answers stay as they are.
+    void relocalize();
     // The seed "New variant" draws next: from this one, so a retry is reproducible.
     std::uint64_t next_seed() const;
     // A question's answer: a number, or a choice's option index; nullopt clears it.
@@ -96,6 +100,7 @@ private:
     bool solution_shown_ = false;
     exercise::Answers answers_;
     std::optional<exercise::GradeReport> report_, live_;
+    std::optional<state::Json> checked_;  // what the last Check graded, for relocalize
 };
 
 }  // namespace splinelab::ui

@@ -41,7 +41,8 @@ bool wrapped_toggle(const char* label, bool on, bool radio) {
     const ImVec2 pos = window->DC.CursorPos;
     const float wrap = std::max(1.0f, room() - box - style.ItemInnerSpacing.x);
     const ImVec2 text = ImGui::CalcTextSize(label, end, false, wrap);
-    const ImRect total(pos.x, pos.y, pos.x + box + style.ItemInnerSpacing.x + text.x, pos.y + text.y + style.FramePadding.y * 2.0f);
+    const ImRect total(pos.x, pos.y, pos.x + box + style.ItemInnerSpacing.x + text.x,
+                       pos.y + text.y + style.FramePadding.y * 2.0f);
     ImGui::ItemSize(total, style.FramePadding.y);
     if (!ImGui::ItemAdd(total, id)) return false;
 
@@ -65,7 +66,9 @@ bool wrapped_toggle(const char* label, bool on, bool radio) {
         }
     } else {
         ImGui::RenderFrame(check.Min, check.Max, frame, true, style.FrameRounding);
-        if (on) ImGui::RenderCheckMark(window->DrawList, ImVec2(check.Min.x + pad, check.Min.y + pad), ImGui::GetColorU32(ImGuiCol_CheckMark), box - pad * 2.0f);
+        if (on)
+            ImGui::RenderCheckMark(window->DrawList, ImVec2(check.Min.x + pad, check.Min.y + pad),
+                                   ImGui::GetColorU32(ImGuiCol_CheckMark), box - pad * 2.0f);
     }
     ImVec2 label_pos(check.Max.x + style.ItemInnerSpacing.x, check.Min.y + style.FramePadding.y);
     if (g.LogEnabled) ImGui::LogRenderedText(&label_pos, radio ? (on ? "(x)" : "( )") : (on ? "[x]" : "[ ]"));
@@ -94,7 +97,8 @@ bool wrapped_button(const char* label) {
     if (g.LastItemData.InFlags & ImGuiItemFlags_ButtonRepeat) flags |= ImGuiButtonFlags_Repeat;
     bool hovered = false, held = false;
     const bool pressed = ImGui::ButtonBehavior(bb, id, &hovered, &held, flags);
-    const ImU32 col = ImGui::GetColorU32(held && hovered ? ImGuiCol_ButtonActive : hovered ? ImGuiCol_ButtonHovered : ImGuiCol_Button);
+    const ImU32 col =
+        ImGui::GetColorU32(held && hovered ? ImGuiCol_ButtonActive : hovered ? ImGuiCol_ButtonHovered : ImGuiCol_Button);
     ImGui::RenderNavHighlight(bb, id);
     ImGui::RenderFrame(bb.Min, bb.Max, col, true, style.FrameRounding);
     if (g.LogEnabled) ImGui::LogSetNextTextDecoration("[", "]");

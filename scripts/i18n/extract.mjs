@@ -18,7 +18,8 @@ const po = join(root, 'po');
 const template = join(po, 'splinelab.pot');
 const check = process.argv.includes('--check');
 
-export const cppKeywords = ['-k', '-ktr', '-ktrc:1c,2', '-ktrn:1,2', '-ktrcn:1c,2,3', '-kN_', '-kNC_:1c,2'];
+// count_phrase(singular, plural, n) is the descriptions' trn for a phrase inside a sentence.
+export const cppKeywords = ['-k', '-ktr', '-ktrc:1c,2', '-ktrn:1,2', '-ktrcn:1c,2,3', '-kN_', '-kNC_:1c,2', '-kcount_phrase:1,2'];
 
 function walk(dir, keep) {
   const out = [];

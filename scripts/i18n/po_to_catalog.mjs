@@ -28,7 +28,13 @@ export function compile(poPath, { english = false } = {}) {
       execFileSync('msgen', ['-o', source, poPath]);
     }
     const mo = join(dir, 'out.mo');
-    execFileSync('msgfmt', ['--use-fuzzy', '-c', '-o', mo, source], { stdio: ['ignore', 'ignore', 'inherit'] });
+    // Its warnings (a header field the template leaves out) are noise here;
+    // an error fails the build with msgfmt's own message.
+    try {
+      execFileSync('msgfmt', ['--use-fuzzy', '-c', '-o', mo, source], { stdio: ['ignore', 'ignore', 'pipe'] });
+    } catch (e) {
+      throw new Error(`msgfmt ${poPath}: ${e.stderr}`);
+    }
     return readMo(readFileSync(mo));
   } finally {
     rmSync(dir, { recursive: true, force: true });

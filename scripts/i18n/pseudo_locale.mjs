@@ -8,7 +8,6 @@ const accents = {
   A: 'Á', B: 'Ɓ', C: 'Ç', D: 'Ḓ', E: 'É', F: 'Ƒ', G: 'Ğ', H: 'Ĥ', I: 'Í', J: 'Ĵ', K: 'Ķ', L: 'Ļ', M: 'Ṁ',
   N: 'Ñ', O: 'Ó', P: 'Þ', Q: 'Ǫ', R: 'Ŕ', S: 'Š', T: 'Ţ', U: 'Ú', V: 'Ṽ', W: 'Ŵ', X: 'Ẋ', Y: 'Ý', Z: 'Ž',
 };
-const padding = ' ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~ ~';
 
 // Kept as written: {placeholders}, $…$ math, [key] hints, <tags>, &entities;
 // and %-formats, and single-letter or digit-led tokens (P2, t, C1).
@@ -27,5 +26,5 @@ export function pseudoTranslate(text) {
   }).join('');
   if (letters === 0) return out;  // notation only: "t³", "P₀"
   const extra = Math.ceil(text.length * 0.4);
-  return `[${out}${padding.slice(0, Math.max(0, extra - 2))}]`;
+  return `[${out}${' ~'.repeat(Math.ceil(extra / 2)).slice(0, Math.max(0, extra - 2))}]`;
 }

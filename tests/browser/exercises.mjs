@@ -415,7 +415,7 @@ tests.push(['exercises.html lists every shipped exercise with a link and an embe
   const context = await browser.newContext();
   const page = await context.newPage();
   const problems = watchPage(page, server.url);
-  assert.match(fs.readFileSync(path.join(site, 'index.html'), 'utf8'), /<a href="exercises.html">/, 'the gallery does not link to exercises.html');
+  assert.match(fs.readFileSync(path.join(site, 'index.html'), 'utf8'), /<a href="exercises.html"[ >]/, 'the gallery does not link to exercises.html');
   await page.goto(server.url + 'exercises.html');
   const links = await page.locator('.exercise-list li > a').evaluateAll((as) => as.map((a) => a.getAttribute('href')));
   assert.deepEqual(links.map((h) => new URLSearchParams(h.split('?')[1]).get('exercise')).sort(), ids);
