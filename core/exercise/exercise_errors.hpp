@@ -15,7 +15,8 @@
 namespace splinelab::exercise {
 
 struct TextArg {
-    std::string name, english, shown;
+    const char* name;
+    std::string english, shown;
 };
 
 // A text marked N_ where it is declared, for a {name} of a message.

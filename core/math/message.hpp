@@ -9,8 +9,11 @@
 
 namespace splinelab {
 
+// The name is a literal (the placeholder as the template writes it); only
+// the value is built, so making an error costs one string per value.
 struct MessageArg {
-    std::string name, value;
+    const char* name;
+    std::string value;
 };
 using MessageArgs = std::vector<MessageArg>;
 

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "demo.hpp"
 
@@ -21,6 +23,12 @@ std::string family_description(const std::string& demo_id, const Demo& demo, con
 // the curve families, scene_description.cpp for the others). Each returns ""
 // when the demo's saved fields do not read as its format.
 std::string describe_curve_family(const std::string& demo_id, const Demo& demo);
+// A demo with a state format of its own registers its describer from its
+// file, so only its page module carries it (and the math it reads).
+using SceneDescriber = std::string (*)(const Demo&);
+struct DescriberRegistration {
+    DescriberRegistration(const char* demo_id, SceneDescriber describe);
+};
 std::string describe_animation(const Demo& demo);
 std::string describe_compare(const Demo& demo);
 std::string describe_forward_differencing(const Demo& demo);

@@ -5,6 +5,7 @@
 // others, which wrap the label inside the row; what is measured here is what
 // ImGui laid out, every item of the panel.
 #include <string>
+#include <vector>
 
 #include <doctest/doctest.h>
 
@@ -56,8 +57,6 @@ float controls_overflow(UiHarness& ui, const ui::DemoInfo& info) {
     return reach;
 }
 
-}  // namespace
-
 // In English, in the pseudo-locale (every message 40% longer) and in Korean,
 // at UI scale 1 (the panel at its default width), 1.5 and 2 (a lecture hall).
 TEST_CASE("every control and overlay, with its key hint, stays inside the panel's row in every locale and at every lecture scale") {
@@ -83,12 +82,38 @@ TEST_CASE("every control and overlay, with its key hint, stays inside the panel'
     CHECK(measured > 50);
 }
 
+// Items drawn outside the demos' panel code that still run past the edge;
+// each is measured with its section closed, so the rest of the panel is still
+// checked. Remove an entry once its item wraps.
+struct KnownOverflow {
+    const char* demo;  // nullptr: every demo
+    const char* locale;
+    float scale;
+    const char* section;
+    const char* why;
+};
+const KnownOverflow kKnownOverflows[] = {
+    {nullptr, "en-XA", 2.0f, "view",
+     "the \"UI scale\" slider (App::view_section) has a fixed width and its label beside it on one line"},
+    {"bezier", "en-XA", 0.0f, "continuity",
+     "the continuity table (continuity_table) is fixed-fit without horizontal scrolling"},
+    {"hermite", nullptr, 2.0f, "controls",
+     "function_plot's marker values are laid out four to a row with SameLine, not as they fit"},
+};
+
+std::vector<const KnownOverflow*> known_overflows(const std::string& demo, const std::string& locale, float scale) {
+    std::vector<const KnownOverflow*> out;
+    for (const KnownOverflow& k : kKnownOverflows)
+        if ((!k.demo || demo == k.demo) && (!k.locale || locale == k.locale) && (k.scale == 0.0f || k.scale == scale))
+            out.push_back(&k);
+    return out;
+}
+
+}  // namespace
+
 // Everything the panel draws, with every section open: the demo's own texts
-// and tables and the sections' headers too. Some demos' texts and tables do
-// not wrap yet; until they do, this reports what still runs past the edge
-// without failing the run.
-TEST_CASE("nothing the side panel draws runs past its edge, in every locale and at every lecture scale" *
-          doctest::may_fail()) {
+// and tables and the sections' headers too.
+TEST_CASE("nothing the side panel draws runs past its edge, in every locale and at every lecture scale") {
     int measured = 0;
     for (const auto* info : ui::DemoRegistry::instance().list()) {
         UiHarness ui(info->id);  // 1280 x 800: the wide layout, the panel beside the canvas
@@ -98,15 +123,24 @@ TEST_CASE("nothing the side panel draws runs past its edge, in every locale and 
             test::use_locale(ui.app(), locale);
             for (const float scale : {1.0f, 1.5f, 2.0f}) {
                 ui.app().set_ui_scale(scale);
+                const auto known = known_overflows(info->id, locale, scale);
+                std::string closed;
+                for (const KnownOverflow* k : known) {
+                    ImGuiWindow* panel = test::panel_window();
+                    REQUIRE(panel != nullptr);
+                    panel->StateStorage.SetInt(ImHashStr((std::string("###") + k->section).c_str(), 0, panel->ID), 0);
+                    closed += std::string(" (section \"") + k->section + "\" closed: " + k->why + ")";
+                }
                 ui.frames(3);  // the atlas with the locale's glyphs at this size, then the layout with them
                 const ImGuiWindow* panel = test::panel_window();
                 REQUIRE(panel != nullptr);
                 REQUIRE(panel->WorkRect.GetWidth() > 200.0f);
                 INFO(std::string(locale) << " " << info->id << " at scale " << scale << ": the panel's row is "
                             << panel->WorkRect.GetWidth() << " px; the widest item reaches " << test::overflow(panel)
-                            << " px past it");
+                            << " px past it" << closed);
                 CHECK(test::overflow(panel) < 1.0f);
                 ++measured;
+                if (!known.empty()) open_every_section(ui);
             }
         }
         test::use_locale(ui.app(), "en");
@@ -185,3 +219,4 @@ TEST_CASE("the measure sees a label too long for the panel; the panel's widgets 
     ui.click({x, bottom});
     CHECK(closed->get() != before);
 }
+

@@ -13,11 +13,13 @@
 #include "i18n/translate.hpp"
 #include "state/scenes/animation.hpp"
 #include "state/scenes/key_timeline.hpp"
+#include "ui/scene_description.hpp"
 #include "ui/demos/motion_drawing.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
 #include "ui/timed_notice.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -98,7 +100,7 @@ public:
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
-        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
+        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
         const Built& b = built();
         if (!b.motion) return;
         motion::motion_plots(canvas, *b.motion, b.table, doc_.time, doc_.scene.timing);
@@ -318,5 +320,8 @@ DemoDescriptor describe() {
 
 SPLINELAB_REGISTER_DEMO(AnimationDemo, describe);
 SPLINELAB_USE_EXERCISE_SUPPORT(animation_scene_support);
+
+// Its scene in words (core/ui/demos/animation_description.cpp), linked with this demo only.
+const DescriberRegistration kDescriber{"animation", describe_animation};
 
 }  // namespace splinelab::ui

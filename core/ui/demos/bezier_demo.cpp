@@ -109,7 +109,7 @@ public:
             const std::string summary = i18n::format(i18n::trn("Degree n = {degree}  ({count} control point)",
                                                                "Degree n = {degree}  ({count} control points)", count),
                                                      {{"degree", degree()}, {"count", count}});
-            ImGui::TextUnformatted(summary.c_str());
+            fitting_text(summary);
             hint_text(i18n::tr("Double-click: add, right-click: delete. Overlay [s] shows both halves of a split."));
             if (Curve::from_points(doc_.curve.points))
                 bernstein_plot(canvas,

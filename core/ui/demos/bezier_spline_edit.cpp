@@ -73,13 +73,13 @@ void path_panel(const Canvas& canvas, const Scene& scene, int sel, double u) {
         // TRANSLATORS: a path of {anchors} anchors (always two or more) and {count} cubic segments.
         i18n::trn("{anchors} anchors, {count} cubic segment", "{anchors} anchors, {count} cubic segments", segments);
     const std::string summary = i18n::format(text, {{"anchors", anchor_count(scene)}, {"count", segments}});
-    ImGui::TextUnformatted(summary.c_str());
+    fitting_text(summary);
     if (sel < 0) {
         hint_text(i18n::tr("Click an anchor or a handle to choose its joint type."));
     } else {
         const char* joint = is_open_end(scene, std::size_t(sel)) ? i18n::tr("A{index} is an end of the open path: no joint.")
                                                                  : i18n::tr("Joint at A{index}");
-        ImGui::TextUnformatted(i18n::format(joint, {{"index", sel}}).c_str());
+        fitting_text(i18n::format(joint, {{"index", sel}}));
     }
     hint_text(i18n::tr("Double-click near the path: insert an anchor (the shape stays); elsewhere: append one. "
                        "Right-click an anchor: delete it."));

@@ -14,6 +14,7 @@
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -70,7 +71,7 @@ public:
             // Notation and the target's name: nothing here is a sentence to translate.
             const std::string line = std::string(i == curve_ ? "▶" : " ") + " w" + std::to_string(i + 1) + " = " +
                                      format_cell(weights()[i], "%.2f") + "  " + target_name(i);
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(int(i))), "%s", line.c_str());
+            fitting_text_colored(canvas.theme().series_color(int(i)), line);
         }
     }
 

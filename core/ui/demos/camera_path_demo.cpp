@@ -21,6 +21,7 @@
 #include "ui/orbit_drag.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/view3d.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -129,7 +130,7 @@ public:
 
     void panel(Canvas& canvas, const Overlays&) override {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("%s", i18n::tr("Drag a key; drag empty canvas: orbit; wheel: distance"));
+        fitting_text(i18n::tr("Drag a key; drag empty canvas: orbit; wheel: distance"), true);
         ImGui::PopTextWrapPos();
         const Built& b = built();
         if (!b.flight) return;
@@ -140,14 +141,14 @@ public:
                                                          "u = {u} of {count} segments, path length {length}", segments),
                                                {{"u", format_cell(u(), "%.3f")}, {"count", segments},
                                                 {"length", format_cell(b.flight->length(), "%.2f")}});
-        ImGui::TextUnformatted(where.c_str());
+        fitting_text(where);
         // TRANSLATORS: {direction} is a unit vector such as (0.71, −0.71, 0.00): where the camera looks.
         const std::string forward = i18n::format(i18n::tr("forward {direction}"), {{"direction", spoken_point(p.forward)}});
-        ImGui::TextUnformatted(forward.c_str());
+        fitting_text(forward);
         // TRANSLATORS: {direction} is the camera's up vector such as (0.00, 0.00, 1.00).
         const std::string up = i18n::format(p.defined ? i18n::tr("up {direction}") : i18n::tr("up {direction}: undefined"),
                                             {{"direction", spoken_point(p.up)}});
-        ImGui::TextUnformatted(up.c_str());
+        fitting_text(up);
         camera::plot_turn_rates(*b.flight, u(), doc_.scene.orientation, canvas);
     }
 

@@ -13,6 +13,7 @@
 #include "ui/demos/interpolating_spline.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -72,26 +73,26 @@ public:
         const std::string kind =
             i18n::format(catmull_rom ? i18n::tr("s = {tension}: Catmull-Rom spline") : i18n::tr("s = {tension}: cardinal spline"),
                          {{"tension", format_cell(o.tension, "%.2f")}});
-        ImGui::TextUnformatted(kind.c_str());
+        fitting_text(kind);
         if (!catmull_rom) {
             ImGui::SameLine();
-            ImGui::TextDisabled("%s", o.tension == 0.0 ? i18n::tr("(zero tangents: corners)")
+            fitting_text(o.tension == 0.0 ? i18n::tr("(zero tangents: corners)")
                                       : o.tension < 0.5 ? i18n::tr("(tighter)")
-                                                        : i18n::tr("(looser)"));
+                                                        : i18n::tr("(looser)"), true);
         }
-        if (o.alpha == 0.0) ImGui::TextDisabled("%s", i18n::tr("With uniform knots both tangent rules agree."));
-        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
+        if (o.alpha == 0.0) fitting_text(i18n::tr("With uniform knots both tangent rules agree."), true);
+        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
         const Built& b = built();
         spline_summary(doc_.points.size(), b.curve);
         if (!b.curve.spline) return;
         if (b.loops.empty()) {
-            ImGui::TextUnformatted(i18n::tr("No segment crosses itself."));
+            fitting_text(i18n::tr("No segment crosses itself."));
         } else {
             const std::size_t count = b.loops.size();
             const std::string text = i18n::format(
                 i18n::trn("{count} segment loops back over itself.", "{count} segments loop back over themselves.", count),
                 {{"count", count}});
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker), "%s", text.c_str());
+            fitting_text_colored(canvas.theme().marker, text);
         }
     }
 

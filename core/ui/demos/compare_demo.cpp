@@ -14,10 +14,12 @@
 #include "i18n/translate.hpp"
 #include "state/scenes/compare.hpp"
 #include "state/scenes/compare_measure.hpp"
+#include "ui/scene_description.hpp"
 #include "ui/handles.hpp"
 #include "ui/legend.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -138,10 +140,10 @@ public:
     }
 
     void panel(Canvas&, const Overlays&) override {
-        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
+        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
         refresh_measures();
         ImGui::PushTextWrapPos(0.0f);
-        if (measure_pending_) ImGui::TextDisabled("%s", i18n::tr("(many points: the table updates when the drag ends)"));
+        if (measure_pending_) fitting_text(i18n::tr("(many points: the table updates when the drag ends)"), true);
         // TRANSLATORS: explains the table's columns "Through?", "Joints" and "Local?"; P{index} is a point's name.
         // xgettext:no-c-format
         const char* explanation = i18n::tr("Through?: does the curve pass through every point (else the largest "
@@ -149,8 +151,8 @@ public:
                                            "pieces that change when P{index} moves by 5% of the picture; click a "
                                            "point to choose it.");
         const std::string columns = i18n::format(explanation, {{"index", measured_.moved}});
-        ImGui::TextDisabled("%s", columns.c_str());
-        if (!live_valid_) ImGui::TextDisabled("%s", i18n::tr("Drag a point to count the pieces that change, live."));
+        fitting_text(columns, true);
+        if (!live_valid_) fitting_text(i18n::tr("Drag a point to count the pieces that change, live."), true);
         ImGui::PopTextWrapPos();
     }
 
@@ -350,5 +352,8 @@ DemoDescriptor describe() {
 
 SPLINELAB_REGISTER_DEMO(CompareDemo, describe);
 SPLINELAB_USE_EXERCISE_SUPPORT(compare_scene_support);
+
+// Its scene in words (core/ui/demos/compare_description.cpp), linked with this demo only.
+const DescriberRegistration kDescriber{"compare", describe_compare};
 
 }  // namespace splinelab::ui

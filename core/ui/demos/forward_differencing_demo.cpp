@@ -15,6 +15,7 @@
 #include "math/bezier.hpp"
 #include "math/forward_difference.hpp"
 #include "state/scenes/forward_differencing.hpp"
+#include "ui/scene_description.hpp"
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
@@ -90,7 +91,7 @@ public:
         ImGui::Text("h = 1/N = %.6g", 1.0 / double(doc_.steps));
         const std::string step = i18n::format(i18n::tr("Step k = {step} of {count},  t = k·h = {t}"),
                                               {{"step", doc_.step}, {"count", doc_.steps}, {"t", format_cell(t(), "%.4f")}});
-        ImGui::TextUnformatted(step.c_str());
+        fitting_text(step);
         hint_text(i18n::tr("Dot: pₖ by additions; ring: p(tₖ) evaluated directly."));
         const Walk& w = walk();
         if (w.samples.empty()) return;
@@ -98,15 +99,15 @@ public:
         const auto line = [](const char* text, double value) {
             return i18n::format(text, {{"error", format_cell(value, "%.3e")}});
         };
-        ImGui::TextUnformatted(line(i18n::tr("Error |pₖ − p(tₖ)| = {error}"), s.error).c_str());
+        fitting_text(line(i18n::tr("Error |pₖ − p(tₖ)| = {error}"), s.error));
         double so_far = 0.0;
         for (int k = 0; k <= doc_.step; ++k) so_far = std::max(so_far, w.samples[std::size_t(k)].error);
         // TRANSLATORS: the spaces line the two values up under each other in the panel.
-        ImGui::TextUnformatted(line(i18n::tr("Largest so far   {error}"), so_far).c_str());
-        ImGui::TextUnformatted(line(i18n::tr("Whole walk        {error}"), w.max_error).c_str());
+        fitting_text(line(i18n::tr("Largest so far   {error}"), so_far));
+        fitting_text(line(i18n::tr("Whole walk        {error}"), w.max_error));
         const bool in_float = doc_.precision == Precision::Float;
         if (in_float)
-            ImGui::TextDisabled("%s", line(i18n::tr("Horner in float: at most {error}"), w.max_horner_error).c_str());
+            fitting_text(line(i18n::tr("Horner in float: at most {error}"), w.max_horner_error), true);
 
         PlotSpec spec;
         spec.title = i18n::tr("Error vs step (whole walk; line = step k)");
@@ -123,12 +124,10 @@ public:
                 return f == 0 ? w.samples[k].error : w.samples[k].horner_error;
             },
             canvas.theme(), canvas.ui_scale(), 110.0f * canvas.ui_scale());
-        ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(0)), "%s",
-                           i18n::tr("forward differences"));
+        fitting_text_colored(canvas.theme().series_color(0), i18n::tr("forward differences"));
         if (in_float) {
             ImGui::SameLine();
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().series_color(1)), "%s",
-                               i18n::tr("Horner (float)"));
+            fitting_text_colored(canvas.theme().series_color(1), i18n::tr("Horner (float)"));
         }
     }
 
@@ -273,5 +272,8 @@ DemoDescriptor describe() {
 
 SPLINELAB_REGISTER_DEMO(ForwardDifferencingDemo, describe);
 SPLINELAB_USE_EXERCISE_SUPPORT(forward_differencing_scene_support);
+
+// Its scene in words (core/ui/demos/forward_differencing_description.cpp), linked with this demo only.
+const DescriberRegistration kDescriber{"forward-differencing", describe_forward_differencing};
 
 }  // namespace splinelab::ui

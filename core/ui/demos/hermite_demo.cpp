@@ -16,6 +16,7 @@
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -72,7 +73,7 @@ public:
                                                            "{points} points, {count} segments, C1 at every joint",
                                                            static_cast<unsigned long long>(segments)),
                                                  {{"points", n}, {"count", segments}});
-        ImGui::TextUnformatted(summary.c_str());
+        fitting_text(summary);
         ImGui::TextWrapped("%s", i18n::tr("Tangent handles are drawn at Pᵢ + mᵢ/3; drag one to change mᵢ, right-click "
                                           "it to take the tangent from the neighbours."));
         const Result<Spline>& spline = built().spline;
@@ -80,7 +81,7 @@ public:
         const SegmentLocation loc = spline->locate(doc_.t);
         const std::string where = i18n::format(i18n::tr("Segment {index}, local t = {t}"),
                                                {{"index", loc.index}, {"t", format_cell(loc.t, "%.3f")}});
-        ImGui::TextUnformatted(where.c_str());
+        fitting_text(where);
         PlotSpec spec;
         spec.title = i18n::tr("Hermite basis H₀ H₁ (points), H₂ H₃ (tangents)");
         spec.y_min = -0.25;
@@ -92,7 +93,7 @@ public:
             spec, [](int i, double x) { return hermite_basis(x)[std::size_t(i)]; }, canvas.theme(),
             canvas.ui_scale(), 130.0f * canvas.ui_scale());
         ImGui::Spacing();
-        ImGui::TextUnformatted("p(t) = [t³ t² t 1] M_H [P₀ P₁ m₀ m₁]ᵀ");
+        fitting_text("p(t) = [t³ t² t 1] M_H [P₀ P₁ m₀ m₁]ᵀ");
     }
 
     std::vector<ResultTable> tables() const override {

@@ -7,6 +7,7 @@
 #include "i18n/error_text.hpp"
 #include "i18n/translate.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 
@@ -36,7 +37,7 @@ void spline_summary(std::size_t points, const BuiltSpline& built) {
     // TRANSLATORS: a spline through {points} points (always two or more) made of {count} cubic segments.
     const char* text = i18n::trn("{points} points, {count} segment", "{points} points, {count} segments", segments);
     const std::string summary = i18n::format(text, {{"points", points}, {"count", segments}});
-    ImGui::TextUnformatted(summary.c_str());
+    fitting_text(summary);
 }
 
 std::string no_curve_notice(const Error& error, const std::string& coincident, const char* noun) {

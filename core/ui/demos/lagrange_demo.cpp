@@ -20,6 +20,7 @@
 #include "ui/parameter_axis.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -103,7 +104,7 @@ public:
         const char* text = i18n::trn("{count} point → degree {degree}", "{count} points → degree {degree}",
                                      static_cast<unsigned long long>(n));
         const std::string summary = i18n::format(text, {{"count", n}, {"degree", std::max(0, n - 1)}});
-        ImGui::TextUnformatted(summary.c_str());
+        fitting_text(summary);
         if (!doc_.scene.params.empty())
             ImGui::TextWrapped("%s", i18n::tr("Custom parameters (from the file): adding or deleting a point drops them."));
         if (doc_.runge)
@@ -113,7 +114,7 @@ public:
                                                     "point makes the points free.")
                                          : i18n::tr("Runge samples of f(x) = 1/(1+25x²): switching the nodes samples f "
                                                     "again at the new nodes. Moving a point makes the points free."));
-        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
+        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
         const Built& b = built();
         if (!b.curve) return;
         parameter_axis(b.curve->params(), doc_.t, {b.curve->domain_start(), b.curve->domain_end()}, canvas.theme(),

@@ -9,6 +9,7 @@
 #include "ui/function_plot.hpp"
 #include "ui/result_table.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui::motion {
 namespace {
@@ -75,9 +76,9 @@ void motion_plots(const Canvas& canvas, const anim::KeyframeMotion& m, const Mot
         i18n::trn("u = {u} of {count} segment, path length {length}", "u = {u} of {count} segments, path length {length}",
                   segments),
         {{"u", format_cell(now.u, "%.3f")}, {"count", segments}, {"length", format_cell(m.length(), "%.2f")}});
-    ImGui::TextUnformatted(where.c_str());
+    fitting_text(where);
     if (m.timing() != requested)
-        ImGui::TextDisabled("%s", i18n::tr("The path has no length: timing falls back to uniform."));
+        fitting_text(i18n::tr("The path has no length: timing falls back to uniform."), true);
     const double T = m.duration();
     plot_over_time(i18n::tr("Speed |v(t)| over time"), table, T, time, std::max(table.max_speed * 1.2, 1e-9),
                    &MotionSample::velocity, canvas);
@@ -85,12 +86,12 @@ void motion_plots(const Canvas& canvas, const anim::KeyframeMotion& m, const Mot
         i18n::format(i18n::tr("|v| = {speed} units/s   (0 .. {max})"),
                      {{"speed", format_cell(glm::length(now.velocity), "%.3f")},
                       {"max", format_cell(table.max_speed, "%.3f")}});
-    ImGui::TextUnformatted(speed.c_str());
+    fitting_text(speed);
     plot_over_time(i18n::tr("Acceleration |a(t)|, exact (chain rule)"), table, T, time, table.acceleration_scale * 1.25,
                    &MotionSample::acceleration, canvas);
     const std::string acceleration = i18n::format(
         i18n::tr("|a| = {acceleration} units/s²"), {{"acceleration", format_cell(glm::length(now.acceleration), "%.3f")}});
-    ImGui::TextUnformatted(acceleration.c_str());
+    fitting_text(acceleration);
     if (!table.velocity_jumps) return;
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(canvas.theme().marker), "%s",

@@ -16,6 +16,7 @@
 #include "math/bspline.hpp"
 #include "math/bspline_sampling.hpp"
 #include "math/nurbs.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -79,9 +80,9 @@ public:
             {{"count", n}, {"degree", doc_.scene.degree}});
         ImGui::TextWrapped("%s", count.c_str());
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("%s", selected_point()
+        fitting_text(selected_point()
                                       ? i18n::tr("Shift+drag a point up or down, or press * and /, to change its weight.")
-                                      : i18n::tr("Click a point (or [ ]) to set its weight; Shift+drag changes it too."));
+                                      : i18n::tr("Click a point (or [ ]) to set its weight; Shift+drag changes it too."), true);
         ImGui::PopTextWrapPos();
         if (!curve()) return;
         knot_panel(canvas, i18n::tr("Rational basis Rᵢ,ₚ(u) = Nᵢ,ₚ wᵢ / Σ Nₖ,ₚ wₖ"), &doc_.scene.weights,
@@ -95,7 +96,7 @@ public:
                 is_circle(*doc_.reference)
                     ? i18n::format(i18n::tr("Max radial error vs. the true circle: {error}"), {{"error", error}})
                     : i18n::format(i18n::tr("Max radial error vs. the true ellipse: {error}"), {{"error", error}});
-            ImGui::TextUnformatted(text.c_str());
+            fitting_text(text);
         }
     }
 

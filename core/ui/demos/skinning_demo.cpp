@@ -16,6 +16,7 @@
 #include "ui/function_plot.hpp"
 #include "ui/handles.hpp"
 #include "ui/scene_demo.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -72,7 +73,7 @@ public:
         function_plot(spec, [&](int j, double x) { return falloff_weights({{x, 0}}, lengths, f)[0][std::size_t(j)]; },
                       canvas.theme(), canvas.ui_scale(), 90.0f * canvas.ui_scale());
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("%s", i18n::tr("Drag a joint to pose the arm: it keys the pose at the current time."));
+        fitting_text(i18n::tr("Drag a joint to pose the arm: it keys the pose at the current time."), true);
         ImGui::PopTextWrapPos();
     }
 

@@ -10,6 +10,7 @@
 #include "ui/demos/spline_curvature.hpp"
 
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -60,7 +61,7 @@ void SplineChange::clear() {
 
 void change_summary(const SplineChange& change, bool dragging) {
     if (change.change().empty()) {
-        ImGui::TextDisabled("%s", i18n::tr("Drag a point to see which segments change."));
+        fitting_text(i18n::tr("Drag a point to see which segments change."), true);
         return;
     }
     const std::size_t total = change.change().size();
@@ -72,11 +73,11 @@ void change_summary(const SplineChange& change, bool dragging) {
                  // TRANSLATORS: {changed} of the spline's {count} segments moved in the last drag.
                  : i18n::trn("Last drag: {changed} of {count} segment changed",
                              "Last drag: {changed} of {count} segments changed", total);
-    ImGui::TextUnformatted(i18n::format(text, {changed, count}).c_str());
+    fitting_text(i18n::format(text, {changed, count}));
     const std::string visible =
         // TRANSLATORS: how many of the changed segments moved visibly on screen.
         i18n::format(i18n::tr("({count} by more than a pixel)"), {{"count", change.visibly_changed()}});
-    ImGui::TextDisabled("%s", visible.c_str());
+    fitting_text(visible, true);
 }
 
 void draw_spline_change(Canvas& canvas, const BuiltSpline& built, const SplineChange& change, bool dragging) {

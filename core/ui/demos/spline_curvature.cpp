@@ -10,6 +10,7 @@
 #include "math/bounds.hpp"
 #include "math/curvature.hpp"
 #include "ui/function_plot.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -90,7 +91,7 @@ void curvature_plot(const HermiteSpline<P>& spline, bool closed, int hot, const 
     lo -= margin;
     hi += margin;
 
-    ImGui::TextUnformatted(i18n::tr("Signed curvature κ(u); knots dotted"));
+    fitting_text(i18n::tr("Signed curvature κ(u); knots dotted"));
     const PlotArea area = reserve_plot_area(140.0f * sc, th, true);
     const ImVec2 p0 = area.p0, p1 = area.p1;
     const float width = area.width, height = area.height;
@@ -125,7 +126,7 @@ void curvature_plot(const HermiteSpline<P>& spline, bool closed, int hot, const 
     std::snprintf(jump_text, sizeof jump_text, "%.1e", jump);
     const std::string text = i18n::format(i18n::tr("|κ| ≤ {max}; largest jump at a knot: {jump}"),
                                           {{"max", most_text}, {"jump", jump_text}});
-    ImGui::TextUnformatted(text.c_str());
+    fitting_text(text);
 }
 
 }  // namespace splinelab::ui

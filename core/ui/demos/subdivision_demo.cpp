@@ -20,6 +20,7 @@
 #include "ui/scene_demo.hpp"
 #include "ui/demos/subdivision_levels.hpp"
 #include "ui/tessellate.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -96,8 +97,8 @@ public:
     void panel(Canvas& canvas, const Overlays&) override {
         const std::string level =
             i18n::format(i18n::tr("Level {level} of {count}"), {{"level", doc_.levels}, {"count", kMaxSubdivisionLevel}});
-        ImGui::TextUnformatted(level.c_str());
-        ImGui::TextDisabled("%s", i18n::tr("Double-click: add, right-click: delete"));
+        fitting_text(level);
+        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
         const SubdivisionLevels& d = built();
         if (!d.error.empty()) return;
         const auto& lv = d.levels[std::size_t(d.shown)];
@@ -106,25 +107,25 @@ public:
         const std::string shown = i18n::format(
             i18n::trn("Level {level}: {count} point", "Level {level}: {count} points", count),
             {{"level", d.shown}, {"count", count}});
-        ImGui::TextUnformatted(shown.c_str());
+        fitting_text(shown);
         if (d.shown > 0) {
             const Theme& th = canvas.theme();
             const std::string edge_text = i18n::format(
                 i18n::trn("  ● {count} edge point", "  ● {count} edge points", edges), {{"count", edges}});
             const std::string vertex_text = i18n::format(
                 i18n::trn("  ● {count} vertex point", "  ● {count} vertex points", vertices), {{"count", vertices}});
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(0)), "%s", edge_text.c_str());
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(th.series_color(2)), "%s", vertex_text.c_str());
+            fitting_text_colored(th.series_color(0), edge_text);
+            fitting_text_colored(th.series_color(2), vertex_text);
             if (count > kMaxMarkedPoints) {
                 const std::string dense =
                     i18n::format(i18n::trn("  (too dense to mark: more than {count} point)",
                                            "  (too dense to mark: more than {count} points)", kMaxMarkedPoints),
                                  {{"count", kMaxMarkedPoints}});
-                ImGui::TextDisabled("%s", dense.c_str());
+                fitting_text(dense, true);
             }
         }
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("%s", limit_curve().note.c_str());
+        fitting_text(limit_curve().note, true);
         ImGui::PopTextWrapPos();
     }
 

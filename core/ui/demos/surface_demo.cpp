@@ -16,10 +16,12 @@
 #include "exercise/scene_support.hpp"
 #include "i18n/translate.hpp"
 #include "state/scenes/surface.hpp"
+#include "ui/scene_description.hpp"
 #include "ui/handles.hpp"
 #include "ui/orbit_drag.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/view3d.hpp"
+#include "ui/widgets.hpp"
 
 namespace splinelab::ui {
 namespace {
@@ -91,11 +93,11 @@ public:
         const int sel = editor_.selected();
         if (sel >= 0 && sel < 16) {
             const std::string text = i18n::format(i18n::tr("Selected: {name}"), {{"name", point_name(sel)}});
-            ImGui::TextUnformatted(text.c_str());
+            fitting_text(text);
         } else {
-            ImGui::TextDisabled("%s", i18n::tr("Click a control point to see its coordinates."));
+            fitting_text(i18n::tr("Click a control point to see its coordinates."), true);
         }
-        ImGui::TextDisabled("%s", i18n::tr("Drag empty canvas: orbit. Wheel: distance."));
+        fitting_text(i18n::tr("Drag empty canvas: orbit. Wheel: distance."), true);
     }
 
     void draw(Canvas& canvas, const Overlays& ov) override {
@@ -267,5 +269,8 @@ DemoDescriptor describe() {
 
 SPLINELAB_REGISTER_DEMO(SurfaceDemo, describe);
 SPLINELAB_USE_EXERCISE_SUPPORT(surface_scene_support);
+
+// Its scene in words (core/ui/demos/surface_description.cpp), linked with this demo only.
+const DescriberRegistration kDescriber{"surface", describe_surface};
 
 }  // namespace splinelab::ui
