@@ -71,8 +71,8 @@ std::string counted(std::size_t n, const std::string& noun) {
     // TRANSLATORS: a number of points of one role, "4 control points": {noun} is the role's name as its
     // own message translates it, in one form for every number.
     const std::string shown = i18n::trc("counted noun", "{count} {noun}");
-    // English, the source, puts its noun in the plural: the catalogs' one form cannot.
-    const bool english = shown == "{count} {noun}";
+    // English, the source, puts its noun in the plural: a catalog's one form cannot.
+    const bool english = shown == "{count} {noun}" && name == noun;
     return format(shown, {{"count", n}, {"noun", english && n != 1 ? english_plural(name) : name}});
 }
 

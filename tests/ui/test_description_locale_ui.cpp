@@ -35,7 +35,7 @@ TEST_CASE("locale: a point's move is announced and the scene described in the ca
     install_test_catalog("x-descriptions", R"(
         "{name} moved to {point}.": "{name}을(를) {point}(으)로 옮겼습니다.",
         "control point": "제어점",
-        "counted noun\u0004{count} {noun}": ["{noun} {count}개"],
+        "counted noun\u0004{count} {noun}": "{noun} {count}개",
         "list separator\u0004, ": " · ",
         "No exercise is open": "열린 연습 문제가 없습니다",
         "{points}, from {first} {first_point} to {last} {last_point}.": "{points}: {first} {first_point}부터 {last} {last_point}까지."

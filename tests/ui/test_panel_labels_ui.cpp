@@ -57,6 +57,8 @@ float controls_overflow(UiHarness& ui, const ui::DemoInfo& info) {
     return reach;
 }
 
+}  // namespace
+
 // In English, in the pseudo-locale (every message 40% longer) and in Korean,
 // at UI scale 1 (the panel at its default width), 1.5 and 2 (a lecture hall).
 TEST_CASE("every control and overlay, with its key hint, stays inside the panel's row in every locale and at every lecture scale") {
@@ -81,6 +83,8 @@ TEST_CASE("every control and overlay, with its key hint, stays inside the panel'
     }
     CHECK(measured > 50);
 }
+
+namespace {
 
 // Items drawn outside the demos' panel code that still run past the edge;
 // each is measured with its section closed, so the rest of the panel is still
