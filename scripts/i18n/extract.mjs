@@ -63,8 +63,10 @@ function stripHeader(potText) {
 export function buildTemplate(dir) {
   const parts = [];
   const cppPot = join(dir, 'cpp.pot');
+  // References name the file only: a line number would make the template
+  // stale at every edit above a message.
   execFileSync('xgettext', ['-L', 'C++', '--from-code=UTF-8', '--add-comments=TRANSLATORS:', ...cppKeywords,
-    '--no-wrap', '--sort-by-file', '-o', cppPot, ...cppSources()], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
+    '--no-wrap', '--add-location=file', '--sort-by-file', '-o', cppPot, ...cppSources()], { cwd: root, stdio: ['ignore', 'inherit', 'inherit'] });
   if (existsSync(cppPot)) parts.push(cppPot);
   for (const [script, name] of [['extract_site.mjs', 'site.pot'], ['extract_exercises.mjs', 'exercises.pot']]) {
     const path = join(root, 'scripts', 'i18n', script);
@@ -73,7 +75,7 @@ export function buildTemplate(dir) {
     if (existsSync(join(dir, name))) parts.push(join(dir, name));
   }
   const merged = join(dir, 'all.pot');
-  execFileSync('msgcat', ['--no-wrap', '--use-first', '--sort-by-file', '-o', merged, ...parts]);
+  execFileSync('msgcat', ['--no-wrap', '--add-location=file', '--use-first', '--sort-by-file', '-o', merged, ...parts]);
   return header + '\n' + stripHeader(readFileSync(merged, 'utf8'));
 }
 
@@ -91,7 +93,7 @@ function main() {
       if (stale) console.error('po/splinelab.pot is not what the sources say: run node scripts/i18n/extract.mjs');
       for (const file of locales()) {
         const merged = join(dir, 'merged.po');
-        execFileSync('msgmerge', ['--quiet', '--no-wrap', '--no-fuzzy-matching', '-o', merged, file, template]);
+        execFileSync('msgmerge', ['--quiet', '--no-wrap', '--add-location=file', '--no-fuzzy-matching', '-o', merged, file, template]);
         if (readFileSync(merged, 'utf8') !== readFileSync(file, 'utf8')) {
           console.error(`${relative(root, file)} is not merged with the template: run node scripts/i18n/extract.mjs`);
           stale = true;
@@ -101,7 +103,7 @@ function main() {
     }
     writeFileSync(template, pot);
     for (const file of locales())
-      execFileSync('msgmerge', ['--quiet', '--no-wrap', '--no-fuzzy-matching', '--backup=none', '--update', file, template]);
+      execFileSync('msgmerge', ['--quiet', '--no-wrap', '--add-location=file', '--no-fuzzy-matching', '--backup=none', '--update', file, template]);
     console.log(`po/splinelab.pot: ${(pot.match(/^msgid /gm) || []).length - 1} messages`);
   } finally {
     rmSync(dir, { recursive: true, force: true });
