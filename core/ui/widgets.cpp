@@ -1,5 +1,7 @@
 #include "widgets.hpp"
 
+#include "i18n/translate.hpp"
+
 #include <algorithm>
 
 #include <imgui.h>
@@ -185,5 +187,7 @@ std::string subscript(std::size_t k) {
     }
     return out;
 }
+
+void point_editing_hint() { fitting_text(i18n::tr("Double-click: add, right-click: delete"), true); }
 
 }  // namespace splinelab::ui

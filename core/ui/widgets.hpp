@@ -35,6 +35,8 @@ bool fitting_button(const char* label);
 // Text (muted when `disabled`) that wraps at the panel's edge instead of
 // running past it; one line of text where it fits, as ImGui::TextUnformatted.
 void fitting_text(const char* text, bool disabled = false);
+// The hint of a demo whose points the mouse adds and deletes, in its panel.
+void point_editing_hint();
 inline void fitting_text(const std::string& text, bool disabled = false) { fitting_text(text.c_str(), disabled); }
 // The same in `colour` (an ImU32), as ImGui::TextColored draws it.
 void fitting_text_colored(unsigned int colour, const std::string& text);

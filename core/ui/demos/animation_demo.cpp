@@ -100,7 +100,7 @@ public:
     }
 
     void panel(Canvas& canvas, const Overlays&) override {
-        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
+        point_editing_hint();
         const Built& b = built();
         if (!b.motion) return;
         motion::motion_plots(canvas, *b.motion, b.table, doc_.time, doc_.scene.timing);

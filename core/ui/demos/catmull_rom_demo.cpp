@@ -81,7 +81,7 @@ public:
                                                         : i18n::tr("(looser)"), true);
         }
         if (o.alpha == 0.0) fitting_text(i18n::tr("With uniform knots both tangent rules agree."), true);
-        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
+        point_editing_hint();
         const Built& b = built();
         spline_summary(doc_.points.size(), b.curve);
         if (!b.curve.spline) return;

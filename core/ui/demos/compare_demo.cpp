@@ -78,23 +78,6 @@ std::vector<std::vector<P>> sample_pieces(const PiecewiseCurve<P>& curve, int to
     return out;
 }
 
-// A control's help for each family, one whole sentence each (the shell
-// translates it where it is shown); the family's name as its label says it
-// (state/scenes/compare_measure.cpp).
-const char* family_help(compare::Family family) {
-    switch (family) {
-    case compare::Family::lagrange: return N_("Draws the Lagrange (equispaced) curve and measures it in the table.");
-    case compare::Family::catmull_rom: return N_("Draws the Catmull-Rom, uniform curve and measures it in the table.");
-    case compare::Family::centripetal:
-        return N_("Draws the Catmull-Rom, centripetal curve and measures it in the table.");
-    case compare::Family::natural: return N_("Draws the Natural cubic curve and measures it in the table.");
-    case compare::Family::bspline:
-        return N_("Draws the Cubic B-spline (open-uniform) curve and measures it in the table.");
-    case compare::Family::bezier: return N_("Draws the Bezier (one curve) curve and measures it in the table.");
-    }
-    return "";
-}
-
 // The continuity column: the state's notation, its two worded cases translated.
 std::string continuity_cell(const compare::ContinuitySummary& c) {
     // TRANSLATORS: the continuity of a curve made of one polynomial piece (no joints).
@@ -132,15 +115,18 @@ public:
         doc_ = compare::default_scene();
         for (std::size_t f = 0; f < family_count(); ++f) {
             const FamilyInfo& info = compare::all_families()[f];
-            add_control({info.id, info.label, ControlKind::checkbox, 0, 1, 0, {}, family_help(info.family),
-                         static_cast<char>('1' + f)},
+            ControlSpec spec{info.id, info.label, ControlKind::checkbox, 0, 1, 0, {},
+                             // TRANSLATORS: {family} is a family's name, as its checkbox says it.
+                             N_("Draws the {family} curve and measures it in the table."), static_cast<char>('1' + f)};
+            spec.help_args = {{"family", info.label}};  // translated with the help, where it is shown
+            add_control(std::move(spec),
                         [this, f] { return doc_.enabled[f] ? 1.0 : 0.0; },
                         [this, f](double v) { doc_.enabled[f] = v != 0.0; });
         }
     }
 
     void panel(Canvas&, const Overlays&) override {
-        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
+        point_editing_hint();
         refresh_measures();
         ImGui::PushTextWrapPos(0.0f);
         if (measure_pending_) fitting_text(i18n::tr("(many points: the table updates when the drag ends)"), true);

@@ -114,7 +114,7 @@ public:
                                                     "point makes the points free.")
                                          : i18n::tr("Runge samples of f(x) = 1/(1+25x²): switching the nodes samples f "
                                                     "again at the new nodes. Moving a point makes the points free."));
-        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
+        point_editing_hint();
         const Built& b = built();
         if (!b.curve) return;
         parameter_axis(b.curve->params(), doc_.t, {b.curve->domain_start(), b.curve->domain_end()}, canvas.theme(),

@@ -85,7 +85,7 @@ public:
 
     void panel(Canvas& canvas, const Overlays&) override {
         if (!doc_.params.empty()) fitting_text(i18n::tr("Explicit parameters from the state."), true);
-        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
+        point_editing_hint();
         const BuiltSpline& b = built();
         if (!b.spline) return;
         spline_summary(doc_.points.size(), b);

@@ -98,7 +98,7 @@ public:
         const std::string level =
             i18n::format(i18n::tr("Level {level} of {count}"), {{"level", doc_.levels}, {"count", kMaxSubdivisionLevel}});
         fitting_text(level);
-        fitting_text(i18n::tr("Double-click: add, right-click: delete"), true);
+        point_editing_hint();
         const SubdivisionLevels& d = built();
         if (!d.error.empty()) return;
         const auto& lv = d.levels[std::size_t(d.shown)];
