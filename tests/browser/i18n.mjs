@@ -105,7 +105,9 @@ tests.push(['an English visit requests no catalog and no font, and shows the lab
     await page.goto(server.url + where);
     if (where.endsWith(`${demos[0].id}.html`)) await waitFrames(page, 3);
     await page.waitForLoadState('load');
-    await page.waitForTimeout(300);  // a locale fetched after the load would come now
+    // The page's choice of locale is made and, for another language, loaded when `ready` settles:
+    // any catalog or font an English visit fetched would have been asked for by then.
+    await page.evaluate(() => globalThis.SplineLabI18n.ready.then(() => true));
     assert.equal(await page.evaluate(() => document.documentElement.lang), 'en', `${where}: not English`);
     // The switch: a native select with a visible label, every listed language with its completeness.
     const options = await page.locator('#lang-switch option').allTextContents();
