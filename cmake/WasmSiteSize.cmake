@@ -1,5 +1,5 @@
-# Size-oriented flags for the browser module (issue 11: a first visit of at
-# most 450 KiB gzip). Everything the page runs is compiled for size, except
+# Size-oriented flags for the browser module (a first visit of at most 450
+# KiB gzip, so a lecture-hall Wi-Fi loads a demo quickly). Everything the page runs is compiled for size, except
 # the spline math, which keeps the speed flags it is benchmarked with
 # (tests/bench links splinelab_math only, at -O3). Exceptions are off in
 # emscripten's default build already (no catching); the core reports errors

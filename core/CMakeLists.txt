@@ -55,8 +55,8 @@ add_custom_command(OUTPUT "${font_cpp}"
   COMMENT "Embedding the UI font")
 
 # ---- the shared ImGui layer, in three parts, so that a browser module can
-# carry one demo (web/CMakeLists.txt; issue 11: a first visit of at most
-# 450 KiB gzip, where the 16 demos together were 530 KiB of module):
+# carry one demo (web/CMakeLists.txt; a first visit of at most 450 KiB
+# gzip, where the 16 demos together were 530 KiB of module):
 #   splinelab_ui_shell   the App, panel, canvas, mirror and font (OBJECT);
 #   splinelab_demo_parts what demos share (drawing, scene helpers): an archive,
 #                        so a module takes only the members its demo uses;

@@ -195,7 +195,7 @@ if (fs.existsSync(monkey)) {
   out.push('|---|---|---|');
   for (const [id, r] of Object.entries(m)) out.push(`| ${id} | ${r.actions} | ${r.peak_heap_mib} MiB |`);
 }
-// Sections written by hand (the web module's bytes and load time, issue 11)
+// Sections written by hand (the web module's bytes and load time)
 // follow this marker in BENCHMARKS.md and are carried over unchanged.
 const marker = '<!-- hand-written sections below: kept by scripts/bench_report.mjs -->';
 const previous = path.join(root, 'BENCHMARKS.md');

@@ -6,7 +6,7 @@
 // 3.1.6 without closure keeps every name of its runtime, and the module's
 // glue is all one MODULARIZE factory, so every name inside it is local and
 // safe to rename; top-level names (createSplineLab), properties
-// (Module['ccall']) and strings stay as they are. Issue 11: the page's bytes.
+// (Module['ccall']) and strings stay as they are. It saves the page's bytes.
 //   NODE_PATH=/usr/share/nodejs node scripts/mangle_js.mjs \
 //     --terser /usr/share/emscripten/third_party/terser/terser.js FILE.js
 import { createRequire } from 'node:module';

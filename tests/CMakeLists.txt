@@ -135,6 +135,8 @@ if(NOT EMSCRIPTEN)
   # locale complete with its placeholders (scripts/i18n/check_catalogs.mjs).
   add_test(NAME i18n-catalogs COMMAND "${NODE}" "${PROJECT_SOURCE_DIR}/scripts/i18n/check_catalogs.mjs")
   add_test(NAME i18n-scripts COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/i18n/scripts_test.mjs")
+  # Comments and documents say the reason, never "see issue N" (scripts/check_issue_citations.mjs).
+  add_test(NAME no-issue-citations COMMAND "${NODE}" "${PROJECT_SOURCE_DIR}/scripts/check_issue_citations.mjs")
   add_test(NAME fuzz-url-state
     COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/fuzz/url_state_property.mjs"
             "${PROJECT_SOURCE_DIR}/docs/state-format.md" --runs 200000 --seconds ${SPLINELAB_FUZZ_SECONDS})

@@ -1,7 +1,7 @@
 # The browser entry point, as one module per demo file: splinelab-NAME.js +
 # splinelab-NAME.wasm carry the shell and ui/demos/NAME_demo.cpp only, so a
-# page downloads its own demo and not the other fifteen (issue 11: the page's
-# first visit at most 450 KiB gzip, the module 400). Then the static site,
+# page downloads its own demo and not the other fifteen (the page's first
+# visit at most 450 KiB gzip, the module 400). Then the static site,
 # generated from the demo registry (scripts/make_site.mjs).
 add_library(splinelab_web_shell OBJECT main.cpp canvas_surface.cpp html5_input.cpp webgl2_renderer.cpp)
 target_link_libraries(splinelab_web_shell PUBLIC splinelab_state splinelab_i18n splinelab_imgui

@@ -165,7 +165,7 @@ bool navigation_key(unsigned long code) {
 }
 
 EM_BOOL on_key(int type, const EmscriptenKeyboardEvent* e, void*) {
-    // No keyboard trap (WCAG 2.1.2, issue 9): Tab is never taken, so Tab and
+    // No keyboard trap (WCAG 2.1.2): Tab is never taken, so Tab and
     // Shift+Tab move on to the accessible mirror and the rest of the page.
     if (e->keyCode == kTab) return EM_FALSE;
     read_modifiers(*e);

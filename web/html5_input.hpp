@@ -1,7 +1,7 @@
 // Dear ImGui's platform half on the web: the canvas's DOM events, through
 // emscripten's <emscripten/html5.h> callbacks, into ImGuiIO. It takes the
-// place of SDL2 and imgui_impl_sdl in the browser (issue 11: SDL's video core
-// and its JS glue were the largest part of the module the page did not need);
+// place of SDL2 and imgui_impl_sdl in the browser (SDL's video core and its
+// JS glue were the largest part of the module the page did not need);
 // the desktop app keeps SDL2.
 #pragma once
 

@@ -1,7 +1,7 @@
 // What the site generator (scripts/make_site.mjs) asks the registry at build
 // time: the demos' page text and each demo's gallery thumbnail. A separate
 // node-only module (splinelab_site_data.js), so the page's module does not
-// carry the thumbnail renderer (issue 11).
+// carry the thumbnail renderer (first-visit bytes).
 #include <string>
 
 #include <emscripten.h>

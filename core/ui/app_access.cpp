@@ -1,4 +1,5 @@
-// [SECTION] keyboard and screen reader access: the App's half of issue 9.
+// [SECTION] keyboard and screen reader access: the App's half
+// (WCAG 2.1.1 keyboard, 4.1.3 status messages).
 // Everything the mouse does to the points, the keyboard does too, through
 // the demo's own point editor (handle_edit.hpp), so no demo needs code for
 // it; every edit, whatever its source, is announced.

@@ -1,4 +1,4 @@
-// Accessibility (issue 9) in headless chromium, for every demo page in the
+// Accessibility (WCAG 2.1 AA) in headless chromium, for every demo page in the
 // registry (demos.json) and its embed view inside a host page. One page load
 // per page and one per embed view carries every check:
 //   - axe-core with the WCAG 2.0/2.1 A and AA rules: no violation

@@ -1,4 +1,4 @@
-// Web budgets (issue 11: lecture-hall ready), measured in headless chromium:
+// Web budgets (lecture-hall ready), measured in headless chromium:
 //   - bytes transferred for a first visit to one demo page (gzip)  enforced at
 //     FIRST_VISIT_KIB; the goal is 450 KiB
 //   - the same in Korean (?lang=ko: the catalog and the font too)  <= 650 KiB;

@@ -5,7 +5,8 @@
 // document is the expected answer to garbage.
 //
 // With SPLINELAB_FUZZ_FINITE=1 in the environment, an accepted document whose
-// output contains nan or inf also counts as a finding (issue 12, item 1).
+// output contains nan or inf also counts as a finding: every number the CLI
+// prints must be finite.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>

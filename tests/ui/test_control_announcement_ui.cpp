@@ -1,4 +1,4 @@
-// After each edit a short announcement (issue 9, item 4), for the declared
+// After each edit a short announcement (WCAG 4.1.3, status messages), for the declared
 // controls too: a change through the ImGui panel, the control's key or the
 // mirror says the control's new value, with the points and joints it
 // changed, and a slider dragged in the panel speaks at most about twice a

@@ -1,5 +1,5 @@
 // Everything the mouse does to the points, done with the keyboard alone
-// (issue 9): choose a point, move it (fine steps, snap), add and delete
+// (WCAG 2.1.1): choose a point, move it (fine steps, snap), add and delete
 // points, cycle through stacked points, step t, leave the canvas with
 // Escape, hear the curve; and the announcements that follow each edit.
 #include <cmath>

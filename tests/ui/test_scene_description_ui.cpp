@@ -1,4 +1,4 @@
-// Interactive description (issue 9, item 4) for every demo: what its idea is
+// Interactive description (WCAG 1.1.1, a text alternative) for every demo: what its idea is
 // in words, computed from the state and the math. The expected numbers come
 // from the state document and closed forms written here (Bernstein and
 // Hermite bases, knot counts, subdivision point counts), not from the

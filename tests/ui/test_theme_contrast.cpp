@@ -1,4 +1,4 @@
-// WCAG 2.1 contrast of the theme tables (issue 9, criteria 1.4.3 and 1.4.11):
+// WCAG 2.1 contrast of the theme tables (WCAG criteria 1.4.3 and 1.4.11):
 // text at least 4.5:1, curves, handles and the focus ring at least 3:1
 // against the canvas background, in both themes. Contrast ratio per WCAG:
 // (L1 + 0.05) / (L2 + 0.05) with L the relative luminance of the sRGB colour.
