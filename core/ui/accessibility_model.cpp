@@ -8,6 +8,7 @@
 #include "continuity_panel.hpp"
 #include "i18n/error_text.hpp"
 #include "i18n/translate.hpp"
+#include "math/number_parse.hpp"
 
 namespace splinelab::ui {
 
@@ -49,17 +50,13 @@ std::optional<ResultTable> joints_table(const Demo& demo) {
     return t;
 }
 
-// A number from the mirror: a JSON number, or the text of a table cell
-// (anything but a whole finite number becomes NaN, which move_handle refuses
-// with the state reader's message).
+// A number from the mirror: a JSON number, or the text of a table cell with
+// either minus sign (anything but a whole finite number becomes NaN, which
+// move_handle refuses with the state reader's message).
 double number_from(const state::Json& v) {
     if (v.is_number()) return v.get<double>();
     if (!v.is_string()) return std::numeric_limits<double>::quiet_NaN();
-    const std::string text = v.get<std::string>();
-    char* end = nullptr;
-    const double d = std::strtod(text.c_str(), &end);
-    while (end && (*end == ' ' || *end == '\t')) ++end;
-    return text.empty() || !end || *end != '\0' ? std::numeric_limits<double>::quiet_NaN() : d;
+    return parse_decimal_text(v.get<std::string>()).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 // exercise::check_locks, and an edit that changed a locked value is undone.
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #include <imgui.h>
 
@@ -14,6 +13,7 @@
 #include "exercise_panel.hpp"
 #include "i18n/error_text.hpp"
 #include "i18n/translate.hpp"
+#include "math/number_parse.hpp"
 #include "math_text.hpp"
 #include "state/scene_document.hpp"
 
@@ -256,11 +256,8 @@ Result<void> App::run_exercise_action(const Json& command) {
         std::optional<double> number;
         if (value.is_number()) number = value.get<double>();
         else if (value.is_string()) {
-            const std::string text = value.get<std::string>();
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            if (text.empty() || !end || *end != '\0') return make_error(ErrorCode::wrong_type, N_("an answer must be a number"), "value");
-            number = v;
+            number = parse_decimal_text(value.get<std::string>());
+            if (!number) return make_error(ErrorCode::wrong_type, N_("an answer must be a number"), "value");
         } else if (!value.is_null()) return make_error(ErrorCode::wrong_type, N_("an answer must be a number"), "value");
         if (Result<void> step = exercise_->answer(command["id"].get<std::string>(), number); !step) return step;
     } else if (action == "close") {

@@ -2,13 +2,13 @@
 
 #include <cctype>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <imgui.h>
 
 #include "exercise/checks.hpp"
 #include "i18n/translate.hpp"
+#include "math/number_parse.hpp"
 #include "math_text.hpp"
 #include "widgets.hpp"
 
@@ -102,10 +102,9 @@ std::optional<Json> questions(const ExerciseSession& s, const Theme& theme) {
             if (given) std::snprintf(buf, sizeof buf, "%.10g", *given);
             ImGui::SetNextItemWidth(-1.0f);
             if (ImGui::InputTextWithHint("##answer", tr("your answer"), buf, sizeof buf, ImGuiInputTextFlags_CharsScientific)) {
-                char* end = nullptr;
-                const double v = std::strtod(buf, &end);
+                const std::optional<double> v = parse_decimal_text(buf);
                 if (buf[0] == '\0') command = Json{{"action", "answer"}, {"id", q.id}, {"value", nullptr}};
-                else if (end && *end == '\0') command = Json{{"action", "answer"}, {"id", q.id}, {"value", v}};
+                else if (v) command = Json{{"action", "answer"}, {"id", q.id}, {"value", *v}};
             }
         } else {
             for (std::size_t k = 0; k < q.options.size(); ++k) {

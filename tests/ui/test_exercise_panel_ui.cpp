@@ -202,3 +202,16 @@ TEST_CASE("every shipped exercise opens in the app, fails Check at its start and
     }
     MESSAGE(opened << " exercise variants opened");
 }
+
+TEST_CASE("exercise panel: a typed answer reads with either minus sign, and words are refused") {
+    UiHarness ui("bezier");
+    const Json questions = Json::parse(R"([{"id": "x", "kind": "number", "prompt": "What is the x of $P_0$?",
+      "answer": {"measure": "value", "field": "points[0][0]"}, "tolerance": 0.01}])");
+    REQUIRE(ui.app().open_exercise(tangent_exercise_with({{"questions", questions}}), 0));
+    CHECK(command(ui, {{"action", "answer"}, {"id", "x"}, {"value", "\u22122.5"}}) == "");
+    CHECK(exercise_of(ui)["questions"][0]["answer"] == -2.5);
+    CHECK(command(ui, {{"action", "answer"}, {"id", "x"}, {"value", "-1.25"}}) == "");
+    CHECK(exercise_of(ui)["questions"][0]["answer"] == -1.25);
+    CHECK(command(ui, {{"action", "answer"}, {"id", "x"}, {"value", "two"}}).find("number") != std::string::npos);
+    CHECK(exercise_of(ui)["questions"][0]["answer"] == -1.25);
+}
