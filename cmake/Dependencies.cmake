@@ -33,6 +33,12 @@ target_include_directories(splinelab_imgui SYSTEM PUBLIC
 # 32-bit indices: a 10,000-point scene easily passes 65,536 vertices in one
 # draw list, and neither WebGL nor GLES has glDrawElementsBaseVertex.
 target_compile_definitions(splinelab_imgui PUBLIC IMGUI_USER_CONFIG="splinelab_imconfig.h")
+# The page has no files (-sFILESYSTEM=0) and the app no imgui.ini (App sets
+# no IniFilename), so the browser's ImGui goes without its file functions and
+# the C library's stdio: 1.7 KiB gzip a page module.
+if(EMSCRIPTEN)
+  target_compile_definitions(splinelab_imgui PRIVATE IMGUI_DISABLE_FILE_FUNCTIONS)
+endif()
 # In the fuzzing trees coverage should guide through our code, not ImGui's:
 # its drawing loops made half of the app target's time in the comparison
 # hooks (AddConvexPolyFilled, AddPolyline, RenderText) and most of its

@@ -7,7 +7,10 @@
 // copied to exercises/ beside the pages and listed in exercises.html.
 //   node --no-experimental-fetch scripts/make_site.mjs --modules build/wasm/web \
 //        --site-data build/wasm/web/splinelab_site_data.js --templates web/site --out build/wasm/site \
-//        [--exercises exercises] [--locales build/wasm/locale]
+//        [--exercises exercises] [--locales build/wasm/locale] [--terser TERSER.js]
+// With --terser (emscripten's copy, third_party/terser/terser.js) the page's
+// scripts and its style sheet are minified (scripts/minify.mjs), online and
+// in the offline copies.
 // With --locales (the catalogs' build folder, cmake/Catalogs.cmake: <locale>.json,
 // locales.json, fonts/<locale>.ttf) the catalogs are copied to i18n/ and the
 // fonts to fonts/ beside the pages; without it, an i18n/locales.json already
@@ -23,6 +26,7 @@ import crypto from 'node:crypto';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { readExercises, copyExercises, exerciseSections } from './exercise_list.mjs';
+import { scriptMinifier, minifyCss } from './minify.mjs';
 
 function arg(name) {
   const i = process.argv.indexOf(name);
@@ -36,6 +40,7 @@ const out = arg('--out');
 const exerciseDir = process.argv.includes('--exercises') ? arg('--exercises')
   : path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', 'exercises');
 const localeDir = process.argv.includes('--locales') ? arg('--locales') : null;
+const minifyScript = process.argv.includes('--terser') ? scriptMinifier(arg('--terser')) : null;
 
 const escapeHtml = (s) => String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
 const fill = (template, values) => template.replace(/\{\{(\w+)\}\}/g, (_, k) => {
@@ -89,6 +94,15 @@ const formulas = (list) => (list || []).length === 0 ? '' : '    <div class="for
 const pageScripts = ['i18n.js', 'url-state.js', 'embed-bridge.js', 'share-panel.js', 'exercise-page.js', 'exercise-bar.js', 'a11y-exercise.js',
   'a11y-mirror.js', 'splinelab-page.js'];
 const read = (dir, f) => fs.readFileSync(path.join(dir, f), 'utf8');
+// A page script or style sheet of the templates as the site ships it.
+const minified = new Map();
+const readAsset = (f) => {
+  if (!minified.has(f)) {
+    const text = read(templates, f);
+    minified.set(f, !minifyScript ? text : f.endsWith('.css') ? minifyCss(text) : minifyScript(text));
+  }
+  return minified.get(f);
+};
 const shareLinks = '  <label><span data-i18n>Link to this scene</span> <input id="share-link" type="text" readonly></label>\n' +
   '  <button type="button" data-copy="#share-link" data-i18n>Copy</button>\n' +
   '  <label><span data-i18n>Embed in a course page</span> <textarea id="share-iframe" rows="3" readonly></textarea></label>\n' +
@@ -112,10 +126,10 @@ const inlineSafe = (text) => {
   if (/<\/(script|style)/i.test(text)) throw new Error('inline code contains a closing tag');
   return text;
 };
-const offlineStyle = inlineSafe(read(templates, 'style.css'));
+const offlineStyle = inlineSafe(readAsset('style.css'));
 const offline = (d) => {
-  const scripts = [read(moduleDir, moduleFiles(d).js), read(templates, 'i18n.js'), read(templates, 'offline-module.js'),
-    ...pageScripts.filter((f) => f !== 'i18n.js').map((f) => read(templates, f))].map(inlineSafe);
+  const scripts = [read(moduleDir, moduleFiles(d).js), readAsset('i18n.js'), readAsset('offline-module.js'),
+    ...pageScripts.filter((f) => f !== 'i18n.js').map(readAsset)].map(inlineSafe);
   const wasmPacked = zlib.gzipSync(fs.readFileSync(path.join(moduleDir, moduleFiles(d).wasm)), { level: 9 }).toString('base64');
   return {
     csp: `default-src 'none'; script-src ${scripts.map(sha256).join(' ')} 'wasm-unsafe-eval'; ` +
@@ -191,7 +205,7 @@ fs.writeFileSync(path.join(out, 'index.html'), fill(galleryTemplate, {
   body_scripts: '<script src="i18n.js" defer></script>',
 }));
 
-for (const f of ['style.css', 'exercise-list.js', ...pageScripts]) fs.copyFileSync(path.join(templates, f), path.join(out, f));
+for (const f of ['style.css', 'exercise-list.js', ...pageScripts]) fs.writeFileSync(path.join(out, f), readAsset(f));
 for (const d of demos) for (const f of Object.values(moduleFiles(d))) fs.copyFileSync(path.join(moduleDir, f), path.join(out, f));
 // With each page's module files, so the tests need not know how they are named.
 fs.writeFileSync(path.join(out, 'demos.json'), JSON.stringify(demos.map((d) => ({ ...d, files: moduleFiles(d) })), null, 2) + '\n');

@@ -12,6 +12,7 @@ foreach(name ${demo_modules})
   list(APPEND demo_module_targets splinelab_demo_${name})
 endforeach()
 include(WasmSiteSize)
+find_program(SPLINELAB_WASM_OPT wasm-opt DOC "binaryen's wasm-opt, for a second size pass over each page module")
 splinelab_size_optimize(splinelab_web_shell splinelab_ui_shell splinelab_demo_parts ${demo_module_targets}
   splinelab_state splinelab_exercise splinelab_imgui)
 set(web_modules "")
@@ -36,6 +37,17 @@ foreach(name ${demo_modules})
     "-sEXPORTED_FUNCTIONS=['_main','_malloc','_free']")
   # Emscripten 3.1.6 without the closure compiler keeps every local name of its
   # JS glue; scripts/mangle_js.mjs shortens them with emscripten's own Terser.
+  # Before that, binaryen's size passes again over the linked module, until
+  # they find nothing more (emcc runs them once): about 2.4 KiB gzip a page.
+  # The assumptions are emcc's own for this module (memory below GLOBAL_BASE,
+  # 1 KiB, unused; fresh memory zero-filled; MVP features and mutable globals).
+  if(SPLINELAB_WASM_OPT)
+    add_custom_command(TARGET ${target} POST_BUILD
+      COMMAND "${SPLINELAB_WASM_OPT}" --mvp-features --enable-mutable-globals -Oz --converge
+              --low-memory-unused --zero-filled-memory
+              "$<TARGET_FILE_DIR:${target}>/splinelab-${name}.wasm" -o "$<TARGET_FILE_DIR:${target}>/splinelab-${name}.wasm"
+      VERBATIM)
+  endif()
   add_custom_command(TARGET ${target} POST_BUILD
     COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
             node "${PROJECT_SOURCE_DIR}/scripts/mangle_js.mjs"
@@ -68,8 +80,9 @@ add_custom_command(OUTPUT "${site}/index.html"
   COMMAND "${CMAKE_COMMAND}" -E env NODE_PATH=/usr/share/nodejs
           node --no-experimental-fetch "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
           --modules "${CMAKE_CURRENT_BINARY_DIR}" --site-data "$<TARGET_FILE:splinelab_site_data>" --templates "${CMAKE_CURRENT_SOURCE_DIR}/site" --out "${site}"
-          ${site_locale_args}
+          --terser "${EMSCRIPTEN_ROOT_PATH}/third_party/terser/terser.js" ${site_locale_args}
   DEPENDS ${web_modules} splinelab_site_data ${site_inputs} ${exercise_inputs} "${PROJECT_SOURCE_DIR}/scripts/make_site.mjs"
+          "${PROJECT_SOURCE_DIR}/scripts/minify.mjs"
           "${PROJECT_SOURCE_DIR}/scripts/exercise_list.mjs" ${site_locale_inputs}
   COMMENT "Generating the static site in ${site}")
 # SCORM 1.2 packages of the exercise sets, made from the offline copies (scripts/make_scorm.mjs).

@@ -93,9 +93,11 @@ void WebGL2Renderer::init() {
 
 void WebGL2Renderer::upload_font_atlas() {
     ImGuiIO& io = ImGui::GetIO();
-    unsigned char* pixels = nullptr;
-    int width = 0, height = 0;
-    io.Fonts->GetTexDataAsAlpha8(&pixels, &width, &height);
+    // The atlas load_ui_font built (core/ui/fonts.cpp), read as it is:
+    // GetTexDataAsAlpha8 would build a missing one with ImGui's own font,
+    // whose data would then be in the module.
+    const unsigned char* pixels = io.Fonts->TexPixelsAlpha8;
+    const int width = io.Fonts->TexWidth, height = io.Fonts->TexHeight;
     if (font_texture_ != 0) glDeleteTextures(1, &font_texture_);
     glGenTextures(1, &font_texture_);
     glBindTexture(GL_TEXTURE_2D, font_texture_);

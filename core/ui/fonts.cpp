@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <imgui.h>
+#include <imgui_internal.h>  // ImFontAtlasGetBuilderForStbTruetype
 
 extern const unsigned char embedded_font[];
 extern const unsigned embedded_font_size;
@@ -67,7 +68,10 @@ void load_ui_font(float ui_scale, float pixel_ratio) {
         io.Fonts->AddFontFromMemoryTTF(const_cast<unsigned char*>(extra.ttf.data()), static_cast<int>(extra.ttf.size()),
                                        pixels, &merged, extra.ranges.Data);
     }
-    io.Fonts->Build();
+    // The atlas builder called directly: ImFontAtlas::Build() would give an
+    // empty atlas ImGui's own font, and so links its compressed copy (12 KB)
+    // into every page's module, where the atlas always has the UI font.
+    ImFontAtlasGetBuilderForStbTruetype()->FontBuilder_Build(io.Fonts);
     io.FontGlobalScale = 1.0f / pixel_ratio;
 }
 
