@@ -24,7 +24,7 @@ apt_packages=(
   clang-14 libclang-rt-14-dev
   emscripten nodejs npm
   libsdl2-dev libglm-dev doctest-dev nlohmann-json3-dev libstb-dev
-  fonts-dejavu-core fonts-nanum fonttools gettext
+  fonts-dejavu-core fonts-nanum fonttools gettext time
   chromium xvfb xauth libgl1-mesa-dri
 )
 missing=()

@@ -10,6 +10,7 @@
 #include "state/scenes/camera_path.hpp"
 #include "state/scene_document.hpp"
 #include "curve_document.hpp"
+#include "json_stream.hpp"
 #include "svg_figure.hpp"
 
 namespace splinelab::cli {
@@ -52,58 +53,75 @@ Result<bool> sample_scene(const CurveScene<P>& scene, long long samples, std::FI
     return true;
 }
 
-using OrderedJson = nlohmann::ordered_json;
-
+// `info` for a subdivision scene: its rule and the point count of each level.
 template <class P>
-Result<OrderedJson> subdivision_info(const state::SceneDocument& doc, const SubdivisionScene<P>& s) {
+Result<bool> subdivision_info(const state::SceneDocument& doc, const SubdivisionScene<P>& s, std::FILE* out) {
     auto curve = SubdivisionCurve<P>::create(s.points, s.closed, s.rule);
     if (!curve) return make_error(curve.error());
     auto levels = curve->levels(s.levels);
     if (!levels) return make_error(levels.error());
-    OrderedJson counts = OrderedJson::array();
-    for (const auto& level : levels.value()) counts.push_back(level.points.size());
-    const state::Json fields = state::curve_scene_fields<P>(CurveScene<P>{s});
-    OrderedJson j;
-    j["demo"] = doc.demo;
-    j["dimension"] = P::length();
-    j["scheme"] = fields["scheme"];
-    j["closed"] = s.closed;
-    j["levels"] = s.levels;
-    j["point_counts"] = counts;
-    return j;
+    // The scheme's name as the writer spells it, without writing the points.
+    const state::Json fields = state::write_fields(SubdivisionScene<P>{{}, s.rule, s.levels, s.closed});
+    JsonStream j(out);
+    j.begin_object();
+    j.member("demo", doc.demo);
+    j.member("dimension", P::length());
+    j.member("scheme", fields["scheme"]);
+    j.member("closed", s.closed);
+    j.member("levels", s.levels);
+    j.key("point_counts");
+    j.begin_array();
+    for (const auto& level : levels.value()) j.value(level.points.size());
+    j.end_array();
+    j.end_object();
+    j.write("\n");
+    return true;
 }
 
+// `info`, written as it is computed: everything that can fail (the curve, its
+// parameters) comes first, so an error leaves the output empty.
 template <class P>
-Result<OrderedJson> curve_info(const state::SceneDocument& doc, const CurveScene<P>& scene) {
-    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) return subdivision_info(doc, *sub);
+Result<bool> curve_info(const state::SceneDocument& doc, const CurveScene<P>& scene, std::FILE* out) {
+    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) return subdivision_info(doc, *sub, out);
     auto curve = state::build_curve(scene);
     if (!curve) return make_error(curve.error());
     auto params = state::scene_parameters(scene);
     if (!params) return make_error(params.error());
-    OrderedJson joints = OrderedJson::array();
+    JsonStream j(out);
+    j.begin_object();
+    j.member("demo", doc.demo);
+    j.member("dimension", P::length());
+    j.key("domain");
+    j.begin_array();
+    j.value(curve->begin());
+    j.value(curve->end());
+    j.end_array();
+    j.key("parameters");
+    j.begin_array();
+    for (const double u : params.value()) j.value(u);
+    j.end_array();
+    j.member("points", state::scene_points(scene).size());
+    j.member("segments", curve->piece_count());
+    j.member("closed", curve->closed());
+    j.key("joints");
+    j.begin_array();
     for (const auto& joint : curve->joints()) {
         const ContinuityReport& c = joint.continuity;
-        OrderedJson j;
-        j["u"] = joint.u;
-        j["C0"] = c.c0;
-        j["C1"] = c.c1;
-        j["C2"] = c.c2;
-        j["G1"] = c.g1;
-        j["G2"] = c.g2;
-        j["tangent_angle"] = c.tangent_angle;
-        j["position_gap"] = c.position_gap;
-        joints.push_back(std::move(j));
+        j.begin_object();
+        j.member("u", joint.u);
+        j.member("C0", c.c0);
+        j.member("C1", c.c1);
+        j.member("C2", c.c2);
+        j.member("G1", c.g1);
+        j.member("G2", c.g2);
+        j.member("tangent_angle", c.tangent_angle);
+        j.member("position_gap", c.position_gap);
+        j.end_object();
     }
-    OrderedJson j;
-    j["demo"] = doc.demo;
-    j["dimension"] = P::length();
-    j["domain"] = {curve->begin(), curve->end()};
-    j["parameters"] = params.value();
-    j["points"] = state::scene_points(scene).size();
-    j["segments"] = curve->piece_count();
-    j["closed"] = curve->closed();
-    j["joints"] = std::move(joints);
-    return j;
+    j.end_array();
+    j.end_object();
+    j.write("\n");
+    return true;
 }
 
 // The curve sampled piece by piece, so every joint is a vertex of the polyline:
@@ -137,7 +155,8 @@ std::vector<glm::dvec2> to_2d(const std::vector<P>& points) {
 }
 
 template <class P>
-Result<std::string> scene_svg(const state::SceneDocument& doc, const CurveScene<P>& scene, const SvgOptions& options) {
+Result<bool> scene_svg(const state::SceneDocument& doc, const CurveScene<P>& scene, const SvgOptions& options,
+                       std::FILE* out) {
     SvgFigure figure;
     figure.width = options.width;
     figure.height = options.height;
@@ -157,7 +176,8 @@ Result<std::string> scene_svg(const state::SceneDocument& doc, const CurveScene<
         figure.polygon = to_2d(state::scene_points(scene));
         figure.polygon_closed = state::scene_closed(scene);
     }
-    return render_svg(figure);
+    write_svg(figure, out);
+    return true;
 }
 
 // camera-path: the camera's position and its orientation (by the
@@ -183,27 +203,21 @@ Result<bool> sample_camera_path(const state::SceneDocument& doc, long long sampl
 
 }  // namespace
 
-Result<bool> run_sample(const std::string& state_text, long long samples, std::FILE* out) {
-    auto doc = parse_local_document(state_text);
+Result<bool> run_sample(std::string state_text, long long samples, std::FILE* out) {
+    auto doc = parse_local_document(std::move(state_text));
     if (doc && doc->demo == "camera-path") return sample_camera_path(doc.value(), samples, out);
     return with_curve_scene<bool>(std::move(doc), [&](const state::SceneDocument&, const auto& scene) {
         return sample_scene(scene, samples, out);
     });
 }
 
-Result<bool> run_info(const std::string& state_text, std::FILE* out) {
-    return with_curve_scene<bool>(parse_local_document(state_text),
-                      [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
-        auto info = curve_info(doc, scene);
-        if (!info) return make_error(info.error());
-        const std::string text = info->dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
-        std::fprintf(out, "%s\n", text.c_str());
-        return true;
-    });
+Result<bool> run_info(std::string state_text, std::FILE* out) {
+    return with_curve_scene<bool>(parse_local_document(std::move(state_text)),
+                      [&](const state::SceneDocument& doc, const auto& scene) { return curve_info(doc, scene, out); });
 }
 
-Result<bool> run_state(const std::string& state_text, std::FILE* out) {
-    return with_curve_scene<bool>(parse_local_document(state_text), [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+Result<bool> run_state(std::string state_text, std::FILE* out) {
+    return with_curve_scene<bool>(parse_local_document(std::move(state_text)), [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         state::Json j = state::curve_scene_fields(scene);
         j["version"] = state::kStateVersion;
         j["demo"] = doc.demo;
@@ -212,14 +226,9 @@ Result<bool> run_state(const std::string& state_text, std::FILE* out) {
     });
 }
 
-Result<bool> run_svg(const std::string& state_text, const SvgOptions& options, std::FILE* out) {
-    return with_curve_scene<bool>(parse_local_document(state_text),
-                      [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
-        auto svg = scene_svg(doc, scene, options);
-        if (!svg) return make_error(svg.error());
-        std::fputs(svg->c_str(), out);
-        return true;
-    });
+Result<bool> run_svg(std::string state_text, const SvgOptions& options, std::FILE* out) {
+    return with_curve_scene<bool>(parse_local_document(std::move(state_text)),
+                      [&](const state::SceneDocument& doc, const auto& scene) { return scene_svg(doc, scene, options, out); });
 }
 
 }  // namespace splinelab::cli

@@ -1,7 +1,9 @@
 // The commands of the splinelab CLI (sample, info, state, svg), on a state
 // document already read into memory. They print to `out` and report a bad
 // state or bad option as an Error; main.cpp turns that into one line on
-// stderr and exit code 2. Nothing here touches files.
+// stderr and exit code 2. Nothing here touches files. Each command takes the
+// document's text by value and releases it once it is parsed (pass it with
+// std::move when it is not needed after).
 #pragma once
 
 #include <cstdio>
@@ -23,14 +25,14 @@ struct SvgOptions {
 
 // CSV "u,x,y[,z]": n parameters spread uniformly over the whole domain,
 // endpoints included. Subdivision: the refined polygon as "i,x,y[,z]".
-Result<bool> run_sample(const std::string& state_text, long long samples, std::FILE* out);
+Result<bool> run_sample(std::string state_text, long long samples, std::FILE* out);
 // A JSON summary: domain, parameters, segments, joints with their continuity.
-Result<bool> run_info(const std::string& state_text, std::FILE* out);
+Result<bool> run_info(std::string state_text, std::FILE* out);
 // The document as the CLI reads it: the envelope and the curve's fields with
 // every default written out (presentation fields, overlays and "t" dropped).
 // Reading it again gives the same scene.
-Result<bool> run_state(const std::string& state_text, std::FILE* out);
+Result<bool> run_state(std::string state_text, std::FILE* out);
 // A standalone SVG figure of the curve (3D scenes: projected onto x-y).
-Result<bool> run_svg(const std::string& state_text, const SvgOptions& options, std::FILE* out);
+Result<bool> run_svg(std::string state_text, const SvgOptions& options, std::FILE* out);
 
 }  // namespace splinelab::cli

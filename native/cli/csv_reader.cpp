@@ -1,7 +1,9 @@
 #include "csv_reader.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -79,9 +81,23 @@ bool parse_finite(std::string_view field, double& value) {
         field.remove_prefix(1);
         if (!field.empty() && field.front() == '-') return false;
     }
+#if defined(__EMSCRIPTEN__)
+    // Emscripten 3.1's libc++ has no floating-point from_chars. strtod reads
+    // the same decimal numbers once hexadecimal, "inf" and "nan" are kept out
+    // (only digits, '.', 'e', 'E' and signs), and reports overflow and
+    // underflow as ERANGE, as from_chars reports result_out_of_range.
+    if (field.empty() || field.find_first_not_of("0123456789.eE+-") != std::string_view::npos || field.front() == '+')
+        return false;
+    const std::string text(field);
+    char* end = nullptr;
+    errno = 0;
+    value = std::strtod(text.c_str(), &end);
+    return errno == 0 && end == text.c_str() + text.size() && std::isfinite(value);
+#else
     const char* last = field.data() + field.size();
     const auto [end, error] = std::from_chars(field.data(), last, value);
     return error == std::errc() && end == last && std::isfinite(value);
+#endif
 }
 
 }  // namespace splinelab::cli

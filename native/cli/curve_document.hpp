@@ -19,6 +19,13 @@ inline const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, 
 inline Result<state::SceneDocument> parse_local_document(const std::string& text) {
     return state::parse_scene_document(text, state::limits::kLocalFile);
 }
+// The same, releasing the text once it is parsed: the scene and the curve are
+// built without it.
+inline Result<state::SceneDocument> parse_local_document(std::string&& text) {
+    auto doc = parse_local_document(text);
+    std::string().swap(text);
+    return doc;
+}
 
 inline Result<state::SceneDocument> read_curve_document(Result<state::SceneDocument> doc) {
     if (!doc) return doc.failure();
@@ -35,19 +42,21 @@ inline Result<state::SceneDocument> read_curve_document(Result<state::SceneDocum
 // Parses the scene in the dimension of its points and calls fn(doc, scene)
 // with a CurveScene<dvec2> or CurveScene<dvec3>. A demo's presentation
 // fields are accepted (a document exported from the app reads as is) and
-// do not change the curve.
+// do not change the curve. The scene holds every value fn needs, so the
+// document's parsed JSON is released first (doc.body is null in fn): a JSON
+// tree of [x, y] points takes about five times the scene's own memory.
 template <class R, class Fn>
 Result<R> with_curve_scene(Result<state::SceneDocument> parsed, Fn&& fn) {
-    auto doc = read_curve_document(std::move(parsed));
-    if (!doc) return doc.failure();
-    if (state::point_dimension(doc->body) == 3) {
-        auto scene = state::parse_curve_scene<glm::dvec3>(doc.value());
+    auto read = read_curve_document(std::move(parsed));
+    if (!read) return read.failure();
+    state::SceneDocument doc = std::move(read).value();
+    const auto call = [&](auto scene) -> Result<R> {
         if (!scene) return scene.failure();
-        return fn(doc.value(), scene.value());
-    }
-    auto scene = state::parse_curve_scene<glm::dvec2>(doc.value());
-    if (!scene) return scene.failure();
-    return fn(doc.value(), scene.value());
+        doc.body = state::Json();
+        return fn(doc, scene.value());
+    };
+    if (state::point_dimension(doc.body) == 3) return call(state::parse_curve_scene<glm::dvec3>(doc));
+    return call(state::parse_curve_scene<glm::dvec2>(doc));
 }
 
 }  // namespace splinelab::cli

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "arguments.hpp"
@@ -90,6 +91,13 @@ bool read_document(const std::string& path, std::string& text, std::string& erro
         return false;
     }
     const std::size_t cap = splinelab::state::limits::kMaxLocalFileBytes + 1;
+    // A file's text in one allocation of its size: growing by doubling would
+    // briefly hold one and a half copies of a large document.
+    if (f != stdin && std::fseek(f, 0, SEEK_END) == 0) {
+        const long size = std::ftell(f);
+        std::rewind(f);
+        if (size > 0) text.reserve(std::min(static_cast<std::size_t>(size), cap));
+    }
     std::vector<char> buf(64 * 1024);
     while (text.size() < cap) {
         const std::size_t n = std::fread(buf.data(), 1, std::min(buf.size(), cap - text.size()), f);
@@ -115,10 +123,10 @@ int run_state_command(const splinelab::cli::Arguments& o) {
     std::string text, error;
     if (!read_document(o.files[0], text, error)) return fail(error);
     splinelab::Result<bool> done = false;
-    if (o.command == "sample") done = splinelab::cli::run_sample(text, o.samples, stdout);
-    else if (o.command == "info") done = splinelab::cli::run_info(text, stdout);
-    else if (o.command == "state") done = splinelab::cli::run_state(text, stdout);
-    else done = splinelab::cli::run_svg(text, o.svg, stdout);
+    if (o.command == "sample") done = splinelab::cli::run_sample(std::move(text), o.samples, stdout);
+    else if (o.command == "info") done = splinelab::cli::run_info(std::move(text), stdout);
+    else if (o.command == "state") done = splinelab::cli::run_state(std::move(text), stdout);
+    else done = splinelab::cli::run_svg(std::move(text), o.svg, stdout);
     if (!done) return fail(display_name(o.files[0]) + ": " + done.error());
     return 0;
 }

@@ -43,14 +43,12 @@ std::string number(double v) {
     return s;
 }
 
-std::string points_attribute(const std::vector<glm::dvec2>& pts, const Fit& fit) {
-    std::string s;
-    for (const auto& p : pts) {
-        const glm::dvec2 q = fit(p);
-        if (!s.empty()) s += ' ';
-        s += number(q.x) + "," + number(q.y);
+// "x,y x,y ...", written point by point.
+void write_points(std::FILE* out, const std::vector<glm::dvec2>& pts, const Fit& fit) {
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const glm::dvec2 q = fit(pts[i]);
+        std::fputs(((i ? " " : "") + number(q.x) + "," + number(q.y)).c_str(), out);
     }
-    return s;
 }
 
 std::string escaped(const std::string& text) {
@@ -72,34 +70,40 @@ constexpr const char* kPolygonColor = "#7a7a7a";
 
 }  // namespace
 
-std::string render_svg(const SvgFigure& f) {
-    std::vector<glm::dvec2> framed = f.curve;
-    framed.insert(framed.end(), f.polygon.begin(), f.polygon.end());
-    const double margin = 0.06 * std::min(f.width, f.height) + 4.0;
-    const Fit fit = fit_to_view(bounds_of(framed), f.width, f.height, margin);
-
-    std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(f.width) + "\" height=\"" +
-           number(f.height) + "\" viewBox=\"0 0 " + number(f.width) + " " + number(f.height) + "\">\n";
-    if (!f.title.empty()) svg += "  <title>" + escaped(f.title) + "</title>\n";
-    if (!f.polygon.empty()) {
-        svg += std::string("  <") + (f.polygon_closed ? "polygon" : "polyline") + " class=\"control-polygon\" fill=\"none\" stroke=\"" +
-               kPolygonColor + "\" stroke-width=\"1.25\" stroke-dasharray=\"6 4\" stroke-linejoin=\"round\" points=\"" +
-               points_attribute(f.polygon, fit) + "\"/>\n";
+void write_svg(const SvgFigure& f, std::FILE* out) {
+    // The bounds of the curve and the polygon together, folded in that order.
+    Bounds<glm::dvec2> framed = bounds_of(f.curve);
+    for (const auto& p : f.polygon) {
+        framed.min = glm::min(framed.min, p);
+        framed.max = glm::max(framed.max, p);
     }
-    svg += std::string("  <") + (f.curve_closed ? "polygon" : "polyline") + " class=\"curve\" fill=\"none\" stroke=\"" +
-           kCurveColor + "\" stroke-width=\"2.5\" stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"" +
-           points_attribute(f.curve, fit) + "\"/>\n";
+    const double margin = 0.06 * std::min(f.width, f.height) + 4.0;
+    const Fit fit = fit_to_view(framed, f.width, f.height, margin);
+    const auto put = [out](const std::string& text) { std::fputs(text.c_str(), out); };
+
+    put("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    put("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + number(f.width) + "\" height=\"" + number(f.height) +
+        "\" viewBox=\"0 0 " + number(f.width) + " " + number(f.height) + "\">\n");
+    if (!f.title.empty()) put("  <title>" + escaped(f.title) + "</title>\n");
     if (!f.polygon.empty()) {
-        svg += "  <g class=\"control-points\" fill=\"#ffffff\" stroke=\"#404040\" stroke-width=\"1.5\">\n";
+        put(std::string("  <") + (f.polygon_closed ? "polygon" : "polyline") + " class=\"control-polygon\" fill=\"none\" stroke=\"" +
+            kPolygonColor + "\" stroke-width=\"1.25\" stroke-dasharray=\"6 4\" stroke-linejoin=\"round\" points=\"");
+        write_points(out, f.polygon, fit);
+        put("\"/>\n");
+    }
+    put(std::string("  <") + (f.curve_closed ? "polygon" : "polyline") + " class=\"curve\" fill=\"none\" stroke=\"" + kCurveColor +
+        "\" stroke-width=\"2.5\" stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"");
+    write_points(out, f.curve, fit);
+    put("\"/>\n");
+    if (!f.polygon.empty()) {
+        put("  <g class=\"control-points\" fill=\"#ffffff\" stroke=\"#404040\" stroke-width=\"1.5\">\n");
         for (const auto& p : f.polygon) {
             const glm::dvec2 q = fit(p);
-            svg += "    <circle cx=\"" + number(q.x) + "\" cy=\"" + number(q.y) + "\" r=\"4\"/>\n";
+            put("    <circle cx=\"" + number(q.x) + "\" cy=\"" + number(q.y) + "\" r=\"4\"/>\n");
         }
-        svg += "  </g>\n";
+        put("  </g>\n");
     }
-    svg += "</svg>\n";
-    return svg;
+    put("</svg>\n");
 }
 
 }  // namespace splinelab::cli

@@ -1,8 +1,11 @@
 // A standalone SVG figure of a curve for slides: the curve as one polyline,
 // optionally the control polygon (dashed) and its points, fitted into the
 // viewBox with a margin, with y pointing up as in the lecture's plots.
+// Written to the file element by element: the figure's text is never held
+// whole (a polygon of 10^6 points is tens of MB of SVG).
 #pragma once
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -21,6 +24,6 @@ struct SvgFigure {
 };
 
 // Precondition: curve is not empty.
-std::string render_svg(const SvgFigure& figure);
+void write_svg(const SvgFigure& figure, std::FILE* out);
 
 }  // namespace splinelab::cli

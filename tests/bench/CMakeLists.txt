@@ -27,3 +27,17 @@ if(SPLINELAB_TESTS)
     endif()
   endif()
 endif()
+
+# The CLI itself as wasm under node (reading files through node's fs), so that
+# scripts/cli_memory.sh measures the same commands natively and as wasm.
+if(EMSCRIPTEN)
+  add_executable(splinelab_cli_wasm "${PROJECT_SOURCE_DIR}/native/cli/main.cpp"
+    "${PROJECT_SOURCE_DIR}/native/cli/arguments.cpp" "${PROJECT_SOURCE_DIR}/native/cli/commands.cpp"
+    "${PROJECT_SOURCE_DIR}/native/cli/svg_figure.cpp" "${PROJECT_SOURCE_DIR}/native/cli/compare_samples.cpp"
+    "${PROJECT_SOURCE_DIR}/native/cli/csv_reader.cpp" "${PROJECT_SOURCE_DIR}/native/cli/exercise_commands.cpp"
+    "${PROJECT_SOURCE_DIR}/native/cli/answer_document.cpp")
+  target_link_libraries(splinelab_cli_wasm PRIVATE splinelab_exercise splinelab_state splinelab_warnings)
+  target_compile_options(splinelab_cli_wasm PRIVATE -O3)
+  target_link_options(splinelab_cli_wasm PRIVATE -O3 -sENVIRONMENT=node -sEXIT_RUNTIME=1
+    -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sNODERAWFS=1)
+endif()

@@ -243,6 +243,21 @@ printf '{"version": 1, "demo": "bezier", "points": [[0, 0, 0], [1, 1]]}' >"$tmp/
 expect_error "mixed dimensions" sample "$tmp/mixed.json"
 stderr_mentions "mixed dimensions" '"points"[1]'
 
+# ---- output byte for byte: info and svg write as they compute, and print
+# exactly what they printed when they built their output whole
+# (expected-output.sha256), on the fixtures and on 20,000 points a family.
+python3 "$repo/tests/cli/make_scenes.py" 20000 "$tmp/scenes"
+while read -r sum cmd file options; do
+    [[ $sum == "#"* ]] && continue
+    case $file in
+        fixtures/*) path="$fx/${file#fixtures/}" ;;
+        *) path="$tmp/$file" ;;
+    esac
+    # shellcheck disable=SC2086 # the options are words
+    got=$("$bin" "$cmd" "$path" $options | sha256sum | cut -c1-64)
+    check "$cmd $file $options: the same bytes as before" test "$got" = "$sum"
+done <"$repo/tests/cli/expected-output.sha256"
+
 # ---- numeric limits (docs/state-format.md, "Limits"): past a bound, exit 2
 # naming the field and the bound; at the bounds, every printed number finite.
 limit_case() {  # limit_case NAME DOCUMENT FIELD_AND_BOUND
