@@ -43,6 +43,15 @@ for ((r = 1; r <= runs; ++r)); do
   echo "[bench] run $r/$runs: wasm"
   $wasm_cmd | tee "$out/wasm-$r.txt" | grep '^{' >>"$out/wasm.jsonl"
 done
+# The cold build: one sample per fresh process (fresh pages), BENCH_COLD_RUNS
+# processes each, alternating.
+cold_runs=${BENCH_COLD_RUNS:-9}
+: >"$out/native-cold.jsonl"
+: >"$out/wasm-cold.jsonl"
+for ((r = 1; r <= cold_runs; ++r)); do
+  $native_cmd --cold natural >>"$out/native-cold.jsonl"
+  $wasm_cmd --cold natural >>"$out/wasm-cold.jsonl"
+done
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
 cat "$out/native-$runs.txt" "$out/wasm-$runs.txt" | grep -v '^{'
 
@@ -54,6 +63,6 @@ BENCH_EMXX=$(em++ --version | sed -n 1p) \
 BENCH_NODE=$(node --version) \
 BENCH_LOAD_BEFORE=$load_before BENCH_LOAD_AFTER=$load_after BENCH_RUNS=$runs \
 BENCH_NATIVE_CMD=$native_cmd BENCH_WASM_CMD=$wasm_cmd \
-  node scripts/bench_report.mjs "$out/native.jsonl" "$out/wasm.jsonl" >"$out/BENCHMARKS.md"
+  node scripts/bench_report.mjs "$out/native.jsonl" "$out/wasm.jsonl" "$out/native-cold.jsonl" "$out/wasm-cold.jsonl" >"$out/BENCHMARKS.md"
 mv "$out/BENCHMARKS.md" BENCHMARKS.md  # after the report has read the hand-written part
 echo "[bench] wrote BENCHMARKS.md"

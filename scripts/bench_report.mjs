@@ -3,7 +3,9 @@ import path from 'node:path';
 // into BENCHMARKS.md on stdout. Called by scripts/bench.sh, which passes the
 // machine description in BENCH_* environment variables.
 //
-//   node scripts/bench_report.mjs native.jsonl wasm.jsonl > BENCHMARKS.md
+//   node scripts/bench_report.mjs native.jsonl wasm.jsonl [native-cold.jsonl wasm-cold.jsonl] > BENCHMARKS.md
+//
+// The cold files hold one line per fresh process (`splinelab_bench --cold natural`).
 import fs, { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
@@ -31,9 +33,51 @@ function load(file) {
   return { cases, memory };
 }
 
-const [nativeFile, wasmFile] = process.argv.slice(2);
+const [nativeFile, wasmFile, nativeColdFile, wasmColdFile] = process.argv.slice(2);
 const native = load(nativeFile);
 const wasm = load(wasmFile);
+
+// One record per fresh process: its first build (cold) and, in the same
+// process under the same load, the best of its warm builds.
+function loadCold(file) {
+  if (!file || !fs.existsSync(file)) return [];
+  return readFileSync(file, 'utf8').split('\n').filter((l) => l.startsWith('{')).map((l) => JSON.parse(l));
+}
+const median = (xs) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s.length === 0 ? NaN : s.length % 2 ? s[(s.length - 1) / 2] : 0.5 * (s[s.length / 2 - 1] + s[s.length / 2]);
+};
+const coldGoalRatio = 2.0;  // a one-shot build within 2x of one with memory reused
+function coldSection() {
+  const platforms = [['native', loadCold(nativeColdFile)], ['wasm', loadCold(wasmColdFile)]].filter(([, r]) => r.length);
+  if (platforms.length === 0) return [];
+  const out = ['', '## Cold natural cubic build', '',
+    'The natural cubic build of 10^6 2D points (chord length) done once, first in a fresh process',
+    '(`splinelab_bench --cold natural`, started once per sample): the one-shot overload without a workspace,',
+    "glibc's allocator at its defaults, so every page of the result and of the solver's scratch is new and faults",
+    'on first touch. "warm" is the same build repeated in that process with the workspace and the freed memory',
+    'reused (best of k). Medians over the processes; the ratio is taken per process (same load for both), then',
+    'its median. Goal: cold at most 2x warm.', '',
+    '| platform | processes | cold, wall | cold, cpu | warm, wall (best of k) | warm, cpu | cold / warm, wall | cpu | fresh memory in the build | status | checksums |',
+    '|---|---|---|---|---|---|---|---|---|---|---|'];
+  for (const [name, records] of platforms) {
+    const wall = median(records.map((r) => r.cold_ms / r.warm_best_ms));
+    const cpu = median(records.map((r) => r.cold_cpu_ms / r.warm_best_cpu_ms));
+    const faults = records[0].page_faults >= 0 ? `${median(records.map((r) => r.page_faults)).toFixed(0)} page faults`
+      : records[0].heap_growth_mb >= 0 ? `heap grew ${median(records.map((r) => r.heap_growth_mb)).toFixed(0)} MB` : '-';
+    const sums = new Set(records.map((r) => r.checksum));
+    const warmSum = native.cases.get(`natural_cubic_build/${records[0].points}`)?.checksum;
+    const same = sums.size === 1 && (warmSum === undefined || sums.has(warmSum)) ? 'equal' : 'differ';
+    const status = wall <= coldGoalRatio ? 'met'
+      : cpu <= coldGoalRatio ? '**MISSED** (wall time; the CPU-time ratio meets it)' : '**MISSED**';
+    out.push(`| ${name} | ${records.length} | ${fmtMs(median(records.map((r) => r.cold_ms)))} ms | ` +
+      `${fmtMs(median(records.map((r) => r.cold_cpu_ms)))} ms | ${fmtMs(median(records.map((r) => r.warm_best_ms)))} ms | ` +
+      `${fmtMs(median(records.map((r) => r.warm_best_cpu_ms)))} ms | ${wall.toFixed(2)}x | ${cpu.toFixed(2)}x | ${faults} | ${status} | ${same} |`);
+  }
+  out.push('', '"checksums": every cold build gave the tangents of the warm builds (the bench refuses to report otherwise),',
+    'and the same sum as the main table\'s native 10^6 build.');
+  return out;
+}
 
 const titles = {
   sample_uniform: 'uniform sampling, cubic B-spline, 1,000 control points, 10^6 points',
@@ -144,6 +188,7 @@ out.push(`Memory: native ${mem(native.memory)}, wasm ${mem(wasm.memory)}.`);
 out.push('"checksums" compares the sums of every output point of the two builds: equal means both did');
 out.push('exactly the same arithmetic (inputs come from SplitMix64, not from std:: distributions).');
 out.push('');
+out.push(...coldSection());
 out.push(...cliSection());
 out.push('');
 out.push('## Machine');

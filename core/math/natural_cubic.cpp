@@ -46,11 +46,15 @@ Result<std::vector<double>> cubic_spline_parameters(const std::vector<P>& points
     if (auto e = check_count(points, 1, N_("need at least {count} points, got {got}"))) return *e;
     if (auto e = check_finite(points, N_("point[{index}] is not a finite number"))) return *e;
     const std::size_t n = points.size();
-    std::vector<double> params(closed ? n + 1 : n);
-    params[0] = 0.0;
-    for (std::size_t i = 1; i < params.size(); ++i) {
+    const std::size_t count = closed ? n + 1 : n;
+    // Reserved and appended, not sized: each value is written once, so a cold
+    // build's fresh pages are not zero-filled first.
+    std::vector<double> params;
+    params.reserve(count);
+    params.push_back(0.0);
+    for (std::size_t i = 1; i < count; ++i) {
         if (kind == Parameterization::Uniform) {
-            params[i] = double(i);
+            params.push_back(double(i));
             continue;
         }
         const std::size_t j = i == n ? 0 : i;  // the closing chord returns to points[0]
@@ -60,7 +64,7 @@ Result<std::vector<double>> cubic_spline_parameters(const std::vector<P>& points
                               N_("point[{first}] and point[{second}] coincide, so chord-length parameters give a zero interval"),
                               {{"first", std::to_string(i - 1)}, {"second", std::to_string(j)}});
         }
-        params[i] = params[i - 1] + chord;
+        params.push_back(params[i - 1] + chord);
         if (!std::isfinite(params[i])) {
             return make_error(ErrorCode::invalid, {},
                               N_("the chord from point[{first}] to point[{second}] (or the running length up to it) is beyond double range"),

@@ -66,9 +66,12 @@ std::optional<Error> solve_tridiagonal_cyclic_in_place(const std::vector<double>
 
 // ---- Generated forms, for structured systems too large to store as bands.
 // row(i) returns a TridiagonalRow<P>; it is called exactly once per row, in
-// order i = 0 .. n-1, so it may carry state from one row to the next. x is
-// resized to n and receives the solution; x[i] is written only after row(i)
-// returned, so row(i) may read its right-hand side from x[i] (an in-place solve).
+// order i = 0 .. n-1, so it may carry state from one row to the next. x
+// receives the solution (n values). If x already holds n values, x[i] is
+// written only after row(i) returned, so row(i) may read its right-hand side
+// from x[i] (an in-place solve). Otherwise x is emptied and filled in row
+// order: fresh memory is written once, never zero-filled first (value-
+// initialising n elements would touch every page twice on a cold build).
 
 template <class P>
 struct TridiagonalRow {
@@ -91,6 +94,23 @@ inline Error zero_pivot_error(std::size_t row) {
                       {{"row", std::to_string(row)}});
 }
 
+// The forward sweep's value of row i: over the right-hand side already in v,
+// or appended to v (rows come in order, so v.size() == i then).
+template <class T>
+void store_forward(std::vector<T>& v, bool in_place, std::size_t i, const typename std::vector<T>::value_type& value) {
+    if (in_place) v[i] = value;
+    else v.push_back(value);
+}
+
+// Empties v for store_forward and reserves n, unless it is solved in place.
+template <class T>
+bool prepare_forward(std::vector<T>& v, std::size_t n) {
+    if (v.size() == n) return true;
+    v.clear();
+    v.reserve(n);
+    return false;
+}
+
 }  // namespace detail
 
 template <class P, class RowFn>
@@ -100,8 +120,9 @@ std::optional<Error> solve_tridiagonal_generated(std::size_t n, RowFn&& row, std
         return make_error(ErrorCode::invalid, {}, N_("need at least {count} unknowns in a tridiagonal system, got {got}"),
                           {{"count", "1"}, {"got", "0"}});
     std::vector<double>& c = scratch.modified_super;
-    c.resize(n);
-    x.resize(n);
+    c.clear();  // its old values are never read: refilled in row order
+    c.reserve(n);
+    const bool in_place = detail::prepare_forward(x, n);
     // Forward elimination, fused with the right-hand side.
     double previous_c = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
@@ -112,8 +133,9 @@ std::optional<Error> solve_tridiagonal_generated(std::size_t n, RowFn&& row, std
             return detail::zero_pivot_error(i);
         }
         const double inv = 1.0 / pivot;
-        previous_c = c[i] = r.super * inv;
-        x[i] = i == 0 ? r.rhs * inv : (r.rhs - r.sub * x[i - 1]) * inv;
+        previous_c = r.super * inv;
+        c.push_back(previous_c);
+        detail::store_forward(x, in_place, i, i == 0 ? r.rhs * inv : (r.rhs - r.sub * x[i - 1]) * inv);
     }
     // Back substitution.
     for (std::size_t i = n - 1; i-- > 0;) x[i] = x[i] - c[i] * x[i + 1];
@@ -129,9 +151,11 @@ std::optional<Error> solve_tridiagonal_cyclic_generated(std::size_t n, RowFn&& r
     }
     std::vector<double>& c = scratch.modified_super;
     std::vector<double>& z = scratch.correction;
-    c.resize(n);
-    z.resize(n);
-    x.resize(n);
+    c.clear();  // old values are never read: both are refilled in row order
+    c.reserve(n);
+    z.clear();
+    z.reserve(n);
+    const bool in_place = detail::prepare_forward(x, n);
     // A = A' + u v^T with u = (gamma, 0.., bottom_left), v = (1, 0.., top_right / gamma):
     // A' has diag[0] - gamma and diag[n-1] - bottom_left top_right / gamma.
     // gamma = -diag[0] keeps A'[0][0] = 2 diag[0] away from cancellation.
@@ -155,13 +179,14 @@ std::optional<Error> solve_tridiagonal_cyclic_generated(std::size_t n, RowFn&& r
         const double pivot = diag - eliminated;
         if (detail::is_zero_pivot(pivot, std::abs(diag) + std::abs(eliminated))) return detail::zero_pivot_error(i);
         const double inv = 1.0 / pivot;
-        previous_c = c[i] = r.super * inv;
+        previous_c = r.super * inv;
+        c.push_back(previous_c);
         if (i == 0) {
-            x[i] = r.rhs * inv;
-            z[i] = u * inv;
+            detail::store_forward(x, in_place, i, r.rhs * inv);
+            z.push_back(u * inv);
         } else {
-            x[i] = (r.rhs - r.sub * x[i - 1]) * inv;
-            z[i] = (u - r.sub * z[i - 1]) * inv;
+            detail::store_forward(x, in_place, i, (r.rhs - r.sub * x[i - 1]) * inv);
+            z.push_back((u - r.sub * z[i - 1]) * inv);
         }
     }
     for (std::size_t i = n - 1; i-- > 0;) {

@@ -4,12 +4,16 @@
 //
 //   splinelab_bench [--quick] [--reps K] [--cold-malloc] [--no-cli | --cli-only]
 //                   [--cli-max N] [--cli-family ID]
+//   splinelab_bench [--quick] [--reps K] --cold natural
 //
 // --quick shrinks every case (for the bench-smoke ctest, which only checks
 // that the program runs). --no-cli skips the CLI-path cases (section 5, the
 // longest); --cli-only runs only them, --cli-max N up to N points, and
 // --cli-family ID one family (e.g. bspline). --cold-malloc leaves glibc's allocator at its
-// defaults (see keep_freed_memory), to see what page faults cost. Output: one JSON line per case, then a table.
+// defaults (see keep_freed_memory), to see what page faults cost. --cold natural
+// times only the first natural cubic build of this process against warm ones
+// (one JSON line). Output: one JSON line per case, then a table.
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -52,6 +56,7 @@ constexpr const char* kPlatform = "native";
 struct Options {
     bool quick = false;
     int reps = 15;
+    std::string cold;  // "natural": only the cold build of section 3
 };
 
 double checksum(const std::vector<dvec2>& points, std::size_t count) {
@@ -106,8 +111,8 @@ CaseResult bench_evaluate_random(const Options& o) {
 
 // [SECTION] 3: natural cubic spline build, chord-length parameters, 2D
 
-CaseResult bench_natural_cubic(const Options& o, std::size_t n) {
-    // A random walk, so no chord has zero length.
+// A random walk, so no chord has zero length.
+std::vector<dvec2> random_walk(std::size_t n) {
     SplitMix rng(3);
     std::vector<dvec2> points(n);
     dvec2 at(0.0);
@@ -116,6 +121,11 @@ CaseResult bench_natural_cubic(const Options& o, std::size_t n) {
         at.y += rng.uniform(-1.0, 1.0);
         p = at;
     }
+    return points;
+}
+
+CaseResult bench_natural_cubic(const Options& o, std::size_t n) {
+    const std::vector<dvec2> points = random_walk(n);
     NaturalCubicWorkspace workspace;
     std::vector<dvec2> input;
     std::optional<Result<HermiteSpline<dvec2>>> built;
@@ -137,6 +147,68 @@ CaseResult bench_natural_cubic(const Options& o, std::size_t n) {
     }
     r.checksum = checksum((*built)->tangents(), n);
     return r;
+}
+
+// [SECTION] 3, cold: the same build once, first in a fresh process, as a
+// one-shot `splinelab info` or a page's first frame does it: the overload
+// without a workspace and glibc's allocator at its defaults, so every page of
+// the result and of the solver's scratch is new to the process and faults on
+// first touch. One sample per process (scripts/bench.sh starts it several
+// times); then, in the same process and under the same load, section 3's warm
+// build of the same points, whose time the cold one is compared with.
+
+// Native: minor page faults so far. Wasm cannot see them; it reports by how
+// much the build grew the heap instead (the fresh pages, heap_growth_mb).
+double heap_mb() {
+#ifdef __EMSCRIPTEN__
+    return double(emscripten_get_heap_size()) / (1024.0 * 1024.0);
+#else
+    return -1.0;
+#endif
+}
+
+long minor_page_faults() {
+#ifdef __EMSCRIPTEN__
+    return -1;
+#else
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_minflt;
+#endif
+}
+
+void keep_freed_memory();
+
+int run_cold_natural(const Options& o) {
+    const std::size_t n = o.quick ? 10'000 : 1'000'000;
+    std::vector<dvec2> points = random_walk(n);
+    const long faults_before = minor_page_faults();
+    const double heap_before = heap_mb();
+    const double cpu_before = cpu_ms();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto built = natural_cubic_spline(std::move(points), Parameterization::ChordLength);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double cold_cpu = cpu_ms() - cpu_before;
+    const long faults = faults_before < 0 ? -1 : minor_page_faults() - faults_before;
+    const double heap_growth = heap_before < 0.0 ? -1.0 : heap_mb() - heap_before;
+    if (!built) {
+        std::fprintf(stderr, "bench: %s\n", built.error().c_str());
+        return 1;
+    }
+    const double cold_checksum = checksum(built->tangents(), n);
+    keep_freed_memory();
+    const CaseResult warm = bench_natural_cubic(o, n);
+    if (warm.checksum != cold_checksum) {
+        std::fprintf(stderr, "bench: cold and warm builds differ (checksums %.17g, %.17g)\n", cold_checksum,
+                     warm.checksum);
+        return 1;
+    }
+    std::printf("{\"case\":\"natural_cubic_cold/%zu\",\"platform\":\"%s\",\"points\":%zu,\"cold_ms\":%.4f,"
+                "\"cold_cpu_ms\":%.4f,\"page_faults\":%ld,\"heap_growth_mb\":%.1f,\"warm_best_ms\":%.4f,\"warm_median_ms\":%.4f,"
+                "\"warm_best_cpu_ms\":%.4f,\"checksum\":%.17g}\n",
+                n, kPlatform, n, std::chrono::duration<double, std::milli>(t1 - t0).count(), cold_cpu, faults,
+                heap_growth, warm.timing.best_ms, warm.timing.median_ms, warm.timing.best_cpu_ms, cold_checksum);
+    return 0;
 }
 
 // [SECTION] 4: five levels of cubic B-spline subdivision of a closed polygon
@@ -214,13 +286,17 @@ int main(int argc, char** argv) {
             cli_family = argv[++i];
         } else if (std::strcmp(argv[i], "--cold-malloc") == 0) {
             no_malloc_tuning = true;
+        } else if (std::strcmp(argv[i], "--cold") == 0 && i + 1 < argc && std::strcmp(argv[i + 1], "natural") == 0) {
+            o.cold = argv[++i];
         } else if (std::strcmp(argv[i], "--reps") == 0 && i + 1 < argc) {
             o.reps = std::max(1, std::atoi(argv[++i]));
         } else {
-            std::fprintf(stderr, "usage: %s [--quick] [--reps K] [--cold-malloc] [--no-cli | --cli-only] [--cli-max N] [--cli-family ID]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--quick] [--reps K] [--cold-malloc] [--no-cli | --cli-only] [--cli-max N] [--cli-family ID]\n"
+                                 "       %s [--quick] [--reps K] --cold natural\n", argv[0], argv[0]);
             return 2;
         }
     }
+    if (!o.cold.empty()) return run_cold_natural(o);  // before any allocator tuning: a fresh process's defaults
     if (!no_malloc_tuning) keep_freed_memory();
     std::vector<CaseResult> results;
     const auto run = [&](CaseResult r) {
