@@ -51,6 +51,10 @@ if(NOT EMSCRIPTEN)
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/a11y.mjs"
               --site "${SPLINELAB_WASM_BUILD_DIR}/site" --out "${CMAKE_BINARY_DIR}/screenshots/a11y")
     set_tests_properties(browser-a11y PROPERTIES TIMEOUT 1500)
+    # The keyboard walk's length on every page and embed, and Escape from each group.
+    add_test(NAME browser-keyboard
+      COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/keyboard_walk.mjs" --site "${SPLINELAB_WASM_BUILD_DIR}/site")
+    set_tests_properties(browser-keyboard PROPERTIES TIMEOUT 2400)
     add_test(NAME browser-hostile
       COMMAND "${NODE}" "${CMAKE_CURRENT_SOURCE_DIR}/browser/hostile_input.mjs"
               --site "${SPLINELAB_WASM_BUILD_DIR}/site")
@@ -95,13 +99,15 @@ endif()
 if(NOT EMSCRIPTEN)
   file(GLOB ui_test_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp")
   add_executable(splinelab_ui_tests ${ui_test_sources})
-  target_include_directories(splinelab_ui_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/ui")
+  # native/: the reader-agreement test reads documents as the CLI does (cli/curve_document.hpp).
+  target_include_directories(splinelab_ui_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/ui" "${PROJECT_SOURCE_DIR}/native")
   target_link_libraries(splinelab_ui_tests PRIVATE splinelab_ui splinelab_warnings)
   target_compile_definitions(splinelab_ui_tests PRIVATE
     SPLINELAB_STATE_FORMAT_DOC="${PROJECT_SOURCE_DIR}/docs/state-format.md"
     SPLINELAB_ACCESSIBILITY_DOC="${PROJECT_SOURCE_DIR}/docs/accessibility.md"
     SPLINELAB_UI_SOURCE_DIR="${PROJECT_SOURCE_DIR}/core/ui"
     SPLINELAB_UI_EXERCISES_DIR="${PROJECT_SOURCE_DIR}/exercises"
+    SPLINELAB_FUZZ_REGRESSION_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regression"
     SPLINELAB_LOCALE_DIR="${SPLINELAB_LOCALE_DIR}")
   add_dependencies(splinelab_ui_tests catalogs)
   add_test(NAME ui-headless COMMAND splinelab_ui_tests)

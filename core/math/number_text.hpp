@@ -15,15 +15,28 @@ inline std::string number_text(double v) {
     return buf;
 }
 
-// A number with `decimals` decimals as people read it: U+2212 for minus
-// (a screen reader says "minus", a hyphen it may skip), never "−0.00";
+// printf's text of one number ("-0.25", "1.5e-07") as people read it:
+// U+2212 for the sign and for an exponent's minus (a screen reader says
+// "minus", a hyphen it may skip), never "−0.00" for a value that rounds to
+// zero, nor "−nan".
+inline std::string minus_sign_text(std::string printed) {
+    if (!printed.empty() && printed[0] == '-') {
+        const std::string mantissa = printed.substr(1, printed.find_first_of("eE") - 1);
+        if (mantissa.find_first_not_of("0.") == std::string::npos || mantissa.find("nan") != std::string::npos)
+            printed.erase(0, 1);
+    }
+    std::string out;
+    for (char c : printed) out += c == '-' ? std::string("\u2212") : std::string(1, c);
+    return out;
+}
+
+// A number with `decimals` decimals as people read it (minus_sign_text);
 // "undefined" for NaN and infinity.
 inline std::string decimal_text(double v, int decimals) {
     if (!std::isfinite(v)) return "undefined";
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, std::abs(v));
-    const bool zero = std::string(buf).find_first_not_of("0.") == std::string::npos;
-    return (v < 0 && !zero ? "\u2212" : "") + std::string(buf);
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    return minus_sign_text(buf);
 }
 
 }  // namespace splinelab

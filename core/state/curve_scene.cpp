@@ -1,6 +1,8 @@
 #include "curve_scene.hpp"
 
 #include "i18n/translate.hpp"
+#include "overlay_names.hpp"
+#include "scenes/nurbs_reference.hpp"
 
 namespace splinelab::state {
 namespace {
@@ -62,6 +64,24 @@ const std::vector<std::string>& presentation_fields(const std::string& demo) {
     return family ? family->presentation : none;
 }
 
+namespace {
+
+// The values of a page's presentation fields: the CLI ignores them, but a
+// document with a bad one is refused by every reader alike.
+template <class P>
+Result<void> check_presentation(const std::string& demo, const Json& d, const CurveScene<P>& scene) {
+    if (const auto* lagrange = std::get_if<LagrangeScene<P>>(&scene)) {
+        if (auto runge = check_runge(d, lagrange->points.size(), !lagrange->params.empty()); !runge) return runge.failure();
+    } else if (demo == "bspline") {
+        if (auto step = read_int(d, "bezier_step", 0, 0, limits::kMaxBezierStep); !step) return step.failure();
+    } else if (demo == "nurbs") {
+        if (auto reference = read_reference(d); !reference) return reference.failure();
+    }
+    return {};
+}
+
+}  // namespace
+
 template <class P>
 Result<CurveScene<P>> parse_curve_scene(const SceneDocument& doc, const std::vector<std::string>& extra) {
     const Json& d = doc.body;
@@ -72,11 +92,17 @@ Result<CurveScene<P>> parse_curve_scene(const SceneDocument& doc, const std::vec
     for (const auto* more : {&family->presentation, &kCommonFields, &extra})
         known.insert(known.end(), more->begin(), more->end());
     if (auto ok = check_known_fields(d, known); !ok) return recoded_error(ok.failure(), ErrorCode::invalid);
-    if (d.contains("overlays") && !d["overlays"].is_object())
-        return make_error(ErrorCode::invalid, N_("\"overlays\" must be an object of true/false switches"));
+    if (auto ok = check_overlays(doc.demo, d); !ok) return ok.failure();
     if (auto t = read_number(d, "t", 0.0, -limits::kMaxParameter, limits::kMaxParameter); !t)
         return recoded_error(t.failure(), ErrorCode::invalid);
-    return family->parse(d, doc.max_points);
+    auto scene = family->parse(d, doc.max_points);
+    if (!scene) return scene;
+    // A scene without a point has nothing to draw or drag; one point is a
+    // scene the editors reach, and each page then says what is missing.
+    if (scene_points(scene.value()).empty())
+        return make_error(ErrorCode::too_few_points, N_("\"points\" must hold at least 1 point"), "points");
+    if (auto ok = check_presentation(doc.demo, d, scene.value()); !ok) return ok.failure();
+    return scene;
 }
 
 template <class P>

@@ -76,6 +76,26 @@ Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>&
     return true;
 }
 
+std::optional<Error> point_entry_error(const Json& p, const std::string& field, std::size_t i, int dim, double bound) {
+    const std::string where = quoted(field.c_str()) + "[" + std::to_string(i) + "]";
+    bool numbers = p.is_array() && p.size() == std::size_t(dim);
+    for (std::size_t k = 0; numbers && k < std::size_t(dim); ++k) numbers = p[k].is_number();
+    if (!numbers)
+        return make_error(ErrorCode::wrong_type, field,
+                          dim == 2 ? N_("{place} must be a pair of numbers [x, y]") : N_("{place} must be three numbers [x, y, z]"),
+                          {{"place", where}});
+    for (std::size_t k = 0; k < std::size_t(dim); ++k) {
+        const double v = p[k].get<double>();
+        if (!std::isfinite(v)) return make_error(ErrorCode::not_finite, field, N_("{place} is not finite"), {{"place", where}});
+        if (std::abs(v) > bound)
+            return make_error(ErrorCode::out_of_range, field,
+                              N_("{place}[{coordinate}] is {value}, outside the limit of {limit} in absolute value"),
+                              {{"place", where}, {"coordinate", std::to_string(k)}, {"value", number_text(v)},
+                               {"limit", number_text(bound)}});
+    }
+    return std::nullopt;
+}
+
 template <class P>
 Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound, std::size_t max_count) {
     constexpr int dim = P::length();
@@ -88,24 +108,9 @@ Result<std::vector<P>> read_points(const Json& doc, const char* field, double bo
     points.reserve(arr.size());
     for (std::size_t i = 0; i < arr.size(); ++i) {
         const Json& p = arr[i];
-        const std::string where = quoted(field) + "[" + std::to_string(i) + "]";
-        bool numbers = p.is_array() && p.size() == std::size_t(dim);
-        for (std::size_t k = 0; numbers && k < std::size_t(dim); ++k) numbers = p[k].is_number();
-        if (!numbers)
-            return make_error(ErrorCode::wrong_type, field,
-                              dim == 2 ? N_("{place} must be a pair of numbers [x, y]") : N_("{place} must be three numbers [x, y, z]"),
-                              {{"place", where}});
+        if (auto e = point_entry_error(p, field, i, dim, bound)) return *std::move(e);
         P v;
         for (int k = 0; k < dim; ++k) v[k] = p[std::size_t(k)].get<double>();
-        for (int k = 0; k < dim; ++k) {
-            if (!std::isfinite(v[k]))
-                return make_error(ErrorCode::not_finite, field, N_("{place} is not finite"), {{"place", where}});
-            if (std::abs(v[k]) > bound)
-                return make_error(ErrorCode::out_of_range, field,
-                                  N_("{place}[{coordinate}] is {value}, outside the limit of {limit} in absolute value"),
-                                  {{"place", where}, {"coordinate", std::to_string(k)}, {"value", number_text(v[k])},
-                                   {"limit", number_text(bound)}});
-        }
         points.push_back(v);
     }
     return points;

@@ -3,6 +3,7 @@
 // come before every nlohmann access that could.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -34,6 +35,9 @@ Result<bool> check_known_fields(const Json& doc, const std::vector<std::string>&
 template <class P>
 Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound = limits::kMaxCoordinate,
                                    std::size_t max_count = limits::kMaxPoints);
+// What read_points says of entry `i` of `field` in `dim` dimensions (its
+// numbers, then each coordinate finite and within `bound`), or nothing.
+std::optional<Error> point_entry_error(const Json& p, const std::string& field, std::size_t i, int dim, double bound);
 template <class P>
 Json write_points(const std::vector<P>& points);
 

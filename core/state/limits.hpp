@@ -92,7 +92,9 @@ inline constexpr double kMaxAngleDegrees = 360.0;
 
 // [SECTION] the families with a format of their own (core/state/scenes)
 
-// "animation": the playback "duration" in seconds.
+// "duration" in seconds of every animated scene: "animation" and the
+// animation lecture's "inverse-kinematics", "blend-shapes" and "skinning";
+// "time" runs from 0 to it.
 inline constexpr double kMinDuration = 0.5;
 inline constexpr double kMaxDuration = 60.0;
 // "animation" "key_times": neighbouring keys at least this many seconds
@@ -116,6 +118,10 @@ inline constexpr int kMaxIsoLines = 24;
 // "lagrange" with "runge": true: the number of samples of Runge's function
 // (degree 30 already swings by about 1e4 at equispaced nodes).
 inline constexpr std::size_t kMaxRungeSamples = 31;
+// "bspline" "bezier_step": the knot insertions the Bezier-segments overlay
+// shows; a step past the last shows the last, so the bound only keeps the
+// count a small integer.
+inline constexpr int kMaxBezierStep = 1 << 20;
 // "forward-differencing": steps N of the walk (h = 1/N); each is one drawn point.
 inline constexpr int kMaxForwardSteps = 10000;
 // "compare": one polynomial through many points says nothing new (Lagrange
@@ -128,10 +134,8 @@ inline constexpr std::size_t kMaxCompareBezierPoints = 40;
 inline constexpr std::size_t kMaxMeasuredPoints = 500;
 
 // [SECTION] The animation lecture's 2D scenes (inverse-kinematics,
-// blend-shapes, skinning: core/state/scenes/).
-// Seconds of an animated scene; "time" runs from 0 to its "duration".
-inline constexpr double kMinAnimationDuration = 0.5;
-inline constexpr double kMaxAnimationDuration = 60.0;
+// blend-shapes, skinning: core/state/scenes/). Their "duration" has
+// kMinDuration .. kMaxDuration above.
 // Keys of one keyed curve or keyed poses: each evaluation searches them.
 inline constexpr std::size_t kMaxAnimationKeys = 64;
 // Joint and bone angles in degrees, relative to the previous link; limits

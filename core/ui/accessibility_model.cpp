@@ -1,11 +1,11 @@
 #include "accessibility_model.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <limits>
 
 #include "continuity_panel.hpp"
+#include "description.hpp"
 #include "i18n/error_text.hpp"
 #include "i18n/translate.hpp"
 #include "math/number_parse.hpp"
@@ -17,12 +17,6 @@ using i18n::tr;
 using i18n::trc;
 
 namespace {
-
-std::string two_decimals(double v) {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.2f", std::abs(v) < 0.005 ? 0.0 : v);  // no "-0.00"
-    return buf;
-}
 
 // The continuity inspector's joints as a result table, so the page shows the
 // same verdicts the panel does.
@@ -64,12 +58,19 @@ double number_from(const state::Json& v) {
 std::string accessibility_json(App& app) {
     Demo& demo = app.demo();
     const std::vector<HandleInfo> handles = app.handle_infos();
+    const bool three_d = demo.scene_points().has_value();
     state::Json points = state::Json::array();
     for (std::size_t i = 0; i < handles.size() && i < kMirrorMaxRows; ++i) {
         const HandleInfo& h = handles[i];
-        const glm::dvec2 p = h.world;
-        points.push_back({{"index", h.index}, {"name", h.name}, {"role", h.role}, {"x", p.x}, {"y", p.y},
-                          {"value", format(tr("x {x}, y {y}"), {{"x", two_decimals(p.x)}, {"y", two_decimals(p.y)}})}, {"selected", h.selected}});
+        // A 3D scene's points in its own coordinates, not their projections.
+        const glm::dvec3 p = h.scene.value_or(glm::dvec3(h.world, 0.0));
+        const std::string x = spoken_number(p.x), y = spoken_number(p.y);
+        state::Json point = {{"index", h.index}, {"name", h.name}, {"role", h.role}, {"x", p.x}, {"y", p.y},
+                             {"value", three_d ? format(tr("x {x}, y {y}, z {z}"), {{"x", x}, {"y", y}, {"z", spoken_number(p.z)}})
+                                               : format(tr("x {x}, y {y}"), {{"x", x}, {"y", y}})},
+                             {"selected", h.selected}};
+        if (three_d) point["z"] = p.z;
+        points.push_back(std::move(point));
     }
     state::Json tables = state::Json::array();
     for (const ResultTable& t : demo.tables()) tables.push_back(result_table_json(t));
@@ -78,7 +79,7 @@ std::string accessibility_json(App& app) {
     const KeyMap key_map = app.key_map();  // a value: iterate a named copy, not a temporary's member
     for (const KeyBinding& k : key_map.bindings()) keys.push_back({{"key", key_name(k.key)}, {"label", k.label}});
     const state::Json out = {{"title", tr(app.demo_info().title)}, {"description", app.describe()},
-                             {"revision", app.state_revision()}, {"points", std::move(points)},
+                             {"revision", app.state_revision()}, {"dimensions", three_d ? 3 : 2}, {"points", std::move(points)},
                              {"point_count", handles.size()}, {"controls", state::Json::parse(app.controls_json())},
                              {"tables", std::move(tables)}, {"keys", std::move(keys)},
                              {"exercise", state::Json::parse(app.exercise_json(), nullptr, false)}};
@@ -96,6 +97,7 @@ std::string run_accessibility_command(App& app, const std::string& json) {
     const auto field = [&](const char* key) { return cmd.contains(key) ? number_from(cmd[key]) : std::numeric_limits<double>::quiet_NaN(); };
     const long i = index();
     const auto handles = app.demo().handles(app.overlay_values());
+    const std::optional<ScenePoints> scene = app.demo().scene_points();
     const std::size_t count = handles.size();
     const bool needs_index = what == "select" || what == "move" || what == "nudge" || what == "delete";
     if (needs_index && (i < 0 || static_cast<std::size_t>(i) >= count)) return format(tr("no point {index} in this scene"), {{"index", i}});
@@ -104,13 +106,16 @@ std::string run_accessibility_command(App& app, const std::string& json) {
     if (what == "select") {
         app.select_handle(static_cast<int>(i));
     } else if (what == "move") {
-        done = app.move_handle(ui, {field("x"), field("y")});
+        done = scene ? app.move_scene_point(ui, {field("x"), field("y"), field("z")})
+                     : app.move_handle(ui, {field("x"), field("y")});
     } else if (what == "nudge") {
         // World steps for the mirror's arrow keys (the canvas's own arrow
         // keys are the core's, which follow the grid).
         const double step = cmd.value("fine", false) ? 0.01 : 0.1;
         app.select_handle(static_cast<int>(i));
-        done = app.move_handle(ui, handles[ui] + step * glm::dvec2(field("dx"), field("dy")));
+        done = scene ? app.move_scene_point(ui, scene->points[ui] + step * glm::dvec3(field("dx"), field("dy"),
+                                                                                          cmd.contains("dz") ? field("dz") : 0.0))
+                     : app.move_handle(ui, handles[ui] + step * glm::dvec2(field("dx"), field("dy")));
     } else if (what == "add") {
         done = app.add_handle({field("x"), field("y")});
     } else if (what == "delete") {

@@ -11,8 +11,9 @@
 
 namespace splinelab::ui {
 
-// {"title", "description", "revision",
-//  "points": [{"index", "name", "role", "x", "y", "value", "selected"}], "point_count",
+// {"title", "description", "revision", "dimensions": 2 or 3 (Demo::scene_points),
+//  "points": [{"index", "name", "role", "x", "y", "z" (3D only), "value", "selected"}] (a 3D
+//            scene's points in its own coordinates, else the handles), "point_count",
 //  "controls": [control_json...],
 //  "tables": [{"id", "caption", "columns", "rows"}] (the demo's tables and the
 //            continuity joints), "keys": [{"key", "label"}],
@@ -22,8 +23,10 @@ std::string accessibility_json(App& app);
 
 // One command from the mirror, as JSON:
 //   {"cmd": "select", "index": i}
-//   {"cmd": "move", "index": i, "x": number or text, "y": number or text}
-//   {"cmd": "nudge", "index": i, "dx": -1..1, "dy": -1..1, "fine": bool}
+//   {"cmd": "move", "index": i, "x": number or text, "y": number or text, "z" (3D: required)}
+//     (a text may use the hyphen or U+2212 for minus)
+//   {"cmd": "nudge", "index": i, "dx": -1..1, "dy": -1..1, "dz" (3D): -1..1, "fine": bool}:
+//     steps of 0.1 (fine: 0.01) along x, y and z
 //   {"cmd": "add", "x", "y"}   {"cmd": "delete", "index": i}
 //   {"cmd": "control", "name": "...", "value": number}
 //   {"cmd": "exercise", "action": ..., "id"?, "value"?, "seed"?}: App::exercise_command

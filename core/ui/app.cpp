@@ -98,16 +98,20 @@ Result<void> App::set_state_json(const std::string& text) {
     }
     // Load into a fresh instance and swap it in only on success, so a bad
     // document never leaves a half-loaded scene behind.
-    auto overlays = read_overlays(doc->body, info->overlays, Overlays(info->overlays));
-    if (!overlays) return fail(overlays.failure());
+    // The demo's state reader first (it checks "overlays" too), so the app
+    // names the same problem as the CLI.
     std::unique_ptr<Demo> candidate = info->make();
     if (Result<void> loaded = candidate->load(doc->body); !loaded) return fail(loaded.failure());
+    auto overlays = read_overlays(doc->body, info->overlays, Overlays(info->overlays));
+    if (!overlays) return fail(overlays.failure());
+    const std::string notice = candidate->load_notice();
     if (Result<void> allowed = exercise_allows(document_json(*candidate, *info, *overlays)); !allowed)
         return fail(allowed.failure());
     const bool same_demo = info->id == demo_id_;
     adopt(std::move(candidate), *info, std::move(overlays).value());
     if (same_demo) history_.record(state_json());
     else history_.reset(state_json());
+    if (!notice.empty()) show_notice(notice);
     return {};
 }
 
@@ -454,8 +458,18 @@ void App::lecture_section() {
 void App::view_section() {
     // TRANSLATORS: the panel section with the UI scale, the theme and the grid.
     if (!ImGui::CollapsingHeader(stable_label(trc("section", "View"), "view").c_str())) return;
+    // The label beside the slider while both fit in the row, above it
+    // otherwise; "###" keeps one id either way, so a drag that changes the
+    // scale, and with it the label's width, goes on.
+    const char* label = tr("UI scale");
+    const bool beside = ImGui::CalcItemWidth() + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x <=
+                        ImGui::GetContentRegionAvail().x;
+    if (!beside) {
+        fitting_text(label);
+        ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x);
+    }
     float scale = ui_scale_;
-    if (ImGui::SliderFloat((std::string(tr("UI scale")) + "##ui-scale").c_str(), &scale, 1.0f, 3.0f, "%.2fx"))
+    if (ImGui::SliderFloat(((beside ? std::string(label) : std::string()) + "###ui-scale").c_str(), &scale, 1.0f, 3.0f, "%.2fx"))
         set_ui_scale(scale);
     bool dark = theme_.dark;
     if (fitting_checkbox((std::string(tr("Dark theme [d]")) + "##dark").c_str(), &dark)) set_dark(dark);

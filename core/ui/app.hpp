@@ -45,8 +45,9 @@ struct HandleInfo {
     std::size_t index;
     std::string name;  // "P2"
     std::string role;  // "control point"
-    glm::dvec2 world;
+    glm::dvec2 world;  // where the mouse picks it: a 3D scene's projection
     bool selected;
+    std::optional<glm::dvec3> scene;  // a 3D scene's point in its own coordinates (Demo::scene_points)
 };
 
 // What the shell asks the platform to do; taken (and cleared) once per frame.
@@ -127,6 +128,10 @@ public:
     Result<void> move_handle(std::size_t i, glm::dvec2 world);
     Result<void> add_handle(glm::dvec2 world);
     Result<void> delete_handle(std::size_t i);
+    // Moves point i of a 3D scene to p in the scene's own coordinates
+    // (Demo::scene_points), now: one undo step and an announcement. Errors:
+    // no such point, a coordinate that is not finite, or the demo's refusal.
+    Result<void> move_scene_point(std::size_t i, glm::dvec3 p);
     // The current scene in a few sentences (also in the explanation panel).
     std::string describe() const;
     // The newest announcement since the last call ("" if none): what the last
@@ -204,6 +209,9 @@ private:
     void keyboard_commands();
     void add_access_keys(KeyMap& keys);
     void move_selected(glm::dvec2 direction_px, bool fine);
+    // A 3D scene's selected point one key step along the view's ground axes
+    // (x: right, y: ahead) and z; false in 2D or with nothing selected.
+    bool step_scene_point(glm::dvec3 keys, bool fine);
     void cycle_selection(int direction);
     void cycle_overlapping();
     void step_parameter(int direction);

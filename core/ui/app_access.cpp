@@ -14,6 +14,7 @@
 #include "continuity_panel.hpp"
 #include "description.hpp"
 #include "i18n/catalog.hpp"
+#include "i18n/error_text.hpp"
 #include "i18n/translate.hpp"
 #include "result_table.hpp"
 #include "state/limits.hpp"
@@ -31,12 +32,24 @@ constexpr int kAudioSampleRate = 22050;
 
 bool pressed(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key)); }
 
-Result<void> check_world(glm::dvec2 world) {
-    if (!std::isfinite(world.x) || !std::isfinite(world.y))
+Result<void> check_world(glm::dvec3 world) {
+    if (!std::isfinite(world.x) || !std::isfinite(world.y) || !std::isfinite(world.z))
         return make_error(ErrorCode::not_finite, N_("a point's coordinates must be finite numbers"), "points");
-    if (std::abs(world.x) > state::limits::kMaxCoordinate || std::abs(world.y) > state::limits::kMaxCoordinate)
+    if (glm::any(glm::greaterThan(glm::abs(world), glm::dvec3(state::limits::kMaxCoordinate))))
         return make_error(ErrorCode::out_of_range, N_("a coordinate must lie within ±1e6"), "points");
     return {};
+}
+Result<void> check_world(glm::dvec2 world) { return check_world(glm::dvec3(world, 0.0)); }
+
+std::string moved_sentence(const std::string& name, const std::string& at) {
+    // TRANSLATORS: a point was moved: "P2 moved to (1.50, 2.00)."
+    return format(tr("{name} moved to {point}."), {{"name", name}, {"point", at}});
+}
+
+// The world axis, x or y, nearest the ground-plane part of v (signed): the
+// arrow keys move a 3D point along axes, so each press changes one coordinate.
+glm::dvec3 ground_axis(glm::dvec3 v) {
+    return std::abs(v.x) >= std::abs(v.y) ? glm::dvec3(v.x < 0 ? -1 : 1, 0, 0) : glm::dvec3(0, v.y < 0 ? -1 : 1, 0);
 }
 
 Error no_such_point(std::size_t i) {
@@ -54,9 +67,11 @@ KeyRows translated_canvas_keys() {
         {NC_("key", "Shift+arrows"), N_("move the selected point in fine steps")},
         {NC_("key", "Ctrl+arrows"), N_("pan the view")},
         {NC_("key", "Page Up / Page Down"), N_("zoom in / out")},
+        {NC_("key", "3D: arrows, Page Up / Page Down"),
+         N_("move the selected point along x or y (the axis nearer the arrow on screen) and along z, by 0.1 (Shift: 0.01)")},
         {NC_("key", "Insert / Enter"), N_("add a point after the selected one")},
         {NC_("key", "Delete / Backspace"), N_("delete the selected point")},
-        {NC_("key", "Escape"), N_("cancel a drag, close this help, else leave the canvas")},
+        {NC_("key", "Escape"), N_("cancel a drag, close this help, else go on past the demo (from its accessible view too)")},
         {NC_("key", "Ctrl+Z / Ctrl+Shift+Z"), N_("undo / redo")},
     };
     KeyRows rows;
@@ -99,9 +114,11 @@ std::vector<HandleInfo> App::handle_infos() const {
     std::vector<HandleInfo> out;
     if (!demo_) return out;
     const std::vector<glm::dvec2> h = demo_->handles(overlays_);
+    const std::optional<ScenePoints> scene = demo_->scene_points();
     for (std::size_t i = 0; i < h.size(); ++i)
         out.push_back({i, demo_->handle_name(i, overlays_), tr(demo_->handle_role(i, overlays_)), h[i],
-                       static_cast<int>(i) == selected_});
+                       static_cast<int>(i) == selected_,
+                       scene && i < scene->points.size() ? std::optional(scene->points[i]) : std::nullopt});
     return out;
 }
 
@@ -126,6 +143,18 @@ Result<void> App::add_handle(glm::dvec2 world) {
     if (Result<void> ok = check_world(world); !ok) return ok;
     if (edits_.queue.empty()) joint_labels_ = current_joint_labels();
     edits_.queue.push_back({HandleEdit::Kind::add, -1, world});
+    return {};
+}
+
+Result<void> App::move_scene_point(std::size_t i, glm::dvec3 p) {
+    const std::optional<ScenePoints> scene = demo_ ? demo_->scene_points() : std::nullopt;
+    if (!scene || i >= scene->points.size()) return no_such_point(i);
+    if (Result<void> ok = check_world(p); !ok) return ok;
+    joint_labels_ = current_joint_labels();
+    if (Result<void> ok = demo_->move_scene_point(i, p); !ok) return ok;
+    history_pending_ = true;
+    const std::string name = demo_->handle_name(i, overlays_);
+    announce(moved_sentence(name, spoken_point(p)), false, "point " + name);
     return {};
 }
 
@@ -190,11 +219,12 @@ void App::keyboard_commands() {
         if (!pressed(arrows[k])) continue;
         const glm::dvec2 d = dirs[k];
         if (io.KeyCtrl || selected_ < 0) view_.pan_pixels(glm::dvec2(-d.x, d.y) * double((io.KeyShift ? 8 : 40) * ui_scale_));
-        else move_selected(d, io.KeyShift);
+        else if (!step_scene_point(glm::dvec3(d, 0.0), io.KeyShift)) move_selected(d, io.KeyShift);
     }
     const glm::dvec2 centre{canvas_rect_[0] + 0.5 * canvas_rect_[2], canvas_rect_[1] + 0.5 * canvas_rect_[3]};
-    if (pressed(ImGuiKey_PageUp)) view_.zoom_at(centre, 1.25);
-    if (pressed(ImGuiKey_PageDown)) view_.zoom_at(centre, 1.0 / 1.25);
+    // In a 3D scene Page Up and Down move the selected point along z; else they zoom.
+    if (pressed(ImGuiKey_PageUp) && !step_scene_point({0, 0, 1}, io.KeyShift)) view_.zoom_at(centre, 1.25);
+    if (pressed(ImGuiKey_PageDown) && !step_scene_point({0, 0, -1}, io.KeyShift)) view_.zoom_at(centre, 1.0 / 1.25);
     if (pressed(ImGuiKey_Delete) || pressed(ImGuiKey_Backspace)) {
         if (selected_ >= 0) delete_handle(std::size_t(selected_));
         else announcer_.say(tr("No point selected: press ] to select one."), clock_);
@@ -230,6 +260,19 @@ void App::move_selected(glm::dvec2 direction, bool fine) {
     move_handle(std::size_t(selected_), target);
 }
 
+bool App::step_scene_point(glm::dvec3 keys, bool fine) {
+    const std::optional<ScenePoints> scene = demo_->scene_points();
+    if (!scene || selected_ < 0 || std::size_t(selected_) >= scene->points.size()) return false;
+    // The arrows along the ground axes nearest the view's right and ahead, so
+    // → moves the point rightwards as seen; Page Up and Down along z.
+    const glm::dvec3 along = keys.x * ground_axis(scene->view.right()) + keys.y * ground_axis(scene->view.forward()) +
+                             glm::dvec3(0, 0, keys.z);
+    const auto i = std::size_t(selected_);
+    const Result<void> moved = move_scene_point(i, scene->points[i] + (fine ? 0.01 : 0.1) * along);
+    if (!moved) announcer_.say(format(tr("Not changed: {reason}."), {{"reason", i18n::error_text(moved.failure())}}), clock_);
+    return true;
+}
+
 void App::cycle_selection(int direction) {
     const auto infos = handle_infos();
     const int n = static_cast<int>(infos.size());
@@ -247,7 +290,10 @@ void App::cycle_selection(int direction) {
     const HandleInfo& h = infos[std::size_t(next)];
     // TRANSLATORS: the point the keyboard selected: "P2, control point, at (1.50, 2.00). 3 of 5."
     announcer_.say(format(tr("{name}, {role}, at {point}. {index} of {count}."),
-                          {{"name", h.name}, {"role", h.role}, {"point", spoken_point(h.world)}, {"index", next + 1},
+                          {{"name", h.name},
+                           {"role", h.role},
+                           {"point", h.scene ? spoken_point(*h.scene) : spoken_point(h.world)},
+                           {"index", next + 1},
                            {"count", n}}),
                    clock_);
 }
@@ -299,15 +345,6 @@ void App::escape_pressed() {
 
 // [SECTION] after the demo drew: follow, record and announce its edits
 
-namespace {
-
-std::string moved_sentence(const std::string& name, glm::dvec2 at) {
-    // TRANSLATORS: a point was moved: "P2 moved to (1.50, 2.00)."
-    return format(tr("{name} moved to {point}."), {{"name", name}, {"point", spoken_point(at)}});
-}
-
-}  // namespace
-
 void App::after_canvas_edits() {
     if (!demo_) return;
     flush_held_announcement();
@@ -343,25 +380,27 @@ void App::after_canvas_edits() {
     // what its announcements compare with.
     if (ch.dragging && !ev.moved && dragged_handle_ < 0) joint_labels_ = current_joint_labels();
     if (!ev.changed() && !(ev.drag_finished && dragged_handle_ >= 0)) return;
-    const std::vector<glm::dvec2> h = demo_->handles(overlays_);
+    const PointPlaces h = demo_->point_places(overlays_);
     const auto name = [&](int i) { return demo_->handle_name(std::size_t(i), overlays_); };
     if (ev.added >= 0 && std::size_t(ev.added) < h.size()) {
-        announce(format(tr("Added {name} at {point}."), {{"name", name(ev.added)}, {"point", spoken_point(h[std::size_t(ev.added)])}}),
-                 false);
+        // Subjects of their own: an edit's words are said before the next
+        // sentence, not dropped by it (only a selection remark gives way).
+        announce(format(tr("Added {name} at {point}."), {{"name", name(ev.added)}, {"point", h.spoken(std::size_t(ev.added))}}),
+                 false, "added " + name(ev.added));
     } else if (ev.deleted >= 0) {
         announce(format(trn("Deleted a point; {count} point left.", "Deleted a point; {count} points left.", h.size()),
                         {{"count", h.size()}}),
-                 false);
-        if (!h.empty()) select_handle(std::min(ev.deleted, static_cast<int>(h.size()) - 1));
+                 false, "deleted");
+        if (h.size() > 0) select_handle(std::min(ev.deleted, static_cast<int>(h.size()) - 1));
     } else if (ev.moved && ch.active >= 0 && std::size_t(ch.active) < h.size()) {
-        announce(moved_sentence(name(ch.active), h[std::size_t(ch.active)]), ch.dragging, "point " + name(ch.active));
+        announce(moved_sentence(name(ch.active), h.spoken(std::size_t(ch.active))), ch.dragging, "point " + name(ch.active));
         if (ch.dragging) dragged_handle_ = ch.active;
     }
     // The drag's last word: where the point ended up.
     if (ev.drag_finished && dragged_handle_ >= 0) {
         announcer_.release_held();
         if (std::size_t(dragged_handle_) < h.size())
-            announce(moved_sentence(name(dragged_handle_), h[std::size_t(dragged_handle_)]), false,
+            announce(moved_sentence(name(dragged_handle_), h.spoken(std::size_t(dragged_handle_))), false,
                      "point " + name(dragged_handle_));
         dragged_handle_ = -1;
     }
@@ -426,7 +465,7 @@ void App::demo_command(const KeyCommand& command) {
     // TRANSLATORS: a key command with no visible effect says its label as a sentence: "Split the curve."
     if (what.empty()) what = format(tr("{command}."), {{"command", sentence_start(tr(command.label))}});
     // Held keys repeat: spoken at most once per interval, like a drag.
-    announce(what + point_count_change(points, demo_->handles(overlays_).size()), true);
+    announce(what + point_count_change(points, demo_->handles(overlays_).size()), true, std::string("command ") + command.key);
 }
 
 void App::speak_new_notices(const std::vector<std::string>& notices) {

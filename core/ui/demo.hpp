@@ -20,6 +20,7 @@
 #include "canvas.hpp"
 #include "control.hpp"
 #include "i18n/translate.hpp"  // N_ for the declarations' texts
+#include "math/orbit_camera.hpp"
 #include "math/piecewise_curve.hpp"
 #include "math/result.hpp"
 #include "overlays.hpp"
@@ -69,6 +70,23 @@ struct HandleGroup {
     std::function<std::size_t(const Overlays&)> count;  // empty: the rest
 };
 
+// The points of a 3D scene in its own coordinates (the state's), in the
+// order of handles(), which are only their projections for the mouse; and the
+// view they are seen through, which the arrow keys follow (app_access.cpp).
+struct ScenePoints {
+    std::vector<glm::dvec3> points;
+    OrbitCamera view;
+};
+
+// Where a demo's points are, as a screen reader says them: a 3D scene's own
+// (x, y, z), else the handles' (x, y).
+struct PointPlaces {
+    std::vector<glm::dvec2> handles;  // empty for a 3D scene
+    std::optional<ScenePoints> scene;
+    std::size_t size() const { return scene ? scene->points.size() : handles.size(); }
+    std::string spoken(std::size_t i) const;
+};
+
 class Demo {
 public:
     Demo() = default;
@@ -86,12 +104,28 @@ public:
     // The demo's fields in the state format (docs/state-format.md), without
     // the "version"/"demo" envelope and "overlays", which the App adds.
     virtual state::Json save() const = 0;
-    // On error the demo keeps its previous state.
+    // On error the demo keeps its previous state. The state reader decides
+    // what is valid (core/state); a demo refuses only what it refuses.
     virtual Result<void> load(const state::Json& fields) = 0;
+    // Why the last successful load() shows the document otherwise than it is
+    // written (a field its mode does not use, a parameter past the curve's
+    // end), in whole translated sentences, for the App's notice; "" when it
+    // shows it as written.
+    virtual std::string load_notice() const { return {}; }
 
     // Draggable points in world coordinates: for fit-to-view and for tests
     // that need to know where to press.
     virtual std::vector<glm::dvec2> handles(const Overlays& overlays) const = 0;
+    // A 3D scene's points, which the description, the announcements and the
+    // mirror say instead of the handles' projections; nothing in 2D.
+    virtual std::optional<ScenePoints> scene_points() const { return std::nullopt; }
+    // Puts scene point i (checked by the caller) at p; the error of the
+    // demo's state reader, and no change, if the scene would not be valid.
+    virtual Result<void> move_scene_point(std::size_t /*i*/, glm::dvec3 /*p*/) {
+        return make_error(ErrorCode::invalid, N_("this scene has no 3D points"));
+    }
+    // Where the points are, for the sentences that say it.
+    PointPlaces point_places(const Overlays& overlays) const;
 
     // The curve whose joints the continuity inspector measures, or nothing
     // (no joints, or a degenerate configuration).
@@ -154,7 +188,7 @@ private:
     // The group of handle i and the index inside it.
     std::pair<const HandleGroup*, std::size_t> handle_group(std::size_t i, const Overlays& overlays) const;
     // describe()'s first sentence: how many points of each role, and where.
-    std::string points_sentence(const std::vector<glm::dvec2>& points, const Overlays& overlays) const;
+    std::string points_sentence(const PointPlaces& points, const Overlays& overlays) const;
 
     Controls controls_;
     std::vector<KeyCommand> commands_;

@@ -37,6 +37,18 @@ std::string Demo::handle_role(std::size_t i, const Overlays& overlays) const {
     return group ? group->role : std::string(N_("control point"));
 }
 
+PointPlaces Demo::point_places(const Overlays& overlays) const {
+    PointPlaces out;
+    out.scene = scene_points();  // a 3D scene in its own coordinates, not the projections the mouse picks
+    if (!out.scene) out.handles = handles(overlays);
+    return out;
+}
+
+std::string PointPlaces::spoken(std::size_t i) const {
+    if (scene) return i < scene->points.size() ? spoken_point(scene->points[i]) : std::string();
+    return i < handles.size() ? spoken_point(handles[i]) : std::string();
+}
+
 std::string Demo::scene_sentences(const Overlays& overlays, const std::string& demo_id) const {
     std::string own = describe_scene(overlays);
     return own.empty() ? family_description(demo_id, *this, overlays) : own;
@@ -46,11 +58,11 @@ namespace {
 
 // "a goal (goal0) at (1.00, 2.00)", "an end point (P0) at …": the English
 // article by the English role's first letter, each as its own template.
-std::string single_point(const std::string& role, const std::string& name, glm::dvec2 at) {
+std::string single_point(const std::string& role, const std::string& name, const std::string& at) {
     const bool vowel = !role.empty() && std::string("aeiouAEIOU").find(role[0]) != std::string::npos;
     // TRANSLATORS: one point of a role in a list, {role} its role ("goal"), {name} its name ("goal0").
     const char* text = vowel ? tr("an {role} ({name}) at {point}") : tr("a {role} ({name}) at {point}");
-    return format(text, {{"role", tr(role)}, {"name", name}, {"point", spoken_point(at)}});
+    return format(text, {{"role", tr(role)}, {"name", name}, {"point", at}});
 }
 
 std::string sentence_case(std::string s) {
@@ -63,22 +75,23 @@ std::string sentence_case(std::string s) {
 // "4 control points and 4 tangent handles, from P0 (..) to P3 (..).", or
 // where a role has one point, that point in place: "A goal (goal0) at (..),
 // a base (base0) at (..) and 3 joints."
-std::string Demo::points_sentence(const std::vector<glm::dvec2>& points, const Overlays& overlays) const {
-    if (points.empty()) return tr("No points yet.");
+std::string Demo::points_sentence(const PointPlaces& points, const Overlays& overlays) const {
+    const std::size_t count = points.size();
+    if (count == 0) return tr("No points yet.");
     struct Group {
         std::string role;
         std::size_t first, count;
     };
     std::vector<Group> groups;
-    for (std::size_t i = 0; i < points.size();) {
+    for (std::size_t i = 0; i < count;) {
         Group g{handle_role(i, overlays), i, 0};
-        while (i < points.size() && handle_role(i, overlays) == g.role) ++i, ++g.count;
+        while (i < count && handle_role(i, overlays) == g.role) ++i, ++g.count;
         groups.push_back(std::move(g));
     }
     const bool singles = std::any_of(groups.begin(), groups.end(), [](const Group& g) { return g.count == 1; });
     std::vector<std::string> items;
     for (const Group& g : groups)
-        items.push_back(singles && g.count == 1 ? single_point(g.role, handle_name(g.first, overlays), points[g.first])
+        items.push_back(singles && g.count == 1 ? single_point(g.role, handle_name(g.first, overlays), points.spoken(g.first))
                                                 : counted(g.count, g.role));
     if (singles) return sentence_case(listed_with_and(items)) + ".";
     const std::size_t last = groups[0].count - 1;
@@ -87,14 +100,13 @@ std::string Demo::points_sentence(const std::vector<glm::dvec2>& points, const O
     return format(tr("{points}, from {first} {first_point} to {last} {last_point}."),
                   {{"points", listed_with_and(items)},
                    {"first", handle_name(0, overlays)},
-                   {"first_point", spoken_point(points[0])},
+                   {"first_point", points.spoken(0)},
                    {"last", handle_name(last, overlays)},
-                   {"last_point", spoken_point(points[last])}});
+                   {"last_point", points.spoken(last)}});
 }
 
 std::string Demo::describe(const Overlays& overlays, const std::string& demo_id) const {
-    const std::vector<glm::dvec2> points = handles(overlays);
-    std::string out = points_sentence(points, overlays);
+    std::string out = points_sentence(point_places(overlays), overlays);
     if (const std::string scene = scene_sentences(overlays, demo_id); !scene.empty()) out += " " + scene;
     if (const Control* t = parameter_control()) {
         const double v = t->get();

@@ -1,10 +1,13 @@
 #include "function_plot.hpp"
 
 #include <algorithm>
-#include <cstdio>
+#include <string>
 #include <vector>
 
 #include <imgui.h>
+
+#include "result_table.hpp"
+#include "widgets.hpp"
 
 namespace splinelab::ui {
 
@@ -59,12 +62,14 @@ void function_plot(const PlotSpec& spec, const std::function<double(int, double)
 
     if (has_marker && spec.show_marker_values && spec.function_count > 0) {
         // The weights at the marker, in the functions' colours: this is what
-        // "each control point's influence at t" means numerically.
+        // "each control point's influence at t" means numerically. As many to
+        // a row as fit in the panel, so a large UI scale wraps them.
         for (int f = 0; f < spec.function_count; ++f) {
-            char buf[48];
-            std::snprintf(buf, sizeof buf, "%d: %.3f", f, value(f, spec.marker));
-            if (f % 4 != 0) ImGui::SameLine();
-            ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(theme.series_color(f)), "%s", buf);
+            const std::string text = std::to_string(f) + ": " + format_cell(value(f, spec.marker), "%.3f");
+            if (f > 0) same_line_if_fits(ImGui::CalcTextSize(text.c_str()).x);
+            ImGui::PushStyleColor(ImGuiCol_Text, theme.series_color(f));
+            ImGui::TextUnformatted(text.c_str());
+            ImGui::PopStyleColor();
         }
     }
 }

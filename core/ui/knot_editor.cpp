@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <imgui.h>
 
@@ -303,11 +302,8 @@ bool KnotEditor::update(std::vector<double>& knots, int degree, std::size_t cont
         const ImU32 fill = idx == selected_ ? theme.point_active : hot ? theme.point_hover : theme.point;
         canvas.point(m, (hot ? 5.0f : 4.0f) * ui_scale, editable ? fill : theme.polygon, theme.point_outline);
     }
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", d0);
-    canvas.label({d0, 0}, buf, theme.muted_text, {-4, 18});
-    std::snprintf(buf, sizeof buf, "%.3g", d1);
-    canvas.label({d1, 0}, buf, theme.muted_text, {-4, 18});
+    canvas.label({d0, 0}, format_cell(d0, "%.3g"), theme.muted_text, {-4, 18});
+    canvas.label({d1, 0}, format_cell(d1, "%.3g"), theme.muted_text, {-4, 18});
     return changed;
 }
 

@@ -25,7 +25,9 @@ void draw_result_table(const ResultTable& table, int max_visible_rows = 12);
 // {"id", "caption", "columns", "rows"} for the mirror.
 state::Json result_table_json(const ResultTable& table);
 
-// A number as the tables show it: printf `format` (e.g. "%.3f").
+// A number as the panel shows it: printf `format` with one conversion and
+// text around it ("%.3f", "p(%.2f)", "%.1f%%"), its minus U+2212
+// (minus_sign_text).
 std::string format_cell(double value, const char* format = "%.3f");
 
 }  // namespace splinelab::ui

@@ -56,14 +56,19 @@ public:
         Result<Doc> doc = read(fields);
         if (!doc) return doc.failure();
         doc_ = std::move(doc).value();
+        load_notice_ = shown_otherwise(fields);
         loaded();
         return {};
     }
+    std::string load_notice() const final { return load_notice_; }
 
 protected:
     // The document from its fields (validated by core/state), or an error.
     virtual Result<Doc> read(const state::Json& fields) const = 0;
     virtual state::Json write(const Doc& doc) const = 0;
+    // After read() succeeded and doc_ holds its scene: why `fields` show
+    // otherwise than written (load_notice), or "".
+    virtual std::string shown_otherwise(const state::Json& /*fields*/) const { return {}; }
     // After a successful load (a document, undo, redo): the points may
     // renumber, so the selection drops; a demo adds what it caches.
     virtual void loaded() { editor_.select(-1); }
@@ -124,10 +129,18 @@ protected:
     // The clock of an animated document: a time slider over [0, duration]
     // in seconds, with Play at one second per second.
     void declare_clock(double Doc::*time, double Doc::*duration) {
-        ControlSpec spec{"time", N_("time"), ControlKind::slider, 0, state::limits::kMaxAnimationDuration, 0.05, {},
+        ControlSpec spec{"time", N_("time"), ControlKind::slider, 0, state::limits::kMaxDuration, 0.05, {},
                          N_("Seconds into the animation.")};
         spec.format = "%.2f s";
         declare_parameter(spec, time, [this, duration] { return ControlRange{0.0, doc_.*duration}; }, 1.0);
+    }
+    // Takes `doc` if the demo's reader accepts it (the format's rules, as for
+    // a loaded document), else keeps the scene and returns the reader's error.
+    Result<void> replace_if_valid(const Doc& doc) {
+        Result<Doc> valid = read(write(doc));
+        if (!valid) return valid.failure();
+        doc_ = std::move(valid).value();
+        return {};
     }
     // Keeps the parameter inside its range after an edit changed the range.
     void clamp_parameter() {
@@ -142,6 +155,7 @@ protected:
 
 private:
     double Doc::*parameter_ = nullptr;
+    std::string load_notice_;
     std::function<ControlRange()> parameter_range_;
     std::function<double()> speed_;
 };

@@ -7,8 +7,9 @@
 //     changes, the live region speaks), a panel control changes through its
 //     HTML mirror, and Tab leaves the demo; Shift+Tab and Escape leave the
 //     canvas too; every focused element shows a focus indicator
-//   - the points table: a typed coordinate moves the point, a bad one gets the
-//     app's notice and leaves the scene as it was
+//   - the points table (a grid): a typed coordinate moves the point, a bad one
+//     gets the app's notice and leaves the scene as it was (the walk's length
+//     and Escape from every group are tests/browser/keyboard_walk.mjs)
 //   - prefers-reduced-motion: nothing moves by itself
 //   - the page reflows at 320 CSS px wide; at 400% zoom (320 x 200 CSS px at a
 //     device pixel ratio of 4) nothing scrolls sideways and a control is
@@ -98,14 +99,25 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
   await tabUntil(page, frame, (i) => i.id === 'canvas', `${what}: Tab to the canvas`, 12);
   const stateBefore = await getState(frame);
   const point = await tabUntil(page, frame, (i) => i.role === 'slider', `${what}: Tab to a point`, 3);
+  const name = (await moduleModel(frame)).points[Number(point.id.slice('a11y-point-'.length))].name;
+  // What the module says, each announcement once, as the mirror's poll takes it.
+  await frame.evaluate(() => {
+    const page = globalThis.splinelabPage;
+    const take = page.takeAnnouncement;
+    globalThis.moduleSaid = [];
+    page.takeAnnouncement = () => { const text = take(); if (text) globalThis.moduleSaid.push(text); return text; };
+  });
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('Shift+ArrowUp');
-  // The core applies a move in its next frame; a busy machine may take a few.
-  await frame.waitForFunction((before) => JSON.stringify(globalThis.splinelabPage.getState()) !== before,
-                              JSON.stringify(stateBefore), { timeout: 5000 }).catch(() => {});
+  // The core applies the edits one a frame, so on a busy machine the second
+  // move may still be on its way when the control below is operated: its
+  // words must then come as well as the move's (they used to be replaced by
+  // them, before the live region read them).
+  await frame.waitForFunction((n) => globalThis.moduleSaid.some((t) => t.includes(`${n} moved to`)), name, { timeout: 10000 })
+    .catch(async () => { throw new Error(`${what}: the module did not say that ${name} moved: ${JSON.stringify(await frame.evaluate(() => globalThis.moduleSaid))}`); });
   assert.notDeepEqual(await getState(frame), stateBefore, `${what}: arrow keys on ${point.id} did not change the state`);
-  // The live region speaks the core's announcement of this move (not an older refusal).
-  await frame.waitForFunction(() => /moved|P\d/.test(document.getElementById('a11y-live').textContent), null, { timeout: 10000 })
+  // The live region speaks them.
+  await frame.waitForFunction((n) => document.getElementById('a11y-live').textContent.includes(`${n} moved to`), name, { timeout: 10000 })
     .catch(async () => { throw new Error(`${what}: no announcement in the live region: "${await frame.locator('#a11y-live').textContent()}"`); });
   // A control through its mirror; Play is left alone (reduced motion).
   const usable = (i) => i.inControls && !/play/.test(i.id) && i.tag !== 'BUTTON';
@@ -132,7 +144,10 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
     assert.ok(declared, `${what}: ${control.id} is no declared control`);
     await frame.waitForFunction((label) => globalThis.liveSaid.some((t) => t.toLowerCase().includes(label)),
                                 declared.label.toLowerCase(), { timeout: 10000 })
-      .catch(async () => { throw new Error(`${what}: no announcement of ${declared.label}: ${JSON.stringify(await frame.evaluate(() => globalThis.liveSaid))}`); });
+      .catch(async () => {
+        const heard = await frame.evaluate(() => ({ live: globalThis.liveSaid, module: globalThis.moduleSaid }));
+        throw new Error(`${what}: no announcement of ${declared.label}: the live region said ${JSON.stringify(heard.live)}, the module ${JSON.stringify(heard.module)}`);
+      });
   }
   // The rest of the points table is more of the same: from its last cell
   // (focused by script, not by a mouse), Tab leaves the demo.
@@ -186,7 +201,7 @@ for (const demo of demos) {
     assert.deepEqual(await getState(page), kept, 'a bad coordinate changed the scene');
     assert.ok((await page.evaluate(() => globalThis.splinelabPage.notice())).length > 5, 'a bad coordinate gave no notice');
     assert.match(await page.locator('#a11y-live').textContent(), /Not changed/);
-    const shown = Number(await cell.inputValue());
+    const shown = Number((await cell.inputValue()).replace('\u2212', '-'));
     assert.ok(Math.abs(shown - (await moduleModel(page)).points[0].y) < 0.01, `the refused cell shows ${shown}, not the point`);
 
     // Keyboard only, from the top of the page.
@@ -454,7 +469,7 @@ async function syncCheck(page, frame, id) {
   const state = await getState(frame);
   const first = model.points.filter((p) => p.role === model.points[0].role);
   if (Array.isArray(state.points) && state.points.length === first.length && state.points.every((q) => Array.isArray(q) && q.length === 2)) {
-    const fmt = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2);
+    const fmt = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2).replace('-', '\u2212');
     assert.deepEqual(first.map((p) => p.value), state.points.map(([x, y]) => `x ${fmt(x)}, y ${fmt(y)}`), `${id}: point values differ from the state document`);
   }
 }

@@ -147,9 +147,12 @@ tests.push(['bezier: solved by keyboard alone through the mirror, the result spo
   };
   await page.evaluate(() => { const h = document.querySelector('header'); h.tabIndex = -1; h.focus(); h.removeAttribute('tabindex'); });
   await tabTo('canvas');
-  // The points table: P1 to (1, 1.5), typed.
-  for (const [axis, value] of [['x', '1'], ['y', '1.5']]) {
-    await tabTo(`a11y-cell-1-${axis}`);
+  // The points table, a grid of one Tab stop: P1 to (1, 1.5), its cells
+  // reached with the arrow keys and typed.
+  await tabTo('a11y-cell-0-x');
+  for (const [axis, value, key] of [['x', '1', 'ArrowDown'], ['y', '1.5', 'ArrowRight']]) {
+    await page.keyboard.press(key);
+    assert.equal(await focused(), `a11y-cell-1-${axis}`);
     await page.keyboard.press('Control+A');
     await page.keyboard.type(value);
     await page.keyboard.press('Enter');

@@ -11,6 +11,7 @@
 
 #include "ui/demo.hpp"
 #include "math/keyframe_motion.hpp"
+#include "cell_number.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
@@ -47,7 +48,7 @@ std::vector<glm::dvec2> particle_in_svg(UiHarness& ui) {
     std::vector<glm::dvec2> out;
     const std::regex circle("<circle cx=\"([-0-9.e]+)\" cy=\"([-0-9.e]+)\" r=\"9.75\"");
     for (auto it = std::sregex_iterator(svg.begin(), svg.end(), circle); it != std::sregex_iterator(); ++it)
-        out.push_back({std::stod((*it)[1]), std::stod((*it)[2])});
+        out.push_back({splinelab::test::cell_number((*it)[1]), splinelab::test::cell_number((*it)[2])});
     return out;
 }
 
@@ -320,7 +321,7 @@ TEST_CASE("animation: declared controls (path, timing, duration, delete, play) a
     auto keys = ui.app().demo().tables().at(0);
     CHECK(keys.id == "keys");
     REQUIRE(keys.rows.size() == 6);
-    CHECK(keys.rows[0] == std::vector<std::string>{"K0", "-4.00", "-1.00", "0.00 s"});
+    CHECK(keys.rows[0] == std::vector<std::string>{"K0", "\u22124.00", "\u22121.00", "0.00 s"});
     CHECK(keys.rows[5][3] == splinelab::ui::format_cell(2 * d0, "%.2f s"));
     // Uniform timing: key i at i T / n.
     CHECK(keys.rows[2][3] == splinelab::ui::format_cell(2 * d0 * 2 / 5, "%.2f s"));

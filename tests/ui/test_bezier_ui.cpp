@@ -74,7 +74,7 @@ TEST_CASE("bezier: a bad state is refused with a message and changes nothing") {
     UiHarness ui("bezier");
     const Json before = ui.state();
     CHECK(ui.set_state(Json{{"version", 1}, {"demo", "bezier"}, {"points", Json::array()}}) ==
-          "need at least 1 control points, got 0");
+          "\"points\" must hold at least 1 point");
     CHECK(ui.set_state(Json{{"version", 1}, {"demo", "bezier"}, {"points", {{0, 0}}}, {"tension", 1}}) ==
           "unknown field \"tension\"");
     CHECK(ui.set_state(Json{{"version", 2}, {"demo", "bezier"}}).find("unsupported state version 2") == 0);
@@ -361,12 +361,18 @@ TEST_CASE("bezier spline: a closed path measures its seam, and bad spline states
     bad = Json::parse(kSpline);
     bad["joints"][2] = "round";
     CHECK(ui.set_state(bad).find("\"joints[2]\" must be one of") == 0);
+    CHECK(ui.state() == before);
+
+    // Valid documents that the demo shows otherwise than written load, and
+    // the notice says how: u past the path's end, a path's fields on one curve.
     bad = Json::parse(kSpline);
     bad["t"] = 4.5;
-    CHECK(ui.set_state(bad).find("\"t\"") == 0);
-    CHECK(ui.set_state(Json{{"version", 1}, {"demo", "bezier"}, {"points", {{0, 0}, {1, 1}}}, {"joints", {"smooth"}}}) ==
-          "\"joints\" and \"closed\" belong to spline mode (\"spline\": true)");
-    CHECK(ui.state() == before);
+    REQUIRE(ui.set_state(bad) == "");
+    CHECK(ui.state()["t"] == 4.0);
+    CHECK(ui.app().visible_notice().find("t = 4.50 lies outside the curve's parameter range") != std::string::npos);
+    REQUIRE(ui.set_state(Json{{"version", 1}, {"demo", "bezier"}, {"points", {{0, 0}, {1, 1}}}, {"joints", {"smooth"}}}) == "");
+    CHECK_FALSE(ui.state().contains("joints"));
+    CHECK(ui.app().visible_notice().find("its \"joints\" and \"closed\" are not used") != std::string::npos);
 }
 
 TEST_CASE("bezier: degenerate scenes keep running, and every preset loads") {

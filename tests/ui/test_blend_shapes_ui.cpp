@@ -2,9 +2,12 @@
 // through their keys, the key controls edit the curves (and adding a key
 // keeps the curve's value), dragging moves the points of the chosen shape
 // only, and bad documents are refused with the scene kept.
+#include <cmath>
+
 #include <doctest/doctest.h>
 
 #include "math/key_curve.hpp"
+#include "cell_number.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab;
@@ -35,7 +38,7 @@ TEST_CASE("blend-shapes: the shown weights pass through the keys, and the key co
     for (const auto& k : keys_of(s, 0)) {
         REQUIRE(ui.app().set_control("time", k.time).ok());
         ui.frames(1);
-        CHECK(std::stod(weight_cell(ui.app(), 0)) == doctest::Approx(k.value).epsilon(1e-3));
+        CHECK(splinelab::test::cell_number(weight_cell(ui.app(), 0)) == doctest::Approx(k.value).epsilon(1e-3));
     }
     // Curve 2, key 1: weight 2 (a caricature) at that key's time.
     REQUIRE(ui.app().set_control("curve", 2).ok());
@@ -60,6 +63,20 @@ TEST_CASE("blend-shapes: the shown weights pass through the keys, and the key co
     ui.type("x");
     ui.frames(1);
     CHECK(keys_of(ui.state(), 1).size() == before.size());
+}
+
+TEST_CASE("blend-shapes: the demo opens on a mixed face, not on the neutral one") {
+    UiHarness ui("blend-shapes");
+    ui.frames(2);
+    CHECK(ui.state()["time"].get<double>() > 0.0);
+    std::size_t mixed_in = 0;  // targets with a visible share of the face
+    for (std::size_t i = 0; i < 4; ++i) {
+        CAPTURE(i);
+        std::string cell = weight_cell(ui.app(), i);
+        if (const auto minus = cell.find("\u2212"); minus != std::string::npos) cell.replace(minus, 3, "-");
+        if (std::abs(splinelab::test::cell_number(cell)) >= 0.3) ++mixed_in;
+    }
+    CHECK(mixed_in >= 2);
 }
 
 TEST_CASE("blend-shapes: dragging moves the chosen shape's points only") {

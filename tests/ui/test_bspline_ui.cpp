@@ -12,6 +12,7 @@
 #include "math/knots.hpp"
 #include "state/scene_document.hpp"
 #include "ui/demo.hpp"
+#include "cell_number.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
@@ -165,8 +166,11 @@ TEST_CASE("bspline: bad states are refused with the field named, degenerate ones
               .find("\"knots\"") == 0);
     CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 1}, {2, 0}, {3, 1}}}, {"knots", {0, 0, 0, 1, 0.5, 1, 1, 1}}}))
               .find("\"knots\": knots must be non-decreasing") == 0);
-    CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 1}}}, {"t", 2}})).find("\"t\"") != std::string::npos);
     CHECK(ui.state() == before);
+    // t is a fraction of the domain: past 1 it loads at the end, with a notice.
+    REQUIRE(ui.set_state(doc({{"points", {{0, 0}, {1, 1}}}, {"t", 2}})) == "");
+    CHECK(ui.state()["t"] == 1.0);
+    CHECK(ui.app().visible_notice().find("t = 2.00 lies outside") == 0);
 
     // Too few points for the degree: loads, keeps running, draws only the polygon.
     REQUIRE(ui.set_state(doc({{"points", {{0, 0}, {1, 1}, {2, 0}}}, {"degree", 3}})) == "");
@@ -233,7 +237,7 @@ TEST_CASE("bspline: the knot editor's keys select, nudge and stack knots; the ta
     CHECK(tables[0].id == "basis-at-u");
     REQUIRE(tables[0].rows.size() == 4);
     double sum = 0;
-    for (const auto& row : tables[0].rows) sum += std::stod(row[1]);
+    for (const auto& row : tables[0].rows) sum += splinelab::test::cell_number(row[1]);
     CHECK(sum == doctest::Approx(1.0).epsilon(0.005));
     CHECK(tables[1].id == "knots");
     CHECK(tables[1].rows.size() == k.size());

@@ -4,13 +4,17 @@
 // frame does not; componentwise Euler angles detour on the loop); keys drag
 // in 3D; the declared controls and keys edit the state; bad documents are
 // refused and the scene is kept; the panel says its vectors as the
-// description does.
+// description does; the description, the announcements and the mirror say
+// the keys in the state's own 3D coordinates.
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <string>
 
+#include "ui/accessibility_model.hpp"
 #include "ui/demo.hpp"
+#include "ui/description.hpp"
+#include "cell_number.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
@@ -21,7 +25,7 @@ namespace {
 // The "rules" table's cell (row = rule, column) as a number.
 double rule_cell(splinelab::test::UiHarness& ui, std::size_t row, std::size_t column) {
     for (const auto& t : ui.app().demo().tables())
-        if (t.id == "rules") return std::stod(t.rows.at(row).at(column));
+        if (t.id == "rules") return splinelab::test::cell_number(t.rows.at(row).at(column));
     FAIL("no rules table");
     return 0.0;
 }
@@ -182,4 +186,43 @@ TEST_CASE("camera-path: the panel's forward and up are the description's, with r
     CHECK(panel.find("up " + up) != std::string::npos);
     CHECK(panel.find("-0.") == std::string::npos);
     CHECK(panel.find("-1.") == std::string::npos);
+}
+
+TEST_CASE("camera-path: the description, the announcements and the mirror say the keys in the state's coordinates") {
+    UiHarness ui("camera-path");
+    const Json keys = {{-5, -2, 0.5}, {-3, -2, 0.5}, {0, 1, 1.25}, {4, 2, -0.75}};
+    REQUIRE(ui.set_state(scene_doc("camera-path", {{"points", keys}})) == "");
+    ui.frames(2);
+    // The state's numbers, not the projections the mouse picks.
+    const std::string said = ui.app().describe();
+    CAPTURE(said);
+    CHECK(said.find("4 camera keys, from K0 (\u22125.00, \u22122.00, 0.50) to K3 (4.00, 2.00, \u22120.75).") !=
+          std::string::npos);
+    const glm::dvec2 projected = ui.app().handle_infos()[0].world;
+    CHECK(said.find(splinelab::ui::spoken_point(projected)) == std::string::npos);
+    ui.app().take_announcement();
+    ui.type("]");
+    CHECK(ui.app().take_announcement() == "K0, camera key, at (\u22125.00, \u22122.00, 0.50). 1 of 4.");
+
+    const Json mirror = Json::parse(splinelab::ui::accessibility_json(ui.app()));
+    CHECK(mirror["dimensions"] == 3);
+    CHECK(mirror["points"][3]["x"] == 4.0);
+    CHECK(mirror["points"][3]["y"] == 2.0);
+    CHECK(mirror["points"][3]["z"] == -0.75);
+    CHECK(mirror["points"][3]["value"] == "x 4.00, y 2.00, z \u22120.75");
+
+    // A move from the mirror: text with either minus sign, z required.
+    const auto command = [&](const Json& c) { return splinelab::ui::run_accessibility_command(ui.app(), c.dump()); };
+    CHECK(command({{"cmd", "move"}, {"index", 2}, {"x", "\u22121.5"}, {"y", "-2.25"}, {"z", 3}}) == "");
+    ui.frames(1);
+    CHECK(key(ui.state(), 2) == glm::dvec3(-1.5, -2.25, 3.0));
+    CHECK(ui.app().take_announcement().rfind("K2 moved to (\u22121.50, \u22122.25, 3.00).", 0) == 0);
+    CHECK(command({{"cmd", "move"}, {"index", 2}, {"x", 1}, {"y", 1}}).find("finite") != std::string::npos);
+    CHECK(command({{"cmd", "nudge"}, {"index", 2}, {"dx", 0}, {"dy", 0}, {"dz", -1}}) == "");
+    ui.frames(1);
+    CHECK(key(ui.state(), 2).z == doctest::Approx(2.9));
+    CHECK(key(ui.state(), 2).x == -1.5);
+    ui.ctrl_key(ImGuiKey_Z);
+    ui.ctrl_key(ImGuiKey_Z);
+    CHECK(key(ui.state(), 2) == glm::dvec3(0, 1, 1.25));
 }

@@ -147,3 +147,20 @@ TEST_CASE("a demo's own key command says the controls it changed, and a canvas n
     CHECK(heard == 1);
     CHECK(hermite.announcements(5).empty());
 }
+
+TEST_CASE("a key command's words and a point's move in one poll of the page are both said, in order") {
+    // The page reads the announcements four times a second; a knot key and a
+    // point moved from the mirror within one poll must both reach it.
+    UiHarness ui("bspline");
+    ui.type("}}}}}");
+    ui.announcements(40);
+    ui.type(".");
+    REQUIRE(ui.app().move_handle(0, {0.5, 0.5}));
+    ui.frames(2);
+    const std::string said = ui.app().take_announcement();
+    const auto knot = said.find("set to 0.26.");
+    const auto moved = said.find("P0 moved to");
+    CHECK(knot != std::string::npos);
+    CHECK(moved != std::string::npos);
+    CHECK(knot < moved);
+}

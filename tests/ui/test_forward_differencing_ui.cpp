@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ui/demo.hpp"
+#include "cell_number.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
@@ -147,8 +148,8 @@ TEST_CASE("forward-differencing: the differences table is the walk at step k, an
     for (std::size_t i = 0; i < 4; ++i) p += b[i] * point(ui.state(), i);
     for (std::size_t r : {0u, 4u, 5u}) {  // walked, Horner, de Casteljau
         CAPTURE(rows[r][0]);
-        CHECK(std::stod(rows[r][1]) == doctest::Approx(p.x).epsilon(1e-5));
-        CHECK(std::stod(rows[r][2]) == doctest::Approx(p.y).epsilon(1e-5));
+        CHECK(splinelab::test::cell_number(rows[r][1]) == doctest::Approx(p.x).epsilon(1e-5));
+        CHECK(splinelab::test::cell_number(rows[r][2]) == doctest::Approx(p.y).epsilon(1e-5));
     }
     // Doubling N keeps t: k = 3 of 10 becomes 6 of 20.
     REQUIRE(app.set_control("steps", 20).ok());

@@ -160,10 +160,12 @@ TEST_CASE("hermite: degenerate scenes keep running, bad states are refused") {
     CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 0}}}, {"tangents", {{1, 0}}}})).find("\"tangents\"") == 0);
     CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 0}}}, {"tangents", {{1, 0}, {1, 0}}}, {"params", {1, 0}}}))
               .find("parameters must be strictly increasing") == 0);
-    CHECK(ui.set_state(doc({{"points", {{0, 0}, {1, 0}}}, {"tangents", {{1, 0}, {1, 0}}}, {"t", 2}}))
-              .find("\"t\" must be a number from 0 to 1") == 0);
     CHECK(ui.set_state(doc({{"points", Json::array()}, {"tangents", Json::array()}})).find("\"points\"") == 0);
     CHECK(ui.state() == before);
+    // A parameter past the curve's end loads at the end, with a notice.
+    REQUIRE(ui.set_state(doc({{"points", {{0, 0}, {1, 0}}}, {"tangents", {{1, 0}, {1, 0}}}, {"t", 2}})) == "");
+    CHECK(ui.state()["t"] == 1.0);
+    CHECK(ui.app().visible_notice().find("t = 2.00 lies outside") == 0);
 }
 
 TEST_CASE("hermite: explicit parameters survive adding and deleting points") {

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "math/kinematic_chain.hpp"
+#include "cell_number.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab;
@@ -88,7 +89,7 @@ TEST_CASE("inverse-kinematics: an unreachable goal leaves the shortfall, the cha
     const glm::dvec2 tip = tip_of(s);
     CHECK(glm::length(tip) == doctest::Approx(4.8).epsilon(1e-6));     // stretched out straight
     CHECK(glm::length(glm::dvec2(6, 8) - tip) == doctest::Approx(10.0 - 4.8).epsilon(1e-6));
-    CHECK(std::stod(cell(ui.app(), "solve", 2)) == doctest::Approx(5.2).epsilon(1e-3));
+    CHECK(splinelab::test::cell_number(cell(ui.app(), "solve", 2)) == doctest::Approx(5.2).epsilon(1e-3));
 }
 
 TEST_CASE("inverse-kinematics: keyed angles pass through their keys; the goal path is followed") {

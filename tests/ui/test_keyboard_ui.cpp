@@ -1,13 +1,15 @@
 // Everything the mouse does to the points, done with the keyboard alone
 // (WCAG 2.1.1): choose a point, move it (fine steps, snap), add and delete
 // points, cycle through stacked points, step t, leave the canvas with
-// Escape, hear the curve; and the announcements that follow each edit.
+// Escape, hear the curve; and the announcements that follow each edit; in a
+// 3D scene, the arrows and Page Up / Page Down move a point along world axes.
 #include <cmath>
 #include <cstdio>
 
 #include <doctest/doctest.h>
 
 #include "ui/announcer.hpp"
+#include "ui/description.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab;
@@ -18,6 +20,8 @@ using splinelab::test::UiHarness;
 namespace {
 
 std::size_t point_count(UiHarness& ui) { return ui.state()["points"].size(); }
+
+bool near(glm::dvec3 a, glm::dvec3 b) { return glm::length(a - b) < 1e-9; }
 
 }  // namespace
 
@@ -265,4 +269,44 @@ TEST_CASE("the Bezier description: degree, ends, hull, and the point at t by the
     CHECK(text.find("Cubic Bezier curve: it leaves P0 towards P1 and arrives at P3 from P2.") != std::string::npos);
     CHECK(text.find("convex hull of its control points, a polygon with 4 corners") != std::string::npos);
     CHECK(text.find("At t = 0.40 the point is (" + spoken(p.x) + ", " + spoken(p.y) + ").") != std::string::npos);
+}
+
+TEST_CASE("keyboard in a 3D scene: the arrows move the point along the ground axes nearest the view, Page Up along z") {
+    // The first point of each scene in the state's coordinates, and the
+    // control that turns the view about z.
+    const auto first = [](UiHarness& ui, const std::string& id) {
+        const state::Json s = ui.state();
+        const state::Json& p = id == "surface" ? s["net"][0][0] : s["points"][0];
+        return glm::dvec3(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());
+    };
+    for (const std::string id : {"camera-path", "surface"}) {
+        INFO(id);
+        UiHarness ui(id);
+        const std::string yaw = id == "surface" ? "yaw" : "view_yaw";
+        // The eye at yaw -60 looks along (-cos 60°, sin 60°): ahead is nearest +y, right nearest +x.
+        REQUIRE(ui.app().set_control(yaw, -60).ok());
+        ui.type("]");
+        const glm::dvec3 p0 = first(ui, id);
+        ui.key(ImGuiKey_RightArrow);
+        CHECK(near(first(ui, id) - p0, {0.1, 0, 0}));
+        ui.app().take_announcement();
+        ui.key(ImGuiKey_UpArrow);
+        const glm::dvec3 p1 = first(ui, id);
+        CHECK(near(p1 - p0, {0.1, 0.1, 0}));
+        // Said in the scene's coordinates, as the state has them.
+        CHECK(ui.app().take_announcement().rfind(" moved to " + ui::spoken_point(p1) + ".") != std::string::npos);
+        ui.key(ImGuiKey_PageUp);
+        CHECK(near(first(ui, id) - p1, {0, 0, 0.1}));
+        ui.key(ImGuiKey_PageDown, true);  // Shift: a tenth
+        CHECK(near(first(ui, id) - p1, {0, 0, 0.09}));
+        // From yaw 30 the eye looks along (-cos 30°, -sin 30°): ahead is -x, right +y.
+        REQUIRE(ui.app().set_control(yaw, 30).ok());
+        const glm::dvec3 p2 = first(ui, id);
+        ui.key(ImGuiKey_RightArrow);
+        CHECK(near(first(ui, id) - p2, {0, 0.1, 0}));
+        ui.key(ImGuiKey_UpArrow, true);
+        CHECK(near(first(ui, id) - p2, {-0.01, 0.1, 0}));
+        for (int k = 0; k < 8; ++k) ui.ctrl_key(ImGuiKey_Z);
+        CHECK(first(ui, id) == p0);
+    }
 }

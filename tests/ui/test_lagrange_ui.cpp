@@ -155,7 +155,6 @@ TEST_CASE("lagrange: bad states are refused with a message naming the field") {
     const Json before = ui.state();
     const Json pts = {{0, 0}, {1, 1}};
     CHECK(ui.set_state(doc({{"points", pts}, {"nodes", "random"}})).find("\"nodes\" must be one of") == 0);
-    CHECK(ui.set_state(doc({{"points", pts}, {"t", 1.5}})).find("\"t\" must be a number from 0 to 1") == 0);
     CHECK(ui.set_state(doc({{"points", pts}, {"params", {0, 1, 2}}})).find("\"params\"") == 0);
     CHECK(ui.set_state(doc({{"points", pts}, {"params", {0, 1}}, {"runge", true}})).find("\"runge\"") == 0);
     CHECK(ui.set_state(doc({{"points", pts}, {"runge", 1}})).find("\"runge\"") == 0);

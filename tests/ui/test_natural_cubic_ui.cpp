@@ -137,8 +137,12 @@ TEST_CASE("natural-cubic: bad states are refused and change nothing") {
           std::string::npos);
     CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", pts}, {"params", {0, 1}}})).find("\"params\"") == 0);
     CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", pts}, {"boundary", "periodic"}})).find("\"boundary\"") == 0);
-    CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", {{0, 0}}}})).find("\"points\"") == 0);
+    CHECK(ui.set_state(scene_doc("natural-cubic", {{"points", Json::array()}})).find("\"points\"") == 0);
     CHECK(ui.state() == before);
+    // One point is a valid scene: it loads, and the canvas says what is missing.
+    REQUIRE(ui.set_state(scene_doc("natural-cubic", {{"points", {{0, 0}}}})) == "");
+    ui.frames(2);
+    CHECK(ui.state()["points"].size() == 1);
     // Explicit parameters are kept, and dropped when a point is added.
     REQUIRE(ui.set_state(scene_doc("natural-cubic", {{"points", pts}, {"params", {0, 1, 3}}})) == "");
     CHECK(ui.state()["params"] == Json({0, 1, 3}));

@@ -8,6 +8,7 @@
 
 #include "state/scene_document.hpp"
 #include "ui/demo.hpp"
+#include "cell_number.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
@@ -22,7 +23,7 @@ double drawn_error(const std::string& svg) {
     const std::string key = "max radial error ";
     const auto at = svg.find(key);
     if (at == std::string::npos) return -1.0;
-    return std::strtod(svg.c_str() + at + key.size(), nullptr);
+    return splinelab::test::cell_number(svg.substr(at + key.size(), 16));
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 // end is the part lost. The panel draws those with fitting_checkbox and the
 // others, which wrap the label inside the row; what is measured here is what
 // ImGui laid out, every item of the panel.
+#include <algorithm>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "panel_measure.hpp"
 #include "ui/control.hpp"
 #include "ui/overlays.hpp"
+#include "ui/result_table.hpp"
 #include "ui/widgets.hpp"
 #include "ui_harness.hpp"
 
@@ -86,39 +89,52 @@ TEST_CASE("every control and overlay, with its key hint, stays inside the panel'
 
 namespace {
 
-// Items drawn outside the demos' panel code that still run past the edge;
-// each is measured with its section closed, so the rest of the panel is still
-// checked. Remove an entry once its item wraps.
-struct KnownOverflow {
-    const char* demo;  // nullptr: every demo
-    const char* locale;
-    float scale;
-    const char* section;
-    const char* why;
-};
-const KnownOverflow kKnownOverflows[] = {
-    {nullptr, "en-XA", 2.0f, "view",
-     "the \"UI scale\" slider (App::view_section) has a fixed width and its label beside it on one line"},
-    {"bezier", "en-XA", 0.0f, "continuity",
-     "the continuity table (continuity_table) is fixed-fit without horizontal scrolling"},
-    {"hermite", nullptr, 2.0f, "controls",
-     "function_plot's marker values are laid out four to a row with SameLine, not as they fit"},
+// The panel measured from its top to its bottom, half a panel at a time:
+// ImGui skips the items of a child window outside its parent (a table that
+// scrolls is one), so each table is measured where it is in view.
+struct PanelReach {
+    float items = 0.0f;  // the widest item past the row
+    float cells = 0.0f;  // the worst table (table_overflow)
+    std::string worst_table;
+    std::set<ImGuiID> tables;
 };
 
-std::vector<const KnownOverflow*> known_overflows(const std::string& demo, const std::string& locale, float scale) {
-    std::vector<const KnownOverflow*> out;
-    for (const KnownOverflow& k : kKnownOverflows)
-        if ((!k.demo || demo == k.demo) && (!k.locale || locale == k.locale) && (k.scale == 0.0f || k.scale == scale))
-            out.push_back(&k);
-    return out;
+PanelReach measure_whole_panel(UiHarness& ui) {
+    PanelReach reach;
+    for (float y = 0.0f;; y += 0.5f * test::panel_window()->InnerRect.GetHeight()) {
+        ImGui::SetScrollY(test::panel_window(), y);
+        ui.frames(2);  // scrolled there, then the child windows now in view laid out
+        const ImGuiWindow* panel = test::panel_window();
+        REQUIRE(panel != nullptr);
+        reach.items = std::max(reach.items, test::overflow(panel));
+        for (const ImGuiTable* t : test::tables_in(panel)) {
+            reach.tables.insert(t->ID);
+            const float r = test::table_overflow(*t);
+            if (r <= reach.cells) continue;
+            reach.cells = r;
+            reach.worst_table = t->InnerWindow != t->OuterWindow ? t->InnerWindow->Name : "a table without scrolling";
+        }
+        if (y >= panel->ScrollMax.y) break;
+    }
+    ImGui::SetScrollY(test::panel_window(), 0.0f);
+    return reach;
+}
+
+std::size_t drawn_result_tables(ui::Demo& demo) {
+    std::size_t n = 0;
+    for (const ui::ResultTable& t : demo.tables()) n += t.columns.empty() && t.rows.empty() ? 0u : 1u;
+    return n;
 }
 
 }  // namespace
 
-// Everything the panel draws, with every section open: the demo's own texts
-// and tables and the sections' headers too.
+// Everything the panel draws, with every section open: the demo's own texts,
+// hints, plots and their values, the tables with their captions, headers and
+// cells, the continuity table, the sections' headers and the view section's
+// slider too. A table may scroll sideways inside the row where its words are
+// too wide to wrap, but no cell is cut.
 TEST_CASE("nothing the side panel draws runs past its edge, in every locale and at every lecture scale") {
-    int measured = 0;
+    int measured = 0, tables = 0;
     for (const auto* info : ui::DemoRegistry::instance().list()) {
         UiHarness ui(info->id);  // 1280 x 800: the wide layout, the panel beside the canvas
         ui.frames(1);
@@ -127,29 +143,25 @@ TEST_CASE("nothing the side panel draws runs past its edge, in every locale and 
             test::use_locale(ui.app(), locale);
             for (const float scale : {1.0f, 1.5f, 2.0f}) {
                 ui.app().set_ui_scale(scale);
-                const auto known = known_overflows(info->id, locale, scale);
-                std::string closed;
-                for (const KnownOverflow* k : known) {
-                    ImGuiWindow* panel = test::panel_window();
-                    REQUIRE(panel != nullptr);
-                    panel->StateStorage.SetInt(ImHashStr((std::string("###") + k->section).c_str(), 0, panel->ID), 0);
-                    closed += std::string(" (section \"") + k->section + "\" closed: " + k->why + ")";
-                }
                 ui.frames(3);  // the atlas with the locale's glyphs at this size, then the layout with them
-                const ImGuiWindow* panel = test::panel_window();
-                REQUIRE(panel != nullptr);
-                REQUIRE(panel->WorkRect.GetWidth() > 200.0f);
+                REQUIRE(test::panel_row_width() > 200.0f);
+                const PanelReach reach = measure_whole_panel(ui);
                 INFO(std::string(locale) << " " << info->id << " at scale " << scale << ": the panel's row is "
-                            << panel->WorkRect.GetWidth() << " px; the widest item reaches " << test::overflow(panel)
-                            << " px past it" << closed);
-                CHECK(test::overflow(panel) < 1.0f);
+                                         << test::panel_row_width() << " px; the widest item reaches " << reach.items
+                                         << " px past it; a table's cell or column " << reach.cells << " px past what "
+                                         << "can be seen of it (" << reach.worst_table << ")");
+                CHECK(reach.items < 1.0f);
+                CHECK(reach.cells < 1.0f);
+                // Every table of the demo was drawn and measured.
+                CHECK(reach.tables.size() >= drawn_result_tables(ui.app().demo()));
+                tables += static_cast<int>(reach.tables.size());
                 ++measured;
-                if (!known.empty()) open_every_section(ui);
             }
         }
         test::use_locale(ui.app(), "en");
     }
     CHECK(measured > 50);
+    CHECK(tables > 50);
 }
 
 TEST_CASE("the measure sees a label too long for the panel; the panel's widgets wrap it and stay one clickable item") {

@@ -1,13 +1,16 @@
 // The Bezier surface demo: the orbit camera's projection and unprojection,
 // dragging projected control points in 3D, orbiting and zooming the camera
 // (which must not touch the net), overlays, render modes, presets including
-// the collapsed edge, and strict state validation.
+// the collapsed edge, and strict state validation; the description, the
+// announcements and the mirror say the net in the state's own coordinates.
 #include <doctest/doctest.h>
 
 #include <cmath>
 
-#include "ui/demo.hpp"
 #include "math/orbit_camera.hpp"
+#include "ui/accessibility_model.hpp"
+#include "ui/demo.hpp"
+#include "ui/description.hpp"
 #include "ui_harness.hpp"
 
 using namespace splinelab::test;
@@ -232,4 +235,35 @@ TEST_CASE("surface: declared controls: render key, drag axis, the selected point
             hi = std::max(hi, p[0].get<double>());
         }
     CHECK(looked["camera"]["target"][0].get<double>() == doctest::Approx(0.5 * (lo + hi)));
+}
+
+TEST_CASE("surface: the description, the announcements and the mirror say the net in the state's coordinates") {
+    UiHarness ui("surface");
+    Json doc = ui.state();
+    doc["net"][0][0] = {-1.5, -2, 0.5};
+    doc["net"][3][3] = {1.5, 1.25, -0.25};
+    REQUIRE(ui.set_state(doc) == "");
+    ui.frames(2);
+    const std::string said = ui.app().describe();
+    CAPTURE(said);
+    CHECK(said.find("16 control points, from P₀₀ (\u22121.50, \u22122.00, 0.50) to P₃₃ (1.50, 1.25, \u22120.25).") !=
+          std::string::npos);
+    CHECK(said.find(splinelab::ui::spoken_point(ui.app().handle_infos()[0].world)) == std::string::npos);
+
+    const Json mirror = Json::parse(splinelab::ui::accessibility_json(ui.app()));
+    CHECK(mirror["dimensions"] == 3);
+    CHECK(mirror["points"][0]["z"] == 0.5);
+    CHECK(mirror["points"][0]["value"] == "x \u22121.50, y \u22122.00, z 0.50");
+    // A move with U+2212 in the text lands in the state; one beyond the
+    // format's bound gets the state reader's message and changes nothing.
+    const auto command = [&](const Json& c) { return splinelab::ui::run_accessibility_command(ui.app(), c.dump()); };
+    CHECK(command({{"cmd", "move"}, {"index", 5}, {"x", 0.5}, {"y", "\u22120.25"}, {"z", "\u22121.5"}}) == "");
+    ui.frames(1);
+    CHECK(net_point(ui.state(), 1, 1) == glm::dvec3(0.5, -0.25, -1.5));
+    CHECK(ui.app().take_announcement().rfind("P₁₁ moved to (0.50, \u22120.25, \u22121.50).", 0) == 0);
+    const Json before = ui.state();
+    CHECK(command({{"cmd", "move"}, {"index", 5}, {"x", 0}, {"y", 0}, {"z", 150}}) ==
+          "\"net\"[1][1] must have coordinates from -100 to 100");
+    ui.frames(1);
+    CHECK(ui.state() == before);
 }

@@ -186,7 +186,7 @@ TEST_CASE("defaults: a document with points only") {
     REQUIRE(sub.ok());
     CHECK(std::get<SubdivisionScene<glm::dvec2>>(sub.value()).closed);
     // Common fields are accepted by every curve demo.
-    CHECK(parse_error(doc("lagrange", kSquare + R"(, "overlays": {"hull": true}, "t": 0.25)")).empty());
+    CHECK(parse_error(doc("lagrange", kSquare + R"(, "overlays": {"point": true}, "t": 0.25)")).empty());
 }
 
 TEST_CASE("presentation fields are accepted only by their demo") {
@@ -270,7 +270,7 @@ TEST_CASE("errors found when building the curve name the problem") {
     CHECK_FALSE(build_error(doc("bspline", kSquare + R"(, "knots": [0, 1, 2])")).empty());
     CHECK_FALSE(build_error(doc("natural-cubic", R"("points": [[0, 0]])")).empty());
     CHECK_FALSE(build_error(doc("catmull-rom", R"("points": [[0, 0], [1, 1], [2, 0]], "end": "tangent-guides")")).empty());
-    CHECK(build_error(doc("nurbs", kSquare + R"(, "closed": true)")).find("closed NURBS") != std::string::npos);
+    CHECK(build_error(doc("nurbs", kSquare + R"(, "closed": true)")).find("\"closed\" NURBS curves are not available") != std::string::npos);
     auto nurbs3 = parse_text<glm::dvec3>(doc("nurbs", R"("points": [[0, 0, 0], [1, 0, 1], [1, 1, 0]])"));
     REQUIRE(nurbs3.ok());
     CHECK(contains(build_curve(nurbs3.value()).error(), "2D"));

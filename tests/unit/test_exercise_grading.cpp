@@ -72,7 +72,7 @@ TEST_CASE("exercise grading: locks: presentation fields are free, settings are n
     const Json start = make_variant(ex, 3)->start;
     Json shown = start;
     shown["t"] = 0.75;
-    shown["overlays"] = {{"hull", true}, {"casteljau", false}};
+    shown["overlays"] = {{"hull", true}, {"construction", false}};
     CHECK(check_locks(ex, start, shown).ok());
 
     Json other = start;

@@ -1,11 +1,16 @@
 // The accessible mirror of the demo (PhET's parallel DOM idea, our own code):
 // a layer beside the canvas, visually hidden until it has the keyboard focus,
 // made from the module's declarations (web/main.cpp: splinelab_a11y). Each
-// point is a focusable slider whose arrow keys move it, each declared control
-// a native HTML control, the points table has numeric cells, the result
+// point is a slider whose arrow keys move it, each declared control a native
+// HTML control, the points table is a grid of numeric cells, the result
 // tables are HTML tables, an open exercise has its own part (a11y-exercise.js),
 // and a live region speaks the module's announcements. Text only: nothing
 // from the module is inserted as HTML.
+// The points and the points table are composite widgets (ARIA Authoring
+// Practices, roving tabindex): one Tab stop each, whatever the point count,
+// with the keys inside them; the result tables are one focusable region.
+// Escape anywhere in the stage moves on to the page after the demo (WCAG
+// 2.4.1: the walk past a 200-point scene is as short as past a 4-point one).
 (function () {
   'use strict';
   const POLL_MS = 250;
@@ -28,26 +33,39 @@
     return true;
   }
 
+  // A number as the page shows it: two decimals, U+2212 for a minus, no "−0.00".
+  const num = (v) => (Math.abs(v) < 0.005 ? 0 : v).toFixed(2).replace('-', '\u2212');
+  // Roving tabindex: of `items`, only the one at `current` is a Tab stop.
+  const rove = (items, current) => items.forEach((e, i) => { e.tabIndex = i === current ? 0 : -1; });
+
   function install(page) {
     const stage = document.getElementById('stage');
     const canvas = document.getElementById('canvas');
     const layer = label(el('section', { id: 'a11y', class: 'a11y', lang: SplineLabI18n.locale() }), 'Accessible view of the demo', 'aria-label');
     const live = el('div', { id: 'a11y-live', class: 'a11y-live', role: 'status', 'aria-live': 'polite' });
     const description = el('p', { id: 'a11y-description' });
-    const points = el('div', { id: 'a11y-points', role: 'group' });
-    const pointsLabel = () => points.setAttribute('aria-label', t('Points: arrow keys move, Shift for fine steps'));
+    const points = el('div', { id: 'a11y-points', role: 'group', 'aria-describedby': 'a11y-points-help' });
+    const pointsHelp = el('span', { id: 'a11y-points-help', class: 'a11y-help' });
+    const pointsLabel = () => points.setAttribute('aria-label', t('Points'));
     pointsLabel();
     const controls = label(el('div', { id: 'a11y-controls', role: 'group' }), 'Controls', 'aria-label');
     const pointsTable = el('div', { id: 'a11y-points-table' });
-    const tables = el('div', { id: 'a11y-tables' });
+    const tables = label(el('section', { id: 'a11y-tables', tabindex: '0' }), 'Result tables', 'aria-label');
     const ring = el('div', { id: 'a11y-ring', class: 'a11y-ring', hidden: '' });
     // After the points (Tab goes from the canvas to them first), before the controls.
     const exercise = globalThis.SplineLabMirrorExercise ? SplineLabMirrorExercise.create({ el, rebuild }) : null;
-    layer.append(description, points, ...(exercise ? [exercise.element] : []), controls, pointsTable, tables,
+    layer.append(description, pointsHelp, points, ...(exercise ? [exercise.element] : []), controls, pointsTable, tables,
                  ...(exercise ? [exercise.open] : []));
     canvas.after(layer);
     stage.append(ring, live);
     canvas.setAttribute('aria-describedby', 'a11y-description');
+    // Escape with nothing of the mirror's to cancel: on to the page after the
+    // demo (the canvas's own Escape is the module's: it may cancel a drag first).
+    stage.addEventListener('keydown', (ev) => {
+      if (ev.key !== 'Escape' || ev.target === canvas || ev.defaultPrevented) return;
+      ev.preventDefault();
+      page.releaseFocus();
+    });
 
     const call = (name, ...args) => page.module.ccall(name, 'string', args.map(() => 'string'), args);
     let model = null;
@@ -71,11 +89,16 @@
       return error;
     };
 
+    // The point that is the group's Tab stop: the one last focused.
+    let currentPoint = 0;
     function showPoints(list, count) {
+      const had = points.contains(document.activeElement);
       rebuild(points, String(list.length), () => list.map((p) => {
-        const e = el('div', { id: 'a11y-point-' + p.index, role: 'slider', tabindex: '0', 'data-index': p.index });
+        const e = el('div', { id: 'a11y-point-' + p.index, role: 'slider', 'data-index': p.index });
         e.addEventListener('keydown', (ev) => pointKey(ev, p.index));
         e.addEventListener('focus', () => {
+          currentPoint = p.index;
+          rove([...points.children], currentPoint);
           command({ cmd: 'select', index: p.index });
           placeRing();
         });
@@ -90,15 +113,29 @@
         e.setAttribute('aria-valuenow', String(Math.round(p.x * 100) / 100));
         e.textContent = format(t('{name}, {role}: {value}'), { name: p.name, role: p.role, value: p.value });
       }
+      currentPoint = Math.min(currentPoint, list.length - 1);
+      rove([...points.children], currentPoint);
+      // The last point deleted: the focus goes to the one before it, not to the page.
+      if (had && !points.contains(document.activeElement) && list.length) points.children[currentPoint].focus();
+      // TRANSLATORS: how the points group is used; said after its name. [ ] Home End Page Up/Down are key names.
+      pointsHelp.textContent = t('Arrow keys move the point, Shift for fine steps; [ and ] go to the previous and next point, Home and End to the first and last; Delete deletes it.') +
+        (model.dimensions === 3 ? ' ' + t('Page Up and Page Down move it along z.') : '');
       if (count > list.length) points.setAttribute('aria-label', format(t('Points (the first {shown} of {count})'), { shown: list.length, count }));
       else pointsLabel();
     }
 
     function pointKey(ev, index) {
       const arrows = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
+      const depth = { PageUp: 1, PageDown: -1 };
+      const n = points.children.length;
+      const go = { '[': index - 1, ']': index + 1, Home: 0, End: n - 1 }[ev.key];
       if (arrows[ev.key]) {
         const [dx, dy] = arrows[ev.key];
         command({ cmd: 'nudge', index, dx, dy, fine: ev.shiftKey });
+      } else if (depth[ev.key] && model.dimensions === 3) {
+        command({ cmd: 'nudge', index, dx: 0, dy: 0, dz: depth[ev.key], fine: ev.shiftKey });
+      } else if (go !== undefined) {
+        points.children[(go + n) % n].focus();
       } else if (ev.key === 'Delete' || ev.key === 'Backspace') {
         command({ cmd: 'delete', index });
       } else {
@@ -180,28 +217,79 @@
       }
     }
 
-    // The non-visual way to edit: one row per point, x and y as text cells
-    // (a bad value reaches the module, which refuses it with its own message).
+    // The non-visual way to edit: one row per point, x, y (and z in 3D) as
+    // text cells in a grid (ARIA Authoring Practices' data grid): the arrow
+    // keys go from cell to cell; typing, Enter or F2 edits a cell, Enter sets
+    // it and Escape gives it back. A bad value reaches the module, which
+    // refuses it with its own message. "-" and "−" both mean minus.
+    let currentCell = 0;
+    let editing = false;
+    function cellKey(ev, cell) {
+      const cells = [...pointsTable.querySelectorAll('input')];
+      const axes = pointsTable.querySelectorAll('thead th').length - 1;
+      const at = cells.indexOf(cell);
+      if (editing) {
+        if (ev.key === 'Escape') {
+          cell.value = cell.dataset.shown;
+          ev.preventDefault();  // cancelled here: the stage's Escape waits for the next press
+        }
+        if (ev.key === 'Enter' || ev.key === 'Escape') editing = false;
+        return;
+      }
+      const row = at - (at % axes);
+      const to = {
+        ArrowLeft: at % axes ? at - 1 : at, ArrowRight: (at % axes) < axes - 1 ? at + 1 : at,
+        ArrowUp: at >= axes ? at - axes : at, ArrowDown: at + axes < cells.length ? at + axes : at,
+        Home: ev.ctrlKey ? 0 : row, End: ev.ctrlKey ? cells.length - 1 : row + axes - 1,
+      }[ev.key];
+      if (to !== undefined) {
+        cells[to].focus();
+      } else if (ev.key === 'Enter' || ev.key === 'F2') {
+        if (cell.value !== cell.dataset.shown) return;  // typed by other means: Enter sets it (the change event)
+        editing = true;
+        cell.select();  // typing replaces the value; an arrow key keeps it to edit
+      } else {
+        return;
+      }
+      ev.preventDefault();
+    }
     function showPointsTable(list) {
-      const fresh = rebuild(pointsTable, String(list.length), () => {
-        const table = el('table');
-        table.append(label(el('caption'), 'Points: edit a coordinate and press Enter'));
+      const axes = model.dimensions === 3 ? ['x', 'y', 'z'] : ['x', 'y'];
+      const fresh = rebuild(pointsTable, list.length + axes.join(''), () => {
+        const table = el('table', { role: 'grid' });
+        table.append(label(el('caption'), 'Points: arrow keys go from cell to cell; type a number, or press Enter to edit, then Enter to set it'));
         const head = el('tr');
-        // TRANSLATORS: the points table's first column header (x and y stay as they are).
+        // TRANSLATORS: the points table's first column header (x, y and z stay as they are).
         head.append(label(el('th', { scope: 'col' }), 'point'));
-        for (const h of ['x', 'y']) head.append(el('th', { scope: 'col' }, h));
+        for (const h of axes) head.append(el('th', { scope: 'col' }, h));
         table.append(el('thead'));
         table.tHead.append(head);
         const body = el('tbody');
         for (const p of list) {
           const row = el('tr');
           row.append(el('th', { scope: 'row' }));
-          for (const axis of ['x', 'y']) {
+          for (const axis of axes) {
             const cell = el('input', { type: 'text', inputmode: 'decimal', id: `a11y-cell-${p.index}-${axis}`, size: '7' });
+            cell.addEventListener('keydown', (ev) => cellKey(ev, cell));
+            cell.addEventListener('focus', () => {
+              currentCell = [...pointsTable.querySelectorAll('input')].indexOf(cell);
+              rove([...pointsTable.querySelectorAll('input')], currentCell);
+            });
+            cell.addEventListener('blur', () => { editing = false; });
+            // Typing on a cell (a key, a paste, an input method) edits it and
+            // replaces its value, as in a spreadsheet.
+            cell.addEventListener('beforeinput', (ev) => {
+              if (ev.inputType === 'insertLineBreak') return;  // Enter, which sets the cell
+              if (!editing) cell.select();
+              editing = true;
+            });
             cell.addEventListener('change', () => {
-              const other = axis === 'x' ? 'y' : 'x';
-              const xy = { [axis]: cell.value, [other]: model.points[p.index][other] };
-              if (command({ cmd: 'move', index: p.index, ...xy })) cell.value = model.points[p.index][axis].toFixed(2);
+              const at = { ...model.points[p.index] };
+              const xyz = Object.fromEntries(axes.map((a) => [a, at[a]]));
+              xyz[axis] = cell.value.trim().replace(/\u2212/g, '-');
+              // Refused: the point's value again; taken: the cell follows the point from the next poll.
+              if (command({ cmd: 'move', index: p.index, ...xyz })) cell.value = num(model.points[p.index][axis]);
+              else cell.dataset.shown = cell.value;
             });
             const td = el('td');
             td.append(cell);
@@ -213,17 +301,24 @@
         return [table];
       });
       const rows = pointsTable.querySelectorAll('tbody tr');
+      const cells = [...pointsTable.querySelectorAll('input')];
+      currentCell = Math.min(currentCell, cells.length - 1);
+      rove(cells, currentCell);
       list.forEach((p, i) => {
         rows[i].firstChild.textContent = p.name;
-        for (const axis of ['x', 'y']) {
+        for (const axis of axes) {
           const cell = document.getElementById(`a11y-cell-${p.index}-${axis}`);
           cell.setAttribute('aria-label', `${p.name} ${axis}`);
-          if (fresh || cell !== document.activeElement) cell.value = p[axis].toFixed(2);
+          // A focused cell keeps what is typed in it, and follows the point while nothing is.
+          const shown = num(p[axis] || 0);
+          if (fresh || cell !== document.activeElement || (!editing && cell.value === cell.dataset.shown)) cell.value = shown;
+          cell.dataset.shown = shown;
         }
       });
     }
 
     function showTables(list) {
+      tables.hidden = !list.length;
       tables.replaceChildren(...list.map((t) => {
         const table = el('table', { 'data-id': t.id });
         table.append(el('caption', {}, t.caption));

@@ -152,11 +152,17 @@
   canvas.addEventListener('pointerdown', () => canvas.focus({ preventScroll: true }));
   // No keyboard trap (WCAG 2.1.2): the module never takes Tab
   // (web/html5_input.cpp), so Tab and Shift+Tab move on to the mirror and the page.
-  // Escape with nothing to cancel (the module decides): out of the canvas.
+  // Escape with nothing to cancel (the module decides on the canvas, the
+  // mirror in its grid): on to what follows the demo, the explanation on a
+  // page; in an embed, whose host page is out of reach, the end marker after
+  // the stage, from which Tab goes on to the host page.
   page.releaseFocus = () => {
-    const next = document.getElementById('explanation');
-    if (next && !embedded) next.focus();
-    else canvas.blur();
+    const next = document.getElementById(embedded ? 'demo-end' : 'explanation');
+    // A Tab stop while focused: Chromium's Tab from an element of tabindex -1
+    // at a frame's end wraps round the frame instead of going on to the host.
+    next.tabIndex = 0;
+    next.addEventListener('blur', () => { next.tabIndex = -1; }, { once: true });
+    next.focus({ preventScroll: embedded });
   };
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());
   const bridge = globalThis.SplineLabEmbed ? SplineLabEmbed.install(page, query) : null;

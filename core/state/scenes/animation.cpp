@@ -4,6 +4,7 @@
 #include <string>
 
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 #include "math/number_text.hpp"
 #include "state/curve_scene.hpp"
 
@@ -46,6 +47,7 @@ Result<AnimationDoc> read_animation(const Json& fields) {
     std::vector<std::string> known = {"points", "interpolation", "timing", "key_times", "duration", "time"};
     known.insert(known.end(), kCommonFields.begin(), kCommonFields.end());
     if (auto ok = check_known_fields(fields, known); !ok) return ok.failure();
+    if (auto ok = check_overlays("animation", fields); !ok) return ok.failure();
     auto points = read_points<glm::dvec2>(fields, "points");
     if (!points) return points.failure();
     if (points->size() < 2)

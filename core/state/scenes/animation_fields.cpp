@@ -60,8 +60,8 @@ Result<glm::dvec2> read_point(const Json& doc, const char* field, glm::dvec2 fal
 Json write_point(glm::dvec2 p) { return Json::array({p.x, p.y}); }
 
 Result<AnimationClock> read_clock(const Json& doc, double fallback_duration) {
-    auto duration = read_number(doc, "duration", fallback_duration, limits::kMinAnimationDuration,
-                                limits::kMaxAnimationDuration);
+    auto duration = read_number(doc, "duration", fallback_duration, limits::kMinDuration,
+                                limits::kMaxDuration);
     if (!duration) return duration.failure();
     auto time = read_number(doc, "time", 0.0, 0.0, duration.value());
     if (!time) return time.failure();

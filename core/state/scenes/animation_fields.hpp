@@ -25,7 +25,7 @@ struct AnimatedDoc {
 Result<glm::dvec2> read_point(const Json& doc, const char* field, glm::dvec2 fallback);
 Json write_point(glm::dvec2 p);
 
-// "duration" (kMinAnimationDuration .. kMaxAnimationDuration, default
+// "duration" (kMinDuration .. kMaxDuration, default
 // `fallback`) and "time" (0 .. that duration, default 0).
 struct AnimationClock {
     double duration = 4.0;

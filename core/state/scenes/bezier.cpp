@@ -9,6 +9,22 @@ namespace {
 const std::vector<std::pair<const char*, JointType>> kJoints = {
     {"corner", JointType::Corner}, {"aligned", JointType::Aligned}, {"smooth", JointType::Smooth}};
 
+// Points run a0, out0, in1, a1, out1, ..., so anchor k sits at 3k.
+template <class P>
+Result<std::size_t> spline_anchor_count(const BezierScene<P>& s) {
+    const std::size_t n = s.points.size();
+    if (s.closed ? (n < 6 || n % 3 != 0) : (n < 4 || n % 3 != 1))
+        return make_error(ErrorCode::invalid, {},
+                          s.closed ? N_("a closed Bezier spline needs 3k points (k >= 2): anchors with two handles between them; got {got}")
+                                   : N_("a open Bezier spline needs 3k+1 points (k >= 1): anchors with two handles between them; got {got}"),
+                          {{"got", std::to_string(n)}});
+    const std::size_t anchors = s.closed ? n / 3 : n / 3 + 1;
+    if (!s.joints.empty() && s.joints.size() != anchors)
+        return make_error(ErrorCode::invalid, {}, N_("\"joints\" must have one entry per anchor ({anchors}), got {got}"),
+                          {{"anchors", std::to_string(anchors)}, {"got", std::to_string(s.joints.size())}});
+    return anchors;
+}
+
 }  // namespace
 
 template <class P>
@@ -31,6 +47,8 @@ Result<BezierScene<P>> parse_bezier(const Json& d, std::size_t max_points) {
             s.joints.push_back(joint);
         }
     }
+    if (s.spline)
+        if (auto anchors = spline_anchor_count(s); !anchors) return anchors.failure();
     return s;
 }
 
@@ -49,17 +67,8 @@ Json write_fields(const BezierScene<P>& s) {
 
 template <class P>
 Result<BezierSpline<P>> make_bezier_spline(const BezierScene<P>& s) {
-    // Points run a0, out0, in1, a1, out1, ..., so anchor k sits at 3k.
+    SPLINELAB_TRY(anchors, spline_anchor_count(s));
     const std::size_t n = s.points.size();
-    if (s.closed ? (n < 6 || n % 3 != 0) : (n < 4 || n % 3 != 1))
-        return make_error(ErrorCode::invalid, {},
-                          s.closed ? N_("a closed Bezier spline needs 3k points (k >= 2): anchors with two handles between them; got {got}")
-                                   : N_("a open Bezier spline needs 3k+1 points (k >= 1): anchors with two handles between them; got {got}"),
-                          {{"got", std::to_string(n)}});
-    const std::size_t anchors = s.closed ? n / 3 : n / 3 + 1;
-    if (!s.joints.empty() && s.joints.size() != anchors)
-        return make_error(ErrorCode::invalid, {}, N_("\"joints\" must have one entry per anchor ({anchors}), got {got}"),
-                          {{"anchors", std::to_string(anchors)}, {"got", std::to_string(s.joints.size())}});
     std::vector<Anchor<P>> list;
     for (std::size_t k = 0; k < anchors; ++k) {
         const P a = s.points[3 * k];

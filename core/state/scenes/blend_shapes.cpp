@@ -1,6 +1,7 @@
 #include "blend_shapes.hpp"
 
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 
 namespace splinelab::state {
 namespace {
@@ -65,6 +66,7 @@ Json write_stroke(const ShapeStroke& s) { return {{"start", s.start}, {"count", 
 Result<BlendShapesDoc> read_blend_shapes(const Json& fields) {
     if (auto ok = check_known_fields(fields, known_fields({"neutral", "strokes", "targets", "duration"})); !ok)
         return ok.failure();
+    if (auto ok = check_overlays("blend-shapes", fields); !ok) return ok.failure();
     BlendShapesDoc doc;
     auto clock = read_clock(fields, 4.0);
     if (!clock) return clock.failure();

@@ -30,6 +30,14 @@ Result<BSplineScene<P>> parse_bspline(const Json& d, bool rational, std::size_t 
         SPLINELAB_TRY(mode, read_choice(d, "knots", KnotMode::OpenUniform, kKnotModes));
         s.knot_mode = mode;
     }
+    if (rational && closed)
+        return make_error(ErrorCode::invalid,
+                          N_("\"closed\" NURBS curves are not available; use clamped knots (see the circle presets)"),
+                          "closed");
+    if (s.knot_mode == KnotMode::Custom)
+        if (auto kv = KnotVector::from_values(s.knots, s.degree, s.points.size()); !kv)
+            // TRANSLATORS: {reason} is what is wrong with the knot vector; "knots" is the field's name.
+            return make_error(ErrorCode::bad_knots, "knots", N_("\"knots\": {reason}"), {{"reason", kv.error()}});
     if (rational) {
         if (d.contains("weights")) {
             SPLINELAB_TRY(w, read_numbers(d, "weights", limits::kMinWeight, limits::kMaxWeight, following_count(max_points)));

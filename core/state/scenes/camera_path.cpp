@@ -5,6 +5,7 @@
 #include <string>
 
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state {
@@ -49,6 +50,7 @@ Result<CameraPathDoc> read_camera_path(const Json& fields) {
     std::vector<std::string> known = {"points", "orientations", "orientation", "timing"};
     known.insert(known.end(), kCommonFields.begin(), kCommonFields.end());
     if (auto ok = check_known_fields(fields, known); !ok) return ok.failure();
+    if (auto ok = check_overlays("camera-path", fields); !ok) return ok.failure();
     auto points = read_points<glm::dvec3>(fields, "points", limits::kMaxCoordinate, limits::kMaxCameraKeys);
     if (!points) return points.failure();
     if (points->size() < 2)

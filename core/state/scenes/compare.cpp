@@ -4,6 +4,7 @@
 
 #include "compare_measure.hpp"
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state::compare {
@@ -51,6 +52,7 @@ Result<CompareScene> read_scene(const state::Json& fields) {
     std::vector<std::string> known = {"points", "families"};
     known.insert(known.end(), state::kCommonFields.begin(), state::kCommonFields.end());
     if (auto ok = state::check_known_fields(fields, known); !ok) return ok.failure();
+    if (auto ok = state::check_overlays("compare", fields); !ok) return ok.failure();
     // "t" is a common field; the demo has no parameter but still checks it.
     if (auto t = read_number(fields, "t", 0.0, -limits::kMaxParameter, limits::kMaxParameter); !t) return t.failure();
     auto points = state::read_points<glm::dvec2>(fields, "points");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state {
@@ -19,6 +20,7 @@ Result<ForwardDifferencingScene> read_forward_differencing(const Json& fields) {
     std::vector<std::string> known = {"points", "steps", "precision"};
     known.insert(known.end(), kCommonFields.begin(), kCommonFields.end());
     if (auto ok = check_known_fields(fields, known); !ok) return ok.failure();
+    if (auto ok = check_overlays("forward-differencing", fields); !ok) return ok.failure();
     auto points = read_points<glm::dvec2>(fields, "points");
     if (!points) return points.failure();
     if (points->size() != 4)

@@ -13,6 +13,15 @@ Result<HermiteScene<P>> parse_hermite(const Json& d, std::size_t max_points) {
     if (tangents.size() != points.size())
         return make_error(ErrorCode::invalid, {}, N_("\"tangents\" must have one entry per point ({points}), got {got}"),
                           {{"points", std::to_string(points.size())}, {"got", std::to_string(tangents.size())}});
+    // "params", when given, are tied to the points: one each, increasing.
+    if (!params.empty() && params.size() != points.size())
+        return make_error(ErrorCode::invalid, "params", N_("\"params\" must have one entry per point ({points}), got {got}"),
+                          {{"points", std::to_string(points.size())}, {"got", std::to_string(params.size())}});
+    for (std::size_t i = 1; i < params.size(); ++i)
+        if (!(params[i] > params[i - 1]))
+            return make_error(ErrorCode::invalid, "params",
+                              N_("parameters must be strictly increasing: parameter[{index}] is not greater than parameter[{previous}]"),
+                              {{"index", std::to_string(i)}, {"previous", std::to_string(i - 1)}});
     s.points = std::move(points);
     s.tangents = std::move(tangents);
     s.params = std::move(params);

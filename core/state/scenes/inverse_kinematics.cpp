@@ -4,6 +4,7 @@
 #include <string>
 
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 
 namespace splinelab::state {
 namespace {
@@ -57,6 +58,7 @@ Result<InverseKinematicsDoc> read_inverse_kinematics(const Json& fields) {
     const auto known = known_fields({"base", "links", "angles", "goal", "method", "damping", "iterations", "follow",
                                      "animation", "poses", "path", "duration"});
     if (auto ok = check_known_fields(fields, known); !ok) return ok.failure();
+    if (auto ok = check_overlays("inverse-kinematics", fields); !ok) return ok.failure();
     InverseKinematicsDoc doc;
     InverseKinematicsScene& s = doc.scene;
     auto base = read_point(fields, "base", {0.0, 0.0});

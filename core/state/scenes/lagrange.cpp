@@ -17,6 +17,9 @@ Result<LagrangeScene<P>> parse_lagrange(const Json& d) {
     SPLINELAB_TRY(points, read_points<P>(d, "points", limits::kMaxCoordinate, limits::kMaxPolynomialPoints));
     SPLINELAB_TRY(nodes, read_choice(d, "nodes", NodeSpacing::Equispaced, kNodes));
     SPLINELAB_TRY(params, optional_parameters(d, "params"));
+    if (!params.empty() && params.size() != points.size())
+        return make_error(ErrorCode::invalid, "params", N_("\"params\" must have one entry per point ({points}), got {got}"),
+                          {{"points", std::to_string(points.size())}, {"got", std::to_string(params.size())}});
     s.points = std::move(points);
     s.nodes = nodes;
     s.params = std::move(params);
@@ -62,19 +65,24 @@ std::vector<glm::dvec2> runge_samples(std::size_t count, NodeSpacing spacing) {
     return pts;
 }
 
-Result<bool> read_runge(const Json& fields, LagrangeScene<glm::dvec2>& scene) {
+Result<bool> check_runge(const Json& fields, std::size_t points, bool has_params) {
     SPLINELAB_TRY(runge, read_bool(fields, "runge", false));
     if (!runge) return false;
-    if (!scene.params.empty())
+    if (has_params)
         return make_error(ErrorCode::invalid, N_("\"runge\": true samples f at the \"nodes\", so \"params\" must be absent"),
                           "runge");
-    const std::size_t n = scene.points.size();
+    const std::size_t n = points;
     if (n < 2 || n > limits::kMaxRungeSamples)
         return make_error(ErrorCode::out_of_range, "runge",
                           N_("\"runge\": true needs 2 to {high} \"points\" (the number of samples), got {got}"),
                           {{"high", std::to_string(limits::kMaxRungeSamples)}, {"got", std::to_string(n)}});
-    scene.points = runge_samples(n, scene.nodes);
     return true;
+}
+
+Result<bool> read_runge(const Json& fields, LagrangeScene<glm::dvec2>& scene) {
+    SPLINELAB_TRY(runge, check_runge(fields, scene.points.size(), !scene.params.empty()));
+    if (runge) scene.points = runge_samples(scene.points.size(), scene.nodes);
+    return runge;
 }
 
 #define SPLINELAB_INSTANTIATE(P)                                                  \

@@ -51,5 +51,8 @@ std::vector<glm::dvec2> runge_samples(std::size_t count, NodeSpacing spacing);
 // only their count is read (2 to limits::kMaxRungeSamples) and `scene.points`
 // is replaced by the samples; "params" must then be absent.
 Result<bool> read_runge(const Json& fields, LagrangeScene<glm::dvec2>& scene);
+// The same rules without the samples, for a reader of any dimension: the
+// switch's value for a scene of `points` points, with or without "params".
+Result<bool> check_runge(const Json& fields, std::size_t points, bool has_params);
 
 }  // namespace splinelab::state

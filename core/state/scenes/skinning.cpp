@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 
 namespace splinelab::state {
 namespace {
@@ -18,6 +19,7 @@ Result<SkinningDoc> read_skinning(const Json& fields) {
                                                            "duration"}));
         !ok)
         return ok.failure();
+    if (auto ok = check_overlays("skinning", fields); !ok) return ok.failure();
     SkinningDoc doc;
     SkinningScene& s = doc.scene;
     auto lengths = read_numbers(fields, "lengths", limits::kMinLinkLength, limits::kMaxLinkLength, limits::kMaxSkinBones);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "i18n/translate.hpp"
+#include "state/overlay_names.hpp"
 #include "state/curve_scene.hpp"
 
 namespace splinelab::state::surface {
@@ -89,6 +90,7 @@ Result<SurfaceDoc> read_surface(const state::Json& fields, const OrbitCamera& cu
     std::vector<std::string> known = {"net", "camera", "mode", "u", "v", "lines"};
     known.insert(known.end(), state::kCommonFields.begin(), state::kCommonFields.end());
     if (auto ok = state::check_known_fields(fields, known); !ok) return ok.failure();
+    if (auto ok = state::check_overlays("surface", fields); !ok) return ok.failure();
     auto net = read_net(fields);
     if (!net) return net.failure();
     auto camera = read_camera(fields, current);

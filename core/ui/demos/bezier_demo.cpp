@@ -175,18 +175,17 @@ private:
         SPLINELAB_TRY(bez, read_curve_fields<Scene>("bezier", fields));
         double t_end = 1.0;
         if (bez.spline) {
-            auto spline = state::make_bezier_spline(bez);
-            if (!spline) return spline.failure();
-            bez.joints.resize(spline->anchors().size(), JointType::Corner);
-            bez = state::bezier_scene_from_spline(spline.value(), bez.joints);  // joints enforced
-            t_end = double(spline->segment_count());
+            // The reader has checked the layout (3k+1 points, closed 3k).
+            t_end = double(edit::segment_count(bez));
+            if (auto spline = state::make_bezier_spline(bez)) {
+                bez.joints.resize(spline->anchors().size(), JointType::Corner);
+                bez = state::bezier_scene_from_spline(spline.value(), bez.joints);  // joints enforced
+            }
         } else {
-            if (auto c = Curve::from_points(bez.points); !c) return c.failure();
-            if (bez.closed || !bez.joints.empty())
-                return make_error(ErrorCode::invalid,
-                                  N_("\"joints\" and \"closed\" belong to spline mode (\"spline\": true)"), "joints");
+            bez.closed = false;  // one curve: joints and closing are the path's (shown_otherwise)
+            bez.joints.clear();
         }
-        SPLINELAB_TRY(t, state::read_number(fields, "t", bez.spline ? 0.5 : 0.4, 0.0, t_end));
+        const double t = parameter_within(fields, "t", bez.spline ? 0.5 : 0.4, {0.0, t_end});
         Doc d = doc_;  // the other mode's scene stays
         d.spline_mode = bez.spline;
         (d.spline_mode ? d.spline : d.curve) = std::move(bez);
@@ -199,6 +198,15 @@ private:
     }
 
     void loaded() override { if (doc_.spline_mode != shown_mode_) editor_.select(-1); }
+
+    std::string shown_otherwise(const state::Json& fields) const override {
+        const bool path_fields = !doc_.spline_mode && (fields.contains("joints") || fields.value("closed", false));
+        return joined_notices(
+            {plane_notice(fields), parameter_notice(fields, "t", doc_.t),
+             path_fields ? i18n::tr("This scene is one Bezier curve, so its \"joints\" and \"closed\" are not used: they "
+                                    "belong to a spline path (\"spline\": true).")
+                         : std::string()});
+    }
 
     // [SECTION] edits
 

@@ -25,11 +25,17 @@ namespace limits = state::limits;
 enum Overlay : std::size_t { neutral_ghost, target_ghosts, offsets };
 
 constexpr double kMinKeyGap = 0.01;  // seconds between neighbouring keys the controls keep
+// The demo opens mid-performance, as the preset "A short performance" does: at
+// t = 0 every weight is 0 and the face is the neutral one, which shows no
+// blend at all; at 1.2 s the smile is nearly full and the raised brows are
+// still coming down, two targets mixed.
+constexpr double kOpeningTime = 1.2;
 
 class BlendShapesDemo final : public SceneDemo<Doc> {
 public:
     BlendShapesDemo() {
         doc_.scene = blend::face_scene(doc_.duration);
+        doc_.time = kOpeningTime;
         bind({"shape", N_("Drag the points of"), ControlKind::integer, 0, double(limits::kMaxBlendTargets), 1, {},
               N_("0: the neutral shape; i: target i.")}, shape_)
             .range = [this] { return ControlRange{0, double(targets().size())}; };
@@ -40,7 +46,7 @@ public:
         bind({"key", N_("Key"), ControlKind::integer, 0, double(limits::kMaxAnimationKeys - 1), 1, {},
               N_("The key of that curve you edit.")}, key_)
             .range = [this] { return ControlRange{0, double(keys().size() - 1)}; };
-        ControlSpec key_time{"key_time", N_("key time"), ControlKind::slider, 0, limits::kMaxAnimationDuration, 0.05, {},
+        ControlSpec key_time{"key_time", N_("key time"), ControlKind::slider, 0, limits::kMaxDuration, 0.05, {},
                              N_("When the key is, between its neighbours.")};
         key_time.format = "%.2f s";
         add_control(key_time, [this] { return keys()[key_].time; }, [this](double v) { keys()[key_].time = v; })
@@ -225,7 +231,7 @@ DemoDescriptor describe() {
         for (std::size_t i = 0; i < keys.size(); ++i) doc.scene.targets[i].keys = keys[i];
         return Preset{name, state::write_blend_shapes(doc)};
     };
-    d.presets = {preset(N_("A short performance"), 4, 1.6, {}),
+    d.presets = {preset(N_("A short performance"), 4, kOpeningTime, {}),
                  preset(N_("Neutral: every weight 0"), 4, 0, {{{0, 0}}, {{0, 0}}, {{0, 0}}, {{0, 0}}}),
                  preset(N_("Exaggerated smile (w = 2)"), 4, 2, {{{0, 0}, {2, 2}, {4, 0}}, {{0, 0}}, {{0, 0}}, {{0, 0}}}),
                  preset(N_("Inverted smile (w = −1): a frown"), 4, 2,

@@ -48,16 +48,9 @@ std::string set_scene_knot_mode(KnotScene& scene, KnotMode mode) {
 
 Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
                                   const std::vector<std::string>& extra_fields) {
-    auto scene = read_curve_fields<KnotScene>(demo, fields, extra_fields);
-    if (!scene) return scene.failure();
-    // The point editor keeps two points at least (min_points).
-    if (scene->points.size() < 2)
-        return make_error(ErrorCode::too_few_points, N_("\"points\" must hold at least 2 points"), "points");
-    if (scene->knot_mode == KnotMode::Custom)
-        if (auto kv = KnotVector::from_values(scene->knots, scene->degree, scene->points.size()); !kv)
-            // TRANSLATORS: {reason} is what is wrong with the knot vector; "knots" is the field's name.
-            return make_error(ErrorCode::bad_knots, "knots", N_("\"knots\": {reason}"), {{"reason", kv.error()}});
-    return scene;
+    // The reader checks custom knots against the points; fewer points than
+    // the degree needs load, and the canvas says what is missing.
+    return read_curve_fields<KnotScene>(demo, fields, extra_fields);
 }
 
 // [SECTION] canvas

@@ -44,16 +44,10 @@ std::string set_scene_knot_mode(KnotScene& scene, state::KnotMode mode);
 
 // [SECTION] reading
 
-// The scene of `demo` with at least 2 points and, if custom, valid knots.
+// The scene of `demo` as the state reader reads it (custom knots checked
+// against the points), in the plane.
 Result<KnotScene> read_knot_scene(const char* demo, const state::Json& fields,
                                   const std::vector<std::string>& extra_fields);
-// A reader's failure reported as out_of_range for `field`, its message and
-// its template (for the translation) kept.
-inline Error as_out_of_range(Error e, const char* field) {
-    e.code = ErrorCode::out_of_range;
-    e.field = field;
-    return e;
-}
 
 // [SECTION] canvas
 

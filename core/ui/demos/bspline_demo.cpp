@@ -204,12 +204,13 @@ public:
 private:
     Result<Doc> read(const state::Json& fields) const override {
         SPLINELAB_TRY(scene, read_knot_scene("bspline", fields, {"bezier_step"}));
-        auto t = state::read_number(fields, "t", 0.3, 0.0, 1.0);
-        if (!t) return as_out_of_range(t.failure(), "t");
-        SPLINELAB_TRY(step, state::read_int(fields, "bezier_step", 0, 0, 1 << 20));  // its errors are out_of_range
-        return Doc{scene, t.value(), step};
+        SPLINELAB_TRY(step, state::read_int(fields, "bezier_step", 0, 0, state::limits::kMaxBezierStep));
+        return Doc{scene, parameter_within(fields, "t", 0.3, {0.0, 1.0}), step};
     }
 
+    std::string shown_otherwise(const state::Json& fields) const override {
+        return joined_notices({plane_notice(fields), parameter_notice(fields, "t", doc_.t)});
+    }
     state::Json write(const Doc& d) const override {
         state::Json j = write_curve_fields(d.scene, {{"t", d.t}});
         if (d.bezier_step > 0) j["bezier_step"] = d.bezier_step;

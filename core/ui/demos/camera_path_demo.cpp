@@ -217,6 +217,12 @@ public:
     std::vector<glm::dvec2> handles(const Overlays&) const override {
         return view3d::projected(view_, doc_.scene.points);
     }
+    std::optional<ScenePoints> scene_points() const override { return ScenePoints{doc_.scene.points, view_}; }
+    Result<void> move_scene_point(std::size_t i, glm::dvec3 p) override {
+        CameraPathDoc doc = doc_;
+        doc.scene.points[i] = p;
+        return replace_if_valid(doc);
+    }
 
 private:
     Result<CameraPathDoc> read(const state::Json& f) const override { return state::read_camera_path(f); }

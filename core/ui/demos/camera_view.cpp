@@ -21,19 +21,26 @@ glm::dvec3 to_view(const CameraPose& pose, const glm::dvec3& p) {
     return {glm::dot(d, pose.right), glm::dot(d, pose.up), glm::dot(d, pose.forward)};
 }
 
+// A direction (a point at infinity) in the camera's coordinates: it does not
+// move with the camera, only turns with it.
+glm::dvec3 direction_in_view(const CameraPose& pose, const glm::dvec3& d) {
+    return {glm::dot(d, pose.right), glm::dot(d, pose.up), glm::dot(d, pose.forward)};
+}
+
 glm::dvec2 image_of(const glm::dvec3& v) { return kInsetFocal * glm::dvec2(v.x, v.y) / v.z; }
 
-// A 3D polyline through the pose's pinhole, clipped at the near plane so
-// lines passing beside the camera (the ground grid) are drawn up to it.
-void polyline_through(Canvas& canvas, const CameraPose& pose, const std::vector<glm::dvec3>& points, ImU32 color,
-                      float width) {
+// A polyline in the camera's coordinates, clipped at the near plane (so lines
+// passing beside the camera, the ground grid, are drawn up to it) and
+// projected: the runs in front of the camera, in image coordinates.
+std::vector<std::vector<glm::dvec2>> image_runs(const std::vector<glm::dvec3>& view_points) {
+    std::vector<std::vector<glm::dvec2>> runs;
     std::vector<glm::dvec2> run;
     const auto flush = [&] {
-        if (run.size() >= 2) canvas.polyline(run, color, width);
+        if (run.size() >= 2) runs.push_back(run);
         run.clear();
     };
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-        glm::dvec3 a = to_view(pose, points[i]), b = to_view(pose, points[i + 1]);
+    for (std::size_t i = 0; i + 1 < view_points.size(); ++i) {
+        glm::dvec3 a = view_points[i], b = view_points[i + 1];
         if (a.z < kInsetNear && b.z < kInsetNear) {
             flush();
             continue;
@@ -49,6 +56,16 @@ void polyline_through(Canvas& canvas, const CameraPose& pose, const std::vector<
         if (cut_b) flush();
     }
     flush();
+    return runs;
+}
+
+// A 3D polyline through the pose's pinhole.
+void polyline_through(Canvas& canvas, const CameraPose& pose, const std::vector<glm::dvec3>& points, ImU32 color,
+                      float width) {
+    std::vector<glm::dvec3> view_points;
+    view_points.reserve(points.size());
+    for (const glm::dvec3& p : points) view_points.push_back(to_view(pose, p));
+    for (const auto& run : image_runs(view_points)) canvas.polyline(run, color, width);
 }
 
 // The ground rectangle seen from the pose: clipped to the near plane
@@ -78,6 +95,33 @@ void for_each_ground_line(const World& w, Line&& line) {
 }
 
 }  // namespace
+
+std::vector<SkyLine> sky_lines(const CameraPose& pose) {
+    constexpr double kPi = 3.14159265358979323846;
+    const auto direction = [](double azimuth, double elevation) {
+        return glm::dvec3(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                          std::sin(elevation));
+    };
+    std::vector<SkyLine> lines;
+    const auto add = [&](bool horizon, const std::vector<glm::dvec3>& directions) {
+        std::vector<glm::dvec3> view_points;
+        for (const glm::dvec3& d : directions) view_points.push_back(direction_in_view(pose, d));
+        for (auto& run : image_runs(view_points)) lines.push_back({horizon, std::move(run)});
+    };
+    // Circles of equal elevation: the horizon (0°), 30° and 60°, 96 chords each.
+    for (int k = 0; k < 3; ++k) {
+        std::vector<glm::dvec3> circle;
+        for (int i = 0; i <= 96; ++i) circle.push_back(direction(2.0 * kPi * i / 96, k * kPi / 6));
+        add(k == 0, circle);
+    }
+    // Meridians every 45° of azimuth, from the horizon to the zenith.
+    for (int m = 0; m < 8; ++m) {
+        std::vector<glm::dvec3> meridian;
+        for (int i = 0; i <= 24; ++i) meridian.push_back(direction(m * kPi / 4, 0.5 * kPi * i / 24));
+        add(false, meridian);
+    }
+    return lines;
+}
 
 void aim_at(OrbitCamera& view, const std::vector<glm::dvec3>& points) {
     if (points.empty()) return;
@@ -176,6 +220,11 @@ std::pair<glm::dvec2, glm::dvec2> draw_inset(Canvas& canvas, const CameraPose& p
     inset.filled_convex(box, th.background);
     // The ground, filled: where it lies in the picture shows pitch and roll at a glance.
     if (const auto ground = ground_image(pose, world); ground.size() >= 3) inset.filled_convex(ground, th.hull_fill);
+    // The sky's lines: looking steeply up, ground and horizon leave the picture,
+    // and the rings around the zenith and the meridians still show where the
+    // camera looks and how it is rolled about the vertical.
+    for (const SkyLine& line : sky_lines(pose))
+        inset.polyline(line.image, line.horizon ? th.polygon : th.axis, (line.horizon ? 1.5f : 1.0f) * s);
     for_each_ground_line(world, [&](glm::dvec3 a, glm::dvec3 b, bool post) {
         polyline_through(inset, pose, {a, b}, post ? th.polygon : th.axis, (post ? 1.5f : 1.0f) * s);
     });

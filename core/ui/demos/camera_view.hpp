@@ -38,6 +38,18 @@ void draw_frame(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose,
 // The camera itself: a frustum pyramid along forward with a tick on its up side.
 void draw_camera(Canvas& canvas, const OrbitCamera& view, const CameraPose& pose, double size);
 
+// Reference lines of the sky as the camera at `pose` sees them, in the
+// inset's image coordinates (x in [-1, 1] across the picture, y up): the
+// horizon, circles of elevation 30° and 60°, and meridians every 45° up to the
+// zenith. Directions, not points, so they turn with the camera but never move
+// with it; each polyline is the part in front of the camera (it may run past
+// the picture's edge, which clips it).
+struct SkyLine {
+    bool horizon = false;
+    std::vector<glm::dvec2> image;
+};
+std::vector<SkyLine> sky_lines(const CameraPose& pose);
+
 // The view through the camera at `pose`, in the lower right of the canvas,
 // titled `title`. Returns the inset's rectangle in screen pixels (min, max).
 std::pair<glm::dvec2, glm::dvec2> draw_inset(Canvas& canvas, const CameraPose& pose, const World& world,

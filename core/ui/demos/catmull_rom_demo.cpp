@@ -75,10 +75,11 @@ public:
                          {{"tension", format_cell(o.tension, "%.2f")}});
         fitting_text(kind);
         if (!catmull_rom) {
-            ImGui::SameLine();
-            fitting_text(o.tension == 0.0 ? i18n::tr("(zero tangents: corners)")
-                                      : o.tension < 0.5 ? i18n::tr("(tighter)")
-                                                        : i18n::tr("(looser)"), true);
+            const char* how = o.tension == 0.0 ? i18n::tr("(zero tangents: corners)")
+                              : o.tension < 0.5 ? i18n::tr("(tighter)")
+                                                : i18n::tr("(looser)");
+            same_line_if_fits(ImGui::CalcTextSize(how).x);
+            fitting_text(how, true);
         }
         if (o.alpha == 0.0) fitting_text(i18n::tr("With uniform knots both tangent rules agree."), true);
         point_editing_hint();
@@ -132,11 +133,9 @@ public:
 
 private:
     Result<Scene> read(const state::Json& fields) const override {
-        auto scene = read_curve_fields<Scene>("catmull-rom", fields);
-        if (scene && scene->points.empty())
-            return make_error(ErrorCode::too_few_points, N_("\"points\" needs at least 2 points, got 0"), "points");
-        return scene;
+        return read_curve_fields<Scene>("catmull-rom", fields);
     }
+    std::string shown_otherwise(const state::Json& fields) const override { return plane_notice(fields); }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
 
     const Built& built() { return cache_.get(doc_, build); }

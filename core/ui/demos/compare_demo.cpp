@@ -101,9 +101,8 @@ std::vector<std::string> measure_cells(const compare::FamilyMeasure& m) {
         // TRANSLATORS: the curve passes through every point.
         through = i18n::trc("passes through the points", "yes");
     } else {
-        std::snprintf(buf, sizeof buf, "%.2g", m.interpolation_error);
         // TRANSLATORS: the curve misses the points; {distance} is the largest distance from a point to it.
-        through = i18n::format(i18n::tr("no, {distance}"), {{"distance", buf}});
+        through = i18n::format(i18n::tr("no, {distance}"), {{"distance", format_cell(m.interpolation_error, "%.2g")}});
     }
     std::snprintf(buf, sizeof buf, "%zu/%zu", m.locality.changed, m.locality.total);
     return {through, continuity_cell(m.continuity), buf};

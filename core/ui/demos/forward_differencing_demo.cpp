@@ -126,8 +126,9 @@ public:
             canvas.theme(), canvas.ui_scale(), 110.0f * canvas.ui_scale());
         fitting_text_colored(canvas.theme().series_color(0), i18n::tr("forward differences"));
         if (in_float) {
-            ImGui::SameLine();
-            fitting_text_colored(canvas.theme().series_color(1), i18n::tr("Horner (float)"));
+            const char* horner = i18n::tr("Horner (float)");
+            same_line_if_fits(ImGui::CalcTextSize(horner).x);
+            fitting_text_colored(canvas.theme().series_color(1), horner);
         }
     }
 

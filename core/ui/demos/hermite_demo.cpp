@@ -146,18 +146,17 @@ public:
 private:
     Result<Doc> read(const state::Json& fields) const override {
         SPLINELAB_TRY(scene, read_curve_fields<Scene>("hermite", fields));
-        // One point is a degenerate scene the editor can reach (and undo to).
-        if (scene.points.empty())
-            return make_error(ErrorCode::too_few_points, N_("\"points\" needs at least 1 point"), "points");
+        // One point is a degenerate scene the editor can reach (and undo to);
+        // a scene with no curve loads, and the canvas says why.
         std::optional<ControlRange> domain;
-        if (scene.points.size() >= 2) {
-            SPLINELAB_TRY(spline, build(scene));
-            domain = ControlRange{spline.domain_start(), spline.domain_end()};
-        }
-        SPLINELAB_TRY(t, read_parameter(fields, "t", domain));
-        return Doc{scene, t};
+        if (scene.points.size() >= 2)
+            if (const auto spline = build(scene)) domain = ControlRange{spline->domain_start(), spline->domain_end()};
+        return Doc{scene, parameter_within(fields, "t", domain)};
     }
 
+    std::string shown_otherwise(const state::Json& fields) const override {
+        return joined_notices({plane_notice(fields), parameter_notice(fields, "t", doc_.t)});
+    }
     state::Json write(const Doc& d) const override { return write_curve_fields(d.scene, {{"t", d.t}}); }
 
 

@@ -177,19 +177,14 @@ private:
         SPLINELAB_TRY(runge, state::read_runge(fields, scene));
         // Degenerate scenes (one point, coincident points with chord length)
         // load, so undo can return to them; the canvas then explains.
-        if (scene.points.empty())
-            return make_error(ErrorCode::too_few_points, N_("\"points\" needs at least 1 point"), "points");
-        if (!scene.params.empty() && scene.params.size() != scene.points.size())
-            return make_error(ErrorCode::invalid, "params",
-                              N_("\"params\" must have one entry per point ({expected}), got {count}"),
-                              {{"expected", std::to_string(scene.points.size())},
-                               {"count", std::to_string(scene.params.size())}});
         std::optional<ControlRange> domain;
         if (const Result<Curve> c = build_curve(scene)) domain = domain_of(c);
-        SPLINELAB_TRY(t, read_parameter(fields, "t", domain));
-        return Doc{scene, t, runge};
+        return Doc{scene, parameter_within(fields, "t", domain), runge};
     }
 
+    std::string shown_otherwise(const state::Json& fields) const override {
+        return joined_notices({plane_notice(fields), parameter_notice(fields, "t", doc_.t)});
+    }
     state::Json write(const Doc& d) const override {
         state::Json j = write_curve_fields(d.scene, {{"t", d.t}});
         if (d.runge) j["runge"] = true;

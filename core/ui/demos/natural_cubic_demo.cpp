@@ -127,15 +127,10 @@ public:
 
 private:
     Result<Scene> read(const state::Json& fields) const override {
-        auto scene = read_curve_fields<Scene>(kId, fields);
-        if (!scene) return scene.failure();
-        // Fewer points than the boundary needs is a state the editor can reach (it shows a notice); one is not.
-        const std::size_t n = scene->points.size();
-        if (n < 2)
-            return make_error(ErrorCode::too_few_points, "points", N_("\"points\" needs at least 2 points, got {count}"),
-                              {{"count", std::to_string(n)}});
-        return scene;
+        // Fewer points than the boundary needs loads, and the canvas says so.
+        return read_curve_fields<Scene>(kId, fields);
     }
+    std::string shown_otherwise(const state::Json& fields) const override { return plane_notice(fields); }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
     void loaded() override { SceneDemo::loaded(); change_.clear(); }
 

@@ -148,17 +148,14 @@ private:
     Result<Doc> read(const state::Json& fields) const override {
         auto scene = read_knot_scene("nurbs", fields, {"reference"});
         if (!scene) return scene.failure();
-        if (scene->closed)
-            return make_error(ErrorCode::invalid,
-                              N_("\"closed\" NURBS curves are not available; use clamped knots (see the circle presets)"),
-                              "closed");
-        auto ref = read_reference(fields);
+        auto ref = read_reference(fields);  // checked by the reader already
         if (!ref) return ref.failure();
-        auto t = state::read_number(fields, "t", 0.1, 0.0, 1.0);
-        if (!t) return as_out_of_range(t.failure(), "t");
-        return Doc{scene.value(), t.value(), ref.value()};
+        return Doc{scene.value(), parameter_within(fields, "t", 0.1, {0.0, 1.0}), ref.value()};
     }
 
+    std::string shown_otherwise(const state::Json& fields) const override {
+        return joined_notices({plane_notice(fields), parameter_notice(fields, "t", doc_.t)});
+    }
     state::Json write(const Doc& d) const override {
         Json j = write_curve_fields(d.scene);
         j["t"] = d.t;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include <imgui.h>
 
@@ -10,6 +9,7 @@
 #include "math/bounds.hpp"
 #include "math/curvature.hpp"
 #include "ui/function_plot.hpp"
+#include "ui/result_table.hpp"
 #include "ui/widgets.hpp"
 
 namespace splinelab::ui {
@@ -121,11 +121,8 @@ void curvature_plot(const HermiteSpline<P>& spline, bool closed, int hot, const 
         dl->AddPolyline(pts.data(), per + 1, th.series_color(1), ImDrawFlags_None, 2.0f * sc);
     }
     dl->PopClipRect();
-    char most_text[32], jump_text[32];
-    std::snprintf(most_text, sizeof most_text, "%.3g", most);
-    std::snprintf(jump_text, sizeof jump_text, "%.1e", jump);
     const std::string text = i18n::format(i18n::tr("|κ| ≤ {max}; largest jump at a knot: {jump}"),
-                                          {{"max", most_text}, {"jump", jump_text}});
+                                          {{"max", format_cell(most, "%.3g")}, {"jump", format_cell(jump, "%.1e")}});
     fitting_text(text);
 }
 

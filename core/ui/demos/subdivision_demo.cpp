@@ -153,13 +153,11 @@ private:
         auto parsed = read_curve_fields<Scene>("subdivision", fields);
         if (!parsed) return parsed.failure();
         Scene scene = std::move(parsed).value();
-        // Too few points for the rule is a state the editor can reach (it
-        // shows a notice); an empty polygon is not.
-        if (scene.points.empty())
-            return make_error(ErrorCode::too_few_points, N_("\"points\" must hold at least 1 point"), "points");
+        // Too few points for the rule loads, and the canvas says so.
         state::normalize_rule(scene.rule);
         return scene;
     }
+    std::string shown_otherwise(const state::Json& fields) const override { return plane_notice(fields); }
     state::Json write(const Scene& s) const override { return write_curve_fields(s); }
 
     void level_step(int direction) { doc_.levels = std::clamp(doc_.levels + direction, 0, kMaxSubdivisionLevel); }

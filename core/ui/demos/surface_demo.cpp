@@ -147,9 +147,13 @@ public:
     }
 
     std::string handle_name(std::size_t i, const Overlays&) const override { return point_name(int(i)); }
-    // A role as declared (English, marked): the shell translates it where it is shown.
-    std::string handle_role(std::size_t, const Overlays&) const override { return N_("control point (projected)"); }
     std::vector<glm::dvec2> handles(const Overlays&) const override { return view3d::projected(doc_.camera, points()); }
+    std::optional<ScenePoints> scene_points() const override { return ScenePoints{points(), doc_.camera}; }
+    Result<void> move_scene_point(std::size_t i, glm::dvec3 p) override {
+        SurfaceDoc doc = doc_;
+        doc.net[i / 4][i % 4] = p;
+        return replace_if_valid(doc);
+    }
 
 private:
     Result<SurfaceDoc> read(const state::Json& f) const override { return read_surface(f, doc_.camera); }
@@ -206,10 +210,11 @@ private:
             const auto q = project(p);
             if (!q.visible) continue;
             const HandleState state = handle_state(editor_, idx);
-            char buf[80] = "";
+            std::string label;
             if (state != HandleState::idle || idx == editor_.selected())
-                std::snprintf(buf, sizeof buf, "%s (%.2f, %.2f, %.2f)", point_name(idx).c_str(), p.x, p.y, p.z);
-            draw_handle(canvas, q.image, state, buf);
+                label = point_name(idx) + " (" + format_cell(p.x, "%.2f") + ", " + format_cell(p.y, "%.2f") + ", " +
+                        format_cell(p.z, "%.2f") + ")";
+            draw_handle(canvas, q.image, state, label);
         }
     }
 
