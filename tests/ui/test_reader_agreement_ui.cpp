@@ -123,7 +123,9 @@ TEST_CASE("a document shown otherwise than written loads with a notice") {
         {"lagrange-t-outside-params.json", "t = 5.00 lies outside"},
         {"bspline-t-past-the-end.json", "t = 1.50 lies outside"},
     };
-    for (const auto& [file, notice] : cases) {
+    for (const auto& c : cases) {
+        // Named copies: clang 14 refuses a structured binding inside CAPTURE's lambda.
+        const std::string file = c.first, notice = c.second;
         CAPTURE(file);
         splinelab::test::UiHarness ui("bezier");
         const auto path = std::filesystem::path(SPLINELAB_FUZZ_REGRESSION_DIR) / "app_load" / file;
