@@ -81,4 +81,11 @@ for family in "${families[@]}"; do
     echo "| $label | $mb | $native_rss | $(ratio "$native_rss" "$mb")x |${baseline_cell} $rss | $(ratio "$rss" "$mb")x | $heap | $(ratio "$heap" "$mb")x |"
   done
 done
+if [[ $WASM_CLI != skip ]]; then
+  # What node and the module take before any document: the part of the wasm
+  # column that is not the command's.
+  measure "$work/help-wasm" node --no-experimental-fetch "$WASM_CLI" --help
+  echo
+  echo "node with the module loaded (\`splinelab --help\`): peak RSS $rss MB."
+fi
 exit "$mismatch"

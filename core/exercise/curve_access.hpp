@@ -50,10 +50,9 @@ auto whole_curve(const PiecewiseCurve<P>& c) {
 // Piece i on its own closed interval, so a joint's one-sided values are exact.
 template <class P>
 auto piece_curve(const PiecewiseCurve<P>& c, std::size_t i) {
-    const CurvePiece<P>& p = c.piece(i);
-    return function_curve([&p](double u) { return p.evaluate(u).position; },
-                          [&p](double u) { return p.evaluate(u).first; },
-                          [&p](double u) { return p.evaluate(u).second; }, p.begin, p.end);
+    return function_curve([&c, i](double u) { return c.evaluate_piece(i, u).position; },
+                          [&c, i](double u) { return c.evaluate_piece(i, u).first; },
+                          [&c, i](double u) { return c.evaluate_piece(i, u).second; }, c.piece_begin(i), c.piece_end(i));
 }
 
 template <class P>

@@ -25,26 +25,26 @@ template <class P>
 JointSides<P> joint_sides(const PiecewiseCurve<P>& curve, int joint) {
     const std::size_t i = std::size_t(joint - 1);
     if (i + 1 < curve.piece_count()) {
-        const double u = curve.piece(i).end;
-        return {u, curve.piece(i).evaluate(u), curve.piece(i + 1).evaluate(u)};
+        const double u = curve.piece_end(i);
+        return {u, curve.evaluate_piece(i, u), curve.evaluate_piece(i + 1, u)};
     }
     // The seam of a closed curve: its last piece's end meets its first's start.
-    return {curve.end(), curve.piece(curve.piece_count() - 1).evaluate(curve.end()),
-            curve.piece(0).evaluate(curve.begin())};
+    return {curve.end(), curve.evaluate_piece(curve.piece_count() - 1, curve.end()),
+            curve.evaluate_piece(0, curve.begin())};
 }
 
 template <class P>
 JointSide<P> side_at(const PiecewiseCurve<P>& curve, double u, bool left) {
     const std::size_t n = curve.piece_count();
     for (std::size_t i = 0; i < n; ++i) {
-        const CurvePiece<P>& p = curve.piece(i);
-        const bool inside = left ? (u > p.begin && u <= p.end) : (u >= p.begin && u < p.end);
-        if (inside) return p.evaluate(u);
+        const double begin = curve.piece_begin(i), end = curve.piece_end(i);
+        const bool inside = left ? (u > begin && u <= end) : (u >= begin && u < end);
+        if (inside) return curve.evaluate_piece(i, u);
     }
     // A closed curve goes on past its seam: its first piece follows its last.
-    if (curve.closed() && u >= curve.end() && !left) return curve.piece(0).evaluate(curve.begin());
-    if (curve.closed() && u <= curve.begin() && left) return curve.piece(n - 1).evaluate(curve.end());
-    return u <= curve.begin() ? curve.piece(0).evaluate(curve.begin()) : curve.piece(n - 1).evaluate(curve.end());
+    if (curve.closed() && u >= curve.end() && !left) return curve.evaluate_piece(0, curve.begin());
+    if (curve.closed() && u <= curve.begin() && left) return curve.evaluate_piece(n - 1, curve.end());
+    return u <= curve.begin() ? curve.evaluate_piece(0, curve.begin()) : curve.evaluate_piece(n - 1, curve.end());
 }
 
 template <class P>

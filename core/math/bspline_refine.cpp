@@ -1,6 +1,7 @@
 #include "bspline_refine.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -119,9 +120,39 @@ std::vector<BezierPiece<P>> to_bezier_segments(const BSpline<P>& curve) {
     return pieces;
 }
 
+template <class P>
+void span_bezier_points(const BSpline<P>& curve, std::size_t a, const P& origin, P* out) {
+    const std::vector<double>& t = curve.knots().values();
+    const std::vector<P>& c = curve.control();
+    const auto p = static_cast<std::size_t>(curve.degree());
+    constexpr auto kPoints = static_cast<std::size_t>(kMaxDegree) + 1;
+    // alpha[side][r-1][i] = (x - t_g) / (t_(g+p+1-r) - t_g), g = a-p+i, for
+    // x = t_a (side 0) and x = t_(a+1) (side 1); the width is at least t_(a+1) - t_a > 0.
+    std::array<std::array<std::array<double, kPoints>, kPoints - 1>, 2> alpha{};
+    for (std::size_t r = 1; r <= p; ++r) {
+        for (std::size_t i = r; i <= p; ++i) {
+            const std::size_t g = a - p + i;
+            const double width = t[g + p + 1 - r] - t[g];
+            alpha[0][r - 1][i] = (t[a] - t[g]) / width;
+            alpha[1][r - 1][i] = (t[a + 1] - t[g]) / width;
+        }
+    }
+    std::array<P, kPoints> d;
+    for (std::size_t j = 0; j <= p; ++j) {
+        for (std::size_t i = 0; i <= p; ++i) d[i] = c[a - p + i] - origin;
+        for (std::size_t r = 1; r <= p; ++r) {
+            const auto& ratio = alpha[r + j > p ? 1 : 0][r - 1];  // levels 1..p-j at t_a, the rest at t_(a+1)
+            for (std::size_t i = p; i >= r; --i) d[i] = glm::mix(d[i - 1], d[i], ratio[i]);
+        }
+        out[j] = d[p];
+    }
+}
+
 template Result<BSpline<glm::dvec2>> insert_knot(const BSpline<glm::dvec2>&, double, int);
 template Result<BSpline<glm::dvec3>> insert_knot(const BSpline<glm::dvec3>&, double, int);
 template std::vector<BezierPiece<glm::dvec2>> to_bezier_segments(const BSpline<glm::dvec2>&);
 template std::vector<BezierPiece<glm::dvec3>> to_bezier_segments(const BSpline<glm::dvec3>&);
+template void span_bezier_points(const BSpline<glm::dvec2>&, std::size_t, const glm::dvec2&, glm::dvec2*);
+template void span_bezier_points(const BSpline<glm::dvec3>&, std::size_t, const glm::dvec3&, glm::dvec3*);
 
 }  // namespace splinelab

@@ -12,6 +12,7 @@
 // (NURBS Book A5.6, DecomposeCurve), O(n p^2), not by repeated insertion.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "bezier.hpp"
@@ -35,5 +36,16 @@ struct BezierPiece {
 // One piece per non-empty span of the domain, in order.
 template <class P>
 std::vector<BezierPiece<P>> to_bezier_segments(const BSpline<P>& curve);
+
+// The Bezier control points of one span [t_a, t_(a+1)] alone (p <= a < n,
+// t_a < t_(a+1)), less `origin`, written to out[0..p]. By blossoming, point j is
+//   f(t_a, ..., t_a, t_(a+1), ..., t_(a+1))   (p-j times t_a, j times t_(a+1)),
+// de Boor's recurrence on P_(a-p)..P_a with one argument per level. Local: it
+// needs neither clamped ends nor the other spans. O(p^3), no allocation.
+// An origin near the span (e.g. P_a) keeps the rounding relative to the span's
+// size, not to its distance from 0: the pieces of a long curve far from 0 then
+// still agree at their joints to the last bits of their derivatives.
+template <class P>
+void span_bezier_points(const BSpline<P>& curve, std::size_t a, const P& origin, P* out);
 
 }  // namespace splinelab

@@ -52,6 +52,15 @@ public:
     P evaluate_rational_basis(double u) const;
     P tangent(double u) const;  // C'(u) by the quotient rule, not normalised
 
+    // The homogeneous control points and the knots, moved out of a curve that
+    // is given up (its other arrays are freed): the piecewise view needs only
+    // these, and at 10^6 points a copy would be 32 MB.
+    std::pair<std::vector<Homogeneous>, KnotVector> take_homogeneous() && {
+        std::vector<P>().swap(control_);
+        std::vector<double>().swap(weights_);
+        return {std::move(homogeneous_), std::move(knots_)};
+    }
+
 private:
     NurbsCurve(std::vector<P> control, std::vector<double> weights, KnotVector knots);
     std::vector<P> control_;

@@ -164,11 +164,31 @@ Result<std::size_t> SubdivisionCurve<P>::refine_into(int levels, std::vector<P>&
 }
 
 template <class P>
-Result<std::vector<P>> SubdivisionCurve<P>::refined(int levels) const {
+Result<std::vector<P>> SubdivisionCurve<P>::refined(int levels) const& {
     std::vector<P> out, scratch;
     auto written = refine_into(levels, out, scratch);
     if (!written) return recoded_error(written.failure(), ErrorCode::invalid);
     return out;
+}
+
+template <class P>
+Result<std::vector<P>> SubdivisionCurve<P>::refined(int levels) && {
+    if (auto e = check_levels(levels, false)) return recoded_error(*e, ErrorCode::invalid);
+    std::vector<P> level = std::move(polygon_);
+    for (int k = 1; k <= levels; ++k) {
+        std::vector<P> next;
+        next.resize(detail::refine_once(level.data(), level.size(), closed_, rule_, next));
+        level = std::move(next);
+    }
+    return level;
+}
+
+template <class P>
+Result<std::vector<std::size_t>> SubdivisionCurve<P>::level_counts(int levels) const {
+    if (auto e = check_levels(levels, true)) return *e;
+    std::vector<std::size_t> counts{polygon_.size()};
+    for (int k = 1; k <= levels; ++k) counts.push_back(refined_count(rule_, closed_, counts.back()));
+    return counts;
 }
 
 template <class P>

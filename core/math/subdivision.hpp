@@ -117,7 +117,15 @@ public:
 
     // The polygon after `levels` refinements (0 = the polygon itself).
     // Errors: levels outside 0..12, or more than max_subdivision_points points.
-    Result<std::vector<P>> refined(int levels) const;
+    Result<std::vector<P>> refined(int levels) const&;
+    // The same points from a curve given up: each level is freed once the next
+    // is made, so at most two levels are held (the last two, 1.5x the result),
+    // where the const overload holds the polygon and two ping-pong buffers.
+    Result<std::vector<P>> refined(int levels) &&;
+
+    // The point count of every level 0..levels, without refining: what
+    // levels(levels) would hold, with the same errors.
+    Result<std::vector<std::size_t>> level_counts(int levels) const;
 
     // Every level 0..levels with its edge-point flags (level 0 has none).
     // The point limit applies to the total over all levels.

@@ -1,5 +1,7 @@
 #include "curve_scene_in_the_plane.hpp"
 
+#include "packed_points.hpp"
+
 namespace splinelab::state {
 namespace {
 
@@ -20,8 +22,10 @@ Result<CurveScene<glm::dvec2>> parse_curve_scene_in_the_plane(const SceneDocumen
     std::vector<Error> spatial;
     for (const SpatialField f : {SpatialField{"points", limits::kMaxCoordinate}, SpatialField{"tangents", limits::kMaxTangent},
                                  SpatialField{"end_tangents", limits::kMaxTangent}}) {
-        if (!flat.body.contains(f.name) || !flat.body[f.name].is_array()) continue;
+        if (!flat.body.contains(f.name)) continue;
         Json& entries = flat.body[f.name];
+        if (packed_row_length(entries) != 0) entries = unpack_rows(entries);
+        if (!entries.is_array()) continue;
         for (std::size_t i = 0; i < entries.size(); ++i) {
             if (auto e = point_entry_error(entries[i], f.name, i, 3, f.bound)) {
                 spatial.push_back(*e);

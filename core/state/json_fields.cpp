@@ -6,10 +6,14 @@
 
 #include "i18n/translate.hpp"
 #include "math/number_text.hpp"
+#include "packed_points.hpp"
 
 namespace splinelab::state {
 namespace {
 std::string quoted(const char* field) { return "\"" + std::string(field) + "\""; }
+
+// The check of each coordinate of a point, in read_points and its fast path.
+bool coordinate_within(double v, double bound) { return std::isfinite(v) && std::abs(v) <= bound; }
 
 Error missing(const char* field) {
     return make_error(ErrorCode::invalid, field, N_("missing field {field}"), {{"field", quoted(field)}});
@@ -86,21 +90,37 @@ std::optional<Error> point_entry_error(const Json& p, const std::string& field, 
                           {{"place", where}});
     for (std::size_t k = 0; k < std::size_t(dim); ++k) {
         const double v = p[k].get<double>();
+        if (coordinate_within(v, bound)) continue;
         if (!std::isfinite(v)) return make_error(ErrorCode::not_finite, field, N_("{place} is not finite"), {{"place", where}});
-        if (std::abs(v) > bound)
-            return make_error(ErrorCode::out_of_range, field,
-                              N_("{place}[{coordinate}] is {value}, outside the limit of {limit} in absolute value"),
-                              {{"place", where}, {"coordinate", std::to_string(k)}, {"value", number_text(v)},
-                               {"limit", number_text(bound)}});
+        return make_error(ErrorCode::out_of_range, field,
+                          N_("{place}[{coordinate}] is {value}, outside the limit of {limit} in absolute value"),
+                          {{"place", where}, {"coordinate", std::to_string(k)}, {"value", number_text(v)},
+                           {"limit", number_text(bound)}});
     }
     return std::nullopt;
 }
 
+namespace {
+
+// A packed array (packed_points.hpp) of rows of P's dimension whose every
+// coordinate passes the check: what read_points would make of it unpacked.
 template <class P>
-Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound, std::size_t max_count) {
+std::optional<std::vector<P>> packed_points(const Json& arr, double bound) {
     constexpr int dim = P::length();
-    if (!doc.contains(field)) return missing(field);
-    const Json& arr = doc[field];
+    if (packed_row_length(arr) != dim) return std::nullopt;
+    std::vector<P> points(packed_row_count(arr));
+    for (std::size_t i = 0; i < points.size(); ++i)
+        for (int k = 0; k < dim; ++k) {
+            const double v = packed_value(arr, i * std::size_t(dim) + std::size_t(k));
+            if (!coordinate_within(v, bound)) return std::nullopt;
+            points[i][k] = v;
+        }
+    return points;
+}
+
+template <class P>
+Result<std::vector<P>> read_point_array(const Json& arr, const char* field, double bound, std::size_t max_count) {
+    constexpr int dim = P::length();
     if (!arr.is_array())
         return make_error(ErrorCode::wrong_type, field, N_("{field} must be an array of points"), {{"field", quoted(field)}});
     if (arr.size() > max_count) return too_many(field, arr.size(), max_count);
@@ -114,6 +134,20 @@ Result<std::vector<P>> read_points(const Json& doc, const char* field, double bo
         points.push_back(v);
     }
     return points;
+}
+
+}  // namespace
+
+template <class P>
+Result<std::vector<P>> read_points(const Json& doc, const char* field, double bound, std::size_t max_count) {
+    if (!doc.contains(field)) return missing(field);
+    const Json& arr = doc[field];
+    if (packed_row_length(arr) == 0) return read_point_array<P>(arr, field, bound, max_count);
+    // A packed array: its count is the rows', checked before it is
+    // unpacked; anything but the fast path's case reads the array as written.
+    if (packed_row_count(arr) > max_count) return too_many(field, packed_row_count(arr), max_count);
+    if (auto points = packed_points<P>(arr, bound)) return *std::move(points);
+    return read_point_array<P>(unpack_rows(arr), field, bound, max_count);
 }
 
 template <class P>
@@ -130,6 +164,7 @@ Json write_points(const std::vector<P>& points) {
 int point_dimension(const Json& doc, const char* field) {
     if (!doc.is_object() || !doc.contains(field)) return 0;
     const Json& arr = doc[field];
+    if (const int row = packed_row_length(arr)) return row;
     if (!arr.is_array() || arr.empty() || !arr[0].is_array()) return 0;
     return arr[0].size() == 3 ? 3 : arr[0].size() == 2 ? 2 : 0;
 }

@@ -6,20 +6,29 @@
 
 namespace splinelab::state {
 
-Result<SceneDocument> parse_scene_document(const std::string& text, const limits::ReadLimits& source) {
-    if (text.size() > source.bytes)
-        return make_error(ErrorCode::invalid, {}, N_("state is too large ({size} bytes, limit {limit})"),
-                          {{"size", std::to_string(text.size())}, {"limit", std::to_string(source.bytes)}});
-    // allow_exceptions = false: a parse error yields a "discarded" value instead
-    // of a throw, which would abort the exception-free wasm build. The
-    // callback only measures the nesting.
-    int depth = 0;
+namespace {
+
+// allow_exceptions = false: a parse error yields a "discarded" value instead
+// of a throw, which would abort the exception-free wasm build. The callback
+// only measures the nesting.
+bool parse_tree(const std::string& text, Json& doc, int& depth) {
     const Json::parser_callback_t measure = [&depth](int d, Json::parse_event_t, Json&) {
         depth = std::max(depth, d);
         return true;
     };
-    Json doc = Json::parse(text, measure, false);
-    if (doc.is_discarded()) return make_error(ErrorCode::invalid, N_("state is not valid JSON"));
+    doc = Json::parse(text, measure, false);
+    return !doc.is_discarded();
+}
+
+}  // namespace
+
+Result<SceneDocument> read_scene_document(const std::string& text, const limits::ReadLimits& source, JsonParse parse) {
+    if (text.size() > source.bytes)
+        return make_error(ErrorCode::invalid, {}, N_("state is too large ({size} bytes, limit {limit})"),
+                          {{"size", std::to_string(text.size())}, {"limit", std::to_string(source.bytes)}});
+    Json doc;
+    int depth = 0;
+    if (!parse(text, doc, depth)) return make_error(ErrorCode::invalid, N_("state is not valid JSON"));
     if (depth > limits::kMaxNestingDepth)
         return make_error(ErrorCode::invalid, {}, N_("state nests {depth} levels deep, more than the limit of {limit}"),
                           {{"depth", std::to_string(depth)}, {"limit", std::to_string(limits::kMaxNestingDepth)}});
@@ -31,6 +40,10 @@ Result<SceneDocument> parse_scene_document(const std::string& text, const limits
                           {{"version", describe(doc["version"])}, {"supported", std::to_string(kStateVersion)}});
     if (!doc.contains("demo") || !doc["demo"].is_string()) return make_error(ErrorCode::invalid, N_("missing string field \"demo\""));
     return SceneDocument{doc["demo"].get<std::string>(), std::move(doc), source.points};
+}
+
+Result<SceneDocument> parse_scene_document(const std::string& text, const limits::ReadLimits& source) {
+    return read_scene_document(text, source, parse_tree);
 }
 
 Json make_scene_document(const std::string& demo, Json fields) {

@@ -31,10 +31,22 @@ const char* coordinate_header() {
     return P::length() == 3 ? "x,y,z" : "x,y";
 }
 
+// Frees a scene's points and parameters once what a command needs is built
+// from them: at 10^6 points they are a fifth of the peak.
 template <class P>
-Result<bool> sample_scene(const CurveScene<P>& scene, long long samples, std::FILE* out) {
-    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) {
-        auto polygon = state::refine_subdivision_scene(*sub);
+void release(CurveScene<P>& scene) {
+    scene = CurveScene<P>{};
+}
+
+template <class P>
+std::vector<P> take_points(CurveScene<P>& scene) {
+    return std::visit([](auto& s) { return std::move(s.points); }, scene);
+}
+
+template <class P>
+Result<bool> sample_scene(CurveScene<P> scene, long long samples, std::FILE* out) {
+    if (auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) {
+        auto polygon = state::refine_subdivision_scene(std::move(*sub));
         if (!polygon) return make_error(polygon.error());
         std::fprintf(out, "i,%s\n", coordinate_header<P>());
         for (std::size_t i = 0; i < polygon->size(); ++i) print_row(out, double(i), (*polygon)[i]);
@@ -42,6 +54,7 @@ Result<bool> sample_scene(const CurveScene<P>& scene, long long samples, std::FI
     }
     auto curve = state::build_curve(scene);
     if (!curve) return make_error(curve.error());
+    release(scene);
     const double a = curve->begin(), b = curve->end();
     std::fprintf(out, "u,%s\n", coordinate_header<P>());
     for (long long i = 0; i < samples; ++i) {
@@ -53,13 +66,14 @@ Result<bool> sample_scene(const CurveScene<P>& scene, long long samples, std::FI
     return true;
 }
 
-// `info` for a subdivision scene: its rule and the point count of each level.
+// `info` for a subdivision scene: its rule and the point count of each level,
+// counted, not refined.
 template <class P>
-Result<bool> subdivision_info(const state::SceneDocument& doc, const SubdivisionScene<P>& s, std::FILE* out) {
-    auto curve = SubdivisionCurve<P>::create(s.points, s.closed, s.rule);
+Result<bool> subdivision_info(const state::SceneDocument& doc, SubdivisionScene<P>&& s, std::FILE* out) {
+    auto curve = SubdivisionCurve<P>::create(std::move(s.points), s.closed, s.rule);
     if (!curve) return make_error(curve.error());
-    auto levels = curve->levels(s.levels);
-    if (!levels) return make_error(levels.error());
+    auto counts = curve->level_counts(s.levels);
+    if (!counts) return make_error(counts.error());
     // The scheme's name as the writer spells it, without writing the points.
     const state::Json fields = state::write_fields(SubdivisionScene<P>{{}, s.rule, s.levels, s.closed});
     JsonStream j(out);
@@ -71,7 +85,7 @@ Result<bool> subdivision_info(const state::SceneDocument& doc, const Subdivision
     j.member("levels", s.levels);
     j.key("point_counts");
     j.begin_array();
-    for (const auto& level : levels.value()) j.value(level.points.size());
+    for (const std::size_t count : counts.value()) j.value(count);
     j.end_array();
     j.end_object();
     j.write("\n");
@@ -81,12 +95,16 @@ Result<bool> subdivision_info(const state::SceneDocument& doc, const Subdivision
 // `info`, written as it is computed: everything that can fail (the curve, its
 // parameters) comes first, so an error leaves the output empty.
 template <class P>
-Result<bool> curve_info(const state::SceneDocument& doc, const CurveScene<P>& scene, std::FILE* out) {
-    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) return subdivision_info(doc, *sub, out);
-    auto curve = state::build_curve(scene);
-    if (!curve) return make_error(curve.error());
+Result<bool> curve_info(const state::SceneDocument& doc, CurveScene<P> scene, std::FILE* out) {
+    if (auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) return subdivision_info(doc, std::move(*sub), out);
+    // The parameters first: some families make them by building the spline
+    // once more, and that copy is freed before the curve is built.
     auto params = state::scene_parameters(scene);
     if (!params) return make_error(params.error());
+    auto curve = state::build_curve(scene);
+    if (!curve) return make_error(curve.error());
+    const std::size_t points = state::scene_points(scene).size();
+    release(scene);
     JsonStream j(out);
     j.begin_object();
     j.member("demo", doc.demo);
@@ -100,12 +118,13 @@ Result<bool> curve_info(const state::SceneDocument& doc, const CurveScene<P>& sc
     j.begin_array();
     for (const double u : params.value()) j.value(u);
     j.end_array();
-    j.member("points", state::scene_points(scene).size());
+    j.member("points", points);
     j.member("segments", curve->piece_count());
     j.member("closed", curve->closed());
     j.key("joints");
     j.begin_array();
-    for (const auto& joint : curve->joints()) {
+    // Visited, not collected: a list of 10^6 joints would take 88 MB.
+    curve->for_each_joint([&j](const typename PiecewiseCurve<P>::Joint& joint) {
         const ContinuityReport& c = joint.continuity;
         j.begin_object();
         j.member("u", joint.u);
@@ -117,7 +136,7 @@ Result<bool> curve_info(const state::SceneDocument& doc, const CurveScene<P>& sc
         j.member("tangent_angle", c.tangent_angle);
         j.member("position_gap", c.position_gap);
         j.end_object();
-    }
+    });
     j.end_array();
     j.end_object();
     j.write("\n");
@@ -136,45 +155,50 @@ std::vector<glm::dvec2> sample_for_drawing(const PiecewiseCurve<P>& curve) {
     std::vector<glm::dvec2> out;
     out.reserve(pieces * per_piece + 1);
     for (std::size_t i = 0; i < pieces; ++i) {
-        const auto& piece = curve.piece(i);
+        const double begin = curve.piece_begin(i), end = curve.piece_end(i);
         for (std::size_t k = 0; k < per_piece; ++k) {
-            const double u = piece.begin + (piece.end - piece.begin) * double(k) / double(per_piece);
-            out.push_back(glm::dvec2(piece.evaluate(u).position));
+            const double u = begin + (end - begin) * double(k) / double(per_piece);
+            out.push_back(glm::dvec2(curve.evaluate_piece(i, u).position));
         }
     }
-    out.push_back(glm::dvec2(curve.piece(curve.piece_count() - 1).evaluate(curve.end()).position));
+    out.push_back(glm::dvec2(curve.evaluate_piece(pieces - 1, curve.end()).position));
     return out;
 }
 
+// The figure's 2D points: a 2D polygon is taken as is, a 3D one viewed
+// orthographically onto x-y.
 template <class P>
-std::vector<glm::dvec2> to_2d(const std::vector<P>& points) {
-    std::vector<glm::dvec2> out;
-    out.reserve(points.size());
-    for (const P& p : points) out.push_back(glm::dvec2(p));  // 3D: orthographic view onto x-y
-    return out;
+std::vector<glm::dvec2> to_2d(std::vector<P>&& points) {
+    if constexpr (P::length() == 2) {
+        return std::move(points);
+    } else {
+        std::vector<glm::dvec2> out;
+        out.reserve(points.size());
+        for (const P& p : points) out.push_back(glm::dvec2(p));
+        return out;
+    }
 }
 
 template <class P>
-Result<bool> scene_svg(const state::SceneDocument& doc, const CurveScene<P>& scene, const SvgOptions& options,
+Result<bool> scene_svg(const state::SceneDocument& doc, CurveScene<P> scene, const SvgOptions& options,
                        std::FILE* out) {
     SvgFigure figure;
     figure.width = options.width;
     figure.height = options.height;
     figure.title = "Spline Lab: " + doc.demo;
-    if (const auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) {
-        auto polygon = state::refine_subdivision_scene(*sub);
-        if (!polygon) return make_error(polygon.error());
-        figure.curve = to_2d(polygon.value());
+    figure.polygon_closed = options.polygon && state::scene_closed(scene);
+    if (auto* sub = std::get_if<SubdivisionScene<P>>(&scene)) {
+        if (options.polygon) figure.polygon = to_2d(std::vector<P>(sub->points));
         figure.curve_closed = sub->closed;
+        auto polygon = state::refine_subdivision_scene(std::move(*sub));
+        if (!polygon) return make_error(polygon.error());
+        figure.curve = to_2d(std::move(polygon).value());
     } else {
         auto curve = state::build_curve(scene);
         if (!curve) return make_error(curve.error());
         figure.curve = sample_for_drawing(curve.value());
         figure.curve_closed = curve->closed();
-    }
-    if (options.polygon) {
-        figure.polygon = to_2d(state::scene_points(scene));
-        figure.polygon_closed = state::scene_closed(scene);
+        if (options.polygon) figure.polygon = to_2d(take_points(scene));
     }
     write_svg(figure, out);
     return true;
@@ -206,14 +230,14 @@ Result<bool> sample_camera_path(const state::SceneDocument& doc, long long sampl
 Result<bool> run_sample(std::string state_text, long long samples, std::FILE* out) {
     auto doc = parse_local_document(std::move(state_text));
     if (doc && doc->demo == "camera-path") return sample_camera_path(doc.value(), samples, out);
-    return with_curve_scene<bool>(std::move(doc), [&](const state::SceneDocument&, const auto& scene) {
-        return sample_scene(scene, samples, out);
+    return with_curve_scene<bool>(std::move(doc), [&](const state::SceneDocument&, auto&& scene) {
+        return sample_scene(std::move(scene), samples, out);
     });
 }
 
 Result<bool> run_info(std::string state_text, std::FILE* out) {
     return with_curve_scene<bool>(parse_local_document(std::move(state_text)),
-                      [&](const state::SceneDocument& doc, const auto& scene) { return curve_info(doc, scene, out); });
+                      [&](const state::SceneDocument& doc, auto&& scene) { return curve_info(doc, std::move(scene), out); });
 }
 
 Result<bool> run_state(std::string state_text, std::FILE* out) {
@@ -228,7 +252,7 @@ Result<bool> run_state(std::string state_text, std::FILE* out) {
 
 Result<bool> run_svg(std::string state_text, const SvgOptions& options, std::FILE* out) {
     return with_curve_scene<bool>(parse_local_document(std::move(state_text)),
-                      [&](const state::SceneDocument& doc, const auto& scene) { return scene_svg(doc, scene, options, out); });
+                      [&](const state::SceneDocument& doc, auto&& scene) { return scene_svg(doc, std::move(scene), options, out); });
 }
 
 }  // namespace splinelab::cli

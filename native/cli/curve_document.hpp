@@ -15,9 +15,11 @@ namespace splinelab::cli {
 inline const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, natural-cubic, natural-cubic-closed, "
                                        "bspline, nurbs, subdivision";
 
-// A local file: the CLI's limits (256 MiB, 2,000,000 points), not a link's.
+// A local file: the CLI's limits (256 MiB, 2,000,000 points), not a link's,
+// and its arrays of points kept packed, out of the JSON tree (8 bytes a
+// coordinate, where a tree of [x, y] rows takes about 86 bytes a point).
 inline Result<state::SceneDocument> parse_local_document(const std::string& text) {
-    return state::parse_scene_document(text, state::limits::kLocalFile);
+    return state::parse_scene_document_packed(text, state::limits::kLocalFile);
 }
 // The same, releasing the text once it is parsed: the scene and the curve are
 // built without it.
@@ -44,7 +46,9 @@ inline Result<state::SceneDocument> read_curve_document(Result<state::SceneDocum
 // fields are accepted (a document exported from the app reads as is) and
 // do not change the curve. The scene holds every value fn needs, so the
 // document's parsed JSON is released first (doc.body is null in fn): a JSON
-// tree of [x, y] points takes about five times the scene's own memory.
+// tree of [x, y] points takes about five times the scene's own memory. fn
+// gets the scene as an rvalue, so a command may give up its points once the
+// curve is built.
 template <class R, class Fn>
 Result<R> with_curve_scene(Result<state::SceneDocument> parsed, Fn&& fn) {
     auto read = read_curve_document(std::move(parsed));
@@ -53,7 +57,7 @@ Result<R> with_curve_scene(Result<state::SceneDocument> parsed, Fn&& fn) {
     const auto call = [&](auto scene) -> Result<R> {
         if (!scene) return scene.failure();
         doc.body = state::Json();
-        return fn(doc, scene.value());
+        return fn(doc, std::move(scene).value());
     };
     if (state::point_dimension(doc.body) == 3) return call(state::parse_curve_scene<glm::dvec3>(doc));
     return call(state::parse_curve_scene<glm::dvec2>(doc));

@@ -14,6 +14,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "compare_samples.hpp"
@@ -168,7 +172,19 @@ int run_exercise_command(const splinelab::cli::Arguments& o) {
 
 }  // namespace
 
+// A command holds a few arrays of millions of points, one after another (the
+// text, the scene, the curve, a subdivision level). glibc raises its mmap
+// threshold to the size of each large block freed, up to 32 MiB, so the next
+// ones come from the heap and stay resident after they are freed. A fixed
+// threshold gives every block over 1 MiB back to the system when freed.
+static void return_large_blocks_when_freed() {
+#if defined(__GLIBC__)
+    mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
+}
+
 int main(int argc, char** argv) {
+    return_large_blocks_when_freed();
     // The tool grades any demo's exercises and links no demo.
     splinelab::exercise::use_every_scene_support();
     auto parsed = splinelab::cli::parse_arguments(std::vector<std::string>(argv + 1, argv + argc));

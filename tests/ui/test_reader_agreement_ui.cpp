@@ -8,9 +8,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,40 +16,14 @@
 #include "exercise/scene_support.hpp"
 #include "state/overlay_names.hpp"
 #include "ui_harness.hpp"
+#include "../unit/state_corpus.hpp"
 
 namespace {
 
 using splinelab::Result;
 
-struct Document {
-    std::string name;
-    std::string text;
-};
-
-std::string file_text(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::vector<Document> documents() {
-    std::vector<Document> out;
-    const std::string doc = file_text(SPLINELAB_STATE_FORMAT_DOC);
-    const std::regex block("```json\\n([\\s\\S]*?)```");
-    int n = 0;
-    for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator(); ++it)
-        out.push_back({"docs/state-format.md example " + std::to_string(n++), (*it)[1].str()});
-    for (const char* target : {"state_cli", "app_load"}) {
-        const std::filesystem::path dir = std::filesystem::path(SPLINELAB_FUZZ_REGRESSION_DIR) / target;
-        std::vector<std::filesystem::path> files;
-        for (const auto& entry : std::filesystem::directory_iterator(dir))
-            if (entry.path().extension() == ".json") files.push_back(entry.path());
-        std::sort(files.begin(), files.end());
-        for (const auto& path : files) out.push_back({std::string(target) + "/" + path.filename().string(), file_text(path)});
-    }
-    return out;
-}
+using Document = splinelab::test::StateDocument;
+using splinelab::test::file_text;
 
 // The verdict of the state reader as the CLI reads the document: a curve
 // demo as `splinelab state` reads it (cli::with_curve_scene, before it
@@ -76,7 +47,7 @@ std::string state_verdict(const std::string& text) {
 
 TEST_CASE("the app and the CLI's state reader give every document the same verdict and message") {
     splinelab::exercise::use_every_scene_support();
-    const auto docs = documents();
+    const auto docs = splinelab::test::state_corpus();
     REQUIRE(docs.size() > 40);
     int disagreements = 0;
     for (const Document& d : docs) {

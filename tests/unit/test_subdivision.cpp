@@ -574,3 +574,27 @@ TEST_CASE("limit sampling errors") {
     // The four-point limit points are the polygon: it interpolates.
     CHECK(make(pts, false, SubdivisionRule::four_point()).limit_points() == pts);
 }
+
+TEST_CASE("a curve given up refines to the same points, and level_counts counts what levels() makes") {
+    const auto pts = random_points<glm::dvec2>(40, 83);
+    for (const SubdivisionRule rule : {SubdivisionRule::chaikin(), SubdivisionRule::cubic_bspline(),
+                                       SubdivisionRule::four_point(), SubdivisionRule::lane_riesenfeld(1),
+                                       SubdivisionRule::lane_riesenfeld(4), SubdivisionRule::lane_riesenfeld(5)}) {
+        for (const bool closed : {false, true}) {
+            CAPTURE(closed);
+            const auto curve = make(pts, closed, rule);
+            for (int levels : {0, 1, 3}) {
+                auto given_up = curve;
+                CHECK(std::move(given_up).refined(levels).value() == curve.refined(levels).value());
+                const auto made = curve.levels(levels).value();
+                const auto counts = curve.level_counts(levels).value();
+                REQUIRE(counts.size() == made.size());
+                for (std::size_t k = 0; k < made.size(); ++k) CHECK(counts[k] == made[k].points.size());
+            }
+            // The same refusals as the const overloads.
+            auto big = curve;
+            CHECK(std::move(big).refined(13).error() == curve.refined(13).error());
+            CHECK(curve.level_counts(13).error() == curve.levels(13).error());
+        }
+    }
+}

@@ -78,22 +78,21 @@ Result<PiecewiseCurve<P>> build_piecewise(const BSplineScene<P>& s) {
         if constexpr (P::length() == 2) {
             if (s.closed) return make_error(ErrorCode::invalid, N_("closed NURBS curves are not supported; use open-uniform or custom knots"));
             SPLINELAB_TRY(kv, scene_knots(s));
-            SPLINELAB_TRY(curve, NurbsCurve<P>::create(s.points, s.weights, kv));
-            return piecewise_from(curve);
+            SPLINELAB_TRY(curve, NurbsCurve<P>::create(s.points, s.weights, std::move(kv)));
+            return piecewise_from(std::move(curve));
         } else {
             return make_error(ErrorCode::invalid, N_("NURBS scenes are 2D"));
         }
     }
     SPLINELAB_TRY(curve, make_bspline(s));
-    return piecewise_from(curve, s.closed);
+    return piecewise_from(std::move(curve), s.closed);
 }
 
 template <class P>
 Result<std::vector<double>> parameters_of(const BSplineScene<P>& s) {
     if (s.rational && s.knot_mode == KnotMode::Custom) return s.knots;
-    BSplineScene<P> plain = s;
-    plain.rational = false;
-    SPLINELAB_TRY(curve, make_bspline(plain));
+    // make_bspline reads the points, degree and knots, not the weights.
+    SPLINELAB_TRY(curve, make_bspline(s));
     return curve.knots().values();
 }
 

@@ -38,7 +38,7 @@ Json write_fields(const CardinalScene<P>& s) {
 template <class P>
 Result<PiecewiseCurve<P>> build_piecewise(const CardinalScene<P>& s) {
     SPLINELAB_TRY(curve, cardinal_spline(s.points, s.options));
-    return piecewise_from(curve, s.options.closed);
+    return piecewise_from(std::move(curve), s.options.closed);
 }
 
 template <class P>

@@ -44,7 +44,7 @@ Result<HermiteSpline<P>> make_hermite(const HermiteScene<P>& s) {
 template <class P>
 Result<PiecewiseCurve<P>> build_piecewise(const HermiteScene<P>& s) {
     SPLINELAB_TRY(curve, make_hermite(s));
-    return piecewise_from(curve);
+    return piecewise_from(std::move(curve));
 }
 
 template <class P>

@@ -64,7 +64,7 @@ Result<HermiteSpline<P>> make_natural_cubic(const NaturalCubicScene<P>& s) {
 template <class P>
 Result<PiecewiseCurve<P>> build_piecewise(const NaturalCubicScene<P>& s) {
     SPLINELAB_TRY(curve, make_natural_cubic(s));
-    return piecewise_from(curve, s.ends.condition == EndCondition::Closed);
+    return piecewise_from(std::move(curve), s.ends.condition == EndCondition::Closed);
 }
 
 template <class P>

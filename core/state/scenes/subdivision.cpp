@@ -50,6 +50,12 @@ Result<std::vector<P>> refine_subdivision_scene(const SubdivisionScene<P>& s) {
 }
 
 template <class P>
+Result<std::vector<P>> refine_subdivision_scene(SubdivisionScene<P>&& s) {
+    SPLINELAB_TRY(curve, SubdivisionCurve<P>::create(std::move(s.points), s.closed, s.rule));
+    return std::move(curve).refined(s.levels);
+}
+
+template <class P>
 Result<PiecewiseCurve<P>> build_piecewise(const SubdivisionScene<P>& s) {
     SPLINELAB_TRY(polygon, refine_subdivision_scene(s));
     return piecewise_polyline(polygon, s.closed);
@@ -59,6 +65,7 @@ Result<PiecewiseCurve<P>> build_piecewise(const SubdivisionScene<P>& s) {
     template Result<SubdivisionScene<P>> parse_subdivision(const Json&, std::size_t);                  \
     template Json write_fields(const SubdivisionScene<P>&);                               \
     template Result<std::vector<P>> refine_subdivision_scene(const SubdivisionScene<P>&); \
+    template Result<std::vector<P>> refine_subdivision_scene(SubdivisionScene<P>&&);      \
     template Result<PiecewiseCurve<P>> build_piecewise(const SubdivisionScene<P>&);
 SPLINELAB_INSTANTIATE(glm::dvec2)
 SPLINELAB_INSTANTIATE(glm::dvec3)

@@ -34,6 +34,10 @@ Json write_fields(const SubdivisionScene<P>& scene);
 // The polygon after `levels` refinements.
 template <class P>
 Result<std::vector<P>> refine_subdivision_scene(const SubdivisionScene<P>& scene);
+// The same from a scene given up: its points become the curve's, and each
+// level is freed once the next is made (the CLI's 10^6-point documents).
+template <class P>
+Result<std::vector<P>> refine_subdivision_scene(SubdivisionScene<P>&& scene);
 // The refined polygon as a piecewise-linear curve.
 template <class P>
 Result<PiecewiseCurve<P>> build_piecewise(const SubdivisionScene<P>& scene);

@@ -5,7 +5,6 @@
 // is (compare_measure.hpp). Dragging a point shows live how many pieces of
 // each curve change.
 #include <algorithm>
-#include <cstdio>
 
 #include <imgui.h>
 
@@ -17,6 +16,7 @@
 #include "ui/scene_description.hpp"
 #include "ui/handles.hpp"
 #include "ui/legend.hpp"
+#include "ui/demos/compare_table.hpp"
 #include "ui/scene_demo.hpp"
 #include "ui/tessellate.hpp"
 #include "ui/widgets.hpp"
@@ -72,40 +72,10 @@ std::vector<std::vector<P>> sample_pieces(const PiecewiseCurve<P>& curve, int to
     const int per_piece = std::max(6, total / static_cast<int>(std::max<std::size_t>(n, 1)));
     std::vector<std::vector<P>> out(n);
     for (std::size_t i = 0; i < n; ++i) {
-        const CurvePiece<P>& piece = curve.piece(i);
-        out[i] = sample_curve([&](double u) { return piece.evaluate(u).position; }, piece.begin, piece.end, per_piece);
+        out[i] = sample_curve([&](double u) { return curve.evaluate_piece(i, u).position; }, curve.piece_begin(i),
+                              curve.piece_end(i), per_piece);
     }
     return out;
-}
-
-// The continuity column: the state's notation, its two worded cases translated.
-std::string continuity_cell(const compare::ContinuitySummary& c) {
-    // TRANSLATORS: the continuity of a curve made of one polynomial piece (no joints).
-    if (c.joints == 0) return i18n::tr("C∞ (1 piece)");
-    // TRANSLATORS: the pieces of a curve do not meet at a joint.
-    if (c.parametric < 0) return i18n::trc("continuity", "gap");
-    return compare::continuity_text(c);
-}
-
-// The table's three measured cells of one family.
-std::vector<std::string> measure_cells(const compare::FamilyMeasure& m) {
-    // TRANSLATORS: the family is switched off in the table because its curve cannot be built; {reason} says why.
-    if (!m.error.empty())
-        return {i18n::format(i18n::tr("off: {reason}"), {{"reason", i18n::error_text(m.failure)}}), "", ""};
-    char buf[64];
-    std::string through;
-    if (!m.interpolation_measured) {
-        through = i18n::format(i18n::tr("not measured (over {count} points)"),
-                               {{"count", state::limits::kMaxMeasuredPoints}});
-    } else if (m.interpolates) {
-        // TRANSLATORS: the curve passes through every point.
-        through = i18n::trc("passes through the points", "yes");
-    } else {
-        // TRANSLATORS: the curve misses the points; {distance} is the largest distance from a point to it.
-        through = i18n::format(i18n::tr("no, {distance}"), {{"distance", format_cell(m.interpolation_error, "%.2g")}});
-    }
-    std::snprintf(buf, sizeof buf, "%zu/%zu", m.locality.changed, m.locality.total);
-    return {through, continuity_cell(m.continuity), buf};
 }
 
 class CompareDemo final : public SceneDemo<CompareScene> {
