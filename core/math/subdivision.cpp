@@ -174,12 +174,18 @@ Result<std::vector<P>> SubdivisionCurve<P>::refined(int levels) const& {
 template <class P>
 Result<std::vector<P>> SubdivisionCurve<P>::refined(int levels) && {
     if (auto e = check_levels(levels, false)) return recoded_error(*e, ErrorCode::invalid);
-    std::vector<P> level = std::move(polygon_);
+    if (levels == 0) return std::move(polygon_);
+    // One buffer with the room of the last level, each level made in place.
+    std::size_t count = polygon_.size(), room = 0;
     for (int k = 1; k <= levels; ++k) {
-        std::vector<P> next;
-        next.resize(detail::refine_once(level.data(), level.size(), closed_, rule_, next));
-        level = std::move(next);
+        room = detail::in_place_room(rule_, closed_, count);
+        count = refined_count(rule_, closed_, count);
     }
+    std::vector<P> level;
+    level.reserve(room);
+    level.assign(polygon_.begin(), polygon_.end());
+    std::vector<P>().swap(polygon_);
+    for (int k = 1; k <= levels; ++k) detail::refine_in_place(level, level.size(), closed_, rule_);
     return level;
 }
 

@@ -118,9 +118,10 @@ public:
     // The polygon after `levels` refinements (0 = the polygon itself).
     // Errors: levels outside 0..12, or more than max_subdivision_points points.
     Result<std::vector<P>> refined(int levels) const&;
-    // The same points from a curve given up: each level is freed once the next
-    // is made, so at most two levels are held (the last two, 1.5x the result),
-    // where the const overload holds the polygon and two ping-pong buffers.
+    // The same points from a curve given up: every level is made in place in
+    // one buffer with the room of the last (at most 2 points per point of the
+    // level before), where the const overload holds the polygon and two
+    // ping-pong buffers, 1.75x as much.
     Result<std::vector<P>> refined(int levels) &&;
 
     // The point count of every level 0..levels, without refining: what

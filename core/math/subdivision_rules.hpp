@@ -20,6 +20,14 @@ namespace splinelab::detail {
 template <class P>
 std::size_t refine_once(const P* in, std::size_t count, bool closed, const SubdivisionRule& rule, std::vector<P>& out);
 
+// The same level refined in place: `points` holds the `count` points of the
+// level before and, on return, the refined level. The buffer grows to
+// in_place_room points while the level is made, so a caller that reserves
+// the room of its last level first refines every level in one allocation.
+template <class P>
+std::size_t refine_in_place(std::vector<P>& points, std::size_t count, bool closed, const SubdivisionRule& rule);
+std::size_t in_place_room(const SubdivisionRule& rule, bool closed, std::size_t count);
+
 // Which points of a level refined from `count` points are edge points, in the
 // order the refine functions write them.
 std::vector<bool> edge_point_flags(const SubdivisionRule& rule, bool closed, std::size_t count);

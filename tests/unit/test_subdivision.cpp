@@ -11,6 +11,7 @@
 
 #include "math/bounds.hpp"
 #include "math/subdivision.hpp"
+#include "math/subdivision_rules.hpp"
 #include "test_helpers.hpp"
 
 using namespace splinelab;
@@ -595,6 +596,29 @@ TEST_CASE("a curve given up refines to the same points, and level_counts counts 
             auto big = curve;
             CHECK(std::move(big).refined(13).error() == curve.refined(13).error());
             CHECK(curve.level_counts(13).error() == curve.levels(13).error());
+        }
+    }
+}
+
+TEST_CASE("a level made in place is the level made in a buffer of its own") {
+    using splinelab::detail::refine_in_place;
+    using splinelab::detail::refine_once;
+    for (const SubdivisionRule rule : {SubdivisionRule::chaikin(), SubdivisionRule::cubic_bspline(),
+                                       SubdivisionRule::four_point(), SubdivisionRule::four_point(0.1),
+                                       SubdivisionRule::lane_riesenfeld(1), SubdivisionRule::lane_riesenfeld(2),
+                                       SubdivisionRule::lane_riesenfeld(3), SubdivisionRule::lane_riesenfeld(6)}) {
+        for (const bool closed : {false, true}) {
+            for (std::size_t m = minimum_points(rule, closed); m <= 24; ++m) {
+                CAPTURE(closed);
+                CAPTURE(m);
+                const auto pts = random_points<glm::dvec2>(m, static_cast<unsigned>(90 + m));
+                std::vector<glm::dvec2> apart;
+                const std::size_t n = refine_once(pts.data(), m, closed, rule, apart);
+                apart.resize(n);
+                std::vector<glm::dvec2> in_place = pts;
+                REQUIRE(refine_in_place(in_place, m, closed, rule) == n);
+                CHECK(in_place == apart);
+            }
         }
     }
 }
