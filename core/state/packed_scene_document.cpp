@@ -6,7 +6,12 @@
 namespace splinelab::state {
 
 Result<SceneDocument> parse_scene_document_packed(const std::string& text, const limits::ReadLimits& source) {
-    return read_scene_document(text, source, parse_packing_points);
+    return read_scene_document(text.size(), source,
+                               [&](Json& doc, int& depth) { return parse_packing_points(text, doc, depth); });
+}
+
+Result<SceneDocument> parse_scene_document_packed(std::istream& in, std::size_t size, const limits::ReadLimits& source) {
+    return read_scene_document(size, source, [&](Json& doc, int& depth) { return parse_packing_points(in, doc, depth); });
 }
 
 }  // namespace splinelab::state

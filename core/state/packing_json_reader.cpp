@@ -1,6 +1,8 @@
 #include "packing_json_reader.hpp"
 
 #include <algorithm>
+#include <istream>
+#include <utility>
 #include <vector>
 
 namespace splinelab::state {
@@ -165,11 +167,20 @@ private:
 
 }  // namespace
 
-bool parse_packing_points(const std::string& text, Json& doc, int& depth) {
+namespace {
+
+// One lexer for both inputs: a text in memory, or a stream read as it goes.
+template <class Input>
+bool parse_packing(Input&& input, Json& doc, int& depth) {
     PackingTreeBuilder builder(doc);
-    const bool ok = Json::sax_parse(text, &builder, Json::input_format_t::json, true, false);
+    const bool ok = Json::sax_parse(std::forward<Input>(input), &builder, Json::input_format_t::json, true, false);
     depth = builder.depth();
     return ok;
 }
+
+}  // namespace
+
+bool parse_packing_points(const std::string& text, Json& doc, int& depth) { return parse_packing(text, doc, depth); }
+bool parse_packing_points(std::istream& in, Json& doc, int& depth) { return parse_packing(in, doc, depth); }
 
 }  // namespace splinelab::state

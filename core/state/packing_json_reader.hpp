@@ -4,6 +4,7 @@
 // entry of it is a row of 2 or 3 numbers, all of one length.
 #pragma once
 
+#include <iosfwd>
 #include <string>
 
 #include "packed_points.hpp"
@@ -14,5 +15,7 @@ namespace splinelab::state {
 // does (the most containers around any value). False if the text is not
 // valid JSON. Never throws.
 bool parse_packing_points(const std::string& text, Json& doc, int& depth);
+// The same, reading the text from `in` as it goes (to its end).
+bool parse_packing_points(std::istream& in, Json& doc, int& depth);
 
 }  // namespace splinelab::state

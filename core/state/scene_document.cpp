@@ -22,13 +22,15 @@ bool parse_tree(const std::string& text, Json& doc, int& depth) {
 
 }  // namespace
 
-Result<SceneDocument> read_scene_document(const std::string& text, const limits::ReadLimits& source, JsonParse parse) {
-    if (text.size() > source.bytes)
+Result<bool> check_document_size(std::size_t size, const limits::ReadLimits& source) {
+    if (size > source.bytes)
         return make_error(ErrorCode::invalid, {}, N_("state is too large ({size} bytes, limit {limit})"),
-                          {{"size", std::to_string(text.size())}, {"limit", std::to_string(source.bytes)}});
-    Json doc;
-    int depth = 0;
-    if (!parse(text, doc, depth)) return make_error(ErrorCode::invalid, N_("state is not valid JSON"));
+                          {{"size", std::to_string(size)}, {"limit", std::to_string(source.bytes)}});
+    return true;
+}
+
+Result<SceneDocument> check_envelope(bool parsed, Json doc, int depth, const limits::ReadLimits& source) {
+    if (!parsed) return make_error(ErrorCode::invalid, N_("state is not valid JSON"));
     if (depth > limits::kMaxNestingDepth)
         return make_error(ErrorCode::invalid, {}, N_("state nests {depth} levels deep, more than the limit of {limit}"),
                           {{"depth", std::to_string(depth)}, {"limit", std::to_string(limits::kMaxNestingDepth)}});
@@ -43,7 +45,7 @@ Result<SceneDocument> read_scene_document(const std::string& text, const limits:
 }
 
 Result<SceneDocument> parse_scene_document(const std::string& text, const limits::ReadLimits& source) {
-    return read_scene_document(text, source, parse_tree);
+    return read_scene_document(text.size(), source, [&](Json& doc, int& depth) { return parse_tree(text, doc, depth); });
 }
 
 Json make_scene_document(const std::string& demo, Json fields) {

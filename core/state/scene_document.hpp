@@ -3,7 +3,9 @@
 // URL state, file import/export and the CLI all read it through here.
 #pragma once
 
+#include <iosfwd>
 #include <string>
+#include <utility>
 
 #include "json_fields.hpp"
 #include "limits.hpp"
@@ -36,10 +38,25 @@ Result<SceneDocument> parse_scene_document(const std::string& text,
 Result<SceneDocument> parse_scene_document_packed(const std::string& text,
                                                   const limits::ReadLimits& source = limits::kLocalFile);
 
-// The envelope's checks around one JSON parse: parse(text, doc, depth)
-// fills doc and the nesting measure, or returns false for invalid JSON.
-using JsonParse = bool (*)(const std::string& text, Json& doc, int& depth);
-Result<SceneDocument> read_scene_document(const std::string& text, const limits::ReadLimits& source, JsonParse parse);
+// The same packed parse of a text read from `in` as it is parsed, so that a
+// large file is never held whole beside its points; `size` is its length in
+// bytes (the file's), checked against the limit before anything is read.
+Result<SceneDocument> parse_scene_document_packed(std::istream& in, std::size_t size,
+                                                  const limits::ReadLimits& source = limits::kLocalFile);
+
+// The envelope's checks around one JSON parse of a text of `size` bytes:
+// parse(doc, depth) fills doc and the nesting measure, or returns false for
+// invalid JSON. It is not called on a text over the size limit.
+Result<bool> check_document_size(std::size_t size, const limits::ReadLimits& source);
+Result<SceneDocument> check_envelope(bool parsed, Json doc, int depth, const limits::ReadLimits& source);
+template <class Parse>
+Result<SceneDocument> read_scene_document(std::size_t size, const limits::ReadLimits& source, Parse&& parse) {
+    if (auto fits = check_document_size(size, source); !fits) return fits.failure();
+    Json doc;
+    int depth = 0;
+    const bool parsed = parse(doc, depth);
+    return check_envelope(parsed, std::move(doc), depth, source);
+}
 
 // Adds the envelope to a demo's fields.
 Json make_scene_document(const std::string& demo, Json fields);

@@ -146,23 +146,21 @@ Result<bool> curve_info(const state::SceneDocument& doc, CurveScene<P> scene, st
 // The curve sampled piece by piece, so every joint is a vertex of the polyline:
 // about 4096 vertices for a short curve (16 to 128 per piece); a long one gets
 // fewer per piece, 65536 vertices in all but at least 2 per piece, so the
-// figure's size stays linear in the pieces with a small constant.
+// figure's size stays linear in the pieces with a small constant. The
+// vertices are evaluated when the figure reads them (the curve must outlive
+// the sequence).
 template <class P>
-std::vector<glm::dvec2> sample_for_drawing(const PiecewiseCurve<P>& curve) {
+PointSequence sample_for_drawing(const PiecewiseCurve<P>& curve) {
     const std::size_t pieces = curve.piece_count();
     const std::size_t per_piece = pieces <= 4096 ? std::clamp<std::size_t>(4096 / pieces, 16, 128)
                                                  : std::max<std::size_t>(65536 / pieces, 2);
-    std::vector<glm::dvec2> out;
-    out.reserve(pieces * per_piece + 1);
-    for (std::size_t i = 0; i < pieces; ++i) {
-        const double begin = curve.piece_begin(i), end = curve.piece_end(i);
-        for (std::size_t k = 0; k < per_piece; ++k) {
-            const double u = begin + (end - begin) * double(k) / double(per_piece);
-            out.push_back(glm::dvec2(curve.evaluate_piece(i, u).position));
-        }
-    }
-    out.push_back(glm::dvec2(curve.evaluate_piece(pieces - 1, curve.end()).position));
-    return out;
+    return {pieces * per_piece + 1, [&curve, pieces, per_piece](std::size_t n) {
+                if (n == pieces * per_piece) return glm::dvec2(curve.evaluate_piece(pieces - 1, curve.end()).position);
+                const std::size_t i = n / per_piece, k = n % per_piece;
+                const double begin = curve.piece_begin(i), end = curve.piece_end(i);
+                const double u = begin + (end - begin) * double(k) / double(per_piece);
+                return glm::dvec2(curve.evaluate_piece(i, u).position);
+            }};
 }
 
 // The figure's 2D points: a 2D polygon is taken as is, a 3D one viewed
@@ -192,14 +190,16 @@ Result<bool> scene_svg(const state::SceneDocument& doc, CurveScene<P> scene, con
         figure.curve_closed = sub->closed;
         auto polygon = state::refine_subdivision_scene(std::move(*sub));
         if (!polygon) return make_error(polygon.error());
-        figure.curve = to_2d(std::move(polygon).value());
-    } else {
-        auto curve = state::build_curve(scene);
-        if (!curve) return make_error(curve.error());
-        figure.curve = sample_for_drawing(curve.value());
-        figure.curve_closed = curve->closed();
-        if (options.polygon) figure.polygon = to_2d(take_points(scene));
+        std::vector<glm::dvec2> refined = to_2d(std::move(polygon).value());
+        figure.curve = {refined.size(), [&refined](std::size_t i) { return refined[i]; }};
+        write_svg(figure, out);
+        return true;
     }
+    auto curve = state::build_curve(scene);
+    if (!curve) return make_error(curve.error());
+    figure.curve = sample_for_drawing(curve.value());
+    figure.curve_closed = curve->closed();
+    if (options.polygon) figure.polygon = to_2d(take_points(scene));
     write_svg(figure, out);
     return true;
 }
@@ -227,21 +227,20 @@ Result<bool> sample_camera_path(const state::SceneDocument& doc, long long sampl
 
 }  // namespace
 
-Result<bool> run_sample(std::string state_text, long long samples, std::FILE* out) {
-    auto doc = parse_local_document(std::move(state_text));
+Result<bool> run_sample(Result<state::SceneDocument> doc, long long samples, std::FILE* out) {
     if (doc && doc->demo == "camera-path") return sample_camera_path(doc.value(), samples, out);
     return with_curve_scene<bool>(std::move(doc), [&](const state::SceneDocument&, auto&& scene) {
         return sample_scene(std::move(scene), samples, out);
     });
 }
 
-Result<bool> run_info(std::string state_text, std::FILE* out) {
-    return with_curve_scene<bool>(parse_local_document(std::move(state_text)),
+Result<bool> run_info(Result<state::SceneDocument> parsed, std::FILE* out) {
+    return with_curve_scene<bool>(std::move(parsed),
                       [&](const state::SceneDocument& doc, auto&& scene) { return curve_info(doc, std::move(scene), out); });
 }
 
-Result<bool> run_state(std::string state_text, std::FILE* out) {
-    return with_curve_scene<bool>(parse_local_document(std::move(state_text)), [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
+Result<bool> run_state(Result<state::SceneDocument> parsed, std::FILE* out) {
+    return with_curve_scene<bool>(std::move(parsed), [&](const state::SceneDocument& doc, const auto& scene) -> Result<bool> {
         state::Json j = state::curve_scene_fields(scene);
         j["version"] = state::kStateVersion;
         j["demo"] = doc.demo;
@@ -250,8 +249,8 @@ Result<bool> run_state(std::string state_text, std::FILE* out) {
     });
 }
 
-Result<bool> run_svg(std::string state_text, const SvgOptions& options, std::FILE* out) {
-    return with_curve_scene<bool>(parse_local_document(std::move(state_text)),
+Result<bool> run_svg(Result<state::SceneDocument> parsed, const SvgOptions& options, std::FILE* out) {
+    return with_curve_scene<bool>(std::move(parsed),
                       [&](const state::SceneDocument& doc, auto&& scene) { return scene_svg(doc, std::move(scene), options, out); });
 }
 

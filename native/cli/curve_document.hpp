@@ -21,6 +21,11 @@ inline const char* const kCurveDemos = "bezier, lagrange, hermite, catmull-rom, 
 inline Result<state::SceneDocument> parse_local_document(const std::string& text) {
     return state::parse_scene_document_packed(text, state::limits::kLocalFile);
 }
+// The same, read from `in` as it is parsed (`size`: the file's length): the
+// text is never held whole.
+inline Result<state::SceneDocument> parse_local_document(std::istream& in, std::size_t size) {
+    return state::parse_scene_document_packed(in, size, state::limits::kLocalFile);
+}
 // The same, releasing the text once it is parsed: the scene and the curve are
 // built without it.
 inline Result<state::SceneDocument> parse_local_document(std::string&& text) {

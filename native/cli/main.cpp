@@ -10,9 +10,12 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -21,6 +24,7 @@
 #include "arguments.hpp"
 #include "commands.hpp"
 #include "compare_samples.hpp"
+#include "curve_document.hpp"
 #include "exercise/scene_support.hpp"
 #include "exercise_commands.hpp"
 #include "state/limits.hpp"
@@ -86,6 +90,11 @@ int fail(const std::string& message) {
 
 std::string display_name(const std::string& path) { return path == "-" ? "<stdin>" : path; }
 
+std::string file_too_large(const std::string& path) {
+    return display_name(path) + ": the file is too large (limit " +
+           std::to_string(splinelab::state::limits::kMaxLocalFileBytes) + " bytes)";
+}
+
 // Reads at most one byte more than the local-file limit (256 MiB; links and
 // messages keep 1 MiB), so that an oversized document is refused, not read whole.
 bool read_document(const std::string& path, std::string& text, std::string& error) {
@@ -115,8 +124,40 @@ bool read_document(const std::string& path, std::string& text, std::string& erro
         return false;
     }
     if (text.size() > splinelab::state::limits::kMaxLocalFileBytes) {
-        error = display_name(path) + ": the file is too large (limit " +
-                std::to_string(splinelab::state::limits::kMaxLocalFileBytes) + " bytes)";
+        error = file_too_large(path);
+        return false;
+    }
+    return true;
+}
+
+using ParsedDocument = splinelab::Result<splinelab::state::SceneDocument>;
+
+// A state document for sample, info, state and svg, parsed as it is read from
+// a file of known size: at 10^6 points its text is larger than the points it
+// carries, and is never held whole beside them. Anything but a regular file
+// (standard input, a pipe, a directory) is read into memory first
+// (read_document, with its limit and messages). False, with `error`, when the file
+// cannot be read; a document's own faults are in `doc`.
+bool parse_state_file(const std::string& path, ParsedDocument& doc, std::string& error) {
+    struct stat file {};
+    std::vector<char> buffer(256 * 1024);
+    std::ifstream in;
+    in.rdbuf()->pubsetbuf(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    if (path != "-" && ::stat(path.c_str(), &file) == 0 && S_ISREG(file.st_mode)) in.open(path, std::ios::binary);
+    if (!in.is_open()) {
+        std::string text;
+        if (!read_document(path, text, error)) return false;
+        doc = splinelab::cli::parse_local_document(std::move(text));
+        return true;
+    }
+    const auto size = static_cast<std::size_t>(file.st_size);
+    if (size > splinelab::state::limits::kMaxLocalFileBytes) {
+        error = file_too_large(path);
+        return false;
+    }
+    doc = splinelab::cli::parse_local_document(in, size);
+    if (in.bad()) {
+        error = "cannot read " + path;
         return false;
     }
     return true;
@@ -124,13 +165,14 @@ bool read_document(const std::string& path, std::string& text, std::string& erro
 
 // The state commands: one document in, output on stdout.
 int run_state_command(const splinelab::cli::Arguments& o) {
-    std::string text, error;
-    if (!read_document(o.files[0], text, error)) return fail(error);
+    std::string error;
+    ParsedDocument doc = splinelab::make_error("");
+    if (!parse_state_file(o.files[0], doc, error)) return fail(error);
     splinelab::Result<bool> done = false;
-    if (o.command == "sample") done = splinelab::cli::run_sample(std::move(text), o.samples, stdout);
-    else if (o.command == "info") done = splinelab::cli::run_info(std::move(text), stdout);
-    else if (o.command == "state") done = splinelab::cli::run_state(std::move(text), stdout);
-    else done = splinelab::cli::run_svg(std::move(text), o.svg, stdout);
+    if (o.command == "sample") done = splinelab::cli::run_sample(std::move(doc), o.samples, stdout);
+    else if (o.command == "info") done = splinelab::cli::run_info(std::move(doc), stdout);
+    else if (o.command == "state") done = splinelab::cli::run_state(std::move(doc), stdout);
+    else done = splinelab::cli::run_svg(std::move(doc), o.svg, stdout);
     if (!done) return fail(display_name(o.files[0]) + ": " + done.error());
     return 0;
 }

@@ -43,10 +43,11 @@ std::string number(double v) {
     return s;
 }
 
-// "x,y x,y ...", written point by point.
-void write_points(std::FILE* out, const std::vector<glm::dvec2>& pts, const Fit& fit) {
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-        const glm::dvec2 q = fit(pts[i]);
+// "x,y x,y ...", written point by point: point(i) for i < count.
+template <class Point>
+void write_points(std::FILE* out, std::size_t count, Point&& point, const Fit& fit) {
+    for (std::size_t i = 0; i < count; ++i) {
+        const glm::dvec2 q = fit(point(i));
         std::fputs(((i ? " " : "") + number(q.x) + "," + number(q.y)).c_str(), out);
     }
 }
@@ -71,12 +72,14 @@ constexpr const char* kPolygonColor = "#7a7a7a";
 }  // namespace
 
 void write_svg(const SvgFigure& f, std::FILE* out) {
-    // The bounds of the curve and the polygon together, folded in that order.
-    Bounds<glm::dvec2> framed = bounds_of(f.curve);
-    for (const auto& p : f.polygon) {
+    // The bounds of the curve and the polygon together.
+    Bounds<glm::dvec2> framed{f.curve.point(0), f.curve.point(0)};
+    const auto frame = [&framed](const glm::dvec2& p) {
         framed.min = glm::min(framed.min, p);
         framed.max = glm::max(framed.max, p);
-    }
+    };
+    for (std::size_t i = 1; i < f.curve.count; ++i) frame(f.curve.point(i));
+    for (const auto& p : f.polygon) frame(p);
     const double margin = 0.06 * std::min(f.width, f.height) + 4.0;
     const Fit fit = fit_to_view(framed, f.width, f.height, margin);
     const auto put = [out](const std::string& text) { std::fputs(text.c_str(), out); };
@@ -88,12 +91,12 @@ void write_svg(const SvgFigure& f, std::FILE* out) {
     if (!f.polygon.empty()) {
         put(std::string("  <") + (f.polygon_closed ? "polygon" : "polyline") + " class=\"control-polygon\" fill=\"none\" stroke=\"" +
             kPolygonColor + "\" stroke-width=\"1.25\" stroke-dasharray=\"6 4\" stroke-linejoin=\"round\" points=\"");
-        write_points(out, f.polygon, fit);
+        write_points(out, f.polygon.size(), [&f](std::size_t i) { return f.polygon[i]; }, fit);
         put("\"/>\n");
     }
     put(std::string("  <") + (f.curve_closed ? "polygon" : "polyline") + " class=\"curve\" fill=\"none\" stroke=\"" + kCurveColor +
         "\" stroke-width=\"2.5\" stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"");
-    write_points(out, f.curve, fit);
+    write_points(out, f.curve.count, f.curve.point, fit);
     put("\"/>\n");
     if (!f.polygon.empty()) {
         put("  <g class=\"control-points\" fill=\"#ffffff\" stroke=\"#404040\" stroke-width=\"1.5\">\n");

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -13,17 +14,25 @@
 
 namespace splinelab::cli {
 
+// Points made on demand: point(i) for i < count. A figure reads its curve
+// twice (for the frame, then for the text), so that a curve of 10^6 pieces
+// is never held as its millions of samples.
+struct PointSequence {
+    std::size_t count = 0;
+    std::function<glm::dvec2(std::size_t)> point;
+};
+
 struct SvgFigure {
     double width = 800;   // pixels, also the viewBox size
     double height = 600;
-    std::vector<glm::dvec2> curve;  // sampled curve, in scene coordinates
+    PointSequence curve;  // sampled curve, in scene coordinates
     bool curve_closed = false;
     std::vector<glm::dvec2> polygon;  // control points; empty: not drawn
     bool polygon_closed = false;
     std::string title;  // <title>, for accessibility and file browsers
 };
 
-// Precondition: curve is not empty.
+// Precondition: the curve has a point.
 void write_svg(const SvgFigure& figure, std::FILE* out);
 
 }  // namespace splinelab::cli

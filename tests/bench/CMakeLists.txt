@@ -38,6 +38,9 @@ if(EMSCRIPTEN)
     "${PROJECT_SOURCE_DIR}/native/cli/answer_document.cpp")
   target_link_libraries(splinelab_cli_wasm PRIVATE splinelab_exercise splinelab_state splinelab_warnings)
   target_compile_options(splinelab_cli_wasm PRIVATE -O3)
+  # The heap grows 1 MiB at a time, not by emscripten's default 20% steps, so
+  # that its final size is what the commands used (cli_memory.sh's "wasm
+  # heap" column), not what the growth policy reserved ahead of them.
   target_link_options(splinelab_cli_wasm PRIVATE -O3 -sENVIRONMENT=node -sEXIT_RUNTIME=1
-    -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=4GB -sNODERAWFS=1)
+    -sALLOW_MEMORY_GROWTH=1 -sMEMORY_GROWTH_LINEAR_STEP=1048576 -sMAXIMUM_MEMORY=4GB -sNODERAWFS=1)
 endif()

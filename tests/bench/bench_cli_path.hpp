@@ -10,6 +10,7 @@
 
 #include "bench_harness.hpp"
 #include "cli/commands.hpp"
+#include "cli/curve_document.hpp"
 
 namespace splinelab::bench {
 
@@ -108,10 +109,10 @@ void bench_cli_path(const std::vector<std::size_t>& sizes, int reps, const std::
             // Big inputs take seconds per repetition: fewer of them.
             const int k = n >= 1'000'000 ? 1 : n >= 100'000 ? std::min(reps, 3) : reps;
             run(bench_cli_command("cli_info/" + std::string(f.id) + "/" + size, text, n, k,
-                                  [](const std::string& t, std::FILE* out) { return cli::run_info(t, out); }));
+                                  [](const std::string& t, std::FILE* out) { return cli::run_info(cli::parse_local_document(t), out); }));
             run(bench_cli_command("cli_sample/" + std::string(f.id) + "/" + size, text, n, k,
                                   [n](const std::string& t, std::FILE* out) {
-                                      return cli::run_sample(t, static_cast<long long>(n), out);
+                                      return cli::run_sample(cli::parse_local_document(t), static_cast<long long>(n), out);
                                   }));
         }
     }

@@ -233,6 +233,16 @@ python3 -c 'import json; print(json.dumps({"version": 1, "demo": "bspline", "deg
 run info "$tmp/big.json"
 check "a local file over 1 MiB and 100,000 points is read ($(wc -c <"$tmp/big.json") bytes)" test $rc -eq 0
 check "... with all its points" py 'sys.exit(0 if json.load(sys.stdin)["points"] == 100001 else 1)'
+# A regular file is parsed as it is read (many buffers of it here); standard
+# input and pipes are read whole first. Both give the same output.
+run sample "$tmp/big.json" --samples 5000; cp "$tmp/out" "$tmp/from-file"
+run_stdin "$tmp/big.json" sample - --samples 5000
+check "a file read as it is parsed samples as the same text on stdin does" cmp -s "$tmp/out" "$tmp/from-file"
+run sample <(cat "$tmp/big.json") --samples 5000
+check "... and as through a pipe" cmp -s "$tmp/out" "$tmp/from-file"
+mkdir -p "$tmp/a-directory"
+expect_error "a directory" info "$tmp/a-directory"
+stderr_mentions "a directory" "cannot read $tmp/a-directory"
 truncate -s $(((256 << 20) + 1)) "$tmp/over.json"
 expect_error "over 256 MiB" info "$tmp/over.json"
 stderr_mentions "over 256 MiB" "too large (limit 268435456 bytes)"

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/curve_document.hpp"
 
 namespace {
 
@@ -61,10 +62,10 @@ void run_command(const char* command, Run&& run) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     using namespace splinelab::cli;
-    run_command("sample", [&](std::FILE* out) { return run_sample(text, 33, out); });
-    run_command("info", [&](std::FILE* out) { return run_info(text, out); });
+    run_command("sample", [&](std::FILE* out) { return run_sample(parse_local_document(text), 33, out); });
+    run_command("info", [&](std::FILE* out) { return run_info(parse_local_document(text), out); });
     SvgOptions svg;
     svg.polygon = true;
-    run_command("svg", [&](std::FILE* out) { return run_svg(text, svg, out); });
+    run_command("svg", [&](std::FILE* out) { return run_svg(parse_local_document(text), svg, out); });
     return 0;
 }

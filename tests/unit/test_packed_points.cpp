@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,11 @@ Agreement check_agreement(const std::string& text, const state::limits::ReadLimi
     const auto plain = state::parse_scene_document(text, source);
     const auto packed = state::parse_scene_document_packed(text, source);
     REQUIRE(verdict(plain) == verdict(packed));
+    // Read as it is parsed (the CLI's files): the same verdict and tree.
+    std::istringstream in(text);
+    const auto streamed = state::parse_scene_document_packed(in, text.size(), source);
+    REQUIRE(verdict(streamed) == verdict(packed));
+    if (streamed) CHECK(streamed->body == packed->body);
     if (!plain) return {};
     CHECK(plain->demo == packed->demo);
     CHECK(plain->max_points == packed->max_points);
@@ -278,6 +284,20 @@ TEST_CASE("the packing parse measures nesting and refuses invalid JSON as the or
     for (int i = 0; i < state::limits::kMaxNestingDepth - 1; ++i) limit = "[" + limit + "]";
     CHECK(check_agreement(doc("bspline", "\"points\": [[0, 0]], \"x\": " + limit)).valid);
     CHECK(check_agreement(doc("bspline", "\"points\": [[0, 0]], \"x\": [" + limit + "]")).valid == false);
+}
+
+TEST_CASE("a streamed document over the size limit is refused before it is read") {
+    const std::string text = doc("polyline", R"("points": [[0, 0], [1, 1]])");
+    const state::limits::ReadLimits small{text.size() - 1, state::limits::kMaxLocalFilePoints};
+    std::istringstream in(text);
+    const auto d = state::parse_scene_document_packed(in, text.size(), small);
+    CHECK(verdict(d) == verdict(state::parse_scene_document(text, small)));
+    CHECK(verdict(d).find("state is too large") == 0);
+    CHECK(in.tellg() == std::streampos(0));
+    // At the limit it is read whole, to its end.
+    std::istringstream fits(text);
+    CHECK(state::parse_scene_document_packed(fits, text.size(), {text.size(), state::limits::kMaxLocalFilePoints}));
+    CHECK(fits.peek() == std::char_traits<char>::eof());
 }
 
 TEST_CASE("only point fields of the top-level object are packed") {
