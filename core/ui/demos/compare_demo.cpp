@@ -247,7 +247,7 @@ private:
             }
             rows.push_back({text, family_color(th, info), false});
         }
-        ui::draw_legend(canvas, rows);
+        ui::draw_legend(canvas, rows, doc_.points);
     }
 
     mutable Cached<CompareScene, Curves> curves_;

@@ -220,7 +220,7 @@ private:
         if (ov[limit])
             rows.push_back({limit_curve().exact ? i18n::tr("limit curve") : i18n::tr("limit (approximated)"),
                             limit_color(th), false});
-        ui::draw_legend(canvas, rows);  // the shared card, not this member
+        ui::draw_legend(canvas, rows, doc_.points);  // the shared card, not this member
     }
 
     Cached<Scene, SubdivisionLevels> levels_;
