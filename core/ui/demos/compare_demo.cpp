@@ -178,11 +178,12 @@ public:
                 for (std::size_t i = 0; i + 1 < curve.piece_count(); ++i)
                     canvas.point(curve.position(curve.piece(i).end), 3.0f * s, color, th.background);
         }
+        // The legend under the handles, so that no point is ever hidden by it.
+        if (ov[legend]) draw_legend(canvas, built);
         // The point the locality column moves wears the marker's ring (under its handle).
         if (const auto moved = std::size_t(moved_index()); moved < doc_.points.size())
             canvas.point(doc_.points[moved], canvas.handle_radius() * 1.15f, th.point, th.marker);
         draw_handles(canvas, doc_.points, editor_, {"P", 0, 40, {8, -8}});
-        if (ov[legend]) draw_legend(canvas, built);
     }
 
     // The continuity inspector shows the first switched-on family with joints.

@@ -142,8 +142,10 @@ public:
             draw_levels(canvas, ov, d);
             if (!d.guard_note.empty()) canvas.notice(d.guard_note);
         }
-        draw_handles(canvas, doc_.points, editor_);
+        // The legend under the handles: where it cannot keep clear of them
+        // (a large ui scale on a small canvas), the points stay visible.
         if (d.error.empty() && ov[legend]) draw_legend(canvas, ov, d);
+        draw_handles(canvas, doc_.points, editor_);
     }
 
     std::vector<P> handles(const Overlays&) const override { return doc_.points; }
