@@ -25,7 +25,15 @@ float handle_radius(const Canvas& canvas, HandleState state) {
 void draw_handle(Canvas& canvas, glm::dvec2 at, HandleState state, const std::string& name, glm::dvec2 label_offset) {
     const Theme& th = canvas.theme();
     canvas.point(at, handle_radius(canvas, state), handle_fill(th, state), th.point_outline);
-    if (!name.empty()) canvas.label(at, name, th.text, label_offset);
+    if (name.empty()) return;
+    // Near the canvas's right edge a label right of its point would be cut
+    // off: it goes to the left instead.
+    const View2D& v = canvas.view();
+    const double s = canvas.ui_scale(), width = ImGui::CalcTextSize(name.c_str()).x;
+    if (label_offset.x > 0.0 &&
+        v.to_screen(at).x + (label_offset.x + 4.0) * s + width > v.viewport_origin().x + v.viewport_size().x)
+        label_offset.x = -label_offset.x - width / s;
+    canvas.label(at, name, th.text, label_offset);
 }
 
 void draw_handles(Canvas& canvas, const std::vector<glm::dvec2>& points, const PointEditor& editor,

@@ -8,6 +8,7 @@
 // - Dragging empty canvas pans, the wheel zooms about the mouse.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -43,6 +44,15 @@ public:
     int active() const { return active_; }    // being dragged
     int selected() const { return selected_; }
     void select(int index) { selected_ = index; }
+    // The selection when it names one of `count` points (a scene loaded or
+    // edited since may have fewer), else none.
+    std::optional<std::size_t> selected_of(std::size_t count) const {
+        if (selected_ < 0 || std::size_t(selected_) >= count) return std::nullopt;
+        return std::size_t(selected_);
+    }
+    // The point a "delete" or "add after" button acts on: the selected one,
+    // else the last (count > 0).
+    std::size_t selected_or_last(std::size_t count) const { return selected_of(count).value_or(count - 1); }
 
     // Points within the pick radius of `screen`, nearest first.
     static std::vector<int> pick(const Canvas& canvas, const std::vector<glm::dvec2>& points, glm::dvec2 screen);

@@ -179,8 +179,7 @@ private:
 
     void delete_key() {
         auto& keys = doc_.scene.keys;  // more than 2: the button is enabled
-        const int sel = editor_.selected();
-        const std::size_t k = sel >= 0 ? std::size_t(sel) : keys.size() - 1;
+        const std::size_t k = editor_.selected_or_last(keys.size());
         keys.erase(keys.begin() + static_cast<std::ptrdiff_t>(k));
         state::key_erased(doc_.scene, k);
         editor_.select(-1);
@@ -205,8 +204,8 @@ private:
     }
 
     int selected_key() const {
-        const int k = editor_.selected();
-        return k >= 0 && k < static_cast<int>(doc_.scene.keys.size()) ? k : -1;
+        const auto k = editor_.selected_of(doc_.scene.keys.size());
+        return k ? static_cast<int>(*k) : -1;
     }
     double selected_key_time() const {
         const std::vector<double>& t = times_in_use();
@@ -259,12 +258,7 @@ private:
             char buf[48];
             if (!times.empty()) std::snprintf(buf, sizeof buf, "K%zu  %.2f s", i, times[i]);
             else std::snprintf(buf, sizeof buf, "K%zu", i);
-            // Near the right edge the label goes to the left of its key.
-            const float width = ImGui::CalcTextSize(buf).x / canvas.ui_scale();
-            const bool flip = canvas.view().to_screen(keys[i]).x + 12.0 * canvas.ui_scale() + ImGui::CalcTextSize(buf).x >
-                              canvas.view().viewport_origin().x + canvas.view().viewport_size().x;
-            draw_handle(canvas, keys[i], handle_state(editor_, static_cast<int>(i)), buf,
-                        {flip ? -8.0 - width : 8.0, -8.0});
+            draw_handle(canvas, keys[i], handle_state(editor_, static_cast<int>(i)), buf);
         }
     }
 

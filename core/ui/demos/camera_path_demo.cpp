@@ -235,9 +235,7 @@ private:
     const Built& built() const { return built_.get(doc_.scene, build); }
     double u() const { return built().flight ? built().flight->u_at(doc_.t, doc_.scene.timing) : 0.0; }
     CameraPose pose() const { return built().flight->path().pose(u(), doc_.scene.orientation); }
-    bool selected() const {
-        return editor_.selected() >= 0 && std::size_t(editor_.selected()) < doc_.scene.points.size();
-    }
+    bool selected() const { return editor_.selected_of(doc_.scene.points.size()).has_value(); }
     // x, y, z, yaw, pitch, roll of the selected key.
     double& key_value(int k) {
         const auto i = std::size_t(editor_.selected());
@@ -247,7 +245,7 @@ private:
     void add_key() {
         auto& pts = doc_.scene.points;
         auto& looks = doc_.scene.orientations;
-        const std::size_t i = selected() ? std::size_t(editor_.selected()) : pts.size() - 1;
+        const std::size_t i = editor_.selected_or_last(pts.size());
         // Halfway to the next key, or as far again past the last one.
         const glm::dvec3 at = i + 1 < pts.size() ? 0.5 * (pts[i] + pts[i + 1]) : 2.0 * pts[i] - pts[i - 1];
         const glm::dvec3 bound(state::limits::kMaxCoordinate);
@@ -256,7 +254,7 @@ private:
         editor_.select(int(i + 1));
     }
     void delete_key() {
-        const std::size_t i = selected() ? std::size_t(editor_.selected()) : doc_.scene.points.size() - 1;
+        const std::size_t i = editor_.selected_or_last(doc_.scene.points.size());
         doc_.scene.points.erase(doc_.scene.points.begin() + std::ptrdiff_t(i));
         doc_.scene.orientations.erase(doc_.scene.orientations.begin() + std::ptrdiff_t(i));
         editor_.select(-1);

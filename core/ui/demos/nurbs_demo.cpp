@@ -166,9 +166,7 @@ private:
     void loaded() override { clear_selection(); }
 
     const Result<Curve>& curve() { return curve_.get(doc_.scene, build); }
-    bool selected_point() const {
-        return editor_.selected() >= 0 && editor_.selected() < static_cast<int>(doc_.scene.weights.size());
-    }
+    bool selected_point() const { return editor_.selected_of(doc_.scene.weights.size()).has_value(); }
 
     // The keys' weight edit, within the state format's bounds.
     void scale_weight(double factor) {
