@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -136,9 +137,9 @@ using ParsedDocument = splinelab::Result<splinelab::state::SceneDocument>;
 // a file of known size: at 10^6 points its text is larger than the points it
 // carries, and is never held whole beside them. Anything but a regular file
 // (standard input, a pipe, a directory) is read into memory first
-// (read_document, with its limit and messages). False, with `error`, when the file
-// cannot be read; a document's own faults are in `doc`.
-bool parse_state_file(const std::string& path, ParsedDocument& doc, std::string& error) {
+// (read_document, with its limit and messages). None, with `error`, when the
+// file cannot be read; a document's own faults are in the result.
+std::optional<ParsedDocument> parse_state_file(const std::string& path, std::string& error) {
     struct stat file {};
     std::vector<char> buffer(256 * 1024);
     std::ifstream in;
@@ -146,33 +147,32 @@ bool parse_state_file(const std::string& path, ParsedDocument& doc, std::string&
     if (path != "-" && ::stat(path.c_str(), &file) == 0 && S_ISREG(file.st_mode)) in.open(path, std::ios::binary);
     if (!in.is_open()) {
         std::string text;
-        if (!read_document(path, text, error)) return false;
-        doc = splinelab::cli::parse_local_document(std::move(text));
-        return true;
+        if (!read_document(path, text, error)) return std::nullopt;
+        return splinelab::cli::parse_local_document(std::move(text));
     }
     const auto size = static_cast<std::size_t>(file.st_size);
     if (size > splinelab::state::limits::kMaxLocalFileBytes) {
         error = file_too_large(path);
-        return false;
+        return std::nullopt;
     }
-    doc = splinelab::cli::parse_local_document(in, size);
+    ParsedDocument doc = splinelab::cli::parse_local_document(in, size);
     if (in.bad()) {
         error = "cannot read " + path;
-        return false;
+        return std::nullopt;
     }
-    return true;
+    return doc;
 }
 
 // The state commands: one document in, output on stdout.
 int run_state_command(const splinelab::cli::Arguments& o) {
     std::string error;
-    ParsedDocument doc = splinelab::make_error("");
-    if (!parse_state_file(o.files[0], doc, error)) return fail(error);
+    std::optional<ParsedDocument> doc = parse_state_file(o.files[0], error);
+    if (!doc) return fail(error);
     splinelab::Result<bool> done = false;
-    if (o.command == "sample") done = splinelab::cli::run_sample(std::move(doc), o.samples, stdout);
-    else if (o.command == "info") done = splinelab::cli::run_info(std::move(doc), stdout);
-    else if (o.command == "state") done = splinelab::cli::run_state(std::move(doc), stdout);
-    else done = splinelab::cli::run_svg(std::move(doc), o.svg, stdout);
+    if (o.command == "sample") done = splinelab::cli::run_sample(std::move(*doc), o.samples, stdout);
+    else if (o.command == "info") done = splinelab::cli::run_info(std::move(*doc), stdout);
+    else if (o.command == "state") done = splinelab::cli::run_state(std::move(*doc), stdout);
+    else done = splinelab::cli::run_svg(std::move(*doc), o.svg, stdout);
     if (!done) return fail(display_name(o.files[0]) + ": " + done.error());
     return 0;
 }
