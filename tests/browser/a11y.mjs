@@ -115,7 +115,12 @@ async function keyboardWalk(page, frame, what, leftDemo, { controls = true } = {
   // them, before the live region read them).
   await frame.waitForFunction((n) => globalThis.moduleSaid.some((t) => t.includes(`${n} moved to`)), name, { timeout: 10000 })
     .catch(async () => { throw new Error(`${what}: the module did not say that ${name} moved: ${JSON.stringify(await frame.evaluate(() => globalThis.moduleSaid))}`); });
-  assert.notDeepEqual(await getState(frame), stateBefore, `${what}: arrow keys on ${point.id} did not change the state`);
+  // The first move may change nothing: a point on a constrained handle (a
+  // skinning joint, turned about its base) moved along its bone stays put.
+  // The second, across it, does; the state is the module's, read until then.
+  await frame.waitForFunction((before) => JSON.stringify(globalThis.splinelabPage.getState()) !== before,
+    JSON.stringify(stateBefore), { timeout: 10000 })
+    .catch(() => { throw new Error(`${what}: arrow keys on ${point.id} did not change the state`); });
   // The live region speaks them.
   await frame.waitForFunction((n) => document.getElementById('a11y-live').textContent.includes(`${n} moved to`), name, { timeout: 10000 })
     .catch(async () => { throw new Error(`${what}: no announcement in the live region: "${await frame.locator('#a11y-live').textContent()}"`); });
